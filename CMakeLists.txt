@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.20)
+project(srefl VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SREFL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SREFL_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(SREFL_TESTS "Build the tests" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(SREFL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(glfw3 CONFIG)
+find_package(Threads REQUIRED)
+
+# The drop-in GLSL library is the product; the host embeds it so build/srefl stands alone.
+file(GLOB_RECURSE SREFL_GLSL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glsl/*.glsl)
+set(SREFL_EMBEDDED_GLSL ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_glsl.cpp)
+add_custom_command(
+  OUTPUT ${SREFL_EMBEDDED_GLSL}
+  COMMAND ${CMAKE_COMMAND} -DGLSL_DIR=${CMAKE_CURRENT_SOURCE_DIR}/glsl -DOUT=${SREFL_EMBEDDED_GLSL}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/embed_glsl.cmake
+  DEPENDS ${SREFL_GLSL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/tools/embed_glsl.cmake
+  COMMENT "Embedding the GLSL library")
+
+# The host library: scene loading, the double-precision reference, EGL, shader composition, I/O.
+file(GLOB_RECURSE SREFL_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/*.cpp)
+list(FILTER SREFL_HOST_SOURCES EXCLUDE REGEX "/host/(examples|window)/")
+add_library(srefl_host STATIC ${SREFL_HOST_SOURCES} ${SREFL_EMBEDDED_GLSL})
+target_include_directories(srefl_host PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/host> $<INSTALL_INTERFACE:include/srefl>)
+target_compile_definitions(srefl_host PUBLIC GL_GLEXT_PROTOTYPES)
+target_link_libraries(srefl_host PUBLIC glm::glm nlohmann_json::nlohmann_json PNG::PNG
+                      OpenGL::OpenGL OpenGL::EGL Threads::Threads)
+
+file(GLOB SREFL_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/srefl/*.cpp)
+file(GLOB SREFL_WINDOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/window/*.cpp)
+add_executable(srefl ${SREFL_TOOL_SOURCES} ${SREFL_WINDOW_SOURCES})
+target_link_libraries(srefl PRIVATE srefl_host)
+if(glfw3_FOUND AND SREFL_WINDOW_SOURCES)
+  target_link_libraries(srefl PRIVATE glfw)
+  target_compile_definitions(srefl PRIVATE SREFL_HAS_WINDOW=1)
+endif()
+set_target_properties(srefl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(SREFL_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

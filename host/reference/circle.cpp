@@ -1,0 +1,59 @@
+#include "reference/circle.hpp"
+
+#include <glm/geometric.hpp>
+#include <cmath>
+
+namespace srefl::ref {
+
+glm::dvec3 mirror_virtual_light(glm::dvec3 L, glm::dvec3 P, glm::dvec3 n) {
+    return L - 2.0 * glm::dot(L - P, n) * n;
+}
+
+glm::dvec3 circle_patch_paper(glm::dvec3 L, glm::dvec3 P, double r) {
+    const double d = P.y;
+    const double h = d - L.y;  // physics.md: eq. (4) and (5) disagree on its sign; this is right
+    if (h <= 0.0 || L.y <= 0.0) return {0.0, 0.0, -1.0};
+    const double xs = P.x - d * (L.x - P.x) / h;  // eq. (2)
+    const double zs = P.z - d * (L.z - P.z) / h;
+    const double r1 = r * (2.0 * d - L.y) / h;    // eq. (3)
+    return {xs, zs, r1};
+}
+
+double circle_coverage_paper(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, double r) {
+    const glm::dvec3 patch = circle_patch_paper(L, P, r);
+    const glm::dvec2 q{F.x - patch.x, F.z - patch.y};
+    return glm::dot(q, q) <= patch.z * patch.z && patch.z > 0.0 ? 1.0 : 0.0;
+}
+
+double disc_coverage(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, glm::dvec3 n, double r) {
+    const double a = glm::dot(L - P, n);  // the light's signed distance to the plane
+    const double b = glm::dot(F - P, n);  // the floor point's
+    if (a * b <= 0.0 || L.y <= 0.0) return 0.0;  // opposite sides, on the plane, or light underground
+    // Q = F + s (L' - F) with (Q - P).n = 0; (L' - F).n = -a - b, so s = b/(a + b) in (0, 1):
+    // a sum of two same-sign terms, never a difference, so it cannot cancel as a -> 0.
+    const double s = b / (a + b);
+    const glm::dvec3 Lv = mirror_virtual_light(L, P, n);
+    const glm::dvec3 q = (F - P) + s * (Lv - F);  // Q - P, formed relative to P
+    return glm::dot(q, q) <= r * r && q.y + P.y >= 0.0 ? 1.0 : 0.0;
+}
+
+double point_irradiance(glm::dvec3 F, glm::dvec3 Lv, double I) {
+    const glm::dvec3 v = Lv - F;
+    const double d2 = glm::dot(v, v);
+    return v.y > 0.0 ? I * v.y / (d2 * std::sqrt(d2)) : 0.0;
+}
+
+double circle_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
+                               double r, double R) {
+    const double lit = disc_coverage(F, L, P, n, r);
+    return lit > 0.0 ? R * point_irradiance(F, mirror_virtual_light(L, P, n), I) : 0.0;
+}
+
+double circle_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
+                               double r, double R) {
+    if (std::abs(n.y) != 1.0) return circle_irradiance_exact(F, L, I, P, n, r, R);
+    const double lit = circle_coverage_paper(F, L, P, r);
+    return lit > 0.0 ? R * point_irradiance(F, mirror_virtual_light(L, P, n), I) : 0.0;
+}
+
+}  // namespace srefl::ref

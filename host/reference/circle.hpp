@@ -1,0 +1,43 @@
+// Double-precision reference for the mirror disc (paper section III.A; physics.md "Circle").
+// Every function here has a GLSL twin of the same name in glsl/lib/ (srefl_<name>), with the
+// same parameters in the same order. Positions may be given relative to any origin; pass them
+// relative to the disc's center P where large coordinates would cancel.
+#pragma once
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace srefl::ref {
+
+// L' = L - 2((L - P).n) n: the light mirrored in the plane through P with unit normal n
+// (physics.md, "Circle"). Shared by the disc and the paper's sphere model, hence no object name.
+glm::dvec3 mirror_virtual_light(glm::dvec3 L, glm::dvec3 P, glm::dvec3 n);
+
+// The paper's closed form for a horizontal disc (eq. 2-3, generalized to any xp, zp, zl):
+// h = d - yl, xs = xp - d (xl - xp)/h, zs = zp - d (zl - zp)/h, r1 = r (2d - yl)/h.
+// Returns (xs, zs, r1); r1 = -1 (the sentinel) where no reflection reaches the floor
+// (yl >= d: light at or above the disc; yl <= 0: light at or under the floor).
+glm::dvec3 circle_patch_paper(glm::dvec3 L, glm::dvec3 P, double r);
+
+// The paper's per-fragment test (forward): is floor point F inside the patch circle?
+// It divides by h through circle_patch_paper, so it loses precision as h -> 0+.
+double circle_coverage_paper(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, double r);
+
+// The exact per-fragment aperture test (inverse, physics.md "Two ways", 2.): map F back to the
+// plane of the mirror disc (center P, unit normal n, radius r) along the ray to L' and test
+// |Q - P| <= r there. F must be on the light's side of the plane. It divides by
+// |(L - P).n| + |(F - P).n|, never by h alone. Returns 1 (lit) or 0.
+double disc_coverage(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, glm::dvec3 n, double r);
+
+// Irradiance at F from a point source of intensity I at Lv, counted with the cosine to the
+// floor's normal (+y): I cos(theta) / |F - Lv|^2, cos(theta) = (Lv.y - F.y)/|Lv - F|, 0 if <= 0.
+double point_irradiance(glm::dvec3 F, glm::dvec3 Lv, double I);
+
+// E(F) of the disc, exact: R I cos(theta)/|F - L'|^2 inside the aperture, else 0.
+double circle_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
+                               double r, double R);
+
+// E(F) of the disc by the paper's forward test (horizontal discs; tilted ones use the exact).
+double circle_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
+                               double r, double R);
+
+}  // namespace srefl::ref

@@ -1,0 +1,51 @@
+// The scene: what a scene file describes (../shared/design/contract.md, "Scene file").
+// y is up, the floor is the plane y = 0. Lengths in scene units, intensity in W/sr.
+#pragma once
+#include <glm/vec3.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace srefl {
+
+struct Light {
+    glm::dvec3 position{0.0, 1.0, 0.0};
+    double intensity = 1.0;  // isotropic radiant intensity I
+};
+
+enum class ObjectType { circle, sphere };
+
+struct Object {
+    ObjectType type = ObjectType::circle;
+    glm::dvec3 center{0.0, 2.0, 0.0};  // P for a circle, C for a sphere
+    double radius = 0.5;
+    double reflectance = 1.0;           // R in [0, 1]
+    glm::dvec3 normal{0.0, -1.0, 0.0};  // circles only; unit length after loading
+};
+
+struct Camera {
+    glm::dvec3 position{0.0, 4.0, 8.0};
+    glm::dvec3 target{0.0, 0.0, 0.0};
+    double fov_deg = 45.0;
+};
+
+struct Scene {
+    std::vector<Light> lights;
+    std::vector<Object> objects;
+    double floor_albedo = 0.8;
+    Camera camera;
+};
+
+// Bad scene input. what() is "FIELD: what is wrong", e.g. "objects[1].radius: must be > 0".
+struct SceneError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Parses and validates a scene's JSON text; throws SceneError on any violation of the contract.
+Scene parse_scene(const std::string& json_text);
+// Reads the file, then parse_scene; a missing or unreadable file is a SceneError too.
+Scene load_scene(const std::string& path);
+
+const char* to_string(ObjectType type);
+
+}  // namespace srefl

@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Math and loading, no OpenGL: tests/unit/*.cpp.
+file(GLOB SREFL_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(srefl_unit_tests ${SREFL_UNIT_TESTS})
+target_link_libraries(srefl_unit_tests PRIVATE srefl_host GTest::gtest_main)
+target_compile_definitions(srefl_unit_tests PRIVATE
+  SREFL_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+gtest_discover_tests(srefl_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Need an OpenGL context (EGL, Mesa llvmpipe here): tests/gl/*.cpp, names end in _GL.
+# They exit 77 (skipped, not passed) when no context can be made.
+file(GLOB SREFL_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
+if(SREFL_GL_TESTS)
+  add_executable(srefl_gl_tests ${SREFL_GL_TESTS})
+  target_link_libraries(srefl_gl_tests PRIVATE srefl_host GTest::gtest_main)
+  target_compile_definitions(srefl_gl_tests PRIVATE
+    SREFL_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+  gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS gl SKIP_RETURN_CODE 77 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
+
+# The command line, end to end: tests/cli/*.sh, each run with the built tool.
+file(GLOB SREFL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${SREFL_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:srefl> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(cli_${name} PROPERTIES LABELS cli SKIP_RETURN_CODE 77
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endforeach()

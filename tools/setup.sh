@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs what srefl needs from Debian's packages, only what is missing.
+# Idempotent: when everything is present it only runs dpkg-query (well under a second).
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config          # compiler and build
+  libglm-dev nlohmann-json3-dev libpng-dev  # math, scene files, PNG output
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri  # EGL headless on Mesa (llvmpipe)
+  libglfw3-dev xvfb xauth                   # the interactive window, and a display for its tests
+  glslang-tools                             # shader validation
+  libgtest-dev                              # unit tests
+  clang libclang-rt-14-dev                  # libFuzzer and sanitizers
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "srefl setup: installing ${missing[*]}" >&2
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
