@@ -1,0 +1,67 @@
+// srefl_sphere_irradiance_exact: E(F) reflected by a mirror sphere, physically exact
+// (physics.md, "Physically exact": Alhazen's problem, then Coddington's equations).
+//   F  the floor point; L the light, I its intensity [W/sr]
+//   C  the sphere's center, r its radius [scene units], R its reflectance in [0, 1]
+// Returns E [W/m^2]; 0 (never NaN) where there is no reflection: F in the sphere's geometric
+// shadow (phi >= acos(r/a) + acos(r/b)), F or L inside the sphere, the light at or under the
+// floor, or the reflection point S not above F. Pass positions relative to an origin (ox, 0, oz)
+// near C (y stays the height over the floor); |F - C| = 1e3 r works (E ~ 1/rho^3 there).
+//
+// Method. In the plane of L, C, F: C at the origin, L = (a, 0), F = b (cos phi, sin phi),
+// S = r m, m = (cos alpha, sin alpha). The law of reflection as equal tangents of the angles to
+// the normal, divided by a b, is a trig-free polynomial in m:
+//   g(alpha) = sin(2 alpha - phi) - (r/b) sin(alpha) + (r/a) sin(phi - alpha) = 0.
+// Start at the middle of the arc of S seen from both L and F (alpha in
+// [max(0, phi - acos(r/b)), min(phi, acos(r/a))]), then SREFL_SPHERE_IRRADIANCE_EXACT_STEPS
+// Halley steps, each rotating m by delta as normalize((1 - delta^2/3) m + delta m_perp), a
+// rotation exact to O(delta^5). No trigonometry, no branches in the loop.
+// Error (float32, against the double reference's Illinois root, host/reference/sphere.cpp,
+// over 1000 random scenes with the light down to 1.01 r from the sphere and F out to 1e3 r;
+// test SphereExactFloat32 in tests/unit/test_sphere_reference.cpp): rel-L1 of E, 2 steps:
+// <= 2.4e-6 per scene, 2.6e-7 pooled (the float32 floor); 1 step: 7e-3 per scene.
+// Newton instead of Halley needs 3 steps for the same.
+#ifndef SREFL_SPHERE_IRRADIANCE_EXACT
+#define SREFL_SPHERE_IRRADIANCE_EXACT
+#ifndef SREFL_SPHERE_IRRADIANCE_EXACT_STEPS
+#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS 2
+#endif
+float srefl_sphere_irradiance_exact(vec3 F, vec3 L, float I, vec3 C, float r, float R) {
+    vec3 V = L - C, w = F - C;
+    float a = length(V), b = length(w);
+    vec3 ex = V / a;
+    float fx = dot(w, ex);
+    vec3 e = w - fx * ex;
+    float fy = length(e);
+    vec3 ey = e * inversesqrt(max(fy * fy, 1e-30));  // fy = 0: on the axis, alpha = 0, unused
+    vec2 u = vec2(fx, fy) / b;                          // (cos phi, sin phi)
+    float ra = r / a, rb = r / b;                       // cosines of the visibility half-angles
+    float qa = sqrt(max(1.0 - ra * ra, 0.0)), qb = sqrt(max(1.0 - rb * rb, 0.0));  // their sines
+    bool lit = ra < 1.0 && rb < 1.0 && L.y > 0.0 && u.x > ra * rb - qa * qb;  // cos phi > cos(sum)
+    // The visible arc's ends: rotate u back by acos(rb) if that is past 0, and acos(ra) if < phi.
+    vec2 m_lo = u.x < rb ? vec2(u.x * rb + u.y * qb, u.y * rb - u.x * qb) : vec2(1.0, 0.0);
+    vec2 m_hi = u.x < ra ? vec2(ra, qa) : u;
+    vec2 m = m_lo + m_hi;
+    m *= inversesqrt(max(dot(m, m), 1e-30));  // zero only in the shadow (not lit)
+    for (int i = 0; i < SREFL_SPHERE_IRRADIANCE_EXACT_STEPS; ++i) {
+        float s2 = 2.0 * m.x * m.y, c2 = m.x * m.x - m.y * m.y;            // sin, cos of 2 alpha
+        float p = s2 * u.x - c2 * u.y, q = c2 * u.x + s2 * u.y;             // sin, cos(2 alpha - phi)
+        float sa = u.y * m.x - u.x * m.y, ca = u.y * m.y + u.x * m.x;       // sin, cos(phi - alpha)
+        float g = p - rb * m.y + ra * sa;
+        float g1 = 2.0 * q - rb * m.x - ra * ca;                            // dg/dalpha
+        float g2 = -4.0 * p + rb * m.y - ra * sa;                           // d2g/dalpha2
+        float d = -g * g1 / max(g1 * g1 - 0.5 * g * g2, 1e-30);            // Halley; max: no 1/0
+        m = normalize((1.0 - d * d / 3.0) * m + d * vec2(-m.y, m.x));
+    }
+    // Coddington (physics.md), s = |S - L|, t = |F - S|, cos_i = m.(L - S)/s:
+    // s_t = s r cos_i/(r cos_i + 2s), s_s = s r/(r + 2 s cos_i), both -> 0 (not 1/0) as cos_i -> 0.
+    float s = length(vec2(a - r * m.x, -r * m.y));
+    float t = length(vec2(fx - r * m.x, fy - r * m.y));
+    float cos_i = (a * m.x - r) / s;
+    float down = r * (m.x * ex.y + m.y * ey.y) - w.y;  // S.y - F.y
+    float kt = r * cos_i + 2.0 * s, ks = r + 2.0 * s * cos_i;
+    float st = s * r * cos_i / kt, ss = s * r / ks;
+    // E_perp = R I s_t s_s/(s^2 (s_t + t)(s_s + t)), s_t s_s/s^2 = r^2 cos_i/(kt ks); E = E_perp down/t
+    float E = R * I * r * r * cos_i / (kt * ks * (st + t) * (ss + t)) * down / t;
+    return lit && cos_i > 0.0 && down > 0.0 ? E : 0.0;
+}
+#endif

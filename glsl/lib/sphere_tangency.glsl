@@ -1,0 +1,15 @@
+// srefl_sphere_tangency: where the cone of tangent rays from the light touches a sphere, the rim
+// of the lit cap (physics.md, "Sphere": the tangency disc).
+//   L  the light's position, outside the sphere (|L - C| > r)
+//   C  the sphere's center, r its radius [scene units]
+// Returns (center, radius) of the tangency disc: center C + (r^2/D^2) V, radius
+// r sqrt(D^2 - r^2)/D, with V = L - C, D = |V|. Its plane's unit normal is V/D.
+// Pass L and C relative to an origin near C.
+#ifndef SREFL_SPHERE_TANGENCY
+#define SREFL_SPHERE_TANGENCY
+vec4 srefl_sphere_tangency(vec3 L, vec3 C, float r) {
+    vec3 V = L - C;
+    float k = r * r / dot(V, V);  // r^2/D^2 < 1
+    return vec4(C + k * V, r * sqrt(max(1.0 - k, 0.0)));  // r sqrt(D^2 - r^2)/D = r sqrt(1 - k)
+}
+#endif
