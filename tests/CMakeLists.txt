@@ -10,7 +10,7 @@ target_compile_definitions(srefl_unit_tests PRIVATE
 gtest_discover_tests(srefl_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Need an OpenGL context (EGL, Mesa llvmpipe here): tests/gl/*.cpp, names end in _GL.
-# They exit 77 (skipped, not passed) when no context can be made.
+# They are skipped (not passed) when no context can be made, unless SREFL_REQUIRE_GL=1.
 file(GLOB SREFL_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
 if(SREFL_GL_TESTS)
   add_executable(srefl_gl_tests ${SREFL_GL_TESTS})
@@ -18,7 +18,8 @@ if(SREFL_GL_TESTS)
   target_compile_definitions(srefl_gl_tests PRIVATE
     SREFL_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
   gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS gl SKIP_RETURN_CODE 77 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+               ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
 
 # The command line, end to end: tests/cli/*.sh, each run with the built tool.

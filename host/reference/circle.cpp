@@ -51,7 +51,6 @@ double circle_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 
 
 double circle_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
                                double r, double R) {
-    if (std::abs(n.y) != 1.0) return circle_irradiance_exact(F, L, I, P, n, r, R);
     const double lit = circle_coverage_paper(F, L, P, r);
     return lit > 0.0 ? R * point_irradiance(F, mirror_virtual_light(L, P, n), I) : 0.0;
 }

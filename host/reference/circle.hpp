@@ -36,7 +36,7 @@ double point_irradiance(glm::dvec3 F, glm::dvec3 Lv, double I);
 double circle_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
                                double r, double R);
 
-// E(F) of the disc by the paper's forward test (horizontal discs; tilted ones use the exact).
+// E(F) of a horizontal disc by the paper's forward test (the paper has no form for tilted ones).
 double circle_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
                                double r, double R);
 

@@ -1,0 +1,12 @@
+// srefl_circle_coverage_paper: the paper's forward test: is floor point F in the patch circle?
+//   F  the floor point; L the light; P the disc's center, r its radius (horizontal disc)
+// Returns 1.0 inside the circle of srefl_circle_patch_paper, else 0.0. Squared lengths compared.
+#ifndef SREFL_CIRCLE_COVERAGE_PAPER
+#define SREFL_CIRCLE_COVERAGE_PAPER
+#include "lib/circle_patch_paper.glsl"
+float srefl_circle_coverage_paper(vec3 F, vec3 L, vec3 P, float r) {
+    vec3 patch = srefl_circle_patch_paper(L, P, r);
+    vec2 q = F.xz - patch.xy;
+    return (dot(q, q) <= patch.z * patch.z && patch.z > 0.0) ? 1.0 : 0.0;
+}
+#endif

@@ -1,0 +1,22 @@
+// srefl_disc_coverage: is floor point F lit through a planar mirror disc? The exact, inverse test
+// (physics.md, "Two ways to evaluate it per fragment", 2.).
+//   F  the floor point
+//   L  the light's position
+//   P  the disc's center, n its unit normal (either orientation), r its radius
+// Returns 1.0 when F and L are on the same side of the disc's plane and the segment F -> L'
+// crosses the plane at Q with |Q - P| <= r, else 0.0. Pass positions relative to an origin near P.
+// Stability: Q = F + s (L' - F) with s = b/(a + b), a = (L - P).n and b = (F - P).n of the same
+// sign: a sum, never a difference, so it stays accurate as the light nears the plane (a -> 0),
+// where the paper's forward form divides by h = a.
+#ifndef SREFL_DISC_COVERAGE
+#define SREFL_DISC_COVERAGE
+#include "lib/mirror_virtual_light.glsl"
+float srefl_disc_coverage(vec3 F, vec3 L, vec3 P, vec3 n, float r) {
+    float a = dot(L - P, n);
+    float b = dot(F - P, n);
+    float s = b / (a + b + (a + b == 0.0 ? 1.0 : 0.0));  // the guard only keeps a = b = 0 finite
+    vec3 q = (F - P) + s * (srefl_mirror_virtual_light(L, P, n) - F);  // Q - P
+    bool lit = a * b > 0.0 && L.y > 0.0 && dot(q, q) <= r * r && q.y + P.y >= 0.0;
+    return lit ? 1.0 : 0.0;
+}
+#endif

@@ -1,0 +1,12 @@
+// srefl_mirror_virtual_light: the light mirrored in a planar mirror's plane (physics.md, "Circle").
+//   L  the light's position
+//   P  a point of the mirror's plane (the disc's center)
+//   n  the plane's unit normal (either orientation)
+// Returns L' = L - 2((L - P).n) n. A planar mirror's reflection is the light of a point source at
+// L' seen through the mirror as an aperture. Pass L and P relative to an origin near P.
+#ifndef SREFL_MIRROR_VIRTUAL_LIGHT
+#define SREFL_MIRROR_VIRTUAL_LIGHT
+vec3 srefl_mirror_virtual_light(vec3 L, vec3 P, vec3 n) {
+    return L - 2.0 * dot(L - P, n) * n;
+}
+#endif

@@ -1,0 +1,40 @@
+// The floor map pass on the GPU (`srefl floor`): the composed floor shader drawn over a float
+// framebuffer of the grid's size, read back. Needs a current OpenGL context (EglContext).
+#pragma once
+#include "floor_grid.hpp"
+#include "gl/shader_compose.hpp"
+#include "scene.hpp"
+
+#include <GL/gl.h>
+#include <vector>
+
+namespace srefl {
+
+// The objects and lights a floor pass draws: those whose reflection can reach the floor with
+// nonzero reflectance and intensity (host-side culling, issue 6). Order kept.
+struct CulledScene {
+    std::vector<Light> lights;
+    std::vector<Object> circles, spheres;
+};
+CulledScene cull(const Scene& scene);
+
+class FloorPass {
+public:
+    FloorPass(const Scene& scene, Method method, const FloorGrid& grid);
+    ~FloorPass();
+    FloorPass(const FloorPass&) = delete;
+    FloorPass& operator=(const FloorPass&) = delete;
+
+    void draw();     // one frame into the framebuffer
+    Image read();    // the framebuffer's map
+    Image render() { draw(); return read(); }
+    const FloorVariant& variant() const { return variant_; }
+
+private:
+    FloorGrid grid_;
+    FloorVariant variant_;
+    GLuint program_ = 0, vao_ = 0, fbo_ = 0, texture_ = 0;
+    GLuint ubos_[4] = {0, 0, 0, 0};
+};
+
+}  // namespace srefl

@@ -1,0 +1,111 @@
+#include "gl/shader_compose.hpp"
+
+#include "gl/glsl_sources.hpp"
+#include "reference/floor_map.hpp"
+
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+namespace srefl {
+namespace {
+
+const std::string& source(const std::string& file) {
+    const auto& all = glsl_sources();
+    auto it = all.find(file);
+    if (it == all.end()) throw std::logic_error("no GLSL file " + file + " embedded");
+    return it->second;
+}
+
+void append_resolved(const std::string& file, std::set<std::string>& seen, std::string& out) {
+    if (!seen.insert(file).second) return;
+    std::istringstream lines(source(file));
+    std::string line;
+    while (std::getline(lines, line)) {
+        const std::string directive = "#include \"";
+        if (line.rfind(directive, 0) == 0) {
+            append_resolved(line.substr(directive.size(), line.find('"', directive.size()) - directive.size()),
+                            seen, out);
+        } else {
+            out += line + "\n";
+        }
+    }
+}
+
+std::string prologue(Target target) {
+    switch (target) {
+        case Target::gl330:
+            return "#version 330 core\n"
+                   "#define SREFL_UNIFORM_BLOCK(b) layout(std140) uniform\n"
+                   "#define SREFL_VERTEX_ID gl_VertexID\n";
+        case Target::es300:
+            return "#version 300 es\n"
+                   "precision highp float;\n"
+                   "precision highp int;\n"
+                   "#define SREFL_UNIFORM_BLOCK(b) layout(std140) uniform\n"
+                   "#define SREFL_VERTEX_ID gl_VertexID\n";
+        case Target::vk450:
+            return "#version 450\n"
+                   "#define SREFL_UNIFORM_BLOCK(b) layout(std140, binding = b) uniform\n"
+                   "#define SREFL_VERTEX_ID gl_VertexIndex\n";
+    }
+    return "";
+}
+
+}  // namespace
+
+std::optional<Target> parse_target(const std::string& s) {
+    if (s == "gl330") return Target::gl330;
+    if (s == "es300") return Target::es300;
+    if (s == "vk450") return Target::vk450;
+    return std::nullopt;
+}
+
+const char* to_string(Target t) { return t == Target::gl330 ? "gl330" : t == Target::es300 ? "es300" : "vk450"; }
+
+bool FloorVariant::operator<(const FloorVariant& o) const {
+    return std::tie(method, lights, circles, spheres) < std::tie(o.method, o.lights, o.circles, o.spheres);
+}
+
+std::string resolve_includes(const std::string& glsl_file) {
+    std::set<std::string> seen;
+    std::string out;
+    append_resolved(glsl_file, seen, out);
+    return out;
+}
+
+std::string compose_shader(const std::string& defines, const std::string& glsl_file, Target target) {
+    return prologue(target) + defines + resolve_includes(glsl_file);
+}
+
+std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target target) {
+    if (stage == FloorStage::fullscreen_vertex) return compose_shader("", "floor/fullscreen.vert.glsl", target);
+
+    std::ostringstream defines;
+    defines << "#define SREFL_METHOD_PAPER 1\n#define SREFL_METHOD_EXACT 2\n"
+            << "#define SREFL_METHOD " << (v.method == Method::paper ? "SREFL_METHOD_PAPER" : "SREFL_METHOD_EXACT")
+            << "\n#define SREFL_LIGHT_COUNT " << v.lights << "\n"
+            << "#define SREFL_BASE_SUBSAMPLES " << ref::kBaseSubsamples << "\n"
+            << "#define SREFL_EDGE_SUBSAMPLES " << ref::kEdgeSubsamples << "\n";
+    std::string terms;
+    if (v.circles > 0) {
+        defines << "#define SREFL_CIRCLE_COUNT " << v.circles << "\n";
+        terms += "srefl_floor_circles(F, L, I)";
+    }
+    if (v.spheres > 0) {
+        defines << "#define SREFL_SPHERE_COUNT " << v.spheres << "\n";
+        terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_spheres(F, L, I)";
+    }
+    defines << "#define SREFL_OBJECT_TERMS(F, L, I) (" << (terms.empty() ? "0.0" : terms) << ")\n";
+
+    std::set<std::string> seen;
+    std::string body;
+    if (v.circles > 0) append_resolved("floor/circles.glsl", seen, body);
+    if (v.spheres > 0) append_resolved("floor/spheres.glsl", seen, body);
+    append_resolved("floor/reflected.glsl", seen, body);
+    append_resolved("floor/map.frag.glsl", seen, body);
+    return prologue(target) + defines.str() + body;
+}
+
+}  // namespace srefl

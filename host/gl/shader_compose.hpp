@@ -1,0 +1,39 @@
+// Per-scene composition of the project's shaders from the drop-in library (glsl/): the host
+// writes the prologue (#version, precision, target macros) and compiles in only the object kinds
+// and the method a scene uses (issue 6; Filament's and Magnum's way).
+#pragma once
+#include "method.hpp"
+
+#include <optional>
+#include <string>
+
+namespace srefl {
+
+enum class Target { gl330, es300, vk450 };
+std::optional<Target> parse_target(const std::string& s);
+const char* to_string(Target t);
+
+// What a floor shader is compiled for: the key of its cache.
+struct FloorVariant {
+    Method method = Method::exact;  // paper or exact (splat has its own passes)
+    int lights = 1;                 // >= 1
+    int circles = 0;                // objects of each kind drawn (after culling)
+    int spheres = 0;
+    bool operator<(const FloorVariant& o) const;
+};
+
+// Which shader stage, and which main: the floor map pass, or the camera view's floor.
+enum class FloorStage { map_fragment, fullscreen_vertex };
+
+// The complete shader source for the target, #version line first.
+std::string compose_floor_shader(const FloorVariant& variant, FloorStage stage, Target target);
+
+// The prologue alone (#version, precision, target macros) followed by the given library text
+// with its #include lines resolved; for the project's other passes and for tests.
+std::string compose_shader(const std::string& defines, const std::string& glsl_file, Target target);
+
+// The text of a file of glsl/ with its `#include "x.glsl"` lines replaced by the files (each
+// file once: the library's include guards would drop the repeats anyway).
+std::string resolve_includes(const std::string& glsl_file);
+
+}  // namespace srefl

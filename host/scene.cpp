@@ -1,0 +1,198 @@
+#include "scene.hpp"
+
+#include <nlohmann/json.hpp>
+#include <glm/geometric.hpp>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+namespace srefl {
+namespace {
+
+using json = nlohmann::json;
+
+[[noreturn]] void fail(const std::string& field, const std::string& what) {
+    throw SceneError(field + ": " + what);
+}
+
+std::string fmt(double v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << v;
+    return s.str();
+}
+
+void allow_only(const json& j, const std::string& field, std::initializer_list<const char*> keys) {
+    if (!j.is_object()) fail(field, "must be an object");
+    for (const auto& item : j.items()) {
+        bool known = false;
+        for (const char* k : keys) known = known || item.key() == k;
+        if (!known) fail(field.empty() ? item.key() : field + "." + item.key(), "unknown key");
+    }
+}
+
+// Stands in for a number too large for a double (see parse_json), so the field can be named.
+const char* kNonFinite = "srefl: non-finite number";
+
+double number(const json& j, const std::string& field) {
+    if (j.is_string() && j.get<std::string>() == kNonFinite) fail(field, "must be finite");
+    if (!j.is_number()) fail(field, "must be a number");
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(field, "must be finite");
+    return v;
+}
+
+glm::dvec3 vec3(const json& j, const std::string& field) {
+    if (!j.is_array() || j.size() != 3) fail(field, "must be an array of 3 numbers");
+    return {number(j[0], field + "[0]"), number(j[1], field + "[1]"), number(j[2], field + "[2]")};
+}
+
+const json& required(const json& j, const char* key, const std::string& field) {
+    if (!j.contains(key)) fail(field.empty() ? key : field + "." + key, "missing");
+    return j.at(key);
+}
+
+Light parse_light(const json& j, const std::string& field) {
+    allow_only(j, field, {"position", "intensity"});
+    Light light;
+    light.position = vec3(required(j, "position", field), field + ".position");
+    if (j.contains("intensity")) {
+        light.intensity = number(j["intensity"], field + ".intensity");
+        if (light.intensity < 0.0) fail(field + ".intensity", "must be >= 0");
+    }
+    return light;
+}
+
+Object parse_object(const json& j, const std::string& field) {
+    if (!j.is_object()) fail(field, "must be an object");
+    const json& type = required(j, "type", field);
+    if (!type.is_string()) fail(field + ".type", "must be \"circle\" or \"sphere\"");
+    Object o;
+    if (type == "circle") {
+        o.type = ObjectType::circle;
+        allow_only(j, field, {"type", "center", "radius", "reflectance", "normal"});
+    } else if (type == "sphere") {
+        o.type = ObjectType::sphere;
+        if (j.contains("normal")) fail(field + ".normal", "only circles have a normal");
+        allow_only(j, field, {"type", "center", "radius", "reflectance"});
+    } else {
+        fail(field + ".type", "must be \"circle\" or \"sphere\", not \"" + type.get<std::string>() + "\"");
+    }
+    o.center = vec3(required(j, "center", field), field + ".center");
+    o.radius = number(required(j, "radius", field), field + ".radius");
+    if (!(o.radius > 0.0)) fail(field + ".radius", "must be > 0, is " + fmt(o.radius));
+    if (j.contains("reflectance")) {
+        o.reflectance = number(j["reflectance"], field + ".reflectance");
+        if (o.reflectance < 0.0 || o.reflectance > 1.0)
+            fail(field + ".reflectance", "must be in [0, 1], is " + fmt(o.reflectance));
+    }
+    if (j.contains("normal")) {
+        const glm::dvec3 n = vec3(j["normal"], field + ".normal");
+        const double len = glm::length(n);
+        if (!(len > 0.0) || !std::isfinite(len)) fail(field + ".normal", "must not be zero");
+        o.normal = n / len;
+    }
+    return o;
+}
+
+Camera parse_camera(const json& j) {
+    allow_only(j, "camera", {"position", "target", "fov_deg"});
+    Camera c;
+    if (j.contains("position")) c.position = vec3(j["position"], "camera.position");
+    if (j.contains("target")) c.target = vec3(j["target"], "camera.target");
+    if (j.contains("fov_deg")) {
+        c.fov_deg = number(j["fov_deg"], "camera.fov_deg");
+        if (!(c.fov_deg > 0.0 && c.fov_deg < 180.0)) fail("camera.fov_deg", "must be in (0, 180)");
+    }
+    if (glm::length(c.target - c.position) == 0.0) fail("camera.target", "must differ from camera.position");
+    return c;
+}
+
+// nlohmann rejects a number that overflows a double (1e999) with no path to it. Each such token
+// is replaced by the string kNonFinite and parsing repeats, so `number` can name the field.
+json parse_json(std::string text) {
+    for (int attempt = 0; attempt < 64; ++attempt) {
+        try {
+            return json::parse(text);
+        } catch (const json::parse_error& e) {
+            throw SceneError(std::string("not valid JSON: ") + e.what());
+        } catch (const json::out_of_range& e) {
+            const std::string what = e.what();
+            const size_t open = what.find('\''), close = what.rfind('\'');
+            if (e.id != 406 || open == std::string::npos || close <= open + 1) throw SceneError(std::string("not valid JSON: ") + what);
+            const std::string token = what.substr(open + 1, close - open - 1);
+            const auto is_number_char = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-'; };
+            bool replaced = false;
+            for (size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + 1)) {
+                const bool starts = at == 0 || !is_number_char(text[at - 1]);
+                const bool ends = at + token.size() == text.size() || !is_number_char(text[at + token.size()]);
+                if (!starts || !ends) continue;
+                text.replace(at, token.size(), std::string("\"") + kNonFinite + "\"");
+                replaced = true;
+            }
+            if (!replaced) throw SceneError(std::string("not valid JSON: ") + what);
+        }
+    }
+    throw SceneError("not valid JSON: too many numbers out of range");
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& json_text) {
+    const json j = parse_json(json_text);
+    allow_only(j, "", {"light", "lights", "objects", "floor", "camera"});
+    Scene scene;
+    if (j.contains("light") && j.contains("lights")) fail("lights", "give either \"light\" or \"lights\", not both");
+    if (j.contains("light")) {
+        scene.lights.push_back(parse_light(j["light"], "light"));
+    } else if (j.contains("lights")) {
+        const json& lights = j["lights"];
+        if (!lights.is_array() || lights.empty()) fail("lights", "must be a non-empty array");
+        for (size_t i = 0; i < lights.size(); ++i)
+            scene.lights.push_back(parse_light(lights[i], "lights[" + std::to_string(i) + "]"));
+    } else {
+        fail("light", "missing");
+    }
+    const json& objects = required(j, "objects", "");
+    if (!objects.is_array()) fail("objects", "must be an array");
+    for (size_t i = 0; i < objects.size(); ++i)
+        scene.objects.push_back(parse_object(objects[i], "objects[" + std::to_string(i) + "]"));
+    if (j.contains("floor")) {
+        allow_only(j["floor"], "floor", {"albedo"});
+        if (j["floor"].contains("albedo")) {
+            scene.floor_albedo = number(j["floor"]["albedo"], "floor.albedo");
+            if (scene.floor_albedo < 0.0 || scene.floor_albedo > 1.0) fail("floor.albedo", "must be in [0, 1]");
+        }
+    }
+    if (j.contains("camera")) scene.camera = parse_camera(j["camera"]);
+
+    // A light inside (or on) a sphere has no outside to reflect: physics.md needs D > r.
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        if (o.type != ObjectType::sphere) continue;
+        for (size_t k = 0; k < scene.lights.size(); ++k) {
+            const double D = glm::length(scene.lights[k].position - o.center);
+            if (!(D > o.radius)) {
+                const std::string light = j.contains("light") ? "light" : "lights[" + std::to_string(k) + "]";
+                fail("objects[" + std::to_string(i) + "]", light + ".position is inside the sphere (distance " +
+                                                               fmt(D) + " <= radius " + fmt(o.radius) + ")");
+            }
+        }
+    }
+    return scene;
+}
+
+Scene load_scene(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SceneError("cannot open the file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw SceneError("cannot read the file");
+    return parse_scene(text.str());
+}
+
+const char* to_string(ObjectType type) { return type == ObjectType::circle ? "circle" : "sphere"; }
+
+}  // namespace srefl

@@ -1,0 +1,51 @@
+// The `srefl` command line: shared argument handling and the commands (contract: "Commands").
+#pragma once
+#include "floor_grid.hpp"
+#include "method.hpp"
+#include "scene.hpp"
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace srefl::cli {
+
+// Bad usage: exit code 2, "srefl: <what>".
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// The arguments after the command's name, consumed option by option (options are named with
+// their dashes: "-o", "--size"); take the options first, then the positionals.
+class Args {
+public:
+    explicit Args(std::vector<std::string> args) : args_(std::move(args)) {}
+    // The next positional argument (not starting with "-"), or UsageError naming `what`.
+    std::string positional(const char* what);
+    bool flag(const char* name);  // removes the option if present
+    std::optional<std::string> value(const char* name);
+    std::optional<std::vector<double>> numbers(const char* name, int count);
+    std::optional<std::vector<int>> integers(const char* name, int count, int min, int max);
+    std::optional<long long> integer(const char* name, long long min, long long max);
+    void expect_empty();  // any argument left over is a UsageError
+
+private:
+    std::vector<std::string> args_;
+};
+
+// Loads a scene; SceneError is reported as "srefl: FILE: what" by main.
+struct SceneFileError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+Scene load_scene_arg(const std::string& path);
+Method method_arg(Args& args);  // --method paper|exact|splat, default exact
+
+int floor_command(Args args);
+int points_command(Args args);
+int render_command(Args args);
+int shader_command(Args args);
+int bench_command(Args args);
+int view_command(Args args);
+
+}  // namespace srefl::cli

@@ -1,0 +1,69 @@
+// `srefl floor`: the floor's reflected irradiance seen straight from above (contract).
+#include "cli.hpp"
+#include "gl/egl_context.hpp"
+#include "gl/floor_pass.hpp"
+#include "io/image_io.hpp"
+#include "reference/floor_map.hpp"
+#if __has_include("reference/photon_tracer.hpp")
+#include "reference/photon_tracer.hpp"
+#define SREFL_HAVE_TRACER 1
+#endif
+
+#include <cmath>
+
+namespace srefl::cli {
+
+FloorGrid grid_args(Args& args) {
+    FloorGrid grid;
+    if (auto e = args.numbers("--extent", 4)) {
+        grid.x0 = (*e)[0], grid.z0 = (*e)[1], grid.x1 = (*e)[2], grid.z1 = (*e)[3];
+        if (!(grid.x1 > grid.x0) || !(grid.z1 > grid.z0)) throw UsageError("--extent: needs X1 > X0 and Z1 > Z0");
+    }
+    if (auto s = args.integers("--size", 2, 1, 16384)) grid.width = (*s)[0], grid.height = (*s)[1];
+    if (!(grid.dx() > 0.0) || !(grid.dz() > 0.0) || !std::isfinite(grid.dx()) || !std::isfinite(grid.dz()))
+        throw UsageError("--extent: too small or too large for the --size");
+    return grid;
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+void check_finite(const Image& image) {
+    for (float v : image.pixels)
+        if (!std::isfinite(v)) throw std::runtime_error("internal error: the map holds a non-finite value");
+}
+
+int floor_command(Args args) {
+    const auto out = args.value("-o");
+    if (!out) throw UsageError("needs -o OUT.pfm or -o OUT.png");
+    if (!ends_with(*out, ".pfm") && !ends_with(*out, ".png")) throw UsageError("-o: the file must end in .pfm or .png");
+    const FloorGrid grid = grid_args(args);
+    const Method method = method_arg(args);
+    const long long samples = args.integer("--samples", 1, 1'000'000'000).value_or(1'000'000);
+    const bool cpu = args.flag("--cpu");
+    const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+    args.expect_empty();
+
+    Image map;
+    if (cpu) {
+#ifdef SREFL_HAVE_TRACER
+        map = method == Method::splat ? trace_photons(scene, grid, samples, 1) : ref::floor_map(scene, method, grid);
+#else
+        map = ref::floor_map(scene, method, grid);
+#endif
+    } else {
+        auto context = EglContext::create();
+        if (method == Method::splat) {
+            throw UsageError("--method splat runs on the CPU only so far: add --cpu");
+        }
+        FloorPass pass(scene, method, grid);
+        map = pass.render();
+    }
+    check_finite(map);
+    if (ends_with(*out, ".pfm")) write_pfm(*out, map);
+    else write_png_tonemapped(*out, map);
+    return 0;
+}
+
+}  // namespace srefl::cli

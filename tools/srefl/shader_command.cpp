@@ -1,0 +1,32 @@
+// `srefl shader`: the floor fragment shader composed for a scene, as the target needs it.
+#include "cli.hpp"
+#include "gl/floor_pass.hpp"
+#include "gl/shader_compose.hpp"
+
+#include <iostream>
+
+namespace srefl::cli {
+
+FloorVariant scene_variant(const Scene& scene, Method method) {
+    const CulledScene c = cull(scene);
+    return {method == Method::paper ? Method::paper : Method::exact, std::max<int>(1, int(c.lights.size())),
+            int(c.circles.size()), int(c.spheres.size())};
+}
+
+int shader_command(Args args) {
+    Target target = Target::gl330;
+    if (auto t = args.value("--target")) {
+        auto parsed = parse_target(*t);
+        if (!parsed) throw UsageError("--target: \"" + *t + "\" is not gl330, es300 or vk450");
+        target = *parsed;
+    }
+    auto vertex = args.flag("--vertex");
+    const Method method = method_arg(args);
+    const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+    args.expect_empty();
+    const FloorVariant v = scene_variant(scene, method);
+    std::cout << compose_floor_shader(v, vertex ? FloorStage::fullscreen_vertex : FloorStage::map_fragment, target);
+    return 0;
+}
+
+}  // namespace srefl::cli
