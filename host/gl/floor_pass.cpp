@@ -39,12 +39,20 @@ CulledScene cull(const Scene& scene) {
     return c;
 }
 
-FloorPass::FloorPass(const Scene& scene, Method method, const FloorGrid& grid) : grid_(grid) {
-    const CulledScene c = cull(scene);
+CulledScene all_of(const Scene& scene) {
+    CulledScene c;
+    c.lights = scene.lights;
+    for (const Object& o : scene.objects) (o.type == ObjectType::circle ? c.circles : c.spheres).push_back(o);
+    return c;
+}
+
+FloorPass::FloorPass(const Scene& scene, Method method, const FloorGrid& grid, FloorPassOptions options)
+    : grid_(grid) {
+    const CulledScene c = options.cull ? cull(scene) : all_of(scene);
     if (c.circles.size() > kMaxPerKind || c.spheres.size() > kMaxPerKind || c.lights.size() > kMaxLights)
         throw GlError("the floor pass takes at most 512 objects of a kind and 1024 lights");
     variant_ = {method == Method::paper ? Method::paper : Method::exact, std::max<int>(1, int(c.lights.size())),
-                int(c.circles.size()), int(c.spheres.size())};
+                int(c.circles.size()), int(c.spheres.size()), options.subsamples};
     program_ = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
                             compose_floor_shader(variant_, FloorStage::map_fragment, Target::gl330));
     const char* blocks[4] = {"SreflLights", "SreflCircles", "SreflSpheres", "SreflGrid"};

@@ -18,9 +18,17 @@ struct CulledScene {
 };
 CulledScene cull(const Scene& scene);
 
+// Sorts the objects by kind, all of them, culling none (for measuring what culling saves).
+CulledScene all_of(const Scene& scene);
+
+struct FloorPassOptions {
+    int subsamples = 4;  // FloorVariant::subsamples: 4 = the floor command's pixel means, 1 = real time
+    bool cull = true;    // false: every object and light compiled in and drawn
+};
+
 class FloorPass {
 public:
-    FloorPass(const Scene& scene, Method method, const FloorGrid& grid);
+    FloorPass(const Scene& scene, Method method, const FloorGrid& grid, FloorPassOptions options = {});
     ~FloorPass();
     FloorPass(const FloorPass&) = delete;
     FloorPass& operator=(const FloorPass&) = delete;

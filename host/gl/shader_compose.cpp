@@ -65,7 +65,8 @@ std::optional<Target> parse_target(const std::string& s) {
 const char* to_string(Target t) { return t == Target::gl330 ? "gl330" : t == Target::es300 ? "es300" : "vk450"; }
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
-    return std::tie(method, lights, circles, spheres) < std::tie(o.method, o.lights, o.circles, o.spheres);
+    return std::tie(method, lights, circles, spheres, subsamples) <
+           std::tie(o.method, o.lights, o.circles, o.spheres, o.subsamples);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -81,13 +82,14 @@ std::string compose_shader(const std::string& defines, const std::string& glsl_f
 
 std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target target) {
     if (stage == FloorStage::fullscreen_vertex) return compose_shader("", "floor/fullscreen.vert.glsl", target);
+    if (stage == FloorStage::view_vertex) return compose_shader("", "view/floor.vert.glsl", target);
 
     std::ostringstream defines;
     defines << "#define SREFL_METHOD_PAPER 1\n#define SREFL_METHOD_EXACT 2\n"
             << "#define SREFL_METHOD " << (v.method == Method::paper ? "SREFL_METHOD_PAPER" : "SREFL_METHOD_EXACT")
             << "\n#define SREFL_LIGHT_COUNT " << v.lights << "\n"
-            << "#define SREFL_BASE_SUBSAMPLES " << ref::kBaseSubsamples << "\n"
-            << "#define SREFL_EDGE_SUBSAMPLES " << ref::kEdgeSubsamples << "\n";
+            << "#define SREFL_BASE_SUBSAMPLES " << (v.subsamples > 1 ? v.subsamples : 1) << "\n"
+            << "#define SREFL_EDGE_SUBSAMPLES " << (v.subsamples > 1 ? ref::kEdgeSubsamples : 1) << "\n";
     std::string terms;
     if (v.circles > 0) {
         defines << "#define SREFL_CIRCLE_COUNT " << v.circles << "\n";
@@ -104,7 +106,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     if (v.circles > 0) append_resolved("floor/circles.glsl", seen, body);
     if (v.spheres > 0) append_resolved("floor/spheres.glsl", seen, body);
     append_resolved("floor/reflected.glsl", seen, body);
-    append_resolved("floor/map.frag.glsl", seen, body);
+    append_resolved(stage == FloorStage::view_fragment ? "view/floor.frag.glsl" : "floor/map.frag.glsl", seen, body);
     return prologue(target) + defines.str() + body;
 }
 

@@ -19,11 +19,16 @@ struct FloorVariant {
     int lights = 1;                 // >= 1
     int circles = 0;                // objects of each kind drawn (after culling)
     int spheres = 0;
+    // Sub-samples per pixel side of the map pass: ref::kBaseSubsamples with edge refinement (the
+    // floor command's pixel means), or 1: one evaluation at the pixel's center, no refinement
+    // (what a real-time floor pass pays per fragment).
+    int subsamples = 4;
     bool operator<(const FloorVariant& o) const;
 };
 
-// Which shader stage, and which main: the floor map pass, or the camera view's floor.
-enum class FloorStage { map_fragment, fullscreen_vertex };
+// Which shader stage, and which main: the floor map pass (fragment, full-screen vertex), or the
+// camera view's floor (glsl/view/floor.*.glsl: world position in, direct light + reflection out).
+enum class FloorStage { map_fragment, fullscreen_vertex, view_fragment, view_vertex };
 
 // The complete shader source for the target, #version line first.
 std::string compose_floor_shader(const FloorVariant& variant, FloorStage stage, Target target);
