@@ -1,0 +1,168 @@
+#include "reference/photon_tracer.hpp"
+
+#include <glm/geometric.hpp>
+#include <algorithm>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+namespace srefl::ref {
+
+namespace {
+
+// splitmix64 (Steele, Lea, Flood 2014): seeds the generator's state from one 64-bit value.
+std::uint64_t splitmix64(std::uint64_t& x) {
+    std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+// xoshiro256** (Blackman, Vigna 2018), written out so every platform draws the same numbers.
+struct Rng {
+    std::uint64_t s[4];
+    explicit Rng(std::uint64_t seed) {
+        for (auto& w : s) w = splitmix64(seed);
+    }
+    static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+    std::uint64_t next() {
+        const std::uint64_t result = rotl(s[1] * 5, 7) * 9, t = s[1] << 17;
+        s[2] ^= s[0], s[3] ^= s[1], s[1] ^= s[2], s[0] ^= s[3], s[2] ^= t, s[3] = rotl(s[3], 45);
+        return result;
+    }
+    double uniform() { return (next() >> 11) * 0x1.0p-53; }  // [0, 1), 53 random bits
+};
+
+// The photons' streams: fixed, so the sum (and its rounding) does not depend on the core count.
+constexpr int kStreams = 4;
+
+// One light x object pair: the cone of directions that covers the object.
+struct Pair {
+    Light light;
+    Object object;
+    glm::dvec3 axis, e1, e2;  // the cone's axis (light -> center) and two perpendiculars
+    double one_minus_cos;     // 1 - cos(half-angle); 2 for all directions
+};
+
+Pair make_pair(const Light& light, const Object& object) {
+    Pair p{light, object, {}, {}, {}, 2.0};
+    const glm::dvec3 V = object.center - light.position;
+    const double D = glm::length(V);
+    p.axis = D > 0.0 ? V / D : glm::dvec3(0, -1, 0);
+    const glm::dvec3 helper = std::abs(p.axis.x) < 0.5 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    p.e1 = glm::normalize(glm::cross(p.axis, helper));
+    p.e2 = glm::cross(p.axis, p.e1);
+    const double r = object.radius;
+    if (D > r) {  // the cone of the (bounding) sphere: sin(half-angle) = r/D
+        const double k = r * r / (D * D);
+        p.one_minus_cos = k / (1.0 + std::sqrt(1.0 - k));  // 1 - sqrt(1 - k) without cancellation
+    }
+    return p;
+}
+
+// The first hit of the ray L + t d (t > 0) with the object: point and reflected direction.
+bool hit_object(const Pair& p, glm::dvec3 d, glm::dvec3& hit, glm::dvec3& reflected) {
+    const Object& o = p.object;
+    const glm::dvec3 oc = p.light.position - o.center;
+    if (o.type == ObjectType::sphere) {
+        // Ray Tracing Gems ch. 7: the discriminant as r^2 - |oc - b d|^2 (no b^2 - c cancellation),
+        // the near root as c/q (no -b - sqrt cancellation). Outside the sphere, b < 0 in the cone.
+        const double b = glm::dot(oc, d);
+        const glm::dvec3 h = oc - b * d;
+        const double disc = o.radius * o.radius - glm::dot(h, h);
+        if (disc < 0.0 || b >= 0.0) return false;
+        const double c = glm::dot(oc, oc) - o.radius * o.radius;
+        const double t = c / (-b + std::sqrt(disc));
+        const glm::dvec3 rel = oc + t * d;
+        const glm::dvec3 m = rel / o.radius;
+        hit = o.center + rel;
+        reflected = d - 2.0 * glm::dot(d, m) * m;
+        return true;
+    }
+    // A disc, mirror on both faces.
+    const double dn = glm::dot(d, o.normal);
+    if (dn == 0.0) return false;
+    const double t = -glm::dot(oc, o.normal) / dn;
+    if (!(t > 0.0)) return false;
+    const glm::dvec3 q = oc + t * d;  // hit - center
+    if (glm::dot(q, q) > o.radius * o.radius) return false;
+    hit = o.center + q;
+    reflected = d - 2.0 * dn * o.normal;
+    return true;
+}
+
+// Photons [first, last) of pair p, binned into acc (power per pixel, W).
+void trace_range(const Pair& p, long long first, long long last, double power, Rng& rng,
+                 const FloorGrid& grid, std::vector<double>& acc) {
+    const glm::dvec3 L = p.light.position;
+    const double weight = power * p.object.reflectance;
+    const double inv_dx = 1.0 / grid.dx(), inv_dz = 1.0 / grid.dz();
+    for (long long k = first; k < last; ++k) {
+        // Uniform over the cone's solid angle: cos(theta) uniform in [1 - one_minus_cos, 1], the
+        // azimuth uniform. A point (x, y) uniform in the unit disc (by rejection) gives both
+        // without trigonometry: q = x^2 + y^2 is uniform in [0, 1] and (x, y)/sqrt(q) is the
+        // azimuth's direction. With u = q one_minus_cos = 1 - cos(theta),
+        // sin(theta) (x, y)/sqrt(q) = sqrt(one_minus_cos (2 - u)) (x, y).
+        double x, y, q;
+        do {
+            x = 2.0 * rng.uniform() - 1.0, y = 2.0 * rng.uniform() - 1.0, q = x * x + y * y;
+        } while (q > 1.0);
+        const double u = q * p.one_minus_cos;
+        const double sin_scale = std::sqrt(p.one_minus_cos * (2.0 - u));
+        const glm::dvec3 d = (1.0 - u) * p.axis + sin_scale * (x * p.e1 + y * p.e2);
+        glm::dvec3 hit, out;
+        if (!hit_object(p, d, hit, out)) continue;
+        // From L above the floor to a hit above it, the straight path stays above: anything else
+        // met the floor first (or hit the mirror under the floor).
+        if (!(L.y > 0.0) || !(hit.y > 0.0) || !(out.y < 0.0)) continue;
+        const double s = -hit.y / out.y;
+        const double fx = hit.x + s * out.x, fz = hit.z + s * out.z;
+        const double fi = std::floor((fx - grid.x0) * inv_dx), fj = std::floor((fz - grid.z0) * inv_dz);
+        if (fi < 0.0 || fj < 0.0 || fi >= grid.width || fj >= grid.height) continue;
+        acc[static_cast<size_t>(fj) * grid.width + static_cast<size_t>(fi)] += weight;
+    }
+}
+
+}  // namespace
+
+Image trace_photons(const Scene& scene, const FloorGrid& grid, long long photons_per_pair,
+                    std::uint64_t seed) {
+    std::vector<Pair> pairs;
+    for (const Light& l : scene.lights)
+        for (const Object& o : scene.objects) pairs.push_back(make_pair(l, o));
+
+    const size_t n_pixels = static_cast<size_t>(grid.width) * grid.height;
+    std::vector<std::vector<double>> acc(kStreams, std::vector<double>(n_pixels, 0.0));
+    auto run_stream = [&](int stream) {
+        for (size_t k = 0; k < pairs.size(); ++k) {
+            std::uint64_t x = seed;  // a distinct, reproducible generator per (pair, stream)
+            const std::uint64_t mix = splitmix64(x) ^ (k * 0xD1B54A32D192ED03ull) ^ stream;
+            Rng rng(mix);
+            const Pair& p = pairs[k];
+            const double omega = 2.0 * M_PI * p.one_minus_cos;  // the cone's solid angle
+            const double power = p.light.intensity * omega / static_cast<double>(photons_per_pair);
+            const long long first = photons_per_pair * stream / kStreams;
+            const long long last = photons_per_pair * (stream + 1) / kStreams;
+            trace_range(p, first, last, power, rng, grid, acc[stream]);
+        }
+    };
+    const int n_threads =
+        std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, kStreams);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < n_threads; ++t)
+        threads.emplace_back([&, t] {
+            for (int stream = t; stream < kStreams; stream += n_threads) run_stream(stream);
+        });
+    for (auto& th : threads) th.join();
+
+    Image img(grid.width, grid.height);
+    const double inv_area = 1.0 / (grid.dx() * grid.dz());
+    for (size_t i = 0; i < n_pixels; ++i) {
+        double sum = 0.0;
+        for (int s = 0; s < kStreams; ++s) sum += acc[s][i];  // fixed order: deterministic
+        img.pixels[i] = static_cast<float>(sum * inv_area);
+    }
+    return img;
+}
+
+}  // namespace srefl::ref

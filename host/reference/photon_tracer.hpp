@@ -1,0 +1,24 @@
+// The brute force (physics.md "Brute force"): an independent photon tracer for the floor map of
+// reflected irradiance. It shares no code with the closed forms of circle.cpp and sphere.cpp, so
+// agreement with them is evidence for both.
+#pragma once
+#include "floor_grid.hpp"
+#include "scene.hpp"
+
+#include <cstdint>
+
+namespace srefl::ref {
+
+// For every light x object pair, photons_per_pair photons leave the light uniformly over the
+// cone that subtends the object (sphere: half-angle asin(r/D); disc: the cone around its bounding
+// sphere of radius r, or all directions if the light is within r of its center), each carrying
+// power I Omega / N. Each is intersected exactly with the object (both faces of a disc), reflected
+// by the law of reflection, weighted by R, and binned where it meets the floor (y = 0) going down;
+// photons whose path crosses the floor before the object are dropped. Pixel = binned power / pixel
+// area [W/m^2], the same units and grid as the exact maps.
+// Deterministic: the result depends only on the arguments (fixed streams of xoshiro256**, seeded
+// by splitmix64, summed in a fixed order), not on the number of cores that run it.
+Image trace_photons(const Scene& scene, const FloorGrid& grid, long long photons_per_pair,
+                    std::uint64_t seed);
+
+}  // namespace srefl::ref
