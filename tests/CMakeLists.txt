@@ -30,3 +30,11 @@ foreach(script ${SREFL_CLI_TESTS})
   set_tests_properties(cli_${name} PROPERTIES LABELS cli SKIP_RETURN_CODE 77
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endforeach()
+
+# Every composed shader through glslang (tests/glsl/validate.sh), all three targets.
+add_executable(srefl_dump_shaders ${CMAKE_CURRENT_SOURCE_DIR}/glsl/dump_shaders.cpp)
+target_link_libraries(srefl_dump_shaders PRIVATE srefl_host)
+add_test(NAME glslang_all_shaders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl/validate.sh
+         $<TARGET_FILE:srefl_dump_shaders>)
+set_tests_properties(glslang_all_shaders PROPERTIES LABELS glsl SKIP_RETURN_CODE 77
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

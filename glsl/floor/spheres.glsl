@@ -1,13 +1,7 @@
 // The project's floor shader, part for mirror spheres: their uniforms and their sum.
 // Compiled in only when the scene has spheres. The host defines SREFL_SPHERE_COUNT (>= 1) and
-// SREFL_METHOD; positions are relative to the floor map's origin.
-#if SREFL_METHOD == SREFL_METHOD_PAPER
-#include "lib/sphere_irradiance_paper.glsl"
-#define SREFL_SPHERE_IRRADIANCE srefl_sphere_irradiance_paper
-#else
-#include "lib/sphere_irradiance_exact.glsl"
-#define SREFL_SPHERE_IRRADIANCE srefl_sphere_irradiance_exact
-#endif
+// SREFL_SPHERE_TERM, the method's function (srefl_sphere_irradiance_exact or _paper), whose file
+// it puts before this one; positions are relative to the floor map's origin.
 
 SREFL_UNIFORM_BLOCK(2) SreflSpheres {
     vec4 srefl_sphere_center[SREFL_SPHERE_COUNT];  // xyz: C, w: r
@@ -17,8 +11,8 @@ SREFL_UNIFORM_BLOCK(2) SreflSpheres {
 float srefl_floor_spheres(vec3 F, vec3 L, float I) {
     float E = 0.0;
     for (int k = 0; k < SREFL_SPHERE_COUNT; ++k) {
-        E += SREFL_SPHERE_IRRADIANCE(F, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w,
-                                     srefl_sphere_material[k].x);
+        E += SREFL_SPHERE_TERM(F, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w,
+                               srefl_sphere_material[k].x);
     }
     return E;
 }

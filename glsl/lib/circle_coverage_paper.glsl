@@ -5,8 +5,8 @@
 #define SREFL_CIRCLE_COVERAGE_PAPER
 #include "lib/circle_patch_paper.glsl"
 float srefl_circle_coverage_paper(vec3 F, vec3 L, vec3 P, float r) {
-    vec3 patch = srefl_circle_patch_paper(L, P, r);
-    vec2 q = F.xz - patch.xy;
-    return (dot(q, q) <= patch.z * patch.z && patch.z > 0.0) ? 1.0 : 0.0;
+    vec3 spot = srefl_circle_patch_paper(L, P, r);  // not "patch": a reserved word
+    vec2 q = F.xz - spot.xy;
+    return (dot(q, q) <= spot.z * spot.z && spot.z > 0.0) ? 1.0 : 0.0;
 }
 #endif

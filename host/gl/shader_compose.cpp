@@ -76,6 +76,8 @@ std::string resolve_includes(const std::string& glsl_file) {
     return out;
 }
 
+bool glsl_file_exists(const std::string& glsl_file) { return glsl_sources().count(glsl_file) > 0; }
+
 std::string compose_shader(const std::string& defines, const std::string& glsl_file, Target target) {
     return prologue(target) + defines + resolve_includes(glsl_file);
 }
@@ -84,27 +86,32 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     if (stage == FloorStage::fullscreen_vertex) return compose_shader("", "floor/fullscreen.vert.glsl", target);
     if (stage == FloorStage::view_vertex) return compose_shader("", "view/floor.vert.glsl", target);
 
+    // Only the files of the kinds present and of the method chosen go in, so the source holds no
+    // code, and no comment, of what the scene does not use.
+    const bool paper = v.method == Method::paper;
     std::ostringstream defines;
-    defines << "#define SREFL_METHOD_PAPER 1\n#define SREFL_METHOD_EXACT 2\n"
-            << "#define SREFL_METHOD " << (v.method == Method::paper ? "SREFL_METHOD_PAPER" : "SREFL_METHOD_EXACT")
-            << "\n#define SREFL_LIGHT_COUNT " << v.lights << "\n"
+    defines << "#define SREFL_LIGHT_COUNT " << v.lights << "\n"
             << "#define SREFL_BASE_SUBSAMPLES " << (v.subsamples > 1 ? v.subsamples : 1) << "\n"
             << "#define SREFL_EDGE_SUBSAMPLES " << (v.subsamples > 1 ? ref::kEdgeSubsamples : 1) << "\n";
-    std::string terms;
+    std::set<std::string> seen;
+    std::string body, terms;
     if (v.circles > 0) {
-        defines << "#define SREFL_CIRCLE_COUNT " << v.circles << "\n";
+        defines << "#define SREFL_CIRCLE_COUNT " << v.circles << "\n"
+                << "#define SREFL_CIRCLE_TERM " << (paper ? "srefl_circle_term_paper" : "srefl_circle_irradiance_exact")
+                << "\n";
+        append_resolved(paper ? "floor/circle_term_paper.glsl" : "lib/circle_irradiance_exact.glsl", seen, body);
+        append_resolved("floor/circles.glsl", seen, body);
         terms += "srefl_floor_circles(F, L, I)";
     }
     if (v.spheres > 0) {
-        defines << "#define SREFL_SPHERE_COUNT " << v.spheres << "\n";
+        defines << "#define SREFL_SPHERE_COUNT " << v.spheres << "\n"
+                << "#define SREFL_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
+                << "\n";
+        append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
+        append_resolved("floor/spheres.glsl", seen, body);
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_spheres(F, L, I)";
     }
     defines << "#define SREFL_OBJECT_TERMS(F, L, I) (" << (terms.empty() ? "0.0" : terms) << ")\n";
-
-    std::set<std::string> seen;
-    std::string body;
-    if (v.circles > 0) append_resolved("floor/circles.glsl", seen, body);
-    if (v.spheres > 0) append_resolved("floor/spheres.glsl", seen, body);
     append_resolved("floor/reflected.glsl", seen, body);
     append_resolved(stage == FloorStage::view_fragment ? "view/floor.frag.glsl" : "floor/map.frag.glsl", seen, body);
     return prologue(target) + defines.str() + body;

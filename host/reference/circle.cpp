@@ -20,9 +20,9 @@ glm::dvec3 circle_patch_paper(glm::dvec3 L, glm::dvec3 P, double r) {
 }
 
 double circle_coverage_paper(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, double r) {
-    const glm::dvec3 patch = circle_patch_paper(L, P, r);
-    const glm::dvec2 q{F.x - patch.x, F.z - patch.y};
-    return glm::dot(q, q) <= patch.z * patch.z && patch.z > 0.0 ? 1.0 : 0.0;
+    const glm::dvec3 spot = circle_patch_paper(L, P, r);  // not "patch": a GLSL reserved word
+    const glm::dvec2 q{F.x - spot.x, F.z - spot.y};
+    return glm::dot(q, q) <= spot.z * spot.z && spot.z > 0.0 ? 1.0 : 0.0;
 }
 
 double disc_coverage(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, glm::dvec3 n, double r) {

@@ -2,6 +2,7 @@
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
 #include "gl/floor_pass.hpp"
+#include "gl/splat_pass.hpp"
 #include "io/image_io.hpp"
 #include "reference/floor_map.hpp"
 #if __has_include("reference/photon_tracer.hpp")
@@ -48,17 +49,17 @@ int floor_command(Args args) {
     Image map;
     if (cpu) {
 #ifdef SREFL_HAVE_TRACER
-        map = method == Method::splat ? trace_photons(scene, grid, samples, 1) : ref::floor_map(scene, method, grid);
+        map = method == Method::splat ? ref::trace_photons(scene, grid, samples, 1) : ref::floor_map(scene, method, grid);
 #else
         map = ref::floor_map(scene, method, grid);
 #endif
     } else {
         auto context = EglContext::create();
         if (method == Method::splat) {
-            throw UsageError("--method splat runs on the CPU only so far: add --cpu");
+            map = SplatPass(scene, grid, samples).render();
+        } else {
+            map = FloorPass(scene, method, grid).render();
         }
-        FloorPass pass(scene, method, grid);
-        map = pass.render();
     }
     check_finite(map);
     if (ends_with(*out, ".pfm")) write_pfm(*out, map);

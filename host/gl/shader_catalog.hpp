@@ -1,0 +1,19 @@
+// Every shader the project composes, for every variant that matters, so that a test can run each
+// through glslang for every target (tests/glsl/). A new shader is added here once.
+#pragma once
+#include "gl/shader_compose.hpp"
+
+#include <string>
+#include <vector>
+
+namespace srefl {
+
+struct CatalogShader {
+    std::string name;   // e.g. "floor_map.exact.c1s0l1"
+    std::string stage;  // glslang's stage name: "vert", "frag", "comp"
+    std::string source; // complete, #version first
+};
+
+std::vector<CatalogShader> shader_catalog(Target target);
+
+}  // namespace srefl

@@ -1,0 +1,67 @@
+// Per-scene composition (issue 6): a scene compiles in only the object kinds and the method it
+// uses. Checked on the text itself, case-insensitively, comments included: a circle-only shader
+// holds no "sphere" anywhere, a sphere-only one no "circle".
+#include "gl/shader_compose.hpp"
+
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cctype>
+
+namespace {
+
+using namespace srefl;
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    return s;
+}
+
+const Target kTargets[] = {Target::gl330, Target::es300, Target::vk450};
+
+TEST(ShaderCompose, CircleOnlyHoldsNoSphere) {
+    for (Target t : kTargets)
+        for (Method m : {Method::paper, Method::exact}) {
+            const std::string s = lower(compose_floor_shader({m, 2, 3, 0}, FloorStage::map_fragment, t));
+            EXPECT_EQ(s.find("sphere"), std::string::npos) << to_string(t);
+            EXPECT_NE(s.find("srefl_circle_irradiance_exact"), std::string::npos);
+        }
+}
+
+TEST(ShaderCompose, SphereOnlyHoldsNoCircle) {
+    for (Target t : kTargets)
+        for (Method m : {Method::paper, Method::exact}) {
+            const std::string s = lower(compose_floor_shader({m, 1, 0, 2}, FloorStage::map_fragment, t));
+            EXPECT_EQ(s.find("circle"), std::string::npos) << to_string(t) << " " << to_string(m);
+            EXPECT_NE(s.find(m == Method::paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact"),
+                      std::string::npos);
+        }
+}
+
+TEST(ShaderCompose, MethodNotUsedIsLeftOut) {
+    const std::string exact = compose_floor_shader({Method::exact, 1, 1, 1}, FloorStage::map_fragment, Target::gl330);
+    // Definitions, not mentions: a library comment may name its twin.
+    EXPECT_EQ(exact.find("vec3 srefl_circle_patch_paper("), std::string::npos);
+    EXPECT_EQ(exact.find("float srefl_sphere_irradiance_paper("), std::string::npos);
+    const std::string paper = compose_floor_shader({Method::paper, 1, 1, 1}, FloorStage::map_fragment, Target::gl330);
+    EXPECT_EQ(paper.find("float srefl_sphere_irradiance_exact("), std::string::npos);
+    EXPECT_NE(paper.find("float srefl_sphere_irradiance_paper("), std::string::npos);
+}
+
+TEST(ShaderCompose, NothingToDrawHoldsNoObjectCode) {
+    const std::string s = lower(compose_floor_shader({Method::exact, 1, 0, 0}, FloorStage::map_fragment, Target::gl330));
+    EXPECT_EQ(s.find("circle"), std::string::npos);
+    EXPECT_EQ(s.find("sphere"), std::string::npos);
+    EXPECT_NE(s.find("srefl_object_terms(f, l, i) (0.0)"), std::string::npos);
+}
+
+TEST(ShaderCompose, VersionLineFirstAndIncludesResolved) {
+    const std::pair<Target, const char*> expected[] = {
+        {Target::gl330, "#version 330 core\n"}, {Target::es300, "#version 300 es\n"}, {Target::vk450, "#version 450\n"}};
+    for (const auto& [t, version] : expected) {
+        const std::string s = compose_floor_shader({Method::exact, 1, 1, 1}, FloorStage::map_fragment, t);
+        EXPECT_EQ(s.rfind(version, 0), 0u);
+        EXPECT_EQ(s.find("#include"), std::string::npos);
+    }
+}
+
+}  // namespace
