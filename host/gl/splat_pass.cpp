@@ -1,0 +1,134 @@
+#include "gl/splat_pass.hpp"
+
+#include "gl/gl_program.hpp"
+#include "gl/shader_compose.hpp"
+#include "reference/reach.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
+#include <algorithm>
+#include <cmath>
+
+namespace srefl {
+namespace {
+
+constexpr int kLocalSize = 64;
+constexpr GLuint kMaxGroups = 65535;  // the least GL_MAX_COMPUTE_WORK_GROUP_COUNT any GL 4.3 has
+
+// The std140 layout of SreflSplatPair (glsl/splat/photons.comp.glsl).
+struct PairBlock {
+    glm::vec4 light, object, normal, axis, e1, e2, grid;
+    glm::uvec4 info, info2;
+};
+
+std::string compute_source(const char* file) {
+    // Compute shaders need GLSL 4.30; the floor's gl330 prologue is not for them.
+    return "#version 430 core\n#define SREFL_SPLAT_LOCAL_SIZE " + std::to_string(kLocalSize) + "\n" +
+           resolve_includes(file);
+}
+
+GLuint groups_for(long long n) {
+    return GLuint(std::clamp<long long>((n + kLocalSize - 1) / kLocalSize, 1, kMaxGroups));
+}
+
+}  // namespace
+
+SplatPass::SplatPass(const Scene& scene, const FloorGrid& grid, long long photons_per_pair, std::uint32_t seed)
+    : grid_(grid), photons_(photons_per_pair) {
+    if (photons_per_pair < 1 || photons_per_pair > 0xFFFFFFFFll)
+        throw GlError("the splat takes 1 to 2^32 - 1 photons per pair");
+    photons_program_ = link_compute_program(compute_source("splat/photons.comp.glsl"));
+    resolve_program_ = link_compute_program(compute_source("splat/resolve.comp.glsl"));
+    weight_location_ = glGetUniformLocation(resolve_program_, "srefl_splat_weight");
+    pixels_location_ = glGetUniformLocation(resolve_program_, "srefl_splat_pixels");
+
+    // Relative to the map's center in double before the cast to float (as FloorPass does).
+    const glm::dvec3 origin{(grid.x0 + grid.x1) / 2, 0.0, (grid.z0 + grid.z1) / 2};
+    const double area = grid.dx() * grid.dz();
+    for (const Light& light : scene.lights)
+        for (size_t k = 0; k < scene.objects.size(); ++k) {
+            const Object& o = scene.objects[k];
+            if (!(o.reflectance > 0.0 && light.intensity > 0.0 && ref::reflection_reach(light, o).reflects)) continue;
+            // The cone around the object's (bounding) sphere, as ref::trace_photons: sin = r/D.
+            const glm::dvec3 V = o.center - light.position;
+            const double D = glm::length(V);
+            const glm::dvec3 axis = D > 0.0 ? V / D : glm::dvec3(0, -1, 0);
+            const glm::dvec3 helper = std::abs(axis.x) < 0.5 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+            const glm::dvec3 e1 = glm::normalize(glm::cross(axis, helper)), e2 = glm::cross(axis, e1);
+            double one_minus_cos = 2.0;  // every direction: the light within r of a disc's center
+            if (D > o.radius) {
+                const double q = o.radius * o.radius / (D * D);
+                one_minus_cos = q / (1.0 + std::sqrt(1.0 - q));  // 1 - sqrt(1 - q), no cancellation
+            }
+            PairBlock b;
+            b.light = glm::vec4(glm::vec3(light.position - origin), 0.0f);
+            b.object = glm::vec4(glm::vec3(o.center - origin), float(o.radius));
+            b.normal = glm::vec4(glm::vec3(o.normal), o.type == ObjectType::sphere ? 1.0f : 0.0f);
+            b.axis = glm::vec4(glm::vec3(axis), float(one_minus_cos));
+            b.e1 = glm::vec4(glm::vec3(e1), 0.0f);
+            b.e2 = glm::vec4(glm::vec3(e2), 0.0f);
+            b.grid = glm::vec4(float(grid.x0 - origin.x), float(grid.z0 - origin.z), float(1.0 / grid.dx()),
+                               float(1.0 / grid.dz()));
+            b.info = glm::uvec4(std::uint32_t(photons_per_pair), std::uint32_t(pairs_.size()), seed,
+                                std::uint32_t(grid.width));
+            b.info2 = glm::uvec4(std::uint32_t(grid.height), 0u, 0u, 0u);
+            Pair p{0, float(o.reflectance * light.intensity * 2.0 * M_PI * one_minus_cos /
+                            (double(photons_per_pair) * area))};
+            glGenBuffers(1, &p.ubo);
+            glBindBuffer(GL_UNIFORM_BUFFER, p.ubo);
+            glBufferData(GL_UNIFORM_BUFFER, sizeof b, &b, GL_STATIC_DRAW);
+            pairs_.push_back(p);
+        }
+
+    const GLsizeiptr pixels = GLsizeiptr(grid.width) * grid.height;
+    glGenBuffers(1, &counts_);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, counts_);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, pixels * sizeof(std::uint32_t), nullptr, GL_DYNAMIC_COPY);
+    glGenBuffers(1, &map_);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, map_);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, pixels * sizeof(float), nullptr, GL_DYNAMIC_READ);
+    check_gl("splat pass set-up");
+}
+
+SplatPass::~SplatPass() {
+    for (const Pair& p : pairs_) glDeleteBuffers(1, &p.ubo);
+    glDeleteBuffers(1, &counts_);
+    glDeleteBuffers(1, &map_);
+    glDeleteProgram(photons_program_);
+    glDeleteProgram(resolve_program_);
+}
+
+void SplatPass::draw() {
+    const GLuint zero = 0;
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, counts_);
+    glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, map_);
+    glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32F, GL_RED, GL_FLOAT, nullptr);  // nullptr: zeros
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counts_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, map_);
+    const long long pixels = (long long)grid_.width * grid_.height;
+    for (const Pair& p : pairs_) {
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        glUseProgram(photons_program_);
+        glBindBufferBase(GL_UNIFORM_BUFFER, 0, p.ubo);
+        glDispatchCompute(groups_for(photons_), 1, 1);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        glUseProgram(resolve_program_);
+        glUniform1f(weight_location_, p.weight);
+        glUniform1ui(pixels_location_, GLuint(pixels));
+        glDispatchCompute(groups_for(pixels), 1, 1);
+    }
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+Image SplatPass::read() {
+    Image image(grid_.width, grid_.height);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, map_);
+    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(image.pixels.size() * sizeof(float)),
+                       image.pixels.data());
+    check_gl("splat pass read-back");
+    return image;  // index j * width + i: pixel (i, j), row j covering z0 + j dz, as Image
+}
+
+}  // namespace srefl

@@ -1,0 +1,45 @@
+// The brute force on the GPU (`--method splat`, physics.md "Brute force", "project all points"):
+// N photons per light x object pair, from the light into the cone that subtends the object,
+// reflected by the law of reflection, counted in the floor pixel they land in, and the counts
+// turned into irradiance [W/m^2]. Two compute passes per pair (glsl/splat/): photons (atomic
+// integer counts) and resolve (count * weight added to a float map). Needs a current OpenGL 4.3+
+// context (EglContext makes 4.5). The estimate of each pixel's mean is unbiased (box binning
+// into the pixel is the pixel mean's definition); its noise falls as N^-1/2.
+#pragma once
+#include "floor_grid.hpp"
+#include "scene.hpp"
+
+#include <GL/gl.h>
+#include <cstdint>
+#include <vector>
+
+namespace srefl {
+
+class SplatPass {
+public:
+    // photons_per_pair in [1, 2^32 - 1]: a pixel's count is a uint (no overflow even if every
+    // photon of a pair lands in one pixel). Pairs that cannot reach the floor are skipped.
+    SplatPass(const Scene& scene, const FloorGrid& grid, long long photons_per_pair, std::uint32_t seed = 1);
+    ~SplatPass();
+    SplatPass(const SplatPass&) = delete;
+    SplatPass& operator=(const SplatPass&) = delete;
+
+    void draw();   // one frame: clear, then photons and resolve for every pair
+    Image read();  // the map (row 0 covers z0, as Image)
+    Image render() { draw(); return read(); }
+    int pairs() const { return int(pairs_.size()); }
+
+private:
+    struct Pair {
+        GLuint ubo;
+        float weight;  // R I Omega / (N dx dz)
+    };
+    FloorGrid grid_;
+    long long photons_;
+    std::vector<Pair> pairs_;
+    GLuint photons_program_ = 0, resolve_program_ = 0;
+    GLuint counts_ = 0, map_ = 0;
+    GLint weight_location_ = -1, pixels_location_ = -1;
+};
+
+}  // namespace srefl
