@@ -38,17 +38,23 @@ std::string prologue(Target target) {
         case Target::gl330:
             return "#version 330 core\n"
                    "#define SREFL_UNIFORM_BLOCK(b) layout(std140) uniform\n"
-                   "#define SREFL_VERTEX_ID gl_VertexID\n";
+                   "#define SREFL_VERTEX_ID gl_VertexID\n"
+                   "#define SREFL_IN(l) in\n"
+                   "#define SREFL_OUT(l) out\n";
         case Target::es300:
             return "#version 300 es\n"
                    "precision highp float;\n"
                    "precision highp int;\n"
                    "#define SREFL_UNIFORM_BLOCK(b) layout(std140) uniform\n"
-                   "#define SREFL_VERTEX_ID gl_VertexID\n";
+                   "#define SREFL_VERTEX_ID gl_VertexID\n"
+                   "#define SREFL_IN(l) in\n"
+                   "#define SREFL_OUT(l) out\n";
         case Target::vk450:
             return "#version 450\n"
                    "#define SREFL_UNIFORM_BLOCK(b) layout(std140, binding = b) uniform\n"
-                   "#define SREFL_VERTEX_ID gl_VertexIndex\n";
+                   "#define SREFL_VERTEX_ID gl_VertexIndex\n"
+                   "#define SREFL_IN(l) layout(location = l) in\n"
+                   "#define SREFL_OUT(l) layout(location = l) out\n";
     }
     return "";
 }
