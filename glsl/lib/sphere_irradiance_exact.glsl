@@ -18,8 +18,8 @@
 // Error (float32, against the double reference's Illinois root, host/reference/sphere.cpp,
 // over 1000 random scenes with the light down to 1.01 r from the sphere and F out to 1e3 r;
 // test SphereExactFloat32 in tests/unit/test_sphere_reference.cpp): rel-L1 of E, 2 steps:
-// <= 2.4e-6 per scene, 2.6e-7 pooled (the float32 floor); 1 step: 7e-3 per scene.
-// Newton instead of Halley needs 3 steps for the same.
+// <= 2.4e-6 per scene, 2.5e-7 pooled, 1.7e-7 over 64x64 maps (the float32 floor; 3 steps give
+// the same); 1 step: 5.9e-3 per scene. Newton instead of Halley needs 3 steps for the same.
 #ifndef SREFL_SPHERE_IRRADIANCE_EXACT
 #define SREFL_SPHERE_IRRADIANCE_EXACT
 #ifndef SREFL_SPHERE_IRRADIANCE_EXACT_STEPS
