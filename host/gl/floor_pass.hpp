@@ -2,10 +2,12 @@
 // framebuffer of the grid's size, read back. Needs a current OpenGL context (EglContext).
 #pragma once
 #include "floor_grid.hpp"
+#include "gl/scene_uniforms.hpp"
 #include "gl/shader_compose.hpp"
 #include "scene.hpp"
 
 #include <GL/gl.h>
+#include <memory>
 #include <vector>
 
 namespace srefl {
@@ -42,7 +44,8 @@ private:
     FloorGrid grid_;
     FloorVariant variant_;
     GLuint program_ = 0, vao_ = 0, fbo_ = 0, texture_ = 0;
-    GLuint ubos_[4] = {0, 0, 0, 0};
+    std::unique_ptr<SceneUniforms> uniforms_;  // blocks 0-2
+    GLuint grid_ubo_ = 0;                       // block 3, SreflGrid
 };
 
 }  // namespace srefl

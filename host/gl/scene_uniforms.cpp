@@ -1,0 +1,57 @@
+#include "gl/scene_uniforms.hpp"
+
+#include "gl/floor_pass.hpp"
+#include "gl/gl_program.hpp"
+
+#include <glm/vec4.hpp>
+#include <vector>
+
+namespace srefl {
+namespace {
+
+// Largest arrays a variant takes: std140 vec4 arrays in the 16 KiB every GL 3.3 guarantees.
+constexpr size_t kMaxPerKind = 512;
+constexpr size_t kMaxLights = 1024;
+
+void upload(GLuint ubo, const std::vector<glm::vec4>& data) {
+    glBindBuffer(GL_UNIFORM_BUFFER, ubo);
+    glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(glm::vec4)), data.data(),
+                 GL_STATIC_DRAW);
+}
+
+}  // namespace
+
+SceneUniforms::SceneUniforms(const CulledScene& c, glm::dvec3 origin)
+    : circles_(!c.circles.empty()), spheres_(!c.spheres.empty()) {
+    if (c.circles.size() > kMaxPerKind || c.spheres.size() > kMaxPerKind || c.lights.size() > kMaxLights)
+        throw GlError("the floor shader takes at most 512 objects of a kind and 1024 lights");
+    auto rel = [&](glm::dvec3 p, double w) { return glm::vec4(glm::vec3(p - origin), float(w)); };
+    std::vector<glm::vec4> lights, circles, spheres;
+    for (const Light& l : c.lights) lights.push_back(rel(l.position, l.intensity));
+    if (lights.empty()) lights.push_back(glm::vec4(0.0f));  // the block needs one element
+    for (const Object& o : c.circles) circles.push_back(rel(o.center, o.radius));
+    for (const Object& o : c.circles) circles.push_back(glm::vec4(glm::vec3(o.normal), float(o.reflectance)));
+    for (const Object& o : c.spheres) spheres.push_back(rel(o.center, o.radius));
+    for (const Object& o : c.spheres) spheres.push_back(glm::vec4(float(o.reflectance), 0.0f, 0.0f, 0.0f));
+
+    glGenBuffers(3, ubos_);
+    upload(ubos_[0], lights);
+    if (circles_) upload(ubos_[1], circles);
+    if (spheres_) upload(ubos_[2], spheres);
+    check_gl("scene uniform blocks");
+}
+
+SceneUniforms::~SceneUniforms() { glDeleteBuffers(3, ubos_); }
+
+void SceneUniforms::bind_blocks(GLuint program) {
+    const char* blocks[3] = {"SreflLights", "SreflCircles", "SreflSpheres"};
+    for (GLuint b = 0; b < 3; ++b) bind_uniform_block(program, blocks[b], b);
+}
+
+void SceneUniforms::bind() const {
+    glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubos_[0]);
+    if (circles_) glBindBufferBase(GL_UNIFORM_BUFFER, 1, ubos_[1]);
+    if (spheres_) glBindBufferBase(GL_UNIFORM_BUFFER, 2, ubos_[2]);
+}
+
+}  // namespace srefl
