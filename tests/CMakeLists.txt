@@ -38,3 +38,13 @@ add_test(NAME glslang_all_shaders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl/
          $<TARGET_FILE:srefl_dump_shaders>)
 set_tests_properties(glslang_all_shaders PROPERTIES LABELS glsl SKIP_RETURN_CODE 77
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# The command line through its output (tests/cli/*.cpp): they run build/srefl.
+file(GLOB SREFL_CLI_GTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(srefl_cli_tests ${SREFL_CLI_GTESTS})
+target_link_libraries(srefl_cli_tests PRIVATE glm::glm nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(srefl_cli_tests PRIVATE SREFL_BINARY="$<TARGET_FILE:srefl>"
+  SREFL_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+add_dependencies(srefl_cli_tests srefl)
+gtest_discover_tests(srefl_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

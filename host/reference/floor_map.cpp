@@ -43,6 +43,21 @@ GridMean grid_mean(const Scene& scene, Method method, const FloorGrid& grid, int
     return {sum / (k * k), lit};
 }
 
+// The trapezoidal mean over the (k+1)^2 lattice u, v = a/k, b/k, a, b = 0..k.
+GridMean lattice_mean(const Scene& scene, Method method, const FloorGrid& grid, int i, int j, int k) {
+    double sum = 0.0;
+    int lit = 0;
+    for (int b = 0; b <= k; ++b)
+        for (int a = 0; a <= k; ++a) {
+            const glm::dvec2 xz = grid.at(i + double(a) / k, j + double(b) / k);
+            const double E = floor_irradiance(scene, method, {xz.x, 0.0, xz.y});
+            const double w = (a == 0 || a == k ? 0.5 : 1.0) * (b == 0 || b == k ? 0.5 : 1.0);
+            sum += w * E;
+            lit += E > 0.0;
+        }
+    return {sum / (k * k), lit};
+}
+
 }  // namespace
 
 double floor_irradiance(const Scene& scene, Method method, glm::dvec3 F) {
@@ -57,8 +72,8 @@ Image floor_map(const Scene& scene, Method method, const FloorGrid& grid) {
     auto rows = [&](int first, int step) {
         for (int j = first; j < grid.height; j += step)
             for (int i = 0; i < grid.width; ++i) {
-                GridMean m = grid_mean(scene, method, grid, i, j, kBaseSubsamples);
-                if (m.lit > 0 && m.lit < kBaseSubsamples * kBaseSubsamples)
+                GridMean m = lattice_mean(scene, method, grid, i, j, kBaseSubsamples);
+                if (m.lit > 0 && m.lit < (kBaseSubsamples + 1) * (kBaseSubsamples + 1))
                     m = grid_mean(scene, method, grid, i, j, kEdgeSubsamples);
                 image.at(i, j) = static_cast<float>(m.mean);
             }

@@ -7,14 +7,16 @@
 
 namespace srefl::ref {
 
-// Pixel means (contract: "A pixel holds the mean over its area"): a kBaseSubsamples^2 grid of
-// sample points; where it sees both lit (E > 0) and unlit samples the pixel holds an edge, and a
-// kEdgeSubsamples^2 grid replaces it. Same rule, same points as glsl/floor/floor.frag.glsl, so
-// the GPU and the CPU maps differ only by float32 rounding. 16x16 at an edge: the coverage error
-// of a straight edge is below 1/32 of a pixel's area; over a 256x256 map of a disc's patch that
-// is a rel-L1 well under 1e-4 (physics.md: 4x4 vs 32x32 is 5e-4 at 256x256).
+// Pixel means (contract: "A pixel holds the mean over its area"): E on a (kBaseSubsamples+1)^2
+// lattice spanning the pixel, corners and borders included, averaged by the trapezoidal rule
+// (second order, like the midpoint rule, for smooth E). Where the lattice sees both lit (E > 0)
+// and unlit points the pixel holds an edge, and the mean of a kEdgeSubsamples^2 midpoint grid
+// replaces it. The lattice reaches the pixel's border, so an edge that only clips a corner is
+// still seen (a midpoint grid misses those: 1e-3 of error at 32x32 pixels, measured). Same rule,
+// same points as glsl/floor/map.frag.glsl, so GPU and CPU maps differ only by float32 rounding.
+// Measured against 64x64 brute-force point samples (tests/unit/test_floor_map.cpp): see there.
 constexpr int kBaseSubsamples = 4;
-constexpr int kEdgeSubsamples = 16;
+constexpr int kEdgeSubsamples = 32;
 
 // E(F) [W/m^2] reflected onto floor point F = (x, 0, z) by every object, from every light.
 // Method::splat has no per-point form; it is evaluated as Method::exact here.

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 #include <algorithm>
+#include <cstdio>
 
 namespace {
 
@@ -31,6 +32,8 @@ TEST_P(CirclePixels_GL, GpuMatchesReference) {
         const srefl::Image cpu = srefl::ref::floor_map(scene, method, grid);
         const srefl::MapError e = srefl::compare_maps(gpu, cpu);
         ASSERT_TRUE(e.finite);
+        std::printf("%-18s %-5s rel-L1 %.2e  max %.2e  IoU %.5f\n", c.scene, srefl::to_string(method), e.rel_l1,
+                    e.rel_max, e.iou);
         EXPECT_LE(e.rel_l1, 1e-3) << c.scene << " " << srefl::to_string(method);
         EXPECT_GE(e.iou, 0.995) << c.scene << " " << srefl::to_string(method);
         const float cpu_max = *std::max_element(cpu.pixels.begin(), cpu.pixels.end());
