@@ -47,5 +47,7 @@ int render_command(Args args);
 int shader_command(Args args);
 int bench_command(Args args);
 int view_command(Args args);
+int stability_command(Args args);  // issue 5: the stability catalog's table
+int compare_command(Args args);
 
 }  // namespace srefl::cli

@@ -18,7 +18,9 @@ const char* kUsage =
     "  points SCENE.json\n"
     "  shader SCENE.json [--target gl330|es300|vk450] [--method paper|exact]\n"
     "  bench  [--out DIR] [--quick] [--size W H]\n"
-    "  view   SCENE.json [--keys KEYS] [--screenshot OUT.png --frames N]\n";
+    "  view   SCENE.json [--keys KEYS] [--screenshot OUT.png --frames N]\n"
+    "  stability [--out docs/stability.md] [--catalog DIR] [--cpu] [--only CASE]\n"
+    "  compare MAP.pfm REFERENCE.pfm   (rel-L1, max relative error, IoU of the lit masks)\n";
 
 }  // namespace
 
@@ -26,7 +28,9 @@ int main(int argc, char** argv) {
     using namespace srefl::cli;
     const std::map<std::string, int (*)(Args)> commands = {
         {"floor", floor_command}, {"points", points_command}, {"render", render_command},
-        {"shader", shader_command}, {"bench", bench_command},   {"view", view_command}};
+        {"shader", shader_command}, {"bench", bench_command},   {"view", view_command},
+        {"stability", stability_command},
+        {"compare", compare_command}};
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
         std::fputs(kUsage, argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;
