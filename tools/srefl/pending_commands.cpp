@@ -3,8 +3,6 @@
 
 namespace srefl::cli {
 
-int render_command(Args) { throw std::runtime_error("render is not implemented yet"); }
-int bench_command(Args) { throw std::runtime_error("bench is not implemented yet"); }
 int view_command(Args) { throw std::runtime_error("view is not implemented yet"); }
 
 }  // namespace srefl::cli

@@ -1,0 +1,28 @@
+// One measurement of `srefl bench`: a scene x method x N (x variant) and its figures.
+#pragma once
+#include "bench/frame_timer.hpp"
+#include "reference/map_error.hpp"
+
+#include <string>
+
+namespace srefl::bench {
+
+struct BenchRow {
+    std::string scene, kind;     // kind: circle, sphere, multi
+    std::string method;          // baseline (no reflection term), paper, exact, splat
+    std::string variant = "composed";  // composed (culled, only the kinds used), no_cull, everything
+    long long samples = 0;       // splat: photons per light x object pair at the timed size
+    int objects = 0;             // in the scene
+    int drawn_circles = 0, drawn_spheres = 0;  // compiled into the pass (splat: 0)
+    int width = 0, height = 0;   // the timed pass
+    FrameTime time;
+    double baseline_ms = 0.0;    // the same scene's baseline, same size
+    bool has_error = false;      // error figures below are valid
+    MapError error;              // against ref::floor_map(exact) on the error grid
+    int error_width = 0, error_height = 0;
+    long long error_samples = 0;  // splat: photons per pair on the error grid (same per pixel)
+
+    double ratio() const { return baseline_ms > 0.0 ? time.median_ms / baseline_ms : 0.0; }
+};
+
+}  // namespace srefl::bench

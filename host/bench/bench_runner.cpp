@@ -1,0 +1,162 @@
+#include "bench/bench_runner.hpp"
+
+#include "bench/suite.hpp"
+#include "gl/floor_pass.hpp"
+#include "gl/splat_pass.hpp"
+#include "reference/floor_map.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace srefl::bench {
+namespace {
+
+using clock = std::chrono::steady_clock;
+
+double seconds_since(clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); }
+
+struct Timing {
+    int warmup, min_reps, max_reps;
+    double budget_s;
+};
+
+FrameTime time_pass(const std::function<void()>& draw, const Timing& t) {
+    return time_frames(draw, t.warmup, t.min_reps, t.max_reps, t.budget_s);
+}
+
+// The identical floor pass with no reflection term: the same grid, no objects.
+FrameTime baseline_time(const Scene& scene, const FloorGrid& grid, const Timing& t) {
+    Scene empty = scene;
+    empty.objects.clear();
+    FloorPass pass(empty, Method::exact, grid, FloorPassOptions{1, true});
+    return time_pass([&] { pass.draw(); }, t);
+}
+
+BenchRow row_of(const BenchScene& s, const std::string& method, const FloorGrid& grid) {
+    BenchRow r;
+    r.scene = s.name, r.kind = s.kind, r.method = method;
+    r.objects = int(s.scene.objects.size());
+    r.width = grid.width, r.height = grid.height;
+    return r;
+}
+
+void print(const BenchRow& r) {
+    std::fprintf(stderr, "[bench] %-18s %-8s %-10s", r.scene.c_str(), r.method.c_str(), r.variant.c_str());
+    if (r.method == "splat") std::fprintf(stderr, " N=%-9lld", r.samples);
+    std::fprintf(stderr, " %8.2f ms (x%.2f of baseline %.2f ms, %d reps)", r.time.median_ms, r.ratio(), r.baseline_ms,
+                 r.time.reps);
+    if (r.has_error) std::fprintf(stderr, "  rel-L1 %.3g  max %.3g  IoU %.4f", r.error.rel_l1, r.error.rel_max, r.error.iou);
+    std::fprintf(stderr, "\n");
+}
+
+void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& timing, std::vector<BenchRow>& rows) {
+    const FloorGrid grid = grid_of(s, o.width, o.height);
+    const FloorGrid error_grid =
+        grid_of(s, std::max(8, o.width / kErrorScale), std::max(8, o.height / kErrorScale));
+    const auto t0 = clock::now();
+    const Image reference = ref::floor_map(s.scene, Method::exact, error_grid);
+    std::fprintf(stderr, "[bench] %s: %s\n[bench] %s: reference %dx%d (double, exact) in %.1f s\n", s.name.c_str(),
+                 s.note.c_str(), s.name.c_str(), error_grid.width, error_grid.height, seconds_since(t0));
+
+    BenchRow base = row_of(s, "baseline", grid);
+    base.time = baseline_time(s.scene, grid, timing);
+    base.baseline_ms = base.time.median_ms;
+    rows.push_back(base);
+    print(base);
+
+    for (Method m : {Method::paper, Method::exact}) {
+        BenchRow r = row_of(s, to_string(m), grid);
+        {
+            FloorPass pass(s.scene, m, grid, FloorPassOptions{1, true});  // real time: 1 sample a pixel
+            r.drawn_circles = pass.variant().circles, r.drawn_spheres = pass.variant().spheres;
+            r.time = time_pass([&] { pass.draw(); }, timing);
+        }
+        FloorPass mean_pass(s.scene, m, error_grid);  // the floor command's pixel means
+        r.error = compare_maps(mean_pass.render(), reference);
+        r.has_error = true;
+        r.error_width = error_grid.width, r.error_height = error_grid.height;
+        r.baseline_ms = base.time.median_ms;
+        rows.push_back(r);
+        print(r);
+    }
+
+    // The splat's noise depends on photons per pixel: on the error grid, N scaled by the pixel
+    // ratio gives the timed map's statistics (kErrorScale^2 fewer photons for as many fewer pixels).
+    const double pixel_ratio = double(error_grid.width) * error_grid.height / (double(grid.width) * grid.height);
+    const long long max_n = o.quick ? 100'000 : 100'000'000;
+    for (long long n = 1000; n <= max_n; n *= 10) {
+        BenchRow r = row_of(s, "splat", grid);
+        r.samples = n;
+        {
+            SplatPass pass(s.scene, grid, n);
+            r.time = time_pass([&] { pass.draw(); }, timing);
+        }
+        r.error_samples = std::max(1ll, (long long)std::llround(n * pixel_ratio));
+        r.error = compare_maps(SplatPass(s.scene, error_grid, r.error_samples).render(), reference);
+        r.has_error = true;
+        r.error_width = error_grid.width, r.error_height = error_grid.height;
+        r.baseline_ms = base.time.median_ms;
+        rows.push_back(r);
+        print(r);
+        if (r.time.median_ms > 1500.0) break;  // the time budget: 1e8 only where it is quick
+    }
+}
+
+// A copy of the scene with a zero-reflectance object of each missing kind, so the pass has
+// both kinds compiled in (with culling off, it draws them): "everything compiled in".
+Scene with_every_kind(Scene scene) {
+    bool has[2] = {false, false};
+    for (const Object& o : scene.objects) has[o.type == ObjectType::sphere] = true;
+    for (ObjectType t : {ObjectType::circle, ObjectType::sphere})
+        if (!has[t == ObjectType::sphere]) {
+            Object dummy;
+            dummy.type = t, dummy.center = {0.0, 2.0, 0.0}, dummy.radius = 0.4, dummy.reflectance = 0.0;
+            scene.objects.push_back(dummy);
+        }
+    return scene;
+}
+
+void composition_scene(const BenchScene& s, const BenchOptions& o, const Timing& timing, std::vector<BenchRow>& rows) {
+    const FloorGrid grid = grid_of(s, o.width, o.height);
+    std::fprintf(stderr, "[bench] %s: %s\n", s.name.c_str(), s.note.c_str());
+    BenchRow base = row_of(s, "baseline", grid);
+    base.time = baseline_time(s.scene, grid, timing);
+    base.baseline_ms = base.time.median_ms;
+    rows.push_back(base);
+    print(base);
+    const double base_ms = base.time.median_ms;
+    struct Variant {
+        const char* name;
+        Scene scene;
+        bool cull;
+    };
+    for (const Variant& v : {Variant{"composed", s.scene, true}, Variant{"no_cull", s.scene, false},
+                             Variant{"everything", with_every_kind(s.scene), false}}) {
+        BenchRow r = row_of(s, "exact", grid);
+        r.variant = v.name;
+        FloorPass pass(v.scene, Method::exact, grid, FloorPassOptions{1, v.cull});
+        r.drawn_circles = pass.variant().circles, r.drawn_spheres = pass.variant().spheres;
+        r.time = time_pass([&] { pass.draw(); }, timing);
+        r.baseline_ms = base_ms;
+        rows.push_back(r);
+        print(r);
+    }
+}
+
+}  // namespace
+
+BenchResult run_bench(const BenchOptions& o) {
+    const auto t0 = clock::now();
+    const Timing timing = o.quick ? Timing{1, 5, 5, 0.0} : Timing{2, 5, 30, 0.5};
+    BenchResult result;
+    for (const BenchScene& s : accuracy_suite(o.quick)) accuracy_scene(s, o, timing, result.rows);
+    for (const BenchScene& s : composition_suite(o.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16}))
+        composition_scene(s, o, timing, result.rows);
+    result.equal = equal_error(result.rows);
+    result.seconds = seconds_since(t0);
+    return result;
+}
+
+}  // namespace srefl::bench

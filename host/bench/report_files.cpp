@@ -1,0 +1,140 @@
+#include "bench/report_files.hpp"
+
+#include "io/image_io.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+namespace srefl::bench {
+namespace {
+
+std::string fmt(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+std::string sci(double v) { return fmt("%.3g", v); }
+
+std::ofstream open(const std::string& path) {
+    std::ofstream out(path);
+    if (!out) throw IoError(path + ": cannot write");
+    return out;
+}
+
+std::string n_text(double n) {
+    if (n <= 0) return "";
+    const double e = std::floor(std::log10(n));
+    const double m = n / std::pow(10.0, e);
+    return std::abs(m - 1.0) < 1e-9 ? "1e" + std::to_string(int(e)) : fmt("%.2g", m) + "e" + std::to_string(int(e));
+}
+
+}  // namespace
+
+void write_csv(const std::string& path, const BenchResult& result) {
+    std::ofstream out = open(path);
+    out << "scene,kind,method,variant,samples,objects,drawn_circles,drawn_spheres,width,height,"
+           "time_ms_median,time_ms_min,reps,baseline_ms,ratio_to_baseline,"
+           "rel_l1,rel_max,iou,error_width,error_height,error_samples\n";
+    for (const BenchRow& r : result.rows) {
+        out << r.scene << ',' << r.kind << ',' << r.method << ',' << r.variant << ',' << r.samples << ','
+            << r.objects << ',' << r.drawn_circles << ',' << r.drawn_spheres << ',' << r.width << ',' << r.height
+            << ',' << fmt("%.4f", r.time.median_ms) << ',' << fmt("%.4f", r.time.min_ms) << ',' << r.time.reps << ','
+            << fmt("%.4f", r.baseline_ms) << ',' << fmt("%.4f", r.ratio()) << ',';
+        if (r.has_error)
+            out << fmt("%.6g", r.error.rel_l1) << ',' << fmt("%.6g", r.error.rel_max) << ',' << fmt("%.6f", r.error.iou)
+                << ',' << r.error_width << ',' << r.error_height << ',' << r.error_samples << '\n';
+        else
+            out << ",,,,,\n";
+    }
+    if (!out) throw IoError(path + ": write failed");
+}
+
+void write_report(const std::string& path, const BenchResult& result, const BenchOptions& options,
+                  const ReportContext& c) {
+    std::ofstream out = open(path);
+    out << "# srefl bench: error against run time\n\n"
+        << "- Command: `" << c.command << "`\n"
+        << "- Date: " << c.date << "\n"
+        << "- Renderer: " << c.renderer << "\n"
+        << "- CPU: " << c.cpu << "\n"
+        << "- Run time: " << fmt("%.1f", result.seconds) << " s" << (options.quick ? " (--quick)" : "") << "\n\n"
+        << "Timed: the real-time floor pass, one evaluation per fragment (FloorPassOptions{subsamples = 1}), at "
+        << options.width << "x" << options.height
+        << "; wall clock around draw + glFinish (llvmpipe defers work), warm-up frames, then the median of at "
+           "least 5 frames. Baseline: the identical pass with no reflection term (the scene without objects). "
+           "Splat: N photons per light x object pair, compute shader, counts + resolve into a float map of the "
+           "same size.\n\n"
+        << "Error: against the double-precision exact map (ref::floor_map, pixel means) on the same floor "
+           "rectangle at 1/" << kErrorScale << " of the size per side; the closed forms' maps there are the floor "
+           "command's pixel means (4x4, 16x16 at edges), not the 1-sample timed pass. The splat's error map uses "
+           "N/" << kErrorScale * kErrorScale
+        << " photons: the same photons per pixel as the timed map, so the same noise. rel-L1 = sum|E - E_ref| / "
+           "sum E_ref; max = max|E - E_ref| / max E_ref; IoU of the lit masks (E > 0; for the sphere's exact map, "
+           "lit nearly everywhere, it says little).\n\n";
+
+    out << "## Every method against the baseline\n\n"
+        << "| scene | method | N | ms / frame | x baseline | rel-L1 | max | IoU |\n|---|---|---|---|---|---|---|---|\n";
+    for (const BenchRow& r : result.rows) {
+        if (r.kind == "multi") continue;
+        out << "| " << r.scene << " | " << r.method << " | " << (r.method == "splat" ? n_text(double(r.samples)) : "")
+            << " | " << fmt("%.2f", r.time.median_ms) << " | " << fmt("%.2f", r.ratio()) << " | "
+            << (r.has_error ? sci(r.error.rel_l1) : "") << " | " << (r.has_error ? sci(r.error.rel_max) : "") << " | "
+            << (r.has_error ? fmt("%.4f", r.error.iou) : "") << " |\n";
+    }
+
+    out << "\n## The brute force at equal error\n\n"
+        << "The splat's N and frame time at each closed form's rel-L1, and the ratio of the times "
+           "(goal: at least 1000x). Extrapolated past the largest N measured with rel-L1 ~ N^-1/2 and time "
+           "linear in N.\n\n"
+        << "| scene | closed form | its rel-L1 | its ms | splat N | splat ms | time ratio | how |\n"
+           "|---|---|---|---|---|---|---|---|\n";
+    for (const EqualError& e : result.equal)
+        out << "| " << e.scene << " | " << e.method << " | " << sci(e.target_rel_l1) << " | " << fmt("%.2f", e.method_ms)
+            << " | " << (e.how == "measured" ? "<= " : "") << n_text(e.splat_samples) << " | "
+            << (e.how == "measured" ? "<= " : "") << sci(e.splat_ms) << " | " << (e.how == "measured" ? "<= " : "")
+            << sci(e.ratio) << " | " << e.how << " |\n";
+
+    out << "\n## Composition and culling (issue 6)\n\n"
+        << "Exact method, real-time pass. composed: culled, only the kinds the scene uses compiled in (the "
+           "default); no_cull: every object compiled in and drawn; everything: no culling and both kinds "
+           "compiled in (a zero-reflectance object of a missing kind added and drawn).\n\n"
+        << "| scene | variant | circles, spheres drawn | ms / frame | x baseline |\n|---|---|---|---|---|\n";
+    for (const BenchRow& r : result.rows) {
+        if (r.kind != "multi") continue;
+        out << "| " << r.scene << " | " << (r.method == "baseline" ? "baseline" : r.variant) << " | "
+            << (r.method == "baseline" ? "" : std::to_string(r.drawn_circles) + ", " + std::to_string(r.drawn_spheres))
+            << " | " << fmt("%.2f", r.time.median_ms) << " | " << fmt("%.2f", r.ratio()) << " |\n";
+    }
+    out << "\nFiles: results.csv (every row, all columns), error_vs_time.png (log-log rel-L1 against ms per "
+           "frame; one panel per object type).\n";
+    if (!out) throw IoError(path + ": write failed");
+}
+
+std::string cpu_description() {
+    std::ifstream in("/proc/cpuinfo");
+    std::string line, model = "unknown CPU";
+    while (std::getline(in, line))
+        if (line.rfind("model name", 0) == 0) {
+            model = line.substr(line.find(':') + 2);
+            break;
+        }
+    return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " threads";
+}
+
+std::string utc_now() {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", &tm);
+    return buf;
+}
+
+}  // namespace srefl::bench

@@ -1,0 +1,83 @@
+#include "bench/suite.hpp"
+
+#include <cmath>
+
+namespace srefl::bench {
+namespace {
+
+Object circle(glm::dvec3 center, double r) {
+    Object o;
+    o.type = ObjectType::circle, o.center = center, o.radius = r;
+    return o;
+}
+
+Object sphere(glm::dvec3 center, double r) {
+    Object o;
+    o.type = ObjectType::sphere, o.center = center, o.radius = r;
+    return o;
+}
+
+BenchScene make(std::string name, std::string kind, std::string note, glm::dvec3 light, std::vector<Object> objects,
+                double cx, double cz, double half_z) {
+    BenchScene b{std::move(name), std::move(kind), std::move(note), Scene{}, cx, cz, half_z};
+    b.scene.lights = {Light{light, 1.0}};
+    b.scene.objects = std::move(objects);
+    return b;
+}
+
+}  // namespace
+
+std::vector<BenchScene> accuracy_suite(bool quick) {
+    std::vector<BenchScene> s;
+    // Fig. 3a: d = 2, yl = 1, h = 1: patch center 0, r1 = r (1 + d/h) = 1.5 (physics.md).
+    s.push_back(make("circle_fig3a", "circle", "Fig. 3a: disc r 0.5 at height 2, light straight below at 1",
+                     {0, 1, 0}, {circle({0, 2, 0}, 0.5)}, 0.0, 0.0, 1.8));
+    // Fig. 4a: the physics.md example (only 0.41 of 0.59 units of power land within 8 radii).
+    s.push_back(make("sphere_fig4a", "sphere", "Fig. 4a: sphere r 0.5 at height 2, light straight below at 0.8",
+                     {0, 0.8, 0}, {sphere({0, 2, 0}, 0.5)}, 0.0, 0.0, 1.8));
+    if (quick) return s;
+    // Fig. 3b: h = 0.8: patch center x = -d xl/h = -1.5, r1 = 1.75.
+    s.push_back(make("circle_fig3b", "circle", "Fig. 3b: the same disc, light offset to (0.6, 1.2, 0)",
+                     {0.6, 1.2, 0}, {circle({0, 2, 0}, 0.5)}, -1.5, 0.0, 2.0));
+    // Hard: the light 1e-3 under the disc's plane: r1 = 1000.5, center (-600, -200); the paper's
+    // forward form divides by h (physics.md, "Two ways to evaluate it").
+    s.push_back(make("circle_near_plane", "circle", "hard: light 0.001 under the disc's plane, offset (0.3, 0.1)",
+                     {0.3, 1.999, 0.1}, {circle({0, 2, 0}, 0.5)}, -600.0, -200.0, 1100.0));
+    // Fig. 4b: |xl| < r, the paper's condition (6).
+    s.push_back(make("sphere_fig4b", "sphere", "Fig. 4b: the same sphere, light offset to (0.3, 1.0, 0)",
+                     {0.3, 1.0, 0}, {sphere({0, 2, 0}, 0.5)}, -0.6, 0.0, 1.8));
+    // Hard: the light beside the sphere, near its surface (D = 2.01 r): the paper's tangency
+    // disc is steep and its projected patch is no longer an ellipse.
+    s.push_back(make("sphere_beside", "sphere", "hard: light beside the sphere at (0.9, 1.6, 0.2), D = 2.01 r",
+                     {0.9, 1.6, 0.2}, {sphere({0, 2, 0}, 0.5)}, -1.5, 0.0, 2.0));
+    return s;
+}
+
+std::vector<BenchScene> composition_suite(const std::vector<int>& counts) {
+    std::vector<BenchScene> s;
+    for (int n : counts) {
+        const int side = int(std::ceil(std::sqrt(double(n))));
+        std::vector<Object> objects;
+        int circles = 0;
+        for (int k = 0; k < n; ++k) {
+            const double x = 1.4 * (k % side - (side - 1) / 2.0), z = 1.4 * (k / side - (side - 1) / 2.0);
+            if (k % 2 == 0) {
+                // Every second circle under the light (y 0.6 < 1): its reflection goes up; culled.
+                objects.push_back(circle({x, circles++ % 2 == 0 ? 2.0 : 0.6, z}, 0.4));
+            } else {
+                objects.push_back(sphere({x, 2.0, z}, 0.4));
+            }
+        }
+        s.push_back(make("multi_" + std::to_string(n), "multi",
+                         std::to_string(n) + " objects, kinds alternating, every second circle under the light",
+                         {0.1, 1.0, 0.05}, objects, 0.0, 0.0, 4.5));
+    }
+    return s;
+}
+
+FloorGrid grid_of(const BenchScene& s, int width, int height) {
+    const double half_x = s.half_z * width / height;
+    return FloorGrid{s.cx - half_x, s.cz - s.half_z, s.cx + half_x, s.cz + s.half_z, width, height};
+}
+
+}  // namespace srefl::bench

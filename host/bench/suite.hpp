@@ -1,0 +1,31 @@
+// The scenes `srefl bench` measures (issue 4): the paper's Fig. 3 (circle) and Fig. 4 (sphere)
+// configurations, light straight below and offset, plus a hard case of each; and, for issue 6,
+// scenes of 1, 4 and 16 objects for the cost of composition and culling.
+#pragma once
+#include "floor_grid.hpp"
+#include "scene.hpp"
+
+#include <string>
+#include <vector>
+
+namespace srefl::bench {
+
+struct BenchScene {
+    std::string name;  // e.g. "circle_fig3a"
+    std::string kind;  // "circle" or "sphere" (the plot's panel), "multi" for composition scenes
+    std::string note;  // one line: what the scene is
+    Scene scene;
+    double cx, cz, half_z;  // the floor map: centered at (cx, cz), z in [cz - half_z, cz + half_z]
+};
+
+// The accuracy suite: every method, error and time. quick: the two light-below scenes only.
+std::vector<BenchScene> accuracy_suite(bool quick);
+
+// Scenes of n objects (kinds alternating circle, sphere; every second circle sits under the
+// light, so it reflects nothing and culling drops it), for n in counts.
+std::vector<BenchScene> composition_suite(const std::vector<int>& counts);
+
+// The grid of width x height square pixels over the scene's map (x extent from the aspect).
+FloorGrid grid_of(const BenchScene& s, int width, int height);
+
+}  // namespace srefl::bench

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# `srefl bench --quick --out DIR` end to end (issue 4): the three files exist; the CSV has its
+# header, a row for every method (baseline, paper, exact, splat) of every scene, every splat N,
+# the ratio to the baseline in every row, errors for every non-baseline row of the accuracy
+# suite; report.md names the renderer and holds the tables; the PNG is a PNG.
+# Exit 77 (skipped) when no OpenGL context can be made (exit code 3 of the tool).
+set -u
+SREFL="$1"
+DIR="$(mktemp -d)"
+trap 'rm -rf "$DIR"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$SREFL" bench --quick --out "$DIR" 2>"$DIR/stderr"  # the default 1920x1080, as CI runs it
+rc=$?
+if [ $rc -eq 3 ]; then cat "$DIR/stderr"; exit 77; fi
+[ $rc -eq 0 ] || { cat "$DIR/stderr"; fail "bench exited $rc"; }
+grep -q '^\[bench\]' "$DIR/stderr" || fail "no progress on stderr"
+
+for f in results.csv report.md error_vs_time.png; do [ -s "$DIR/$f" ] || fail "$f missing or empty"; done
+head -c 8 "$DIR/error_vs_time.png" | od -An -tx1 | tr -d ' \n' | grep -q '^89504e470d0a1a0a$' || fail "not a PNG"
+
+header="$(head -1 "$DIR/results.csv")"
+for col in scene kind method variant samples time_ms_median baseline_ms ratio_to_baseline rel_l1 rel_max iou; do
+    echo ",$header," | grep -q ",$col," || fail "results.csv: no column $col"
+done
+# Columns by name, so the checks survive added columns.
+col() { echo "$header" | tr ',' '\n' | grep -nx "$1" | cut -d: -f1; }
+C_SCENE=$(col scene); C_KIND=$(col kind); C_METHOD=$(col method); C_N=$(col samples)
+C_RATIO=$(col ratio_to_baseline); C_L1=$(col rel_l1); C_TIME=$(col time_ms_median)
+
+awk -F, -v s="$C_SCENE" -v k="$C_KIND" -v m="$C_METHOD" -v n="$C_N" -v r="$C_RATIO" -v e="$C_L1" -v t="$C_TIME" '
+NR == 1 { next }
+{
+    rows++
+    if ($t + 0 <= 0) { print "row " NR ": no time"; bad = 1 }
+    if ($r == "" || $r + 0 <= 0) { print "row " NR ": no ratio to the baseline"; bad = 1 }
+    if ($m == "baseline" && ($r + 0 != 1)) { print "row " NR ": the baseline ratio is not 1"; bad = 1 }
+    if ($k != "multi" && $m != "baseline" && $e == "") { print "row " NR ": no error"; bad = 1 }
+    if ($e != "" && $e != $e + 0) { print "row " NR ": error not a number"; bad = 1 }
+    seen[$s "," $m] = 1; scenes[$s] = $k
+    if ($m == "splat") splat[$s "," $n] = 1
+}
+END {
+    if (rows < 10) { print "too few rows: " rows; bad = 1 }
+    for (sc in scenes) {
+        need = scenes[sc] == "multi" ? "baseline exact" : "baseline paper exact splat"
+        split(need, ms, " ")
+        for (i in ms) if (!((sc "," ms[i]) in seen)) { print sc ": no " ms[i] " row"; bad = 1 }
+        if (scenes[sc] != "multi")
+            for (N = 1000; N <= 100000; N *= 10)
+                if (!((sc "," N) in splat)) { print sc ": no splat N=" N; bad = 1 }
+    }
+    exit bad
+}' "$DIR/results.csv" || fail "results.csv content"
+
+grep -q "circle_fig3a" "$DIR/results.csv" || fail "no Fig. 3 scene"
+grep -q "sphere_fig4a" "$DIR/results.csv" || fail "no Fig. 4 scene"
+grep -q "^,*multi_4" <(cut -d, -f1 "$DIR/results.csv") || fail "no composition scene"
+grep -q "Renderer: " "$DIR/report.md" || fail "report.md: no renderer"
+grep -q "Date: " "$DIR/report.md" || fail "report.md: no date"
+grep -q "| splat |" "$DIR/report.md" || fail "report.md: no splat rows"
+grep -q "equal error" "$DIR/report.md" || fail "report.md: no equal-error table"
+
+# Bad usage: exit 2 and one line.
+"$SREFL" bench --size 0 10 2>"$DIR/err"; [ $? -eq 2 ] || fail "--size 0 10 must exit 2"
+[ "$(wc -l <"$DIR/err")" -eq 1 ] || fail "--size 0 10: not one line on stderr"
+"$SREFL" bench --bogus 2>/dev/null; [ $? -eq 2 ] || fail "an unknown option must exit 2"
+echo "bench --quick: ok"

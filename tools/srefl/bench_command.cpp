@@ -1,0 +1,40 @@
+// `srefl bench [--out DIR] [--quick] [--size W H]`: the error-versus-run-time report (issue 4):
+// DIR/results.csv, DIR/report.md, DIR/error_vs_time.png. Progress on stderr.
+#include "bench/bench_runner.hpp"
+#include "bench/error_time_plot.hpp"
+#include "bench/report_files.hpp"
+#include "cli.hpp"
+#include "gl/egl_context.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace srefl::cli {
+
+int bench_command(Args args) {
+    bench::BenchOptions options;
+    const std::string out = args.value("--out").value_or("bench");
+    options.quick = args.flag("--quick");
+    if (auto s = args.integers("--size", 2, 16, 8192)) options.width = (*s)[0], options.height = (*s)[1];
+    args.expect_empty();
+
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec || !std::filesystem::is_directory(out)) throw UsageError("--out: cannot create the folder " + out);
+
+    auto context = EglContext::create();
+    std::fprintf(stderr, "[bench] %s\n", context->description().c_str());
+    const bench::BenchResult result = bench::run_bench(options);
+
+    bench::ReportContext report{context->description(), bench::cpu_description(), bench::utc_now(),
+                                "build/srefl bench --out " + out + (options.quick ? " --quick" : "") + " --size " +
+                                    std::to_string(options.width) + " " + std::to_string(options.height)};
+    bench::write_csv(out + "/results.csv", result);
+    bench::write_report(out + "/report.md", result, options, report);
+    bench::write_error_time_plot(out + "/error_vs_time.png", result.rows);
+    std::fprintf(stderr, "[bench] wrote %s/results.csv, report.md, error_vs_time.png (%.1f s)\n", out.c_str(),
+                 result.seconds);
+    return 0;
+}
+
+}  // namespace srefl::cli
