@@ -36,7 +36,7 @@ float srefl_sphere_irradiance_exact(vec3 F, vec3 L, float I, vec3 C, float r, fl
     vec2 u = vec2(fx, fy) / b;                          // (cos phi, sin phi)
     float ra = r / a, rb = r / b;                       // cosines of the visibility half-angles
     float qa = sqrt(max(1.0 - ra * ra, 0.0)), qb = sqrt(max(1.0 - rb * rb, 0.0));  // their sines
-    bool lit = ra < 1.0 && rb < 1.0 && L.y > 0.0 && u.x > ra * rb - qa * qb;  // cos phi > cos(sum)
+    bool lit = a > r && b > r && L.y > 0.0 && u.x > ra * rb - qa * qb;  // cos phi > cos(sum)
     // The visible arc's ends: rotate u back by acos(rb) if that is past 0, and acos(ra) if < phi.
     vec2 m_lo = u.x < rb ? vec2(u.x * rb + u.y * qb, u.y * rb - u.x * qb) : vec2(1.0, 0.0);
     vec2 m_hi = u.x < ra ? vec2(ra, qa) : u;

@@ -40,7 +40,8 @@ glm::dvec2 sphere_tangent_slopes_paper(double xl, double yl, double d);
 // Singular at |X| = r, where one tangent is vertical: that branch is returned as +-inf (a
 // vertical line has no slope) and the other, a 0/0 of this form, as NaN (its true value,
 // (Y^2 - r^2)/(2 X Y), needs the conjugate form: this one cannot give it). Near |X| = r that
-// branch loses digits to cancellation. Use sphere_tangent_points; this exists for the tests.
+// branch loses digits to cancellation. NaN for a light inside the circle (no tangents).
+// Use sphere_tangent_points; this exists for the tests.
 glm::dvec2 sphere_tangent_slopes(double X, double Y, double r);
 
 // The paper model's virtual light: L mirrored in the plane of the tangency circle,

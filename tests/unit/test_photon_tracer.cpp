@@ -92,7 +92,25 @@ Object disc(dvec3 c, double r, double R, dvec3 n) {
     return {ObjectType::circle, c, r, R, glm::normalize(n)};
 }
 
-FloorGrid grid(double x0, double z0, double x1, double z1, int n) { return {x0, z0, x1, z1, n, n}; }
+// Under AddressSanitizer (a Debug build runs the tracer ~15x slower) the grids get half the
+// resolution and a quarter of the photons: the same photons per pixel, so the same expected
+// noise and the same tolerances.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kCoarsen = 2;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr int kCoarsen = 2;
+#else
+constexpr int kCoarsen = 1;
+#endif
+#else
+constexpr int kCoarsen = 1;
+#endif
+
+FloorGrid grid(double x0, double z0, double x1, double z1, int n) {
+    return {x0, z0, x1, z1, n / kCoarsen, n / kCoarsen};
+}
+long long photons(long long n) { return n / (kCoarsen * kCoarsen); }
 
 // The grids are coarse (16x16) so that ~1e7 photons (0.1-0.5 s on two cores) bring the
 // expected noise to ~0.45 %; each covers most of the reflected power (the sphere's tail beyond
@@ -102,33 +120,34 @@ constexpr long long kSpherePhotons = 18'000'000, kDiscPhotons = 6'000'000;
 
 TEST(PhotonTracer, SphereLightStraightBelow) {
     const dvec3 L{0, 0.8, 0}, C{0, 2, 0};
-    expect_agreement(one_object(L, sphere(C, 0.5, 1.0)), grid(-4, -4, 4, 4, 16), kSpherePhotons, 8,
+    expect_agreement(one_object(L, sphere(C, 0.5, 1.0)), grid(-4, -4, 4, 4, 16), photons(kSpherePhotons), 8,
                      cone_omega(L, C, 0.5));
 }
 
 TEST(PhotonTracer, SphereLightOffset) {
     const dvec3 L{0.9, 1.0, 0}, C{0, 2, 0};
-    expect_agreement(one_object(L, sphere(C, 0.5, 0.9)), grid(-7, -4, 1, 4, 16), kSpherePhotons, 8,
+    expect_agreement(one_object(L, sphere(C, 0.5, 0.9)), grid(-7, -4, 1, 4, 16), photons(kSpherePhotons), 8,
                      cone_omega(L, C, 0.5));
 }
 
 TEST(PhotonTracer, SphereLightOffsetInZ) {
     const dvec3 L{0.4, 1.2, -0.6}, C{0.3, 2.2, 0.2};
-    expect_agreement(one_object(L, sphere(C, 0.6, 1.0)), grid(-3, -2, 3, 6, 16), kSpherePhotons, 8,
+    expect_agreement(one_object(L, sphere(C, 0.6, 1.0)), grid(-3, -2, 3, 6, 16), photons(kSpherePhotons), 8,
                      cone_omega(L, C, 0.6));
 }
 
-// Sharp edges: 16x16 sub-samples keep the reference's coverage error well under 0.1 %.
+// Sharp edges: 32x32 sub-samples per pixel keep the reference's coverage error at the edge
+// pixels (at most ~1/64 of a pixel each, of either sign) well under the photon noise.
 TEST(PhotonTracer, CircleHorizontal) {
     const dvec3 L{0.5, 1.0, 0.2}, P{0, 2, 0};
     expect_agreement(one_object(L, disc(P, 0.5, 1.0, {0, -1, 0})), grid(-3.5, -2, 0.5, 2, 16),
-                     kDiscPhotons, 16, cone_omega(L, P, 0.5));
+                     photons(kDiscPhotons), 32, cone_omega(L, P, 0.5));
 }
 
 TEST(PhotonTracer, CircleTilted) {
     const dvec3 L{0.3, 0.9, 0.1}, P{0, 2, 0};
     expect_agreement(one_object(L, disc(P, 0.5, 0.8, {0.3, -1, 0.2})), grid(-4, -3, 2, 3, 16),
-                     kDiscPhotons, 16, cone_omega(L, P, 0.5));
+                     photons(kDiscPhotons), 32, cone_omega(L, P, 0.5));
 }
 
 // The light within r of the disc's center: photons over all directions (Omega = 4 pi), of which
@@ -136,7 +155,7 @@ TEST(PhotonTracer, CircleTilted) {
 TEST(PhotonTracer, CircleLightWithinRadius) {
     const dvec3 L{0.1, 1.7, 0}, P{0, 2, 0};
     expect_agreement(one_object(L, disc(P, 0.5, 1.0, {0, -1, 0})), grid(-3, -3, 3, 3, 8),
-                     8'000'000, 16, cone_omega(L, P, 0.5));
+                     photons(8'000'000), 32, cone_omega(L, P, 0.5));
 }
 
 TEST(PhotonTracer, DeterministicPerSeed) {

@@ -385,7 +385,7 @@ float sphere_irradiance_exact_f32(glm::vec3 F, glm::vec3 L, float I, glm::vec3 C
     const float ra = r / a, rb = r / b;
     const float qa = std::sqrt(std::max(1.0f - ra * ra, 0.0f)),
                 qb = std::sqrt(std::max(1.0f - rb * rb, 0.0f));
-    const bool lit = ra < 1.0f && rb < 1.0f && L.y > 0.0f && u.x > ra * rb - qa * qb;
+    const bool lit = a > r && b > r && L.y > 0.0f && u.x > ra * rb - qa * qb;
     const vec2 m_lo = u.x < rb ? vec2(u.x * rb + u.y * qb, u.y * rb - u.x * qb) : vec2(1.0f, 0.0f);
     const vec2 m_hi = u.x < ra ? vec2(ra, qa) : u;
     vec2 m = m_lo + m_hi;
