@@ -1,0 +1,222 @@
+#include "gl/view_pass.hpp"
+
+#include "gl/floor_pass.hpp"
+#include "gl/gl_program.hpp"
+#include "io/image_io.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <string>
+
+namespace srefl {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// The floor quad reaches this far beyond the objects and lights: at 50 units the direct term of
+// a light 1 unit up has fallen to 1/125000 of its peak, below one 8-bit step after tone mapping.
+constexpr double kFloorMargin = 50.0;
+// The mirror meshes of glsl/view/mirror.vert.glsl: vertex counts of its defaults.
+constexpr int kDiscVertices = 3 * 96;
+constexpr int kSphereVertices = 6 * 48 * 96;
+// The light's marker: a small emissive sphere whose radius is this fraction of its distance to
+// the camera, so it looks the same size (about 1 % of the view's height at 45 degrees) anywhere.
+constexpr double kMarkerAngularRadius = 0.006;
+
+struct ViewBlock {  // std140 layout of SreflView (glsl/view/view_block.glsl)
+    float clip[16];
+    float floor[4];
+    float shading[4];
+};
+
+glm::vec3 background() {  // display-linear night blue beyond the floor: the far floor is that dark too
+    return {0.012f, 0.014f, 0.022f};
+}
+
+}  // namespace
+
+double auto_exposure(const Scene& scene) {
+    double peak = 0.0;  // brightest direct irradiance on the floor: I / y^2, straight under a light
+    for (const Light& l : scene.lights)
+        if (l.position.y > 0.0) peak = std::max(peak, l.intensity / (l.position.y * l.position.y));
+    const double radiance = scene.floor_albedo / kPi * peak;
+    return radiance > 0.0 ? 2.0 / radiance : 1.0;
+}
+
+glm::dvec3 view_origin(const Scene& scene) {
+    glm::dvec3 sum(0.0);
+    size_t n = 0;
+    for (const Object& o : scene.objects) sum += o.center, ++n;
+    if (n == 0)
+        for (const Light& l : scene.lights) sum += l.position, ++n;
+    if (n == 0) return glm::dvec3(0.0);
+    return {sum.x / double(n), 0.0, sum.z / double(n)};
+}
+
+glm::dmat4 view_clip_matrix(const Camera& camera, glm::dvec3 origin, int width, int height) {
+    const glm::dvec3 eye = camera.position - origin, target = camera.target - origin;
+    glm::dvec3 forward = target - eye;
+    const double distance = glm::length(forward);
+    if (!(distance > 0.0)) forward = glm::dvec3(0.0, 0.0, -1.0);  // no direction: look along -z
+    forward = glm::normalize(forward);
+    // lookAt's up must not be parallel to the view direction.
+    const glm::dvec3 up = std::abs(forward.y) > 0.999 ? glm::dvec3(0.0, 0.0, -1.0) : glm::dvec3(0.0, 1.0, 0.0);
+    const double reach = glm::length(eye) + 2.0 * kFloorMargin;
+    const double near_plane = std::max(1e-3, 0.01 * std::min(std::max(distance, 1e-3), reach));
+    return glm::perspective(glm::radians(camera.fov_deg), double(width) / double(height), near_plane,
+                            reach + kFloorMargin) *
+           glm::lookAt(eye, eye + forward, up);
+}
+
+ViewPass::ViewPass(int width, int height, int samples) : width_(width), height_(height) {
+    GLint max_samples = 1;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    samples_ = std::max(1, std::min(samples, int(max_samples)));
+
+    mirror_program_ = link_program(compose_shader("", "view/mirror.vert.glsl", Target::gl330),
+                                   compose_shader("", "view/mirror.frag.glsl", Target::gl330));
+    glGenVertexArrays(1, &vao_);
+    glGenBuffers(1, &view_ubo_);
+
+    glGenRenderbuffers(1, &msaa_colour_);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
+    glGenRenderbuffers(1, &msaa_depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width, height);
+    glGenFramebuffers(1, &msaa_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+    const bool msaa_ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+
+    glGenRenderbuffers(1, &resolved_colour_);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolved_colour_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glGenFramebuffers(1, &resolved_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_colour_);
+    const bool resolved_ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    if (!msaa_ok || !resolved_ok)
+        throw GlError("the view's framebuffers (" + std::to_string(width) + "x" + std::to_string(height) + ", " +
+                      std::to_string(samples_) + " samples) are not complete");
+    check_gl("view pass set-up");
+}
+
+ViewPass::~ViewPass() {
+    for (auto& p : floor_programs_) glDeleteProgram(p.second);
+    glDeleteProgram(mirror_program_);
+    glDeleteVertexArrays(1, &vao_);
+    glDeleteBuffers(1, &view_ubo_);
+    glDeleteFramebuffers(1, &msaa_fbo_);
+    glDeleteFramebuffers(1, &resolved_fbo_);
+    glDeleteRenderbuffers(1, &msaa_colour_);
+    glDeleteRenderbuffers(1, &msaa_depth_);
+    glDeleteRenderbuffers(1, &resolved_colour_);
+}
+
+GLuint ViewPass::floor_program(const FloorVariant& v) {
+    auto it = floor_programs_.find(v);
+    if (it != floor_programs_.end()) return it->second;
+    const GLuint program = link_program(compose_floor_shader(v, FloorStage::view_vertex, Target::gl330),
+                                        compose_floor_shader(v, FloorStage::view_fragment, Target::gl330));
+    SceneUniforms::bind_blocks(program);
+    bind_uniform_block(program, "SreflView", 4);
+    floor_programs_[v] = program;
+    return program;
+}
+
+void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
+    const glm::dvec3 origin = view_origin(scene);
+    const glm::mat4 clip(view_clip_matrix(scene.camera, origin, width_, height_));
+
+    // The reflection: only the objects whose reflection reaches the floor (the floor pass's
+    // culling); the direct light: every light.
+    CulledScene c = cull(scene);
+    c.lights = scene.lights;
+    const SceneUniforms uniforms(c, origin);
+    const FloorVariant variant{settings.method == Method::paper ? Method::paper : Method::exact,
+                               std::max<int>(1, int(c.lights.size())), int(c.circles.size()),
+                               int(c.spheres.size()), 1};
+    double extent = 0.0;  // the floor quad: kFloorMargin beyond every object and light
+    for (const Object& o : scene.objects) extent = std::max(extent, glm::length(o.center - origin) + o.radius);
+    for (const Light& l : scene.lights) extent = std::max(extent, glm::length(l.position - origin));
+    const float half = float(extent + kFloorMargin);
+    const double exposure = settings.exposure > 0.0 ? settings.exposure : auto_exposure(scene);
+    ViewBlock block{};
+    std::copy(glm::value_ptr(clip), glm::value_ptr(clip) + 16, block.clip);
+    const float floor[4] = {-half, -half, half, half};
+    std::copy(floor, floor + 4, block.floor);
+    block.shading[0] = float(scene.floor_albedo);
+    block.shading[1] = float(exposure);
+    block.shading[2] = settings.reflection_only ? 0.0f : 1.0f;
+    glBindBuffer(GL_UNIFORM_BUFFER, view_ubo_);
+    glBufferData(GL_UNIFORM_BUFFER, sizeof block, &block, GL_STREAM_DRAW);
+
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    glViewport(0, 0, width_, height_);
+    const glm::vec3 bg = settings.reflection_only ? glm::vec3(0.0f) : background();
+    glClearColor(srgb8(bg.r) / 255.0f, srgb8(bg.g) / 255.0f, srgb8(bg.b) / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glBindVertexArray(vao_);
+
+    glUseProgram(floor_program(variant));
+    uniforms.bind();
+    glBindBufferBase(GL_UNIFORM_BUFFER, 4, view_ubo_);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+
+    if (!settings.reflection_only) {
+        glUseProgram(mirror_program_);
+        auto loc = [&](const char* name) { return glGetUniformLocation(mirror_program_, name); };
+        const glm::vec3 eye(scene.camera.position - origin);
+        glUniformMatrix4fv(loc("u_clip"), 1, GL_FALSE, glm::value_ptr(clip));
+        glUniform3fv(loc("u_eye"), 1, glm::value_ptr(eye));
+        auto draw_mesh = [&](int kind, glm::dvec3 center, double radius, glm::dvec3 normal, double reflectance) {
+            const glm::vec3 p(center - origin);
+            glUniform4f(loc("u_center"), p.x, p.y, p.z, float(radius));
+            glUniform3f(loc("u_normal"), float(normal.x), float(normal.y), float(normal.z));
+            glUniform1i(loc("u_kind"), kind);
+            glUniform1f(loc("u_reflectance"), float(reflectance));
+            glDrawArrays(GL_TRIANGLES, 0, kind == 0 ? kDiscVertices : kSphereVertices);
+        };
+        for (const Object& o : scene.objects)
+            draw_mesh(o.type == ObjectType::circle ? 0 : 1, o.center, o.radius, o.normal, o.reflectance);
+        for (const Light& l : scene.lights)
+            draw_mesh(2, l.position, kMarkerAngularRadius * glm::length(l.position - scene.camera.position),
+                      glm::dvec3(0.0, 1.0, 0.0), 0.0);
+    }
+    glDisable(GL_DEPTH_TEST);
+    check_gl("view pass draw");
+}
+
+void ViewPass::resolve() {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_fbo_);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void ViewPass::blit_to(GLuint framebuffer, int width, int height) {
+    resolve();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    check_gl("view pass blit");
+}
+
+std::vector<std::uint8_t> ViewPass::read_rgb() {
+    resolve();
+    std::vector<std::uint8_t> rgba(size_t(width_) * height_ * 4), rgb(size_t(width_) * height_ * 3);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    check_gl("view pass read-back");
+    for (int y = 0; y < height_; ++y)  // GL's row 0 is the bottom; the PNG's the top
+        for (int x = 0; x < width_; ++x)
+            for (int ch = 0; ch < 3; ++ch)
+                rgb[(size_t(height_ - 1 - y) * width_ + x) * 3 + ch] = rgba[(size_t(y) * width_ + x) * 4 + ch];
+    return rgb;
+}
+
+}  // namespace srefl

@@ -1,0 +1,66 @@
+// The camera's view of a scene (`srefl render`, `srefl view`): the floor lit by the lights
+// directly and by the objects' reflection (the composed floor shader, FloorStage::view_*), the
+// objects as mirrors, a marker at each light; tone-mapped, sRGB, multisampled. Reused by the
+// window: draw() into the pass's framebuffer, then read_rgb() or blit_to() the window's.
+// Needs a current OpenGL 3.3+ core context.
+//
+// The camera (scene.camera): a pinhole at `position` looking at `target`, up +y (or -z when
+// looking straight up or down), vertical field of view fov_deg, aspect width/height: glm's
+// lookAt and perspective. Pixel (i, j), row j = 0 at the top, sees NDC x = (2 (i + 0.5)/W - 1),
+// y = (1 - 2 (j + 0.5)/H).
+#pragma once
+#include "gl/scene_uniforms.hpp"
+#include "gl/shader_compose.hpp"
+#include "scene.hpp"
+
+#include <GL/gl.h>
+#include <cstdint>
+#include <glm/mat4x4.hpp>
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace srefl {
+
+struct ViewSettings {
+    Method method = Method::exact;  // the floor's reflection: paper or exact (splat draws exact)
+    bool reflection_only = false;   // floor shows the reflected term alone; no direct light, no objects
+    double exposure = 0.0;          // radiance multiplier before Reinhard; 0: auto_exposure(scene)
+};
+
+// An exposure that maps the brightest floor point under a light to x = 2 on the Reinhard curve
+// (display 0.67): 2 / (albedo/pi * max_k I_k / y_k^2). 1 when no light is above the floor.
+double auto_exposure(const Scene& scene);
+
+// Clip from world coordinates relative to `origin`, as the view draws them (see the top).
+glm::dmat4 view_clip_matrix(const Camera& camera, glm::dvec3 origin, int width, int height);
+
+// The origin the view's floor shader works relative to: the objects' centroid on y = 0 (the
+// lights' when there are no objects).
+glm::dvec3 view_origin(const Scene& scene);
+
+class ViewPass {
+public:
+    ViewPass(int width, int height, int samples = 4);  // samples clamped to GL_MAX_SAMPLES
+    ~ViewPass();
+    ViewPass(const ViewPass&) = delete;
+    ViewPass& operator=(const ViewPass&) = delete;
+
+    // One frame into the pass's framebuffer (compiles the floor variant the scene needs, once).
+    void draw(const Scene& scene, const ViewSettings& settings);
+    std::vector<std::uint8_t> read_rgb();  // the resolved frame, rows top-first, 3 bytes a pixel
+    void blit_to(GLuint framebuffer, int width, int height);  // resolve into e.g. a window's (0)
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+private:
+    GLuint floor_program(const FloorVariant& variant);
+    void resolve();
+
+    int width_, height_, samples_ = 1;
+    std::map<FloorVariant, GLuint> floor_programs_;
+    GLuint mirror_program_ = 0, vao_ = 0, view_ubo_ = 0;
+    GLuint msaa_fbo_ = 0, msaa_colour_ = 0, msaa_depth_ = 0, resolved_fbo_ = 0, resolved_colour_ = 0;
+};
+
+}  // namespace srefl

@@ -1,0 +1,43 @@
+// `srefl render`: the camera's view (contract): the floor lit directly and by the reflection,
+// the objects as mirrors, a marker at each light. Options beyond the contract (additions):
+// --reflection-only (the floor's reflected term alone, nothing else drawn: what the tests use to
+// find the patch) and --exposure X (0 or absent: host/gl/view_pass.hpp's auto_exposure).
+#include "cli.hpp"
+#include "gl/egl_context.hpp"
+#include "gl/view_pass.hpp"
+#include "io/image_io.hpp"
+
+#include <cstdio>
+
+namespace srefl::cli {
+
+bool ends_with(const std::string& s, const std::string& suffix);  // floor_command.cpp
+
+int render_command(Args args) {
+    const auto out = args.value("-o");
+    if (!out) throw UsageError("needs -o OUT.png");
+    if (!ends_with(*out, ".png")) throw UsageError("-o: the file must end in .png");
+    int width = 960, height = 540;
+    if (auto s = args.integers("--size", 2, 1, 8192)) width = (*s)[0], height = (*s)[1];
+    ViewSettings settings;
+    settings.method = method_arg(args);
+    args.integer("--samples", 1, 1'000'000'000);  // photons of --method splat; see below
+    settings.reflection_only = args.flag("--reflection-only");
+    if (auto e = args.numbers("--exposure", 1)) {
+        if ((*e)[0] < 0.0) throw UsageError("--exposure: must be >= 0");
+        settings.exposure = (*e)[0];
+    }
+    const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+    args.expect_empty();
+    if (settings.method == Method::splat)
+        std::fputs("srefl: render: note: the camera view draws the splat method's floor with the exact method "
+                   "(its converged limit)\n", stderr);
+
+    auto context = EglContext::create();
+    ViewPass pass(width, height);
+    pass.draw(scene, settings);
+    write_png_rgb(*out, width, height, pass.read_rgb());
+    return 0;
+}
+
+}  // namespace srefl::cli
