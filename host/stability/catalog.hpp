@@ -1,0 +1,29 @@
+// The stability catalog (issue 5): extreme and stiff scenes under tests/stability/, each with the
+// floor extent to map and the error bound the GPU's exact map must meet against the double
+// reference. tests/stability/catalog.json lists them; the scene files sit beside it.
+#pragma once
+#include "floor_grid.hpp"
+#include "scene.hpp"
+
+#include <string>
+#include <vector>
+
+namespace srefl::stability {
+
+struct Case {
+    std::string name;       // the scene file's stem
+    std::string what;       // one line: what is extreme about it
+    Scene scene;
+    FloorGrid grid;
+    double bound = 1e-3;    // allowed rel-L1 of the GPU's exact map against the double reference
+    std::string bound_why;  // why the bound is what it is (float32 rounding only, or the cause)
+};
+
+// Reads DIR/catalog.json and every scene it names; SceneError (naming the file) on bad input.
+std::vector<Case> load_catalog(const std::string& dir);
+
+// The catalog's directory: DIR itself if given, else tests/stability under the working directory,
+// else ../tests/stability beside the running executable (build/srefl in a checkout). Empty if none.
+std::string find_catalog(const std::string& dir = "");
+
+}  // namespace srefl::stability

@@ -1,0 +1,41 @@
+// Runs the stability catalog (issue 5) and writes its table (docs/stability.md, `srefl
+// stability`): per case the double reference against long double, the GPU's float32 maps
+// against the double reference, and the paper's literal forms against the stable ones.
+#pragma once
+#include "reference/map_error.hpp"
+#include "stability/catalog.hpp"
+#include "stability/precise.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace srefl::stability {
+
+struct CaseResult {
+    std::string name, what, bound_why;
+    double bound = 1e-3;
+    bool circle = false, sphere = false;  // which kinds the scene holds
+    double ref_max = 0.0;                 // max of the double reference's exact map
+    bool ref_finite = true;               // the CPU maps (exact and paper) hold no NaN/Inf
+    PointError long_double;               // double reference against long double
+    MapError cpu_paper;                   // CPU paper map against CPU exact (circle: forward form)
+    CoverageError float32_coverage;       // the circle's forward and inverse tests in float32
+    std::optional<TangentError> tangents; // the sphere's slope forms against the vector form
+    bool gpu = false;                     // the GPU rows below were measured
+    MapError gpu_exact;                   // GPU exact against CPU exact
+    MapError gpu_paper;                   // GPU paper against CPU paper
+    bool gpu_unculled_finite = true;      // the GPU exact map with host culling off: no NaN/Inf
+
+    // No NaN/Inf anywhere, and the GPU's exact map within the case's bound.
+    bool pass() const;
+};
+
+// The CPU parts always; the GPU parts if gpu (needs a current OpenGL context).
+CaseResult run_case(const Case& c, bool gpu);
+
+// The Markdown page: what was measured, how to reproduce it (`command`), the table, the verdict.
+std::string markdown(const std::vector<CaseResult>& results, const std::string& renderer,
+                     const std::string& command);
+
+}  // namespace srefl::stability

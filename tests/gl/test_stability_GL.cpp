@@ -1,0 +1,67 @@
+// The stability catalog on the GPU (issue 5, tests/stability/): every extreme scene's float32
+// floor maps against the double-precision reference. Asserted: no NaN or Inf in any map (exact,
+// paper, and exact with host culling off, so that reflectance 0 and unreachable objects are
+// evaluated too), and the exact map within the case's rel-L1 bound: 1e-3 where float32 holds the
+// scene (both maps share their sub-sample points, so only float32 rounding separates them), the
+// measured bound where it cannot, with its cause in the catalog's bound_why (docs/stability.md).
+#include "../support/gl_fixture.hpp"
+#include "gl/floor_pass.hpp"
+#include "reference/floor_map.hpp"
+#include "reference/map_error.hpp"
+#include "stability/catalog.hpp"
+
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+const std::string kCatalog = std::string(SREFL_TEST_SCENES) + "/../stability";
+
+std::vector<std::string> case_names() {
+    std::vector<std::string> names;
+    try {
+        for (const auto& c : srefl::stability::load_catalog(kCatalog)) names.push_back(c.name);
+    } catch (const std::exception&) {
+        // test_stability.cpp's CatalogLoads reports it.
+    }
+    return names;
+}
+
+srefl::stability::Case find_case(const std::string& name) {
+    for (auto& c : srefl::stability::load_catalog(kCatalog))
+        if (c.name == name) return c;
+    throw std::runtime_error("no case " + name);
+}
+
+bool all_finite(const srefl::Image& m) {
+    return std::all_of(m.pixels.begin(), m.pixels.end(), [](float v) { return std::isfinite(v); });
+}
+
+class Stability_GL : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Stability_GL, NoNaNAndWithinBound) {
+    SREFL_REQUIRE_CONTEXT();
+    const srefl::stability::Case c = find_case(GetParam());
+    const srefl::Image cpu = srefl::ref::floor_map(c.scene, srefl::Method::exact, c.grid);
+    const srefl::Image gpu = srefl::FloorPass(c.scene, srefl::Method::exact, c.grid).render();
+    ASSERT_TRUE(all_finite(gpu)) << c.name;
+    const srefl::MapError e = srefl::compare_maps(gpu, cpu);
+    EXPECT_LE(e.rel_l1, c.bound) << c.name << ": " << c.bound_why;
+
+    const srefl::Image paper = srefl::FloorPass(c.scene, srefl::Method::paper, c.grid).render();
+    EXPECT_TRUE(all_finite(paper)) << c.name << " (paper)";
+    srefl::FloorPassOptions all;
+    all.cull = false;
+    EXPECT_TRUE(all_finite(srefl::FloorPass(c.scene, srefl::Method::exact, c.grid, all).render()))
+        << c.name << " (culling off)";
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, Stability_GL, ::testing::ValuesIn(case_names()), [](const auto& info) {
+    std::string n = info.param;
+    std::replace(n.begin(), n.end(), '-', 'm');  // gtest names: alphanumerics and _
+    return n;
+});
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Stability_GL);
+
+}  // namespace

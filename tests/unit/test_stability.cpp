@@ -1,0 +1,123 @@
+// The stability catalog on the CPU (issue 5, tests/stability/): the double reference against an
+// independent long-double evaluation, no NaN/Inf in any reference map, and the paper's literal
+// forms against the stable ones (the circle's forward and inverse tests; the sphere's tangent
+// slopes against the vector form). The GPU's float32 maps: tests/gl/test_stability_GL.cpp.
+#include "stability/catalog.hpp"
+#include "stability/report.hpp"
+
+#include <gtest/gtest.h>
+#include <cmath>
+#include <set>
+
+namespace {
+
+using srefl::stability::Case;
+using srefl::stability::CaseResult;
+
+const std::string kCatalog = std::string(SREFL_TEST_SCENES) + "/../stability";
+
+std::vector<std::string> case_names() {
+    std::vector<std::string> names;
+    try {
+        for (const auto& c : srefl::stability::load_catalog(kCatalog)) names.push_back(c.name);
+    } catch (const std::exception&) {
+        // CatalogLoads reports it.
+    }
+    return names;
+}
+
+Case find_case(const std::string& name) {
+    for (auto& c : srefl::stability::load_catalog(kCatalog))
+        if (c.name == name) return c;
+    throw std::runtime_error("no case " + name);
+}
+
+TEST(StabilityCatalog, CatalogLoadsAndCoversTheIssue) {
+    const auto cases = srefl::stability::load_catalog(kCatalog);
+    std::set<std::string> names;
+    for (const auto& c : cases) {
+        EXPECT_TRUE(names.insert(c.name).second) << "duplicate " << c.name;
+        EXPECT_GT(c.bound, 0.0) << c.name;
+    }
+    // The kinds issue 5 asks for, by name.
+    for (const char* n : {"circle_h1e-2_edge", "circle_h1e-7_edge", "circle_h1e-7_near", "circle_floor_level_1e-30",
+                          "sphere_floor_level_1e-30", "circle_offset_1e6", "sphere_offset_1e6", "circle_scale_1e-4",
+                          "circle_scale_1e4", "sphere_scale_1e-4", "sphere_scale_1e4", "circle_grazing_1e4",
+                          "sphere_grazing_1e4", "sphere_touching_below", "sphere_touching_side", "sphere_xl_eq_r",
+                          "sphere_collinear", "reflectance_0", "tilted_edge_on"})
+        EXPECT_TRUE(names.count(n)) << "missing case " << n;
+}
+
+class Stability : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Stability, ReferenceIsFiniteAndAgreesWithLongDouble) {
+    const Case c = find_case(GetParam());
+    const CaseResult r = srefl::stability::run_case(c, /*gpu=*/false);
+    EXPECT_TRUE(r.ref_finite) << c.name;
+    EXPECT_TRUE(r.long_double.finite) << c.name;
+    // The double reference is the truth the GPU is held to, so it must be right to far better
+    // than 1e-3. Measured <= 5e-14 (the light 1e-6 r from a sphere's side, where the reflection
+    // point's angle is conditioned ~1/sqrt(D - r)); 1e-11 leaves room and still fails any real bug.
+    EXPECT_LE(r.long_double.rel_l1, 1e-11) << c.name;
+    if (r.circle && !r.sphere) {
+        // The paper's forward form (eq. 2-3) in double against the inverse: equal in exact
+        // arithmetic, and double holds every catalog case (h/d >= 1e-7: h keeps 30 bits).
+        // Measured 0: not one of the ~1e5 sub-samples differs.
+        EXPECT_LE(r.cpu_paper.rel_l1, 1e-9) << c.name;
+    }
+}
+
+TEST_P(Stability, SphereTangentVectorFormHoldsEverywhere) {
+    const Case c = find_case(GetParam());
+    for (const srefl::Object& o : c.scene.objects) {
+        if (o.type != srefl::ObjectType::sphere) continue;
+        const auto t = srefl::stability::tangent_forms(c.scene.lights.front().position, o.center, o.radius);
+        // A few ULP of the coordinates: measured <= 3.1e-14 (the light touching the sphere).
+        EXPECT_LE(t.vectors, 1e-13) << c.name;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, Stability, ::testing::ValuesIn(case_names()), [](const auto& info) {
+    std::string n = info.param;
+    std::replace(n.begin(), n.end(), '-', 'm');
+    return n;
+});
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Stability);
+
+// The paper's slopes break where the vector form does not (physics.md errata).
+TEST(StabilityTangents, SlopeFormsBreakAtTheVerticalTangent) {
+    // |xl| = r exactly: one tangent is vertical; both slope forms give no point for it.
+    const auto at_r = srefl::stability::tangent_forms({0.5, 1.0, 0.0}, {0.0, 2.0, 0.0}, 0.5);
+    EXPECT_TRUE(std::isinf(at_r.slopes));
+    EXPECT_TRUE(std::isinf(at_r.paper_slopes));
+    EXPECT_LE(at_r.vectors, 1e-15);
+    // Near it, the corrected slopes lose digits (cancellation in X^2 - r^2), the vectors do not.
+    const auto near_r = srefl::stability::tangent_forms({0.5 + 1e-9, 1.0, 0.0}, {0.0, 2.0, 0.0}, 0.5);
+    EXPECT_GT(near_r.slopes, 1e3 * near_r.vectors + 1e-14);
+    EXPECT_LE(near_r.vectors, 1e-15);
+    // Eq. 8 as printed drops the X Y term: right on the axis (X = 0), wrong beside it.
+    EXPECT_LE(srefl::stability::tangent_forms({0.0, 1.0, 0.0}, {0.0, 2.0, 0.0}, 0.5).paper_slopes, 1e-14);
+    EXPECT_GT(srefl::stability::tangent_forms({0.3, 0.8, 0.0}, {0.0, 2.0, 0.0}, 0.5).paper_slopes, 0.1);
+}
+
+// The circle's per-fragment tests in float32, as the shader runs them: both inherit the rounding
+// of yl and d (h = d - yl keeps fewer bits as h/d falls), so both degrade at the patch's far edge
+// alike; where the extent is far from the disc the inverse test also cancels F - P against
+// s (L' - F). Under the disc (the near extent) both are exact even at h/d = 1e-7.
+TEST(StabilityCircleFloat32, BothFormsDegradeWithHAtTheFarEdgeOnly) {
+    auto cov = [](const char* name) {
+        const Case c = find_case(name);
+        return srefl::stability::circle_coverage_float32(c.scene, c.grid);
+    };
+    const auto h2 = cov("circle_h1e-2_edge"), h7 = cov("circle_h1e-7_edge"), near = cov("circle_h1e-7_near");
+    EXPECT_LE(h2.forward, 1e-4);
+    EXPECT_LE(h2.inverse, 1e-4);
+    EXPECT_GT(h7.forward, 0.05);  // float32 cannot hold h/d = 1e-7 (measured 0.30 and 0.40)
+    EXPECT_GT(h7.inverse, 0.05);
+    EXPECT_EQ(near.forward, 0.0);
+    EXPECT_EQ(near.inverse, 0.0);
+    const auto far = cov("circle_grazing_1e4");
+    EXPECT_GT(far.inverse, far.forward);  // measured 6.9e-3 against 3.8e-3
+}
+
+}  // namespace
