@@ -1,0 +1,62 @@
+// The viewer's keys (host/viewer/viewer_state.hpp), without a window.
+#include "viewer/viewer_state.hpp"
+
+#include <gtest/gtest.h>
+
+namespace srefl {
+namespace {
+
+Scene disc_scene() {
+    return parse_scene(R"({"light": {"position": [0, 1, 0]},
+        "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 0.5}],
+        "camera": {"position": [0, 4, 8], "target": [0, 0, 0], "fov_deg": 45}})");
+}
+
+TEST(ViewerState, PairsMoveTheLightAndTheCameraByWholeSteps) {
+    ViewerState s(disc_scene());
+    for (char k : std::string("VVVBNNCYYSD")) EXPECT_FALSE(s.apply(k)) << k;
+    EXPECT_DOUBLE_EQ(s.scene().lights[0].position.x, 0.2);  // +3 -1 steps of 0.1
+    EXPECT_DOUBLE_EQ(s.scene().lights[0].position.y, 1.2);
+    EXPECT_DOUBLE_EQ(s.scene().camera.position.x, 0.5);     // Y Y: +2 steps of 0.25
+    EXPECT_DOUBLE_EQ(s.scene().camera.position.y, 4.25);
+    EXPECT_DOUBLE_EQ(s.scene().camera.position.z, 8.0);     // S then D
+    EXPECT_EQ(s.scene().camera.target, disc_scene().camera.target);
+}
+
+TEST(ViewerState, RefusesTheLightAtTheDiscOrTheFloor) {
+    ViewerState s(disc_scene());
+    for (int k = 0; k < 9; ++k) EXPECT_FALSE(s.apply('N'));
+    const auto refused = s.apply('N');  // y = 1 + 10 (0.1) = 2 = d exactly: no reflection
+    ASSERT_TRUE(refused);
+    EXPECT_NE(refused->find("y < 2.00"), std::string::npos) << *refused;
+    EXPECT_DOUBLE_EQ(s.scene().lights[0].position.y, 1.9);
+    for (int k = 0; k < 18; ++k) EXPECT_FALSE(s.apply('M'));  // 1.9 - 1.8 = 0.1
+    EXPECT_TRUE(s.apply('M'));                                // 0.0: on the floor
+}
+
+TEST(ViewerState, SwitchesTheObjectUnlessTheLightWouldBeInside) {
+    ViewerState s(disc_scene());
+    EXPECT_FALSE(s.apply('L'));  // y 1 < sphere bottom 1.5
+    EXPECT_EQ(s.scene().objects[0].type, ObjectType::sphere);
+    EXPECT_FALSE(s.apply('k'));  // lower case too
+    EXPECT_EQ(s.scene().objects[0].type, ObjectType::circle);
+    for (int k = 0; k < 6; ++k) EXPECT_FALSE(s.apply('N'));  // y 1.6
+    EXPECT_TRUE(s.apply('L'));
+    EXPECT_EQ(s.scene().objects[0].type, ObjectType::circle);
+}
+
+TEST(ViewerState, StatusShowsTheClosedFormPatch) {
+    ViewerState s(disc_scene());
+    for (char k : std::string("VVVVNN2")) s.apply(k);
+    // h = 0.8, xs = -d xl/h = -1, r1 = r (2d - yl)/h = 1.75 (physics.md, "Circle").
+    EXPECT_EQ(s.status(), "light (0.40, 1.20, 0.00)  h 0.80  patch (-1.00, 0.00) r 1.75  circle  exact");
+    s.apply('1');
+    s.apply('R');
+    EXPECT_EQ(s.settings().method, Method::paper);
+    EXPECT_TRUE(s.settings().reflection_only);
+    EXPECT_TRUE(s.apply('Q'));  // not a key
+    EXPECT_FALSE(ViewerState::is_key('Q'));
+}
+
+}  // namespace
+}  // namespace srefl

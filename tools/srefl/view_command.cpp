@@ -1,0 +1,46 @@
+// `srefl view`: the interactive window (contract; issue 7). Keys: host/viewer/viewer_state.hpp.
+// --keys replays keys one per frame; --screenshot OUT.png saves frame --frames N (default: one
+// after the last key) and exits, printing the state line; --frames alone runs N frames and exits.
+#include "cli.hpp"
+#include "viewer/viewer_state.hpp"
+#ifdef SREFL_HAS_WINDOW
+#include "window/viewer.hpp"
+#endif
+
+namespace srefl::cli {
+
+bool ends_with(const std::string& s, const std::string& suffix);  // floor_command.cpp
+
+int view_command(Args args) {
+#ifdef SREFL_HAS_WINDOW
+    ViewerOptions options;
+    if (auto s = args.integers("--size", 2, 1, 8192)) options.width = (*s)[0], options.height = (*s)[1];
+    options.method = method_arg(args);
+    if (auto keys = args.value("--keys")) {
+        for (char c : *keys) {
+            if (c == ' ') continue;
+            if (!ViewerState::is_key(c))
+                throw UsageError(std::string("--keys: '") + c + "' is not a key (K L Y X C A S D V B N M 1 2 3 R)");
+            options.keys.push_back(c);
+        }
+    }
+    if (auto shot = args.value("--screenshot")) {
+        if (!ends_with(*shot, ".png")) throw UsageError("--screenshot: the file must end in .png");
+        options.screenshot = *shot;
+    }
+    if (auto n = args.integer("--frames", 1, 1'000'000)) {
+        if (*n < (long long)options.keys.size())
+            throw UsageError("--frames: " + std::to_string(*n) + " is fewer than the " +
+                             std::to_string(options.keys.size()) + " --keys (one key a frame)");
+        options.frames = int(*n);
+    }
+    const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+    args.expect_empty();
+    return run_viewer(scene, options);
+#else
+    (void)args;
+    throw std::runtime_error("view: this build has no window support (GLFW was not found at configure time)");
+#endif
+}
+
+}  // namespace srefl::cli
