@@ -391,13 +391,11 @@ float sphere_irradiance_exact_f32(glm::vec3 F, glm::vec3 L, float I, glm::vec3 C
     vec2 m = m_lo + m_hi;
     m *= glm::inversesqrt(std::max(glm::dot(m, m), 1e-30f));
     for (int i = 0; i < steps; ++i) {
-        const float s2 = 2.0f * m.x * m.y, c2 = m.x * m.x - m.y * m.y;
-        const float p = s2 * u.x - c2 * u.y, q = c2 * u.x + s2 * u.y;
-        const float sa = u.y * m.x - u.x * m.y, ca = u.y * m.y + u.x * m.x;
+        const float sa = u.y * m.x - u.x * m.y, ca = u.x * m.x + u.y * m.y;
+        const float p = m.y * ca - m.x * sa, q = m.x * ca + m.y * sa;
         const float g = p - rb * m.y + ra * sa;
         const float g1 = 2.0f * q - rb * m.x - ra * ca;
-        const float g2 = -4.0f * p + rb * m.y - ra * sa;
-        const float d = -g * g1 / std::max(g1 * g1 - 0.5f * g * g2, 1e-30f);
+        const float d = -g * g1 / std::max(g1 * g1 + 0.5f * g * (3.0f * p + g), 1e-30f);
         m = glm::normalize((1.0f - d * d / 3.0f) * m + d * vec2(-m.y, m.x));
     }
     const float s = glm::length(vec2(a - r * m.x, -r * m.y));
