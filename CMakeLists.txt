@@ -58,3 +58,35 @@ if(SREFL_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The package (issue 7): srefl::host and SREFL_GLSL_DIR, from add_subdirectory(srefl) or, once
+# installed, find_package(srefl) (cmake/sreflConfig.cmake.in); and the drop-in example using them.
+add_library(srefl::host ALIAS srefl_host)
+set_target_properties(srefl_host PROPERTIES EXPORT_NAME host)
+set(SREFL_GLSL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/glsl CACHE INTERNAL "srefl's drop-in GLSL library")
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(SREFL_INSTALL_GLSL_DIR ${CMAKE_INSTALL_DATADIR}/srefl/glsl)
+set(SREFL_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/srefl)
+install(TARGETS srefl_host EXPORT sreflTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS srefl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY host/ DESTINATION include/srefl FILES_MATCHING PATTERN "*.hpp"
+        PATTERN examples EXCLUDE PATTERN window EXCLUDE)
+install(DIRECTORY glsl/ DESTINATION ${SREFL_INSTALL_GLSL_DIR})
+install(EXPORT sreflTargets NAMESPACE srefl:: DESTINATION ${SREFL_INSTALL_CMAKE_DIR})
+configure_package_config_file(cmake/sreflConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sreflConfig.cmake
+  INSTALL_DESTINATION ${SREFL_INSTALL_CMAKE_DIR} PATH_VARS SREFL_INSTALL_GLSL_DIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sreflConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sreflConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/sreflConfigVersion.cmake
+        DESTINATION ${SREFL_INSTALL_CMAKE_DIR})
+add_subdirectory(host/examples)
+
+if(SREFL_FUZZ)
+  # libFuzzer target (clang; tools/fuzz.sh): the scene loader and `points` on arbitrary bytes.
+  set(SREFL_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_compile_options(srefl_host PRIVATE -fsanitize=fuzzer-no-link ${SREFL_FUZZ_FLAGS})
+  add_executable(fuzz_scene fuzz/fuzz_scene.cpp)
+  target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer ${SREFL_FUZZ_FLAGS})
+  target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer ${SREFL_FUZZ_FLAGS})
+  target_link_libraries(fuzz_scene PRIVATE srefl_host)
+endif()

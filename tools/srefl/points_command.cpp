@@ -1,86 +1,15 @@
 // `srefl points`: the characteristic points of every object's reflection, as JSON (contract).
 #include "cli.hpp"
-#include "reference/circle.hpp"
-#include "reference/reach.hpp"
-#include "reference/sphere.hpp"
+#include "points.hpp"
 
-#include <nlohmann/json.hpp>
-#include <glm/geometric.hpp>
-#include <cmath>
 #include <iostream>
 
 namespace srefl::cli {
-namespace {
-
-using json = nlohmann::json;
-
-json vec(glm::dvec3 v) { return json::array({v.x, v.y, v.z}); }
-
-// Where the ray from `from` through `through` meets the floor, if it goes down.
-std::optional<glm::dvec3> floor_hit(glm::dvec3 from, glm::dvec3 through) {
-    const glm::dvec3 d = through - from;
-    if (!(d.y < 0.0) || !(through.y >= 0.0)) return std::nullopt;
-    return through + d * (through.y / -d.y);
-}
-
-json circle_points(const Light& light, const Object& o) {
-    json j;
-    const glm::dvec3 Lv = ref::mirror_virtual_light(light.position, o.center, o.normal);
-    j["virtual_light"] = vec(Lv);
-    if (std::abs(o.normal.y) == 1.0) {
-        const glm::dvec3 patch = ref::circle_patch_paper(light.position, o.center, o.radius);  // eq. 2-3
-        j["center"] = json::array({patch.x, 0.0, patch.y});
-        j["radius"] = patch.z;
-    } else {
-        // A tilted disc's patch is a conic, not a circle: give where its center's ray lands.
-        const auto c = floor_hit(Lv, o.center);
-        j["center"] = c ? vec(*c) : json(nullptr);
-        j["radius"] = nullptr;
-        j["note"] = "tilted disc: the patch is a conic section; center is the disc center's image";
-    }
-    return j;
-}
-
-json sphere_points(const Light& light, const Object& o) {
-    json j;
-    const ref::TangencyCircle t = ref::sphere_tangency(light.position, o.center, o.radius);
-    j["tangency"] = {{"center", vec(t.center)}, {"radius", t.radius}, {"normal", vec(t.normal)}};
-    j["virtual_light"] = vec(ref::sphere_virtual_light_paper(light.position, o.center, o.radius));
-    const ref::SpherePatchPaper patch = ref::sphere_patch_paper(light.position, o.center, o.radius, 16);
-    json points = json::array();
-    for (const glm::dvec3& p : patch.boundary) points.push_back(vec(p));
-    j["paper_patch"] = {{"bounded", patch.bounded}, {"center", vec(patch.center)}, {"points", points}};
-    return j;
-}
-
-json object_points(const Light& light, const Object& o) {
-    const ref::Reach reach = ref::reflection_reach(light, o);
-    json j = o.type == ObjectType::circle ? circle_points(light, o) : sphere_points(light, o);
-    j["reflects"] = reach.reflects;
-    if (!reach.reflects) j["reason"] = reach.reason;
-    return j;
-}
-
-}  // namespace
 
 int points_command(Args args) {
     const Scene scene = load_scene_arg(args.positional("SCENE.json"));
     args.expect_empty();
-    json objects = json::array();
-    for (size_t i = 0; i < scene.objects.size(); ++i) {
-        const Object& o = scene.objects[i];
-        // The first light's points at the top level; every light's under "per_light" when many.
-        json entry = object_points(scene.lights.front(), o);
-        entry["index"] = i;
-        entry["type"] = to_string(o.type);
-        if (scene.lights.size() > 1) {
-            json per_light = json::array();
-            for (const Light& light : scene.lights) per_light.push_back(object_points(light, o));
-            entry["per_light"] = per_light;
-        }
-        objects.push_back(entry);
-    }
-    std::cout << json{{"objects", objects}}.dump(2) << "\n";
+    std::cout << points_json(scene).dump(2) << "\n";
     return 0;
 }
 
