@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Another CMake project can consume srefl: install this build into a temporary prefix, then build
+# and run tests/cmake_consumer against it with find_package(srefl); then the same project with
+# add_subdirectory of the source tree (SREFL_CONSUMER_SKIP_SUBDIRECTORY=1 skips that half: it
+# compiles the host library again).
+# Usage: cmake_consumer.sh SREFL_BINARY TESTS_DIR
+set -euo pipefail
+build=$(cd "$(dirname "$1")" && pwd)  # build/srefl sits at the build tree's top
+tests=$2
+# A sanitized build's library needs the sanitizer runtime at link time, which the package does
+# not carry (the sanitizer flags are this project's build options, not usage requirements).
+grep -q "^SREFL_SANITIZE:BOOL=ON" "$build/CMakeCache.txt" 2>/dev/null && { echo "sanitized build: skipped"; exit 77; }
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+
+cmake --install "$build" --prefix "$dir/prefix" >/dev/null
+test -f "$dir/prefix/lib/cmake/srefl/sreflConfig.cmake" || { echo "FAIL: no sreflConfig.cmake installed"; exit 1; }
+test -f "$dir/prefix/share/srefl/glsl/lib/point_irradiance.glsl" || { echo "FAIL: no GLSL installed"; exit 1; }
+cmake -S "$tests/cmake_consumer" -B "$dir/installed" -DCMAKE_PREFIX_PATH="$dir/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$dir/installed" -j2 >/dev/null
+out=$("$dir/installed/consumer")
+echo "find_package: $out"
+case "$out" in *"$dir/prefix/share/srefl/glsl"*) ;; *) echo "FAIL: SREFL_GLSL_DIR is not the installed copy"; exit 1 ;; esac
+
+if [ "${SREFL_CONSUMER_SKIP_SUBDIRECTORY:-0}" != 1 ]; then
+    cmake -S "$tests/cmake_consumer" -B "$dir/subdir" -DSREFL_SOURCE_DIR="$tests/.." -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake --build "$dir/subdir" -j2 --target consumer >/dev/null
+    echo "add_subdirectory: $("$dir/subdir/consumer")"
+fi
+echo "cmake consumer: both ways work"
