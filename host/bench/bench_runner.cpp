@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 namespace srefl::bench {
 namespace {
@@ -24,14 +25,6 @@ struct Timing {
 
 FrameTime time_pass(const std::function<void()>& draw, const Timing& t) {
     return time_frames(draw, t.warmup, t.min_reps, t.max_reps, t.budget_s);
-}
-
-// The identical floor pass with no reflection term: the same grid, no objects.
-FrameTime baseline_time(const Scene& scene, const FloorGrid& grid, const Timing& t) {
-    Scene empty = scene;
-    empty.objects.clear();
-    FloorPass pass(empty, Method::exact, grid, FloorPassOptions{1, true});
-    return time_pass([&] { pass.draw(); }, t);
 }
 
 BenchRow row_of(const BenchScene& s, const std::string& method, const FloorGrid& grid) {
@@ -60,19 +53,25 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     std::fprintf(stderr, "[bench] %s: %s\n[bench] %s: reference %dx%d (double, exact) in %.1f s\n", s.name.c_str(),
                  s.note.c_str(), s.name.c_str(), error_grid.width, error_grid.height, seconds_since(t0));
 
+    // The baseline and the closed forms, timed interleaved (frame_timer.hpp).
+    Scene empty = s.scene;
+    empty.objects.clear();
+    FloorPass base_pass(empty, Method::exact, grid, FloorPassOptions{1, true});
+    FloorPass paper_pass(s.scene, Method::paper, grid, FloorPassOptions{1, true});  // real time: 1 sample
+    FloorPass exact_pass(s.scene, Method::exact, grid, FloorPassOptions{1, true});
+    const std::vector<FrameTime> times = time_interleaved(
+        {[&] { base_pass.draw(); }, [&] { paper_pass.draw(); }, [&] { exact_pass.draw(); }}, timing.warmup,
+        timing.min_reps, timing.max_reps, 3 * timing.budget_s);
     BenchRow base = row_of(s, "baseline", grid);
-    base.time = baseline_time(s.scene, grid, timing);
+    base.time = times[0];
     base.baseline_ms = base.time.median_ms;
     rows.push_back(base);
     print(base);
-
     for (Method m : {Method::paper, Method::exact}) {
         BenchRow r = row_of(s, to_string(m), grid);
-        {
-            FloorPass pass(s.scene, m, grid, FloorPassOptions{1, true});  // real time: 1 sample a pixel
-            r.drawn_circles = pass.variant().circles, r.drawn_spheres = pass.variant().spheres;
-            r.time = time_pass([&] { pass.draw(); }, timing);
-        }
+        const FloorPass& timed = m == Method::paper ? paper_pass : exact_pass;
+        r.drawn_circles = timed.variant().circles, r.drawn_spheres = timed.variant().spheres;
+        r.time = times[m == Method::paper ? 1 : 2];
         FloorPass mean_pass(s.scene, m, error_grid);  // the floor command's pixel means
         r.error = compare_maps(mean_pass.render(), reference);
         r.has_error = true;
@@ -121,25 +120,36 @@ Scene with_every_kind(Scene scene) {
 void composition_scene(const BenchScene& s, const BenchOptions& o, const Timing& timing, std::vector<BenchRow>& rows) {
     const FloorGrid grid = grid_of(s, o.width, o.height);
     std::fprintf(stderr, "[bench] %s: %s\n", s.name.c_str(), s.note.c_str());
-    BenchRow base = row_of(s, "baseline", grid);
-    base.time = baseline_time(s.scene, grid, timing);
-    base.baseline_ms = base.time.median_ms;
-    rows.push_back(base);
-    print(base);
-    const double base_ms = base.time.median_ms;
     struct Variant {
         const char* name;
         Scene scene;
         bool cull;
     };
-    for (const Variant& v : {Variant{"composed", s.scene, true}, Variant{"no_cull", s.scene, false},
-                             Variant{"everything", with_every_kind(s.scene), false}}) {
+    const Variant variants[3] = {{"composed", s.scene, true}, {"no_cull", s.scene, false},
+                                 {"everything", with_every_kind(s.scene), false}};
+    Scene empty = s.scene;
+    empty.objects.clear();
+    FloorPass base_pass(empty, Method::exact, grid, FloorPassOptions{1, true});
+    std::vector<std::unique_ptr<FloorPass>> passes;
+    std::vector<std::function<void()>> draws = {[&] { base_pass.draw(); }};
+    for (const Variant& v : variants) {
+        passes.push_back(std::make_unique<FloorPass>(v.scene, Method::exact, grid, FloorPassOptions{1, v.cull}));
+        FloorPass* p = passes.back().get();
+        draws.push_back([p] { p->draw(); });
+    }
+    const std::vector<FrameTime> times =
+        time_interleaved(draws, timing.warmup, timing.min_reps, timing.max_reps, 4 * timing.budget_s);
+    BenchRow base = row_of(s, "baseline", grid);
+    base.time = times[0];
+    base.baseline_ms = base.time.median_ms;
+    rows.push_back(base);
+    print(base);
+    for (int k = 0; k < 3; ++k) {
         BenchRow r = row_of(s, "exact", grid);
-        r.variant = v.name;
-        FloorPass pass(v.scene, Method::exact, grid, FloorPassOptions{1, v.cull});
-        r.drawn_circles = pass.variant().circles, r.drawn_spheres = pass.variant().spheres;
-        r.time = time_pass([&] { pass.draw(); }, timing);
-        r.baseline_ms = base_ms;
+        r.variant = variants[k].name;
+        r.drawn_circles = passes[k]->variant().circles, r.drawn_spheres = passes[k]->variant().spheres;
+        r.time = times[k + 1];
+        r.baseline_ms = base.time.median_ms;
         rows.push_back(r);
         print(r);
     }
@@ -149,7 +159,7 @@ void composition_scene(const BenchScene& s, const BenchOptions& o, const Timing&
 
 BenchResult run_bench(const BenchOptions& o) {
     const auto t0 = clock::now();
-    const Timing timing = o.quick ? Timing{1, 5, 5, 0.0} : Timing{2, 5, 30, 0.5};
+    const Timing timing = o.quick ? Timing{1, 5, 5, 0.0} : Timing{1, 5, 30, 0.5};
     BenchResult result;
     for (const BenchScene& s : accuracy_suite(o.quick)) accuracy_scene(s, o, timing, result.rows);
     for (const BenchScene& s : composition_suite(o.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16}))

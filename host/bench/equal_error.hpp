@@ -10,7 +10,7 @@ namespace srefl::bench {
 
 struct EqualError {
     std::string scene, method;  // method: paper or exact
-    double target_rel_l1 = 0.0;  // the closed form's rel-L1
+    double target_rel_l1 = 0.0;  // the closed form's rel-L1, or 1e-2 (see below)
     double method_ms = 0.0;
     double splat_samples = 0.0, splat_ms = 0.0;  // N and frame time of the splat at that error
     double ratio = 0.0;                          // splat_ms / method_ms
@@ -22,7 +22,10 @@ struct EqualError {
 };
 
 // For every scene with splat rows, and each closed form (rows with has_error), the splat's N and
-// time at the closed form's rel-L1.
+// time at the closed form's rel-L1; and, where the closed form's rel-L1 is below 1e-2, at 1e-2
+// too (a visible-noise level: the closed form is at least that good, so the ratio is a lower
+// bound of its advantage, and needs no extrapolation down to float32 rounding).
+constexpr double kPracticalRelL1 = 1e-2;
 std::vector<EqualError> equal_error(const std::vector<BenchRow>& rows);
 
 }  // namespace srefl::bench

@@ -64,6 +64,8 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
         << "- Date: " << c.date << "\n"
         << "- Renderer: " << c.renderer << "\n"
         << "- CPU: " << c.cpu << "\n"
+        << "- Load average (1 min) at start, end: " << c.load
+        << " (llvmpipe renders on these cores: other work slows every pass alike)\n"
         << "- Run time: " << fmt("%.1f", result.seconds) << " s" << (options.quick ? " (--quick)" : "") << "\n\n"
         << "Timed: the real-time floor pass, one evaluation per fragment (FloorPassOptions{subsamples = 1}), at "
         << options.width << "x" << options.height
@@ -80,20 +82,24 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
            "lit nearly everywhere, it says little).\n\n";
 
     out << "## Every method against the baseline\n\n"
-        << "| scene | method | N | ms / frame | x baseline | rel-L1 | max | IoU |\n|---|---|---|---|---|---|---|---|\n";
+        << "| scene | method | N | ms / frame (median) | min | x baseline | rel-L1 | max | IoU |\n"
+           "|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchRow& r : result.rows) {
         if (r.kind == "multi") continue;
         out << "| " << r.scene << " | " << r.method << " | " << (r.method == "splat" ? n_text(double(r.samples)) : "")
-            << " | " << fmt("%.2f", r.time.median_ms) << " | " << fmt("%.2f", r.ratio()) << " | "
-            << (r.has_error ? sci(r.error.rel_l1) : "") << " | " << (r.has_error ? sci(r.error.rel_max) : "") << " | "
+            << " | " << fmt("%.2f", r.time.median_ms) << " | " << fmt("%.2f", r.time.min_ms) << " | "
+            << fmt("%.2f", r.ratio()) << " | " << (r.has_error ? sci(r.error.rel_l1) : "") << " | " << (r.has_error ? sci(r.error.rel_max) : "") << " | "
             << (r.has_error ? fmt("%.4f", r.error.iou) : "") << " |\n";
     }
 
     out << "\n## The brute force at equal error\n\n"
         << "The splat's N and frame time at each closed form's rel-L1, and the ratio of the times "
-           "(goal: at least 1000x). Extrapolated past the largest N measured with rel-L1 ~ N^-1/2 and time "
-           "linear in N.\n\n"
-        << "| scene | closed form | its rel-L1 | its ms | splat N | splat ms | time ratio | how |\n"
+           "(goal: at least 1000x); for closed forms better than 1e-2, also at 1e-2 (a visible-noise level: "
+           "the closed form is at least that good, so that ratio is a lower bound of its advantage). "
+           "Extrapolated past the largest N measured with rel-L1 ~ N^-1/2 and time linear in N. A rel-L1 "
+           "above 1 is worse than an all-black map (the paper's sphere model, whose flat tangency disc "
+           "concentrates what the sphere spreads): any splat matches it.\n\n"
+        << "| scene | closed form | at rel-L1 | its ms | splat N | splat ms | time ratio | how |\n"
            "|---|---|---|---|---|---|---|---|\n";
     for (const EqualError& e : result.equal)
         out << "| " << e.scene << " | " << e.method << " | " << sci(e.target_rel_l1) << " | " << fmt("%.2f", e.method_ms)
@@ -126,6 +132,12 @@ std::string cpu_description() {
             break;
         }
     return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " threads";
+}
+
+std::string load_average() {
+    std::ifstream in("/proc/loadavg");
+    std::string first;
+    return in >> first ? first : "?";
 }
 
 std::string utc_now() {

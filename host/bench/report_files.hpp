@@ -12,6 +12,7 @@ struct ReportContext {
     std::string cpu;       // model name and core count
     std::string date;      // UTC, ISO 8601
     std::string command;   // the command line that made it
+    std::string load;      // the 1-minute load average at the start and the end (shared machines)
 };
 
 void write_csv(const std::string& path, const BenchResult& result);
@@ -21,5 +22,6 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
 // The machine's CPU from /proc/cpuinfo ("unknown" elsewhere) and the current UTC date.
 std::string cpu_description();
 std::string utc_now();
+std::string load_average();  // the first field of /proc/loadavg, "?" elsewhere
 
 }  // namespace srefl::bench

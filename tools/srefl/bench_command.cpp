@@ -24,11 +24,13 @@ int bench_command(Args args) {
 
     auto context = EglContext::create();
     std::fprintf(stderr, "[bench] %s\n", context->description().c_str());
+    const std::string load_at_start = bench::load_average();
     const bench::BenchResult result = bench::run_bench(options);
 
     bench::ReportContext report{context->description(), bench::cpu_description(), bench::utc_now(),
                                 "build/srefl bench --out " + out + (options.quick ? " --quick" : "") + " --size " +
-                                    std::to_string(options.width) + " " + std::to_string(options.height)};
+                                    std::to_string(options.width) + " " + std::to_string(options.height),
+                                load_at_start + ", " + bench::load_average()};
     bench::write_csv(out + "/results.csv", result);
     bench::write_report(out + "/report.md", result, options, report);
     bench::write_error_time_plot(out + "/error_vs_time.png", result.rows);
