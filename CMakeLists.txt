@@ -80,3 +80,13 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sreflConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sreflConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/sreflConfigVersion.cmake
         DESTINATION ${SREFL_INSTALL_CMAKE_DIR})
 add_subdirectory(host/examples)
+
+if(SREFL_FUZZ)
+  # libFuzzer target (clang; tools/fuzz.sh): the scene loader and `points` on arbitrary bytes.
+  set(SREFL_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_compile_options(srefl_host PRIVATE -fsanitize=fuzzer-no-link ${SREFL_FUZZ_FLAGS})
+  add_executable(fuzz_scene fuzz/fuzz_scene.cpp)
+  target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer ${SREFL_FUZZ_FLAGS})
+  target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer ${SREFL_FUZZ_FLAGS})
+  target_link_libraries(fuzz_scene PRIVATE srefl_host)
+endif()
