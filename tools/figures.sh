@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Regenerates every picture of docs/figures.md (the README's figures) into docs/figures/ with the
+# built tool: the paper's Fig. 3 (disc, light below / offset), Fig. 4 (sphere, light below /
+# offset, the paper's model beside the exact one), Fig. 5 (the application's view, a screenshot of
+# `srefl view` under Xvfb when xvfb-run exists, else the same frame from `srefl render`), and a
+# strip of frames with the light moving along x. Usage: tools/figures.sh [BUILD_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+srefl=${1:-build}/srefl
+out=docs/figures
+mkdir -p "$out"
+size=(640 360)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# Fig. 3: the disc, light straight below and offset; camera view and the floor map from above.
+for case in below offset; do
+    scene=scenes/paper_fig3_circle_$case.json
+    "$srefl" render "$scene" -o "$out/fig3_circle_$case.png" --size "${size[@]}"
+    "$srefl" floor "$scene" -o "$out/fig3_circle_$case.floor.png" --extent -4 -4 4 4 --size 256 256
+done
+
+# Fig. 4: the sphere, the paper's tangency-disc model beside the exact reflection.
+for case in below offset; do
+    scene=scenes/paper_fig4_sphere_$case.json
+    for method in paper exact; do
+        "$srefl" render "$scene" -o "$out/fig4_sphere_$case.$method.png" --size "${size[@]}" --method $method
+        "$srefl" floor "$scene" -o "$out/fig4_sphere_$case.$method.floor.png" --extent -4 -4 4 4 --size 256 256 \
+            --method $method
+    done
+done
+
+# Fig. 5: the application's view, reached with the paper's keys: V x3 (light x + 0.3), L (sphere).
+if command -v xvfb-run >/dev/null; then
+    xvfb-run -a -s "-screen 0 1280x720x24" "$srefl" view scenes/paper_fig3_circle_below.json \
+        --size "${size[@]}" --keys "VVVL" --screenshot "$out/fig5_view.png"
+else
+    echo "xvfb-run not found: fig5_view.png from srefl render instead of the window"
+    sed 's/"position": \[0.0, 1.0, 0.0\]/"position": [0.3, 1.0, 0.0]/; s/"circle"/"sphere"/' \
+        scenes/paper_fig3_circle_below.json > "$tmp/fig5.json"
+    "$srefl" render "$tmp/fig5.json" -o "$out/fig5_view.png" --size "${size[@]}"
+fi
+
+# The strip: the disc's scene with the light at x = -0.4 ... 0.4; the patch runs the other way,
+# xs = -d xl / h (physics.md).
+frames=()
+for x in -0.4 -0.2 0.0 0.2 0.4; do
+    sed "s/\"position\": \[0.0, 1.0, 0.0\]/\"position\": [$x, 1.0, 0.0]/" scenes/paper_fig3_circle_below.json \
+        > "$tmp/strip_$x.json"
+    "$srefl" render "$tmp/strip_$x.json" -o "$tmp/strip_$x.png" --size 320 180
+    frames+=("$tmp/strip_$x.png")
+done
+python3 - "$out/strip_light_x.png" "${frames[@]}" <<'PY'
+import struct, sys, zlib
+sys.path.insert(0, "tests/cli")
+from view_check import read_png  # the tests' PNG reader, standard library only
+images = [read_png(p) for p in sys.argv[2:]]
+h, gap = images[0][1], 4
+rows = []
+for j in range(h):  # frames side by side, 4 black columns between them
+    line = bytearray()
+    for k, (w, _, ch, px) in enumerate(images):
+        line += px[j] + (bytes(3 * gap) if k + 1 < len(images) else b"")
+    rows.append(line)
+width = len(rows[0]) // 3
+chunk = lambda kind, body: struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+raw = b"".join(b"\0" + bytes(r) for r in rows)
+open(sys.argv[1], "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, h, 8, 2, 0, 0, 0))
+                               + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+PY
+ls -la "$out"
