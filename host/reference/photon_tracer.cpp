@@ -129,7 +129,10 @@ Image trace_photons(const Scene& scene, const FloorGrid& grid, long long photons
                     std::uint64_t seed) {
     std::vector<Pair> pairs;
     for (const Light& l : scene.lights)
-        for (const Object& o : scene.objects) pairs.push_back(make_pair(l, o));
+        for (const Object& o : scene.objects)
+            // A light inside a sphere (an invalid scene) sends nothing out of it.
+            if (o.type != ObjectType::sphere || glm::length(l.position - o.center) > o.radius)
+                pairs.push_back(make_pair(l, o));
 
     const size_t n_pixels = static_cast<size_t>(grid.width) * grid.height;
     std::vector<std::vector<double>> acc(kStreams, std::vector<double>(n_pixels, 0.0));

@@ -15,7 +15,7 @@ namespace srefl::ref {
 // power I Omega / N. Each is intersected exactly with the object (both faces of a disc), reflected
 // by the law of reflection, weighted by R, and binned where it meets the floor (y = 0) going down;
 // photons whose path crosses the floor before the object are dropped. Pixel = binned power / pixel
-// area [W/m^2], the same units and grid as the exact maps.
+// area [W/m^2], the same units and grid as the exact maps. A light inside a sphere gives nothing.
 // Deterministic: the result depends only on the arguments (fixed streams of xoshiro256**, seeded
 // by splitmix64, summed in a fixed order), not on the number of cores that run it.
 Image trace_photons(const Scene& scene, const FloorGrid& grid, long long photons_per_pair,

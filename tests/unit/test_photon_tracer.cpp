@@ -158,6 +158,34 @@ TEST(PhotonTracer, CircleLightWithinRadius) {
                      photons(8'000'000), 32, cone_omega(L, P, 0.5));
 }
 
+// Energy: all the reflected power that reaches the floor, tail included (the maps above only
+// see their rectangle). One pixel covering +-1e7 against the exact E integrated over rings
+// (light straight below: E depends on rho only; log-spaced rings from 1e-4 to 1e6, midpoint
+// rule, error < 1e-5; the tail beyond 1e6 carries ~1e-7). Measured: 0.3770 of the
+// I Omega = 0.5714 the sphere intercepts; 0.2608 of it lands in the square +-4 (+-8 radii).
+TEST(PhotonTracer, SphereTotalPowerOnTheFloor) {
+    const dvec3 L{0, 0.8, 0}, C{0, 2, 0};
+    const Scene sc = one_object(L, sphere(C, 0.5, 1.0));
+    const long long n = photons(4'000'000);
+    const FloorGrid all = {-1e7, -1e7, 1e7, 1e7, 1, 1};
+    const double traced = srefl::ref::trace_photons(sc, all, n, 99).pixels[0] * all.dx() * all.dz();
+    double exact = 0.0;
+    const int rings = 4000;
+    for (int k = 0; k < rings; ++k) {
+        const double r0 = 1e-4 * std::pow(1e10, double(k) / rings);
+        const double r1 = 1e-4 * std::pow(1e10, double(k + 1) / rings);
+        const double E = srefl::ref::sphere_irradiance_exact({std::sqrt(r0 * r1), 0, 0}, L, 1.0, C,
+                                                             0.5, 1.0);
+        exact += E * M_PI * (r1 * r1 - r0 * r0);
+    }
+    const double omega = cone_omega(L, C, 0.5);
+    std::printf("    on the floor: exact %.5f, traced %.5f, of I Omega = %.5f\n", exact, traced, omega);
+    EXPECT_LT(exact, omega);  // a mirror cannot send more than it intercepts
+    // Each photon lands or not: binomial noise sqrt(p (1 - p)/n) relative to the total.
+    const double p = exact / omega;
+    EXPECT_NEAR(traced / exact, 1.0, 5.0 * std::sqrt((1 - p) / (p * n)) + 1e-5);
+}
+
 TEST(PhotonTracer, DeterministicPerSeed) {
     const Scene sc = one_object({0.2, 1, 0}, sphere({0, 2, 0}, 0.5, 1.0));
     const FloorGrid g = grid(-2, -2, 2, 2, 16);
