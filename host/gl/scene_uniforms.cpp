@@ -2,6 +2,7 @@
 
 #include "gl/floor_pass.hpp"
 #include "gl/gl_program.hpp"
+#include "stability/float_guard.hpp"
 
 #include <glm/vec4.hpp>
 #include <vector>
@@ -29,9 +30,14 @@ SceneUniforms::SceneUniforms(const CulledScene& c, glm::dvec3 origin)
     std::vector<glm::vec4> lights, circles, spheres;
     for (const Light& l : c.lights) lights.push_back(rel(l.position, l.intensity));
     if (lights.empty()) lights.push_back(glm::vec4(0.0f));  // the block needs one element
-    for (const Object& o : c.circles) circles.push_back(rel(o.center, o.radius));
+    // Rounding must not move a light across a disc's plane or into a sphere (issue 5).
+    std::vector<glm::dvec3> lights_rel;
+    for (const Light& l : c.lights) lights_rel.push_back(l.position - origin);
+    for (const Object& o : c.circles)
+        circles.push_back(glm::vec4(stability::float_disc_center(o.center - origin, o.normal, lights_rel), float(o.radius)));
     for (const Object& o : c.circles) circles.push_back(glm::vec4(glm::vec3(o.normal), float(o.reflectance)));
-    for (const Object& o : c.spheres) spheres.push_back(rel(o.center, o.radius));
+    for (const Object& o : c.spheres)
+        spheres.push_back(glm::vec4(glm::vec3(o.center - origin), stability::float_sphere_radius(o.center - origin, o.radius, lights_rel)));
     for (const Object& o : c.spheres) spheres.push_back(glm::vec4(float(o.reflectance), 0.0f, 0.0f, 0.0f));
 
     glGenBuffers(3, ubos_);

@@ -39,6 +39,10 @@ for k in range(2, 8):
         scene([xl, yl, zl], [circle([0, d, 0], r)]), box(xs, zs, 1.2 * r1), why=why)
 add("circle_h1e-7_near", "light below the disc, h/d = 1e-7; the floor under the disc (all lit)",
     scene([0.2, d * (1 - 1e-7), 0.1], [circle([0, d, 0], r)]), box(0, 0, 4))
+# Where float32 rounds yl and d to the same value (d = 1.05: float(1.05) == float(1.05 (1 - 1e-7))):
+# without the host's guard (host/stability/float_guard.hpp) the GPU showed no reflection at all.
+add("circle_h1e-7_tie", "h/d = 1e-7 with d = 1.05, where float32 rounds yl and d alike",
+    scene([0.2, 1.05 * (1 - 1e-7), 0.1], [circle([0, 1.05, 0], r)]), box(0, 0, 4))
 # 2. Light at floor level.
 for yl, tag in ((1e-6, "1e-6"), (1e-30, "1e-30")):
     add(f"circle_floor_level_{tag}", f"light at yl = {tag} under the disc",
@@ -80,6 +84,8 @@ add("sphere_touching_below", "light under the sphere at D = r (1 + 1e-6)",
     scene([0, d - r * (1 + 1e-6), 0], [sphere([0, d, 0], r)]), box(0, 0, 6.0))
 add("sphere_touching_side", "light beside the sphere at D = r (1 + 1e-6)",
     scene([r * (1 + 1e-6), d, 0], [sphere([0, d, 0], r)]), box(0, 0, 6.0))
+add("sphere_touching_1e-7", "light under the sphere at D = r (1 + 1e-7): float32 rounds D to r",
+    scene([0, d - r * (1 + 1e-7), 0], [sphere([0, d, 0], r)]), box(0, 0, 6.0))
 # 7. |xl| = r exactly: the paper's singular case (a vertical tangent).
 add("sphere_xl_eq_r", "|xl - xc| = r exactly (the slope form's vertical tangent)",
     scene([r, 1.0, 0.0], [sphere([0, d, 0], r)]), box(0, 0, 6.0))
