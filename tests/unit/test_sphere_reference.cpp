@@ -92,6 +92,10 @@ TEST(SphereTangency, PaperEq8HoldsOnlyForTheLightStraightBelow) {
     const dvec2 ok0 = vector_form_slopes(0.0, yl - d, 1.0);
     EXPECT_NEAR(at0.x, ok0.x, 1e-12);
     EXPECT_NEAR(at0.y, ok0.y, 1e-12);
+    // ... and only for r = 1, which it assumes: for r = 0.5 the slopes are +-sqrt(Y^2 - r^2)/r.
+    const dvec2 half = vector_form_slopes(0.0, yl - d, 0.5);
+    EXPECT_NEAR(half.y, std::sqrt(1.44 - 0.25) / 0.5, 1e-12);
+    EXPECT_GT(std::abs(half.y - at0.y), 1.0);
     // xl = 0.3: the printed form drops X Y: slopes +-0.695 instead of -0.404 and 1.196.
     const dvec2 at3 = sorted(sphere_tangent_slopes_paper(0.3, yl, d));
     const dvec2 ok3 = vector_form_slopes(0.3, yl - d, 1.0);
