@@ -127,6 +127,7 @@ std::string ViewerState::status() const {
         s += std::string("  ") + to_string(o.type);
     }
     s += std::string("  ") + to_string(settings_.method);
+    if (settings_.method == Method::splat) s += " (floor drawn exact)";  // view_pass.hpp
     if (settings_.reflection_only) s += "  reflection only";
     return s;
 }

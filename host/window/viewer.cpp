@@ -96,7 +96,7 @@ int run_viewer(const Scene& scene, const ViewerOptions& options) {
 
         if (frame == last_frame) {
             if (!options.screenshot.empty()) write_png_rgb(options.screenshot, pass->width(), pass->height(), pass->read_rgb());
-            std::printf("%s\n", state.status().c_str());
+            std::printf("%s  %.1f ms\n", state.status().c_str(), frame_ms);
             break;
         }
     }
