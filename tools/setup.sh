@@ -10,6 +10,7 @@ packages=(
   glslang-tools                             # shader validation
   libgtest-dev                              # unit tests
   clang libclang-rt-14-dev                  # libFuzzer and sanitizers
+  python3                                   # the screenshot checks of the CLI tests (standard library only)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <unistd.h>
 
 namespace {
 
@@ -18,7 +19,8 @@ using glm::dvec3;
 using json = nlohmann::json;
 
 json run_points(const std::string& scene_json, int* rc = nullptr) {
-    const std::string path = testing::TempDir() + "srefl_points_scene.json";
+    // One file per test process: ctest -j runs these tests side by side.
+    const std::string path = testing::TempDir() + "srefl_points_" + std::to_string(getpid()) + ".json";
     std::ofstream(path) << scene_json;
     FILE* pipe = popen((std::string(SREFL_BINARY) + " points " + path + " 2>/dev/null").c_str(), "r");
     std::string out;
