@@ -1,6 +1,7 @@
 // The project's floor shader: the reflected irradiance at a floor point, every light's
 // reflection off every object added. The host defines SREFL_LIGHT_COUNT and
-// SREFL_OBJECT_TERMS(F, L, I), the sum of the per-kind parts it compiled in.
+// SREFL_OBJECT_TERMS(F, L, I), the sum of the per-kind parts it compiled in. SREFL_DIRECT_LIGHT
+// adds the lights' own irradiance (srefl bench's baseline: the floor an app draws anyway).
 
 SREFL_UNIFORM_BLOCK(0) SreflLights {
     vec4 srefl_light[SREFL_LIGHT_COUNT];  // xyz: position relative to the origin, w: I [W/sr]
@@ -11,6 +12,9 @@ float srefl_floor_reflected(vec3 F) {
     float E = 0.0;
     for (int k = 0; k < SREFL_LIGHT_COUNT; ++k) {
         E += SREFL_OBJECT_TERMS(F, srefl_light[k].xyz, srefl_light[k].w);
+#ifdef SREFL_DIRECT_LIGHT
+        E += srefl_point_irradiance(F, srefl_light[k].xyz, srefl_light[k].w);  // bench baseline only
+#endif
     }
     return E;
 }

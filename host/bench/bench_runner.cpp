@@ -59,9 +59,15 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     FloorPass base_pass(empty, Method::exact, grid, FloorPassOptions{1, true});
     FloorPass paper_pass(s.scene, Method::paper, grid, FloorPassOptions{1, true});  // real time: 1 sample
     FloorPass exact_pass(s.scene, Method::exact, grid, FloorPassOptions{1, true});
+    // The same three on a floor that also shows the lights' direct irradiance: what an app's
+    // floor pass computes anyway, so the reflection's cost is seen against a shaded floor too.
+    const FloorPassOptions direct{1, true, true};
+    FloorPass base_direct(empty, Method::exact, grid, direct), paper_direct(s.scene, Method::paper, grid, direct),
+        exact_direct(s.scene, Method::exact, grid, direct);
     const std::vector<FrameTime> times = time_interleaved(
-        {[&] { base_pass.draw(); }, [&] { paper_pass.draw(); }, [&] { exact_pass.draw(); }}, timing.warmup,
-        timing.min_reps, timing.max_reps, 3 * timing.budget_s);
+        {[&] { base_pass.draw(); }, [&] { paper_pass.draw(); }, [&] { exact_pass.draw(); },
+         [&] { base_direct.draw(); }, [&] { paper_direct.draw(); }, [&] { exact_direct.draw(); }},
+        timing.warmup, timing.min_reps, timing.max_reps, 6 * timing.budget_s);
     BenchRow base = row_of(s, "baseline", grid);
     base.time = times[0];
     base.baseline_ms = base.time.median_ms;
@@ -77,6 +83,14 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
         r.has_error = true;
         r.error_width = error_grid.width, r.error_height = error_grid.height;
         r.baseline_ms = base.time.median_ms;
+        rows.push_back(r);
+        print(r);
+    }
+    for (int k = 0; k < 3; ++k) {
+        BenchRow r = row_of(s, k == 0 ? "baseline" : k == 1 ? "paper" : "exact", grid);
+        r.variant = "direct_light";
+        r.time = times[3 + k];
+        r.baseline_ms = times[3].median_ms;
         rows.push_back(r);
         print(r);
     }

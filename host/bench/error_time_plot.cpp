@@ -37,7 +37,7 @@ void panel(Canvas& c, const Axes& a, const std::string& kind, const std::vector<
     std::vector<std::string> scenes;
     std::vector<double> baselines;
     for (const BenchRow& r : rows) {
-        if (r.kind != kind) continue;
+        if (r.kind != kind || r.variant != "composed") continue;
         if (std::find(scenes.begin(), scenes.end(), r.scene) == scenes.end()) scenes.push_back(r.scene);
         if (r.method == "baseline") baselines.push_back(r.time.median_ms);
     }

@@ -75,7 +75,7 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
            "same size.\n\n"
         << "Error: against the double-precision exact map (ref::floor_map, pixel means) on the same floor "
            "rectangle at 1/" << kErrorScale << " of the size per side; the closed forms' maps there are the floor "
-           "command's pixel means (4x4, 16x16 at edges), not the 1-sample timed pass. The splat's error map uses "
+           "command's pixel means (5x5 trapezoidal lattice, 32x32 at edges), not the 1-sample timed pass. The splat's error map uses "
            "N/" << kErrorScale * kErrorScale
         << " photons: the same photons per pixel as the timed map, so the same noise. rel-L1 = sum|E - E_ref| / "
            "sum E_ref; max = max|E - E_ref| / max E_ref; IoU of the lit masks (E > 0; for the sphere's exact map, "
@@ -85,11 +85,21 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
         << "| scene | method | N | ms / frame (median) | min | x baseline | rel-L1 | max | IoU |\n"
            "|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchRow& r : result.rows) {
-        if (r.kind == "multi") continue;
+        if (r.kind == "multi" || r.variant != "composed") continue;
         out << "| " << r.scene << " | " << r.method << " | " << (r.method == "splat" ? n_text(double(r.samples)) : "")
             << " | " << fmt("%.2f", r.time.median_ms) << " | " << fmt("%.2f", r.time.min_ms) << " | "
             << fmt("%.2f", r.ratio()) << " | " << (r.has_error ? sci(r.error.rel_l1) : "") << " | " << (r.has_error ? sci(r.error.rel_max) : "") << " | "
             << (r.has_error ? fmt("%.4f", r.error.iou) : "") << " |\n";
+    }
+
+    out << "\n## Against a floor that is shaded anyway\n\n"
+        << "The same real-time passes with the lights' direct irradiance I cos/d^2 added (the floor an app "
+           "draws anyway); baseline: that floor with no reflection term.\n\n"
+        << "| scene | method | ms / frame (median) | x direct-light baseline | added ms |\n|---|---|---|---|---|\n";
+    for (const BenchRow& r : result.rows) {
+        if (r.variant != "direct_light") continue;
+        out << "| " << r.scene << " | " << r.method << " | " << fmt("%.2f", r.time.median_ms) << " | "
+            << fmt("%.2f", r.ratio()) << " | " << fmt("%.2f", r.time.median_ms - r.baseline_ms) << " |\n";
     }
 
     out << "\n## The brute force at equal error\n\n"

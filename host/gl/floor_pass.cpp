@@ -35,12 +35,13 @@ CulledScene all_of(const Scene& scene) {
 
 FloorPass::FloorPass(const Scene& scene, Method method, const FloorGrid& grid, FloorPassOptions options)
     : grid_(grid) {
-    const CulledScene c = options.cull ? cull(scene) : all_of(scene);
+    CulledScene c = options.cull ? cull(scene) : all_of(scene);
+    if (options.direct_light) c.lights = scene.lights;  // every light shines on the floor directly
     // Everything relative to the map's center (SceneUniforms says why).
     const glm::dvec3 origin{(grid.x0 + grid.x1) / 2, 0.0, (grid.z0 + grid.z1) / 2};
     uniforms_ = std::make_unique<SceneUniforms>(c, origin);
     variant_ = {method == Method::paper ? Method::paper : Method::exact, std::max<int>(1, int(c.lights.size())),
-                int(c.circles.size()), int(c.spheres.size()), options.subsamples};
+                int(c.circles.size()), int(c.spheres.size()), options.subsamples, options.direct_light};
     program_ = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
                             compose_floor_shader(variant_, FloorStage::map_fragment, Target::gl330));
     SceneUniforms::bind_blocks(program_);

@@ -26,6 +26,7 @@ CulledScene all_of(const Scene& scene);
 struct FloorPassOptions {
     int subsamples = 4;  // FloorVariant::subsamples: 4 = the floor command's pixel means, 1 = real time
     bool cull = true;    // false: every object and light compiled in and drawn
+    bool direct_light = false;  // FloorVariant::direct_light (srefl bench); every light then drawn
 };
 
 class FloorPass {

@@ -71,8 +71,8 @@ std::optional<Target> parse_target(const std::string& s) {
 const char* to_string(Target t) { return t == Target::gl330 ? "gl330" : t == Target::es300 ? "es300" : "vk450"; }
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
-    return std::tie(method, lights, circles, spheres, subsamples) <
-           std::tie(o.method, o.lights, o.circles, o.spheres, o.subsamples);
+    return std::tie(method, lights, circles, spheres, subsamples, direct_light) <
+           std::tie(o.method, o.lights, o.circles, o.spheres, o.subsamples, o.direct_light);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -118,6 +118,10 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_spheres(F, L, I)";
     }
     defines << "#define SREFL_OBJECT_TERMS(F, L, I) (" << (terms.empty() ? "0.0" : terms) << ")\n";
+    if (v.direct_light) {
+        defines << "#define SREFL_DIRECT_LIGHT 1\n";
+        append_resolved("lib/point_irradiance.glsl", seen, body);
+    }
     append_resolved("floor/reflected.glsl", seen, body);
     append_resolved(stage == FloorStage::view_fragment ? "view/floor.frag.glsl" : "floor/map.frag.glsl", seen, body);
     return prologue(target) + defines.str() + body;

@@ -23,6 +23,9 @@ struct FloorVariant {
     // floor command's pixel means), or 1: one evaluation at the pixel's center, no refinement
     // (what a real-time floor pass pays per fragment).
     int subsamples = 4;
+    // Adds the lights' direct irradiance I cos/d^2 to the map: the floor pass an app draws anyway,
+    // as the baseline the reflection's cost is measured against (srefl bench), not the contract's map.
+    bool direct_light = false;
     bool operator<(const FloorVariant& o) const;
 };
 
