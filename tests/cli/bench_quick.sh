@@ -26,16 +26,17 @@ done
 # Columns by name, so the checks survive added columns.
 col() { echo "$header" | tr ',' '\n' | grep -nx "$1" | cut -d: -f1; }
 C_SCENE=$(col scene); C_KIND=$(col kind); C_METHOD=$(col method); C_N=$(col samples)
-C_RATIO=$(col ratio_to_baseline); C_L1=$(col rel_l1); C_TIME=$(col time_ms_median)
+C_RATIO=$(col ratio_to_baseline); C_L1=$(col rel_l1); C_TIME=$(col time_ms_median); C_VARIANT=$(col variant)
 
-awk -F, -v s="$C_SCENE" -v k="$C_KIND" -v m="$C_METHOD" -v n="$C_N" -v r="$C_RATIO" -v e="$C_L1" -v t="$C_TIME" '
+awk -F, -v s="$C_SCENE" -v v="$C_VARIANT" -v k="$C_KIND" -v m="$C_METHOD" -v n="$C_N" -v r="$C_RATIO" -v e="$C_L1" -v t="$C_TIME" '
 NR == 1 { next }
 {
     rows++
     if ($t + 0 <= 0) { print "row " NR ": no time"; bad = 1 }
     if ($r == "" || $r + 0 <= 0) { print "row " NR ": no ratio to the baseline"; bad = 1 }
     if ($m == "baseline" && ($r + 0 != 1)) { print "row " NR ": the baseline ratio is not 1"; bad = 1 }
-    if ($k != "multi" && $m != "baseline" && $e == "") { print "row " NR ": no error"; bad = 1 }
+    # direct_light rows are timing only: their error is that of the composed row
+    if ($k != "multi" && $v != "direct_light" && $m != "baseline" && $e == "") { print "row " NR ": no error"; bad = 1 }
     if ($e != "" && $e != $e + 0) { print "row " NR ": error not a number"; bad = 1 }
     seen[$s "," $m] = 1; scenes[$s] = $k
     if ($m == "splat") splat[$s "," $n] = 1
