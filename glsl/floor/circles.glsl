@@ -9,11 +9,13 @@ SREFL_UNIFORM_BLOCK(1) SreflCircles {
     vec4 srefl_circle_normal[SREFL_CIRCLE_COUNT];  // xyz: unit n, w: R
 };
 
-float srefl_floor_circles(vec3 F, vec3 L, float I) {
-    float E = 0.0;
+// (E, how many discs light F): the count lets the map pass see one patch's edge inside another.
+vec2 srefl_floor_circles(vec3 F, vec3 L, float I) {
+    vec2 E = vec2(0.0);
     for (int k = 0; k < SREFL_CIRCLE_COUNT; ++k) {
-        E += SREFL_CIRCLE_TERM(F, L, I, srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz,
-                               srefl_circle_center[k].w, srefl_circle_normal[k].w);
+        float e = SREFL_CIRCLE_TERM(F, L, I, srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz,
+                                    srefl_circle_center[k].w, srefl_circle_normal[k].w);
+        E += vec2(e, e > 0.0 ? 1.0 : 0.0);
     }
     return E;
 }

@@ -7,14 +7,21 @@ SREFL_UNIFORM_BLOCK(0) SreflLights {
     vec4 srefl_light[SREFL_LIGHT_COUNT];  // xyz: position relative to the origin, w: I [W/sr]
 };
 
-// E(F) [W/m^2] at floor point F (relative to the origin).
-float srefl_floor_reflected(vec3 F) {
-    float E = 0.0;
+// (E(F) [W/m^2], how many light x object terms are nonzero) at floor point F (relative to the
+// origin). The map pass refines a pixel where that count varies over it: an edge of any term,
+// even one inside another object's lit area.
+vec2 srefl_floor_reflected_terms(vec3 F) {
+    vec2 E = vec2(0.0);
     for (int k = 0; k < SREFL_LIGHT_COUNT; ++k) {
         E += SREFL_OBJECT_TERMS(F, srefl_light[k].xyz, srefl_light[k].w);
 #ifdef SREFL_DIRECT_LIGHT
-        E += srefl_point_irradiance(F, srefl_light[k].xyz, srefl_light[k].w);  // bench baseline only
+        E.x += srefl_point_irradiance(F, srefl_light[k].xyz, srefl_light[k].w);  // bench baseline only
 #endif
     }
     return E;
+}
+
+// E(F) [W/m^2] at floor point F (relative to the origin).
+float srefl_floor_reflected(vec3 F) {
+    return srefl_floor_reflected_terms(F).x;
 }

@@ -8,11 +8,13 @@ SREFL_UNIFORM_BLOCK(2) SreflSpheres {
     vec4 srefl_sphere_material[SREFL_SPHERE_COUNT];  // x: R
 };
 
-float srefl_floor_spheres(vec3 F, vec3 L, float I) {
-    float E = 0.0;
+// (E, how many spheres light F): the count lets the map pass see one patch's edge inside another.
+vec2 srefl_floor_spheres(vec3 F, vec3 L, float I) {
+    vec2 E = vec2(0.0);
     for (int k = 0; k < SREFL_SPHERE_COUNT; ++k) {
-        E += SREFL_SPHERE_TERM(F, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w,
-                               srefl_sphere_material[k].x);
+        float e = SREFL_SPHERE_TERM(F, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w,
+                                    srefl_sphere_material[k].x);
+        E += vec2(e, e > 0.0 ? 1.0 : 0.0);
     }
     return E;
 }

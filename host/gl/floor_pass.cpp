@@ -5,17 +5,21 @@
 #include "reference/reach.hpp"
 
 #include <glm/vec4.hpp>
+#include <algorithm>
 #include <string>
 
 namespace srefl {
-CulledScene cull(const Scene& scene) {
+CulledScene cull(const Scene& scene, Method method, const FloorGrid* g) {
     CulledScene c;
     std::vector<bool> light_used(scene.lights.size(), false);
     for (const Object& o : scene.objects) {
         bool used = false;
         for (size_t k = 0; k < scene.lights.size(); ++k) {
-            const bool contributes = o.reflectance > 0.0 && scene.lights[k].intensity > 0.0 &&
-                                     ref::reflection_reach(scene.lights[k], o).reflects;
+            const bool contributes =
+                o.reflectance > 0.0 && scene.lights[k].intensity > 0.0 &&
+                ref::reflection_reach(scene.lights[k], o).reflects &&
+                (!g || ref::patch_may_touch(scene.lights[k], o, method == Method::paper, g->x0, g->z0, g->x1, g->z1,
+                                            std::max(g->dx(), g->dz())));
             used = used || contributes;
             light_used[k] = light_used[k] || contributes;
         }
@@ -35,7 +39,7 @@ CulledScene all_of(const Scene& scene) {
 
 FloorPass::FloorPass(const Scene& scene, Method method, const FloorGrid& grid, FloorPassOptions options)
     : grid_(grid) {
-    CulledScene c = options.cull ? cull(scene) : all_of(scene);
+    CulledScene c = options.cull ? cull(scene, method, &grid) : all_of(scene);
     if (options.direct_light) c.lights = scene.lights;  // every light shines on the floor directly
     // Everything relative to the map's center (SceneUniforms says why).
     const glm::dvec3 origin{(grid.x0 + grid.x1) / 2, 0.0, (grid.z0 + grid.z1) / 2};

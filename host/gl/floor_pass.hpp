@@ -18,7 +18,8 @@ struct CulledScene {
     std::vector<Light> lights;
     std::vector<Object> circles, spheres;
 };
-CulledScene cull(const Scene& scene);
+// With an extent (a floor map's grid) also those whose patch misses it (ref::patch_may_touch).
+CulledScene cull(const Scene& scene, Method method = Method::exact, const FloorGrid* extent = nullptr);
 
 // Sorts the objects by kind, all of them, culling none (for measuring what culling saves).
 CulledScene all_of(const Scene& scene);

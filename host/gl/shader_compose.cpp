@@ -117,7 +117,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         append_resolved("floor/spheres.glsl", seen, body);
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_spheres(F, L, I)";
     }
-    defines << "#define SREFL_OBJECT_TERMS(F, L, I) (" << (terms.empty() ? "0.0" : terms) << ")\n";
+    defines << "#define SREFL_OBJECT_TERMS(F, L, I) (" << (terms.empty() ? "vec2(0.0)" : terms) << ")\n";
     if (v.direct_light) {
         defines << "#define SREFL_DIRECT_LIGHT 1\n";
         append_resolved("lib/point_irradiance.glsl", seen, body);

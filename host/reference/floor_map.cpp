@@ -25,57 +25,68 @@ double object_irradiance(const Object& o, const Light& light, Method method, glm
                                    : sphere_irradiance_exact(F, L, I, o.center, o.radius, o.reflectance);
 }
 
-struct GridMean {
-    double mean;
-    int lit;
+// E at F and how many light x object terms are nonzero there (the twin of
+// srefl_floor_reflected_terms): the count's variation over a pixel marks an edge of any term.
+struct Terms {
+    double E = 0.0;
+    int lit = 0;
 };
 
-GridMean grid_mean(const Scene& scene, Method method, const FloorGrid& grid, int i, int j, int k) {
-    double sum = 0.0;
-    int lit = 0;
-    for (int b = 0; b < k; ++b)
-        for (int a = 0; a < k; ++a) {
-            const glm::dvec2 xz = grid.at(i + (a + 0.5) / k, j + (b + 0.5) / k);
-            const double E = floor_irradiance(scene, method, {xz.x, 0.0, xz.y});
-            sum += E;
-            lit += E > 0.0;
+Terms floor_terms(const Scene& scene, Method method, glm::dvec3 F) {
+    Terms t;
+    for (const Light& light : scene.lights)
+        for (const Object& o : scene.objects) {
+            const double e = object_irradiance(o, light, method, F);
+            t.E += e;
+            t.lit += e > 0.0;
         }
-    return {sum / (k * k), lit};
+    return t;
 }
 
-// The trapezoidal mean over the (k+1)^2 lattice u, v = a/k, b/k, a, b = 0..k.
-GridMean lattice_mean(const Scene& scene, Method method, const FloorGrid& grid, int i, int j, int k) {
+glm::dvec3 floor_point(const FloorGrid& grid, double u, double v) {
+    const glm::dvec2 xz = grid.at(u, v);
+    return {xz.x, 0.0, xz.y};
+}
+
+// The midpoint mean of E over a k x k grid of pixel (i, j).
+double grid_mean(const Scene& scene, Method method, const FloorGrid& grid, int i, int j, int k) {
     double sum = 0.0;
-    int lit = 0;
+    for (int b = 0; b < k; ++b)
+        for (int a = 0; a < k; ++a) sum += floor_terms(scene, method, floor_point(grid, i + (a + 0.5) / k, j + (b + 0.5) / k)).E;
+    return sum / (k * k);
+}
+
+// The trapezoidal mean over the (k+1)^2 lattice u, v = a/k, b/k, and whether the lit-term count
+// varies over it.
+struct LatticeMean {
+    double mean;
+    bool edge;
+};
+
+LatticeMean lattice_mean(const Scene& scene, Method method, const FloorGrid& grid, int i, int j, int k) {
+    double sum = 0.0;
+    int lo = 1 << 30, hi = -1;
     for (int b = 0; b <= k; ++b)
         for (int a = 0; a <= k; ++a) {
-            const glm::dvec2 xz = grid.at(i + double(a) / k, j + double(b) / k);
-            const double E = floor_irradiance(scene, method, {xz.x, 0.0, xz.y});
+            const Terms t = floor_terms(scene, method, floor_point(grid, i + double(a) / k, j + double(b) / k));
             const double w = (a == 0 || a == k ? 0.5 : 1.0) * (b == 0 || b == k ? 0.5 : 1.0);
-            sum += w * E;
-            lit += E > 0.0;
+            sum += w * t.E;
+            lo = std::min(lo, t.lit), hi = std::max(hi, t.lit);
         }
-    return {sum / (k * k), lit};
+    return {sum / (k * k), lo != hi};
 }
 
 }  // namespace
 
-double floor_irradiance(const Scene& scene, Method method, glm::dvec3 F) {
-    double E = 0.0;
-    for (const Light& light : scene.lights)
-        for (const Object& o : scene.objects) E += object_irradiance(o, light, method, F);
-    return E;
-}
+double floor_irradiance(const Scene& scene, Method method, glm::dvec3 F) { return floor_terms(scene, method, F).E; }
 
 Image floor_map(const Scene& scene, Method method, const FloorGrid& grid) {
     Image image(grid.width, grid.height);
     auto rows = [&](int first, int step) {
         for (int j = first; j < grid.height; j += step)
             for (int i = 0; i < grid.width; ++i) {
-                GridMean m = lattice_mean(scene, method, grid, i, j, kBaseSubsamples);
-                if (m.lit > 0 && m.lit < (kBaseSubsamples + 1) * (kBaseSubsamples + 1))
-                    m = grid_mean(scene, method, grid, i, j, kEdgeSubsamples);
-                image.at(i, j) = static_cast<float>(m.mean);
+                const LatticeMean m = lattice_mean(scene, method, grid, i, j, kBaseSubsamples);
+                image.at(i, j) = float(m.edge ? grid_mean(scene, method, grid, i, j, kEdgeSubsamples) : m.mean);
             }
     };
     const int n = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 16u));

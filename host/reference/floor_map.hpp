@@ -9,9 +9,9 @@ namespace srefl::ref {
 
 // Pixel means (contract: "A pixel holds the mean over its area"): E on a (kBaseSubsamples+1)^2
 // lattice spanning the pixel, corners and borders included, averaged by the trapezoidal rule
-// (second order, like the midpoint rule, for smooth E). Where the lattice sees both lit (E > 0)
-// and unlit points the pixel holds an edge, and the mean of a kEdgeSubsamples^2 midpoint grid
-// replaces it. The lattice reaches the pixel's border, so an edge that only clips a corner is
+// (second order, like the midpoint rule, for smooth E). Where the number of nonzero light x
+// object terms varies over the lattice the pixel holds an edge (of any term: a disc's edge inside
+// a sphere's light too), and the mean of a kEdgeSubsamples^2 midpoint grid replaces it. The lattice reaches the pixel's border, so an edge that only clips a corner is
 // still seen (a midpoint grid misses those: 1e-3 of error at 32x32 pixels, measured). Same rule,
 // same points as glsl/floor/map.frag.glsl, so GPU and CPU maps differ only by float32 rounding.
 // Measured against 64x64 brute-force point samples (tests/unit/test_floor_map.cpp): see there.

@@ -19,4 +19,12 @@ struct Reach {
 // below L' (for the paper's horizontal disc: iff yl < d). Sphere: the light above the floor.
 Reach reflection_reach(const Light& light, const Object& object);
 
+// Whether the patch can touch the floor rectangle [x0, x1] x [z0, z1] (host-side culling of a
+// floor map, issue 6). Conservative: false only when the patch's bounding box, grown by 1 % and
+// by `margin`, misses the rectangle. Disc: the projection of its rim from L' (an ellipse, or the
+// paper's circle) where every rim ray goes down; unbounded patches always may. Sphere: the exact
+// reflection has no edge (always may); the paper's model is its tangency disc's bounded conic.
+bool patch_may_touch(const Light& light, const Object& object, bool paper_model, double x0, double z0,
+                     double x1, double z1, double margin);
+
 }  // namespace srefl::ref
