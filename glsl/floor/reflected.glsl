@@ -1,6 +1,6 @@
 // The project's floor shader: the reflected irradiance at a floor point, every light's
 // reflection off every object added. The host defines SREFL_LIGHT_COUNT and
-// SREFL_OBJECT_TERMS(F, L, I), the sum of the per-kind parts it compiled in. SREFL_DIRECT_LIGHT
+// SREFL_OBJECT_TERMS(F, L, I, light), the sum of the per-kind parts it compiled in. SREFL_DIRECT_LIGHT
 // adds the lights' own irradiance (srefl bench's baseline: the floor an app draws anyway).
 
 SREFL_UNIFORM_BLOCK(0) SreflLights {
@@ -13,7 +13,7 @@ SREFL_UNIFORM_BLOCK(0) SreflLights {
 vec2 srefl_floor_reflected_terms(vec3 F) {
     vec2 E = vec2(0.0);
     for (int k = 0; k < SREFL_LIGHT_COUNT; ++k) {
-        E += SREFL_OBJECT_TERMS(F, srefl_light[k].xyz, srefl_light[k].w);
+        E += SREFL_OBJECT_TERMS(F, srefl_light[k].xyz, srefl_light[k].w, k);
 #ifdef SREFL_DIRECT_LIGHT
         E.x += srefl_point_irradiance(F, srefl_light[k].xyz, srefl_light[k].w);  // bench baseline only
 #endif

@@ -9,7 +9,7 @@ SREFL_UNIFORM_BLOCK(2) SreflSpheres {
 };
 
 // (E, how many spheres light F): the count lets the map pass see one patch's edge inside another.
-vec2 srefl_floor_spheres(vec3 F, vec3 L, float I) {
+vec2 srefl_floor_spheres(vec3 F, vec3 L, float I, int light) {
     vec2 E = vec2(0.0);
     for (int k = 0; k < SREFL_SPHERE_COUNT; ++k) {
         float e = SREFL_SPHERE_TERM(F, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w,

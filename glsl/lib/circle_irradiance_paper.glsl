@@ -4,14 +4,16 @@
 // Returns R I cos(theta)/|F - L'|^2 [W/m^2] inside the patch circle of eq. 2-3, else 0.
 // Identical to srefl_circle_irradiance_exact in exact arithmetic; in float32 it degrades as
 // h = d - yl -> 0 (see srefl_circle_patch_paper). Tilted discs: the paper has no closed form,
-// use srefl_circle_irradiance_exact.
+// use srefl_circle_irradiance_exact. Per fragment it recomputes the characteristic points: where
+// L and P are the same for many fragments, compute them once and call
+// srefl_circle_irradiance_patch (the project's floor shader does).
 #ifndef SREFL_CIRCLE_IRRADIANCE_PAPER
 #define SREFL_CIRCLE_IRRADIANCE_PAPER
-#include "lib/circle_coverage_paper.glsl"
+#include "lib/circle_irradiance_patch.glsl"
+#include "lib/circle_patch_paper.glsl"
 #include "lib/mirror_virtual_light.glsl"
-#include "lib/point_irradiance.glsl"
 float srefl_circle_irradiance_paper(vec3 F, vec3 L, float I, vec3 P, vec3 n, float r, float R) {
-    return R * srefl_circle_coverage_paper(F, L, P, r)
-             * srefl_point_irradiance(F, srefl_mirror_virtual_light(L, P, n), I);
+    return srefl_circle_irradiance_patch(F, srefl_circle_patch_paper(L, P, r),
+                                         srefl_mirror_virtual_light(L, P, n), R * I);
 }
 #endif

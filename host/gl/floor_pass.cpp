@@ -6,9 +6,22 @@
 
 #include <glm/vec4.hpp>
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace srefl {
+namespace {
+
+bool is_horizontal(const Object& o) { return std::abs(o.normal.y) == 1.0; }
+
+// The paper's closed form holds for horizontal discs: the floor shader takes them first.
+CulledScene horizontal_first(CulledScene c) {
+    std::stable_partition(c.circles.begin(), c.circles.end(), is_horizontal);
+    return c;
+}
+
+}  // namespace
+
 CulledScene cull(const Scene& scene, Method method, const FloorGrid* g) {
     CulledScene c;
     std::vector<bool> light_used(scene.lights.size(), false);
@@ -27,14 +40,26 @@ CulledScene cull(const Scene& scene, Method method, const FloorGrid* g) {
     }
     for (size_t k = 0; k < scene.lights.size(); ++k)
         if (light_used[k]) c.lights.push_back(scene.lights[k]);
-    return c;
+    return horizontal_first(c);
 }
 
 CulledScene all_of(const Scene& scene) {
     CulledScene c;
     c.lights = scene.lights;
     for (const Object& o : scene.objects) (o.type == ObjectType::circle ? c.circles : c.spheres).push_back(o);
-    return c;
+    return horizontal_first(c);
+}
+
+FloorVariant variant_of(const CulledScene& c, Method method, int subsamples, bool direct_light) {
+    FloorVariant v;
+    v.method = method == Method::paper ? Method::paper : Method::exact;
+    v.lights = std::max<int>(1, int(c.lights.size()));
+    v.circles = int(c.circles.size());
+    v.spheres = int(c.spheres.size());
+    v.flat_circles = int(std::count_if(c.circles.begin(), c.circles.end(), is_horizontal));
+    v.subsamples = subsamples;
+    v.direct_light = direct_light;
+    return v;
 }
 
 FloorPass::FloorPass(const Scene& scene, Method method, const FloorGrid& grid, FloorPassOptions options)
@@ -44,8 +69,7 @@ FloorPass::FloorPass(const Scene& scene, Method method, const FloorGrid& grid, F
     // Everything relative to the map's center (SceneUniforms says why).
     const glm::dvec3 origin{(grid.x0 + grid.x1) / 2, 0.0, (grid.z0 + grid.z1) / 2};
     uniforms_ = std::make_unique<SceneUniforms>(c, origin);
-    variant_ = {method == Method::paper ? Method::paper : Method::exact, std::max<int>(1, int(c.lights.size())),
-                int(c.circles.size()), int(c.spheres.size()), options.subsamples, options.direct_light};
+    variant_ = variant_of(c, method, options.subsamples, options.direct_light);
     program_ = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
                             compose_floor_shader(variant_, FloorStage::map_fragment, Target::gl330));
     SceneUniforms::bind_blocks(program_);

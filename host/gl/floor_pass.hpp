@@ -24,6 +24,10 @@ CulledScene cull(const Scene& scene, Method method = Method::exact, const FloorG
 // Sorts the objects by kind, all of them, culling none (for measuring what culling saves).
 CulledScene all_of(const Scene& scene);
 
+// The floor shader's variant for what is drawn: every pass builds its key here, so the key and
+// the uniform blocks (SceneUniforms) agree. cull and all_of put the horizontal discs first.
+FloorVariant variant_of(const CulledScene& drawn, Method method, int subsamples = 4, bool direct_light = false);
+
 struct FloorPassOptions {
     int subsamples = 4;  // FloorVariant::subsamples: 4 = the floor command's pixel means, 1 = real time
     bool cull = true;    // false: every object and light compiled in and drawn

@@ -2,9 +2,12 @@
 
 #include "gl/floor_pass.hpp"
 #include "gl/gl_program.hpp"
+#include "reference/circle.hpp"
 #include "stability/float_guard.hpp"
 
 #include <glm/vec4.hpp>
+#include <cmath>
+#include <string>
 #include <vector>
 
 namespace srefl {
@@ -39,25 +42,47 @@ SceneUniforms::SceneUniforms(const CulledScene& c, glm::dvec3 origin)
     for (const Object& o : c.spheres)
         spheres.push_back(glm::vec4(glm::vec3(o.center - origin), stability::float_sphere_radius(o.center - origin, o.radius, lights_rel)));
     for (const Object& o : c.spheres) spheres.push_back(glm::vec4(float(o.reflectance), 0.0f, 0.0f, 0.0f));
+    // The paper's characteristic points of every light x horizontal disc pair (glsl/floor/circle_patches.glsl),
+    // once, in double, relative to the origin: the shader's per-fragment test is then one distance.
+    std::vector<glm::vec4> pairs;
+    const int flat = variant_of(c, Method::paper).flat_circles;  // the horizontal discs, first
+    for (const Light& l : c.lights)
+        for (int k = 0; k < flat; ++k) {
+            const Object& o = c.circles[k];
+            const glm::dvec3 L = l.position - origin, P = o.center - origin;
+            pairs.push_back(glm::vec4(glm::vec3(ref::circle_patch_paper(L, P, o.radius)), 0.0f));
+            pairs.push_back(glm::vec4(glm::vec3(ref::mirror_virtual_light(L, P, o.normal)),
+                                      float(o.reflectance * l.intensity)));
+        }
+    GLint max_block = 16384;
+    glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &max_block);
+    if (pairs.size() * sizeof(glm::vec4) > size_t(max_block))
+        throw GlError("the floor shader takes at most " + std::to_string(max_block / 32) +
+                      " light x disc pairs on this OpenGL (GL_MAX_UNIFORM_BLOCK_SIZE)");
 
-    glGenBuffers(3, ubos_);
+    glGenBuffers(4, ubos_);
     upload(ubos_[0], lights);
     if (circles_) upload(ubos_[1], circles);
     if (spheres_) upload(ubos_[2], spheres);
+    if (pairs.empty()) pairs.push_back(glm::vec4(0.0f));  // a buffer to bind, never read
+    upload(ubos_[3], pairs);
     check_gl("scene uniform blocks");
 }
 
-SceneUniforms::~SceneUniforms() { glDeleteBuffers(3, ubos_); }
+SceneUniforms::~SceneUniforms() { glDeleteBuffers(4, ubos_); }
 
 void SceneUniforms::bind_blocks(GLuint program) {
-    const char* blocks[3] = {"SreflLights", "SreflCircles", "SreflSpheres"};
-    for (GLuint b = 0; b < 3; ++b) bind_uniform_block(program, blocks[b], b);
+    bind_uniform_block(program, "SreflLights", 0);
+    bind_uniform_block(program, "SreflCircles", 1);
+    bind_uniform_block(program, "SreflSpheres", 2);
+    bind_uniform_block(program, "SreflCirclePairs", 5);  // 3, 4: the passes' own (SreflGrid, SreflView)
 }
 
 void SceneUniforms::bind() const {
     glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubos_[0]);
     if (circles_) glBindBufferBase(GL_UNIFORM_BUFFER, 1, ubos_[1]);
     if (spheres_) glBindBufferBase(GL_UNIFORM_BUFFER, 2, ubos_[2]);
+    if (circles_) glBindBufferBase(GL_UNIFORM_BUFFER, 5, ubos_[3]);
 }
 
 }  // namespace srefl

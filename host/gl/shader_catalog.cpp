@@ -6,14 +6,16 @@ std::vector<CatalogShader> shader_catalog(Target target) {
     std::vector<CatalogShader> out;
     // Floor shaders: each method with each set of kinds, one and several of each, one and several
     // lights, both sub-sampling modes; and the empty variant (nothing reaches the floor).
-    const FloorVariant kinds[] = {{Method::exact, 1, 0, 0}, {Method::exact, 1, 1, 0}, {Method::exact, 1, 0, 1},
-                                  {Method::exact, 3, 4, 5}};
+    // {method, lights, circles, spheres, horizontal circles}: all, none and some discs horizontal.
+    const FloorVariant kinds[] = {{Method::exact, 1, 0, 0, 0}, {Method::exact, 1, 1, 0, 1}, {Method::exact, 1, 1, 0, 0},
+                                  {Method::exact, 1, 0, 1, 0}, {Method::exact, 3, 4, 5, 2}};
     for (Method method : {Method::paper, Method::exact})
         for (FloorVariant v : kinds)
             for (int subsamples : {1, 4}) {
                 v.method = method;
                 v.subsamples = subsamples;
-                const std::string name = std::string(to_string(method)) + ".c" + std::to_string(v.circles) + "s" +
+                const std::string name = std::string(to_string(method)) + ".c" + std::to_string(v.circles) + "f" +
+                                         std::to_string(v.flat_circles) + "s" +
                                          std::to_string(v.spheres) + "l" + std::to_string(v.lights) + ".k" +
                                          std::to_string(subsamples);
                 out.push_back({"floor_map." + name, "frag", compose_floor_shader(v, FloorStage::map_fragment, target)});

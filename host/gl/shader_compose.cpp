@@ -3,6 +3,7 @@
 #include "gl/glsl_sources.hpp"
 #include "reference/floor_map.hpp"
 
+#include <algorithm>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -71,8 +72,8 @@ std::optional<Target> parse_target(const std::string& s) {
 const char* to_string(Target t) { return t == Target::gl330 ? "gl330" : t == Target::es300 ? "es300" : "vk450"; }
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
-    return std::tie(method, lights, circles, spheres, subsamples, direct_light) <
-           std::tie(o.method, o.lights, o.circles, o.spheres, o.subsamples, o.direct_light);
+    return std::tie(method, lights, circles, flat_circles, spheres, subsamples, direct_light) <
+           std::tie(o.method, o.lights, o.circles, o.flat_circles, o.spheres, o.subsamples, o.direct_light);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -102,12 +103,20 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     std::set<std::string> seen;
     std::string body, terms;
     if (v.circles > 0) {
+        // The paper's method sums the horizontal discs (sorted first) by their precomputed
+        // characteristic points; every other disc is exact.
+        const int patches = paper ? std::clamp(v.flat_circles, 0, v.circles) : 0;
         defines << "#define SREFL_CIRCLE_COUNT " << v.circles << "\n"
-                << "#define SREFL_CIRCLE_TERM " << (paper ? "srefl_circle_term_paper" : "srefl_circle_irradiance_exact")
-                << "\n";
-        append_resolved(paper ? "floor/circle_term_paper.glsl" : "lib/circle_irradiance_exact.glsl", seen, body);
+                << "#define SREFL_CIRCLE_FIRST_EXACT " << patches << "\n"
+                << "#define SREFL_CIRCLE_PATCH_TERMS(F, light) "
+                << (patches > 0 ? "srefl_floor_circle_patches(F, light)" : "vec2(0.0)") << "\n";
+        if (patches > 0) {
+            append_resolved("lib/circle_irradiance_patch.glsl", seen, body);
+            append_resolved("floor/circle_patches.glsl", seen, body);
+        }
+        if (patches < v.circles) append_resolved("lib/circle_irradiance_exact.glsl", seen, body);
         append_resolved("floor/circles.glsl", seen, body);
-        terms += "srefl_floor_circles(F, L, I)";
+        terms += "srefl_floor_circles(F, L, I, light)";
     }
     if (v.spheres > 0) {
         defines << "#define SREFL_SPHERE_COUNT " << v.spheres << "\n"
@@ -115,9 +124,9 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
                 << "\n";
         append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
         append_resolved("floor/spheres.glsl", seen, body);
-        terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_spheres(F, L, I)";
+        terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_spheres(F, L, I, light)";
     }
-    defines << "#define SREFL_OBJECT_TERMS(F, L, I) (" << (terms.empty() ? "vec2(0.0)" : terms) << ")\n";
+    defines << "#define SREFL_OBJECT_TERMS(F, L, I, light) (" << (terms.empty() ? "vec2(0.0)" : terms) << ")\n";
     if (v.direct_light) {
         defines << "#define SREFL_DIRECT_LIGHT 1\n";
         append_resolved("lib/point_irradiance.glsl", seen, body);

@@ -136,9 +136,7 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     CulledScene c = cull(scene);
     c.lights = scene.lights;
     const SceneUniforms uniforms(c, origin);
-    const FloorVariant variant{settings.method == Method::paper ? Method::paper : Method::exact,
-                               std::max<int>(1, int(c.lights.size())), int(c.circles.size()),
-                               int(c.spheres.size()), 1};
+    const FloorVariant variant = variant_of(c, settings.method, 1);
     double extent = 0.0;  // the floor quad: kFloorMargin beyond every object and light
     for (const Object& o : scene.objects) extent = std::max(extent, glm::length(o.center - origin) + o.radius);
     for (const Light& l : scene.lights) extent = std::max(extent, glm::length(l.position - origin));

@@ -49,10 +49,13 @@ double circle_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 
     return lit > 0.0 ? R * point_irradiance(F, mirror_virtual_light(L, P, n), I) : 0.0;
 }
 
-double circle_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
-                               double r, double R) {
-    const double lit = circle_coverage_paper(F, L, P, r);
-    return lit > 0.0 ? R * point_irradiance(F, mirror_virtual_light(L, P, n), I) : 0.0;
+double circle_irradiance_patch(glm::dvec3 F, glm::dvec3 spot, glm::dvec3 Lv, double RI) {
+    const glm::dvec2 q{F.x - spot.x, F.z - spot.y};
+    return glm::dot(q, q) <= spot.z * spot.z && spot.z > 0.0 ? point_irradiance(F, Lv, RI) : 0.0;
+}
+
+double circle_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n, double r, double R) {
+    return circle_irradiance_patch(F, circle_patch_paper(L, P, r), mirror_virtual_light(L, P, n), R * I);
 }
 
 }  // namespace srefl::ref

@@ -36,7 +36,12 @@ double point_irradiance(glm::dvec3 F, glm::dvec3 Lv, double I);
 double circle_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
                                double r, double R);
 
-// E(F) of a horizontal disc by the paper's forward test (the paper has no form for tilted ones).
+// E(F) of a horizontal disc from its characteristic points: spot = circle_patch_paper(L, P, r),
+// Lv = mirror_virtual_light(L, P, n), RI = R I. R I cos(theta)/|F - L'|^2 inside the patch circle.
+double circle_irradiance_patch(glm::dvec3 F, glm::dvec3 spot, glm::dvec3 Lv, double RI);
+
+// E(F) of a horizontal disc by the paper's forward test (the paper has no form for tilted ones):
+// circle_irradiance_patch of the characteristic points computed here.
 double circle_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
                                double r, double R);
 

@@ -37,6 +37,20 @@ TEST(ShaderCompose, SphereOnlyHoldsNoCircle) {
         }
 }
 
+TEST(ShaderCompose, PaperDiscsUseTheirCharacteristicPoints) {
+    // All horizontal: the paper's per-fragment test only, no exact disc code.
+    const std::string flat = compose_floor_shader({Method::paper, 2, 3, 0, 3}, FloorStage::map_fragment, Target::gl330);
+    EXPECT_NE(flat.find("float srefl_circle_irradiance_patch("), std::string::npos);
+    EXPECT_EQ(flat.find("float srefl_circle_irradiance_exact("), std::string::npos);
+    // Some tilted: those stay exact.
+    const std::string mixed = compose_floor_shader({Method::paper, 2, 3, 0, 1}, FloorStage::map_fragment, Target::gl330);
+    EXPECT_NE(mixed.find("float srefl_circle_irradiance_patch("), std::string::npos);
+    EXPECT_NE(mixed.find("float srefl_circle_irradiance_exact("), std::string::npos);
+    // The exact method never uses them.
+    const std::string exact = compose_floor_shader({Method::exact, 2, 3, 0, 3}, FloorStage::map_fragment, Target::gl330);
+    EXPECT_EQ(exact.find("float srefl_circle_irradiance_patch("), std::string::npos);
+}
+
 TEST(ShaderCompose, MethodNotUsedIsLeftOut) {
     const std::string exact = compose_floor_shader({Method::exact, 1, 1, 1}, FloorStage::map_fragment, Target::gl330);
     // Definitions, not mentions: a library comment may name its twin.
@@ -51,7 +65,7 @@ TEST(ShaderCompose, NothingToDrawHoldsNoObjectCode) {
     const std::string s = lower(compose_floor_shader({Method::exact, 1, 0, 0}, FloorStage::map_fragment, Target::gl330));
     EXPECT_EQ(s.find("circle"), std::string::npos);
     EXPECT_EQ(s.find("sphere"), std::string::npos);
-    EXPECT_NE(s.find("srefl_object_terms(f, l, i) (vec2(0.0))"), std::string::npos);
+    EXPECT_NE(s.find("srefl_object_terms(f, l, i, light) (vec2(0.0))"), std::string::npos);
 }
 
 TEST(ShaderCompose, VersionLineFirstAndIncludesResolved) {

@@ -7,11 +7,6 @@
 
 namespace srefl::cli {
 
-FloorVariant scene_variant(const Scene& scene, Method method) {
-    const CulledScene c = cull(scene);
-    return {method == Method::paper ? Method::paper : Method::exact, std::max<int>(1, int(c.lights.size())),
-            int(c.circles.size()), int(c.spheres.size())};
-}
 
 int shader_command(Args args) {
     Target target = Target::gl330;
@@ -24,7 +19,7 @@ int shader_command(Args args) {
     const Method method = method_arg(args);
     const Scene scene = load_scene_arg(args.positional("SCENE.json"));
     args.expect_empty();
-    const FloorVariant v = scene_variant(scene, method);
+    const FloorVariant v = variant_of(cull(scene, method), method);
     std::cout << compose_floor_shader(v, vertex ? FloorStage::fullscreen_vertex : FloorStage::map_fragment, target);
     return 0;
 }
