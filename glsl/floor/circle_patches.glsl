@@ -1,8 +1,9 @@
-// The floor shader's horizontal discs under the paper's method. The host computes every light x
-// disc pair's characteristic points once (in double: ref::circle_patch_paper and
-// ref::mirror_virtual_light) into SreflCirclePairs; per fragment the paper's test is then one
-// squared distance (srefl_circle_irradiance_patch). The host sorts the horizontal discs first and
-// defines SREFL_CIRCLE_FIRST_EXACT, their count; tilted ones (no closed form) stay exact.
+// The floor shader's horizontal discs. The host computes every light x disc pair's characteristic
+// points once (in double: ref::circle_patch_paper and ref::mirror_virtual_light) into
+// SreflCirclePairs; per fragment the paper's test is then one squared distance
+// (srefl_circle_irradiance_patch). For a horizontal disc that circle is the exact lit region
+// (physics.md), so both methods take this path. The host sorts the horizontal discs first and
+// defines SREFL_CIRCLE_FIRST_EXACT, their count; tilted ones (no closed form) take the inverse test.
 
 SREFL_UNIFORM_BLOCK(5) SreflCirclePairs {
     // [2 p]: (xs, zs, r1, unused); [2 p + 1]: (L'.xyz, R I); p = light x SREFL_CIRCLE_FIRST_EXACT + disc

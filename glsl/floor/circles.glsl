@@ -1,7 +1,7 @@
 // The project's floor shader, part for mirror discs: their uniforms and their sum.
 // Compiled in only when the scene has discs. The host defines SREFL_CIRCLE_COUNT (>= 1),
-// SREFL_CIRCLE_FIRST_EXACT (the discs before it are summed by SREFL_CIRCLE_PATCH_TERMS: the
-// paper's method on horizontal discs, glsl/floor/circle_patches.glsl; 0 for the exact method)
+// SREFL_CIRCLE_FIRST_EXACT (the discs before it, the horizontal ones, are summed by
+// SREFL_CIRCLE_PATCH_TERMS from their precomputed characteristic points, glsl/floor/circle_patches.glsl)
 // and puts the files of the functions it uses before this one. Positions are relative to the
 // floor map's origin (see map.frag.glsl), so float32 keeps its digits for far-off scenes.
 

@@ -103,9 +103,12 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     std::set<std::string> seen;
     std::string body, terms;
     if (v.circles > 0) {
-        // The paper's method sums the horizontal discs (sorted first) by their precomputed
-        // characteristic points; every other disc is exact.
-        const int patches = paper ? std::clamp(v.flat_circles, 0, v.circles) : 0;
+        // Horizontal discs (sorted first) are summed by their characteristic points, computed
+        // once per light x disc in double on the host: for them the paper's closed form IS the
+        // exact lit region (physics.md: the projection from L' is a homothety), one distance test
+        // a fragment, and precise where float32 cannot hold the disc and the light (a patch 4e4
+        // away). Tilted discs, which have no closed form, take the exact inverse test.
+        const int patches = std::clamp(v.flat_circles, 0, v.circles);
         defines << "#define SREFL_CIRCLE_COUNT " << v.circles << "\n"
                 << "#define SREFL_CIRCLE_FIRST_EXACT " << patches << "\n"
                 << "#define SREFL_CIRCLE_PATCH_TERMS(F, light) "

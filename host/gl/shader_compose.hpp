@@ -19,8 +19,9 @@ struct FloorVariant {
     int lights = 1;                 // >= 1
     int circles = 0;                // objects of each kind drawn (after culling)
     int spheres = 0;
-    // How many of the discs (sorted first) are horizontal: the paper's method evaluates those by
-    // their precomputed characteristic points (glsl/floor/circle_patches.glsl), the rest exactly.
+    // How many of the discs (sorted first) are horizontal: those are evaluated by their
+    // precomputed characteristic points (glsl/floor/circle_patches.glsl), the rest by the exact
+    // inverse test; both methods, as the closed form is exact for horizontal discs.
     int flat_circles = 0;
     // Sub-samples per pixel side of the map pass: ref::kBaseSubsamples with edge refinement (the
     // floor command's pixel means), or 1: one evaluation at the pixel's center, no refinement

@@ -67,14 +67,10 @@ for xl, tag in ((-200.37, "1e2"), (-20000.37, "1e4")):
     xs, r1 = -d * xl / h, r * (2 * d - yl) / h
     bound, why = 1e-3, "float32 rounding only"
     if tag == "1e4":
-        bound = 1e-2
-        why = ("float32 cannot hold the scene: the patch is 4e4 from the disc and the light 2e4 from it; "
-               "shader positions (relative to the extent's center) round by 2e-3 at that distance, which "
-               "moves the ray L' -> P by ~4e-3 on a patch of radius 1.5 (both the forward and the inverse "
-               "form; the inverse form doubles it by cancelling F - P against s (L' - F)). Measured 6.6e-3 "
-               "(inverse, --method exact), 3.3e-3 (forward, --method paper); bound ~ 4 eps |L - o| (d/h) / r1. Fix: per light-disc pair, the landing point F0 of the ray L' -> P "
-               "computed on the host in double and the test made relative to it (Q - P = t (F - F0) for a "
-               "horizontal disc); not done: the uniform layout is per object")
+        why = ("float32 rounding only, since the host computes each light x disc pair's patch circle in "
+               "double (glsl/floor/circle_patches.glsl); the per-fragment forms in float32 (fwd32 / inv32) "
+               "cannot hold the scene: disc and light round by 2e-3 at 4e4 from the map, 3.8e-3 / 6.9e-3 "
+               "of the lit area")
     add(f"circle_grazing_{tag}", f"light at xl = {xl:g} (|xl|/d = {abs(xl)/d:.3g}); patch at xs = {xs:.7g}",
         scene([xl, yl, 0.0], [circle([0, d, 0], r)]), box(xs, 0, 1.3 * r1), bound=bound, why=why)
     add(f"sphere_grazing_{tag}", f"light at xl = {xl:g} beside the sphere",

@@ -21,7 +21,7 @@ const Target kTargets[] = {Target::gl330, Target::es300, Target::vk450};
 TEST(ShaderCompose, CircleOnlyHoldsNoSphere) {
     for (Target t : kTargets)
         for (Method m : {Method::paper, Method::exact}) {
-            const std::string s = lower(compose_floor_shader({m, 2, 3, 0}, FloorStage::map_fragment, t));
+            const std::string s = lower(compose_floor_shader({m, 2, 3, 0, 1}, FloorStage::map_fragment, t));
             EXPECT_EQ(s.find("sphere"), std::string::npos) << to_string(t);
             EXPECT_NE(s.find("srefl_circle_irradiance_exact"), std::string::npos);
         }
@@ -46,9 +46,10 @@ TEST(ShaderCompose, PaperDiscsUseTheirCharacteristicPoints) {
     const std::string mixed = compose_floor_shader({Method::paper, 2, 3, 0, 1}, FloorStage::map_fragment, Target::gl330);
     EXPECT_NE(mixed.find("float srefl_circle_irradiance_patch("), std::string::npos);
     EXPECT_NE(mixed.find("float srefl_circle_irradiance_exact("), std::string::npos);
-    // The exact method never uses them.
+    // The exact method too: for horizontal discs the paper's circle is the exact lit region.
     const std::string exact = compose_floor_shader({Method::exact, 2, 3, 0, 3}, FloorStage::map_fragment, Target::gl330);
-    EXPECT_EQ(exact.find("float srefl_circle_irradiance_patch("), std::string::npos);
+    EXPECT_NE(exact.find("float srefl_circle_irradiance_patch("), std::string::npos);
+    EXPECT_EQ(exact.find("float srefl_circle_irradiance_exact("), std::string::npos);
 }
 
 TEST(ShaderCompose, MethodNotUsedIsLeftOut) {
