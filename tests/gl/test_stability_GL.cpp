@@ -8,6 +8,7 @@
 #include "gl/floor_pass.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
+#include "../support/stability_cases.hpp"
 #include "stability/catalog.hpp"
 
 #include <gtest/gtest.h>
@@ -16,20 +17,10 @@
 
 namespace {
 
-const std::string kCatalog = std::string(SREFL_TEST_SCENES) + "/../stability";
-
-std::vector<std::string> case_names() {
-    std::vector<std::string> names;
-    try {
-        for (const auto& c : srefl::stability::load_catalog(kCatalog)) names.push_back(c.name);
-    } catch (const std::exception&) {
-        // test_stability.cpp's CatalogLoads reports it.
-    }
-    return names;
-}
+using srefl::test::kStabilityCatalog;
 
 srefl::stability::Case find_case(const std::string& name) {
-    for (auto& c : srefl::stability::load_catalog(kCatalog))
+    for (auto& c : srefl::stability::load_catalog(kStabilityCatalog))
         if (c.name == name) return c;
     throw std::runtime_error("no case " + name);
 }
@@ -57,7 +48,7 @@ TEST_P(Stability_GL, NoNaNAndWithinBound) {
         << c.name << " (culling off)";
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalog, Stability_GL, ::testing::ValuesIn(case_names()), [](const auto& info) {
+INSTANTIATE_TEST_SUITE_P(Catalog, Stability_GL, ::testing::ValuesIn(srefl::test::stability_case_names()), [](const auto& info) {
     std::string n = info.param;
     std::replace(n.begin(), n.end(), '-', 'm');  // gtest names: alphanumerics and _
     return n;

@@ -2,6 +2,7 @@
 // independent long-double evaluation, no NaN/Inf in any reference map, and the paper's literal
 // forms against the stable ones (the circle's forward and inverse tests; the sphere's tangent
 // slopes against the vector form). The GPU's float32 maps: tests/gl/test_stability_GL.cpp.
+#include "../support/stability_cases.hpp"
 #include "stability/catalog.hpp"
 #include "stability/report.hpp"
 
@@ -14,26 +15,16 @@ namespace {
 using srefl::stability::Case;
 using srefl::stability::CaseResult;
 
-const std::string kCatalog = std::string(SREFL_TEST_SCENES) + "/../stability";
-
-std::vector<std::string> case_names() {
-    std::vector<std::string> names;
-    try {
-        for (const auto& c : srefl::stability::load_catalog(kCatalog)) names.push_back(c.name);
-    } catch (const std::exception&) {
-        // CatalogLoads reports it.
-    }
-    return names;
-}
+using srefl::test::kStabilityCatalog;
 
 Case find_case(const std::string& name) {
-    for (auto& c : srefl::stability::load_catalog(kCatalog))
+    for (auto& c : srefl::stability::load_catalog(kStabilityCatalog))
         if (c.name == name) return c;
     throw std::runtime_error("no case " + name);
 }
 
 TEST(StabilityCatalog, CatalogLoadsAndCoversTheIssue) {
-    const auto cases = srefl::stability::load_catalog(kCatalog);
+    const auto cases = srefl::stability::load_catalog(kStabilityCatalog);
     std::set<std::string> names;
     for (const auto& c : cases) {
         EXPECT_TRUE(names.insert(c.name).second) << "duplicate " << c.name;
@@ -77,7 +68,7 @@ TEST_P(Stability, SphereTangentVectorFormHoldsEverywhere) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalog, Stability, ::testing::ValuesIn(case_names()), [](const auto& info) {
+INSTANTIATE_TEST_SUITE_P(Catalog, Stability, ::testing::ValuesIn(srefl::test::stability_case_names()), [](const auto& info) {
     std::string n = info.param;
     std::replace(n.begin(), n.end(), '-', 'm');
     return n;
