@@ -3,6 +3,13 @@
 // SREFL_SPHERE_TERM, the method's function (srefl_sphere_irradiance_exact or _paper), whose file
 // it puts before this one; positions are relative to the floor map's origin.
 
+SREFL_UNIFORM_BLOCK(6) SreflSpherePairs {
+    // Per light x sphere (p = light x SREFL_SPHERE_COUNT + sphere): xy = the floor point below
+    // the center, z = rho_c^2; past rho_c, E < epsilon E_peak (ref::sphere_cutoff_radius), so the
+    // solve is skipped. The floor map uses no cutoff (rho_c^2 = 3e38); the camera view epsilon 1e-3.
+    vec4 srefl_sphere_cutoff[SREFL_LIGHT_COUNT * SREFL_SPHERE_COUNT];
+};
+
 SREFL_UNIFORM_BLOCK(2) SreflSpheres {
     vec4 srefl_sphere_center[SREFL_SPHERE_COUNT];  // xyz: C, w: r
     vec4 srefl_sphere_material[SREFL_SPHERE_COUNT];  // x: R
@@ -12,6 +19,9 @@ SREFL_UNIFORM_BLOCK(2) SreflSpheres {
 vec2 srefl_floor_spheres(vec3 F, vec3 L, float I, int light) {
     vec2 E = vec2(0.0);
     for (int k = 0; k < SREFL_SPHERE_COUNT; ++k) {
+        vec4 cut = srefl_sphere_cutoff[light * SREFL_SPHERE_COUNT + k];
+        vec2 d = F.xz - cut.xy;
+        if (dot(d, d) > cut.z) continue;  // a real branch: whole groups of far fragments skip the solve
         float e = SREFL_SPHERE_TERM(F, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w,
                                     srefl_sphere_material[k].x);
         E += vec2(e, e > 0.0 ? 1.0 : 0.0);

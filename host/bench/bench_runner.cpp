@@ -64,10 +64,14 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     const FloorPassOptions direct{1, true, true};
     FloorPass base_direct(empty, Method::exact, grid, direct), paper_direct(s.scene, Method::paper, grid, direct),
         exact_direct(s.scene, Method::exact, grid, direct);
+    // Spheres: the exact method with its early-out past E < 1e-3 of the peak (issue 6).
+    const FloorPassOptions cutoff{1, true, false, 1e-3};
+    FloorPass exact_cut(s.scene, Method::exact, grid, cutoff);
     const std::vector<FrameTime> times = time_interleaved(
         {[&] { base_pass.draw(); }, [&] { paper_pass.draw(); }, [&] { exact_pass.draw(); },
-         [&] { base_direct.draw(); }, [&] { paper_direct.draw(); }, [&] { exact_direct.draw(); }},
-        timing.warmup, timing.min_reps, timing.max_reps, 6 * timing.budget_s);
+         [&] { base_direct.draw(); }, [&] { paper_direct.draw(); }, [&] { exact_direct.draw(); },
+         [&] { exact_cut.draw(); }},
+        timing.warmup, timing.min_reps, timing.max_reps, 7 * timing.budget_s);
     BenchRow base = row_of(s, "baseline", grid);
     base.time = times[0];
     base.baseline_ms = base.time.median_ms;
@@ -80,6 +84,20 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
         r.time = times[m == Method::paper ? 1 : 2];
         FloorPass mean_pass(s.scene, m, error_grid);  // the floor command's pixel means
         r.error = compare_maps(mean_pass.render(), reference);
+        r.has_error = true;
+        r.error_width = error_grid.width, r.error_height = error_grid.height;
+        r.baseline_ms = base.time.median_ms;
+        rows.push_back(r);
+        print(r);
+    }
+    if (s.kind == "sphere") {
+        BenchRow r = row_of(s, "exact", grid);
+        r.variant = "cutoff_1e-3";
+        r.drawn_spheres = exact_cut.variant().spheres;
+        r.time = times[6];
+        FloorPassOptions mean_cut;
+        mean_cut.sphere_cutoff = 1e-3;
+        r.error = compare_maps(FloorPass(s.scene, Method::exact, error_grid, mean_cut).render(), reference);
         r.has_error = true;
         r.error_width = error_grid.width, r.error_height = error_grid.height;
         r.baseline_ms = base.time.median_ms;

@@ -102,6 +102,20 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
             << fmt("%.2f", r.ratio()) << " | " << fmt("%.2f", r.time.median_ms - r.baseline_ms) << " |\n";
     }
 
+    out << "\n## The spheres' early-out\n\n"
+        << "The exact method skipping the solve where E < 1e-3 of its peak (ref::sphere_cutoff_radius: the "
+           "documented cutoff of the 1/rho^3 tail; the camera view's default, off in the floor map), against the "
+           "same pass without it; rel-L1 against the uncut double reference.\n\n"
+        << "| scene | ms / frame, no cutoff | with cutoff | x | rel-L1 with cutoff |\n|---|---|---|---|---|\n";
+    for (const BenchRow& r : result.rows) {
+        if (r.variant != "cutoff_1e-3") continue;
+        for (const BenchRow& full : result.rows)
+            if (full.scene == r.scene && full.method == "exact" && full.variant == "composed")
+                out << "| " << r.scene << " | " << fmt("%.2f", full.time.median_ms) << " | "
+                    << fmt("%.2f", r.time.median_ms) << " | " << fmt("%.2f", r.time.median_ms / full.time.median_ms)
+                    << " | " << sci(r.error.rel_l1) << " |\n";
+    }
+
     out << "\n## The brute force at equal error\n\n"
         << "The splat's N and frame time at each closed form's rel-L1, and the ratio of the times "
            "(goal: at least 1000x); for closed forms better than 1e-2, also at 1e-2 (a visible-noise level: "

@@ -48,6 +48,10 @@ std::vector<BenchScene> accuracy_suite(bool quick) {
                      {0.3, 1.0, 0}, {sphere({0, 2, 0}, 0.5)}, -0.6, 0.0, 1.8));
     // Hard: the light beside the sphere, near its surface (D = 2.01 r): the paper's tangency
     // disc is steep and its projected patch is no longer an ellipse.
+    // A wide floor (107 x 60 units) under Fig. 4a: where the spheres' early-out (E < 1e-3 of the
+    // peak, ref::sphere_cutoff_radius) skips the solve on most fragments.
+    s.push_back(make("sphere_wide", "sphere", "Fig. 4a on a wide floor, 30 units each side of the sphere in z",
+                     {0, 0.8, 0}, {sphere({0, 2, 0}, 0.5)}, 0.0, 0.0, 30.0));
     s.push_back(make("sphere_beside", "sphere", "hard: light beside the sphere at (0.9, 1.6, 0.2), D = 2.01 r",
                      {0.9, 1.6, 0.2}, {sphere({0, 2, 0}, 0.5)}, -1.5, 0.0, 2.0));
     return s;

@@ -32,6 +32,7 @@ struct FloorPassOptions {
     int subsamples = 4;  // FloorVariant::subsamples: 4 = the floor command's pixel means, 1 = real time
     bool cull = true;    // false: every object and light compiled in and drawn
     bool direct_light = false;  // FloorVariant::direct_light (srefl bench); every light then drawn
+    double sphere_cutoff = 0.0;  // the spheres' early-out, ref::sphere_cutoff_radius's epsilon; 0: none
 };
 
 class FloorPass {

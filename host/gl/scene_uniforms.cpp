@@ -3,9 +3,11 @@
 #include "gl/floor_pass.hpp"
 #include "gl/gl_program.hpp"
 #include "reference/circle.hpp"
+#include "reference/sphere_cutoff.hpp"
 #include "stability/float_guard.hpp"
 
 #include <glm/vec4.hpp>
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -25,7 +27,7 @@ void upload(GLuint ubo, const std::vector<glm::vec4>& data) {
 
 }  // namespace
 
-SceneUniforms::SceneUniforms(const CulledScene& c, glm::dvec3 origin)
+SceneUniforms::SceneUniforms(const CulledScene& c, glm::dvec3 origin, double sphere_cutoff)
     : circles_(!c.circles.empty()), spheres_(!c.spheres.empty()) {
     if (c.circles.size() > kMaxPerKind || c.spheres.size() > kMaxPerKind || c.lights.size() > kMaxLights)
         throw GlError("the floor shader takes at most 512 objects of a kind and 1024 lights");
@@ -54,28 +56,40 @@ SceneUniforms::SceneUniforms(const CulledScene& c, glm::dvec3 origin)
             pairs.push_back(glm::vec4(glm::vec3(ref::mirror_virtual_light(L, P, o.normal)),
                                       float(o.reflectance * l.intensity)));
         }
+    // The spheres' cutoff circles, per light x sphere: past rho_c the solve is skipped.
+    std::vector<glm::vec4> cutoffs;
+    for (const Light& l : c.lights)
+        for (const Object& o : c.spheres) {
+            const double rho = ref::sphere_cutoff_radius(l.position, l.intensity, o.center, o.radius, o.reflectance,
+                                                         sphere_cutoff);
+            const float rho2 = std::isfinite(rho) && rho * rho < 1e38 ? float(rho * rho) : 3e38f;
+            cutoffs.push_back(glm::vec4(float(o.center.x - origin.x), float(o.center.z - origin.z), rho2, 0.0f));
+        }
+    if (cutoffs.empty()) cutoffs.push_back(glm::vec4(0.0f));
     GLint max_block = 16384;
     glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &max_block);
-    if (pairs.size() * sizeof(glm::vec4) > size_t(max_block))
+    if (std::max(pairs.size(), cutoffs.size()) * sizeof(glm::vec4) > size_t(max_block))
         throw GlError("the floor shader takes at most " + std::to_string(max_block / 32) +
                       " light x disc pairs on this OpenGL (GL_MAX_UNIFORM_BLOCK_SIZE)");
 
-    glGenBuffers(4, ubos_);
+    glGenBuffers(5, ubos_);
     upload(ubos_[0], lights);
     if (circles_) upload(ubos_[1], circles);
     if (spheres_) upload(ubos_[2], spheres);
     if (pairs.empty()) pairs.push_back(glm::vec4(0.0f));  // a buffer to bind, never read
     upload(ubos_[3], pairs);
+    upload(ubos_[4], cutoffs);
     check_gl("scene uniform blocks");
 }
 
-SceneUniforms::~SceneUniforms() { glDeleteBuffers(4, ubos_); }
+SceneUniforms::~SceneUniforms() { glDeleteBuffers(5, ubos_); }
 
 void SceneUniforms::bind_blocks(GLuint program) {
     bind_uniform_block(program, "SreflLights", 0);
     bind_uniform_block(program, "SreflCircles", 1);
     bind_uniform_block(program, "SreflSpheres", 2);
-    bind_uniform_block(program, "SreflCirclePairs", 5);  // 3, 4: the passes' own (SreflGrid, SreflView)
+    bind_uniform_block(program, "SreflCirclePairs", 5);
+    bind_uniform_block(program, "SreflSpherePairs", 6);  // 3, 4: the passes' own (SreflGrid, SreflView)
 }
 
 void SceneUniforms::bind() const {
@@ -83,6 +97,7 @@ void SceneUniforms::bind() const {
     if (circles_) glBindBufferBase(GL_UNIFORM_BUFFER, 1, ubos_[1]);
     if (spheres_) glBindBufferBase(GL_UNIFORM_BUFFER, 2, ubos_[2]);
     if (circles_) glBindBufferBase(GL_UNIFORM_BUFFER, 5, ubos_[3]);
+    if (spheres_) glBindBufferBase(GL_UNIFORM_BUFFER, 6, ubos_[4]);
 }
 
 }  // namespace srefl

@@ -16,19 +16,21 @@ public:
     // Positions relative to `origin` (y = 0, so the floor stays y = 0), subtracted in double
     // before the cast to float: float32 then keeps the scene's detail however far from the world
     // origin it sits. Throws GlError past the arrays' limits (512 objects of a kind, 1024 lights).
-    SceneUniforms(const CulledScene& scene, glm::dvec3 origin);
+    // sphere_cutoff: epsilon of ref::sphere_cutoff_radius for the spheres' per-fragment
+    // early-out (SreflSpherePairs, binding 6); 0: none.
+    SceneUniforms(const CulledScene& scene, glm::dvec3 origin, double sphere_cutoff = 0.0);
     ~SceneUniforms();
     SceneUniforms(const SceneUniforms&) = delete;
     SceneUniforms& operator=(const SceneUniforms&) = delete;
 
-    // Points the program's blocks, those it has, at bindings 0, 1, 2, 5 (GL 3.3 has no
+    // Points the program's blocks, those it has, at bindings 0, 1, 2, 5, 6 (GL 3.3 has no
     // layout(binding) in GLSL; vk450's prologue writes the same numbers).
     static void bind_blocks(GLuint program);
     // Binds the buffers to their binding points, before a draw.
     void bind() const;
 
 private:
-    GLuint ubos_[4] = {0, 0, 0, 0};  // lights, circles, spheres, light x circle pairs
+    GLuint ubos_[5] = {0, 0, 0, 0, 0};  // lights, circles, spheres, light x circle pairs, light x sphere pairs
     bool circles_ = false, spheres_ = false;
 };
 

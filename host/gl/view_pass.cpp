@@ -135,7 +135,7 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     // culling); the direct light: every light.
     CulledScene c = cull(scene);
     c.lights = scene.lights;
-    const SceneUniforms uniforms(c, origin);
+    const SceneUniforms uniforms(c, origin, settings.sphere_cutoff);
     const FloorVariant variant = variant_of(c, settings.method, 1);
     double extent = 0.0;  // the floor quad: kFloorMargin beyond every object and light
     for (const Object& o : scene.objects) extent = std::max(extent, glm::length(o.center - origin) + o.radius);

@@ -26,6 +26,9 @@ struct ViewSettings {
     Method method = Method::exact;  // the floor's reflection: paper or exact (splat draws exact)
     bool reflection_only = false;   // floor shows the reflected term alone; no direct light, no objects
     double exposure = 0.0;          // radiance multiplier before Reinhard; 0: auto_exposure(scene)
+    // The spheres' per-fragment early-out: skip the solve where E < 1e-3 of its peak
+    // (ref::sphere_cutoff_radius), below what 8 bits show after tone mapping.
+    double sphere_cutoff = 1e-3;
 };
 
 // An exposure that maps the brightest floor point under a light to x = 2 on the Reinhard curve
