@@ -21,7 +21,10 @@ vec2 srefl_floor_spheres(vec3 F, vec3 L, float I, int light) {
     for (int k = 0; k < SREFL_SPHERE_COUNT; ++k) {
         vec4 cut = srefl_sphere_cutoff[light * SREFL_SPHERE_COUNT + k];
         vec2 d = F.xz - cut.xy;
-        if (dot(d, d) > cut.z) continue;  // a real branch: whole groups of far fragments skip the solve
+        // Past rho_c, skip the solve: GPUs branch over it for whole groups of far fragments.
+        // llvmpipe runs both sides of an if under a mask and saves nothing (measured; a 0-or-1
+        // turn loop, which it does skip, costs more than it saves: 19 against 16.7 ms at 1080p).
+        if (dot(d, d) > cut.z) continue;
         float e = SREFL_SPHERE_TERM(F, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w,
                                     srefl_sphere_material[k].x);
         E += vec2(e, e > 0.0 ? 1.0 : 0.0);
