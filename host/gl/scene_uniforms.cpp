@@ -8,7 +8,9 @@
 
 #include <glm/vec4.hpp>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,19 @@ void upload(GLuint ubo, const std::vector<glm::vec4>& data) {
     glBindBuffer(GL_UNIFORM_BUFFER, ubo);
     glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(glm::vec4)), data.data(),
                  GL_STATIC_DRAW);
+}
+
+// ref::sphere_cutoff_radius costs a few ms a pair; the viewer builds its uniforms every frame
+// while the scene changes only on a key: remember the answers (the GL thread only).
+double cached_cutoff_radius(const Light& l, const Object& o, double epsilon) {
+    using Key = std::array<double, 10>;
+    static std::map<Key, double> cache;
+    const Key key{l.position.x, l.position.y, l.position.z, l.intensity, o.center.x, o.center.y, o.center.z,
+                  o.radius, o.reflectance, epsilon};
+    auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+    if (cache.size() > 4096) cache.clear();
+    return cache[key] = ref::sphere_cutoff_radius(l.position, l.intensity, o.center, o.radius, o.reflectance, epsilon);
 }
 
 }  // namespace
@@ -60,8 +75,7 @@ SceneUniforms::SceneUniforms(const CulledScene& c, glm::dvec3 origin, double sph
     std::vector<glm::vec4> cutoffs;
     for (const Light& l : c.lights)
         for (const Object& o : c.spheres) {
-            const double rho = ref::sphere_cutoff_radius(l.position, l.intensity, o.center, o.radius, o.reflectance,
-                                                         sphere_cutoff);
+            const double rho = sphere_cutoff > 0.0 ? cached_cutoff_radius(l, o, sphere_cutoff) : INFINITY;
             const float rho2 = std::isfinite(rho) && rho * rho < 1e38 ? float(rho * rho) : 3e38f;
             cutoffs.push_back(glm::vec4(float(o.center.x - origin.x), float(o.center.z - origin.z), rho2, 0.0f));
         }

@@ -10,8 +10,11 @@ namespace srefl::ref {
 
 double sphere_cutoff_radius(glm::dvec3 L, double I, glm::dvec3 C, double r, double R, double epsilon) {
     if (!(epsilon > 0.0)) return std::numeric_limits<double>::infinity();
+    // 32 directions, steps of 10 % from r/50 to 1e4 r: 2 x 32 x 97 exact evaluations, a few ms,
+    // paid when the scene changes. The answer is the last radius seen above the threshold,
+    // grown by one step (the march can have stepped over the crossing) and 10 %.
     constexpr int kDirections = 32;
-    constexpr double kStep = 1.02, kMax = 1e4;
+    constexpr double kStep = 1.1, kMax = 1e4;
     auto E_at = [&](double rho, int k) {
         const double a = 2.0 * M_PI * k / kDirections;
         return sphere_irradiance_exact({C.x + rho * std::cos(a), 0.0, C.z + rho * std::sin(a)}, L, I, C, r, R);
