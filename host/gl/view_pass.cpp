@@ -69,6 +69,24 @@ glm::dmat4 view_clip_matrix(const Camera& camera, glm::dvec3 origin, int width, 
            glm::lookAt(eye, eye + forward, up);
 }
 
+std::optional<FloorGrid> visible_floor(const glm::dmat4& clip, double half) {
+    constexpr int kGrid = 129;
+    const double step = 2.0 * half / (kGrid - 1);
+    double x0 = INFINITY, z0 = INFINITY, x1 = -INFINITY, z1 = -INFINITY;
+    int inside = 0;
+    for (int j = 0; j < kGrid; ++j)
+        for (int i = 0; i < kGrid; ++i) {
+            const double x = -half + i * step, z = -half + j * step;
+            const glm::dvec4 p = clip * glm::dvec4(x, 0.0, z, 1.0);
+            if (!(p.w > 0.0) || std::abs(p.x) > p.w || std::abs(p.y) > p.w || std::abs(p.z) > p.w) continue;
+            ++inside;
+            x0 = std::min(x0, x), z0 = std::min(z0, z), x1 = std::max(x1, x), z1 = std::max(z1, z);
+        }
+    if (inside < 16) return std::nullopt;
+    // 1024 x 1024 "pixels": cull's margin is one pixel, a 1/1024 of the box.
+    return FloorGrid{x0 - step, z0 - step, x1 + step, z1 + step, 1024, 1024};
+}
+
 ViewPass::ViewPass(int width, int height, int samples) : width_(width), height_(height) {
     GLint max_samples = 1;
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -131,16 +149,18 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     const glm::dvec3 origin = view_origin(scene);
     const glm::mat4 clip(view_clip_matrix(scene.camera, origin, width_, height_));
 
-    // The reflection: only the objects whose reflection reaches the floor (the floor pass's
-    // culling); the direct light: every light.
-    CulledScene c = cull(scene);
-    c.lights = scene.lights;
-    const SceneUniforms uniforms(c, origin, settings.sphere_cutoff);
-    const FloorVariant variant = variant_of(c, settings.method, 1);
+    // The reflection: only the objects whose reflection reaches the floor where the camera sees
+    // it (the floor pass's culling, with the visible floor as extent); the direct light: every light.
     double extent = 0.0;  // the floor quad: kFloorMargin beyond every object and light
     for (const Object& o : scene.objects) extent = std::max(extent, glm::length(o.center - origin) + o.radius);
     for (const Light& l : scene.lights) extent = std::max(extent, glm::length(l.position - origin));
     const float half = float(extent + kFloorMargin);
+    std::optional<FloorGrid> seen = visible_floor(glm::dmat4(clip), half);
+    if (seen) seen->x0 += origin.x, seen->x1 += origin.x, seen->z0 += origin.z, seen->z1 += origin.z;
+    CulledScene c = cull(scene, settings.method, seen ? &*seen : nullptr);
+    c.lights = scene.lights;
+    const SceneUniforms uniforms(c, origin, settings.sphere_cutoff);
+    const FloorVariant variant = variant_of(c, settings.method, 1);
     const double exposure = settings.exposure > 0.0 ? settings.exposure : auto_exposure(scene);
     ViewBlock block{};
     std::copy(glm::value_ptr(clip), glm::value_ptr(clip) + 16, block.clip);

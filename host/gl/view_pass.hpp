@@ -9,6 +9,7 @@
 // lookAt and perspective. Pixel (i, j), row j = 0 at the top, sees NDC x = (2 (i + 0.5)/W - 1),
 // y = (1 - 2 (j + 0.5)/H).
 #pragma once
+#include "floor_grid.hpp"
 #include "gl/scene_uniforms.hpp"
 #include "gl/shader_compose.hpp"
 #include "scene.hpp"
@@ -18,6 +19,7 @@
 #include <glm/mat4x4.hpp>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace srefl {
@@ -37,6 +39,12 @@ double auto_exposure(const Scene& scene);
 
 // Clip from world coordinates relative to `origin`, as the view draws them (see the top).
 glm::dmat4 view_clip_matrix(const Camera& camera, glm::dvec3 origin, int width, int height);
+
+// The part of the floor square [-half, half]^2 (relative to the view's origin) the camera sees, as
+// a rectangle for culling the reflection terms (cull's extent): the bounding box of a 129 x 129
+// grid of the square's points inside the frustum, grown by one grid step. nullopt when fewer
+// than 16 grid points are inside (a grazing view: too little to tell; cull nothing by view).
+std::optional<FloorGrid> visible_floor(const glm::dmat4& clip, double half);
 
 // The origin the view's floor shader works relative to: the objects' centroid on y = 0 (the
 // lights' when there are no objects).
