@@ -1,5 +1,7 @@
 #include "gl/shader_catalog.hpp"
 
+#include "gl/glsl_sources.hpp"
+
 namespace srefl {
 
 std::vector<CatalogShader> shader_catalog(Target target) {
@@ -23,6 +25,15 @@ std::vector<CatalogShader> shader_catalog(Target target) {
                     out.push_back({"floor_view." + name, "frag", compose_floor_shader(v, FloorStage::view_fragment, target)});
             }
     out.push_back({"floor_map", "vert", compose_floor_shader({}, FloorStage::fullscreen_vertex, target)});
+    // Every file of the drop-in library on its own, as a user would include it (glslang checks
+    // the functions a main does not call too).
+    for (const auto& [file, text] : glsl_sources()) {
+        if (file.rfind("lib/", 0) != 0) continue;
+        const std::string name = file.substr(4, file.size() - 4 - 5);  // lib/NAME.glsl
+        out.push_back({"lib." + name, "frag",
+                       compose_shader("", file, target) +
+                           "layout(location = 0) out vec4 srefl_check;\nvoid main() { srefl_check = vec4(0.0); }\n"});
+    }
     if (glsl_file_exists("view/floor.vert.glsl"))
         out.push_back({"floor_view", "vert", compose_floor_shader({}, FloorStage::view_vertex, target)});
     return out;
