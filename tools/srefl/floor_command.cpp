@@ -5,10 +5,7 @@
 #include "gl/splat_pass.hpp"
 #include "io/image_io.hpp"
 #include "reference/floor_map.hpp"
-#if __has_include("reference/photon_tracer.hpp")
 #include "reference/photon_tracer.hpp"
-#define SREFL_HAVE_TRACER 1
-#endif
 
 #include <cmath>
 
@@ -47,19 +44,11 @@ int floor_command(Args args) {
     args.expect_empty();
 
     Image map;
-    if (cpu) {
-#ifdef SREFL_HAVE_TRACER
+    if (cpu) {  // the double-precision reference; the brute force's twin is the photon tracer
         map = method == Method::splat ? ref::trace_photons(scene, grid, samples, 1) : ref::floor_map(scene, method, grid);
-#else
-        map = ref::floor_map(scene, method, grid);
-#endif
     } else {
         auto context = EglContext::create();
-        if (method == Method::splat) {
-            map = SplatPass(scene, grid, samples).render();
-        } else {
-            map = FloorPass(scene, method, grid).render();
-        }
+        map = method == Method::splat ? SplatPass(scene, grid, samples).render() : FloorPass(scene, method, grid).render();
     }
     check_finite(map);
     if (ends_with(*out, ".pfm")) write_pfm(*out, map);
