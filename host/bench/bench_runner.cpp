@@ -67,11 +67,14 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     // Spheres: the exact method with its early-out past E < 1e-3 of the peak (issue 6).
     const FloorPassOptions cutoff{1, true, false, 1e-3};
     FloorPass exact_cut(s.scene, Method::exact, grid, cutoff);
+    // Spheres: the exact solver with 1 and 3 Halley steps beside the default 2.
+    FloorPass exact_1(s.scene, Method::exact, grid, FloorPassOptions{1, true, false, 0.0, 1});
+    FloorPass exact_3(s.scene, Method::exact, grid, FloorPassOptions{1, true, false, 0.0, 3});
     const std::vector<FrameTime> times = time_interleaved(
         {[&] { base_pass.draw(); }, [&] { paper_pass.draw(); }, [&] { exact_pass.draw(); },
          [&] { base_direct.draw(); }, [&] { paper_direct.draw(); }, [&] { exact_direct.draw(); },
-         [&] { exact_cut.draw(); }},
-        timing.warmup, timing.min_reps, timing.max_reps, 7 * timing.budget_s);
+         [&] { exact_cut.draw(); }, [&] { exact_1.draw(); }, [&] { exact_3.draw(); }},
+        timing.warmup, timing.min_reps, timing.max_reps, 9 * timing.budget_s);
     BenchRow base = row_of(s, "baseline", grid);
     base.time = times[0];
     base.baseline_ms = base.time.median_ms;
@@ -103,6 +106,20 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
         r.baseline_ms = base.time.median_ms;
         rows.push_back(r);
         print(r);
+        for (int steps : {1, 3}) {
+            BenchRow q = row_of(s, "exact", grid);
+            q.variant = "halley_" + std::to_string(steps);
+            q.drawn_spheres = exact_cut.variant().spheres;
+            q.time = times[steps == 1 ? 7 : 8];
+            FloorPassOptions mean;
+            mean.sphere_steps = steps;
+            q.error = compare_maps(FloorPass(s.scene, Method::exact, error_grid, mean).render(), reference);
+            q.has_error = true;
+            q.error_width = error_grid.width, q.error_height = error_grid.height;
+            q.baseline_ms = base.time.median_ms;
+            rows.push_back(q);
+            print(q);
+        }
     }
     for (int k = 0; k < 3; ++k) {
         BenchRow r = row_of(s, k == 0 ? "baseline" : k == 1 ? "paper" : "exact", grid);

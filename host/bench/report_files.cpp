@@ -116,6 +116,17 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
                     << " | " << sci(r.error.rel_l1) << " |\n";
     }
 
+    out << "\n## The exact sphere's solver: error against time\n\n"
+        << "Halley steps of srefl_sphere_irradiance_exact (SREFL_SPHERE_IRRADIANCE_EXACT_STEPS; the library's "
+           "default is 2), rel-L1 of the floor command's map against the double reference.\n\n"
+        << "| scene | steps | ms / frame | x baseline | rel-L1 |\n|---|---|---|---|---|\n";
+    for (const BenchRow& r : result.rows) {
+        const bool two = r.kind == "sphere" && r.method == "exact" && r.variant == "composed";
+        if (!two && r.variant.rfind("halley_", 0) != 0) continue;
+        out << "| " << r.scene << " | " << (two ? "2" : r.variant.substr(7)) << " | " << fmt("%.2f", r.time.median_ms)
+            << " | " << fmt("%.2f", r.ratio()) << " | " << sci(r.error.rel_l1) << " |\n";
+    }
+
     out << "\n## The brute force at equal error\n\n"
         << "The splat's N and frame time at each closed form's rel-L1, and the ratio of the times "
            "(goal: at least 1000x); for closed forms better than 1e-2, also at 1e-2 (a visible-noise level: "

@@ -70,6 +70,7 @@ FloorPass::FloorPass(const Scene& scene, Method method, const FloorGrid& grid, F
     const glm::dvec3 origin{(grid.x0 + grid.x1) / 2, 0.0, (grid.z0 + grid.z1) / 2};
     uniforms_ = std::make_unique<SceneUniforms>(c, origin, options.sphere_cutoff);
     variant_ = variant_of(c, method, options.subsamples, options.direct_light);
+    variant_.sphere_steps = options.sphere_steps;
     program_ = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
                             compose_floor_shader(variant_, FloorStage::map_fragment, Target::gl330));
     SceneUniforms::bind_blocks(program_);

@@ -33,6 +33,7 @@ struct FloorPassOptions {
     bool cull = true;    // false: every object and light compiled in and drawn
     bool direct_light = false;  // FloorVariant::direct_light (srefl bench); every light then drawn
     double sphere_cutoff = 0.0;  // the spheres' early-out, ref::sphere_cutoff_radius's epsilon; 0: none
+    int sphere_steps = 0;        // FloorVariant::sphere_steps: the exact sphere's Halley steps; 0: default
 };
 
 class FloorPass {

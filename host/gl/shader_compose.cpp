@@ -72,8 +72,9 @@ std::optional<Target> parse_target(const std::string& s) {
 const char* to_string(Target t) { return t == Target::gl330 ? "gl330" : t == Target::es300 ? "es300" : "vk450"; }
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
-    return std::tie(method, lights, circles, flat_circles, spheres, subsamples, direct_light) <
-           std::tie(o.method, o.lights, o.circles, o.flat_circles, o.spheres, o.subsamples, o.direct_light);
+    return std::tie(method, lights, circles, flat_circles, spheres, subsamples, direct_light, sphere_steps) <
+           std::tie(o.method, o.lights, o.circles, o.flat_circles, o.spheres, o.subsamples, o.direct_light,
+                    o.sphere_steps);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -122,6 +123,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         terms += "srefl_floor_circles(F, L, I, light)";
     }
     if (v.spheres > 0) {
+        if (v.sphere_steps > 0 && !paper) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
         defines << "#define SREFL_SPHERE_COUNT " << v.spheres << "\n"
                 << "#define SREFL_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
                 << "\n";

@@ -30,6 +30,9 @@ struct FloorVariant {
     // Adds the lights' direct irradiance I cos/d^2 to the map: the floor pass an app draws anyway,
     // as the baseline the reflection's cost is measured against (srefl bench), not the contract's map.
     bool direct_light = false;
+    // The exact sphere's Halley steps (SREFL_SPHERE_IRRADIANCE_EXACT_STEPS); 0: the library's
+    // default (2). srefl bench measures 1 and 3 beside it: the solver's error against its time.
+    int sphere_steps = 0;
     bool operator<(const FloorVariant& o) const;
 };
 
