@@ -93,33 +93,29 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
         rows.push_back(r);
         print(r);
     }
-    if (s.kind == "sphere") {
+    // The sphere's variants of the exact pass: its cutoff, and 1 and 3 Halley steps. The error
+    // comes from the floor command's map with the same options.
+    auto sphere_variant = [&](const char* variant, const FrameTime& time, FloorPassOptions mean) {
         BenchRow r = row_of(s, "exact", grid);
-        r.variant = "cutoff_1e-3";
+        r.variant = variant;
         r.drawn_spheres = exact_cut.variant().spheres;
-        r.time = times[6];
-        FloorPassOptions mean_cut;
-        mean_cut.sphere_cutoff = 1e-3;
-        r.error = compare_maps(FloorPass(s.scene, Method::exact, error_grid, mean_cut).render(), reference);
+        r.time = time;
+        r.error = compare_maps(FloorPass(s.scene, Method::exact, error_grid, mean).render(), reference);
         r.has_error = true;
         r.error_width = error_grid.width, r.error_height = error_grid.height;
         r.baseline_ms = base.time.median_ms;
         rows.push_back(r);
         print(r);
-        for (int steps : {1, 3}) {
-            BenchRow q = row_of(s, "exact", grid);
-            q.variant = "halley_" + std::to_string(steps);
-            q.drawn_spheres = exact_cut.variant().spheres;
-            q.time = times[steps == 1 ? 7 : 8];
-            FloorPassOptions mean;
-            mean.sphere_steps = steps;
-            q.error = compare_maps(FloorPass(s.scene, Method::exact, error_grid, mean).render(), reference);
-            q.has_error = true;
-            q.error_width = error_grid.width, q.error_height = error_grid.height;
-            q.baseline_ms = base.time.median_ms;
-            rows.push_back(q);
-            print(q);
-        }
+    };
+    if (s.kind == "sphere") {
+        FloorPassOptions mean;
+        mean.sphere_cutoff = 1e-3;
+        sphere_variant("cutoff_1e-3", times[6], mean);
+        mean.sphere_cutoff = 0.0;
+        mean.sphere_steps = 1;
+        sphere_variant("halley_1", times[7], mean);
+        mean.sphere_steps = 3;
+        sphere_variant("halley_3", times[8], mean);
     }
     for (int k = 0; k < 3; ++k) {
         BenchRow r = row_of(s, k == 0 ? "baseline" : k == 1 ? "paper" : "exact", grid);
