@@ -77,7 +77,7 @@ nlohmann::json points_json(const Scene& scene) {
         }
         objects.push_back(entry);
     }
-    return json{{"objects", objects}};
+    return objects;
 }
 
 }  // namespace srefl

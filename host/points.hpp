@@ -7,8 +7,9 @@
 
 namespace srefl {
 
-// {"objects": [...]}: per object the first light's points at the top level, every light's under
-// "per_light" when there are several. Non-finite values (an infinite patch) dump as null.
+// A JSON array, one entry per object in the scene's order (contract: "one entry per object"):
+// the first light's points at the entry's top level, every light's under "per_light" when there
+// are several. Non-finite values (an infinite patch) dump as null.
 nlohmann::json points_json(const Scene& scene);
 
 }  // namespace srefl

@@ -56,7 +56,7 @@ TEST(CliPoints, CircleMatchesReflectedRays) {
         const dvec3 L{P.x + u(rng), P.y * (0.5 + 0.4 * u(rng)), P.z + u(rng)};
         const json j = run_points(R"({"light": {"position": )" + arr(L) + R"(}, "objects": [{"type": "circle", "center": )" +
                                   arr(P) + R"(, "radius": )" + num(r) + "}]}");
-        const json& o = j["objects"][0];
+        const json& o = j[0];
         ASSERT_TRUE(o["reflects"].get<bool>());
         const dvec3 center = landing(L, P);
         const dvec3 rim = landing(L, P + dvec3(r, 0, 0));
@@ -73,10 +73,10 @@ TEST(CliPoints, CircleMatchesReflectedRays) {
 
 TEST(CliPoints, NoReflectionSaysWhy) {
     const json j = run_points(R"({"light": {"position": [0, 3, 0]}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 0.5}]})");
-    EXPECT_FALSE(j["objects"][0]["reflects"].get<bool>());
-    EXPECT_FALSE(j["objects"][0]["reason"].get<std::string>().empty());
+    EXPECT_FALSE(j[0]["reflects"].get<bool>());
+    EXPECT_FALSE(j[0]["reason"].get<std::string>().empty());
     const json k = run_points(R"({"light": {"position": [0, -1, 0]}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})");
-    EXPECT_FALSE(k["objects"][0]["reflects"].get<bool>());
+    EXPECT_FALSE(k[0]["reflects"].get<bool>());
 }
 
 TEST(CliPoints, SphereTangencyCircle) {
@@ -88,7 +88,7 @@ TEST(CliPoints, SphereTangencyCircle) {
         const dvec3 L{C.x + 2 * u(rng), 0.5 + 0.3 * u(rng), C.z + 2 * u(rng)};
         const json j = run_points(R"({"light": {"position": )" + arr(L) + R"(}, "objects": [{"type": "sphere", "center": )" +
                                   arr(C) + R"(, "radius": )" + num(r) + "}]}");
-        const json& t = j["objects"][0]["tangency"];
+        const json& t = j[0]["tangency"];
         const dvec3 Ct = vec(t["center"]), n = vec(t["normal"]);
         const double rt = t["radius"].get<double>();
         // Any point of the tangency circle: on the sphere, and its tangent ray passes through L.
@@ -99,8 +99,8 @@ TEST(CliPoints, SphereTangencyCircle) {
             EXPECT_NEAR(glm::dot(T - L, T - C) / (glm::length(T - L) * r), 0.0, 1e-9);
         }
         EXPECT_NEAR(glm::length(n - glm::normalize(L - C)), 0.0, 1e-12);
-        ASSERT_TRUE(j["objects"][0].contains("paper_patch"));
-        ASSERT_TRUE(j["objects"][0].contains("virtual_light"));
+        ASSERT_TRUE(j[0].contains("paper_patch"));
+        ASSERT_TRUE(j[0].contains("virtual_light"));
     }
 }
 
