@@ -144,7 +144,9 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
         r.baseline_ms = base.time.median_ms;
         rows.push_back(r);
         print(r);
-        if (r.time.median_ms > 1500.0) break;  // the time budget: 1e8 only where it is quick
+        // The time budget: 1e8 only where it is quick. --quick stops at 1e5 anyway and measures
+        // every N, however loaded the machine (CI runs it beside the sanitized tests).
+        if (!o.quick && r.time.median_ms > 1500.0) break;
     }
 }
 
