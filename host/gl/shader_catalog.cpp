@@ -21,7 +21,7 @@ std::vector<CatalogShader> shader_catalog(Target target) {
                                          std::to_string(v.spheres) + "l" + std::to_string(v.lights) + ".k" +
                                          std::to_string(subsamples);
                 out.push_back({"floor_map." + name, "frag", compose_floor_shader(v, FloorStage::map_fragment, target)});
-                if (glsl_file_exists("view/floor.frag.glsl") && subsamples == 1)
+                if (subsamples == 1)  // the camera view draws one sample a fragment
                     out.push_back({"floor_view." + name, "frag", compose_floor_shader(v, FloorStage::view_fragment, target)});
             }
     out.push_back({"floor_map", "vert", compose_floor_shader({}, FloorStage::fullscreen_vertex, target)});
@@ -34,8 +34,7 @@ std::vector<CatalogShader> shader_catalog(Target target) {
                        compose_shader("", file, target) +
                            "layout(location = 0) out vec4 srefl_check;\nvoid main() { srefl_check = vec4(0.0); }\n"});
     }
-    if (glsl_file_exists("view/floor.vert.glsl"))
-        out.push_back({"floor_view", "vert", compose_floor_shader({}, FloorStage::view_vertex, target)});
+    out.push_back({"floor_view", "vert", compose_floor_shader({}, FloorStage::view_vertex, target)});
     return out;
 }
 

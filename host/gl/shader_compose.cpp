@@ -84,8 +84,6 @@ std::string resolve_includes(const std::string& glsl_file) {
     return out;
 }
 
-bool glsl_file_exists(const std::string& glsl_file) { return glsl_sources().count(glsl_file) > 0; }
-
 std::string compose_shader(const std::string& defines, const std::string& glsl_file, Target target) {
     return prologue(target) + defines + resolve_includes(glsl_file);
 }

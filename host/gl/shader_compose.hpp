@@ -51,7 +51,4 @@ std::string compose_shader(const std::string& defines, const std::string& glsl_f
 // file once: the library's include guards would drop the repeats anyway).
 std::string resolve_includes(const std::string& glsl_file);
 
-// Whether glsl/ holds the file (the embedded copy).
-bool glsl_file_exists(const std::string& glsl_file);
-
 }  // namespace srefl
