@@ -168,7 +168,7 @@ Scene parse_scene(const std::string& json_text) {
     }
     if (j.contains("camera")) scene.camera = parse_camera(j["camera"]);
 
-    // A light inside (or on) a sphere has no outside to reflect: physics.md needs D > r.
+    // A light inside (or on) a sphere has no outside to reflect: docs/physics.md needs D > r.
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
         if (o.type != ObjectType::sphere) continue;

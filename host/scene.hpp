@@ -1,4 +1,4 @@
-// The scene: what a scene file describes (../shared/design/contract.md, "Scene file").
+// The scene: what a scene file describes (docs/usage.md, "Scene file").
 // y is up, the floor is the plane y = 0. Lengths in scene units, intensity in W/sr.
 #pragma once
 #include <glm/vec3.hpp>

@@ -42,7 +42,7 @@ else
 fi
 
 # The strip: the disc's scene with the light at x = -0.4 ... 0.4; the patch runs the other way,
-# xs = -d xl / h (physics.md).
+# xs = -d xl / h (docs/physics.md).
 frames=()
 for x in -0.4 -0.2 0.0 0.2 0.4; do
     sed "s/\"position\": \[0.0, 1.0, 0.0\]/\"position\": [$x, 1.0, 0.0]/" scenes/paper_fig3_circle_below.json \

@@ -2,7 +2,7 @@
 // points once (in double: ref::circle_patch_paper and ref::mirror_virtual_light) into
 // SreflCirclePairs; per fragment the paper's test is then one squared distance
 // (srefl_circle_irradiance_patch). For a horizontal disc that circle is the exact lit region
-// (physics.md), so both methods take this path. The host sorts the horizontal discs first and
+// (docs/physics.md), so both methods take this path. The host sorts the horizontal discs first and
 // defines SREFL_CIRCLE_FIRST_EXACT, their count; tilted ones (no closed form) take the inverse test.
 
 SREFL_UNIFORM_BLOCK(5) SreflCirclePairs {

@@ -1,4 +1,4 @@
-// srefl_circle_irradiance_exact: E(F) reflected by a mirror disc, exact (physics.md, "Circle").
+// srefl_circle_irradiance_exact: E(F) reflected by a mirror disc, exact (docs/physics.md, "Circle").
 //   F  the floor point; L the light, I its intensity [W/sr]
 //   P  the disc's center, n its unit normal, r its radius, R its reflectance in [0, 1]
 // Returns R I cos(theta)/|F - L'|^2 [W/m^2] inside the aperture, else 0. Any disc orientation.

@@ -1,5 +1,5 @@
 // srefl_circle_patch_paper: the paper's closed form of a horizontal disc's floor patch
-// (paper eq. 2-3, generalized to any disc center and light z; physics.md, "Circle").
+// (paper eq. 2-3, generalized to any disc center and light z; docs/physics.md, "Circle").
 //   L  the light's position, 0 < L.y < P.y
 //   P  the disc's center (P.y = d, its height over the floor), r its radius
 // Returns (xs, zs, r1): h = d - yl, xs = xp - d (xl - xp)/h, zs = zp - d (zl - zp)/h,
@@ -10,7 +10,7 @@
 #define SREFL_CIRCLE_PATCH_PAPER
 vec3 srefl_circle_patch_paper(vec3 L, vec3 P, float r) {
     float d = P.y;
-    float h = d - L.y;  // physics.md errata: eq. (4) and (5) disagree on the sign of h
+    float h = d - L.y;  // docs/physics.md errata: eq. (4) and (5) disagree on the sign of h
     if (h <= 0.0 || L.y <= 0.0) return vec3(0.0, 0.0, -1.0);
     return vec3(P.xz - d * (L.xz - P.xz) / h, r * (2.0 * d - L.y) / h);
 }

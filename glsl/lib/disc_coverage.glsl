@@ -1,5 +1,5 @@
 // srefl_disc_coverage: is floor point F lit through a planar mirror disc? The exact, inverse test
-// (physics.md, "Two ways to evaluate it per fragment", 2.).
+// (docs/physics.md, "Two ways to evaluate it per fragment", 2.).
 //   F  the floor point
 //   L  the light's position
 //   P  the disc's center, n its unit normal (either orientation), r its radius

@@ -1,5 +1,5 @@
 // srefl_sphere_irradiance_exact: E(F) reflected by a mirror sphere, physically exact
-// (physics.md, "Physically exact": Alhazen's problem, then Coddington's equations).
+// (docs/physics.md, "Physically exact": Alhazen's problem, then Coddington's equations).
 //   F  the floor point; L the light, I its intensity [W/sr]
 //   C  the sphere's center, r its radius [scene units], R its reflectance in [0, 1]
 // Returns E [W/m^2]; 0 (never NaN) where there is no reflection: F in the sphere's geometric
@@ -53,7 +53,7 @@ float srefl_sphere_irradiance_exact(vec3 F, vec3 L, float I, vec3 C, float r, fl
         float d = -g * g1 / max(g1 * g1 + 0.5 * g * (3.0 * p + g), 1e-30);
         m = normalize((1.0 - d * d / 3.0) * m + d * vec2(-m.y, m.x));
     }
-    // Coddington (physics.md), s = |S - L|, t = |F - S|, cos_i = m.(L - S)/s:
+    // Coddington (docs/physics.md), s = |S - L|, t = |F - S|, cos_i = m.(L - S)/s:
     // s_t = s r cos_i/(r cos_i + 2s), s_s = s r/(r + 2 s cos_i), both -> 0 (not 1/0) as cos_i -> 0.
     float s = length(vec2(a - r * m.x, -r * m.y));
     float t = length(vec2(fx - r * m.x, fy - r * m.y));

@@ -1,5 +1,5 @@
 // srefl_sphere_irradiance_paper: E(F) of a mirror sphere by the paper's model (paper section
-// III.B as physics.md reads it): the tangency disc as a planar mirror.
+// III.B as docs/physics.md reads it): the tangency disc as a planar mirror.
 //   F  the floor point; L the light, outside the sphere, I its intensity [W/sr]
 //   C  the sphere's center, r its radius, R its reflectance in [0, 1]
 // Returns R I cos(theta)/|F - L'|^2 [W/m^2] where F is lit through the tangency disc (center Ct,

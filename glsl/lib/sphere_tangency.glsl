@@ -1,5 +1,5 @@
 // srefl_sphere_tangency: where the cone of tangent rays from the light touches a sphere, the rim
-// of the lit cap (physics.md, "Sphere": the tangency disc).
+// of the lit cap (docs/physics.md, "Sphere": the tangency disc).
 //   L  the light's position, outside the sphere (|L - C| > r)
 //   C  the sphere's center, r its radius [scene units]
 // Returns (center, radius) of the tangency disc: center C + (r^2/D^2) V, radius

@@ -1,5 +1,5 @@
 // srefl_sphere_virtual_light_paper: the paper model's virtual light, the light mirrored in the
-// plane of the tangency disc (physics.md, "The paper's model").
+// plane of the tangency disc (docs/physics.md, "The paper's model").
 //   L  the light's position, outside the sphere
 //   C  the sphere's center, r its radius
 // Returns L'_paper = C - (1 - 2 r^2/D^2) V, V = L - C, D = |V|. Pass L and C relative to an

@@ -1,5 +1,5 @@
 // srefl_cone_direction: a direction uniform over the solid angle of a cone (the brute force's
-// photons, physics.md "Brute force"; the same map as host/reference/photon_tracer.cpp).
+// photons, docs/physics.md "Brute force"; the same map as host/reference/photon_tracer.cpp).
 //   xi     two uniforms in [0, 1)
 //   axis   the cone's unit axis; e1, e2 unit, perpendicular to it and to each other
 //   one_minus_cos  1 - cos(half-angle), in (0, 2] (2: every direction)

@@ -1,5 +1,5 @@
 // srefl_photon_floor_disc: where a photon from the light, reflected once by a mirror disc (both
-// faces), meets the floor y = 0 (the brute force, physics.md "Brute force").
+// faces), meets the floor y = 0 (the brute force, docs/physics.md "Brute force").
 //   L  the light; d the photon's unit direction
 //   P  the disc's center, n its unit normal, r its radius
 // Returns (x, z, 1) on the floor, or (0, 0, 0) if the photon misses the disc, meets it under the

@@ -1,5 +1,5 @@
 // srefl_photon_floor_sphere: where a photon from the light, reflected once by a mirror sphere,
-// meets the floor y = 0 (the brute force, physics.md "Brute force").
+// meets the floor y = 0 (the brute force, docs/physics.md "Brute force").
 //   L  the light; d the photon's unit direction
 //   C  the sphere's center, r its radius (L outside the sphere)
 // Returns (x, z, 1) on the floor, or (0, 0, 0) if the photon misses the sphere, meets it under

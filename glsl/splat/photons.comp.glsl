@@ -1,4 +1,4 @@
-// The brute force's photon pass (`--method splat`, physics.md "Brute force"): photon k of one
+// The brute force's photon pass (`--method splat`, docs/physics.md "Brute force"): photon k of one
 // light x object pair leaves the light in a direction uniform over the cone that subtends the
 // object, is reflected by the law of reflection, and counts 1 in the floor pixel it lands in.
 // Counting in integers (atomicAdd on a uint SSBO) is exact and independent of the order the GPU

@@ -1,5 +1,5 @@
 // The camera view's floor, per fragment: a Lambertian floor's radiance albedo/pi * E, with E the
-// direct irradiance of every light (I cos(theta)/d^2, physics.md "Setting") plus the reflected
+// direct irradiance of every light (I cos(theta)/d^2, docs/physics.md "Setting") plus the reflected
 // irradiance of the same composed functions the floor map evaluates (srefl_floor_reflected, one
 // evaluation at the fragment's center). Exposed, tone-mapped, sRGB-encoded.
 #include "lib/point_irradiance.glsl"

@@ -16,7 +16,7 @@ struct EqualError {
     double ratio = 0.0;                          // splat_ms / method_ms
     // measured: a splat row already at or below the error (the first such N; "<=" N);
     // interpolated: log-log between two measured N; extrapolated: past the largest N, with
-    // rel-L1 ~ N^-1/2 (physics.md; checked by tests/gl/test_splat_pixels.cpp) and time linear in
+    // rel-L1 ~ N^-1/2 (docs/physics.md; checked by tests/gl/test_splat_pixels.cpp) and time linear in
     // N through the two largest measured N.
     std::string how;
 };

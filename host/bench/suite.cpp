@@ -29,10 +29,10 @@ BenchScene make(std::string name, std::string kind, std::string note, glm::dvec3
 
 std::vector<BenchScene> accuracy_suite(bool quick) {
     std::vector<BenchScene> s;
-    // Fig. 3a: d = 2, yl = 1, h = 1: patch center 0, r1 = r (1 + d/h) = 1.5 (physics.md).
+    // Fig. 3a: d = 2, yl = 1, h = 1: patch center 0, r1 = r (1 + d/h) = 1.5 (docs/physics.md).
     s.push_back(make("circle_fig3a", "circle", "Fig. 3a: disc r 0.5 at height 2, light straight below at 1",
                      {0, 1, 0}, {circle({0, 2, 0}, 0.5)}, 0.0, 0.0, 1.8));
-    // Fig. 4a: the physics.md example (only 0.41 of 0.59 units of power land within 8 radii).
+    // Fig. 4a: the docs/physics.md example (only 0.41 of 0.59 units of power land within 8 radii).
     s.push_back(make("sphere_fig4a", "sphere", "Fig. 4a: sphere r 0.5 at height 2, light straight below at 0.8",
                      {0, 0.8, 0}, {sphere({0, 2, 0}, 0.5)}, 0.0, 0.0, 1.8));
     if (quick) return s;
@@ -40,7 +40,7 @@ std::vector<BenchScene> accuracy_suite(bool quick) {
     s.push_back(make("circle_fig3b", "circle", "Fig. 3b: the same disc, light offset to (0.6, 1.2, 0)",
                      {0.6, 1.2, 0}, {circle({0, 2, 0}, 0.5)}, -1.5, 0.0, 2.0));
     // Hard: the light 1e-3 under the disc's plane: r1 = 1000.5, center (-600, -200); the paper's
-    // forward form divides by h (physics.md, "Two ways to evaluate it").
+    // forward form divides by h (docs/physics.md, "Two ways to evaluate it").
     s.push_back(make("circle_near_plane", "circle", "hard: light 0.001 under the disc's plane, offset (0.3, 0.1)",
                      {0.3, 1.999, 0.1}, {circle({0, 2, 0}, 0.5)}, -600.0, -200.0, 1100.0));
     // Fig. 4b: |xl| < r, the paper's condition (6).

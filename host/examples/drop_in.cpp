@@ -1,7 +1,7 @@
 // An existing OpenGL program that drops srefl's GLSL into its own floor shader: it reads the
 // library from SREFL_GLSL_DIR, resolves its #include lines, and sets its own uniforms. It draws
 // the disc's reflection onto a 64x64 floor map, seen from above, and checks two pixels against
-// physics.md's closed form. Exit 0: right, 1: wrong, 77: no OpenGL context here.
+// docs/physics.md's closed form. Exit 0: right, 1: wrong, 77: no OpenGL context here.
 #include "gl/egl_context.hpp"  // stands in for your app's own context (GLFW, SDL, Qt, ...)
 
 #include <GL/gl.h>
@@ -69,7 +69,7 @@ int main() {
     glViewport(0, 0, 64, 64), glDrawArrays(GL_TRIANGLES, 0, 3);
     float map[64 * 64];
     glReadPixels(0, 0, 64, 64, GL_RED, GL_FLOAT, map);
-    // physics.md: h = d - yl = 1, patch center xs = -d xl/h = -0.6, radius r1 = r (2d - yl)/h = 1.5;
+    // docs/physics.md: h = d - yl = 1, patch center xs = -d xl/h = -0.6, radius r1 = r (2d - yl)/h = 1.5;
     // inside, E = yv/|F - L'|^3 with L' = (0.3, 3, 0). Pixel column 28 covers x in [-0.5, -0.375].
     const double z = 0.0625, expected = 3.0 / std::pow(0.7375 * 0.7375 + 9.0 + z * z, 1.5);
     const float inside = map[32 * 64 + 28], outside = map[32 * 64 + 48];  // x = 2.06: beyond -0.6 + 1.5

@@ -104,7 +104,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     if (v.circles > 0) {
         // Horizontal discs (sorted first) are summed by their characteristic points, computed
         // once per light x disc in double on the host: for them the paper's closed form IS the
-        // exact lit region (physics.md: the projection from L' is a homothety), one distance test
+        // exact lit region (docs/physics.md: the projection from L' is a homothety), one distance test
         // a fragment, and precise where float32 cannot hold the disc and the light (a patch 4e4
         // away). Tilted discs, which have no closed form, take the exact inverse test.
         const int patches = std::clamp(v.flat_circles, 0, v.circles);

@@ -1,4 +1,4 @@
-// The brute force on the GPU (`--method splat`, physics.md "Brute force", "project all points"):
+// The brute force on the GPU (`--method splat`, docs/physics.md "Brute force", "project all points"):
 // N photons per light x object pair, from the light into the cone that subtends the object,
 // reflected by the law of reflection, counted in the floor pixel they land in, and the counts
 // turned into irradiance [W/m^2]. Two compute passes per pair (glsl/splat/): photons (atomic

@@ -11,7 +11,7 @@ glm::dvec3 mirror_virtual_light(glm::dvec3 L, glm::dvec3 P, glm::dvec3 n) {
 
 glm::dvec3 circle_patch_paper(glm::dvec3 L, glm::dvec3 P, double r) {
     const double d = P.y;
-    const double h = d - L.y;  // physics.md: eq. (4) and (5) disagree on its sign; this is right
+    const double h = d - L.y;  // docs/physics.md: eq. (4) and (5) disagree on its sign; this is right
     if (h <= 0.0 || L.y <= 0.0) return {0.0, 0.0, -1.0};
     const double xs = P.x - d * (L.x - P.x) / h;  // eq. (2)
     const double zs = P.z - d * (L.z - P.z) / h;

@@ -1,4 +1,4 @@
-// Double-precision reference for the mirror disc (paper section III.A; physics.md "Circle").
+// Double-precision reference for the mirror disc (paper section III.A; docs/physics.md "Circle").
 // Every function here has a GLSL twin of the same name in glsl/lib/ (srefl_<name>), with the
 // same parameters in the same order. Positions may be given relative to any origin; pass them
 // relative to the disc's center P where large coordinates would cancel.
@@ -9,7 +9,7 @@
 namespace srefl::ref {
 
 // L' = L - 2((L - P).n) n: the light mirrored in the plane through P with unit normal n
-// (physics.md, "Circle"). Shared by the disc and the paper's sphere model, hence no object name.
+// (docs/physics.md, "Circle"). Shared by the disc and the paper's sphere model, hence no object name.
 glm::dvec3 mirror_virtual_light(glm::dvec3 L, glm::dvec3 P, glm::dvec3 n);
 
 // The paper's closed form for a horizontal disc (eq. 2-3, generalized to any xp, zp, zl):
@@ -22,7 +22,7 @@ glm::dvec3 circle_patch_paper(glm::dvec3 L, glm::dvec3 P, double r);
 // It divides by h through circle_patch_paper, so it loses precision as h -> 0+.
 double circle_coverage_paper(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, double r);
 
-// The exact per-fragment aperture test (inverse, physics.md "Two ways", 2.): map F back to the
+// The exact per-fragment aperture test (inverse, docs/physics.md "Two ways", 2.): map F back to the
 // plane of the mirror disc (center P, unit normal n, radius r) along the ray to L' and test
 // |Q - P| <= r there. F must be on the light's side of the plane. It divides by
 // |(L - P).n| + |(F - P).n|, never by h alone. Returns 1 (lit) or 0.

@@ -1,4 +1,4 @@
-// How far a floor map is from a reference map on the same grid (physics.md, "Measuring error").
+// How far a floor map is from a reference map on the same grid (docs/physics.md, "Measuring error").
 #pragma once
 #include "floor_grid.hpp"
 

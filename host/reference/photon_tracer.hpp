@@ -1,4 +1,4 @@
-// The brute force (physics.md "Brute force"): an independent photon tracer for the floor map of
+// The brute force (docs/physics.md "Brute force"): an independent photon tracer for the floor map of
 // reflected irradiance. It shares no code with the closed forms of circle.cpp and sphere.cpp, so
 // agreement with them is evidence for both.
 #pragma once

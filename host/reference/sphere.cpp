@@ -24,7 +24,7 @@ glm::dvec3 perpendicular_part(glm::dvec3 w, glm::dvec3 e) {
     return p2 > 1e-28 * glm::dot(w, w) ? p / std::sqrt(p2) : any_perpendicular(e);
 }
 
-// The exact solver in the plane of L, C, F (physics.md "Physically exact"): C at the origin,
+// The exact solver in the plane of L, C, F (docs/physics.md "Physically exact"): C at the origin,
 // L at (a, 0), F at (fx, fy) = b (cos phi, sin phi), S = r (cos alpha, sin alpha).
 struct PlaneFrame {
     double a, b, fx, fy;

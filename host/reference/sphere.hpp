@@ -1,4 +1,4 @@
-// Double-precision reference for the mirror sphere (paper section III.B; physics.md "Sphere").
+// Double-precision reference for the mirror sphere (paper section III.B; docs/physics.md "Sphere").
 // The functions with a GLSL twin in glsl/lib/ (srefl_<name>) take the same parameters in the same
 // order. Precondition everywhere: the light is outside the sphere, D = |L - C| > r.
 // Positions may be given relative to any origin that keeps y (the floor is y = 0); the exact
@@ -10,7 +10,7 @@
 
 namespace srefl::ref {
 
-// Where the cone of tangent rays from L touches the sphere (physics.md "Tangency circle"):
+// Where the cone of tangent rays from L touches the sphere (docs/physics.md "Tangency circle"):
 // with V = L - C, D = |V|: center C + (r^2/D^2) V, radius r sqrt(D^2 - r^2)/D, plane normal V/D.
 struct TangencyCircle {
     glm::dvec3 center;
@@ -19,7 +19,7 @@ struct TangencyCircle {
 };
 TangencyCircle sphere_tangency(glm::dvec3 L, glm::dvec3 C, double r);
 
-// The two tangent points from L in the plane of L, C and the direction in_plane (physics.md,
+// The two tangent points from L in the plane of L, C and the direction in_plane (docs/physics.md,
 // vector form): T+- = C + (r^2/D^2) V +- (r sqrt(D^2 - r^2)/D^2) Vperp, Vperp being in_plane
 // orthogonalised against V and scaled to length D. No singular case: if in_plane is parallel to
 // V (the plane is undefined), some direction perpendicular to V is used.
@@ -34,7 +34,7 @@ void sphere_tangent_points(glm::dvec3 L, glm::dvec3 C, double r, glm::dvec3 in_p
 // Kept only so tests can show where the printed formula breaks.
 glm::dvec2 sphere_tangent_slopes_paper(double xl, double yl, double d);
 
-// The corrected slope form (physics.md errata): slopes k of the tangent lines y = k x + l from the
+// The corrected slope form (docs/physics.md errata): slopes k of the tangent lines y = k x + l from the
 // light at (X, Y) relative to the center to the circle of radius r:
 // k = (X Y +- r sqrt(X^2 + Y^2 - r^2)) / (X^2 - r^2); returns (+ branch, - branch).
 // Singular at |X| = r, where one tangent is vertical: that branch is returned as +-inf (a
@@ -45,7 +45,7 @@ glm::dvec2 sphere_tangent_slopes_paper(double xl, double yl, double d);
 glm::dvec2 sphere_tangent_slopes(double X, double Y, double r);
 
 // The paper model's virtual light: L mirrored in the plane of the tangency circle,
-// L'_paper = C - (1 - 2 r^2/D^2) V (physics.md "The paper's model").
+// L'_paper = C - (1 - 2 r^2/D^2) V (docs/physics.md "The paper's model").
 glm::dvec3 sphere_virtual_light_paper(glm::dvec3 L, glm::dvec3 C, double r);
 
 // E(F) by the paper's model: the disc bounded by the tangency circle as a planar mirror
@@ -67,7 +67,7 @@ struct SpherePatchPaper {
 };
 SpherePatchPaper sphere_patch_paper(glm::dvec3 L, glm::dvec3 C, double r, int n_points);
 
-// The exact reflection point S on the sphere for floor point F (physics.md "Physically exact",
+// The exact reflection point S on the sphere for floor point F (docs/physics.md "Physically exact",
 // Alhazen's problem), found as the bracketed root of f(alpha) by the Illinois method to ~1e-15
 // in alpha. found = false where there is none: F in the sphere's geometric shadow, F inside the
 // sphere, or no point of the sphere visible from both L and F (a cos(alpha) > r and
@@ -78,7 +78,7 @@ struct SphereReflection {
 };
 SphereReflection sphere_reflection_point(glm::dvec3 F, glm::dvec3 L, glm::dvec3 C, double r);
 
-// E(F) [W/m^2] reflected by the mirror sphere, exact (Coddington's equations, physics.md):
+// E(F) [W/m^2] reflected by the mirror sphere, exact (Coddington's equations, docs/physics.md):
 // 1/s_t = 1/s + 2/(r cos(thi)), 1/s_s = 1/s + 2 cos(thi)/r,
 // E_perp = R I s_t s_s / (s^2 (s_t + t)(s_s + t)), E = E_perp (S.y - F.y)/t.
 // 0 where there is no reflection, where S is not above F, or where the light is at or under the

@@ -26,7 +26,7 @@ LD dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 LD len(V3 a) { return std::sqrt(dot(a, a)); }
 
-// physics.md "Circle": lit iff same side and |Q - P| <= r, E = R I cos(theta)/|F - L'|^2.
+// docs/physics.md "Circle": lit iff same side and |Q - P| <= r, E = R I cos(theta)/|F - L'|^2.
 LD circle_E(V3 F, V3 L, LD I, V3 P, V3 n, LD r, LD R) {
     const LD a = dot(L - P, n), b = dot(F - P, n);
     if (a * b <= 0 || L.y <= 0) return 0;
@@ -38,7 +38,7 @@ LD circle_E(V3 F, V3 L, LD I, V3 P, V3 n, LD r, LD R) {
     return v.y > 0 ? R * I * v.y / (d2 * std::sqrt(d2)) : 0;
 }
 
-// physics.md "Physically exact", solved by bisection on f(alpha) in the plane of L, C, F.
+// docs/physics.md "Physically exact", solved by bisection on f(alpha) in the plane of L, C, F.
 LD sphere_E(V3 F, V3 L, LD I, V3 C, LD r, LD R) {
     if (!(L.y > 0)) return 0;
     const V3 V = L - C, w = F - C;

@@ -9,7 +9,7 @@
 
 namespace srefl::stability {
 
-// E(F) of the exact model (physics.md), every light and object, in long double. Written apart
+// E(F) of the exact model (docs/physics.md), every light and object, in long double. Written apart
 // from host/reference: the disc by the inverse test, the sphere's reflection point by bisection
 // (not Illinois) to the last bit of long double, then Coddington.
 long double precise_irradiance(const Scene& scene, glm::dvec3 F);
@@ -38,7 +38,7 @@ CoverageError circle_coverage_float32(const Scene& scene, const FloorGrid& grid,
 
 // Tangent points from the light to the sphere in the plane of L, C and the vertical (the paper's
 // plane z = 0), by the paper's slope form (eq. 8 as printed, r = 1 by scaling), the corrected
-// slope form (physics.md errata), and the vector form (ref::sphere_tangent_points), each against
+// slope form (docs/physics.md errata), and the vector form (ref::sphere_tangent_points), each against
 // the vector form in long double: max distance of a tangent point from the true one, over r.
 // Infinity where a form gives no point (a NaN or infinite slope: the vertical tangent at |X| = r,
 // or eq. 8's negative square root).

@@ -34,7 +34,7 @@ public:
     const ViewSettings& settings() const { return settings_; }
     // "light (x, y, z)  h H  patch (xs, zs) r R1  KIND  METHOD": h = d - yl for the first object
     // (d its center's height) and its patch by the paper's closed form (circle: eq. 2-3 as in
-    // physics.md; sphere: the tangency-disc model's patch center and mean radius).
+    // docs/physics.md; sphere: the tangency-disc model's patch center and mean radius).
     std::string status() const;
 
 private:

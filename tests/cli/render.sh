@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `srefl render` end to end: usage errors, the picture's size, and the reflected patch where the
-# closed form (physics.md, "Circle") projected through the camera puts it.
+# closed form (docs/physics.md, "Circle") projected through the camera puts it.
 # Usage: render.sh SREFL_BINARY TESTS_DIR
 set -euo pipefail
 srefl=$1

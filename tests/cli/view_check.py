@@ -7,7 +7,7 @@
                                                  pixels whose brightest channel exceeds THRESHOLD (8)
   view_check.py pixel PNG X Y                 -> "r g b"
   view_check.py predict SCENE W H [LX LY LZ]  -> "cx cy area": the first object's (a horizontal disc)
-                                                 lit patch on the floor by physics.md's closed form,
+                                                 lit patch on the floor by docs/physics.md's closed form,
                                                  xs = xp - d (xl - xp)/h, zs likewise, r1 = r (2d - yl)/h,
                                                  h = d - yl, its boundary projected through the scene's
                                                  camera (glm lookAt/perspective, host/gl/view_pass.hpp),

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `srefl view` under Xvfb, without a person: replayed keys move the light (and refuse what would
 # put it above the object), switch the object and the method, move the camera; the screenshot's
-# reflected patch must sit where the closed form (physics.md "Circle"), projected through the
+# reflected patch must sit where the closed form (docs/physics.md "Circle"), projected through the
 # camera, puts it. Skipped (77) without xvfb-run.
 # Usage: view_xvfb.sh SREFL_BINARY TESTS_DIR
 set -euo pipefail

@@ -107,7 +107,7 @@ TEST(CircleReference, InverseTestMatchesBruteForceTilted) {
 }
 
 TEST(CircleReference, IrradianceIsPointSourceAtVirtualLight) {
-    // E = R I cos(theta)/|F - L'|^2 (physics.md): inside the patch, at its center, L' straight up.
+    // E = R I cos(theta)/|F - L'|^2 (docs/physics.md): inside the patch, at its center, L' straight up.
     const dvec3 L{0, 1, 0}, P{0, 2, 0};
     const double E = circle_irradiance_exact({0, 0, 0}, L, 2.0, P, {0, -1, 0}, 0.5, 0.5);
     EXPECT_NEAR(E, 0.5 * 2.0 / (3.0 * 3.0), 1e-15);

@@ -1,7 +1,7 @@
 // The CPU floor map's pixel means (adaptive 4x4 / 16x16 sub-sampling) against an independent
 // brute force: 64x64 point samples per pixel of a disc's patch written from the geometry
 // (the patch is the disc seen from L', E = R I cos / |F - L'|^2), not from the library.
-// physics.md: 4x4 against 32x32 differs by 0.2-0.3 % at 64x64 pixels; the adaptive scheme must
+// docs/physics.md: 4x4 against 32x32 differs by 0.2-0.3 % at 64x64 pixels; the adaptive scheme must
 // do far better, and be within the 1e-3 the acceptance checks allow, at small and large grids.
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"

@@ -1,4 +1,4 @@
-// The photon tracer (physics.md "Brute force") against the exact closed forms: an independent
+// The photon tracer (docs/physics.md "Brute force") against the exact closed forms: an independent
 // check of both. Tolerances come from the photon noise, computed per test from the reference.
 #include "reference/circle.hpp"
 #include "reference/photon_tracer.hpp"
@@ -29,7 +29,7 @@ double exact_at(const Scene& sc, dvec3 F) {
     return e;
 }
 
-// Pixel means by k x k midpoint sub-samples (physics.md "Measuring error").
+// Pixel means by k x k midpoint sub-samples (docs/physics.md "Measuring error").
 std::vector<double> exact_map(const Scene& sc, const FloorGrid& g, int k) {
     std::vector<double> m(static_cast<size_t>(g.width) * g.height, 0.0);
     for (int j = 0; j < g.height; ++j)

@@ -1,4 +1,4 @@
-// The mirror sphere's double reference (host/reference/sphere.hpp, physics.md "Sphere") and the
+// The mirror sphere's double reference (host/reference/sphere.hpp, docs/physics.md "Sphere") and the
 // float32 port of its GLSL twin (glsl/lib/sphere_irradiance_exact.glsl).
 #include "reference/circle.hpp"
 #include "reference/sphere.hpp"
@@ -36,7 +36,7 @@ RandomScene random_scene(std::mt19937_64& g) {
 
 double rel(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
 
-// ---- tangency circle and tangent lines (paper eq. 7-8, physics.md errata) ----
+// ---- tangency circle and tangent lines (paper eq. 7-8, docs/physics.md errata) ----
 
 TEST(SphereTangency, TangentPointsAreOnTheSphereAndTangent) {
     std::mt19937_64 g(1);

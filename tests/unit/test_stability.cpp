@@ -75,7 +75,7 @@ INSTANTIATE_TEST_SUITE_P(Catalog, Stability, ::testing::ValuesIn(srefl::test::st
 });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Stability);
 
-// The paper's slopes break where the vector form does not (physics.md errata).
+// The paper's slopes break where the vector form does not (docs/physics.md errata).
 TEST(StabilityTangents, SlopeFormsBreakAtTheVerticalTangent) {
     // |xl| = r exactly: one tangent is vertical; both slope forms give no point for it.
     const auto at_r = srefl::stability::tangent_forms({0.5, 1.0, 0.0}, {0.0, 2.0, 0.0}, 0.5);

@@ -48,7 +48,7 @@ TEST(ViewerState, SwitchesTheObjectUnlessTheLightWouldBeInside) {
 TEST(ViewerState, StatusShowsTheClosedFormPatch) {
     ViewerState s(disc_scene());
     for (char k : std::string("VVVVNN2")) s.apply(k);
-    // h = 0.8, xs = -d xl/h = -1, r1 = r (2d - yl)/h = 1.75 (physics.md, "Circle").
+    // h = 0.8, xs = -d xl/h = -1, r1 = r (2d - yl)/h = 1.75 (docs/physics.md, "Circle").
     EXPECT_EQ(s.status(), "light (0.40, 1.20, 0.00)  h 0.80  patch (-1.00, 0.00) r 1.75  circle  exact");
     s.apply('1');
     s.apply('R');

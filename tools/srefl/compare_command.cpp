@@ -1,5 +1,5 @@
 // `srefl compare MAP.pfm REFERENCE.pfm`: how far a floor map is from a reference
-// (physics.md, "Measuring error"), one line: rel-L1, max relative, IoU of the lit masks.
+// (docs/physics.md, "Measuring error"), one line: rel-L1, max relative, IoU of the lit masks.
 #include "cli.hpp"
 #include "io/image_io.hpp"
 #include "reference/map_error.hpp"
