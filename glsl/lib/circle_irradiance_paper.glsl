@@ -1,10 +1,13 @@
-// srefl_circle_irradiance_paper: E(F) of a horizontal mirror disc by the paper's forward test.
+// srefl_circle_irradiance_paper: E(F) of a horizontal mirror disc by the paper's forward test
+// (paper eq. 2-3; docs/physics.md, "Two ways to evaluate it per fragment", 1.).
 //   F  the floor point; L the light, I its intensity [W/sr]
-//   P  the disc's center, n its unit normal (+-y), r its radius, R its reflectance in [0, 1]
+//   P  the disc's center, r its radius, R its reflectance in [0, 1]
 // Returns R I cos(theta)/|F - L'|^2 [W/m^2] inside the patch circle of eq. 2-3, else 0.
-// Identical to srefl_circle_irradiance_exact in exact arithmetic; in float32 it degrades as
-// h = d - yl -> 0 (see srefl_circle_patch_paper). Tilted discs: the paper has no closed form,
-// use srefl_circle_irradiance_exact. Per fragment it recomputes the characteristic points: where
+// It takes no normal on purpose: the paper's closed form holds for a horizontal disc only, so
+// the disc is horizontal by construction (n = (0, -1, 0); both faces mirror, so the sign is moot).
+// A tilted disc has no such form: use srefl_circle_irradiance_exact. Identical to the exact
+// function for a horizontal disc in exact arithmetic; in float32 it degrades as h = d - yl -> 0
+// (see srefl_circle_patch_paper). Per fragment it recomputes the characteristic points: where
 // L and P are the same for many fragments, compute them once and call
 // srefl_circle_irradiance_patch (the project's floor shader does).
 #ifndef SREFL_CIRCLE_IRRADIANCE_PAPER
@@ -12,8 +15,8 @@
 #include "lib/circle_irradiance_patch.glsl"
 #include "lib/circle_patch_paper.glsl"
 #include "lib/mirror_virtual_light.glsl"
-float srefl_circle_irradiance_paper(vec3 F, vec3 L, float I, vec3 P, vec3 n, float r, float R) {
+float srefl_circle_irradiance_paper(vec3 F, vec3 L, float I, vec3 P, float r, float R) {
     return srefl_circle_irradiance_patch(F, srefl_circle_patch_paper(L, P, r),
-                                         srefl_mirror_virtual_light(L, P, n), R * I);
+                                         srefl_mirror_virtual_light(L, P, vec3(0.0, -1.0, 0.0)), R * I);
 }
 #endif

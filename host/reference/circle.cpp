@@ -54,8 +54,9 @@ double circle_irradiance_patch(glm::dvec3 F, glm::dvec3 spot, glm::dvec3 Lv, dou
     return glm::dot(q, q) <= spot.z * spot.z && spot.z > 0.0 ? point_irradiance(F, Lv, RI) : 0.0;
 }
 
-double circle_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n, double r, double R) {
-    return circle_irradiance_patch(F, circle_patch_paper(L, P, r), mirror_virtual_light(L, P, n), R * I);
+double circle_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, double r, double R) {
+    return circle_irradiance_patch(F, circle_patch_paper(L, P, r), mirror_virtual_light(L, P, {0.0, -1.0, 0.0}),
+                                   R * I);
 }
 
 }  // namespace srefl::ref

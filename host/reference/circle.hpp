@@ -22,7 +22,7 @@ glm::dvec3 circle_patch_paper(glm::dvec3 L, glm::dvec3 P, double r);
 // It divides by h through circle_patch_paper, so it loses precision as h -> 0+.
 double circle_coverage_paper(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, double r);
 
-// The exact per-fragment aperture test (inverse, docs/physics.md "Two ways", 2.): map F back to the
+// The exact per-fragment aperture test (inverse, docs/physics.md "Two ways to evaluate it per fragment", 2.): map F back to the
 // plane of the mirror disc (center P, unit normal n, radius r) along the ray to L' and test
 // |Q - P| <= r there. F must be on the light's side of the plane. It divides by
 // |(L - P).n| + |(F - P).n|, never by h alone. Returns 1 (lit) or 0.
@@ -40,9 +40,10 @@ double circle_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 
 // Lv = mirror_virtual_light(L, P, n), RI = R I. R I cos(theta)/|F - L'|^2 inside the patch circle.
 double circle_irradiance_patch(glm::dvec3 F, glm::dvec3 spot, glm::dvec3 Lv, double RI);
 
-// E(F) of a horizontal disc by the paper's forward test (the paper has no form for tilted ones):
-// circle_irradiance_patch of the characteristic points computed here.
-double circle_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
-                               double r, double R);
+// E(F) of a horizontal disc by the paper's forward test: circle_irradiance_patch of the
+// characteristic points computed here. No normal parameter on purpose: the paper's form holds for
+// horizontal discs only (n = (0, -1, 0) implied), so a tilted disc cannot be passed to it by
+// mistake; use circle_irradiance_exact for those.
+double circle_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, double r, double R);
 
 }  // namespace srefl::ref

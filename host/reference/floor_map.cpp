@@ -18,7 +18,7 @@ double object_irradiance(const Object& o, const Light& light, Method method, glm
         // The paper's closed form exists for horizontal discs only; tilted ones are exact.
         const bool horizontal = std::abs(o.normal.y) == 1.0;
         return method == Method::paper && horizontal
-                   ? circle_irradiance_paper(F, L, I, o.center, o.normal, o.radius, o.reflectance)
+                   ? circle_irradiance_paper(F, L, I, o.center, o.radius, o.reflectance)
                    : circle_irradiance_exact(F, L, I, o.center, o.normal, o.radius, o.reflectance);
     }
     return method == Method::paper ? sphere_irradiance_paper(F, L, I, o.center, o.radius, o.reflectance)

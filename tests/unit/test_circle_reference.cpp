@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include <random>
+#include <type_traits>
 
 namespace {
 
@@ -128,6 +129,40 @@ TEST(CircleReference, InverseStaysRightAsLightNearsThePlane) {
         const dvec3 F{patch.x + f * patch.z, 0, patch.y};
         EXPECT_EQ(disc_coverage(F, L, P, {0, -1, 0}, r), f < 1 ? 1.0 : 0.0) << f;
     }
+}
+
+// The paper's per-fragment form holds for horizontal discs only. It used to take a normal and gave
+// a tilted disc's normal to the virtual light while testing the horizontal disc's patch circle:
+// silently wrong (rel-L1 0.93 on a tilted disc). It takes no normal now, so that call does not compile.
+static_assert(!std::is_invocable_v<decltype(&circle_irradiance_paper), dvec3, dvec3, double, dvec3, dvec3,
+                                   double, double>,
+              "circle_irradiance_paper must not take a normal: the paper's form is for horizontal discs");
+static_assert(std::is_invocable_v<decltype(&circle_irradiance_paper), dvec3, dvec3, double, dvec3, double, double>);
+
+TEST(CircleReference, PaperFormIsTheExactOneForHorizontalDiscs) {
+    // The forward test (patch circle of eq. 2-3) and the inverse aperture test must agree for a
+    // horizontal disc, given either face's normal to the exact one. Floor points closer to the
+    // patch's rim than 1e-9 of its radius are skipped: there the two tests' roundings may differ.
+    std::mt19937_64 rng(23);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int lit = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        const dvec3 P{3 * u(rng), 1.5 + u(rng), 3 * u(rng)};
+        const double r = 0.1 + 0.5 * (u(rng) + 1), R = 0.5 + 0.5 * u(rng), I = 1 + u(rng) + 1;
+        const dvec3 L{P.x + 2 * u(rng), P.y * (0.05 + 0.45 * (u(rng) + 1)), P.z + 2 * u(rng)};
+        const dvec3 patch = circle_patch_paper(L, P, r);
+        for (int k = 0; k < 50; ++k) {
+            const dvec3 F{patch.x + 1.5 * patch.z * u(rng), 0, patch.y + 1.5 * patch.z * u(rng)};
+            if (std::abs(std::hypot(F.x - patch.x, F.z - patch.y) - patch.z) < 1e-9 * patch.z) continue;
+            const double paper = circle_irradiance_paper(F, L, I, P, r, R);
+            for (double ny : {-1.0, 1.0}) {
+                const double exact = circle_irradiance_exact(F, L, I, P, {0, ny, 0}, r, R);
+                EXPECT_NEAR(paper, exact, 1e-13 * exact) << trial << " " << k;
+            }
+            lit += paper > 0.0;
+        }
+    }
+    EXPECT_GT(lit, 2000);  // both sides of the rim are exercised (pi/9 of the square is inside)
 }
 
 }  // namespace
