@@ -1,0 +1,56 @@
+#include "bench/cost_suite.hpp"
+
+namespace srefl::bench {
+namespace {
+
+// The real-time floor with the lights' direct irradiance, one light, one sample a fragment, and
+// these objects. One object of a kind, so every loop left in the code (over lights, objects,
+// sub-samples) runs once: the fragment's count is then its count per execution.
+FloorVariant floor_with(int circles, int flat_circles, int spheres, Method method = Method::exact, int steps = 0) {
+    FloorVariant v;
+    v.method = method, v.lights = 1, v.circles = circles, v.flat_circles = flat_circles, v.spheres = spheres;
+    v.subsamples = 1, v.direct_light = true, v.sphere_steps = steps;
+    return v;
+}
+
+}  // namespace
+
+std::vector<CostCase> cost_cases() {
+    return {
+        {"floor", "the empty floor: 1 sample, 1 light's direct irradiance, no object", floor_with(0, 0, 0)},
+        {"disc_points", "horizontal disc by its characteristic points (both methods)", floor_with(1, 1, 0)},
+        {"disc_exact", "tilted disc, the exact inverse test", floor_with(1, 0, 0)},
+        {"sphere_paper", "sphere, the paper's model", floor_with(0, 0, 1, Method::paper)},
+        {"sphere_exact", "sphere, exact: 2 Halley steps (the default)", floor_with(0, 0, 1)},
+        {"sphere_exact_halley_1", "sphere, exact: 1 Halley step", floor_with(0, 0, 1, Method::exact, 1)},
+        {"sphere_exact_halley_3", "sphere, exact: 3 Halley steps", floor_with(0, 0, 1, Method::exact, 3)},
+        {"sphere_exact_cut_off", "sphere, exact, a fragment past the cutoff (its cheapest path)", floor_with(0, 0, 1),
+         CostPath::shortest},
+    };
+}
+
+std::vector<CostRow> measure_costs(const std::vector<CostCase>& cases) {
+    auto fragment_shader = [](const FloorVariant& v) {
+        return compose_floor_shader(v, FloorStage::map_fragment, Target::vk450);
+    };
+    std::vector<CostRow> rows;
+    for (const CostCase& c : cases) {
+        CostRow r{c, shader_cost(fragment_shader(c.variant), "frag"), {}, {}};
+        r.fragment = c.path == CostPath::all ? r.cost.all : r.cost.shortest_path;
+        rows.push_back(r);
+    }
+    if (rows.empty()) return rows;
+    // A term is its row less the empty floor. Where the row's object loop stays a loop (the
+    // sphere's, whose `continue` spirv-opt's unroller does not take), the loops around it
+    // (lights, sub-samples) stay too: such a row is compared with the empty floor compiled with
+    // its loops kept, so that the term holds the control of its own loop only (one trip).
+    const SpirvCost empty = rows.front().cost;
+    const SpirvCost empty_kept = shader_cost(fragment_shader(cases.front().variant), "frag", Loops::kept);
+    for (CostRow& r : rows) {
+        const SpirvCost& base = r.cost.loops_left > 0 && empty_kept.loops_left < r.cost.loops_left ? empty_kept : empty;
+        r.term = r.fragment - (r.source.path == CostPath::all ? base.all : base.shortest_path);
+    }
+    return rows;
+}
+
+}  // namespace srefl::bench
