@@ -212,6 +212,7 @@ BenchResult run_bench(const BenchOptions& o) {
     for (const BenchScene& s : composition_suite(o.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16}))
         composition_scene(s, o, timing, result.rows);
     result.equal = equal_error(result.rows);
+    result.costs = bench_cost_table(result.costs_missing);  // GL-free: the shaders' SPIR-V
     result.seconds = seconds_since(t0);
     return result;
 }

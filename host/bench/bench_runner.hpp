@@ -3,6 +3,7 @@
 // culling scenes. Needs a current OpenGL 4.3+ context. Progress goes to stderr.
 #pragma once
 #include "bench/bench_row.hpp"
+#include "bench/cost_suite.hpp"
 #include "bench/equal_error.hpp"
 
 #include <vector>
@@ -22,6 +23,10 @@ struct BenchResult {
     std::vector<BenchRow> rows;
     std::vector<EqualError> equal;
     double seconds = 0.0;  // the whole run
+    // The device-independent cost table (cost_suite.hpp); empty with costs_missing saying why
+    // (glslangValidator or spirv-opt not installed, or failed).
+    std::vector<CostRow> costs;
+    std::string costs_missing;
 };
 
 BenchResult run_bench(const BenchOptions& options);

@@ -1,5 +1,8 @@
 #include "bench/cost_suite.hpp"
 
+#include <cstdio>
+#include <stdexcept>
+
 namespace srefl::bench {
 namespace {
 
@@ -50,6 +53,31 @@ std::vector<CostRow> measure_costs(const std::vector<CostCase>& cases) {
         const SpirvCost& base = r.cost.loops_left > 0 && empty_kept.loops_left < r.cost.loops_left ? empty_kept : empty;
         r.term = r.fragment - (r.source.path == CostPath::all ? base.all : base.shortest_path);
     }
+    return rows;
+}
+
+std::vector<CostRow> bench_cost_table(std::string& why_not) {
+    why_not = spirv_tools_missing();
+    std::vector<CostRow> rows;
+    if (why_not.empty()) {
+        try {
+            rows = measure_costs(cost_cases());
+        } catch (const std::exception& e) {
+            why_not = e.what();
+            rows.clear();
+        }
+    }
+    if (!why_not.empty()) {
+        std::fprintf(stderr, "[bench] no instruction counts: %s\n", why_not.c_str());
+        return rows;
+    }
+    for (const CostRow& r : rows)
+        std::fprintf(stderr,
+                     "[bench] cost %-22s ALU %4d  transcendental %3d  texture %2d  branch %2d  | term: ALU %4d  "
+                     "transcendental %3d  texture %2d  branch %2d%s\n",
+                     r.source.name.c_str(), r.fragment.alu, r.fragment.transcendental, r.fragment.texture,
+                     r.fragment.branch, r.term.alu, r.term.transcendental, r.term.texture, r.term.branch,
+                     r.source.path == CostPath::shortest ? "  (cheapest path)" : "");
     return rows;
 }
 

@@ -38,4 +38,9 @@ std::vector<CostCase> cost_cases();
 // std::runtime_error when a tool is missing or fails (spirv_tools_missing() says which first).
 std::vector<CostRow> measure_costs(const std::vector<CostCase>& cases);
 
+// The bench's table: measure_costs(cost_cases()), each row printed to stderr as "[bench] cost
+// ...". Where a tool is missing or fails, no rows and one stderr line saying why, which is
+// returned in why_not (the report then says it and leaves the table out).
+std::vector<CostRow> bench_cost_table(std::string& why_not);
+
 }  // namespace srefl::bench

@@ -56,6 +56,23 @@ void write_csv(const std::string& path, const BenchResult& result) {
     if (!out) throw IoError(path + ": write failed");
 }
 
+bool write_cost_csv(const std::string& path, const BenchResult& result) {
+    if (result.costs.empty()) return false;
+    std::ofstream out = open(path);
+    out << "case,path,alu,transcendental,texture,branch,other,term_alu,term_transcendental,term_texture,term_branch,"
+           "term_other,shortest_path,longest_path,loops_left,what\n";
+    for (const CostRow& r : result.costs) {
+        const InstructionMix &f = r.fragment, &t = r.term;
+        out << r.source.name << ',' << (r.source.path == CostPath::all ? "all" : "shortest") << ',' << f.alu << ','
+            << f.transcendental << ',' << f.texture << ',' << f.branch << ',' << f.other << ',' << t.alu << ','
+            << t.transcendental << ',' << t.texture << ',' << t.branch << ',' << t.other << ','
+            << r.cost.shortest_path.counted() << ',' << r.cost.longest_path.counted() << ',' << r.cost.loops_left
+            << ",\"" << r.source.what << "\"\n";
+    }
+    if (!out) throw IoError(path + ": write failed");
+    return true;
+}
+
 void write_report(const std::string& path, const BenchResult& result, const BenchOptions& options,
                   const ReportContext& c) {
     std::ofstream out = open(path);
@@ -153,8 +170,34 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
             << (r.method == "baseline" ? "" : std::to_string(r.drawn_circles) + ", " + std::to_string(r.drawn_spheres))
             << " | " << fmt("%.2f", r.time.median_ms) << " | " << fmt("%.2f", r.ratio()) << " |\n";
     }
+    out << "\n## Device-independent cost: instructions of the optimized SPIR-V (issue 15)\n\n";
+    if (result.costs.empty()) {
+        out << "Not measured: " << result.costs_missing << ".\n";
+    } else {
+        out << "The real-time floor's fragment shader (1 sample, 1 light's direct irradiance) as Vulkan GLSL 450, "
+               "through `glslangValidator -V`, every loop marked Unroll, then `spirv-opt -O` (which unrolls loops of "
+               "constant trip count only when so marked); counted per SPIR-V instruction, whatever its vector width. "
+               "Transcendental: GLSL.std.450 trig, exp, log, pow, sqrt, inversesqrt, length, distance, normalize, and "
+               "every division (a reciprocal on the GPU's special-function unit); texture: OpImage* that sample, fetch, "
+               "read or query; branch: OpBranchConditional, OpSwitch, OpKill; ALU: the other arithmetic, comparison, "
+               "logic, conversion and GLSL.std.450 instructions; not counted: loads, access chains, composites, phis, "
+               "labels. Counts are of every block (both sides of a branch), except where the path column says the "
+               "cheapest path (a fragment that skips the solve). Term: less the empty floor (the first row), i.e. the "
+               "term once; the sphere's object loop (its `continue` keeps it a loop, one trip) is compared with the "
+               "empty floor compiled with its loops kept. Paths: counted instructions on the cheapest and the dearest "
+               "path from the first block to a return.\n\n"
+            << "| case | ALU | transc. | texture | branch | term: ALU | transc. | texture | branch | paths | loops left "
+               "| what |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        for (const CostRow& r : result.costs) {
+            const InstructionMix &f = r.fragment, &t = r.term;
+            out << "| " << r.source.name << " | " << f.alu << " | " << f.transcendental << " | " << f.texture << " | "
+                << f.branch << " | " << t.alu << " | " << t.transcendental << " | " << t.texture << " | " << t.branch
+                << " | " << r.cost.shortest_path.counted() << "-" << r.cost.longest_path.counted() << " | "
+                << r.cost.loops_left << " | " << r.source.what << " |\n";
+        }
+    }
     out << "\nFiles: results.csv (every row, all columns), error_vs_time.png (log-log rel-L1 against ms per "
-           "frame; one panel per object type).\n";
+           "frame; one panel per object type), shader_cost.csv (the instruction counts above).\n";
     if (!out) throw IoError(path + ": write failed");
 }
 

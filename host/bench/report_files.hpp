@@ -16,6 +16,9 @@ struct ReportContext {
 };
 
 void write_csv(const std::string& path, const BenchResult& result);
+// shader_cost.csv: the device-independent cost table (cost_suite.hpp), one row per case; not
+// written (and false returned) when the table is empty (the tools were missing).
+bool write_cost_csv(const std::string& path, const BenchResult& result);
 void write_report(const std::string& path, const BenchResult& result, const BenchOptions& options,
                   const ReportContext& context);
 

@@ -1,5 +1,6 @@
 // `srefl bench [--out DIR] [--quick] [--size W H]`: the error-versus-run-time report (issue 4):
-// DIR/results.csv, DIR/report.md, DIR/error_vs_time.png. Progress on stderr.
+// DIR/results.csv, DIR/report.md, DIR/error_vs_time.png, and DIR/shader_cost.csv (issue 15: the
+// shaders' instruction counts, where glslangValidator and spirv-opt are installed). Progress on stderr.
 #include "bench/bench_runner.hpp"
 #include "bench/error_time_plot.hpp"
 #include "bench/report_files.hpp"
@@ -34,8 +35,9 @@ int bench_command(Args args) {
     bench::write_csv(out + "/results.csv", result);
     bench::write_report(out + "/report.md", result, options, report);
     bench::write_error_time_plot(out + "/error_vs_time.png", result.rows);
-    std::fprintf(stderr, "[bench] wrote %s/results.csv, report.md, error_vs_time.png (%.1f s)\n", out.c_str(),
-                 result.seconds);
+    const bool costs = bench::write_cost_csv(out + "/shader_cost.csv", result);
+    std::fprintf(stderr, "[bench] wrote %s/results.csv, report.md, error_vs_time.png%s (%.1f s)\n", out.c_str(),
+                 costs ? ", shader_cost.csv" : "", result.seconds);
     return 0;
 }
 
