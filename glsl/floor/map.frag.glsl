@@ -1,14 +1,18 @@
 // The floor map pass (`srefl floor`): each fragment is one pixel of the floor seen straight from
 // above, and holds the mean of E over its area (contract). Sub-sampling as the CPU reference
-// (host/reference/floor_map.hpp): the trapezoidal mean over an (SREFL_BASE_SUBSAMPLES + 1)^2
+// (host/reference/floor_map.hpp): the trapezoidal mean over an (SREFL_HOST_BASE_SUBSAMPLES + 1)^2
 // lattice that reaches the pixel's border; where it sees both lit and unlit points the pixel
-// holds an edge and the mean of an SREFL_EDGE_SUBSAMPLES^2 midpoint grid replaces it. "Lit"
+// holds an edge and the mean of an SREFL_HOST_EDGE_SUBSAMPLES^2 midpoint grid replaces it. "Lit"
 // counts the nonzero light x object terms, so one patch's edge inside another object's light
 // (which may cover the whole floor) is an edge too: the count's min and max over it differ.
-// SREFL_BASE_SUBSAMPLES = 1 is the real-time pass: one evaluation at the pixel's center.
+// SREFL_HOST_BASE_SUBSAMPLES = 1 is the real-time pass: one evaluation at the pixel's center.
 // Framebuffer row y is the map's row j = y, covering z in [z0 + y dz, z0 + (y + 1) dz].
+// Host inputs:
+//   SREFL_HOST_BASE_SUBSAMPLES    lattice intervals per pixel side; 1: the real-time pass
+//   SREFL_HOST_EDGE_SUBSAMPLES    the edge pixels' midpoint grid side
+//   SREFL_HOST_BINDING_GRID       SreflGrid's binding (host/shader_interface.hpp)
 
-SREFL_UNIFORM_BLOCK(3) SreflGrid {
+SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_GRID) SreflGrid {
     vec4 srefl_grid;  // x0, z0 relative to the origin; dx, dz
 };
 
@@ -46,11 +50,11 @@ vec3 srefl_lattice_mean(vec2 pixel, int k) {
 
 void main() {
     vec2 pixel = floor(gl_FragCoord.xy);
-#if SREFL_BASE_SUBSAMPLES == 1
+#if SREFL_HOST_BASE_SUBSAMPLES == 1
     float E = srefl_grid_mean(pixel, 1);
 #else
-    vec3 m = srefl_lattice_mean(pixel, SREFL_BASE_SUBSAMPLES);
-    float E = m.y != m.z ? srefl_grid_mean(pixel, SREFL_EDGE_SUBSAMPLES) : m.x;
+    vec3 m = srefl_lattice_mean(pixel, SREFL_HOST_BASE_SUBSAMPLES);
+    float E = m.y != m.z ? srefl_grid_mean(pixel, SREFL_HOST_EDGE_SUBSAMPLES) : m.x;
 #endif
     srefl_frag_irradiance = vec4(E, 0.0, 0.0, 1.0);
 }

@@ -1,10 +1,14 @@
 // The project's floor shader: the reflected irradiance at a floor point, every light's
-// reflection off every object added. The host defines SREFL_LIGHT_COUNT and
-// SREFL_OBJECT_TERMS(F, L, I, light), the sum of the per-kind parts it compiled in. SREFL_DIRECT_LIGHT
-// adds the lights' own irradiance (srefl bench's baseline: the floor an app draws anyway).
+// reflection off every object added. Interface: docs/interface.md.
+// Host inputs:
+//   SREFL_HOST_LIGHT_COUNT               lights, >= 1
+//   SREFL_HOST_OBJECT_TERMS(F, L, I, light)  the sum of the per-kind parts compiled in
+//   SREFL_HOST_DIRECT_LIGHT              defined: adds the lights' own irradiance (srefl bench's
+//                                        baseline: the floor an app draws anyway)
+//   SREFL_HOST_BINDING_LIGHTS            SreflLights' binding (host/shader_interface.hpp)
 
-SREFL_UNIFORM_BLOCK(0) SreflLights {
-    vec4 srefl_light[SREFL_LIGHT_COUNT];  // xyz: position relative to the origin, w: I [W/sr]
+SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_LIGHTS) SreflLights {
+    vec4 srefl_light[SREFL_HOST_LIGHT_COUNT];  // xyz: position relative to the origin, w: I [W/sr]
 };
 
 // (E(F) [W/m^2], how many light x object terms are nonzero) at floor point F (relative to the
@@ -12,9 +16,9 @@ SREFL_UNIFORM_BLOCK(0) SreflLights {
 // even one inside another object's lit area.
 vec2 srefl_floor_reflected_terms(vec3 F) {
     vec2 E = vec2(0.0);
-    for (int k = 0; k < SREFL_LIGHT_COUNT; ++k) {
-        E += SREFL_OBJECT_TERMS(F, srefl_light[k].xyz, srefl_light[k].w, k);
-#ifdef SREFL_DIRECT_LIGHT
+    for (int k = 0; k < SREFL_HOST_LIGHT_COUNT; ++k) {
+        E += SREFL_HOST_OBJECT_TERMS(F, srefl_light[k].xyz, srefl_light[k].w, k);
+#ifdef SREFL_HOST_DIRECT_LIGHT
         E.x += srefl_point_irradiance(F, srefl_light[k].xyz, srefl_light[k].w);  // bench baseline only
 #endif
     }

@@ -2,19 +2,20 @@
 // direct irradiance of every light (I cos(theta)/d^2, docs/physics.md "Setting") plus the reflected
 // irradiance of the same composed functions the floor map evaluates (srefl_floor_reflected, one
 // evaluation at the fragment's center). Exposed, tone-mapped, sRGB-encoded.
+// Host inputs: those of glsl/floor/reflected.glsl, SREFL_HOST_IN(location).
 #include "lib/point_irradiance.glsl"
 #include "view/view_block.glsl"
 #include "view/reinhard.glsl"
 #include "view/srgb_encode.glsl"
 
-SREFL_IN(0) vec3 srefl_view_position;
-SREFL_OUT(0) vec4 srefl_frag_color;
+SREFL_HOST_IN(0) vec3 srefl_view_position;
+SREFL_HOST_OUT(0) vec4 srefl_frag_color;
 
 void main() {
     vec3 F = vec3(srefl_view_position.x, 0.0, srefl_view_position.z);
     float E = srefl_floor_reflected(F);
     if (srefl_view_shading.z > 0.0) {
-        for (int k = 0; k < SREFL_LIGHT_COUNT; ++k) {
+        for (int k = 0; k < SREFL_HOST_LIGHT_COUNT; ++k) {
             E += srefl_point_irradiance(F, srefl_light[k].xyz, srefl_light[k].w);
         }
     }

@@ -1,6 +1,7 @@
 // The camera view's objects: perfect mirrors (disc: both faces; sphere) shaded with a simple
 // environment: the view ray reflected about the normal, looked up in a sky/ground gradient, times
 // the reflectance. The light's marker (u_kind 2) is plain emission. Display-linear colours.
+// Host inputs: SREFL_HOST_IN(location), SREFL_HOST_OUT(location).
 #include "view/sky_gradient.glsl"
 #include "view/srgb_encode.glsl"
 
@@ -8,9 +9,9 @@ uniform vec3 u_eye;          // the camera's position, relative to the origin
 uniform float u_reflectance; // R in [0, 1]
 uniform int u_kind;
 
-SREFL_IN(0) vec3 v_position;
-SREFL_IN(1) vec3 v_normal;
-SREFL_OUT(0) vec4 frag_color;
+SREFL_HOST_IN(0) vec3 v_position;
+SREFL_HOST_IN(1) vec3 v_normal;
+SREFL_HOST_OUT(0) vec4 frag_color;
 
 void main() {
     vec3 colour;

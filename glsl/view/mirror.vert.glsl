@@ -1,13 +1,15 @@
 // The camera view's objects, one draw each, meshes made from the vertex index (no attributes):
-// u_kind 0: a mirror disc, a fan of SREFL_DISC_SEGMENTS triangles (3 vertices each) around the
+// u_kind 0: a mirror disc, a fan of SREFL_OPT_DISC_SEGMENTS triangles (3 vertices each) around the
 // center in the plane of u_normal; u_kind 1 (mirror sphere) and 2 (the light's marker): a
-// latitude-longitude sphere, SREFL_SPHERE_STACKS x 2 SREFL_SPHERE_STACKS quads (6 vertices each).
+// latitude-longitude sphere, SREFL_OPT_SPHERE_STACKS x 2 SREFL_OPT_SPHERE_STACKS quads (6 vertices each).
 // Positions relative to the view's origin (host/gl/view_pass.cpp).
-#ifndef SREFL_DISC_SEGMENTS
-#define SREFL_DISC_SEGMENTS 96
+// Options: SREFL_OPT_DISC_SEGMENTS (default 96), SREFL_OPT_SPHERE_STACKS (default 48).
+// Host inputs: SREFL_HOST_VERTEX_ID, SREFL_HOST_OUT(location).
+#ifndef SREFL_OPT_DISC_SEGMENTS
+#define SREFL_OPT_DISC_SEGMENTS 96
 #endif
-#ifndef SREFL_SPHERE_STACKS
-#define SREFL_SPHERE_STACKS 48
+#ifndef SREFL_OPT_SPHERE_STACKS
+#define SREFL_OPT_SPHERE_STACKS 48
 #endif
 
 uniform mat4 u_clip;
@@ -15,13 +17,13 @@ uniform vec4 u_center;  // xyz: center, w: radius
 uniform vec3 u_normal;  // the disc's unit normal
 uniform int u_kind;
 
-SREFL_OUT(0) vec3 v_position;
-SREFL_OUT(1) vec3 v_normal;
+SREFL_HOST_OUT(0) vec3 v_position;
+SREFL_HOST_OUT(1) vec3 v_normal;
 
 const float kTau = 6.28318530718;
 
 void main() {
-    int i = SREFL_VERTEX_ID;
+    int i = SREFL_HOST_VERTEX_ID;
     vec3 p, n;
     if (u_kind == 0) {
         // Any two unit vectors orthogonal to n span the disc's plane.
@@ -29,7 +31,7 @@ void main() {
         vec3 u = normalize(cross(u_normal, a));
         vec3 v = cross(u_normal, u);
         int corner = i % 3;
-        float angle = kTau * float(i / 3 + (corner == 2 ? 1 : 0)) / float(SREFL_DISC_SEGMENTS);
+        float angle = kTau * float(i / 3 + (corner == 2 ? 1 : 0)) / float(SREFL_OPT_DISC_SEGMENTS);
         vec3 rim = cos(angle) * u + sin(angle) * v;
         p = u_center.xyz + (corner == 0 ? vec3(0.0) : u_center.w * rim);
         n = u_normal;
@@ -38,8 +40,8 @@ void main() {
         int corner = i % 6;  // two triangles: (0,0) (1,0) (1,1) and (0,0) (1,1) (0,1)
         int di = (corner == 1 || corner == 2 || corner == 4) ? 1 : 0;
         int dj = (corner == 2 || corner == 4 || corner == 5) ? 1 : 0;
-        float theta = 0.5 * kTau * float(quad / (2 * SREFL_SPHERE_STACKS) + dj) / float(SREFL_SPHERE_STACKS);
-        float phi = kTau * float(quad % (2 * SREFL_SPHERE_STACKS) + di) / float(2 * SREFL_SPHERE_STACKS);
+        float theta = 0.5 * kTau * float(quad / (2 * SREFL_OPT_SPHERE_STACKS) + dj) / float(SREFL_OPT_SPHERE_STACKS);
+        float phi = kTau * float(quad % (2 * SREFL_OPT_SPHERE_STACKS) + di) / float(2 * SREFL_OPT_SPHERE_STACKS);
         n = vec3(sin(theta) * cos(phi), cos(theta), sin(theta) * sin(phi));
         p = u_center.xyz + u_center.w * n;
     }

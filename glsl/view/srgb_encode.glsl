@@ -2,8 +2,8 @@
 //   c  display-linear values, clamped to [0, 1]
 // Returns the encoded values for an 8-bit, non-sRGB framebuffer. pow() is exp2/log2 inside, its
 // error far below the 8-bit step.
-#ifndef SREFL_SRGB_ENCODE
-#define SREFL_SRGB_ENCODE
+#ifndef SREFL_GUARD_SRGB_ENCODE
+#define SREFL_GUARD_SRGB_ENCODE
 vec3 srefl_srgb_encode(vec3 c) {
     c = clamp(c, 0.0, 1.0);
     vec3 lo = 12.92 * c;

@@ -1,7 +1,7 @@
 #include "bench/bench_runner.hpp"
 
 #include "bench/suite.hpp"
-#include "gl/floor_pass.hpp"
+#include "gl/map_pass.hpp"
 #include "gl/splat_pass.hpp"
 #include "reference/floor_map.hpp"
 
@@ -56,20 +56,20 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     // The baseline and the closed forms, timed interleaved (frame_timer.hpp).
     Scene empty = s.scene;
     empty.objects.clear();
-    FloorPass base_pass(empty, Method::exact, grid, FloorPassOptions{1, true});
-    FloorPass paper_pass(s.scene, Method::paper, grid, FloorPassOptions{1, true});  // real time: 1 sample
-    FloorPass exact_pass(s.scene, Method::exact, grid, FloorPassOptions{1, true});
+    MapPass base_pass(empty, Method::exact, grid, MapPassOptions{1, true});
+    MapPass paper_pass(s.scene, Method::paper, grid, MapPassOptions{1, true});  // real time: 1 sample
+    MapPass exact_pass(s.scene, Method::exact, grid, MapPassOptions{1, true});
     // The same three on a floor that also shows the lights' direct irradiance: what an app's
     // floor pass computes anyway, so the reflection's cost is seen against a shaded floor too.
-    const FloorPassOptions direct{1, true, true};
-    FloorPass base_direct(empty, Method::exact, grid, direct), paper_direct(s.scene, Method::paper, grid, direct),
+    const MapPassOptions direct{1, true, true};
+    MapPass base_direct(empty, Method::exact, grid, direct), paper_direct(s.scene, Method::paper, grid, direct),
         exact_direct(s.scene, Method::exact, grid, direct);
     // Spheres: the exact method with its early-out past E < 1e-3 of the peak (issue 6).
-    const FloorPassOptions cutoff{1, true, false, 1e-3};
-    FloorPass exact_cut(s.scene, Method::exact, grid, cutoff);
+    const MapPassOptions cutoff{1, true, false, 1e-3};
+    MapPass exact_cut(s.scene, Method::exact, grid, cutoff);
     // Spheres: the exact solver with 1 and 3 Halley steps beside the default 2.
-    FloorPass exact_1(s.scene, Method::exact, grid, FloorPassOptions{1, true, false, 0.0, 1});
-    FloorPass exact_3(s.scene, Method::exact, grid, FloorPassOptions{1, true, false, 0.0, 3});
+    MapPass exact_1(s.scene, Method::exact, grid, MapPassOptions{1, true, false, 0.0, 1});
+    MapPass exact_3(s.scene, Method::exact, grid, MapPassOptions{1, true, false, 0.0, 3});
     const std::vector<FrameTime> times = time_interleaved(
         {[&] { base_pass.draw(); }, [&] { paper_pass.draw(); }, [&] { exact_pass.draw(); },
          [&] { base_direct.draw(); }, [&] { paper_direct.draw(); }, [&] { exact_direct.draw(); },
@@ -82,10 +82,10 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     print(base);
     for (Method m : {Method::paper, Method::exact}) {
         BenchRow r = row_of(s, to_string(m), grid);
-        const FloorPass& timed = m == Method::paper ? paper_pass : exact_pass;
+        const MapPass& timed = m == Method::paper ? paper_pass : exact_pass;
         r.drawn_circles = timed.variant().circles, r.drawn_spheres = timed.variant().spheres;
         r.time = times[m == Method::paper ? 1 : 2];
-        FloorPass mean_pass(s.scene, m, error_grid);  // the floor command's pixel means
+        MapPass mean_pass(s.scene, m, error_grid);  // the floor command's pixel means
         r.error = compare_maps(mean_pass.render(), reference);
         r.has_error = true;
         r.error_width = error_grid.width, r.error_height = error_grid.height;
@@ -95,12 +95,12 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     }
     // The sphere's variants of the exact pass: its cutoff, and 1 and 3 Halley steps. The error
     // comes from the floor command's map with the same options.
-    auto sphere_variant = [&](const char* variant, const FrameTime& time, FloorPassOptions mean) {
+    auto sphere_variant = [&](const char* variant, const FrameTime& time, MapPassOptions mean) {
         BenchRow r = row_of(s, "exact", grid);
         r.variant = variant;
         r.drawn_spheres = exact_cut.variant().spheres;
         r.time = time;
-        r.error = compare_maps(FloorPass(s.scene, Method::exact, error_grid, mean).render(), reference);
+        r.error = compare_maps(MapPass(s.scene, Method::exact, error_grid, mean).render(), reference);
         r.has_error = true;
         r.error_width = error_grid.width, r.error_height = error_grid.height;
         r.baseline_ms = base.time.median_ms;
@@ -108,7 +108,7 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
         print(r);
     };
     if (s.kind == "sphere") {
-        FloorPassOptions mean;
+        MapPassOptions mean;
         mean.sphere_cutoff = 1e-3;
         sphere_variant("cutoff_1e-3", times[6], mean);
         mean.sphere_cutoff = 0.0;
@@ -176,12 +176,12 @@ void composition_scene(const BenchScene& s, const BenchOptions& o, const Timing&
                                  {"everything", with_every_kind(s.scene), false}};
     Scene empty = s.scene;
     empty.objects.clear();
-    FloorPass base_pass(empty, Method::exact, grid, FloorPassOptions{1, true});
-    std::vector<std::unique_ptr<FloorPass>> passes;
+    MapPass base_pass(empty, Method::exact, grid, MapPassOptions{1, true});
+    std::vector<std::unique_ptr<MapPass>> passes;
     std::vector<std::function<void()>> draws = {[&] { base_pass.draw(); }};
     for (const Variant& v : variants) {
-        passes.push_back(std::make_unique<FloorPass>(v.scene, Method::exact, grid, FloorPassOptions{1, v.cull}));
-        FloorPass* p = passes.back().get();
+        passes.push_back(std::make_unique<MapPass>(v.scene, Method::exact, grid, MapPassOptions{1, v.cull}));
+        MapPass* p = passes.back().get();
         draws.push_back([p] { p->draw(); });
     }
     const std::vector<FrameTime> times =

@@ -67,7 +67,7 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
         << "- Load average (1 min) at start, end: " << c.load
         << " (llvmpipe renders on these cores: other work slows every pass alike)\n"
         << "- Run time: " << fmt("%.1f", result.seconds) << " s" << (options.quick ? " (--quick)" : "") << "\n\n"
-        << "Timed: the real-time floor pass, one evaluation per fragment (FloorPassOptions{subsamples = 1}), at "
+        << "Timed: the real-time floor pass, one evaluation per fragment (MapPassOptions{subsamples = 1}), at "
         << options.width << "x" << options.height
         << "; wall clock around draw + glFinish (llvmpipe defers work), warm-up frames, then the median of at "
            "least 5 frames. Baseline: the identical pass with no reflection term (the scene without objects). "

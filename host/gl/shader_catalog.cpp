@@ -16,8 +16,8 @@ std::vector<CatalogShader> shader_catalog(Target target) {
             for (int subsamples : {1, 4}) {
                 v.method = method;
                 v.subsamples = subsamples;
-                const std::string name = std::string(to_string(method)) + ".c" + std::to_string(v.circles) + "f" +
-                                         std::to_string(v.flat_circles) + "s" +
+                const std::string name = std::string(to_string(method)) + ".c" + std::to_string(v.circles) + "h" +
+                                         std::to_string(v.horizontal_circles) + "s" +
                                          std::to_string(v.spheres) + "l" + std::to_string(v.lights) + ".k" +
                                          std::to_string(subsamples);
                 out.push_back({"floor_map." + name, "frag", compose_floor_shader(v, FloorStage::map_fragment, target)});

@@ -2,6 +2,7 @@
 
 #include "gl/glsl_sources.hpp"
 #include "reference/floor_map.hpp"
+#include "shader_interface.hpp"
 
 #include <algorithm>
 #include <set>
@@ -34,31 +35,44 @@ void append_resolved(const std::string& file, std::set<std::string>& seen, std::
     }
 }
 
-std::string prologue(Target target) {
+// The bindings of shader_interface.hpp, the one place they are written: those the text uses
+// (a scene's shader holds no name of a kind it does not draw).
+std::string binding_defines(const std::string& text) {
+    std::string out;
+    for (const BlockBinding& b : block_bindings())
+        if (text.find(b.define) != std::string::npos)
+            out += std::string("#define ") + b.define + " " + std::to_string(b.binding) + "\n";
+    return out;
+}
+
+std::string target_prologue(Target target) {
     switch (target) {
         case Target::gl330:
             return "#version 330 core\n"
-                   "#define SREFL_UNIFORM_BLOCK(b) layout(std140) uniform\n"
-                   "#define SREFL_VERTEX_ID gl_VertexID\n"
-                   "#define SREFL_IN(l) in\n"
-                   "#define SREFL_OUT(l) out\n";
+                   "#define SREFL_HOST_UNIFORM_BLOCK(b) layout(std140) uniform\n"
+                   "#define SREFL_HOST_VERTEX_ID gl_VertexID\n"
+                   "#define SREFL_HOST_IN(l) in\n"
+                   "#define SREFL_HOST_OUT(l) out\n";
         case Target::es300:
             return "#version 300 es\n"
                    "precision highp float;\n"
                    "precision highp int;\n"
-                   "#define SREFL_UNIFORM_BLOCK(b) layout(std140) uniform\n"
-                   "#define SREFL_VERTEX_ID gl_VertexID\n"
-                   "#define SREFL_IN(l) in\n"
-                   "#define SREFL_OUT(l) out\n";
+                   "#define SREFL_HOST_UNIFORM_BLOCK(b) layout(std140) uniform\n"
+                   "#define SREFL_HOST_VERTEX_ID gl_VertexID\n"
+                   "#define SREFL_HOST_IN(l) in\n"
+                   "#define SREFL_HOST_OUT(l) out\n";
         case Target::vk450:
             return "#version 450\n"
-                   "#define SREFL_UNIFORM_BLOCK(b) layout(std140, binding = b) uniform\n"
-                   "#define SREFL_VERTEX_ID gl_VertexIndex\n"
-                   "#define SREFL_IN(l) layout(location = l) in\n"
-                   "#define SREFL_OUT(l) layout(location = l) out\n";
+                   "#define SREFL_HOST_UNIFORM_BLOCK(b) layout(std140, binding = b) uniform\n"
+                   "#define SREFL_HOST_VERTEX_ID gl_VertexIndex\n"
+                   "#define SREFL_HOST_IN(l) layout(location = l) in\n"
+                   "#define SREFL_HOST_OUT(l) layout(location = l) out\n";
     }
     return "";
 }
+
+// The prologue of a shader whose text after it is `text`.
+std::string prologue(Target target, const std::string& text) { return target_prologue(target) + binding_defines(text); }
 
 }  // namespace
 
@@ -72,8 +86,8 @@ std::optional<Target> parse_target(const std::string& s) {
 const char* to_string(Target t) { return t == Target::gl330 ? "gl330" : t == Target::es300 ? "es300" : "vk450"; }
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
-    return std::tie(method, lights, circles, flat_circles, spheres, subsamples, direct_light, sphere_steps) <
-           std::tie(o.method, o.lights, o.circles, o.flat_circles, o.spheres, o.subsamples, o.direct_light,
+    return std::tie(method, lights, circles, horizontal_circles, spheres, subsamples, direct_light, sphere_steps) <
+           std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.subsamples, o.direct_light,
                     o.sphere_steps);
 }
 
@@ -85,7 +99,8 @@ std::string resolve_includes(const std::string& glsl_file) {
 }
 
 std::string compose_shader(const std::string& defines, const std::string& glsl_file, Target target) {
-    return prologue(target) + defines + resolve_includes(glsl_file);
+    const std::string text = defines + resolve_includes(glsl_file);
+    return prologue(target, text) + text;
 }
 
 std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target target) {
@@ -96,9 +111,9 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     // code, and no comment, of what the scene does not use.
     const bool paper = v.method == Method::paper;
     std::ostringstream defines;
-    defines << "#define SREFL_LIGHT_COUNT " << v.lights << "\n"
-            << "#define SREFL_BASE_SUBSAMPLES " << (v.subsamples > 1 ? v.subsamples : 1) << "\n"
-            << "#define SREFL_EDGE_SUBSAMPLES " << (v.subsamples > 1 ? ref::kEdgeSubsamples : 1) << "\n";
+    defines << "#define SREFL_HOST_LIGHT_COUNT " << v.lights << "\n"
+            << "#define SREFL_HOST_BASE_SUBSAMPLES " << (v.subsamples > 1 ? v.subsamples : 1) << "\n"
+            << "#define SREFL_HOST_EDGE_SUBSAMPLES " << (v.subsamples > 1 ? ref::kEdgeSubsamples : 1) << "\n";
     std::set<std::string> seen;
     std::string body, terms;
     if (v.circles > 0) {
@@ -107,36 +122,37 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         // exact lit region (docs/physics.md: the projection from L' is a homothety), one distance test
         // a fragment, and precise where float32 cannot hold the disc and the light (a patch 4e4
         // away). Tilted discs, which have no closed form, take the exact inverse test.
-        const int patches = std::clamp(v.flat_circles, 0, v.circles);
-        defines << "#define SREFL_CIRCLE_COUNT " << v.circles << "\n"
-                << "#define SREFL_CIRCLE_FIRST_EXACT " << patches << "\n"
-                << "#define SREFL_CIRCLE_PATCH_TERMS(F, light) "
-                << (patches > 0 ? "srefl_floor_circle_patches(F, light)" : "vec2(0.0)") << "\n";
-        if (patches > 0) {
+        const int horizontal = std::clamp(v.horizontal_circles, 0, v.circles);
+        defines << "#define SREFL_HOST_CIRCLE_COUNT " << v.circles << "\n"
+                << "#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT " << horizontal << "\n"
+                << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, light) "
+                << (horizontal > 0 ? "srefl_floor_circle_patches(F, light)" : "vec2(0.0)") << "\n";
+        if (horizontal > 0) {
             append_resolved("lib/circle_irradiance_patch.glsl", seen, body);
             append_resolved("floor/circle_patches.glsl", seen, body);
         }
-        if (patches < v.circles) append_resolved("lib/circle_irradiance_exact.glsl", seen, body);
+        if (horizontal < v.circles) append_resolved("lib/circle_irradiance_exact.glsl", seen, body);
         append_resolved("floor/circles.glsl", seen, body);
         terms += "srefl_floor_circles(F, L, I, light)";
     }
     if (v.spheres > 0) {
         if (v.sphere_steps > 0 && !paper) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
-        defines << "#define SREFL_SPHERE_COUNT " << v.spheres << "\n"
-                << "#define SREFL_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
+        defines << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n"
+                << "#define SREFL_HOST_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
                 << "\n";
         append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
         append_resolved("floor/spheres.glsl", seen, body);
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_spheres(F, L, I, light)";
     }
-    defines << "#define SREFL_OBJECT_TERMS(F, L, I, light) (" << (terms.empty() ? "vec2(0.0)" : terms) << ")\n";
+    defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) (" << (terms.empty() ? "vec2(0.0)" : terms) << ")\n";
     if (v.direct_light) {
-        defines << "#define SREFL_DIRECT_LIGHT 1\n";
+        defines << "#define SREFL_HOST_DIRECT_LIGHT 1\n";
         append_resolved("lib/point_irradiance.glsl", seen, body);
     }
     append_resolved("floor/reflected.glsl", seen, body);
     append_resolved(stage == FloorStage::view_fragment ? "view/floor.frag.glsl" : "floor/map.frag.glsl", seen, body);
-    return prologue(target) + defines.str() + body;
+    const std::string text = defines.str() + body;
+    return prologue(target, text) + text;
 }
 
 }  // namespace srefl

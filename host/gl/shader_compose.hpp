@@ -19,10 +19,11 @@ struct FloorVariant {
     int lights = 1;                 // >= 1
     int circles = 0;                // objects of each kind drawn (after culling)
     int spheres = 0;
-    // How many of the discs (sorted first) are horizontal: those are evaluated by their
-    // precomputed characteristic points (glsl/floor/circle_patches.glsl), the rest by the exact
-    // inverse test; both methods, as the closed form is exact for horizontal discs.
-    int flat_circles = 0;
+    // How many of the circles (sorted first) are horizontal (SREFL_HOST_HORIZONTAL_CIRCLE_COUNT,
+    // DrawList::horizontal_circles): those are evaluated by their precomputed characteristic
+    // points (glsl/floor/circle_patches.glsl), the rest by the exact inverse test; under both
+    // methods, as the closed form is exact for horizontal circles.
+    int horizontal_circles = 0;
     // Sub-samples per pixel side of the map pass: ref::kBaseSubsamples with edge refinement (the
     // floor command's pixel means), or 1: one evaluation at the pixel's center, no refinement
     // (what a real-time floor pass pays per fragment).

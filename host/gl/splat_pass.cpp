@@ -42,7 +42,7 @@ SplatPass::SplatPass(const Scene& scene, const FloorGrid& grid, long long photon
     weight_location_ = glGetUniformLocation(resolve_program_, "srefl_splat_weight");
     pixels_location_ = glGetUniformLocation(resolve_program_, "srefl_splat_pixels");
 
-    // Relative to the map's center in double before the cast to float (as FloorPass does).
+    // Relative to the map's center in double before the cast to float (as MapPass does).
     const glm::dvec3 origin{(grid.x0 + grid.x1) / 2, 0.0, (grid.z0 + grid.z1) / 2};
     const double area = grid.dx() * grid.dz();
     for (const Light& light : scene.lights)

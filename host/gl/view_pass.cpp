@@ -1,6 +1,7 @@
 #include "gl/view_pass.hpp"
 
-#include "gl/floor_pass.hpp"
+#include "draw/draw_list.hpp"
+#include "shader_interface.hpp"
 #include "gl/gl_program.hpp"
 #include "io/image_io.hpp"
 
@@ -24,11 +25,6 @@ constexpr int kSphereVertices = 6 * 48 * 96;
 // the camera, so it looks the same size (about 1 % of the view's height at 45 degrees) anywhere.
 constexpr double kMarkerAngularRadius = 0.006;
 
-struct ViewBlock {  // std140 layout of SreflView (glsl/view/view_block.glsl)
-    float clip[16];
-    float floor[4];
-    float shading[4];
-};
 
 glm::vec3 background() {  // display-linear night blue beyond the floor: the far floor is that dark too
     return {0.012f, 0.014f, 0.022f};
@@ -140,7 +136,7 @@ GLuint ViewPass::floor_program(const FloorVariant& v) {
     const GLuint program = link_program(compose_floor_shader(v, FloorStage::view_vertex, Target::gl330),
                                         compose_floor_shader(v, FloorStage::view_fragment, Target::gl330));
     SceneUniforms::bind_blocks(program);
-    bind_uniform_block(program, "SreflView", 4);
+    bind_uniform_block(program, kBlockView, kBindingView);
     floor_programs_[v] = program;
     return program;
 }
@@ -157,12 +153,15 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     const float half = float(extent + kFloorMargin);
     std::optional<FloorGrid> seen = visible_floor(glm::dmat4(clip), half);
     if (seen) seen->x0 += origin.x, seen->x1 += origin.x, seen->z0 += origin.z, seen->z1 += origin.z;
-    CulledScene c = cull(scene, settings.method, seen ? &*seen : nullptr);
-    c.lights = scene.lights;
-    const SceneUniforms uniforms(c, origin, settings.sphere_cutoff);
-    const FloorVariant variant = variant_of(c, settings.method, 1);
+    DrawListOptions options;
+    options.method = settings.method;
+    options.extent = seen ? &*seen : nullptr;
+    options.every_light = true;
+    const DrawList drawn = make_draw_list(scene, options);
+    const SceneUniforms uniforms(drawn, origin, settings.sphere_cutoff);
+    const FloorVariant variant = variant_of(drawn, settings.method, 1);
     const double exposure = settings.exposure > 0.0 ? settings.exposure : auto_exposure(scene);
-    ViewBlock block{};
+    ViewStd140 block{};
     std::copy(glm::value_ptr(clip), glm::value_ptr(clip) + 16, block.clip);
     const float floor[4] = {-half, -half, half, half};
     std::copy(floor, floor + 4, block.floor);
@@ -182,7 +181,7 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
 
     glUseProgram(floor_program(variant));
     uniforms.bind();
-    glBindBufferBase(GL_UNIFORM_BUFFER, 4, view_ubo_);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 
     if (!settings.reflection_only) {

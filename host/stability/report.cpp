@@ -1,6 +1,6 @@
 #include "stability/report.hpp"
 
-#include "gl/floor_pass.hpp"
+#include "gl/map_pass.hpp"
 #include "reference/floor_map.hpp"
 
 #include <glm/geometric.hpp>
@@ -49,11 +49,11 @@ CaseResult run_case(const Case& c, bool gpu) {
             r.tangents = tangent_forms(c.scene.lights.front().position, o.center, o.radius);
     if (gpu) {
         r.gpu = true;
-        r.gpu_exact = compare_maps(FloorPass(c.scene, Method::exact, c.grid).render(), exact);
-        r.gpu_paper = compare_maps(FloorPass(c.scene, Method::paper, c.grid).render(), paper);
-        FloorPassOptions all;
+        r.gpu_exact = compare_maps(MapPass(c.scene, Method::exact, c.grid).render(), exact);
+        r.gpu_paper = compare_maps(MapPass(c.scene, Method::paper, c.grid).render(), paper);
+        MapPassOptions all;
         all.cull = false;
-        r.gpu_unculled_finite = finite(FloorPass(c.scene, Method::exact, c.grid, all).render());
+        r.gpu_unculled_finite = finite(MapPass(c.scene, Method::exact, c.grid, all).render());
     }
     return r;
 }
@@ -123,7 +123,7 @@ std::string markdown(const std::vector<CaseResult>& results, const std::string& 
       << "- **Rounding that ties** (`circle_h1e-7_tie`, `sphere_touching_1e-7`): float(yl) == float(d), or "
          "float(D) == float(r), made the GPU show no reflection at all (rel-L1 1.0). Fixed at the cause: the host "
          "uploads the disc's center and the sphere's radius moved by a few ULP so the light keeps its side "
-         "(`host/stability/float_guard.hpp`); now ~1e-7 and ~1e-5.\n"
+         "(`host/draw/float_guard.hpp`); now ~1e-7 and ~1e-5.\n"
       << "- **Grazing light far to the side** (`circle_grazing_1e4`): the patch lands 2e4 from the light and 4e4 "
          "from the disc; at that distance float32 positions round by ~2e-3, which moves a per-fragment test's patch "
          "by ~4e-3 of its radius (fwd32 / inv32; bound ~ 4 eps |L - o| (d/h) / r1, o the map's center: 6.6e-3 "

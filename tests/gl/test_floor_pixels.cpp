@@ -6,7 +6,7 @@
 // (issue 3; the float32 solver's own error is ~2e-7, glsl/lib/sphere_irradiance_exact.glsl):
 // room for GPUs with 2.5-ULP division.
 #include "../support/gl_fixture.hpp"
-#include "gl/floor_pass.hpp"
+#include "gl/map_pass.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
 
@@ -31,7 +31,7 @@ TEST_P(FloorPixels_GL, GpuMatchesReference) {
     const srefl::Scene scene = srefl::load_scene(std::string(SREFL_TEST_SCENES) + "/" + c.scene);
     const srefl::FloorGrid grid{c.x0, c.z0, c.x1, c.z1, 256, 256};
     for (srefl::Method method : {srefl::Method::exact, srefl::Method::paper}) {
-        srefl::FloorPass pass(scene, method, grid);
+        srefl::MapPass pass(scene, method, grid);
         const srefl::Image gpu = pass.render();
         const srefl::Image cpu = srefl::ref::floor_map(scene, method, grid);
         const srefl::MapError e = srefl::compare_maps(gpu, cpu);

@@ -4,7 +4,7 @@
 // refines a pixel where any term's lit state changes (a disc's edge inside a sphere's light). The last disc sits
 // above two of the lights (their reflection goes up): the culled pairs must add nothing.
 #include "../support/gl_fixture.hpp"
-#include "gl/floor_pass.hpp"
+#include "gl/map_pass.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
 
@@ -27,7 +27,7 @@ TEST(MultiPixels_GL, SumOfPairs) {
                 const srefl::Image m = srefl::ref::floor_map(pair, method, grid);
                 for (size_t p = 0; p < sum.pixels.size(); ++p) sum.pixels[p] += m.pixels[p];
             }
-        srefl::FloorPass pass(scene, method, grid);
+        srefl::MapPass pass(scene, method, grid);
         const srefl::MapError e = srefl::compare_maps(pass.render(), sum);
         std::printf("%s: rel-L1 %.2e, max %.2e, IoU %.5f (%d circles, %d spheres, %d lights drawn)\n",
                     srefl::to_string(method), e.rel_l1, e.rel_max, e.iou, pass.variant().circles,

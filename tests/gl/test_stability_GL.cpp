@@ -5,7 +5,7 @@
 // scene (both maps share their sub-sample points, so only float32 rounding separates them), the
 // measured bound where it cannot, with its cause in the catalog's bound_why (docs/stability.md).
 #include "../support/gl_fixture.hpp"
-#include "gl/floor_pass.hpp"
+#include "gl/map_pass.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
 #include "../support/stability_cases.hpp"
@@ -35,16 +35,16 @@ TEST_P(Stability_GL, NoNaNAndWithinBound) {
     SREFL_REQUIRE_CONTEXT();
     const srefl::stability::Case c = find_case(GetParam());
     const srefl::Image cpu = srefl::ref::floor_map(c.scene, srefl::Method::exact, c.grid);
-    const srefl::Image gpu = srefl::FloorPass(c.scene, srefl::Method::exact, c.grid).render();
+    const srefl::Image gpu = srefl::MapPass(c.scene, srefl::Method::exact, c.grid).render();
     ASSERT_TRUE(all_finite(gpu)) << c.name;
     const srefl::MapError e = srefl::compare_maps(gpu, cpu);
     EXPECT_LE(e.rel_l1, c.bound) << c.name << ": " << c.bound_why;
 
-    const srefl::Image paper = srefl::FloorPass(c.scene, srefl::Method::paper, c.grid).render();
+    const srefl::Image paper = srefl::MapPass(c.scene, srefl::Method::paper, c.grid).render();
     EXPECT_TRUE(all_finite(paper)) << c.name << " (paper)";
-    srefl::FloorPassOptions all;
+    srefl::MapPassOptions all;
     all.cull = false;
-    EXPECT_TRUE(all_finite(srefl::FloorPass(c.scene, srefl::Method::exact, c.grid, all).render()))
+    EXPECT_TRUE(all_finite(srefl::MapPass(c.scene, srefl::Method::exact, c.grid, all).render()))
         << c.name << " (culling off)";
 }
 

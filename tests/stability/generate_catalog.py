@@ -40,7 +40,7 @@ for k in range(2, 8):
 add("circle_h1e-7_near", "light below the disc, h/d = 1e-7; the floor under the disc (all lit)",
     scene([0.2, d * (1 - 1e-7), 0.1], [circle([0, d, 0], r)]), box(0, 0, 4))
 # Where float32 rounds yl and d to the same value (d = 1.05: float(1.05) == float(1.05 (1 - 1e-7))):
-# without the host's guard (host/stability/float_guard.hpp) the GPU showed no reflection at all.
+# without the host's guard (host/draw/float_guard.hpp) the GPU showed no reflection at all.
 add("circle_h1e-7_tie", "h/d = 1e-7 with d = 1.05, where float32 rounds yl and d alike",
     scene([0.2, 1.05 * (1 - 1e-7), 0.1], [circle([0, 1.05, 0], r)]), box(0, 0, 4))
 # 2. Light at floor level.

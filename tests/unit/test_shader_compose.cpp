@@ -66,7 +66,7 @@ TEST(ShaderCompose, NothingToDrawHoldsNoObjectCode) {
     const std::string s = lower(compose_floor_shader({Method::exact, 1, 0, 0}, FloorStage::map_fragment, Target::gl330));
     EXPECT_EQ(s.find("circle"), std::string::npos);
     EXPECT_EQ(s.find("sphere"), std::string::npos);
-    EXPECT_NE(s.find("srefl_object_terms(f, l, i, light) (vec2(0.0))"), std::string::npos);
+    EXPECT_NE(s.find("srefl_host_object_terms(f, l, i, light) (vec2(0.0))"), std::string::npos);
 }
 
 TEST(ShaderCompose, VersionLineFirstAndIncludesResolved) {

@@ -40,6 +40,7 @@ struct SceneFileError : std::runtime_error {
 };
 Scene load_scene_arg(const std::string& path);
 Method method_arg(Args& args);  // --method paper|exact|splat, default exact
+FloorGrid grid_args(Args& args);  // --extent X0 Z0 X1 Z1, --size W H (floor_command.cpp)
 
 int floor_command(Args args);
 int points_command(Args args);

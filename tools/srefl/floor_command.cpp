@@ -1,7 +1,7 @@
 // `srefl floor`: the floor's reflected irradiance seen straight from above (contract).
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
-#include "gl/floor_pass.hpp"
+#include "gl/map_pass.hpp"
 #include "gl/splat_pass.hpp"
 #include "io/image_io.hpp"
 #include "reference/floor_map.hpp"
@@ -48,7 +48,7 @@ int floor_command(Args args) {
         map = method == Method::splat ? ref::trace_photons(scene, grid, samples, 1) : ref::floor_map(scene, method, grid);
     } else {
         auto context = EglContext::create();
-        map = method == Method::splat ? SplatPass(scene, grid, samples).render() : FloorPass(scene, method, grid).render();
+        map = method == Method::splat ? SplatPass(scene, grid, samples).render() : MapPass(scene, method, grid).render();
     }
     check_finite(map);
     if (ends_with(*out, ".pfm")) write_pfm(*out, map);

@@ -1,12 +1,13 @@
-// `srefl shader`: the floor fragment shader composed for a scene, as the target needs it.
+// `srefl shader`: the floor fragment shader composed for a scene, as the target needs it: the
+// variant `srefl floor` compiles for the same scene, --extent and --size (the same draw list,
+// map_draw_list, so the same culling).
 #include "cli.hpp"
-#include "gl/floor_pass.hpp"
+#include "gl/map_pass.hpp"
 #include "gl/shader_compose.hpp"
 
 #include <iostream>
 
 namespace srefl::cli {
-
 
 int shader_command(Args args) {
     Target target = Target::gl330;
@@ -16,10 +17,11 @@ int shader_command(Args args) {
         target = *parsed;
     }
     auto vertex = args.flag("--vertex");
+    const FloorGrid grid = grid_args(args);
     const Method method = method_arg(args);
     const Scene scene = load_scene_arg(args.positional("SCENE.json"));
     args.expect_empty();
-    const FloorVariant v = variant_of(cull(scene, method), method);
+    const FloorVariant v = variant_of(map_draw_list(scene, method, grid), method);
     std::cout << compose_floor_shader(v, vertex ? FloorStage::fullscreen_vertex : FloorStage::map_fragment, target);
     return 0;
 }

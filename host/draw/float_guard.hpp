@@ -4,12 +4,12 @@
 // float(P) (or float(r)) can tie or cross, and the shader then shows no reflection at all where
 // the reference shows a full patch. These return the float32 values to upload, moved by a few
 // ULP (the size of the rounding itself) where that happens, so the map degrades to the rounding
-// error instead of vanishing. Positions relative to the floor pass's origin.
+// error instead of vanishing. Positions relative to the pass's origin.
 #pragma once
 #include <glm/vec3.hpp>
 #include <vector>
 
-namespace srefl::stability {
+namespace srefl {
 
 // The disc's float center: float(P), moved along n away from any light whose float side (the
 // sign of (L - P).n as the shader computes it, with a margin of 2 ULP of |L - P|) differs from
@@ -20,4 +20,4 @@ glm::vec3 float_disc_center(glm::dvec3 P, glm::dvec3 n, const std::vector<glm::d
 // to the float center exceeds it by a few ULP (the scene loader guarantees D > r in double).
 float float_sphere_radius(glm::dvec3 C, double r, const std::vector<glm::dvec3>& lights);
 
-}  // namespace srefl::stability
+}  // namespace srefl

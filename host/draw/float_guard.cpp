@@ -1,10 +1,10 @@
-#include "stability/float_guard.hpp"
+#include "draw/float_guard.hpp"
 
 #include <glm/geometric.hpp>
 #include <algorithm>
 #include <cmath>
 
-namespace srefl::stability {
+namespace srefl {
 namespace {
 
 float max_abs(glm::vec3 v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
@@ -44,4 +44,4 @@ float float_sphere_radius(glm::dvec3 C, double r, const std::vector<glm::dvec3>&
     return rf > 0.0f ? rf : float(r);
 }
 
-}  // namespace srefl::stability
+}  // namespace srefl

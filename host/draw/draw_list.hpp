@@ -1,0 +1,45 @@
+// What a floor shader draws, computed once per pass and consumed by every pass (the map pass, the
+// camera view, the bench) and by `srefl shader`: the lights and objects left after culling, sorted
+// (horizontal circles first), counted, and the shader variant they compile to. GL-free.
+#pragma once
+#include "floor_grid.hpp"
+#include "gl/shader_compose.hpp"
+#include "method.hpp"
+#include "scene.hpp"
+
+#include <vector>
+
+namespace srefl {
+
+struct DrawListOptions {
+    Method method = Method::exact;
+    // Cull to the objects and lights whose reflection can reach the floor with nonzero
+    // reflectance and intensity (ref::reflection_reach); false: every object and light.
+    bool cull = true;
+    // With cull, also drop those whose patch misses this part of the floor (ref::patch_may_touch).
+    const FloorGrid* extent = nullptr;
+    // Every light is kept (the camera view's and the bench's direct light shine on the floor
+    // whatever the objects reflect); objects are still culled.
+    bool every_light = false;
+};
+
+struct DrawList {
+    std::vector<Light> lights;
+    std::vector<Object> circles;  // horizontal ones (|n.y| = 1) first, scene order otherwise
+    std::vector<Object> spheres;
+    // The first horizontal_circles circles are horizontal: the floor shader evaluates them by
+    // their characteristic points (SREFL_HOST_HORIZONTAL_CIRCLE_COUNT; the paper's closed form is
+    // exact for them, so under both methods), the rest by the exact inverse test.
+    int horizontal_circles = 0;
+};
+
+DrawList make_draw_list(const Scene& scene, const DrawListOptions& options);
+
+// A horizontal circle: the characteristic-point path applies.
+bool is_horizontal_circle(const Object& o);
+
+// The floor shader's variant for a draw list: its counts, the method, and the pass's choices.
+FloorVariant variant_of(const DrawList& drawn, Method method, int subsamples = 4, bool direct_light = false,
+                        int sphere_steps = 0);
+
+}  // namespace srefl

@@ -1,0 +1,149 @@
+#include "draw/pack_blocks.hpp"
+
+#include "draw/float_guard.hpp"
+#include "reference/circle.hpp"
+#include "reference/sphere_cutoff.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+namespace srefl {
+namespace {
+
+// ref::sphere_cutoff_radius costs a few ms a pair; the viewer builds its blocks every frame
+// while the scene changes only on a key: remember the answers (one thread only).
+double cached_cutoff_radius(const Light& l, const Object& o, double epsilon) {
+    using Key = std::array<double, 10>;
+    static std::map<Key, double> cache;
+    const Key key{l.position.x, l.position.y, l.position.z, l.intensity, o.center.x, o.center.y, o.center.z,
+                  o.radius, o.reflectance, epsilon};
+    auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+    if (cache.size() > 4096) cache.clear();
+    return cache[key] = ref::sphere_cutoff_radius(l.position, l.intensity, o.center, o.radius, o.reflectance, epsilon);
+}
+
+void put3(float* out, glm::vec3 v) { out[0] = v.x, out[1] = v.y, out[2] = v.z; }
+
+// Appends the elements' bytes to the block.
+template <class T>
+void append(std::vector<unsigned char>& bytes, const std::vector<T>& elements) {
+    const size_t at = bytes.size();
+    bytes.resize(at + elements.size() * sizeof(T));
+    if (!elements.empty()) std::memcpy(bytes.data() + at, elements.data(), elements.size() * sizeof(T));
+}
+
+}  // namespace
+
+BlockCounts block_counts(const DrawList& d) {
+    BlockCounts c;
+    c.lights = std::max<int>(1, int(d.lights.size()));
+    c.circles = int(d.circles.size());
+    c.horizontal_circles = d.horizontal_circles;
+    c.spheres = int(d.spheres.size());
+    return c;
+}
+
+std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin, double sphere_cutoff) {
+    if (d.circles.size() > kMaxObjectsPerKind || d.spheres.size() > kMaxObjectsPerKind || d.lights.size() > kMaxLights)
+        throw BlockLimitError("the floor shader takes at most " + std::to_string(kMaxObjectsPerKind) +
+                              " objects of a kind and " + std::to_string(kMaxLights) + " lights");
+    std::vector<PackedBlock> out;
+    auto block = [&](int binding, const char* name) -> std::vector<unsigned char>& {
+        out.push_back({binding, name, {}});
+        return out.back().bytes;
+    };
+    std::vector<glm::dvec3> lights_rel;
+    for (const Light& l : d.lights) lights_rel.push_back(l.position - origin);
+
+    std::vector<LightStd140> lights;
+    for (const Light& l : d.lights) {
+        LightStd140 e{};
+        put3(e.position, glm::vec3(l.position - origin));
+        e.intensity = float(l.intensity);
+        lights.push_back(e);
+    }
+    if (lights.empty()) lights.push_back(LightStd140{});  // the block needs one element, never lit
+    append(block(kBindingLights, kBlockLights), lights);
+
+    if (!d.circles.empty()) {
+        std::vector<CircleCenterStd140> centers;
+        std::vector<CircleNormalStd140> normals;
+        for (const Object& o : d.circles) {
+            CircleCenterStd140 c{};
+            // Rounding must not move a light across a disc's plane (docs/stability.md).
+            put3(c.center, float_disc_center(o.center - origin, o.normal, lights_rel));
+            c.radius = float(o.radius);
+            centers.push_back(c);
+            CircleNormalStd140 n{};
+            put3(n.normal, glm::vec3(o.normal));
+            n.reflectance = float(o.reflectance);
+            normals.push_back(n);
+        }
+        auto& bytes = block(kBindingCircles, kBlockCircles);
+        append(bytes, centers);
+        append(bytes, normals);
+    }
+    if (!d.spheres.empty()) {
+        std::vector<SphereCenterStd140> centers;
+        std::vector<SphereMaterialStd140> materials;
+        for (const Object& o : d.spheres) {
+            SphereCenterStd140 c{};
+            put3(c.center, glm::vec3(o.center - origin));
+            // Rounding must not put a light inside a sphere (docs/stability.md).
+            c.radius = float_sphere_radius(o.center - origin, o.radius, lights_rel);
+            centers.push_back(c);
+            SphereMaterialStd140 m{};
+            m.reflectance = float(o.reflectance);
+            materials.push_back(m);
+        }
+        auto& bytes = block(kBindingSpheres, kBlockSpheres);
+        append(bytes, centers);
+        append(bytes, materials);
+    }
+    // The paper's characteristic points of every light x horizontal circle pair
+    // (glsl/floor/circle_patches.glsl), once, in double, relative to the origin: the shader's
+    // per-fragment test is then one distance.
+    if (d.horizontal_circles > 0) {
+        std::vector<CirclePairStd140> pairs;
+        for (const Light& l : d.lights)
+            for (int k = 0; k < d.horizontal_circles; ++k) {
+                const Object& o = d.circles[size_t(k)];
+                const glm::dvec3 L = l.position - origin, P = o.center - origin;
+                CirclePairStd140 p{};
+                put3(p.patch, glm::vec3(ref::circle_patch_paper(L, P, o.radius)));
+                put3(p.virtual_light, glm::vec3(ref::mirror_virtual_light(L, P, o.normal)));
+                p.power = float(o.reflectance * l.intensity);
+                pairs.push_back(p);
+            }
+        if (d.lights.empty()) pairs.resize(size_t(d.horizontal_circles));  // no light: one light's pairs, never lit
+        append(block(kBindingCirclePairs, kBlockCirclePairs), pairs);
+    }
+    // The spheres' cutoff circles, per light x sphere: past rho_c the solve is skipped.
+    if (!d.spheres.empty()) {
+        std::vector<SpherePairStd140> cutoffs;
+        for (const Light& l : d.lights)
+            for (const Object& o : d.spheres) {
+                const double rho = sphere_cutoff > 0.0 ? cached_cutoff_radius(l, o, sphere_cutoff) : INFINITY;
+                SpherePairStd140 p{};
+                p.center_xz[0] = float(o.center.x - origin.x);
+                p.center_xz[1] = float(o.center.z - origin.z);
+                p.cutoff2 = std::isfinite(rho) && rho * rho < 1e38 ? float(rho * rho) : kNoCutoff;
+                cutoffs.push_back(p);
+            }
+        if (d.lights.empty()) cutoffs.resize(d.spheres.size());  // no light: one light's pairs, never lit
+        append(block(kBindingSpherePairs, kBlockSpherePairs), cutoffs);
+    }
+    return out;
+}
+
+PackedBlock pack_grid_block(const FloorGrid& grid, glm::dvec3 origin) {
+    GridStd140 g{float(grid.x0 - origin.x), float(grid.z0 - origin.z), float(grid.dx()), float(grid.dz())};
+    PackedBlock b{kBindingGrid, kBlockGrid, std::vector<unsigned char>(sizeof g)};
+    std::memcpy(b.bytes.data(), &g, sizeof g);
+    return b;
+}
+
+}  // namespace srefl

@@ -1,0 +1,39 @@
+// The bytes of the floor shader's scene blocks for a draw list: what every host uploads, GL,
+// Vulkan or WebGL alike (layouts in shader_interface.hpp, described in docs/interface.md). GL-free.
+#pragma once
+#include "draw/draw_list.hpp"
+#include "shader_interface.hpp"
+
+#include <glm/vec3.hpp>
+#include <stdexcept>
+#include <vector>
+
+namespace srefl {
+
+struct PackedBlock {
+    int binding;       // shader_interface.hpp's Binding
+    const char* name;  // the GLSL block name
+    std::vector<unsigned char> bytes;  // std140, exactly the block's size for the draw list's variant
+};
+
+// Past the arrays' limits (kMaxObjectsPerKind of a kind, kMaxLights lights).
+struct BlockLimitError : std::length_error {
+    using std::length_error::length_error;
+};
+
+// The scene blocks a variant of `drawn` declares (floor_block_layouts(block_counts(drawn)), same
+// order), positions relative to `origin` (y = 0, so the floor stays y = 0), subtracted in double
+// before the cast to float: float32 then keeps the scene's detail however far from the world
+// origin it sits. The float values of positions the shader must not see cross a disc's plane or
+// enter a sphere are guarded (draw/float_guard.hpp). sphere_cutoff: the epsilon of
+// ref::sphere_cutoff_radius for the spheres' per-fragment early-out; 0: none (kNoCutoff).
+// Throws BlockLimitError past the limits.
+std::vector<PackedBlock> pack_floor_blocks(const DrawList& drawn, glm::dvec3 origin, double sphere_cutoff = 0.0);
+
+// SreflGrid for a map of this grid, relative to `origin`.
+PackedBlock pack_grid_block(const FloorGrid& grid, glm::dvec3 origin);
+
+// The counts the draw list's variant sizes its arrays by.
+BlockCounts block_counts(const DrawList& drawn);
+
+}  // namespace srefl

@@ -1,0 +1,47 @@
+// The floor map pass on the GPU (`srefl floor`): the composed floor shader drawn over a float
+// framebuffer of the grid's size, read back. Needs a current OpenGL context (EglContext).
+#pragma once
+#include "draw/draw_list.hpp"
+#include "floor_grid.hpp"
+#include "gl/scene_uniforms.hpp"
+#include "gl/shader_compose.hpp"
+#include "scene.hpp"
+
+#include <GL/gl.h>
+#include <memory>
+#include <vector>
+
+namespace srefl {
+
+struct MapPassOptions {
+    int subsamples = 4;  // FloorVariant::subsamples: 4 = the floor command's pixel means, 1 = real time
+    bool cull = true;    // false: every object and light compiled in and drawn
+    bool direct_light = false;  // FloorVariant::direct_light (srefl bench); every light then drawn
+    double sphere_cutoff = 0.0;  // the spheres' early-out, ref::sphere_cutoff_radius's epsilon; 0: none
+    int sphere_steps = 0;        // FloorVariant::sphere_steps: the exact sphere's Halley steps; 0: default
+};
+
+// The draw list a map pass of this grid draws (what `srefl shader` prints the variant of).
+DrawList map_draw_list(const Scene& scene, Method method, const FloorGrid& grid, const MapPassOptions& options = {});
+
+class MapPass {
+public:
+    MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPassOptions options = {});
+    ~MapPass();
+    MapPass(const MapPass&) = delete;
+    MapPass& operator=(const MapPass&) = delete;
+
+    void draw();     // one frame into the framebuffer
+    Image read();    // the framebuffer's map
+    Image render() { draw(); return read(); }
+    const FloorVariant& variant() const { return variant_; }
+
+private:
+    FloorGrid grid_;
+    FloorVariant variant_;
+    GLuint program_ = 0, vao_ = 0, fbo_ = 0, texture_ = 0;
+    std::unique_ptr<SceneUniforms> uniforms_;  // the scene's blocks
+    GLuint grid_ubo_ = 0;                       // SreflGrid
+};
+
+}  // namespace srefl

@@ -1,0 +1,179 @@
+// The composed floor shader's interface, in one place: every uniform block's binding, name and
+// std140 layout, the arrays' limits, and the names of the macros the host defines. GL-free: a
+// Vulkan host or a WebGL test reads the same numbers and uploads the same bytes
+// (draw/pack_blocks.hpp). The shader prologue (gl/shader_compose.cpp) writes the bindings and
+// counts as SREFL_HOST_ defines from here, so the GLSL holds no binding literal; the GL test
+// tests/gl/test_shader_interface.cpp compares every block and member offset below with what the
+// GLSL compiler lays out, and docs/interface.md describes them for outsiders.
+//
+// Macro families of glsl/floor and glsl/view (docs/interface.md "Macros"):
+//   SREFL_HOST_...   inputs the host defines in the prologue (bindings, counts, the terms compiled in);
+//   SREFL_OPT_...    user options with a default, #ifndef'd in the file that reads them;
+//   SREFL_GUARD_...  include guards.
+// (glsl/lib keeps its own convention: SREFL_<FUNCTION> guards, SREFL_<FUNCTION>_<OPTION> options.)
+//
+// To add an object kind: a Binding and block name for its per-object block (and one for its
+// per-light x object pairs if it has them), an element struct with its static_asserts, a count
+// in BlockCounts and its entries in floor_block_layouts; draw/draw_list.hpp and
+// draw/pack_blocks.cpp then fill it. A new per-light field: a member of LightStd140 (the std140
+// rules: a vec3 with a float after it, or a new vec4), its static_assert, and its GLSL member.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+namespace srefl {
+
+// Binding points of the floor shader's uniform blocks (GL: glUniformBlockBinding; Vulkan:
+// layout(binding = ...), written by the vk450 prologue). 3 and 4 belong to the passes.
+enum Binding : int {
+    kBindingLights = 0,        // SreflLights
+    kBindingCircles = 1,       // SreflCircles
+    kBindingSpheres = 2,       // SreflSpheres
+    kBindingGrid = 3,          // SreflGrid: the map pass
+    kBindingView = 4,          // SreflView: the camera view
+    kBindingCirclePairs = 5,   // SreflCirclePairs: light x horizontal circle
+    kBindingSpherePairs = 6,   // SreflSpherePairs: light x sphere
+};
+
+constexpr const char* kBlockLights = "SreflLights";
+constexpr const char* kBlockCircles = "SreflCircles";
+constexpr const char* kBlockSpheres = "SreflSpheres";
+constexpr const char* kBlockGrid = "SreflGrid";
+constexpr const char* kBlockView = "SreflView";
+constexpr const char* kBlockCirclePairs = "SreflCirclePairs";
+constexpr const char* kBlockSpherePairs = "SreflSpherePairs";
+
+// Largest arrays a variant takes: std140 vec4 arrays in the 16 KiB every GL 3.3 guarantees
+// (GL_MAX_UNIFORM_BLOCK_SIZE >= 16384: 1024 lights x 16 B; 512 objects x 2 vec4).
+constexpr std::size_t kMaxObjectsPerKind = 512;
+constexpr std::size_t kMaxLights = 1024;
+// SREFL_HOST_SPHERE_PAIRS' z past any cutoff: no early-out (a float, below FLT_MAX).
+constexpr float kNoCutoff = 3e38f;
+
+// std140 elements. Positions are relative to the pass's origin (y = 0), in scene units.
+struct LightStd140 {  // SreflLights.srefl_light[SREFL_HOST_LIGHT_COUNT]
+    float position[3];
+    float intensity;  // I [W/sr]
+};
+struct CircleCenterStd140 {  // SreflCircles.srefl_circle_center[SREFL_HOST_CIRCLE_COUNT]
+    float center[3];         // P
+    float radius;            // r
+};
+struct CircleNormalStd140 {  // SreflCircles.srefl_circle_normal[SREFL_HOST_CIRCLE_COUNT]
+    float normal[3];         // unit n
+    float reflectance;       // R in [0, 1]
+};
+struct SphereCenterStd140 {  // SreflSpheres.srefl_sphere_center[SREFL_HOST_SPHERE_COUNT]
+    float center[3];         // C
+    float radius;            // r
+};
+struct SphereMaterialStd140 {  // SreflSpheres.srefl_sphere_material[SREFL_HOST_SPHERE_COUNT]
+    float reflectance;         // R
+    float unused[3];
+};
+// SreflCirclePairs.srefl_circle_pair[2 * SREFL_HOST_LIGHT_COUNT * SREFL_HOST_HORIZONTAL_CIRCLE_COUNT]:
+// one pair = two vec4, pair p = light * SREFL_HOST_HORIZONTAL_CIRCLE_COUNT + circle.
+struct CirclePairStd140 {
+    float patch[3];          // (xs, zs, r1): the lit circle on the floor (ref::circle_patch_paper)
+    float unused;
+    float virtual_light[3];  // L' (ref::mirror_virtual_light)
+    float power;             // R I [W/sr]
+};
+// SreflSpherePairs.srefl_sphere_cutoff[SREFL_HOST_LIGHT_COUNT * SREFL_HOST_SPHERE_COUNT],
+// p = light * SREFL_HOST_SPHERE_COUNT + sphere.
+struct SpherePairStd140 {
+    float center_xz[2];  // the floor point below the sphere's center
+    float cutoff2;       // rho_c^2 (ref::sphere_cutoff_radius); kNoCutoff: none
+    float unused;
+};
+struct GridStd140 {  // SreflGrid.srefl_grid
+    float x0, z0;    // the map's corner (smallest x, z), relative to the origin
+    float dx, dz;    // pixel size
+};
+struct ViewStd140 {     // SreflView
+    float clip[16];     // srefl_view_clip: column-major, clip from origin-relative world coordinates
+    float floor[4];     // srefl_view_floor: the floor quad x0, z0, x1, z1
+    float shading[4];   // srefl_view_shading: albedo, exposure, 1 with the direct light / 0 without, unused
+};
+
+static_assert(sizeof(LightStd140) == 16 && offsetof(LightStd140, intensity) == 12, "std140 vec4");
+static_assert(sizeof(CircleCenterStd140) == 16 && offsetof(CircleCenterStd140, radius) == 12, "std140 vec4");
+static_assert(sizeof(CircleNormalStd140) == 16 && offsetof(CircleNormalStd140, reflectance) == 12, "std140 vec4");
+static_assert(sizeof(SphereCenterStd140) == 16 && offsetof(SphereCenterStd140, radius) == 12, "std140 vec4");
+static_assert(sizeof(SphereMaterialStd140) == 16 && offsetof(SphereMaterialStd140, reflectance) == 0, "std140 vec4");
+static_assert(sizeof(CirclePairStd140) == 32 && offsetof(CirclePairStd140, virtual_light) == 16 &&
+                  offsetof(CirclePairStd140, power) == 28, "two std140 vec4");
+static_assert(sizeof(SpherePairStd140) == 16 && offsetof(SpherePairStd140, cutoff2) == 8, "std140 vec4");
+static_assert(sizeof(GridStd140) == 16 && offsetof(GridStd140, dz) == 12, "std140 vec4");
+static_assert(sizeof(ViewStd140) == 96 && offsetof(ViewStd140, floor) == 64 && offsetof(ViewStd140, shading) == 80,
+              "std140 mat4, vec4, vec4");
+
+// The counts a floor variant's arrays are sized by (the SREFL_HOST_..._COUNT defines).
+struct BlockCounts {
+    int lights = 1;              // SREFL_HOST_LIGHT_COUNT, >= 1 (a block needs one element)
+    int circles = 0;             // SREFL_HOST_CIRCLE_COUNT
+    int horizontal_circles = 0;  // SREFL_HOST_HORIZONTAL_CIRCLE_COUNT: the first circles, by characteristic points
+    int spheres = 0;             // SREFL_HOST_SPHERE_COUNT
+};
+
+// One member of a block as GLSL introspection names it (an array: its first element).
+struct MemberLayout {
+    const char* name;
+    std::size_t offset;
+};
+struct BlockLayout {
+    int binding;
+    const char* name;
+    std::size_t size;  // GL_UNIFORM_BLOCK_DATA_SIZE
+    std::vector<MemberLayout> members;
+};
+
+// The scene blocks of a floor variant with these counts: those it declares, in binding order.
+// A block with no element (no horizontal circle) is not declared and not listed.
+inline std::vector<BlockLayout> floor_block_layouts(const BlockCounts& c) {
+    std::vector<BlockLayout> out;
+    const std::size_t L = std::size_t(c.lights), C = std::size_t(c.circles), S = std::size_t(c.spheres),
+                      H = std::size_t(c.horizontal_circles);
+    out.push_back({kBindingLights, kBlockLights, L * sizeof(LightStd140), {{"srefl_light[0]", 0}}});
+    if (C > 0)
+        out.push_back({kBindingCircles, kBlockCircles, C * (sizeof(CircleCenterStd140) + sizeof(CircleNormalStd140)),
+                       {{"srefl_circle_center[0]", 0}, {"srefl_circle_normal[0]", C * sizeof(CircleCenterStd140)}}});
+    if (S > 0)
+        out.push_back({kBindingSpheres, kBlockSpheres, S * (sizeof(SphereCenterStd140) + sizeof(SphereMaterialStd140)),
+                       {{"srefl_sphere_center[0]", 0}, {"srefl_sphere_material[0]", S * sizeof(SphereCenterStd140)}}});
+    if (H > 0)
+        out.push_back({kBindingCirclePairs, kBlockCirclePairs, L * H * sizeof(CirclePairStd140),
+                       {{"srefl_circle_pair[0]", 0}}});
+    if (S > 0)
+        out.push_back({kBindingSpherePairs, kBlockSpherePairs, L * S * sizeof(SpherePairStd140),
+                       {{"srefl_sphere_cutoff[0]", 0}}});
+    return out;
+}
+inline BlockLayout grid_block_layout() { return {kBindingGrid, kBlockGrid, sizeof(GridStd140), {{"srefl_grid", 0}}}; }
+inline BlockLayout view_block_layout() {
+    return {kBindingView, kBlockView, sizeof(ViewStd140),
+            {{"srefl_view_clip", offsetof(ViewStd140, clip)},
+             {"srefl_view_floor", offsetof(ViewStd140, floor)},
+             {"srefl_view_shading", offsetof(ViewStd140, shading)}}};
+}
+
+// Every block name and binding, for the GL binding and the prologue's defines.
+struct BlockBinding {
+    int binding;
+    const char* name;
+    const char* define;  // the prologue's SREFL_HOST_BINDING_... macro
+};
+inline const std::vector<BlockBinding>& block_bindings() {
+    static const std::vector<BlockBinding> all{
+        {kBindingLights, kBlockLights, "SREFL_HOST_BINDING_LIGHTS"},
+        {kBindingCircles, kBlockCircles, "SREFL_HOST_BINDING_CIRCLES"},
+        {kBindingSpheres, kBlockSpheres, "SREFL_HOST_BINDING_SPHERES"},
+        {kBindingGrid, kBlockGrid, "SREFL_HOST_BINDING_GRID"},
+        {kBindingView, kBlockView, "SREFL_HOST_BINDING_VIEW"},
+        {kBindingCirclePairs, kBlockCirclePairs, "SREFL_HOST_BINDING_CIRCLE_PAIRS"},
+        {kBindingSpherePairs, kBlockSpherePairs, "SREFL_HOST_BINDING_SPHERE_PAIRS"},
+    };
+    return all;
+}
+
+}  // namespace srefl
