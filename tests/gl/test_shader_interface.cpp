@@ -1,0 +1,127 @@
+// The shader interface has one source, host/shader_interface.hpp; this test fails where the GLSL
+// disagrees with it. Every variant kind of the floor shader (each method, lights, circles with
+// and without horizontal ones, spheres; the map pass and the camera view) is composed, compiled
+// with the bindings written in the GLSL (the vk450 prologue, layout(binding = ...), which GL 4.2+
+// compiles too), and the program's own introspection -- each block's binding, data size and
+// member offsets, as the GLSL compiler laid them out under std140 -- is compared with the C++
+// layout, and with the size of the bytes pack_floor_blocks makes for the same counts.
+#include "../support/gl_fixture.hpp"
+#include "draw/pack_blocks.hpp"
+#include "gl/gl_program.hpp"
+#include "gl/shader_compose.hpp"
+#include "shader_interface.hpp"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+#include <cstdio>
+#include <string>
+
+namespace {
+
+// The vk450 text with the one Vulkan-only builtin swapped: GLSL 4.50 for GL.
+std::string for_gl45(std::string s) {
+    const std::string vk = "#define SREFL_HOST_VERTEX_ID gl_VertexIndex";
+    const size_t at = s.find(vk);
+    if (at != std::string::npos) s.replace(at, vk.size(), "#define SREFL_HOST_VERTEX_ID gl_VertexID");
+    return s;
+}
+
+srefl::DrawList draw_list_of(const srefl::BlockCounts& c, int lights_drawn) {
+    srefl::DrawList d;
+    for (int k = 0; k < lights_drawn; ++k) d.lights.push_back({{0.3 * k, 5.0, 0.2}, 10.0});
+    for (int k = 0; k < c.circles; ++k) {
+        srefl::Object o;
+        o.type = srefl::ObjectType::circle;
+        o.center = {1.0 * k, 2.0, 0.0};
+        o.radius = 0.5;
+        o.normal = k < c.horizontal_circles ? glm::dvec3(0, -1, 0) : glm::normalize(glm::dvec3(0.3, -1, 0));
+        o.reflectance = 0.9;
+        d.circles.push_back(o);
+    }
+    d.horizontal_circles = c.horizontal_circles;
+    for (int k = 0; k < c.spheres; ++k) {
+        srefl::Object o;
+        o.type = srefl::ObjectType::sphere;
+        o.center = {-1.0 * k, 2.0, 1.0};
+        o.radius = 0.4;
+        o.reflectance = 0.8;
+        d.spheres.push_back(o);
+    }
+    return d;
+}
+
+// Fails the test where the program's block disagrees with the layout.
+void expect_block(GLuint program, const srefl::BlockLayout& b, const std::string& what) {
+    SCOPED_TRACE(what + ", block " + b.name);
+    const GLuint index = glGetUniformBlockIndex(program, b.name);
+    ASSERT_NE(index, GL_INVALID_INDEX) << "the GLSL declares no active block " << b.name;
+    GLint binding = -1, size = -1;
+    glGetActiveUniformBlockiv(program, index, GL_UNIFORM_BLOCK_BINDING, &binding);
+    glGetActiveUniformBlockiv(program, index, GL_UNIFORM_BLOCK_DATA_SIZE, &size);
+    EXPECT_EQ(binding, b.binding);
+    EXPECT_EQ(size, GLint(b.size));
+    for (const srefl::MemberLayout& m : b.members) {
+        const char* name = m.name;
+        GLuint member = GL_INVALID_INDEX;
+        glGetUniformIndices(program, 1, &name, &member);
+        ASSERT_NE(member, GL_INVALID_INDEX) << "no member " << m.name;
+        GLint offset = -1, block = -1;
+        glGetActiveUniformsiv(program, 1, &member, GL_UNIFORM_OFFSET, &offset);
+        glGetActiveUniformsiv(program, 1, &member, GL_UNIFORM_BLOCK_INDEX, &block);
+        EXPECT_EQ(offset, GLint(m.offset)) << m.name;
+        EXPECT_EQ(block, GLint(index)) << m.name;
+    }
+}
+
+TEST(ShaderInterface_GL, EveryVariantMatchesTheHeader) {
+    SREFL_REQUIRE_CONTEXT();
+    GLint major = 0, minor = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    if (major * 10 + minor < 42) GTEST_SKIP() << "layout(binding) needs GL 4.2; this context is " << major << "." << minor;
+
+    int programs = 0;
+    for (srefl::Method method : {srefl::Method::exact, srefl::Method::paper})
+        for (int lights : {0, 1, 3})
+            for (int circles : {0, 1, 3})
+                for (int horizontal = 0; horizontal <= circles; ++horizontal)
+                    for (int spheres : {0, 2})
+                        for (bool view : {false, true}) {
+                            if (view && lights == 0) continue;
+                            const srefl::DrawList drawn = draw_list_of({1, circles, horizontal, spheres}, lights);
+                            const srefl::FloorVariant v = srefl::variant_of(drawn, method, view ? 1 : 4);
+                            const srefl::BlockCounts counts = srefl::block_counts(drawn);
+                            ASSERT_EQ(counts.lights, v.lights);  // the variant's defines and the layouts' counts
+                            ASSERT_EQ(counts.horizontal_circles, v.horizontal_circles);
+                            char what[160];
+                            std::snprintf(what, sizeof what, "%s, %d lights, %d circles (%d horizontal), %d spheres, %s",
+                                          srefl::to_string(method), lights, circles, horizontal, spheres,
+                                          view ? "view" : "map");
+                            using srefl::FloorStage;
+                            const GLuint program = srefl::link_program(
+                                for_gl45(srefl::compose_floor_shader(
+                                    v, view ? FloorStage::view_vertex : FloorStage::fullscreen_vertex, srefl::Target::vk450)),
+                                for_gl45(srefl::compose_floor_shader(
+                                    v, view ? FloorStage::view_fragment : FloorStage::map_fragment, srefl::Target::vk450)));
+                            const std::vector<srefl::BlockLayout> layouts = srefl::floor_block_layouts(counts);
+                            const std::vector<srefl::PackedBlock> packed = srefl::pack_floor_blocks(drawn, {0.5, 0, 0.5});
+                            ASSERT_EQ(packed.size(), layouts.size()) << what;
+                            for (size_t k = 0; k < layouts.size(); ++k) {
+                                expect_block(program, layouts[k], what);
+                                EXPECT_EQ(packed[k].binding, layouts[k].binding) << what;
+                                EXPECT_STREQ(packed[k].name, layouts[k].name) << what;
+                                EXPECT_EQ(packed[k].bytes.size(), layouts[k].size) << what << ", " << layouts[k].name;
+                            }
+                            expect_block(program, view ? srefl::view_block_layout() : srefl::grid_block_layout(), what);
+                            GLint active = 0;  // no block the header does not know
+                            glGetProgramiv(program, GL_ACTIVE_UNIFORM_BLOCKS, &active);
+                            EXPECT_EQ(size_t(active), layouts.size() + 1) << what;
+                            glDeleteProgram(program);
+                            ++programs;
+                        }
+    std::printf("%d programs checked against host/shader_interface.hpp\n", programs);
+}
+
+}  // namespace

@@ -1,0 +1,89 @@
+// The draw list (host/draw/draw_list.hpp) and the packing of its blocks (host/draw/pack_blocks.hpp),
+// GL-free: the order and counts the shader relies on, and bytes that decode to the scene's values
+// relative to the origin, block by block the size host/shader_interface.hpp gives.
+#include "draw/draw_list.hpp"
+#include "draw/pack_blocks.hpp"
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+#include <cstring>
+
+namespace {
+
+using namespace srefl;
+
+Object circle(glm::dvec3 center, glm::dvec3 normal) {
+    Object o;
+    o.type = ObjectType::circle;
+    o.center = center;
+    o.normal = glm::normalize(normal);
+    o.radius = 0.5;
+    o.reflectance = 0.9;
+    return o;
+}
+
+Scene two_lights_three_circles() {
+    Scene s;
+    s.lights = {{{0.0, 1.0, 0.0}, 10.0}, {{0.0, 9.0, 0.0}, 5.0}};  // the second above every circle
+    s.objects = {circle({0, 3, 0}, {0.2, -1, 0}), circle({1, 2, 0}, {0, -1, 0}), circle({-1, 2, 0}, {0, 1, 0})};
+    return s;
+}
+
+TEST(DrawList, HorizontalCirclesFirstAndCounted) {
+    const Scene s = two_lights_three_circles();
+    const DrawList d = make_draw_list(s, {Method::exact, false});
+    ASSERT_EQ(d.circles.size(), 3u);
+    EXPECT_EQ(d.horizontal_circles, 2);
+    EXPECT_EQ(d.circles[0].center.x, 1.0);  // stable: the horizontal ones in scene order, then the tilted one
+    EXPECT_EQ(d.circles[1].center.x, -1.0);
+    EXPECT_EQ(d.circles[2].center.x, 0.0);
+    const FloorVariant v = variant_of(d, Method::paper);
+    EXPECT_EQ(v.horizontal_circles, 2);
+    EXPECT_EQ(v.circles, 3);
+    EXPECT_EQ(v.lights, 2);
+}
+
+TEST(DrawList, CullingDropsTheLightAboveAndEveryLightKeepsIt) {
+    Scene s = two_lights_three_circles();
+    s.objects.erase(s.objects.begin());  // the horizontal circles alone: the light above reaches no floor
+    const DrawList culled = make_draw_list(s, {});
+    ASSERT_EQ(culled.lights.size(), 1u);  // the light at y = 9 reflects upwards off both
+    EXPECT_EQ(culled.lights[0].position.y, 1.0);
+    DrawListOptions every;
+    every.every_light = true;
+    const DrawList all = make_draw_list(s, every);
+    EXPECT_EQ(all.lights.size(), 2u);
+    EXPECT_EQ(all.circles.size(), culled.circles.size());  // objects still culled alike
+}
+
+TEST(PackBlocks, BytesDecodeRelativeToTheOrigin) {
+    const Scene s = two_lights_three_circles();
+    const DrawList d = make_draw_list(s, {Method::exact, false});
+    const glm::dvec3 origin{100.0, 0.0, -50.0};
+    const std::vector<PackedBlock> blocks = pack_floor_blocks(d, origin);
+    const std::vector<BlockLayout> layouts = floor_block_layouts(block_counts(d));
+    ASSERT_EQ(blocks.size(), layouts.size());
+    for (size_t k = 0; k < blocks.size(); ++k) {
+        EXPECT_EQ(blocks[k].binding, layouts[k].binding);
+        EXPECT_EQ(blocks[k].bytes.size(), layouts[k].size) << layouts[k].name;
+    }
+    LightStd140 light1;
+    std::memcpy(&light1, blocks[0].bytes.data() + sizeof(LightStd140), sizeof light1);
+    EXPECT_EQ(light1.position[0], -100.0f);
+    EXPECT_EQ(light1.position[1], 9.0f);
+    EXPECT_EQ(light1.position[2], 50.0f);
+    EXPECT_EQ(light1.intensity, 5.0f);
+    ASSERT_EQ(blocks[1].binding, kBindingCircles);
+    CircleNormalStd140 n2;  // the third circle drawn (the tilted one), in the second array
+    std::memcpy(&n2, blocks[1].bytes.data() + 3 * sizeof(CircleCenterStd140) + 2 * sizeof(CircleNormalStd140), sizeof n2);
+    EXPECT_FLOAT_EQ(n2.normal[0], float(glm::normalize(glm::dvec3(0.2, -1, 0)).x));
+    EXPECT_EQ(n2.reflectance, 0.9f);
+}
+
+TEST(PackBlocks, PastTheLimitsThrows) {
+    DrawList d;
+    d.lights.resize(kMaxLights + 1, Light{{0, 1, 0}, 1.0});
+    EXPECT_THROW(pack_floor_blocks(d, {}), BlockLimitError);
+}
+
+}  // namespace
