@@ -19,6 +19,7 @@
 // rules: a vec3 with a float after it, or a new vec4), its static_assert, and its GLSL member.
 #pragma once
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace srefl {
@@ -174,6 +175,48 @@ inline const std::vector<BlockBinding>& block_bindings() {
         {kBindingSpherePairs, kBlockSpherePairs, "SREFL_HOST_BINDING_SPHERE_PAIRS"},
     };
     return all;
+}
+
+// The brute force's compute passes (glsl/splat/, `--method splat`): their own programs, so their
+// binding points are apart from the floor shader's. One uniform block, two storage buffers.
+constexpr int kBindingSplatPair = 0;    // uniform SreflSplatPair
+constexpr int kBindingSplatCounts = 0;  // buffer SreflSplatCounts (std430 uint[])
+constexpr int kBindingSplatMap = 1;     // buffer SreflSplatMap (std430 float[])
+constexpr const char* kBlockSplatPair = "SreflSplatPair";
+
+struct SplatPairStd140 {  // SreflSplatPair, one light x object pair
+    float light[4];       // xyz: L relative to the map's origin
+    float object[4];      // xyz: center, w: radius
+    float normal[4];      // xyz: the disc's unit normal, w: 1 sphere, 0 disc
+    float axis[4];        // xyz: the cone's axis, w: 1 - cos(half-angle)
+    float e1[4];          // xyz: perpendicular to the axis
+    float e2[4];          // xyz: perpendicular to both
+    float grid[4];        // x0, z0 relative to the origin; 1/dx, 1/dz
+    unsigned info[4];     // photons N, pair index, seed, map width
+    unsigned info2[4];    // map height
+};
+static_assert(sizeof(SplatPairStd140) == 144 && offsetof(SplatPairStd140, grid) == 96 &&
+                  offsetof(SplatPairStd140, info) == 112 && offsetof(SplatPairStd140, info2) == 128,
+              "std140: nine vec4 / uvec4");
+
+inline BlockLayout splat_pair_block_layout() {
+    return {kBindingSplatPair, kBlockSplatPair, sizeof(SplatPairStd140),
+            {{"srefl_splat_light", offsetof(SplatPairStd140, light)},
+             {"srefl_splat_object", offsetof(SplatPairStd140, object)},
+             {"srefl_splat_normal", offsetof(SplatPairStd140, normal)},
+             {"srefl_splat_axis", offsetof(SplatPairStd140, axis)},
+             {"srefl_splat_e1", offsetof(SplatPairStd140, e1)},
+             {"srefl_splat_e2", offsetof(SplatPairStd140, e2)},
+             {"srefl_splat_grid", offsetof(SplatPairStd140, grid)},
+             {"srefl_splat_info", offsetof(SplatPairStd140, info)},
+             {"srefl_splat_info2", offsetof(SplatPairStd140, info2)}}};
+}
+
+// The compute prologue's defines of these bindings.
+inline std::string splat_binding_defines() {
+    return "#define SREFL_HOST_BINDING_SPLAT_PAIR " + std::to_string(kBindingSplatPair) +
+           "\n#define SREFL_HOST_BINDING_SPLAT_COUNTS " + std::to_string(kBindingSplatCounts) +
+           "\n#define SREFL_HOST_BINDING_SPLAT_MAP " + std::to_string(kBindingSplatMap) + "\n";
 }
 
 }  // namespace srefl

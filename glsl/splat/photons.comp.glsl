@@ -5,7 +5,8 @@
 // runs photons in; the host turns counts into irradiance with one weight per pair
 // (resolve.comp.glsl). GL 4.5 core has no float atomics, and additive blending of GL_POINTS into
 // R32F rounds once per photon: at 2^24 photons in a pixel it stops adding at all.
-// Host-written prologue: #version 430 core and SREFL_SPLAT_LOCAL_SIZE.
+// Host-written prologue: #version 430 core, SREFL_SPLAT_LOCAL_SIZE and the bindings
+// SREFL_HOST_BINDING_SPLAT_PAIR, SREFL_HOST_BINDING_SPLAT_COUNTS (host/shader_interface.hpp).
 #include "splat/pcg3d.glsl"
 #include "splat/cone_direction.glsl"
 #include "splat/photon_floor_sphere.glsl"
@@ -13,7 +14,7 @@
 
 layout(local_size_x = SREFL_SPLAT_LOCAL_SIZE) in;
 
-layout(std140, binding = 0) uniform SreflSplatPair {
+layout(std140, binding = SREFL_HOST_BINDING_SPLAT_PAIR) uniform SreflSplatPair {
     vec4 srefl_splat_light;   // xyz: L relative to the map's origin
     vec4 srefl_splat_object;  // xyz: center, w: radius
     vec4 srefl_splat_normal;  // xyz: the disc's unit normal, w: 1 sphere, 0 disc
@@ -25,7 +26,7 @@ layout(std140, binding = 0) uniform SreflSplatPair {
     uvec4 srefl_splat_info2;  // map height
 };
 
-layout(std430, binding = 0) buffer SreflSplatCounts {
+layout(std430, binding = SREFL_HOST_BINDING_SPLAT_COUNTS) buffer SreflSplatCounts {
     uint srefl_splat_count[];
 };
 

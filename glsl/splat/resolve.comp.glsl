@@ -1,13 +1,14 @@
 // The brute force's resolve pass: one pair's photon counts into the floor map,
 // E += count * w with w = R I Omega / (N dx dz) [W/m^2 per photon] (the power each photon
 // carries over the pixel's area), and the counts cleared for the next pair.
-// Host-written prologue: #version 430 core and SREFL_SPLAT_LOCAL_SIZE.
+// Host-written prologue: #version 430 core, SREFL_SPLAT_LOCAL_SIZE and the bindings
+// SREFL_HOST_BINDING_SPLAT_COUNTS, SREFL_HOST_BINDING_SPLAT_MAP (host/shader_interface.hpp).
 layout(local_size_x = SREFL_SPLAT_LOCAL_SIZE) in;
 
-layout(std430, binding = 0) buffer SreflSplatCounts {
+layout(std430, binding = SREFL_HOST_BINDING_SPLAT_COUNTS) buffer SreflSplatCounts {
     uint srefl_splat_count[];
 };
-layout(std430, binding = 1) buffer SreflSplatMap {
+layout(std430, binding = SREFL_HOST_BINDING_SPLAT_MAP) buffer SreflSplatMap {
     float srefl_splat_map[];
 };
 

@@ -2,12 +2,14 @@
 
 #include "gl/gl_program.hpp"
 #include "gl/shader_compose.hpp"
+#include "shader_interface.hpp"
 #include "reference/reach.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace srefl {
 namespace {
@@ -15,16 +17,11 @@ namespace {
 constexpr int kLocalSize = 64;
 constexpr GLuint kMaxGroups = 65535;  // the least GL_MAX_COMPUTE_WORK_GROUP_COUNT any GL 4.3 has
 
-// The std140 layout of SreflSplatPair (glsl/splat/photons.comp.glsl).
-struct PairBlock {
-    glm::vec4 light, object, normal, axis, e1, e2, grid;
-    glm::uvec4 info, info2;
-};
 
 std::string compute_source(const char* file) {
     // Compute shaders need GLSL 4.30; the floor's gl330 prologue is not for them.
     return "#version 430 core\n#define SREFL_SPLAT_LOCAL_SIZE " + std::to_string(kLocalSize) + "\n" +
-           resolve_includes(file);
+           splat_binding_defines() + resolve_includes(file);
 }
 
 GLuint groups_for(long long n) {
@@ -60,18 +57,20 @@ SplatPass::SplatPass(const Scene& scene, const FloorGrid& grid, long long photon
                 const double q = o.radius * o.radius / (D * D);
                 one_minus_cos = q / (1.0 + std::sqrt(1.0 - q));  // 1 - sqrt(1 - q), no cancellation
             }
-            PairBlock b;
-            b.light = glm::vec4(glm::vec3(light.position - origin), 0.0f);
-            b.object = glm::vec4(glm::vec3(o.center - origin), float(o.radius));
-            b.normal = glm::vec4(glm::vec3(o.normal), o.type == ObjectType::sphere ? 1.0f : 0.0f);
-            b.axis = glm::vec4(glm::vec3(axis), float(one_minus_cos));
-            b.e1 = glm::vec4(glm::vec3(e1), 0.0f);
-            b.e2 = glm::vec4(glm::vec3(e2), 0.0f);
-            b.grid = glm::vec4(float(grid.x0 - origin.x), float(grid.z0 - origin.z), float(1.0 / grid.dx()),
-                               float(1.0 / grid.dz()));
-            b.info = glm::uvec4(std::uint32_t(photons_per_pair), std::uint32_t(pairs_.size()), seed,
-                                std::uint32_t(grid.width));
-            b.info2 = glm::uvec4(std::uint32_t(grid.height), 0u, 0u, 0u);
+            SplatPairStd140 b{};
+            auto put = [](float* out, glm::vec4 v) { std::memcpy(out, &v, sizeof v); };
+            auto put_u = [](unsigned* out, glm::uvec4 v) { std::memcpy(out, &v, sizeof v); };
+            put(b.light, glm::vec4(glm::vec3(light.position - origin), 0.0f));
+            put(b.object, glm::vec4(glm::vec3(o.center - origin), float(o.radius)));
+            put(b.normal, glm::vec4(glm::vec3(o.normal), o.type == ObjectType::sphere ? 1.0f : 0.0f));
+            put(b.axis, glm::vec4(glm::vec3(axis), float(one_minus_cos)));
+            put(b.e1, glm::vec4(glm::vec3(e1), 0.0f));
+            put(b.e2, glm::vec4(glm::vec3(e2), 0.0f));
+            put(b.grid, glm::vec4(float(grid.x0 - origin.x), float(grid.z0 - origin.z), float(1.0 / grid.dx()),
+                                  float(1.0 / grid.dz())));
+            put_u(b.info, glm::uvec4(std::uint32_t(photons_per_pair), std::uint32_t(pairs_.size()), seed,
+                                     std::uint32_t(grid.width)));
+            put_u(b.info2, glm::uvec4(std::uint32_t(grid.height), 0u, 0u, 0u));
             Pair p{0, float(o.reflectance * light.intensity * 2.0 * M_PI * one_minus_cos /
                             (double(photons_per_pair) * area))};
             glGenBuffers(1, &p.ubo);
@@ -104,13 +103,13 @@ void SplatPass::draw() {
     glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, map_);
     glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32F, GL_RED, GL_FLOAT, nullptr);  // nullptr: zeros
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counts_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, map_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBindingSplatCounts, counts_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBindingSplatMap, map_);
     const long long pixels = (long long)grid_.width * grid_.height;
     for (const Pair& p : pairs_) {
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         glUseProgram(photons_program_);
-        glBindBufferBase(GL_UNIFORM_BUFFER, 0, p.ubo);
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingSplatPair, p.ubo);
         glDispatchCompute(groups_for(photons_), 1, 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         glUseProgram(resolve_program_);

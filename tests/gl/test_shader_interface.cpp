@@ -124,4 +124,34 @@ TEST(ShaderInterface_GL, EveryVariantMatchesTheHeader) {
     std::printf("%d programs checked against host/shader_interface.hpp\n", programs);
 }
 
+// The brute force's compute passes: SreflSplatPair's binding and layout, and the storage
+// buffers' bindings, as compiled from glsl/splat/ with the host's prologue.
+TEST(ShaderInterface_GL, SplatBlocksMatchTheHeader) {
+    SREFL_REQUIRE_CONTEXT();
+    GLint major = 0, minor = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    if (major * 10 + minor < 43) GTEST_SKIP() << "compute shaders need GL 4.3; this context is " << major << "." << minor;
+    auto compose = [](const char* file) {
+        return "#version 430 core\n#define SREFL_SPLAT_LOCAL_SIZE 64\n" + srefl::splat_binding_defines() +
+               srefl::resolve_includes(file);
+    };
+    const GLuint photons = srefl::link_compute_program(compose("splat/photons.comp.glsl"));
+    expect_block(photons, srefl::splat_pair_block_layout(), "photons.comp.glsl");
+    auto buffer_binding = [](GLuint program, const char* name) {
+        const GLuint index = glGetProgramResourceIndex(program, GL_SHADER_STORAGE_BLOCK, name);
+        if (index == GL_INVALID_INDEX) return -1;
+        const GLenum property = GL_BUFFER_BINDING;
+        GLint binding = -1;
+        glGetProgramResourceiv(program, GL_SHADER_STORAGE_BLOCK, index, 1, &property, 1, nullptr, &binding);
+        return binding;
+    };
+    EXPECT_EQ(buffer_binding(photons, "SreflSplatCounts"), srefl::kBindingSplatCounts);
+    const GLuint resolve = srefl::link_compute_program(compose("splat/resolve.comp.glsl"));
+    EXPECT_EQ(buffer_binding(resolve, "SreflSplatCounts"), srefl::kBindingSplatCounts);
+    EXPECT_EQ(buffer_binding(resolve, "SreflSplatMap"), srefl::kBindingSplatMap);
+    glDeleteProgram(photons);
+    glDeleteProgram(resolve);
+}
+
 }  // namespace
