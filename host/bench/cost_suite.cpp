@@ -9,9 +9,9 @@ namespace {
 // The real-time floor with the lights' direct irradiance, one light, one sample a fragment, and
 // these objects. One object of a kind, so every loop left in the code (over lights, objects,
 // sub-samples) runs once: the fragment's count is then its count per execution.
-FloorVariant floor_with(int circles, int flat_circles, int spheres, Method method = Method::exact, int steps = 0) {
+FloorVariant floor_with(int circles, int horizontal_circles, int spheres, Method method = Method::exact, int steps = 0) {
     FloorVariant v;
-    v.method = method, v.lights = 1, v.circles = circles, v.flat_circles = flat_circles, v.spheres = spheres;
+    v.method = method, v.lights = 1, v.circles = circles, v.horizontal_circles = horizontal_circles, v.spheres = spheres;
     v.subsamples = 1, v.direct_light = true, v.sphere_steps = steps;
     return v;
 }
