@@ -1,8 +1,11 @@
 // One measurement of `srefl bench`: a scene x method x N (x variant) and its figures.
 #pragma once
 #include "bench/frame_timer.hpp"
+#include "bench/spirv_cost.hpp"
+#include "gl/shader_compose.hpp"
 #include "reference/map_error.hpp"
 
+#include <optional>
 #include <string>
 
 namespace srefl::bench {
@@ -21,6 +24,13 @@ struct BenchRow {
     MapError error;              // against ref::floor_map(exact) on the error grid
     int error_width = 0, error_height = 0;
     long long error_samples = 0;  // splat: photons per pair on the error grid (same per pixel)
+
+    // The timed pass's floor shader (unset: splat, or not a map pass), and its instruction count
+    // (issue 15, spirv_cost.hpp: every block of the fragment shader) where every loop of it runs
+    // once (one light, at most one object of a kind, one sample) and the tools are installed.
+    std::optional<FloorVariant> shader;
+    bool has_cost = false;
+    InstructionMix cost;
 
     double ratio() const { return baseline_ms > 0.0 ? time.median_ms / baseline_ms : 0.0; }
 };

@@ -78,12 +78,14 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     BenchRow base = row_of(s, "baseline", grid);
     base.time = times[0];
     base.baseline_ms = base.time.median_ms;
+    base.shader = base_pass.variant();
     rows.push_back(base);
     print(base);
     for (Method m : {Method::paper, Method::exact}) {
         BenchRow r = row_of(s, to_string(m), grid);
         const MapPass& timed = m == Method::paper ? paper_pass : exact_pass;
         r.drawn_circles = timed.variant().circles, r.drawn_spheres = timed.variant().spheres;
+        r.shader = timed.variant();
         r.time = times[m == Method::paper ? 1 : 2];
         MapPass mean_pass(s.scene, m, error_grid);  // the floor command's pixel means
         r.error = compare_maps(mean_pass.render(), reference);
@@ -95,9 +97,10 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     }
     // The sphere's variants of the exact pass: its cutoff, and 1 and 3 Halley steps. The error
     // comes from the floor command's map with the same options.
-    auto sphere_variant = [&](const char* variant, const FrameTime& time, MapPassOptions mean) {
+    auto sphere_variant = [&](const char* variant, const FrameTime& time, MapPassOptions mean, const MapPass& timed) {
         BenchRow r = row_of(s, "exact", grid);
         r.variant = variant;
+        r.shader = timed.variant();
         r.drawn_spheres = exact_cut.variant().spheres;
         r.time = time;
         r.error = compare_maps(MapPass(s.scene, Method::exact, error_grid, mean).render(), reference);
@@ -110,16 +113,17 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     if (s.kind == "sphere") {
         MapPassOptions mean;
         mean.sphere_cutoff = 1e-3;
-        sphere_variant("cutoff_1e-3", times[6], mean);
+        sphere_variant("cutoff_1e-3", times[6], mean, exact_cut);
         mean.sphere_cutoff = 0.0;
         mean.sphere_steps = 1;
-        sphere_variant("halley_1", times[7], mean);
+        sphere_variant("halley_1", times[7], mean, exact_1);
         mean.sphere_steps = 3;
-        sphere_variant("halley_3", times[8], mean);
+        sphere_variant("halley_3", times[8], mean, exact_3);
     }
     for (int k = 0; k < 3; ++k) {
         BenchRow r = row_of(s, k == 0 ? "baseline" : k == 1 ? "paper" : "exact", grid);
         r.variant = "direct_light";
+        r.shader = (k == 0 ? base_direct : k == 1 ? paper_direct : exact_direct).variant();
         r.time = times[3 + k];
         r.baseline_ms = times[3].median_ms;
         rows.push_back(r);
@@ -213,6 +217,7 @@ BenchResult run_bench(const BenchOptions& o) {
         composition_scene(s, o, timing, result.rows);
     result.equal = equal_error(result.rows);
     result.costs = bench_cost_table(result.costs_missing);  // GL-free: the shaders' SPIR-V
+    if (result.costs_missing.empty()) attach_shader_costs(result.rows);
     result.seconds = seconds_since(t0);
     return result;
 }

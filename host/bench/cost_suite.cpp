@@ -1,6 +1,7 @@
 #include "bench/cost_suite.hpp"
 
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 namespace srefl::bench {
@@ -79,6 +80,25 @@ std::vector<CostRow> bench_cost_table(std::string& why_not) {
                      r.fragment.branch, r.term.alu, r.term.transcendental, r.term.texture, r.term.branch,
                      r.source.path == CostPath::shortest ? "  (cheapest path)" : "");
     return rows;
+}
+
+void attach_shader_costs(std::vector<BenchRow>& rows) {
+    std::map<FloorVariant, InstructionMix> counted;
+    try {
+        for (BenchRow& r : rows) {
+            if (!r.shader) continue;
+            const FloorVariant& v = *r.shader;
+            if (v.lights != 1 || v.circles > 1 || v.spheres > 1 || v.subsamples != 1) continue;
+            auto it = counted.find(v);
+            if (it == counted.end())
+                it = counted.emplace(v, shader_cost(compose_floor_shader(v, FloorStage::map_fragment, Target::vk450),
+                                                    "frag").all).first;
+            r.has_cost = true, r.cost = it->second;
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "[bench] no instruction counts on the timed rows: %s\n", e.what());
+        for (BenchRow& r : rows) r.has_cost = false;
+    }
 }
 
 }  // namespace srefl::bench

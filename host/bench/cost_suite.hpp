@@ -4,6 +4,7 @@
 // fragment's count less the empty floor's, i.e. the cost of that term once. Adding a variant is
 // one line of cost_cases().
 #pragma once
+#include "bench/bench_row.hpp"
 #include "bench/shader_cost.hpp"
 #include "gl/shader_compose.hpp"
 
@@ -42,5 +43,10 @@ std::vector<CostRow> measure_costs(const std::vector<CostCase>& cases);
 // ...". Where a tool is missing or fails, no rows and one stderr line saying why, which is
 // returned in why_not (the report then says it and leaves the table out).
 std::vector<CostRow> bench_cost_table(std::string& why_not);
+
+// Sets has_cost and cost (every block of the fragment shader) on each timed row whose shader's
+// loops all run once (one light, at most one object of a kind, one sample); each distinct
+// shader compiled once. A tool's failure leaves the rows without (one stderr line).
+void attach_shader_costs(std::vector<BenchRow>& rows);
 
 }  // namespace srefl::bench

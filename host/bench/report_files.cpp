@@ -41,7 +41,8 @@ void write_csv(const std::string& path, const BenchResult& result) {
     std::ofstream out = open(path);
     out << "scene,kind,method,variant,samples,objects,drawn_circles,drawn_spheres,width,height,"
            "time_ms_median,time_ms_min,reps,baseline_ms,ratio_to_baseline,"
-           "rel_l1,rel_max,iou,error_width,error_height,error_samples\n";
+           "rel_l1,rel_max,iou,error_width,error_height,error_samples,"
+           "spv_alu,spv_transcendental,spv_texture,spv_branch\n";
     for (const BenchRow& r : result.rows) {
         out << r.scene << ',' << r.kind << ',' << r.method << ',' << r.variant << ',' << r.samples << ','
             << r.objects << ',' << r.drawn_circles << ',' << r.drawn_spheres << ',' << r.width << ',' << r.height
@@ -49,9 +50,13 @@ void write_csv(const std::string& path, const BenchResult& result) {
             << fmt("%.4f", r.baseline_ms) << ',' << fmt("%.4f", r.ratio()) << ',';
         if (r.has_error)
             out << fmt("%.6g", r.error.rel_l1) << ',' << fmt("%.6g", r.error.rel_max) << ',' << fmt("%.6f", r.error.iou)
-                << ',' << r.error_width << ',' << r.error_height << ',' << r.error_samples << '\n';
+                << ',' << r.error_width << ',' << r.error_height << ',' << r.error_samples << ',';
         else
-            out << ",,,,,\n";
+            out << ",,,,,,";
+        if (r.has_cost)
+            out << r.cost.alu << ',' << r.cost.transcendental << ',' << r.cost.texture << ',' << r.cost.branch << '\n';
+        else
+            out << ",,,\n";
     }
     if (!out) throw IoError(path + ": write failed");
 }
