@@ -52,3 +52,50 @@ print("|---|---|---|---|")
 for scene in ("sphere_fig4a", "sphere_fig4b", "sphere_wide", "sphere_beside"):
     r = {1: get(scene, "exact", "halley_1"), 2: get(scene, "exact"), 3: get(scene, "exact", "halley_3")}
     print(f"| {names[scene]} | " + " | ".join(f"{ms(r[k]):.1f} ms, rel-L1 {float(r[k]['rel_l1']):.1e}" for k in (1, 2, 3)) + " |")
+
+# The device-independent cost (issue 15): shader_cost.csv's counts beside what llvmpipe adds for
+# the same term on the lit floor (direct_light rows; the Halley and cutoff variants are timed on
+# the unlit floor, so their difference to the default exact pass is added to its lit figure).
+try:
+    costs = {r["case"]: r for r in csv.DictReader(open(f"{out_dir}/shader_cost.csv"))}
+except FileNotFoundError:
+    costs = {}
+if costs:
+    def lit_added(scene, method):
+        return ms(get(scene, method, "direct_light")) - ms(get(scene, "baseline", "direct_light"))
+
+    def variant_added(scene, variant):
+        return lit_added(scene, "exact") + ms(get(scene, "exact", variant)) - ms(get(scene, "exact"))
+
+    llvmpipe = {
+        "floor": ("sphere_fig4a", lambda s: ms(get(s, "baseline", "direct_light")) - ms(get(s, "baseline"))),
+        "disc_points": ("circle_fig3a", lambda s: lit_added(s, "exact")),
+        "sphere_paper": ("sphere_fig4a", lambda s: lit_added(s, "paper")),
+        "sphere_exact": ("sphere_fig4a", lambda s: lit_added(s, "exact")),
+        "sphere_exact_halley_1": ("sphere_fig4a", lambda s: variant_added(s, "halley_1")),
+        "sphere_exact_halley_3": ("sphere_fig4a", lambda s: variant_added(s, "halley_3")),
+        "sphere_exact_cut_off": ("sphere_wide", lambda s: variant_added(s, "cutoff_1e-3")),
+    }
+    print()
+    print("| shader (1 light, 1 sample) | ALU | transc. | branch | its term: ALU, transc., branch "
+          "| llvmpipe, 1080p: ms added | ms per counted instruction |")
+    print("|---|---|---|---|---|---|---|")
+    for case, c in costs.items():
+        term = int(c["term_alu"]) + int(c["term_transcendental"]) + int(c["term_texture"]) + int(c["term_branch"])
+        counted = int(c["alu"]) + int(c["transcendental"]) + int(c["texture"]) + int(c["branch"])
+        timed = ""
+        if case in llvmpipe:
+            scene, added = llvmpipe[case]
+            try:
+                t = added(scene)
+                per = "—" if c["path"] == "shortest" else f"{t / (counted if case == 'floor' else term):.3f} ms"
+                over = " over the constant-colour pass" if case == "floor" else ""
+                if c["path"] == "shortest":  # the cutoff: what the pass without it adds on the same floor
+                    over = f" (without the cutoff: {lit_added(scene, 'exact'):.2f} ms)"
+                timed = f"| {t:.2f} ms{over} ({names[scene]}) | {per}"
+            except StopIteration:
+                timed = ""
+        if not timed:
+            timed = "| not timed | "
+        print(f"| {c['what']} | {c['alu']} | {c['transcendental']} | {c['branch']} "
+              f"| {c['term_alu']}, {c['term_transcendental']}, {c['term_branch']} {timed} |")

@@ -6,6 +6,7 @@
 #include "gl/shader_compose.hpp"
 
 #include <gtest/gtest.h>
+#include <cstdlib>
 
 namespace {
 
@@ -161,6 +162,26 @@ TEST(CostSuite, TermsOfTheBenchTable) {
     }
     EXPECT_GT(row("sphere_exact").term.alu, row("disc_points").term.alu);
     EXPECT_LT(row("sphere_exact_cut_off").term.counted(), row("sphere_exact_halley_1").term.counted());
+}
+
+}  // namespace
+
+namespace {
+
+// Without the tools (PATH emptied): one line naming them, no rows, no numbers made up.
+TEST(CostSuite, WithoutTheToolsSaysSoAndCountsNothing) {
+    const char* saved = std::getenv("PATH");
+    const std::string path = saved ? saved : "";
+    setenv("PATH", "/nonexistent", 1);
+    std::string why_not;
+    const std::vector<srefl::bench::CostRow> rows = srefl::bench::bench_cost_table(why_not);
+    const std::string missing = srefl::bench::spirv_tools_missing();
+    EXPECT_THROW(srefl::bench::shader_cost("#version 450\nvoid main() {}\n", "frag"), std::runtime_error);
+    setenv("PATH", path.c_str(), 1);
+    EXPECT_TRUE(rows.empty());
+    EXPECT_NE(why_not.find("glslangValidator and spirv-opt not found"), std::string::npos) << why_not;
+    EXPECT_EQ(missing, why_not);
+    EXPECT_EQ(why_not.find('\n'), std::string::npos);
 }
 
 }  // namespace
