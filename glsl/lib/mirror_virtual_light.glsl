@@ -1,4 +1,4 @@
-// srefl_mirror_virtual_light: the light mirrored in a planar mirror's plane (docs/physics.md, "Circle").
+// srefl_mirror_virtual_light: the light mirrored in a planar mirror's plane (docs/physics.md: the disc's virtual light).
 //   L  the light's position
 //   P  a point of the mirror's plane (the disc's center)
 //   n  the plane's unit normal (either orientation)
