@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 #include <glm/geometric.hpp>
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -55,12 +56,16 @@ const json& required(const json& j, const char* key, const std::string& field) {
 }
 
 Light parse_light(const json& j, const std::string& field) {
-    allow_only(j, field, {"position", "intensity"});
+    allow_only(j, field, {"position", "intensity", "radius"});
     Light light;
     light.position = vec3(required(j, "position", field), field + ".position");
     if (j.contains("intensity")) {
         light.intensity = number(j["intensity"], field + ".intensity");
         if (light.intensity < 0.0) fail(field + ".intensity", "must be >= 0");
+    }
+    if (j.contains("radius")) {
+        light.radius = number(j["radius"], field + ".radius");
+        if (light.radius < 0.0) fail(field + ".radius", "must be >= 0, is " + fmt(light.radius));
     }
     return light;
 }
@@ -181,7 +186,32 @@ Scene parse_scene(const std::string& json_text) {
             }
         }
     }
+    // A light sphere that meets an object or the floor (contract: "Lights with a size").
+    for (size_t k = 0; k < scene.lights.size(); ++k) {
+        const Light& light = scene.lights[k];
+        if (!(light.radius > 0.0)) continue;
+        const std::string field = (j.contains("light") ? std::string("light") : "lights[" + std::to_string(k) + "]") + ".radius";
+        if (!(light.position.y >= light.radius))
+            fail(field, "the light sphere meets the floor (radius " + fmt(light.radius) + " > height " + fmt(light.position.y) + ")");
+        for (size_t i = 0; i < scene.objects.size(); ++i) {
+            const double gap = light_object_distance(light.position, scene.objects[i]);
+            if (!(gap >= light.radius))
+                fail(field, "the light sphere meets objects[" + std::to_string(i) + "] (radius " + fmt(light.radius) +
+                                " > distance " + fmt(gap) + ")");
+        }
+    }
     return scene;
+}
+
+double light_object_distance(glm::dvec3 L, const Object& o) {
+    if (o.type == ObjectType::sphere) return glm::length(L - o.center) - o.radius;
+    // A disc: the distance to its nearest point, the foot of L on the plane clamped to the rim.
+    const glm::dvec3 v = L - o.center;
+    const double a = glm::dot(v, o.normal);
+    const glm::dvec3 in_plane = v - a * o.normal;
+    const double q = glm::length(in_plane);
+    const double outside = std::max(0.0, q - o.radius);
+    return std::sqrt(a * a + outside * outside);
 }
 
 Scene load_scene(const std::string& path) {

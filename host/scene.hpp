@@ -11,6 +11,7 @@ namespace srefl {
 struct Light {
     glm::dvec3 position{0.0, 1.0, 0.0};
     double intensity = 1.0;  // isotropic radiant intensity I
+    double radius = 0.0;     // rho: a sphere of radiance I/(pi rho^2); 0 is a point (docs/physics.md, "Lights with a size")
 };
 
 enum class ObjectType { circle, sphere };
@@ -47,5 +48,11 @@ Scene parse_scene(const std::string& json_text);
 Scene load_scene(const std::string& path);
 
 const char* to_string(ObjectType type);
+
+// The distance from point L to the nearest point of object o (0 on it, negative inside a sphere).
+// A light of radius rho meets o iff this is < rho (a sphere: |L - C| - r, i.e. |L - C| < r + rho;
+// touching is allowed; a disc: the distance to the disc's nearest point, the foot of L on its plane
+// clamped to the rim). Other shapes add their own nearest-point distance here and nothing else.
+double light_object_distance(glm::dvec3 L, const Object& o);
 
 }  // namespace srefl

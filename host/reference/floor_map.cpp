@@ -1,6 +1,8 @@
 #include "reference/floor_map.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/sized_light.hpp"
+#include "reference/sized_light_exact.hpp"
 #include "reference/sphere.hpp"
 
 #include <algorithm>
@@ -11,9 +13,29 @@
 namespace srefl::ref {
 namespace {
 
+// A light with a size (docs/physics.md, "Lights with a size"). Exact: the disc by the cone
+// quadrature, the sphere by its surface integral (kSphereSurfaceNodes). Paper: the disc's closed
+// form; the paper's sphere model is its tangency disc, so the same closed form on that disc.
+constexpr int kSpherePolarNodes = 12, kSphereAzimuthNodes = 24;
+
+double sized_object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F) {
+    const glm::dvec3 L = light.position, up{0.0, 1.0, 0.0};
+    const double I = light.intensity, rho = light.radius;
+    if (o.type == ObjectType::circle)
+        return method == Method::paper ? circle_irradiance_sized(F, up, L, I, rho, o.center, o.normal, o.radius, o.reflectance)
+                                       : circle_irradiance_sized_cone(F, up, L, I, rho, o.center, o.normal, o.radius, o.reflectance);
+    if (method == Method::paper) {
+        const TangencyCircle t = sphere_tangency(L, o.center, o.radius);
+        return circle_irradiance_sized(F, up, L, I, rho, t.center, t.normal, t.radius, o.reflectance);
+    }
+    return sphere_irradiance_sized_surface(F, up, L, I, rho, o.center, o.radius, o.reflectance, kSpherePolarNodes,
+                                           kSphereAzimuthNodes);
+}
+
 double object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F) {
     const glm::dvec3 L = light.position;
     const double I = light.intensity;
+    if (light.radius > 0.0) return sized_object_irradiance(o, light, method, F);
     if (o.type == ObjectType::circle) {
         // The paper's closed form exists for horizontal discs only; tilted ones are exact.
         const bool horizontal = std::abs(o.normal.y) == 1.0;

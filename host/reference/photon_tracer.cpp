@@ -44,26 +44,52 @@ struct Pair {
     double one_minus_cos;     // 1 - cos(half-angle); 2 for all directions
 };
 
-Pair make_pair(const Light& light, const Object& object) {
-    Pair p{light, object, {}, {}, {}, 2.0};
-    const glm::dvec3 V = object.center - light.position;
+// The cone from `from` that covers the object (sphere: half-angle asin(r/D); disc: its bounding
+// sphere of radius r, or all directions within r of its center).
+struct Cone {
+    glm::dvec3 axis, e1, e2;
+    double one_minus_cos;  // 1 - cos(half-angle); 2 for all directions
+};
+
+Cone object_cone(glm::dvec3 from, const Object& object) {
+    Cone c{{}, {}, {}, 2.0};
+    const glm::dvec3 V = object.center - from;
     const double D = glm::length(V);
-    p.axis = D > 0.0 ? V / D : glm::dvec3(0, -1, 0);
-    const glm::dvec3 helper = std::abs(p.axis.x) < 0.5 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-    p.e1 = glm::normalize(glm::cross(p.axis, helper));
-    p.e2 = glm::cross(p.axis, p.e1);
+    c.axis = D > 0.0 ? V / D : glm::dvec3(0, -1, 0);
+    const glm::dvec3 helper = std::abs(c.axis.x) < 0.5 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    c.e1 = glm::normalize(glm::cross(c.axis, helper));
+    c.e2 = glm::cross(c.axis, c.e1);
     const double r = object.radius;
     if (D > r) {  // the cone of the (bounding) sphere: sin(half-angle) = r/D
         const double k = r * r / (D * D);
-        p.one_minus_cos = k / (1.0 + std::sqrt(1.0 - k));  // 1 - sqrt(1 - k) without cancellation
+        c.one_minus_cos = k / (1.0 + std::sqrt(1.0 - k));  // 1 - sqrt(1 - k) without cancellation
     }
-    return p;
+    return c;
 }
 
-// The first hit of the ray L + t d (t > 0) with the object: point and reflected direction.
-bool hit_object(const Pair& p, glm::dvec3 d, glm::dvec3& hit, glm::dvec3& reflected) {
+Pair make_pair(const Light& light, const Object& object) {
+    const Cone c = object_cone(light.position, object);
+    return Pair{light, object, c.axis, c.e1, c.e2, c.one_minus_cos};
+}
+
+// A direction uniform over the cone's solid angle: cos(theta) uniform in [1 - one_minus_cos, 1],
+// the azimuth uniform. A point (x, y) uniform in the unit disc (by rejection) gives both without
+// trigonometry: q = x^2 + y^2 is uniform in [0, 1] and (x, y)/sqrt(q) is the azimuth's direction.
+// With u = q one_minus_cos = 1 - cos(theta), sin(theta) (x, y)/sqrt(q) = sqrt(one_minus_cos (2 - u)) (x, y).
+glm::dvec3 cone_direction(glm::dvec3 axis, glm::dvec3 e1, glm::dvec3 e2, double one_minus_cos, Rng& rng) {
+    double x, y, q;
+    do {
+        x = 2.0 * rng.uniform() - 1.0, y = 2.0 * rng.uniform() - 1.0, q = x * x + y * y;
+    } while (q > 1.0);
+    const double u = q * one_minus_cos;
+    const double sin_scale = std::sqrt(one_minus_cos * (2.0 - u));
+    return (1.0 - u) * axis + sin_scale * (x * e1 + y * e2);
+}
+
+// The first hit of the ray origin + t d (t > 0) with the object: point and reflected direction.
+bool hit_object(const Pair& p, glm::dvec3 origin, glm::dvec3 d, glm::dvec3& hit, glm::dvec3& reflected) {
     const Object& o = p.object;
-    const glm::dvec3 oc = p.light.position - o.center;
+    const glm::dvec3 oc = origin - o.center;
     if (o.type == ObjectType::sphere) {
         // Ray Tracing Gems ch. 7: the discriminant as r^2 - |oc - b d|^2 (no b^2 - c cancellation),
         // the near root as c/q (no -b - sqrt cancellation). Outside the sphere, b < 0 in the cone.
@@ -97,29 +123,36 @@ void trace_range(const Pair& p, long long first, long long last, double power, R
     const glm::dvec3 L = p.light.position;
     const double weight = power * p.object.reflectance;
     const double inv_dx = 1.0 / grid.dx(), inv_dz = 1.0 / grid.dz();
+    const double rho = p.light.radius;
     for (long long k = first; k < last; ++k) {
-        // Uniform over the cone's solid angle: cos(theta) uniform in [1 - one_minus_cos, 1], the
-        // azimuth uniform. A point (x, y) uniform in the unit disc (by rejection) gives both
-        // without trigonometry: q = x^2 + y^2 is uniform in [0, 1] and (x, y)/sqrt(q) is the
-        // azimuth's direction. With u = q one_minus_cos = 1 - cos(theta),
-        // sin(theta) (x, y)/sqrt(q) = sqrt(one_minus_cos (2 - u)) (x, y).
-        double x, y, q;
-        do {
-            x = 2.0 * rng.uniform() - 1.0, y = 2.0 * rng.uniform() - 1.0, q = x * x + y * y;
-        } while (q > 1.0);
-        const double u = q * p.one_minus_cos;
-        const double sin_scale = std::sqrt(p.one_minus_cos * (2.0 - u));
-        const glm::dvec3 d = (1.0 - u) * p.axis + sin_scale * (x * p.e1 + y * p.e2);
+        glm::dvec3 origin = L, d;
+        double w = weight;
+        if (rho > 0.0) {
+            // A light with a size (docs/physics.md, "Lights with a size"): a point x uniform on
+            // the sphere (4 pi rho^2), then a direction uniform in the cone from x that covers
+            // the object (solid angle Omega_x), weighted by Le cos_e Omega_x 4 pi rho^2 = 4 I
+            // Omega_x cos_e (the caller's power is 4 I / N). Unbiased: directions outside that
+            // cone miss the object, and cos_e <= 0 (the back of the sphere) carries nothing.
+            const glm::dvec3 m = glm::normalize(cone_direction({0, 0, 1}, {1, 0, 0}, {0, 1, 0}, 2.0, rng));
+            origin = L + rho * m;
+            const Cone c = object_cone(origin, p.object);
+            d = cone_direction(c.axis, c.e1, c.e2, c.one_minus_cos, rng);
+            const double cos_e = glm::dot(m, d);
+            if (!(cos_e > 0.0)) continue;
+            w *= 2.0 * M_PI * c.one_minus_cos * cos_e;
+        } else {
+            d = cone_direction(p.axis, p.e1, p.e2, p.one_minus_cos, rng);
+        }
         glm::dvec3 hit, out;
-        if (!hit_object(p, d, hit, out)) continue;
+        if (!hit_object(p, origin, d, hit, out)) continue;
         // From L above the floor to a hit above it, the straight path stays above: anything else
         // met the floor first (or hit the mirror under the floor).
-        if (!(L.y > 0.0) || !(hit.y > 0.0) || !(out.y < 0.0)) continue;
+        if (!(origin.y > 0.0) || !(hit.y > 0.0) || !(out.y < 0.0)) continue;
         const double s = -hit.y / out.y;
         const double fx = hit.x + s * out.x, fz = hit.z + s * out.z;
         const double fi = std::floor((fx - grid.x0) * inv_dx), fj = std::floor((fz - grid.z0) * inv_dz);
         if (fi < 0.0 || fj < 0.0 || fi >= grid.width || fj >= grid.height) continue;
-        acc[static_cast<size_t>(fj) * grid.width + static_cast<size_t>(fi)] += weight;
+        acc[static_cast<size_t>(fj) * grid.width + static_cast<size_t>(fi)] += w;
     }
 }
 
@@ -143,7 +176,8 @@ Image trace_photons(const Scene& scene, const FloorGrid& grid, long long photons
             Rng rng(mix);
             const Pair& p = pairs[k];
             const double omega = 2.0 * M_PI * p.one_minus_cos;  // the cone's solid angle
-            const double power = p.light.intensity * omega / static_cast<double>(photons_per_pair);
+            const double power = (p.light.radius > 0.0 ? 4.0 * p.light.intensity : p.light.intensity * omega) /
+                                 static_cast<double>(photons_per_pair);
             const long long first = photons_per_pair * stream / kStreams;
             const long long last = photons_per_pair * (stream + 1) / kStreams;
             trace_range(p, first, last, power, rng, grid, acc[stream]);

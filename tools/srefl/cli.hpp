@@ -39,7 +39,10 @@ struct SceneFileError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 Scene load_scene_arg(const std::string& path);
-Method method_arg(Args& args);  // --method paper|exact|splat, default exact
+Method method_arg(Args& args);
+// The GPU passes do not draw lights with a size yet (issue 11's second phase): a light with
+// radius > 0 is a SceneFileError "PATH: light.radius: ..." (exit 2) rather than a silent point.
+void reject_sized_lights_on_gpu(const Scene& scene, const std::string& path);  // --method paper|exact|splat, default exact
 
 int floor_command(Args args);
 int points_command(Args args);

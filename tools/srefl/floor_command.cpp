@@ -40,13 +40,15 @@ int floor_command(Args args) {
     const Method method = method_arg(args);
     const long long samples = args.integer("--samples", 1, 1'000'000'000).value_or(1'000'000);
     const bool cpu = args.flag("--cpu");
-    const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+    const std::string scene_path = args.positional("SCENE.json");
+    const Scene scene = load_scene_arg(scene_path);
     args.expect_empty();
 
     Image map;
     if (cpu) {  // the double-precision reference; the brute force's twin is the photon tracer
         map = method == Method::splat ? ref::trace_photons(scene, grid, samples, 1) : ref::floor_map(scene, method, grid);
     } else {
+        reject_sized_lights_on_gpu(scene, scene_path);
         auto context = EglContext::create();
         map = method == Method::splat ? SplatPass(scene, grid, samples).render() : FloorPass(scene, method, grid).render();
     }

@@ -27,12 +27,14 @@ int render_command(Args args) {
         if ((*e)[0] < 0.0) throw UsageError("--exposure: must be >= 0");
         settings.exposure = (*e)[0];
     }
-    const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+    const std::string scene_path = args.positional("SCENE.json");
+    const Scene scene = load_scene_arg(scene_path);
     args.expect_empty();
     if (settings.method == Method::splat)
         std::fputs("srefl: render: note: the camera view draws the splat method's floor with the exact method "
                    "(its converged limit)\n", stderr);
 
+    reject_sized_lights_on_gpu(scene, scene_path);
     auto context = EglContext::create();
     ViewPass pass(width, height);
     pass.draw(scene, settings);

@@ -34,7 +34,9 @@ int view_command(Args args) {
                              std::to_string(options.keys.size()) + " --keys (one key a frame)");
         options.frames = int(*n);
     }
-    const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+    const std::string scene_path = args.positional("SCENE.json");
+    const Scene scene = load_scene_arg(scene_path);
+    reject_sized_lights_on_gpu(scene, scene_path);
     args.expect_empty();
     return run_viewer(scene, options);
 #else
