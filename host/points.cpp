@@ -5,6 +5,7 @@
 #include "reference/sphere.hpp"
 
 #include <glm/geometric.hpp>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -22,6 +23,23 @@ std::optional<glm::dvec3> floor_hit(glm::dvec3 from, glm::dvec3 through) {
     return through + d * (through.y / -d.y);
 }
 
+// The penumbra of a horizontal disc's patch from a light of radius rho (docs/physics.md, "Lights
+// with a size"), in the plane through the disc's axis: the virtual sphere (center L' at height
+// H = 2d - yl, h = H - d above the disc) seen past the rim point (r, d) along the lines tangent to
+// it, at alpha +- asin(rho/sqrt(r^2 + h^2)) from the vertical, alpha = atan(r/h). The line past the
+// sphere's far side lands at the outer radius (E = 0 beyond), the near side's at the inner one
+// (the umbra: the whole light is seen, E is the point formula). Exact for a light on the disc's
+// axis; for an offset light the patch circle's radius r1 is the same and the penumbra's width
+// changes by O(offset/h) (a sheared cone). outer is null where the far line does not come down.
+json circle_penumbra(const Light& light, const Object& o) {
+    const double d = o.center.y, h = d - light.position.y, r = o.radius;
+    const double alpha = std::atan2(r, h), beta = std::asin(std::min(1.0, light.radius / std::hypot(r, h)));
+    json p;
+    p["inner"] = std::max(0.0, r + d * std::tan(alpha - beta));
+    p["outer"] = alpha + beta < M_PI / 2 ? json(r + d * std::tan(alpha + beta)) : json(nullptr);
+    return p;
+}
+
 json circle_points(const Light& light, const Object& o) {
     json j;
     const glm::dvec3 Lv = ref::mirror_virtual_light(light.position, o.center, o.normal);
@@ -30,6 +48,7 @@ json circle_points(const Light& light, const Object& o) {
         const glm::dvec3 patch = ref::circle_patch_paper(light.position, o.center, o.radius);  // eq. 2-3
         j["center"] = json::array({patch.x, 0.0, patch.y});
         j["radius"] = patch.z;
+        if (light.radius > 0.0 && patch.z > 0.0) j["penumbra"] = circle_penumbra(light, o);
     } else {
         // A tilted disc's patch is a conic, not a circle: give where its center's ray lands.
         const auto c = floor_hit(Lv, o.center);

@@ -46,14 +46,23 @@ TEST_P(SizedLightPhotons, ReferenceMatchesPhotonsAtTheNoise) {
     std::snprintf(light, sizeof light, R"({"position": [%.17g, %.17g, 0], "radius": %.17g})", c.Lx, c.Ly, rho);
     const srefl::Scene scene = srefl::parse_scene(std::string(R"({"light": )") + light + R"(, "objects": [)" + c.object + "]}");
     srefl::FloorGrid grid;
-    grid.x0 = c.x0, grid.z0 = c.z0, grid.x1 = c.x1, grid.z1 = c.z1, grid.width = grid.height = 24;
+    grid.x0 = c.x0, grid.z0 = c.z0, grid.x1 = c.x1, grid.z1 = c.z1, grid.width = grid.height = 12;  // coarse pixels: more photons each, so the noise (~1 %) can show a bias
     const srefl::Image ref = srefl::ref::floor_map(scene, srefl::Method::exact, grid);
     const long long n = 4'000'000;
     const srefl::Image p1 = srefl::ref::trace_photons(scene, grid, n, 1), p2 = srefl::ref::trace_photons(scene, grid, n, 2);
     const double noise = rel_l1(p1, p2) / std::sqrt(2.0);
     const double err = rel_l1(p1, ref);
     std::printf("%s rho/D = %g: rel-L1(photons, reference) = %.2e, photon noise %.2e\n", c.name, frac, err, noise);
-    EXPECT_LT(err, 1.5 * noise + 2e-3) << c.name << " rho/D " << frac;
+    const double tolerance = 1.5 * noise + 2e-3;
+    EXPECT_LT(err, tolerance) << c.name << " rho/D " << frac;
+    // The test has the power to see the size: at rho/D = 0.3 the point light's map is off by more.
+    if (frac == 0.3) {
+        srefl::Scene point = scene;
+        point.lights[0].radius = 0.0;
+        const double point_err = rel_l1(p1, srefl::ref::floor_map(point, srefl::Method::exact, grid));
+        std::printf("  the point light's map against the same photons: %.2e\n", point_err);
+        EXPECT_GT(point_err, tolerance) << c.name;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(DiscsAndSpheres, SizedLightPhotons,
