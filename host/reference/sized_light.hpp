@@ -23,10 +23,33 @@ double disc_overlap_fraction(double d, double r1, double r2);
 // near the rim an ellipse and that circle cover the same fraction of any half-plane, and the
 // lens area adds the rim's curvature. No loops; no trigonometry unless the trace straddles the
 // rim. rho = 0 is circle_irradiance_point (up to the aperture test's rounding at the rim).
-// Ignored (the measured error): the cosine's variation over the cone, the trace's O(beta^2)
-// shift from Q0, and the horizon of N cutting the cone. Error against the exact integral:
-// see test_sized_light_closed.cpp (table printed; header summary in the GLSL twin).
+// Ignored: the cosine's variation over the cone, the trace's O(beta^2) shift from Q0, and the
+// horizon of N cutting the cone (grazing receivers).
+// Measured (tests/unit/test_sized_light_closed.cpp, SizedLightClosed.DiscErrorTable: rel-L1 along
+// a line across the patch against circle_irradiance_sized_cone / max |error| over the peak):
+//   rho/|L - P|               1e-3            1e-2            0.03            0.1             0.3
+//   horizontal, light below   2.8e-8/2.0e-5   2.8e-6/2.0e-4   2.5e-5/6.3e-4   2.8e-4/2.3e-3   2.5e-3/8.2e-3
+//   horizontal, light offset  3.6e-8/5.4e-6   3.8e-6/5.6e-5   3.6e-5/1.8e-4   5.0e-4/1.3e-3   6.6e-3/1.3e-2
+//   tilted 17 deg             3.6e-8/5.7e-5   3.6e-6/5.6e-4   3.2e-5/1.7e-3   3.5e-4/5.6e-3   3.2e-3/1.8e-2
+//   tilted 30 deg             4.2e-8/6.4e-5   4.1e-6/6.4e-4   3.8e-5/1.9e-3   4.2e-4/6.7e-3   4.1e-3/2.2e-2
+// The rel-L1 grows as (rho/|L - P|)^2 (a penumbra O(rho) wide, wrong by O(rho) in it), the max as
+// rho/|L - P| (~0.07 rho/|L - P|). Past 1e-3 (rel-L1 from rho/|L - P| ~ 0.15; the max from ~0.015
+// on tilted discs, ~0.05 on horizontal ones) the neglected
+// terms grow as beta: the cosine N.omega varies by ~beta across the cone, and the trace's true
+// center lies O(beta^2) from Q0 along the tilt (an ellipse of a cone is not centered on the
+// axis' crossing), which moves a tilted disc's penumbra.
 double circle_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
                                glm::dvec3 P, glm::dvec3 n, double r, double R);
+
+// The sphere has no function of its own: its closed form is the point formula at the light's
+// center (sphere_irradiance_exact on the floor, sphere_irradiance_point for any receiver). The
+// light's image in a convex mirror is small and the field smooth, so the error is the
+// convolution's second-order term, growing as (rho/D)^2 (D = |L - C|); measured by
+// SizedLightClosed.SpherePointAtCenterErrorTable against the surface integral (rel-L1 / max over peak):
+//   rho/D     1e-3            1e-2            0.1             0.3
+//   below     2.1e-7/2.2e-7   6.2e-5/6.6e-5   5.5e-3/5.8e-3   5.2e-2/5.6e-2
+//   beside    2.4e-7/2.5e-7   3.4e-5/3.5e-5   3.4e-3/3.5e-3   3.2e-2/3.4e-2
+// Past 1e-3 from rho/D ~ 0.04: the peak is flattened and the shadow's edge softened by the
+// light's size, which the point formula cannot show.
 
 }  // namespace srefl::ref

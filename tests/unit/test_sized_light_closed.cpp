@@ -34,10 +34,10 @@ struct Row {
     double rel_l1, rim_max;
 };
 
+// n + 1 points from `from` to `to`; the caller makes the step resolve the penumbra.
 template <class Closed, class Exact>
-Row measure(dvec3 from, dvec3 to, Closed closed, Exact exact) {
+Row measure(dvec3 from, dvec3 to, Closed closed, Exact exact, int n = 200) {
     double num = 0.0, den = 0.0, peak = 0.0, worst = 0.0;
-    const int n = 200;
     for (int k = 0; k <= n; ++k) {
         const dvec3 F = from + (to - from) * (double(k) / n);
         const double e = exact(F), c = closed(F);
@@ -71,7 +71,10 @@ TEST(SizedLightClosed, DiscErrorTable) {
             const dvec3 from{spot.x - 6.0, 0.0, spot.z + 0.11}, to{spot.x + 6.0, 0.0, spot.z + 0.11};
             const Row row = measure(
                 from, to, [&](dvec3 F) { return circle_irradiance_sized(F, kUp, c.L, 1.0, rho, c.P, c.n, c.r, 1.0); },
-                [&](dvec3 F) { return circle_irradiance_sized_cone(F, kUp, c.L, 1.0, rho, c.P, c.n, c.r, 1.0); });
+                [&](dvec3 F) { return circle_irradiance_sized_cone(F, kUp, c.L, 1.0, rho, c.P, c.n, c.r, 1.0); },
+                // The penumbra is ~4 rho wide here: >= 20 points across it (the umbra and outside
+                // take the cone route's exact fast paths, so the dense line is cheap).
+                std::max(200, int(12.0 / std::min(0.06, rho / 5.0))));
             std::printf(" %4.1e/%4.1e", row.rel_l1, row.rim_max);
             // The bounds the header states: rel-L1 1e-3 up to rho/|L-P| = 0.1 on horizontal discs; a
             // tilted disc's trace is an ellipse whose center moves O(beta^2), so 5e-3 there; all 3e-2.
