@@ -14,7 +14,10 @@ namespace srefl::ref {
 // sphere of radius r, or all directions if the light is within r of its center), each carrying
 // power I Omega / N. Each is intersected exactly with the object (both faces of a disc), reflected
 // by the law of reflection, weighted by R, and binned where it meets the floor (y = 0) going down;
-// photons whose path crosses the floor before the object are dropped. Pixel = binned power / pixel
+// photons whose path crosses the floor before the object are dropped. A light with a size
+// (radius rho > 0) emits from its sphere's surface: a point x uniform on it, a direction
+// uniform over the cone from x that covers the object, weighted by Le cos_e Omega_x 4 pi rho^2
+// (so the total power is 4 pi I, as a point light's; unbiased, docs/physics.md "Lights with a size"). Pixel = binned power / pixel
 // area [W/m^2], the same units and grid as the exact maps. A light inside a sphere gives nothing.
 // Deterministic: the result depends only on the arguments (fixed streams of xoshiro256**, seeded
 // by splitmix64, summed in a fixed order), not on the number of cores that run it.

@@ -40,4 +40,42 @@ double circle_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double 
     return fraction > 0.0 ? R * I * c / (d2 * std::sqrt(d2)) * fraction : 0.0;
 }
 
+double halfplane_disc_fraction(double t, double h) {
+    if (t >= h) return 1.0;
+    if (t <= -h) return 0.0;
+    const double x = t / h;
+    return 0.5 + (x * std::sqrt(1.0 - x * x) + std::asin(x)) / M_PI;
+}
+
+double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 P,
+                                glm::dvec3 n, const std::array<glm::dvec3, 16>& V, int count, double R) {
+    const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
+    if (a * b <= 0.0 || L.y <= 0.0) return 0.0;
+    const glm::dvec3 v = mirror_virtual_light(L, P, n) - F;
+    const double d2 = glm::dot(v, v), c = glm::dot(N, v);
+    if (!(c > 0.0)) return 0.0;
+    const double s = b / (a + b);
+    const glm::dvec3 q = (F - P) + s * v;  // Q0 - P, in the plane
+    if (q.y + P.y < 0.0) return 0.0;
+    const double vn = glm::dot(v, n);
+    const glm::dvec3 vt = v - vn * n;
+    const double k = s * rho / std::sqrt(std::max(1e-300, 1.0 - rho * rho / d2));
+    // The winding: the sign of the polygon's area about n, so that every edge's normal points in.
+    glm::dvec3 area(0.0);
+    for (int i = 0; i < count; ++i) area += glm::cross(V[i] - P, V[(i + 1) % count] - P);
+    const double orientation = glm::dot(area, n) > 0.0 ? 1.0 : -1.0;
+    double lost = 0.0;
+    for (int i = 0; i < count; ++i) {
+        const glm::dvec3 vi = V[i] - P, edge = V[(i + 1) % count] - V[i];
+        const glm::dvec3 m = orientation * glm::cross(n, edge);  // inward, |edge| long
+        const double len = glm::length(m);
+        const double t = glm::dot(m, q - vi) / len;               // Q0's distance inside the edge
+        const double mvt = glm::dot(m, vt) / len;
+        const double h = k * std::sqrt(1.0 + mvt * mvt / (vn * vn));  // the trace's support towards the edge
+        lost += 1.0 - halfplane_disc_fraction(t, h);  // h = 0: a step
+    }
+    const double fraction = std::max(0.0, 1.0 - lost);
+    return fraction > 0.0 ? R * I * c / (d2 * std::sqrt(d2)) * fraction : 0.0;
+}
+
 }  // namespace srefl::ref

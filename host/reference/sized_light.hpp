@@ -5,6 +5,8 @@
 #pragma once
 #include <glm/vec3.hpp>
 
+#include <array>
+
 namespace srefl::ref {
 
 // The fraction of circle 1 (radius r1, its center at distance d from circle 2's) that lies
@@ -40,6 +42,30 @@ double disc_overlap_fraction(double d, double r1, double r2);
 // axis' crossing), which moves a tilted disc's penumbra.
 double circle_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
                                glm::dvec3 P, glm::dvec3 n, double r, double R);
+
+// The fraction of a disc of radius h whose center is at signed distance t from a line (t > 0:
+// inside the half-plane) that lies in the half-plane: 1/2 + (x sqrt(1 - x^2) + asin x)/pi,
+// x = t/h clamped to [-1, 1]; 1 or 0 without trigonometry when |t| >= h. h = 0: a step.
+double halfplane_disc_fraction(double t, double h);
+
+// E(F) at the receiver (F, N) from a light of radius rho by a flat convex polygon (vertices
+// V[0..count) in order, either winding, on the plane through P with unit normal n; the
+// polygon's PolygonVertices): circle_irradiance_sized with the disc's lens replaced by per-edge
+// coverage. For each edge, the trace (the support circle towards that edge's normal, as for the
+// disc) loses the part beyond the edge's line, 1 - halfplane_disc_fraction; the losses are
+// summed and the fraction is 1 minus the sum (clamped at 0). Exact where the trace meets one
+// edge at a time; within a trace's size of a corner the two losses overlap and are counted
+// twice (a convex corner: the error is the overlap, at most a quarter of the trace). One loop
+// over the edges, no trigonometry unless the trace straddles an edge.
+// Measured (SizedLightClosed.PolygonErrorTable: rel-L1 along a line across the patch against
+// polygon_irradiance_sized_cone / max |error| over the peak):
+//   rho/|L - P|          1e-3            1e-2            0.03            0.1             0.3
+//   square, horizontal   4.0e-8/2.4e-5   4.1e-6/2.4e-4   3.6e-5/7.2e-4   4.0e-4/2.4e-3   4.3e-3/1.5e-2
+//   triangle, tilted     6.4e-8/4.6e-5   6.3e-6/4.5e-4   5.7e-5/1.4e-3   6.4e-4/4.7e-3   5.7e-3/1.4e-2
+// Past 1e-3 for the same reasons as the disc (the cosine over the cone, the trace's shift).
+double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
+                                glm::dvec3 P, glm::dvec3 n, const std::array<glm::dvec3, 16>& V, int count,
+                                double R);
 
 // The sphere has no function of its own: its closed form is the point formula at the light's
 // center (sphere_irradiance_exact on the floor, sphere_irradiance_point for any receiver). The

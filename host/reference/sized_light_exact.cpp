@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace srefl::ref {
@@ -126,12 +127,66 @@ double sphere_irradiance_point(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double 
     return R * I * s_t * s_s / (s * s * (s_t + t) * (s_s + t)) * cos_n;
 }
 
-double circle_irradiance_sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 P,
-                                    glm::dvec3 n, double r, double R, double tol) {
-    if (!(rho > 0.0)) return circle_irradiance_point(F, N, L, I, P, n, r, R);
+namespace {
+
+// The aperture of a disc for the cone route: the chord of the line x0 + t uh (relative to P, in the
+// plane) and the trace bounds' tests (q: Q0 - P in the plane; reach: the bound on the trace).
+struct DiscAperture {
+    double r;
+    bool chord(glm::dvec3 x0, glm::dvec3 uh, glm::dvec3& y0, glm::dvec3& y1) const {
+        const glm::dvec3 c = x0 - glm::dot(x0, uh) * uh;  // the line's point nearest P
+        const double c2 = glm::dot(c, c);
+        if (c2 >= r * r) return false;
+        const double half = std::sqrt(r * r - c2);
+        y0 = c - half * uh, y1 = c + half * uh;
+        return true;
+    }
+    bool wholly_outside(glm::dvec3 q, double reach) const { return glm::length(q) - reach >= r; }
+    bool wholly_inside(glm::dvec3 q, double reach) const { return glm::length(q) + reach <= r; }
+};
+
+// A convex polygon (vertices relative to P, in order, either winding): the chord by clipping the
+// line against every edge's inner half-plane (Cyrus-Beck).
+struct PolygonAperture {
+    glm::dvec3 n;
+    std::array<glm::dvec3, 16> v;  // V_i - P
+    int count;
+    double orientation;  // +1 or -1: makes edge_distance positive inside
+    glm::dvec3 inward(int i) const {
+        const glm::dvec3 e = v[(i + 1) % count] - v[i];
+        return orientation * glm::normalize(glm::cross(n, e));
+    }
+    bool chord(glm::dvec3 x0, glm::dvec3 uh, glm::dvec3& y0, glm::dvec3& y1) const {
+        double lo = -1e300, hi = 1e300;
+        for (int i = 0; i < count; ++i) {
+            const glm::dvec3 m = inward(i);
+            const double d = glm::dot(m, x0 - v[i]), slope = glm::dot(m, uh);  // d + t slope >= 0
+            if (slope == 0.0) {
+                if (d < 0.0) return false;
+            } else if (slope > 0.0) {
+                lo = std::max(lo, -d / slope);
+            } else {
+                hi = std::min(hi, -d / slope);
+            }
+        }
+        if (!(hi > lo)) return false;
+        y0 = x0 + lo * uh, y1 = x0 + hi * uh;
+        return true;
+    }
+    double min_distance(glm::dvec3 q) const {
+        double m = 1e300;
+        for (int i = 0; i < count; ++i) m = std::min(m, glm::dot(inward(i), q - v[i]));
+        return m;
+    }
+    bool wholly_outside(glm::dvec3 q, double reach) const { return min_distance(q) <= -reach; }
+    bool wholly_inside(glm::dvec3 q, double reach) const { return min_distance(q) >= reach; }
+};
+
+template <class Aperture>
+double sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 P, glm::dvec3 n,
+                  const Aperture& aperture, double R, double tol) {
     const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
     if (a * b <= 0.0 || L.y <= 0.0) return 0.0;
-    if (std::abs(a) < rho) return circle_irradiance_sized_surface(F, N, L, I, rho, P, n, r, R, 400, 800);
     const glm::dvec3 v = mirror_virtual_light(L, P, n) - F;
     const double D = glm::length(v);
     const glm::dvec3 axis = v / D;
@@ -140,13 +195,14 @@ double circle_irradiance_sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, do
 
     // The fast paths: bound the trace by circles about Q0, the axis' crossing.
     const double s0 = D * b / (a + b);
-    const glm::dvec3 q0 = (F - P) + s0 * axis;  // Q0 - P
+    glm::dvec3 q0 = (F - P) + s0 * axis;  // Q0 - P
+    q0 -= glm::dot(q0, n) * n;
     const double cos_g = std::abs(glm::dot(axis, n)), sin_g = std::sqrt(std::max(0.0, 1.0 - cos_g * cos_g));
     const double cos_gb = cos_g * cos_b - sin_g * sin_b;
     if (cos_gb > 0.0) {
-        const double reach = s0 * sin_b / cos_gb, q = glm::length(q0 - glm::dot(q0, n) * n);
-        if (q - reach >= r) return 0.0;
-        if (q + reach <= r && A >= sin_b) return R * I * A / (D * D);
+        const double reach = s0 * sin_b / cos_gb;
+        if (aperture.wholly_outside(q0, reach)) return 0.0;
+        if (aperture.wholly_inside(q0, reach) && A >= sin_b) return R * I * A / (D * D);
     }
 
     glm::dvec3 e1, e2;
@@ -159,12 +215,9 @@ double circle_irradiance_sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, do
         const double u2 = glm::dot(u, u);
         if (u2 < 1e-30) return 0.0;  // the fan parallel to the mirror never crosses it
         const glm::dvec3 x0 = glm::dot(m, FP) * glm::cross(u, n) / u2;  // a point of the line, relative to P
-        const glm::dvec3 uh = u / std::sqrt(u2);
-        const glm::dvec3 c = x0 - glm::dot(x0, uh) * uh;  // the line's point nearest P
-        const double c2 = glm::dot(c, c);
-        if (c2 >= r * r) return 0.0;
-        const double half = std::sqrt(r * r - c2);
-        const glm::dvec3 w0 = c - half * uh - FP, w1 = c + half * uh - FP;  // F -> chord ends
+        glm::dvec3 y0, y1;
+        if (!aperture.chord(x0, u / std::sqrt(u2), y0, y1)) return 0.0;
+        const glm::dvec3 w0 = y0 - FP, w1 = y1 - FP;  // F -> chord ends
         const double d0 = std::atan2(glm::dot(w0, e), glm::dot(w0, axis));
         const double d1 = std::atan2(glm::dot(w1, e), glm::dot(w1, axis));
         const double lo = std::max(std::min(d0, d1), 0.0), hi = std::min(std::max(d0, d1), beta);
@@ -173,6 +226,26 @@ double circle_irradiance_sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, do
     const double full = M_PI * sin_b * sin_b;
     const double integral = adaptive_simpson(azimuth, 0.0, 2.0 * M_PI, tol * full);
     return R * I / (M_PI * rho * rho) * integral;
+}
+
+}  // namespace
+
+double circle_irradiance_sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 P,
+                                    glm::dvec3 n, double r, double R, double tol) {
+    if (!(rho > 0.0)) return circle_irradiance_point(F, N, L, I, P, n, r, R);
+    if (std::abs(glm::dot(L - P, n)) < rho) return circle_irradiance_sized_surface(F, N, L, I, rho, P, n, r, R, 100, 200);
+    return sized_cone(F, N, L, I, rho, P, n, DiscAperture{r}, R, tol);
+}
+
+double polygon_irradiance_sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 P,
+                                     glm::dvec3 n, const std::array<glm::dvec3, 16>& V, int count, double R,
+                                     double tol) {
+    PolygonAperture ap{n, {}, count, 1.0};
+    for (int i = 0; i < count; ++i) ap.v[i] = V[i] - P;
+    glm::dvec3 area(0.0);
+    for (int i = 0; i < count; ++i) area += glm::cross(ap.v[i], ap.v[(i + 1) % count]);
+    ap.orientation = glm::dot(area, n) > 0.0 ? 1.0 : -1.0;
+    return sized_cone(F, N, L, I, rho, P, n, ap, R, tol);
 }
 
 double circle_irradiance_sized_surface(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,

@@ -10,6 +10,8 @@
 #pragma once
 #include <glm/vec3.hpp>
 
+#include <array>
+
 namespace srefl::ref {
 
 // A point light's E at the receiver (F, N) by the disc (center P, unit normal n, radius r,
@@ -39,9 +41,18 @@ double sphere_irradiance_point(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double 
 // light on a plane wholly above it); a trace wholly outside gives 0.
 // Precondition: the light sphere does not cross the mirror's plane (|(L - P).n| >= rho), so every
 // direction of the cone that crosses the disc goes on to the virtual sphere; else route (b) is
-// used. Measured: agrees with route (b) to 2e-6 relative on discs (test_sized_light_exact.cpp).
+// used at 100 x 200 nodes a half (~1e-3 of E in the penumbra, slow: 40000 point formulas). Checked
+// against route (b) within 3e-4 of the patch E on discs (SizedLightExact.ConeQuadratureMatches...).
 double circle_irradiance_sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
                                     glm::dvec3 P, glm::dvec3 n, double r, double R, double tol = 1e-9);
+
+// Route (a) for a flat convex polygon (vertices V[0..count) in order, either winding, on the plane
+// through P with unit normal n; the same std::array<dvec3, 16> as the polygon's PolygonVertices):
+// the fan's chord is the line clipped by every edge's inner half-plane; the fast paths use the
+// trace's bound against the nearest edge line. Precondition: |(L - P).n| >= rho.
+double polygon_irradiance_sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
+                                     glm::dvec3 P, glm::dvec3 n, const std::array<glm::dvec3, 16>& V,
+                                     int count, double R, double tol = 1e-9);
 
 // Route (b): E = Integral over the light sphere of Le max(m_x.(S_x - x)/|S_x - x|, 0) G(x, F) dA_x,
 // G the point formula per unit intensity for a light at x (circle_irradiance_point,

@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <cstdio>
 
 namespace {
@@ -106,6 +107,91 @@ TEST(SizedLightClosed, SpherePointAtCenterErrorTable) {
             std::printf("   %4.1e/%4.1e", row.rel_l1, row.rim_max);
             // It grows as (rho/D)^2 (the point formula is the integral's first term): the header's bounds.
             EXPECT_LT(row.rel_l1, frac <= 0.01 ? 1e-4 : frac <= 0.1 ? 1e-2 : 8e-2) << c.name << " " << frac;
+        }
+        std::printf("\n");
+    }
+}
+
+}  // namespace
+
+namespace {
+
+using Vertices = std::array<dvec3, 16>;
+
+// A square (turned off the axes) on a horizontal plane, and a tilted triangle.
+struct PolygonCase {
+    const char* name;
+    dvec3 L, P, n;
+    Vertices V;
+    int count;
+};
+
+PolygonCase square_case() {
+    PolygonCase c{"square, horizontal", {0.2, 1.0, 0.1}, {0.0, 2.0, 0.0}, {0, -1, 0}, {}, 4};
+    for (int i = 0; i < 4; ++i) {
+        const double t = 0.3 + M_PI / 2 * i;
+        c.V[i] = {std::cos(t), 2.0, std::sin(t)};
+    }
+    return c;
+}
+
+PolygonCase triangle_case() {
+    const dvec3 n = glm::normalize(dvec3(0.3, -1.0, 0.1)), P{0.0, 2.0, 0.0};
+    const dvec3 e1 = glm::normalize(glm::cross(n, dvec3(0, 0, 1))), e2 = glm::cross(n, e1);
+    PolygonCase c{"triangle, tilted", {0.1, 0.9, -0.2}, P, n, {}, 3};
+    for (int i = 0; i < 3; ++i) {
+        const double t = 0.2 + 2.0 * M_PI / 3 * i;
+        c.V[i] = P + 1.2 * (std::cos(t) * e1 + std::sin(t) * e2);
+    }
+    return c;
+}
+
+// rho -> 0: the polygon's cone route is the point formula where F -> L' crosses the polygon.
+TEST(SizedLightClosed, PolygonConeRouteIsThePointLightForATinyRadius) {
+    for (const PolygonCase& c : {square_case(), triangle_case()}) {
+        const dvec3 Lv = mirror_virtual_light(c.L, c.P, c.n);
+        int lit = 0;
+        for (double x = -4.0; x <= 4.0; x += 0.21)
+            for (double z = -4.0; z <= 4.0; z += 0.23) {
+                const dvec3 F{x, 0.0, z};
+                const double a = glm::dot(c.L - c.P, c.n), b = glm::dot(F - c.P, c.n);
+                const dvec3 Q = F + (b / (a + b)) * (Lv - F);
+                double lo = 1e300, hi = -1e300;  // the edge functions' signs: inside iff one sign
+                for (int i = 0; i < c.count; ++i) {
+                    const double e = glm::dot(glm::cross(c.V[(i + 1) % c.count] - c.V[i], Q - c.V[i]), c.n);
+                    lo = std::min(lo, e), hi = std::max(hi, e);
+                }
+                const bool inside = lo >= 0.0 || hi <= 0.0;
+                const double point = inside ? point_irradiance(F, Lv, 1.0) : 0.0;
+                const double sized = polygon_irradiance_sized_cone(F, kUp, c.L, 1.0, 1e-7, c.P, c.n, c.V, c.count, 1.0);
+                // Away from the rim (edge functions > 1e-4): the penumbra, ~1e-7 wide, is not there.
+                if (std::min(std::abs(lo), std::abs(hi)) > 1e-4 || !inside) {
+                    EXPECT_NEAR(sized, point, 1e-6 * std::max(point, 1e-3)) << c.name << " " << x << " " << z;
+                }
+                lit += inside;
+            }
+        EXPECT_GT(lit, 20) << c.name;
+    }
+}
+
+TEST(SizedLightClosed, PolygonErrorTable) {
+    std::printf("polygon closed form (per-edge coverage) vs exact cone integral: rel-L1 / max |err| / peak\n");
+    std::printf("%-26s %10s %10s %10s %10s %10s\n", "case \\ rho/|L-P|", "1e-3", "1e-2", "0.03", "0.1", "0.3");
+    for (const PolygonCase& c : {square_case(), triangle_case()}) {
+        const dvec3 Lv = mirror_virtual_light(c.L, c.P, c.n);
+        const dvec3 spot = Lv + (Lv.y / (Lv.y - c.P.y)) * (c.P - Lv);
+        std::printf("%-26s", c.name);
+        for (double frac : {1e-3, 1e-2, 0.03, 0.1, 0.3}) {
+            const double rho = frac * glm::length(c.L - c.P);
+            const dvec3 from{spot.x - 6.0, 0.0, spot.z + 0.11}, to{spot.x + 6.0, 0.0, spot.z - 0.4};
+            const Row row = measure(
+                from, to, [&](dvec3 F) { return polygon_irradiance_sized(F, kUp, c.L, 1.0, rho, c.P, c.n, c.V, c.count, 1.0); },
+                [&](dvec3 F) { return polygon_irradiance_sized_cone(F, kUp, c.L, 1.0, rho, c.P, c.n, c.V, c.count, 1.0); },
+                std::max(200, int(12.0 / std::min(0.06, rho / 5.0))));
+            std::printf(" %4.1e/%4.1e", row.rel_l1, row.rim_max);
+            // Measured 6.4e-4 and 5.7e-3 at most (the disc's errors, plus the corners a large
+            // trace reaches): the header's bounds.
+            EXPECT_LT(row.rel_l1, frac <= 0.1 ? 2e-3 : 1e-2) << c.name << " " << frac;
         }
         std::printf("\n");
     }
