@@ -1,6 +1,7 @@
 #include "points.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/polygon.hpp"
 #include "reference/reach.hpp"
 #include "reference/sphere.hpp"
 
@@ -52,9 +53,42 @@ json sphere_points(const Light& light, const Object& o) {
     return j;
 }
 
+// The paper's characteristic points (contract "More mirrors"): the vertices' floor images from L'.
+json polygon_points(const Light& light, const Object& o) {
+    json j;
+    const ref::PolygonPatch patch = ref::polygon_patch_paper(light.position, o.center, o.normal,
+                                                             ref::polygon_vertices(o.vertices),
+                                                             static_cast<int>(o.vertices.size()));
+    json points = json::array();
+    for (int i = 0; i < patch.count; ++i) points.push_back(vec(patch.points[i]));
+    j["virtual_light"] = vec(patch.virtual_light);
+    j["bounded"] = patch.bounded;
+    j["patch"] = points;
+    if (!patch.bounded)
+        j["note"] = "unbounded patch: some reflected ray never comes down; the paper method uses the exact test";
+    return j;
+}
+
+// The paper has no construction for a cylinder (contract): both methods use the exact reflection,
+// which needs nothing computed per frame; give the geometry it uses.
+json cylinder_points(const Light& light, const Object& o) {
+    json j;
+    const glm::dvec3 d = light.position - o.center;
+    const double along = glm::dot(d, o.axis);
+    j["method"] = "exact";
+    j["paper_method"] = "exact (the paper has no construction for a cylinder)";
+    j["light_axial"] = along;
+    j["light_distance_from_axis"] = glm::length(d - along * o.axis);
+    j["ends"] = json::array({vec(o.center - 0.5 * o.height * o.axis), vec(o.center + 0.5 * o.height * o.axis)});
+    return j;
+}
+
 json object_points(const Light& light, const Object& o) {
     const ref::Reach reach = ref::reflection_reach(light, o);
-    json j = o.type == ObjectType::circle ? circle_points(light, o) : sphere_points(light, o);
+    json j = o.type == ObjectType::circle    ? circle_points(light, o)
+             : o.type == ObjectType::sphere  ? sphere_points(light, o)
+             : o.type == ObjectType::polygon ? polygon_points(light, o)
+                                             : cylinder_points(light, o);
     j["reflects"] = reach.reflects;
     if (!reach.reflects) j["reason"] = reach.reason;
     return j;

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 #include <glm/geometric.hpp>
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -65,10 +66,15 @@ Light parse_light(const json& j, const std::string& field) {
     return light;
 }
 
+Object parse_polygon(const json& j, const std::string& field);
+Object parse_cylinder(const json& j, const std::string& field);
+
 Object parse_object(const json& j, const std::string& field) {
     if (!j.is_object()) fail(field, "must be an object");
     const json& type = required(j, "type", field);
-    if (!type.is_string()) fail(field + ".type", "must be \"circle\" or \"sphere\"");
+    if (!type.is_string()) fail(field + ".type", "must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\"");
+    if (type == "polygon") return parse_polygon(j, field);
+    if (type == "cylinder") return parse_cylinder(j, field);
     Object o;
     if (type == "circle") {
         o.type = ObjectType::circle;
@@ -78,7 +84,7 @@ Object parse_object(const json& j, const std::string& field) {
         if (j.contains("normal")) fail(field + ".normal", "only circles have a normal");
         allow_only(j, field, {"type", "center", "radius", "reflectance"});
     } else {
-        fail(field + ".type", "must be \"circle\" or \"sphere\", not \"" + type.get<std::string>() + "\"");
+        fail(field + ".type", "must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\", not \"" + type.get<std::string>() + "\"");
     }
     o.center = vec3(required(j, "center", field), field + ".center");
     o.radius = number(required(j, "radius", field), field + ".radius");
@@ -95,6 +101,106 @@ Object parse_object(const json& j, const std::string& field) {
         o.normal = n / len;
     }
     return o;
+}
+
+// reflectance: optional, in [0, 1] (default 1).
+double parse_reflectance(const json& j, const std::string& field) {
+    if (!j.contains("reflectance")) return 1.0;
+    const double R = number(j["reflectance"], field + ".reflectance");
+    if (R < 0.0 || R > 1.0) fail(field + ".reflectance", "must be in [0, 1], is " + fmt(R));
+    return R;
+}
+
+// A flat convex polygon (docs/usage.md "More mirrors"). The tolerances are relative to its size
+// (the largest vertex distance from the centroid): a vertex off the plane by more than 1e-6 of it,
+// or closer than 1e-6 of it to another vertex (repeated) or to the line through its neighbours
+// (collinear), is an error; so is an outline that turns both ways or winds more than once.
+Object parse_polygon(const json& j, const std::string& field) {
+    allow_only(j, field, {"type", "vertices", "reflectance"});
+    const std::string vfield = field + ".vertices";
+    const json& list = required(j, "vertices", field);
+    if (!list.is_array() || list.size() < 3 || list.size() > 16)
+        fail(vfield, "must be an array of 3 to 16 vertices");
+    Object o;
+    o.type = ObjectType::polygon;
+    for (size_t i = 0; i < list.size(); ++i) o.vertices.push_back(vec3(list[i], vfield + "[" + std::to_string(i) + "]"));
+    const size_t n = o.vertices.size();
+    glm::dvec3 c(0.0);
+    for (const glm::dvec3& v : o.vertices) c += v / double(n);
+    double size = 0.0;
+    for (const glm::dvec3& v : o.vertices) size = std::max(size, glm::length(v - c));
+    if (!(size > 0.0) || !std::isfinite(size)) fail(vfield, "the vertices are all the same point");
+    const double tol = 1e-6 * size;
+    for (size_t i = 0; i < n; ++i)
+        for (size_t k = i + 1; k < n; ++k)
+            if (glm::length(o.vertices[i] - o.vertices[k]) <= tol)
+                fail(vfield, "vertices " + std::to_string(i) + " and " + std::to_string(k) + " are repeated");
+    // Newell's normal: twice the area vector, exact for a planar outline, robust for a near one.
+    glm::dvec3 area(0.0);
+    for (size_t i = 0; i < n; ++i) area += glm::cross(o.vertices[i] - c, o.vertices[(i + 1) % n] - c);
+    const double area_len = glm::length(area);
+    if (!(area_len > tol * size)) fail(vfield, "the vertices are collinear");
+    const glm::dvec3 normal = area / area_len;
+    for (size_t i = 0; i < n; ++i) {
+        const double off = std::abs(glm::dot(o.vertices[i] - c, normal));
+        if (off > tol) fail(vfield, "vertex " + std::to_string(i) + " is off the polygon's plane by " + fmt(off));
+    }
+    double turning = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+        const glm::dvec3 prev = o.vertices[(i + n - 1) % n], v = o.vertices[i], next = o.vertices[(i + 1) % n];
+        const glm::dvec3 e0 = v - prev, e1 = next - v;
+        const double turn = glm::dot(glm::cross(e0, e1), normal);  // > 0: a left turn about normal
+        // Distance of v from the line prev-next: |(v - prev) x (next - prev)| / |next - prev|.
+        const double dist = std::abs(turn) / glm::length(next - prev);
+        if (dist <= tol) fail(vfield, "vertex " + std::to_string(i) + " is collinear with its neighbours");
+        if (turn < 0.0) fail(vfield, "the outline is not convex (it turns back at vertex " + std::to_string(i) + ")");
+        turning += std::atan2(turn, glm::dot(e0, e1));
+    }
+    if (turning > 3.0 * M_PI) fail(vfield, "the outline is not convex (it winds more than once)");
+    o.center = c;
+    o.normal = normal;
+    o.radius = size;
+    o.reflectance = parse_reflectance(j, field);
+    return o;
+}
+
+// The outer side surface of a right circular cylinder (docs/usage.md "More mirrors").
+Object parse_cylinder(const json& j, const std::string& field) {
+    allow_only(j, field, {"type", "center", "axis", "radius", "height", "reflectance"});
+    Object o;
+    o.type = ObjectType::cylinder;
+    o.center = vec3(required(j, "center", field), field + ".center");
+    const glm::dvec3 axis = vec3(required(j, "axis", field), field + ".axis");
+    const double len = glm::length(axis);
+    if (!(len > 0.0) || !std::isfinite(len)) fail(field + ".axis", "must not be zero");
+    o.axis = axis / len;
+    o.normal = o.axis;  // unused by cylinders; kept a unit vector
+    o.radius = number(required(j, "radius", field), field + ".radius");
+    if (!(o.radius > 0.0)) fail(field + ".radius", "must be > 0, is " + fmt(o.radius));
+    o.height = number(required(j, "height", field), field + ".height");
+    if (!(o.height > 0.0)) fail(field + ".height", "must be > 0, is " + fmt(o.height));
+    o.reflectance = parse_reflectance(j, field);
+    return o;
+}
+
+// A light inside (or on) a cylinder, closer to the axis than r and within its height, has no
+// outside to reflect; the same rule as for spheres (on the surface counts as inside).
+void check_lights_outside_cylinders(const Scene& scene, bool single_light) {
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        if (o.type != ObjectType::cylinder) continue;
+        for (size_t k = 0; k < scene.lights.size(); ++k) {
+            const glm::dvec3 d = scene.lights[k].position - o.center;
+            const double along = glm::dot(d, o.axis);
+            const double across = glm::length(d - along * o.axis);
+            if (!(across > o.radius) && !(std::abs(along) > 0.5 * o.height)) {
+                const std::string light = single_light ? "light" : "lights[" + std::to_string(k) + "]";
+                fail("objects[" + std::to_string(i) + "]", light + ".position is inside the cylinder (distance " +
+                                                               fmt(across) + " from the axis <= radius " + fmt(o.radius) +
+                                                               ", within its height)");
+            }
+        }
+    }
 }
 
 Camera parse_camera(const json& j) {
@@ -181,6 +287,7 @@ Scene parse_scene(const std::string& json_text) {
             }
         }
     }
+    check_lights_outside_cylinders(scene, j.contains("light"));
     return scene;
 }
 
@@ -193,6 +300,14 @@ Scene load_scene(const std::string& path) {
     return parse_scene(text.str());
 }
 
-const char* to_string(ObjectType type) { return type == ObjectType::circle ? "circle" : "sphere"; }
+const char* to_string(ObjectType type) {
+    switch (type) {
+        case ObjectType::circle: return "circle";
+        case ObjectType::sphere: return "sphere";
+        case ObjectType::polygon: return "polygon";
+        case ObjectType::cylinder: return "cylinder";
+    }
+    return "?";
+}
 
 }  // namespace srefl

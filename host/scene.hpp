@@ -13,7 +13,7 @@ struct Light {
     double intensity = 1.0;  // isotropic radiant intensity I
 };
 
-enum class ObjectType { circle, sphere };
+enum class ObjectType { circle, sphere, polygon, cylinder };
 
 struct Object {
     ObjectType type = ObjectType::circle;
@@ -21,6 +21,15 @@ struct Object {
     double radius = 0.5;
     double reflectance = 1.0;           // R in [0, 1]
     glm::dvec3 normal{0.0, -1.0, 0.0};  // circles only; unit length after loading
+    // Polygons (docs/physics.md "Polygon"): the vertices in order, 3 to 16, coplanar and convex.
+    // After loading, center is their centroid (the mean vertex), normal the plane's unit normal
+    // for which they run counter-clockwise, and radius the largest vertex distance from center
+    // (a bounding radius, for the photon tracer's cone and culling).
+    std::vector<glm::dvec3> vertices;
+    // Cylinders (docs/physics.md "Cylinder"): the outer side surface around the unit axis through
+    // center, radius `radius`, reaching height/2 to either side of center along the axis.
+    glm::dvec3 axis{0.0, 1.0, 0.0};
+    double height = 1.0;
 };
 
 struct Camera {

@@ -14,7 +14,9 @@
 // Start at the middle of the arc of S seen from both L and F (alpha in
 // [max(0, phi - acos(r/b)), min(phi, acos(r/a))]), then SREFL_SPHERE_IRRADIANCE_EXACT_STEPS
 // Halley steps, each rotating m by delta as normalize((1 - delta^2/3) m + delta m_perp), a
-// rotation exact to O(delta^5). No trigonometry, no branches in the loop.
+// rotation exact to O(delta^5). No trigonometry, no branches in the loop. The in-plane solver is
+// srefl_alhazen_reflection_normal (shared with the cylinder), which takes its step count from
+// SREFL_SPHERE_IRRADIANCE_EXACT_STEPS when that is defined.
 // Error (float32, against the double reference's Illinois root, host/reference/sphere.cpp,
 // over 1000 random scenes with the light down to 1.01 r from the sphere and F out to 1e3 r;
 // test SphereExactFloat32 in tests/unit/test_sphere_reference.cpp): rel-L1 of E, 2 steps:
@@ -27,32 +29,17 @@
 #ifndef SREFL_SPHERE_IRRADIANCE_EXACT_STEPS
 #define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS 2
 #endif
+#include "lib/alhazen_reflection_normal.glsl"
 float srefl_sphere_irradiance_exact(vec3 F, vec3 L, float I, vec3 C, float r, float R) {
     vec3 V = L - C, w = F - C;
-    float a = length(V), b = length(w);
+    float a = length(V);
     vec3 ex = V / a;
     float fx = dot(w, ex);
     vec3 e = w - fx * ex;
     float fy = length(e);
     vec3 ey = e * inversesqrt(max(fy * fy, 1e-30));  // fy = 0: on the axis, alpha = 0, unused
-    vec2 u = vec2(fx, fy) / b;                          // (cos phi, sin phi)
-    float ra = r / a, rb = r / b;                       // cosines of the visibility half-angles
-    float qa = sqrt(max(1.0 - ra * ra, 0.0)), qb = sqrt(max(1.0 - rb * rb, 0.0));  // their sines
-    bool lit = a > r && b > r && L.y > 0.0 && u.x > ra * rb - qa * qb;  // cos phi > cos(sum)
-    // The visible arc's ends: rotate u back by acos(rb) if that is past 0, and acos(ra) if < phi.
-    vec2 m_lo = u.x < rb ? vec2(u.x * rb + u.y * qb, u.y * rb - u.x * qb) : vec2(1.0, 0.0);
-    vec2 m_hi = u.x < ra ? vec2(ra, qa) : u;
-    vec2 m = m_lo + m_hi;
-    m *= inversesqrt(max(dot(m, m), 1e-30));  // zero only in the shadow (not lit)
-    for (int i = 0; i < SREFL_SPHERE_IRRADIANCE_EXACT_STEPS; ++i) {
-        float sa = u.y * m.x - u.x * m.y, ca = u.x * m.x + u.y * m.y;  // sin, cos(phi - alpha)
-        float p = m.y * ca - m.x * sa, q = m.x * ca + m.y * sa;         // sin, cos(2 alpha - phi)
-        float g = p - rb * m.y + ra * sa;
-        float g1 = 2.0 * q - rb * m.x - ra * ca;  // dg/dalpha
-        // d2g/dalpha2 = -4 p + rb m.y - ra sa = -3 p - g. Halley; the max only keeps 1/0 away.
-        float d = -g * g1 / max(g1 * g1 + 0.5 * g * (3.0 * p + g), 1e-30);
-        m = normalize((1.0 - d * d / 3.0) * m + d * vec2(-m.y, m.x));
-    }
+    vec2 m = srefl_alhazen_reflection_normal(a, vec2(fx, fy), r);  // (0, 0): no reflection
+    bool lit = L.y > 0.0 && dot(m, m) > 0.0;
     // Coddington (docs/physics.md), s = |S - L|, t = |F - S|, cos_i = m.(L - S)/s:
     // s_t = s r cos_i/(r cos_i + 2s), s_s = s r/(r + 2 s cos_i), both -> 0 (not 1/0) as cos_i -> 0.
     float s = length(vec2(a - r * m.x, -r * m.y));

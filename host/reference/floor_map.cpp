@@ -1,6 +1,8 @@
 #include "reference/floor_map.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/cylinder.hpp"
+#include "reference/polygon.hpp"
 #include "reference/sphere.hpp"
 
 #include <algorithm>
@@ -14,6 +16,16 @@ namespace {
 double object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F) {
     const glm::dvec3 L = light.position;
     const double I = light.intensity;
+    if (o.type == ObjectType::polygon) {
+        // The paper's construction is exact for a flat mirror; where its patch is unbounded it has
+        // none, and polygon_irradiance_paper falls back to the exact test.
+        const PolygonVertices V = polygon_vertices(o.vertices);
+        const int count = static_cast<int>(o.vertices.size());
+        return method == Method::paper ? polygon_irradiance_paper(F, L, I, o.center, o.normal, V, count, o.reflectance)
+                                       : polygon_irradiance_exact(F, L, I, o.center, o.normal, V, count, o.reflectance);
+    }
+    if (o.type == ObjectType::cylinder)  // the paper has no construction: every method is exact
+        return cylinder_irradiance_exact(F, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
     if (o.type == ObjectType::circle) {
         // The paper's closed form exists for horizontal discs only; tilted ones are exact.
         const bool horizontal = std::abs(o.normal.y) == 1.0;

@@ -52,7 +52,9 @@ Pair make_pair(const Light& light, const Object& object) {
     const glm::dvec3 helper = std::abs(p.axis.x) < 0.5 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
     p.e1 = glm::normalize(glm::cross(p.axis, helper));
     p.e2 = glm::cross(p.axis, p.e1);
-    const double r = object.radius;
+    // The bounding sphere: a polygon's radius bounds its vertices around their centroid; a
+    // cylinder's is its half-diagonal.
+    const double r = object.type == ObjectType::cylinder ? std::hypot(object.radius, 0.5 * object.height) : object.radius;
     if (D > r) {  // the cone of the (bounding) sphere: sin(half-angle) = r/D
         const double k = r * r / (D * D);
         p.one_minus_cos = k / (1.0 + std::sqrt(1.0 - k));  // 1 - sqrt(1 - k) without cancellation
@@ -77,6 +79,46 @@ bool hit_object(const Pair& p, glm::dvec3 d, glm::dvec3& hit, glm::dvec3& reflec
         const glm::dvec3 m = rel / o.radius;
         hit = o.center + rel;
         reflected = d - 2.0 * glm::dot(d, m) * m;
+        return true;
+    }
+    if (o.type == ObjectType::cylinder) {
+        // The outer side surface: the near root of |oc_perp + t d_perp| = r (perpendicular to the
+        // axis), in the form of the sphere's above (no cancellation), then within the height. A
+        // ray whose near root is off the finite surface passes (the inside is no mirror); a
+        // light within r of the axis sees no outer surface.
+        const glm::dvec3 a = o.axis;
+        const glm::dvec3 op = oc - glm::dot(oc, a) * a, dp = d - glm::dot(d, a) * a;
+        const double A = glm::dot(dp, dp), B = glm::dot(op, dp);
+        const double c = glm::dot(op, op) - o.radius * o.radius;
+        if (!(A > 0.0) || !(c > 0.0) || B >= 0.0) return false;
+        const glm::dvec3 h = op - (B / A) * dp;
+        const double disc = o.radius * o.radius - glm::dot(h, h);
+        if (disc < 0.0) return false;
+        const double t = c / (-B + std::sqrt(A * disc));
+        const glm::dvec3 rel = oc + t * d;
+        if (std::abs(glm::dot(rel, a)) > 0.5 * o.height) return false;
+        const glm::dvec3 m = (op + t * dp) / o.radius;
+        hit = o.center + rel;
+        reflected = d - 2.0 * glm::dot(d, m) * m;
+        return true;
+    }
+    if (o.type == ObjectType::polygon) {
+        // The plane, then the hit inside the outline: every edge's cross product on one side.
+        const double dn = glm::dot(d, o.normal);
+        if (dn == 0.0) return false;
+        const double t = -glm::dot(oc, o.normal) / dn;
+        if (!(t > 0.0)) return false;
+        const glm::dvec3 q = o.center + (oc + t * d);
+        const size_t n = o.vertices.size();
+        bool pos = false, neg = false;
+        for (size_t i = 0; i < n; ++i) {
+            const glm::dvec3& v0 = o.vertices[i];
+            const double side = glm::dot(glm::cross(o.vertices[(i + 1) % n] - v0, q - v0), o.normal);
+            pos = pos || side > 0.0, neg = neg || side < 0.0;
+        }
+        if (pos && neg) return false;
+        hit = q;
+        reflected = d - 2.0 * dn * o.normal;
         return true;
     }
     // A disc, mirror on both faces.
@@ -130,7 +172,8 @@ Image trace_photons(const Scene& scene, const FloorGrid& grid, long long photons
     std::vector<Pair> pairs;
     for (const Light& l : scene.lights)
         for (const Object& o : scene.objects)
-            // A light inside a sphere (an invalid scene) sends nothing out of it.
+            // A light inside a sphere (an invalid scene) sends nothing out of it (a cylinder's
+            // inside likewise, in hit_object).
             if (o.type != ObjectType::sphere || glm::length(l.position - o.center) > o.radius)
                 pairs.push_back(make_pair(l, o));
 

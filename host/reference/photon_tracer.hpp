@@ -10,9 +10,10 @@
 namespace srefl::ref {
 
 // For every light x object pair, photons_per_pair photons leave the light uniformly over the
-// cone that subtends the object (sphere: half-angle asin(r/D); disc: the cone around its bounding
-// sphere of radius r, or all directions if the light is within r of its center), each carrying
-// power I Omega / N. Each is intersected exactly with the object (both faces of a disc), reflected
+// cone that subtends the object (sphere: half-angle asin(r/D); disc, polygon, cylinder: the cone
+// around its bounding sphere, or all directions if the light is inside that sphere), each carrying
+// power I Omega / N. Each is intersected exactly with the object (both faces of a disc or a
+// polygon; a cylinder's outer side surface within its height, nearest hit), reflected
 // by the law of reflection, weighted by R, and binned where it meets the floor (y = 0) going down;
 // photons whose path crosses the floor before the object are dropped. Pixel = binned power / pixel
 // area [W/m^2], the same units and grid as the exact maps. A light inside a sphere gives nothing.

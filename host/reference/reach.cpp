@@ -1,6 +1,7 @@
 #include "reference/reach.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/polygon.hpp"
 #include "reference/sphere.hpp"
 
 #include <glm/geometric.hpp>
@@ -9,10 +10,39 @@
 
 namespace srefl::ref {
 
+namespace {
+
+// As the disc: off the plane, and some reflected ray goes down (the lowest vertex below L');
+// and some of the polygon above the floor.
+Reach polygon_reach(glm::dvec3 L, const Object& o) {
+    if (glm::dot(L - o.center, o.normal) == 0.0) return {false, "light in the polygon's plane"};
+    const glm::dvec3 Lv = mirror_virtual_light(L, o.center, o.normal);
+    double lowest = INFINITY, highest = -INFINITY;
+    for (const glm::dvec3& v : o.vertices) lowest = std::min(lowest, v.y), highest = std::max(highest, v.y);
+    if (!(highest > 0.0)) return {false, "the polygon is at or under the floor"};
+    if (!(lowest < Lv.y)) return {false, "every reflected ray goes up (the light at or above the polygon's plane)"};
+    return {};
+}
+
+// The outer surface is seen only from outside the circle of radius r around the axis.
+Reach cylinder_reach(glm::dvec3 L, const Object& o) {
+    const glm::dvec3 d = L - o.center;
+    if (!(glm::length(d - glm::dot(d, o.axis) * o.axis) > o.radius))
+        return {false, "light within the cylinder's radius beyond an open end: it sees only the inside"};
+    const double top = o.center.y + 0.5 * o.height * std::abs(o.axis.y) +
+                       o.radius * std::sqrt(std::max(0.0, 1.0 - o.axis.y * o.axis.y));
+    if (!(top > 0.0)) return {false, "the cylinder is at or under the floor"};
+    return {};
+}
+
+}  // namespace
+
 Reach reflection_reach(const Light& light, const Object& o) {
     const glm::dvec3 L = light.position;
     if (L.y <= 0.0) return {false, "light at or under the floor (y <= 0)"};
     if (o.type == ObjectType::sphere) return {};
+    if (o.type == ObjectType::polygon) return polygon_reach(L, o);
+    if (o.type == ObjectType::cylinder) return cylinder_reach(L, o);
     const double a = glm::dot(L - o.center, o.normal);
     if (a == 0.0) return {false, "light in the disc's plane"};
     const glm::dvec3 Lv = mirror_virtual_light(L, o.center, o.normal);
@@ -46,12 +76,43 @@ bool disc_patch_box(glm::dvec3 Lv, glm::dvec3 P, glm::dvec3 n, double r, Box& bo
     return true;
 }
 
+// A cylinder's patch is bounded along its axis: with u = s_perp/(s_perp + t_perp) in (0, 1],
+// F_a = L_a + (S_a - L_a)/u and |S_a| <= h/2 (docs/physics.md "Cylinder"). 1/u = 1 + t_perp/s_perp
+// <= 1 + (|F_perp| + r)/(|L_perp| - r) =: k_max, and |F_perp| over the rectangle is largest at a
+// corner (a convex function). So F_a lies in the hull of L_a + (+-h/2 - L_a) k for k in
+// [1, k_max]; the rectangle's F_a (linear in x, z) spans its corners' values.
+bool cylinder_may_touch(glm::dvec3 L, const Object& o, double x0, double z0, double x1, double z1, double margin) {
+    const glm::dvec3 a = o.axis, V = L - o.center;
+    const double La = glm::dot(V, a), Lp = glm::length(V - La * a);
+    if (!(Lp > o.radius)) return false;  // no outer surface seen (cylinder_reach)
+    double far = 0.0, fa_lo = INFINITY, fa_hi = -INFINITY;
+    for (glm::dvec3 F : {glm::dvec3(x0, 0, z0), glm::dvec3(x1, 0, z0), glm::dvec3(x0, 0, z1), glm::dvec3(x1, 0, z1)}) {
+        const glm::dvec3 w = F - o.center;
+        const double Fa = glm::dot(w, a);
+        far = std::max(far, glm::length(w - Fa * a));
+        fa_lo = std::min(fa_lo, Fa), fa_hi = std::max(fa_hi, Fa);
+    }
+    const double k_max = 1.0 + (far + o.radius) / (Lp - o.radius);
+    const double half = 0.5 * o.height;
+    const double lo = std::min({-half, La + (-half - La) * k_max, La + (half - La) * k_max});
+    const double hi = std::max({half, La + (-half - La) * k_max, La + (half - La) * k_max});
+    const double grow = 1e-9 * (hi - lo) + margin;
+    return fa_lo - grow <= hi && fa_hi + grow >= lo;
+}
+
 }  // namespace
 
 bool patch_may_touch(const Light& light, const Object& o, bool paper_model, double x0, double z0, double x1,
                      double z1, double margin) {
     Box box;
-    if (o.type == ObjectType::circle) {
+    if (o.type == ObjectType::cylinder) return cylinder_may_touch(light.position, o, x0, z0, x1, z1, margin);
+    if (o.type == ObjectType::polygon) {
+        // The patch polygon is the lit region exactly (docs/physics.md "Polygon"); unbounded: may.
+        const PolygonPatch patch = polygon_patch_paper(light.position, o.center, o.normal, polygon_vertices(o.vertices),
+                                                       static_cast<int>(o.vertices.size()));
+        if (!patch.bounded) return true;
+        for (int i = 0; i < patch.count; ++i) box.add(patch.points[i]);
+    } else if (o.type == ObjectType::circle) {
         if (!disc_patch_box(mirror_virtual_light(light.position, o.center, o.normal), o.center, o.normal, o.radius, box))
             return true;
     } else {

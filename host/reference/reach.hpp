@@ -17,6 +17,9 @@ struct Reach {
 // Disc: the light must be above the floor and off the disc's plane, and some reflected ray must
 // go down: rays leave from Q away from L', so one goes down iff the disc's lowest point is
 // below L' (for the paper's horizontal disc: iff yl < d). Sphere: the light above the floor.
+// Polygon: as the disc (its lowest vertex below L'), and some of it above the floor. Cylinder:
+// the light farther from the axis than r (else it sees only the inside) and the cylinder not
+// wholly under the floor.
 Reach reflection_reach(const Light& light, const Object& object);
 
 // Whether the patch can touch the floor rectangle [x0, x1] x [z0, z1] (host-side culling of a
@@ -24,6 +27,8 @@ Reach reflection_reach(const Light& light, const Object& object);
 // by `margin`, misses the rectangle. Disc: the projection of its rim from L' (an ellipse, or the
 // paper's circle) where every rim ray goes down; unbounded patches always may. Sphere: the exact
 // reflection has no edge (always may); the paper's model is its tangency disc's bounded conic.
+// Polygon: its patch polygon where bounded (else may). Cylinder (any method: both are exact):
+// the patch is bounded along the axis (reach.cpp, cylinder_may_touch), not across it.
 bool patch_may_touch(const Light& light, const Object& object, bool paper_model, double x0, double z0,
                      double x1, double z1, double margin);
 

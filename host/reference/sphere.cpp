@@ -76,24 +76,6 @@ double illinois_root(const PlaneFrame& p, double r, double lo, double hi) {
     return 0.5 * (lo + hi);
 }
 
-// S - C for floor point F, or found = false. V = L - C, w = F - C.
-SphereReflection reflection_point_relative(glm::dvec3 V, glm::dvec3 w, double r) {
-    const PlaneFrame p = plane_frame(V, w);
-    if (!(p.a > r) || !(p.b > r)) return {false, {}};
-    const double phi = std::atan2(p.fy, p.fx);  // in [0, pi]
-    // The arc seen from L is |alpha| < acos(r/a), from F |phi - alpha| < acos(r/b). At its ends
-    // f >= 0 (F grazing) and f <= 0 (L grazing), so this is a bracket; empty means shadow
-    // (this covers phi = pi: F straight behind the sphere).
-    const double lo = std::max(0.0, phi - std::acos(r / p.b));
-    const double hi = std::min(phi, std::acos(r / p.a));
-    if (lo > hi) return {false, {}};
-    // phi = 0 (F on the ray from C through L) gives lo = hi = 0: S = C + r V/D.
-    const double alpha = lo == hi ? lo : illinois_root(p, r, lo, hi);
-    const double c = std::cos(alpha), s = std::sin(alpha);
-    const bool visible = p.a * c > r && p.fx * c + p.fy * s > r;  // b cos(phi - alpha) > r
-    return {visible, r * (c * p.ex + s * p.ey)};
-}
-
 }  // namespace
 
 TangencyCircle sphere_tangency(glm::dvec3 L, glm::dvec3 C, double r) {
@@ -172,8 +154,33 @@ SpherePatchPaper sphere_patch_paper(glm::dvec3 L, glm::dvec3 C, double r, int n_
     return patch;
 }
 
+glm::dvec2 alhazen_reflection_normal(double a, glm::dvec2 f, double r) {
+    PlaneFrame p;
+    p.a = a, p.b = glm::length(f), p.fx = f.x, p.fy = f.y;
+    if (!(p.a > r) || !(p.b > r)) return {0.0, 0.0};
+    const double phi = std::atan2(p.fy, p.fx);  // in [0, pi]
+    // The arc seen from L is |alpha| < acos(r/a), from F |phi - alpha| < acos(r/b). At its ends
+    // f >= 0 (F grazing) and f <= 0 (L grazing), so this is a bracket; empty means shadow
+    // (this covers phi = pi: F straight behind the sphere).
+    const double lo = std::max(0.0, phi - std::acos(r / p.b));
+    const double hi = std::min(phi, std::acos(r / p.a));
+    if (lo > hi) return {0.0, 0.0};
+    // phi = 0 (F on the ray from C through L) gives lo = hi = 0: S = C + r V/D.
+    const double alpha = lo == hi ? lo : illinois_root(p, r, lo, hi);
+    const double c = std::cos(alpha), s = std::sin(alpha);
+    const bool visible = p.a * c > r && p.fx * c + p.fy * s > r;  // b cos(phi - alpha) > r
+    return visible ? glm::dvec2(c, s) : glm::dvec2(0.0, 0.0);
+}
+
+SphereReflection alhazen_reflection_point_relative(glm::dvec3 V, glm::dvec3 w, double r) {
+    const PlaneFrame p = plane_frame(V, w);
+    const glm::dvec2 m = alhazen_reflection_normal(p.a, {p.fx, p.fy}, r);
+    if (m.x == 0.0 && m.y == 0.0) return {false, {}};
+    return {true, r * (m.x * p.ex + m.y * p.ey)};
+}
+
 SphereReflection sphere_reflection_point(glm::dvec3 F, glm::dvec3 L, glm::dvec3 C, double r) {
-    SphereReflection res = reflection_point_relative(L - C, F - C, r);
+    SphereReflection res = alhazen_reflection_point_relative(L - C, F - C, r);
     res.S += C;
     return res;
 }
@@ -182,7 +189,7 @@ double sphere_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 
                                double R) {
     if (!(L.y > 0.0)) return 0.0;  // light at or under the floor
     const glm::dvec3 V = L - C, w = F - C;
-    const SphereReflection res = reflection_point_relative(V, w, r);
+    const SphereReflection res = alhazen_reflection_point_relative(V, w, r);
     if (!res.found) return 0.0;
     const glm::dvec3 dL = V - res.S, dF = w - res.S;  // S -> L, S -> F
     const double s = glm::length(dL), t = glm::length(dF);

@@ -78,6 +78,18 @@ struct SphereReflection {
 };
 SphereReflection sphere_reflection_point(glm::dvec3 F, glm::dvec3 L, glm::dvec3 C, double r);
 
+// The in-plane problem the sphere and the cylinder share (docs/physics.md "Physically exact",
+// "Cylinder"): a circle of radius r around the origin, the light at (a, 0), the receiver at
+// f = (fx, fy) with fy >= 0. Returns the unit normal m at the reflection point S = r m seen from
+// both (a m.x > r and f.m > r), by the Illinois root of f(alpha) to ~1e-15; (0, 0) where there is
+// none (shadow, a <= r or |f| <= r). Twin of glsl/lib/alhazen_reflection_normal.glsl (which takes
+// Halley steps instead).
+glm::dvec2 alhazen_reflection_normal(double a, glm::dvec2 f, double r);
+
+// The same in 3-D vectors: V = L - C and w = F - C (for a cylinder, their parts perpendicular to
+// its axis); S is returned relative to C, in the plane of V and w.
+SphereReflection alhazen_reflection_point_relative(glm::dvec3 V, glm::dvec3 w, double r);
+
 // E(F) [W/m^2] reflected by the mirror sphere, exact (Coddington's equations, docs/physics.md):
 // 1/s_t = 1/s + 2/(r cos(thi)), 1/s_s = 1/s + 2 cos(thi)/r,
 // E_perp = R I s_t s_s / (s^2 (s_t + t)(s_s + t)), E = E_perp (S.y - F.y)/t.

@@ -98,6 +98,15 @@ Scene load_scene_arg(const std::string& path) {
     }
 }
 
+void require_gpu_kinds(const Scene& scene, const std::string& path) {
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const ObjectType t = scene.objects[i].type;
+        if (t == ObjectType::polygon || t == ObjectType::cylinder)
+            throw SceneFileError(path + ": objects[" + std::to_string(i) + "]: " + to_string(t) +
+                                 " objects need --cpu in this build");
+    }
+}
+
 Method method_arg(Args& args) {
     const auto name = args.value("--method");
     if (!name) return Method::exact;

@@ -39,6 +39,10 @@ struct SceneFileError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 Scene load_scene_arg(const std::string& path);
+// The GPU passes (host/gl/) draw circles and spheres only in this build: a scene with a polygon
+// or a cylinder is a SceneFileError there ("FILE: objects[i]: polygon objects need --cpu in this
+// build"); `floor --cpu` and `points` take them.
+void require_gpu_kinds(const Scene& scene, const std::string& path);
 Method method_arg(Args& args);  // --method paper|exact|splat, default exact
 
 int floor_command(Args args);

@@ -40,8 +40,10 @@ int floor_command(Args args) {
     const Method method = method_arg(args);
     const long long samples = args.integer("--samples", 1, 1'000'000'000).value_or(1'000'000);
     const bool cpu = args.flag("--cpu");
-    const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+    const std::string path = args.positional("SCENE.json");
+    const Scene scene = load_scene_arg(path);
     args.expect_empty();
+    if (!cpu) require_gpu_kinds(scene, path);
 
     Image map;
     if (cpu) {  // the double-precision reference; the brute force's twin is the photon tracer

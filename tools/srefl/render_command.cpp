@@ -27,8 +27,10 @@ int render_command(Args args) {
         if ((*e)[0] < 0.0) throw UsageError("--exposure: must be >= 0");
         settings.exposure = (*e)[0];
     }
-    const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+    const std::string path = args.positional("SCENE.json");
+    const Scene scene = load_scene_arg(path);
     args.expect_empty();
+    require_gpu_kinds(scene, path);
     if (settings.method == Method::splat)
         std::fputs("srefl: render: note: the camera view draws the splat method's floor with the exact method "
                    "(its converged limit)\n", stderr);

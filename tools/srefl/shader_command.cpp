@@ -17,8 +17,10 @@ int shader_command(Args args) {
     }
     auto vertex = args.flag("--vertex");
     const Method method = method_arg(args);
-    const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+    const std::string path = args.positional("SCENE.json");
+    const Scene scene = load_scene_arg(path);
     args.expect_empty();
+    require_gpu_kinds(scene, path);
     const FloorVariant v = variant_of(cull(scene, method), method);
     std::cout << compose_floor_shader(v, vertex ? FloorStage::fullscreen_vertex : FloorStage::map_fragment, target);
     return 0;

@@ -34,8 +34,10 @@ int view_command(Args args) {
                              std::to_string(options.keys.size()) + " --keys (one key a frame)");
         options.frames = int(*n);
     }
-    const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+    const std::string path = args.positional("SCENE.json");
+    const Scene scene = load_scene_arg(path);
     args.expect_empty();
+    require_gpu_kinds(scene, path);
     return run_viewer(scene, options);
 #else
     (void)args;

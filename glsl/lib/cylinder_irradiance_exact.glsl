@@ -1,0 +1,47 @@
+// srefl_cylinder_irradiance_exact: E(F) reflected by the outer side surface of a mirror cylinder,
+// exact (docs/physics.md "Cylinder").
+//   F     the floor point; L the light, I its intensity [W/sr]
+//   C     the center of the axis, axis its unit direction, r the radius, h the height (h/2 to
+//         either side of C) [scene units]; R the reflectance in [0, 1]
+// Returns E [W/m^2]; 0 (never NaN) where there is no reflection: no point of the
+// cross-section seen from both L_perp and F_perp, the reflection point off the finite surface
+// (|S_a| > h/2), the light at or under the floor, or S not above F. Pass positions relative to
+// an origin near C (y stays the height over the floor).
+//
+// Method. The normal at S has no axial part, so the parts perpendicular to the axis obey the 2-D
+// law of reflection on the cross-section of radius r: srefl_alhazen_reflection_normal (the sphere's
+// solver), then the axial unfolding S_a = L_a + (F_a - L_a) s_perp/(s_perp + t_perp). With
+// kappa = (F_a - L_a)/(s_perp + t_perp) and the in-plane incidence cosine c:
+// E_perp = R I r c/((1 + kappa^2)(s_perp + t_perp)(r c (s_perp + t_perp) + 2 s_perp t_perp)),
+// E = E_perp (S.y - F.y)/t, written as a product so grazing incidence (c -> 0) gives 0, not 1/0.
+// The formula matches a finite-difference Jacobian of the traced ray map to <= 1e-6 over 3000
+// random configurations (tests/unit/test_cylinder_reference.cpp). Float32 error: phase 2's check.
+// C++ twin: srefl::ref::cylinder_irradiance_exact (host/reference/cylinder.hpp).
+#ifndef SREFL_CYLINDER_IRRADIANCE_EXACT
+#define SREFL_CYLINDER_IRRADIANCE_EXACT
+#include "lib/alhazen_reflection_normal.glsl"
+float srefl_cylinder_irradiance_exact(vec3 F, vec3 L, float I, vec3 C, vec3 axis, float r, float h, float R) {
+    vec3 V = L - C, w = F - C;
+    float La = dot(V, axis), Fa = dot(w, axis);
+    vec3 Vp = V - La * axis, wp = w - Fa * axis;
+    float a = length(Vp);
+    vec3 ex = Vp / max(a, 1e-30);  // a = 0: the light on the axis, not seen (a <= r)
+    float fx = dot(wp, ex);
+    vec3 e = wp - fx * ex;
+    float fy = length(e);
+    vec3 ey = e * inversesqrt(max(fy * fy, 1e-30));  // fy = 0: alpha = 0, ey unused
+    vec2 m = srefl_alhazen_reflection_normal(a, vec2(fx, fy), r);  // (0, 0): no reflection
+    float sp = length(vec2(a - r * m.x, -r * m.y));                // s_perp
+    float tp = length(vec2(fx - r * m.x, fy - r * m.y));           // t_perp
+    float c = (a * m.x - r) / max(sp, 1e-30);                      // m.(L_perp - S_perp)/s_perp
+    float st = max(sp + tp, 1e-30);
+    float Sa = La + (Fa - La) * sp / st;
+    vec3 dF = r * (m.x * ex + m.y * ey) + Sa * axis - w;  // S - F
+    float t = length(dF);
+    float kappa = (Fa - La) / st;
+    float rc = r * c;
+    float E = R * I * rc / ((1.0 + kappa * kappa) * st * (rc * st + 2.0 * sp * tp)) * dF.y / max(t, 1e-30);
+    bool lit = L.y > 0.0 && dot(m, m) > 0.0 && abs(Sa) <= 0.5 * h && c > 0.0 && dF.y > 0.0;
+    return lit ? E : 0.0;
+}
+#endif
