@@ -19,7 +19,9 @@ constexpr int kBaseSubsamples = 4;
 constexpr int kEdgeSubsamples = 32;
 
 // E(F) [W/m^2] reflected onto floor point F = (x, 0, z) by every object, from every light.
-// Method::splat has no per-point form; it is evaluated as Method::exact here.
+// Method::splat has no per-point form; it is evaluated as Method::exact here. Polygons:
+// Method::paper is the patch polygon of the vertices' images (exact for a flat mirror) where it is
+// bounded, the exact test where not. Cylinders: every method is exact (the paper has none).
 double floor_irradiance(const Scene& scene, Method method, glm::dvec3 F);
 
 // The map of pixel means of floor_irradiance over the grid (both cores).
