@@ -23,7 +23,9 @@ constexpr int kEdgeSubsamples = 32;
 // (to 1e-9), the sphere by the surface integral at 12 x 24 nodes a half (to 2.3e-3 at
 // rho/D = 0.3, 6e-4 at 0.1, measured in test_sized_light_exact.cpp); paper, the disc's closed
 // form (sized_light.hpp), the sphere's tangency disc through the same. Radius 0: unchanged.
-// Method::splat has no per-point form; it is evaluated as Method::exact here.
+// Method::splat has no per-point form; it is evaluated as Method::exact here. Polygons:
+// Method::paper is the patch polygon of the vertices' images (exact for a flat mirror) where it is
+// bounded, the exact test where not. Cylinders: every method is exact (the paper has none).
 double floor_irradiance(const Scene& scene, Method method, glm::dvec3 F);
 
 // The map of pixel means of floor_irradiance over the grid (both cores).

@@ -34,10 +34,11 @@ int view_command(Args args) {
                              std::to_string(options.keys.size()) + " --keys (one key a frame)");
         options.frames = int(*n);
     }
-    const std::string scene_path = args.positional("SCENE.json");
-    const Scene scene = load_scene_arg(scene_path);
-    reject_sized_lights_on_gpu(scene, scene_path);
+    const std::string path = args.positional("SCENE.json");
+    const Scene scene = load_scene_arg(path);
+    reject_sized_lights_on_gpu(scene, path);
     args.expect_empty();
+    require_gpu_kinds(scene, path);
     return run_viewer(scene, options);
 #else
     (void)args;
