@@ -48,3 +48,6 @@ target_compile_definitions(srefl_cli_tests PRIVATE SREFL_BINARY="$<TARGET_FILE:s
 add_dependencies(srefl_cli_tests srefl)
 gtest_discover_tests(srefl_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# The other clients, by pixels (issue 14): WebGL 2 in headless Chromium, Vulkan on lavapipe.
+add_subdirectory(web)
