@@ -8,3 +8,7 @@ set_tests_properties(webgl_pixels PROPERTIES LABELS "web;gl" SKIP_RETURN_CODE 77
 
 add_test(NAME web_embedded_current COMMAND python3 ${PROJECT_SOURCE_DIR}/web/embed.py --check)
 set_tests_properties(web_embedded_current PROPERTIES LABELS web)
+
+add_test(NAME web_demo_page COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/demo_page.py $<TARGET_FILE:srefl>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/web_demo.png)
+set_tests_properties(web_demo_page PROPERTIES LABELS "web;gl" SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""The demo page (web/index.html) in headless Chromium: it draws, it reports no error, the numbers
+it shows beside the floor (computed by glsl/lib on the GPU) are `srefl points`' for the scene, the
+lit share of the disc's floor is the patch circle's area, and its screenshot is taken (the README's
+docs/figures/web_demo.png is this file: tests/web/demo_page.py build/srefl . docs/figures/web_demo.png).
+Exit 0 pass, 1 fail, 77 no Chromium (1 under SREFL_REQUIRE_GL=1).
+Usage: demo_page.py SREFL SOURCE_DIR SCREENSHOT.png"""
+import json
+import math
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+FLAGS = ["--headless=new", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-first-run",
+         "--disable-extensions", "--disable-background-networking", "--disable-component-update", "--disable-sync",
+         "--mute-audio", "--hide-scrollbars"]
+# float32 on the GPU against `points`' doubles: ~1e-7 relative; GLSL ES allows division 2.5 ULP.
+REL_TOL = 1e-5
+
+
+def chromium_binary():
+    return os.environ.get("SREFL_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+def chromium(binary, url, *extra):
+    with tempfile.TemporaryDirectory(prefix="srefl-chromium-") as profile:
+        r = subprocess.run([binary, *FLAGS, f"--user-data-dir={profile}", *extra, url], capture_output=True,
+                           text=True, timeout=120)
+    if r.returncode != 0:
+        raise RuntimeError(f"chromium exited {r.returncode} on {url}")
+    return r.stdout
+
+
+def page_state(binary, page, query):
+    dom = chromium(binary, page + "?" + query, "--dump-dom")
+    m = re.search(r'<pre id="state"[^>]*>(.*?)</pre>', dom, re.S)
+    if not m:
+        raise RuntimeError("the page's DOM has no state")
+    return json.loads(m.group(1).replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">"))
+
+
+def close(a, b, scale):
+    return all(abs(x - y) <= REL_TOL * scale for x, y in zip(a, b)) and len(a) == len(b)
+
+
+def main():
+    srefl, source, screenshot = sys.argv[1], pathlib.Path(sys.argv[2]).resolve(), pathlib.Path(sys.argv[3])
+    binary = chromium_binary()
+    if not binary:
+        print(("FAIL (SREFL_REQUIRE_GL=1): " if os.environ.get("SREFL_REQUIRE_GL") == "1" else "SKIP: ") +
+              "no Chromium (set SREFL_CHROMIUM or install chromium)")
+        return 1 if os.environ.get("SREFL_REQUIRE_GL") == "1" else 77
+    page = (source / "web" / "index.html").as_uri()
+    ok = True
+
+    def check(cond, what):
+        nonlocal ok
+        print(("ok   " if cond else "FAIL ") + what)
+        ok = ok and cond
+
+    for scene in ("paper_fig3_circle_offset", "paper_fig4_sphere_offset"):
+        state = page_state(binary, page, f"scene={scene}")
+        if "error" in state:
+            check(False, f"{scene}: the page reports {state['error']}")
+            continue
+        points = json.loads(subprocess.run([srefl, "points", str(source / "scenes" / f"{scene}.json")],
+                                           capture_output=True, text=True, check=True).stdout)[0]
+        n = state["numbers"]
+        if state["kind"] == "circle":
+            r1 = points["radius"]
+            check(close(n["patch"]["center"], points["center"], r1) and close([n["patch"]["radius"]], [r1], r1),
+                  f"{scene}: patch center {n['patch']['center']} radius {n['patch']['radius']} (points: "
+                  f"{points['center']} {r1})")
+            check(close(n["virtual_light"], points["virtual_light"], 1.0), f"{scene}: virtual light {n['virtual_light']}")
+            # The exact disc lights exactly the patch circle: its share of the [-4, 4]^2 floor shown.
+            # 512^2 pixels: the edge's pixels, ~2 pi r1 / (8/512) = 600 of 29000 lit, are what differs.
+            want = math.pi * r1 * r1 / 64.0
+            check(abs(state["lit_fraction"] - want) <= 0.03 * want,
+                  f"{scene}: lit share {state['lit_fraction']:.4f}, the patch circle's {want:.4f}")
+        else:
+            t = points["tangency"]
+            check(close(n["tangency"]["center"], t["center"], t["radius"]) and
+                  close([n["tangency"]["radius"]], [t["radius"]], t["radius"]),
+                  f"{scene}: tangency center {n['tangency']['center']} radius {n['tangency']['radius']}")
+            check(close(n["virtual_light"], points["virtual_light"], 1.0), f"{scene}: virtual light {n['virtual_light']}")
+            # The exact sphere's light covers the floor outside its shadow (none here: the light is below it).
+            check(state["lit_fraction"] > 0.99, f"{scene}: lit share {state['lit_fraction']:.4f} (exact: the whole floor)")
+
+    screenshot.parent.mkdir(parents=True, exist_ok=True)
+    chromium(binary, page + "?scene=paper_fig3_circle_offset", "--window-size=940,580", f"--screenshot={screenshot.resolve()}")
+    png = screenshot.read_bytes() if screenshot.exists() else b""
+    check(png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10000, f"screenshot {screenshot} ({len(png)} bytes)")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
