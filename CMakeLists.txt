@@ -36,7 +36,7 @@ add_custom_command(
 
 # The host library: scene loading, the double-precision reference, EGL, shader composition, I/O.
 file(GLOB_RECURSE SREFL_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/*.cpp)
-list(FILTER SREFL_HOST_SOURCES EXCLUDE REGEX "/host/(examples|window)/")
+list(FILTER SREFL_HOST_SOURCES EXCLUDE REGEX "/host/(examples|window|vk)/")
 add_library(srefl_host STATIC ${SREFL_HOST_SOURCES} ${SREFL_EMBEDDED_GLSL})
 target_include_directories(srefl_host PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/host> $<INSTALL_INTERFACE:include/srefl>)
@@ -53,6 +53,15 @@ if(glfw3_FOUND AND SREFL_WINDOW_SOURCES)
   target_compile_definitions(srefl PRIVATE SREFL_HAS_WINDOW=1)
 endif()
 set_target_properties(srefl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The offscreen Vulkan client (issue 14, host/vk): only where the Vulkan headers and loader are
+# (Debian's libvulkan-dev); the rest of srefl needs no Vulkan.
+find_package(Vulkan)
+if(Vulkan_FOUND)
+  add_library(srefl_vk STATIC host/vk/offscreen_renderer.cpp)
+  target_include_directories(srefl_vk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/host>)
+  target_link_libraries(srefl_vk PUBLIC Vulkan::Vulkan)
+endif()
 
 if(SREFL_TESTS)
   enable_testing()

@@ -51,3 +51,4 @@ gtest_discover_tests(srefl_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli
 
 # The other clients, by pixels (issue 14): WebGL 2 in headless Chromium, Vulkan on lavapipe.
 add_subdirectory(web)
+add_subdirectory(vk)
