@@ -7,7 +7,10 @@ packages=(
   libglm-dev nlohmann-json3-dev libpng-dev  # math, scene files, PNG output
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri  # EGL headless on Mesa (llvmpipe)
   libglfw3-dev xvfb xauth                   # the interactive window, and a display for its tests
-  glslang-tools                             # shader validation
+  glslang-tools                             # shader validation, GLSL to SPIR-V (glslangValidator -V)
+  chromium                                  # the WebGL 2 client: headless, ANGLE on SwiftShader (tests/web)
+  mesa-vulkan-drivers libvulkan-dev         # the Vulkan client: lavapipe, headers and loader (host/vk)
+  vulkan-tools spirv-tools                  # vulkaninfo and spirv-val, to diagnose the Vulkan client
   libgtest-dev                              # unit tests
   clang libclang-rt-14-dev                  # libFuzzer and sanitizers
   python3                                   # the screenshot checks of the CLI tests (standard library only)
