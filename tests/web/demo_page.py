@@ -23,7 +23,9 @@ REL_TOL = 1e-5
 
 
 def chromium_binary():
-    return os.environ.get("SREFL_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
+    if "SREFL_CHROMIUM" in os.environ:
+        return shutil.which(os.environ["SREFL_CHROMIUM"])
+    return shutil.which("chromium") or shutil.which("chromium-browser")
 
 
 def chromium(binary, url, *extra):

@@ -27,7 +27,8 @@ std::string quoted(const std::string& s) {
 }  // namespace
 
 std::optional<std::string> find_chromium() {
-    if (const char* env = std::getenv("SREFL_CHROMIUM")) return std::string(env);
+    if (const char* env = std::getenv("SREFL_CHROMIUM"))
+        return ::access(env, X_OK) == 0 ? std::optional<std::string>(env) : std::nullopt;
     const char* path = std::getenv("PATH");
     std::istringstream dirs(path ? path : "");
     std::string dir;

@@ -6,7 +6,7 @@
 
 namespace srefl::test {
 
-// The Chromium binary: $SREFL_CHROMIUM, else `chromium` or `chromium-browser` on PATH; none: nullopt.
+// The Chromium binary: $SREFL_CHROMIUM (if executable), else `chromium` or `chromium-browser` on PATH; none: nullopt.
 std::optional<std::string> find_chromium();
 
 // Chromium's flags for headless WebGL 2 on SwiftShader (one place, for the tests and the scripts).
