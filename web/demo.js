@@ -145,24 +145,29 @@ function start() {
   $("method").onchange = () => { state.method = $("method").value; update(); };
   ["lx", "ly", "lz"].forEach((id, k) => { $(id).oninput = () => { state.light[k] = Number($(id).value); update(); }; });
   $("exposure").oninput = () => { state.exposure = 10 ** Number($("exposure").value); update(); };
-  window.addEventListener("keydown", (e) => {
-    const step = 0.05, L = state.light;
-    const moves = {ArrowLeft: [0, -step], ArrowRight: [0, step], ArrowUp: [2, -step], ArrowDown: [2, step],
-                   PageUp: [1, step], PageDown: [1, -step]};
-    if (e.key in moves) {
-      const [k, d] = moves[e.key];
-      L[k] = Math.round((L[k] + d) * 100) / 100;
-      L[1] = Math.max(0.05, L[1]);
-    } else if (e.key === "m" || e.key === "M") {
-      state.method = state.method === "exact" ? "paper" : "exact";
-    } else if (e.key === "k" || e.key === "K") {
-      state.kind = state.kind === "circle" ? "sphere" : "circle";
-    } else {
-      return;
-    }
-    e.preventDefault();
-    update();
-  });
+  window.addEventListener("keydown", (e) => onKey(e));
+  update();
+  // ?keys=ArrowLeft,m,...: pressed once each after loading (what the tests drive).
+  for (const key of (params.get("keys") || "").split(",").filter((k) => k))
+    window.dispatchEvent(new KeyboardEvent("keydown", {key}));
+}
+
+function onKey(e) {
+  const step = 0.05, L = state.light;
+  const moves = {ArrowLeft: [0, -step], ArrowRight: [0, step], ArrowUp: [2, -step], ArrowDown: [2, step],
+                 PageUp: [1, step], PageDown: [1, -step]};
+  if (e.key in moves) {
+    const [k, d] = moves[e.key];
+    L[k] = Math.round((L[k] + d) * 100) / 100;
+    L[1] = Math.max(0.05, L[1]);
+  } else if (e.key === "m" || e.key === "M") {
+    state.method = state.method === "exact" ? "paper" : "exact";
+  } else if (e.key === "k" || e.key === "K") {
+    state.kind = state.kind === "circle" ? "sphere" : "circle";
+  } else {
+    return;
+  }
+  e.preventDefault();
   update();
 }
 

@@ -4,7 +4,7 @@
 // An unknown file throws, naming the file that includes it.
 function sreflResolveIncludes(text, sources, seen = new Set(), from = "the page's shader") {
   return text.split("\n").map((line) => {
-    const m = /^#include "([^"]+)"/.exec(line);
+    const m = /^\s*#include\s+"([^"]+)"/.exec(line);
     if (!m) return line;
     if (seen.has(m[1])) return "";
     if (!(m[1] in sources)) throw new Error(`${from}: #include "${m[1]}": no such library file`);

@@ -64,13 +64,25 @@ def main():
         print(("ok   " if cond else "FAIL ") + what)
         ok = ok and cond
 
-    for scene in ("paper_fig3_circle_offset", "paper_fig4_sphere_offset"):
-        state = page_state(binary, page, f"scene={scene}")
+    # The disc's page is driven by keys (left twice, PageUp, M): the light moves to (0.4, 1.05, 0),
+    # the method turns to paper, and the numbers must follow (srefl points of the moved light).
+    runs = (("paper_fig3_circle_offset", "ArrowLeft,ArrowLeft,PageUp,m", [0.4, 1.05, 0.0], "paper"),
+            ("paper_fig4_sphere_offset", "", None, "exact"))
+    for scene, keys, light, method in runs:
+        state = page_state(binary, page, f"scene={scene}&keys={keys}")
         if "error" in state:
             check(False, f"{scene}: the page reports {state['error']}")
             continue
-        points = json.loads(subprocess.run([srefl, "points", str(source / "scenes" / f"{scene}.json")],
-                                           capture_output=True, text=True, check=True).stdout)[0]
+        scene_json = json.loads((source / "scenes" / f"{scene}.json").read_text())
+        if light:
+            check(close(state["light"], light, 1.0) and state["method"] == method,
+                  f"{scene}: keys {keys} moved the light to {state['light']}, method {state['method']}")
+            scene_json["light"]["position"] = light
+        with tempfile.NamedTemporaryFile("w", suffix=".json") as f:
+            json.dump(scene_json, f)
+            f.flush()
+            points = json.loads(subprocess.run([srefl, "points", f.name], capture_output=True, text=True,
+                                               check=True).stdout)[0]
         n = state["numbers"]
         if state["kind"] == "circle":
             r1 = points["radius"]
@@ -78,7 +90,8 @@ def main():
                   f"{scene}: patch center {n['patch']['center']} radius {n['patch']['radius']} (points: "
                   f"{points['center']} {r1})")
             check(close(n["virtual_light"], points["virtual_light"], 1.0), f"{scene}: virtual light {n['virtual_light']}")
-            # The exact disc lights exactly the patch circle: its share of the [-4, 4]^2 floor shown.
+            # The disc (either method: for a horizontal disc both light exactly the patch circle):
+            # the circle's share of the [-4, 4]^2 floor shown.
             # 512^2 pixels: the edge's pixels, ~2 pi r1 / (8/512) = 600 of 29000 lit, are what differs.
             want = math.pi * r1 * r1 / 64.0
             check(abs(state["lit_fraction"] - want) <= 0.03 * want,
