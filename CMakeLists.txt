@@ -58,7 +58,7 @@ set_target_properties(srefl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_D
 # (Debian's libvulkan-dev); the rest of srefl needs no Vulkan.
 find_package(Vulkan)
 if(Vulkan_FOUND)
-  add_library(srefl_vk STATIC host/vk/offscreen_renderer.cpp)
+  add_library(srefl_vk STATIC host/vk/offscreen_renderer.cpp host/vk/spirv_dont_unroll.cpp)
   target_include_directories(srefl_vk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/host>)
   target_link_libraries(srefl_vk PUBLIC Vulkan::Vulkan)
 endif()

@@ -1,7 +1,10 @@
 #include "vk/offscreen_renderer.hpp"
 
+#include "vk/spirv_dont_unroll.hpp"
+
 #include <vulkan/vulkan.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 
@@ -36,6 +39,13 @@ struct OffscreenRenderer::Device {
     VkCommandPool pool = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memory{};
+    // lavapipe (Mesa 22.3.6) segfaults in its queue thread compiling the composed floor shader
+    // once it unrolls the map pass's sub-sample loops: reduced, a 2 x 2 loop over
+    // srefl_point_irradiance's I max(v.y, 0) inv_d^3 crashes, the same without max(), or not
+    // unrolled (k = 1 or 32), does not; OpenGL on the same llvmpipe runs it. Marking the loops
+    // DontUnroll (spirv_dont_unroll) avoids it; SREFL_VK_UNROLL=1 keeps the loops as compiled, to
+    // see whether a newer Mesa still needs it.
+    bool dont_unroll = false;
 
     ~Device() {
         if (pool) vkDestroyCommandPool(device, pool, nullptr);
@@ -115,6 +125,8 @@ OffscreenRenderer::OffscreenRenderer() : device_(std::make_unique<Device>()) {
     if (!d.physical) throw NoVulkanDevice("no Vulkan device with a graphics queue (" + std::to_string(count) + " devices)");
     vkGetPhysicalDeviceProperties(d.physical, &d.properties);
     vkGetPhysicalDeviceMemoryProperties(d.physical, &d.memory);
+    const char* keep = std::getenv("SREFL_VK_UNROLL");
+    d.dont_unroll = std::string(d.properties.deviceName).rfind("llvmpipe", 0) == 0 && !(keep && std::string(keep) == "1");
 
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queue_info{};
@@ -292,10 +304,10 @@ std::vector<float> OffscreenRenderer::draw(const std::vector<uint32_t>& vertex_s
     VkPipelineShaderStageCreateInfo stages[2] = {};
     stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = d.shader(vertex_spirv, cleanup);
+    stages[0].module = d.shader(d.dont_unroll ? spirv_dont_unroll(vertex_spirv) : vertex_spirv, cleanup);
     stages[0].pName = "main";
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = d.shader(fragment_spirv, cleanup);
+    stages[1].module = d.shader(d.dont_unroll ? spirv_dont_unroll(fragment_spirv) : fragment_spirv, cleanup);
     stages[1].pName = "main";
     VkPipelineVertexInputStateCreateInfo vertex_input{};
     vertex_input.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;

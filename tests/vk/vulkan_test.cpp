@@ -3,11 +3,16 @@
 //   interface: a shader of the test's own with two blocks at bindings 0 and 3 and the project's
 //              full-screen vertex shader (vk450): every texel holds exactly its gl_FragCoord and
 //              the blocks' values (bindings, std140 offsets, readback order);
+//   maps:      `srefl shader SCENE --target vk450` (and its --vertex) as printed, compiled to
+//              SPIR-V, its blocks filled with pack_floor_blocks' bytes (what the OpenGL host
+//              uploads), against ref::floor_map at the same sub-sample points (tests/support/client_maps.hpp).
 // Exit 0 pass, 1 fail, 77 skip (no Vulkan device or no glslang; a failure under SREFL_REQUIRE_GL=1).
-// Usage: srefl_vulkan_test SOURCE_DIR
-#include "../web/client_skip.hpp"
+// Usage: srefl_vulkan_test SREFL SOURCE_DIR
+#include "../support/client_maps.hpp"
+#include "../support/client_skip.hpp"
 #include "glslang_spirv.hpp"
 #include "gl/shader_compose.hpp"
+#include "reference/map_error.hpp"
 #include "vk/offscreen_renderer.hpp"
 
 #include <cmath>
@@ -51,19 +56,38 @@ bool interface_case(srefl::vk::OffscreenRenderer& vk, const std::vector<uint32_t
     return wrong == 0;
 }
 
+bool map_case(srefl::vk::OffscreenRenderer& vk, const srefl::test::ClientMap& m) {
+    std::vector<srefl::vk::UniformBytes> blocks;
+    for (const srefl::PackedBlock& b : m.blocks) blocks.push_back({b.binding, b.bytes});
+    const std::vector<float> texels =
+        vk.draw(srefl::test::compile_spirv(m.vertex, "vert"), srefl::test::compile_spirv(m.fragment, "frag"), blocks,
+                m.grid.width, m.grid.height);
+    const srefl::Image map = srefl::test::red_channel(texels, m.grid.width, m.grid.height);
+    const srefl::MapError e = srefl::compare_maps(map, m.reference);
+    double sum = 0.0;
+    for (float v : m.reference.pixels) sum += v;
+    const bool ok = e.finite && sum > 0.0 && e.rel_l1 <= srefl::test::kClientMaxRelL1;
+    std::printf("%s %-28s rel-L1 %.2e  max %.2e  IoU %.5f%s\n", ok ? "ok  " : "FAIL", m.name.c_str(), e.rel_l1,
+                e.rel_max, e.iou, !e.finite ? "  (not finite)" : sum > 0.0 ? "" : "  (nothing lit)");
+    return ok;
+}
+
 }  // namespace
 
-int main(int argc, char**) {
-    if (argc < 2) {
-        std::fprintf(stderr, "usage: srefl_vulkan_test SOURCE_DIR\n");
+int main(int argc, char** argv) {
+    if (argc < 3) {
+        std::fprintf(stderr, "usage: srefl_vulkan_test SREFL SOURCE_DIR\n");
         return 2;
     }
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each line as it comes: ctest shows what ran before a crash
     try {
         srefl::vk::OffscreenRenderer vk;
         std::printf("Vulkan device: %s\n", vk.device_name().c_str());
         const std::vector<uint32_t> vertex = srefl::test::compile_spirv(
             srefl::compose_floor_shader({}, srefl::FloorStage::fullscreen_vertex, srefl::Target::vk450), "vert");
         bool ok = interface_case(vk, vertex);
+        for (const srefl::test::ClientMap& m : srefl::test::client_maps(argv[1], argv[2], srefl::Target::vk450))
+            ok = map_case(vk, m) && ok;
         return ok ? 0 : 1;
     } catch (const srefl::vk::NoVulkanDevice& e) {
         return srefl::test::cannot_start(e.what());

@@ -9,15 +9,14 @@ import json
 import math
 import os
 import pathlib
-import re
 import shutil
 import subprocess
 import sys
 import tempfile
 
-FLAGS = ["--headless=new", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-first-run",
-         "--disable-extensions", "--disable-background-networking", "--disable-component-update", "--disable-sync",
-         "--mute-audio", "--hide-scrollbars"]
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from devtools_pipe import Browser  # noqa: E402
+
 # float32 on the GPU against `points`' doubles: ~1e-7 relative; GLSL ES allows division 2.5 ULP.
 REL_TOL = 1e-5
 
@@ -28,21 +27,9 @@ def chromium_binary():
     return shutil.which("chromium") or shutil.which("chromium-browser")
 
 
-def chromium(binary, url, *extra):
-    with tempfile.TemporaryDirectory(prefix="srefl-chromium-") as profile:
-        r = subprocess.run([binary, *FLAGS, f"--user-data-dir={profile}", *extra, url], capture_output=True,
-                           text=True, timeout=120)
-    if r.returncode != 0:
-        raise RuntimeError(f"chromium exited {r.returncode} on {url}")
-    return r.stdout
-
-
-def page_state(binary, page, query):
-    dom = chromium(binary, page + "?" + query, "--dump-dom")
-    m = re.search(r'<pre id="state"[^>]*>(.*?)</pre>', dom, re.S)
-    if not m:
-        raise RuntimeError("the page's DOM has no state")
-    return json.loads(m.group(1).replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">"))
+def page_state(browser, url):
+    browser.open(url, 940, 580)
+    return json.loads(browser.evaluate("document.getElementById('state').textContent"))
 
 
 def close(a, b, scale):
@@ -57,6 +44,11 @@ def main():
               "no Chromium (set SREFL_CHROMIUM or install chromium)")
         return 1 if os.environ.get("SREFL_REQUIRE_GL") == "1" else 77
     page = (source / "web" / "index.html").as_uri()
+    with Browser(binary) as browser:
+        return run(browser, srefl, source, page, screenshot)
+
+
+def run(browser, srefl, source, page, screenshot):
     ok = True
 
     def check(cond, what):
@@ -69,7 +61,7 @@ def main():
     runs = (("paper_fig3_circle_offset", "ArrowLeft,ArrowLeft,PageUp,m", [0.4, 1.05, 0.0], "paper"),
             ("paper_fig4_sphere_offset", "", None, "exact"))
     for scene, keys, light, method in runs:
-        state = page_state(binary, page, f"scene={scene}&keys={keys}")
+        state = page_state(browser, f"{page}?scene={scene}&keys={keys}")
         if "error" in state:
             check(False, f"{scene}: the page reports {state['error']}")
             continue
@@ -106,8 +98,9 @@ def main():
             check(state["lit_fraction"] > 0.99, f"{scene}: lit share {state['lit_fraction']:.4f} (exact: the whole floor)")
 
     screenshot.parent.mkdir(parents=True, exist_ok=True)
-    chromium(binary, page + "?scene=paper_fig3_circle_offset", "--window-size=940,580", f"--screenshot={screenshot.resolve()}")
-    png = screenshot.read_bytes() if screenshot.exists() else b""
+    browser.open(page + "?scene=paper_fig3_circle_offset", 940, 580)
+    png = browser.screenshot()
+    screenshot.write_bytes(png)
     check(png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10000, f"screenshot {screenshot} ({len(png)} bytes)")
     return 0 if ok else 1
 

@@ -3,14 +3,19 @@
 //   lib:  compiles a fragment shader of its own that #includes glsl/lib functions through the
 //         page's JavaScript include resolution (web/glsl_include.js), evaluates them at float32
 //         floor points given here, and returns E's bits (RGBA32UI);
+//   map:  compiles `srefl shader SCENE --target es300` (and its --vertex) as printed, fills its
+//         uniform blocks with pack_floor_blocks' bytes (what the OpenGL host uploads) and draws
+//         the floor map into an RGBA32F target (tests/support/client_maps.hpp);
 // and compares every value with the double-precision reference (host/reference, srefl::ref) at
-// the very same points, with the same float32-rounded parameters. Exit 0 pass, 1 fail, 77 skip
-// (no Chromium; a failure under SREFL_REQUIRE_GL=1).
-// Usage: srefl_webgl_test SOURCE_DIR [WORK_DIR]
+// the very same points (lib: with the same float32-rounded parameters; map: ref::floor_map's
+// sub-samples). Exit 0 pass, 1 fail, 77 skip (no Chromium; a failure under SREFL_REQUIRE_GL=1).
+// Usage: srefl_webgl_test SREFL SOURCE_DIR [WORK_DIR]
 #include "base64.hpp"
-#include "client_skip.hpp"
+#include "../support/client_maps.hpp"
+#include "../support/client_skip.hpp"
 #include "headless_chromium.hpp"
 #include "reference/circle.hpp"
+#include "reference/map_error.hpp"
 #include "reference/sphere.hpp"
 #include "scene.hpp"
 
@@ -143,7 +148,31 @@ bool compare(const char* name, const std::vector<float>& got, const Expected& wa
     return ok;
 }
 
-int run(const fs::path& source, const fs::path& work) {
+bool compare_map(const srefl::test::ClientMap& m, const std::vector<float>& E) {
+    if (E.size() != m.reference.pixels.size()) {
+        std::printf("FAIL %-28s %zu values back, %zu expected\n", m.name.c_str(), E.size(), m.reference.pixels.size());
+        return false;
+    }
+    srefl::Image map(m.grid.width, m.grid.height);
+    map.pixels = E;
+    const srefl::MapError e = srefl::compare_maps(map, m.reference);
+    double sum = 0.0;
+    for (float v : m.reference.pixels) sum += v;
+    const bool ok = e.finite && sum > 0.0 && e.rel_l1 <= srefl::test::kClientMaxRelL1;
+    std::printf("%s %-28s rel-L1 %.2e  max %.2e  IoU %.5f%s\n", ok ? "ok  " : "FAIL", m.name.c_str(), e.rel_l1,
+                e.rel_max, e.iou, !e.finite ? "  (not finite)" : sum > 0.0 ? "" : "  (nothing lit)");
+    return ok;
+}
+
+nlohmann::json map_fixture(const srefl::test::ClientMap& m) {
+    nlohmann::json blocks = nlohmann::json::array();
+    for (const srefl::PackedBlock& b : m.blocks)
+        blocks.push_back({{"name", b.name}, {"binding", b.binding}, {"bytes", to_base64(b.bytes.data(), b.bytes.size())}});
+    return {{"name", m.name},         {"vertex", m.vertex},          {"fragment", m.fragment},
+            {"width", m.grid.width}, {"height", m.grid.height}, {"blocks", blocks}};
+}
+
+int run(const std::string& srefl, const fs::path& source, const fs::path& work) {
     const auto chromium = srefl::test::find_chromium();
     if (!chromium) return srefl::test::cannot_start("no Chromium (set SREFL_CHROMIUM or install chromium)");
 
@@ -153,6 +182,8 @@ int run(const fs::path& source, const fs::path& work) {
         lib.push_back(lib_case(c, source));
         fixture["lib"].push_back(lib.back().fixture);
     }
+    const std::vector<srefl::test::ClientMap> maps = srefl::test::client_maps(srefl, source.string(), srefl::Target::es300);
+    for (const auto& m : maps) fixture["maps"].push_back(map_fixture(m));
 
     fs::create_directories(work);
     const fs::path fixture_js = fs::absolute(work / "webgl_fixture.js");
@@ -186,18 +217,21 @@ int run(const fs::path& source, const fs::path& work) {
     bool ok = result["lib"].size() == lib.size();
     for (size_t k = 0; k < lib.size() && k < result["lib"].size(); ++k)
         ok = compare(kLibCases[k].name, floats(result["lib"][k]["values"]), lib[k]) && ok;
+    ok = ok && result["maps"].size() == maps.size();
+    for (size_t k = 0; k < maps.size() && k < result["maps"].size(); ++k)
+        ok = compare_map(maps[k], floats(result["maps"][k]["values"])) && ok;
     return ok ? 0 : 1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 2) {
-        std::fprintf(stderr, "usage: srefl_webgl_test SOURCE_DIR [WORK_DIR]\n");
+    if (argc < 3) {
+        std::fprintf(stderr, "usage: srefl_webgl_test SREFL SOURCE_DIR [WORK_DIR]\n");
         return 2;
     }
     try {
-        return run(argv[1], argc > 2 ? argv[2] : fs::temp_directory_path() / "srefl_webgl_test");
+        return run(argv[1], argv[2], argc > 3 ? argv[3] : fs::temp_directory_path() / "srefl_webgl_test");
     } catch (const std::exception& e) {
         std::printf("FAIL: %s\n", e.what());
         return 1;
