@@ -7,7 +7,7 @@ const canvas = document.getElementById("floor");
 const gl = canvas.getContext("webgl2", {preserveDrawingBuffer: true, antialias: false});
 const EXTENT = [-4, -4, 4, 4];
 const $ = (id) => document.getElementById(id);
-const state = {scene: "", kind: "circle", method: "exact", light: [0, 1, 0], exposure: 1.0};
+const state = {scene: "", kind: "circle", method: "exact", light: [0, 1, 0], light_radius: 0.0, exposure: 1.0};
 let scene = null, floorProgram = null, numbersProgram = null, numbersTarget = null;
 
 function fail(e) {
@@ -55,6 +55,11 @@ function vec(v) { return "(" + v.map(fmt).join(",") + ")"; }
 
 function showNumbers(n) {
   const lines = [`light          ${vec(state.light)}`];
+  if (state.light_radius > 0) {
+    lines.push(state.kind === "circle" && state.method === "exact"
+      ? `light radius    ${state.light_radius.toFixed(4)} (sized)`
+      : `light radius    ${state.light_radius.toFixed(4)}: not drawn\n(glsl/lib sizes the exact disc only)`);
+  }
   if (state.kind === "circle") {
     if (n.patch) {
       lines.push(`patch center   ${vec(n.patch.center)}`, `patch radius    ${n.patch.radius.toFixed(4)}`,
@@ -91,6 +96,7 @@ function draw() {
   gl.uniform4fv(u("u_extent"), EXTENT);
   gl.uniform2f(u("u_size"), canvas.width, canvas.height);
   gl.uniform1i(u("u_mode"), (state.kind === "circle" ? 0 : 2) + (state.method === "paper" ? 1 : 0));
+  gl.uniform1f(u("u_light_radius"), state.light_radius);
   gl.uniform1f(u("u_exposure"), state.exposure);
   gl.drawArrays(gl.TRIANGLES, 0, 3);
   const n = numbers();
@@ -105,6 +111,8 @@ function syncControls() {
   $("kind").value = state.kind;
   $("method").value = state.method;
   ["lx", "ly", "lz"].forEach((id, k) => { $(id).value = state.light[k]; $(id + "-v").textContent = state.light[k].toFixed(2); });
+  $("rho").value = state.light_radius;
+  $("rho-v").textContent = state.light_radius.toFixed(3);
   $("exposure").value = Math.log10(state.exposure);
   $("exposure-v").textContent = state.exposure.toPrecision(3);
 }
@@ -114,6 +122,7 @@ function loadScene(name) {
   state.scene = name;
   state.kind = scene.objects[0].type;
   state.light = scene.light.position.slice();
+  state.light_radius = scene.light.radius ?? 0.0;
   // A disc's patch is about I R / (2 d)^2 bright; the sphere's exact light a few times less.
   const o = scene.objects[0];
   state.exposure = (2 * o.center[1]) ** 2 * (o.type === "sphere" ? 8 : 0.6);
@@ -139,11 +148,13 @@ function start() {
   if (["circle", "sphere"].includes(params.get("kind"))) state.kind = params.get("kind");
   if (["paper", "exact"].includes(params.get("method"))) state.method = params.get("method");
   if (params.get("light")) state.light = params.get("light").split(",").map(Number);
+  if (params.get("rho")) state.light_radius = Math.max(0, Number(params.get("rho")));
 
   $("scene").onchange = () => { loadScene($("scene").value); update(); };
   $("kind").onchange = () => { state.kind = $("kind").value; update(); };
   $("method").onchange = () => { state.method = $("method").value; update(); };
   ["lx", "ly", "lz"].forEach((id, k) => { $(id).oninput = () => { state.light[k] = Number($(id).value); update(); }; });
+  $("rho").oninput = () => { state.light_radius = Number($("rho").value); update(); };
   $("exposure").oninput = () => { state.exposure = 10 ** Number($("exposure").value); update(); };
   window.addEventListener("keydown", (e) => onKey(e));
   update();
