@@ -1,5 +1,7 @@
 #include "scene.hpp"
 
+#include "shader_interface.hpp"
+
 #include <nlohmann/json.hpp>
 #include <glm/geometric.hpp>
 #include <algorithm>
@@ -270,6 +272,22 @@ Scene parse_scene(const std::string& json_text) {
     if (!objects.is_array()) fail("objects", "must be an array");
     for (size_t i = 0; i < objects.size(); ++i)
         scene.objects.push_back(parse_object(objects[i], "objects[" + std::to_string(i) + "]"));
+    {
+        // The floor shader's polygon and cylinder blocks stay within the 16 KiB uniform block
+        // every GL 3.3 / WebGL 2 guarantees (host/shader_interface.hpp).
+        const auto count = [&](ObjectType t) {
+            return size_t(std::count_if(scene.objects.begin(), scene.objects.end(),
+                                        [t](const Object& o) { return o.type == t; }));
+        };
+        const size_t polygons = count(ObjectType::polygon), cylinders = count(ObjectType::cylinder);
+        if (polygons > kMaxPolygons)
+            fail("objects", "at most " + std::to_string(kMaxPolygons) + " polygons (has " + std::to_string(polygons) + ")");
+        if (polygons * scene.lights.size() > kMaxPolygonPairs)
+            fail("objects", "at most " + std::to_string(kMaxPolygonPairs) + " light x polygon pairs (has " +
+                                std::to_string(scene.lights.size()) + " x " + std::to_string(polygons) + ")");
+        if (cylinders > kMaxCylinders)
+            fail("objects", "at most " + std::to_string(kMaxCylinders) + " cylinders (has " + std::to_string(cylinders) + ")");
+    }
     if (j.contains("floor")) {
         allow_only(j["floor"], "floor", {"albedo"});
         if (j["floor"].contains("albedo")) {

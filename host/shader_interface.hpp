@@ -34,6 +34,9 @@ enum Binding : int {
     kBindingView = 4,          // SreflView: the camera view
     kBindingCirclePairs = 5,   // SreflCirclePairs: light x horizontal circle
     kBindingSpherePairs = 6,   // SreflSpherePairs: light x sphere
+    kBindingPolygons = 7,      // SreflPolygons
+    kBindingPolygonPairs = 8,  // SreflPolygonPairs: light x polygon (--method paper only)
+    kBindingCylinders = 9,     // SreflCylinders
 };
 
 constexpr const char* kBlockLights = "SreflLights";
@@ -43,11 +46,23 @@ constexpr const char* kBlockGrid = "SreflGrid";
 constexpr const char* kBlockView = "SreflView";
 constexpr const char* kBlockCirclePairs = "SreflCirclePairs";
 constexpr const char* kBlockSpherePairs = "SreflSpherePairs";
+constexpr const char* kBlockPolygons = "SreflPolygons";
+constexpr const char* kBlockPolygonPairs = "SreflPolygonPairs";
+constexpr const char* kBlockCylinders = "SreflCylinders";
 
 // Largest arrays a variant takes: std140 vec4 arrays in the 16 KiB every GL 3.3 guarantees
 // (GL_MAX_UNIFORM_BLOCK_SIZE >= 16384: 1024 lights x 16 B; 512 objects x 2 vec4).
 constexpr std::size_t kMaxObjectsPerKind = 512;
 constexpr std::size_t kMaxLights = 1024;
+// The uniform block size every GL 3.3 and WebGL 2 guarantees (GL_MAX_UNIFORM_BLOCK_SIZE >= 16384).
+constexpr std::size_t kMaxUniformBlockBytes = 16384;
+// A polygon takes 18 vec4 (16 vertices, its plane, its normal), a light x polygon pair 18 more
+// (16 corners, the virtual light, the count): 56 of either fit the 16 KiB. A cylinder takes 3.
+// Scene loading refuses more (host/scene.cpp: exit 2 naming `objects`).
+constexpr std::size_t kPolygonVec4s = 18;
+constexpr std::size_t kMaxPolygons = kMaxUniformBlockBytes / (16 * kPolygonVec4s);      // 56
+constexpr std::size_t kMaxPolygonPairs = kMaxUniformBlockBytes / (16 * kPolygonVec4s);  // lights x polygons
+constexpr std::size_t kMaxCylinders = kMaxUniformBlockBytes / (16 * 3);                  // 341
 // SREFL_HOST_SPHERE_PAIRS' z past any cutoff: no early-out (a float, below FLT_MAX).
 constexpr float kNoCutoff = 3e38f;
 
@@ -87,6 +102,46 @@ struct SpherePairStd140 {
     float cutoff2;       // rho_c^2 (ref::sphere_cutoff_radius); kNoCutoff: none
     float unused;
 };
+// SreflPolygons: srefl_polygon_vertex[16 * SREFL_HOST_POLYGON_COUNT] (polygon k's vertex i at
+// 16 k + i; unused ones zero), then srefl_polygon_plane[N_P], then srefl_polygon_normal[N_P].
+struct PolygonVertexStd140 {
+    float position[3];  // V_i
+    float unused;
+};
+struct PolygonPlaneStd140 {
+    float center[3];  // P: the centroid
+    float count;      // the vertex count, 3 to 16 (an integer in a float)
+};
+struct PolygonNormalStd140 {
+    float normal[3];  // unit n
+    float reflectance;  // R
+};
+// SreflPolygonPairs (--method paper): srefl_polygon_corner[16 * N_L * N_P] (pair p's corner i
+// at 16 p + i, p = light * SREFL_HOST_POLYGON_COUNT + polygon), then srefl_polygon_patch[2 N_L N_P]:
+// [2 p] = (L', R I), [2 p + 1] = (corner count, 0 when unbounded: the exact test, 0, 0).
+struct PolygonCornerStd140 {
+    float position[3];  // the vertex's floor image (x, 0, z) (ref::polygon_patch_paper)
+    float unused;
+};
+struct PolygonPatchStd140 {
+    float virtual_light[3];  // L'
+    float power;             // R I [W/sr]
+    float count;             // corners, 3 to 16; 0: unbounded, the exact test instead
+    float unused[3];
+};
+// SreflCylinders: srefl_cylinder_center[N_Y], srefl_cylinder_axis[N_Y], srefl_cylinder_material[N_Y].
+struct CylinderCenterStd140 {
+    float center[3];  // C
+    float radius;     // r
+};
+struct CylinderAxisStd140 {
+    float axis[3];  // unit axis
+    float height;   // h
+};
+struct CylinderMaterialStd140 {
+    float reflectance;  // R
+    float unused[3];
+};
 struct GridStd140 {  // SreflGrid.srefl_grid
     float x0, z0;    // the map's corner (smallest x, z), relative to the origin
     float dx, dz;    // pixel size
@@ -105,6 +160,17 @@ static_assert(sizeof(SphereMaterialStd140) == 16 && offsetof(SphereMaterialStd14
 static_assert(sizeof(CirclePairStd140) == 32 && offsetof(CirclePairStd140, virtual_light) == 16 &&
                   offsetof(CirclePairStd140, power) == 28, "two std140 vec4");
 static_assert(sizeof(SpherePairStd140) == 16 && offsetof(SpherePairStd140, cutoff2) == 8, "std140 vec4");
+static_assert(sizeof(PolygonVertexStd140) == 16 && sizeof(PolygonCornerStd140) == 16, "std140 vec4");
+static_assert(sizeof(PolygonPlaneStd140) == 16 && offsetof(PolygonPlaneStd140, count) == 12, "std140 vec4");
+static_assert(sizeof(PolygonNormalStd140) == 16 && offsetof(PolygonNormalStd140, reflectance) == 12, "std140 vec4");
+static_assert(sizeof(PolygonPatchStd140) == 32 && offsetof(PolygonPatchStd140, power) == 12 &&
+                  offsetof(PolygonPatchStd140, count) == 16, "two std140 vec4");
+static_assert(16 * sizeof(PolygonVertexStd140) + sizeof(PolygonPlaneStd140) + sizeof(PolygonNormalStd140) ==
+                  16 * kPolygonVec4s && 16 * sizeof(PolygonCornerStd140) + sizeof(PolygonPatchStd140) == 16 * kPolygonVec4s,
+              "kPolygonVec4s");
+static_assert(sizeof(CylinderCenterStd140) == 16 && offsetof(CylinderCenterStd140, radius) == 12, "std140 vec4");
+static_assert(sizeof(CylinderAxisStd140) == 16 && offsetof(CylinderAxisStd140, height) == 12, "std140 vec4");
+static_assert(sizeof(CylinderMaterialStd140) == 16 && offsetof(CylinderMaterialStd140, reflectance) == 0, "std140 vec4");
 static_assert(sizeof(GridStd140) == 16 && offsetof(GridStd140, dz) == 12, "std140 vec4");
 static_assert(sizeof(ViewStd140) == 96 && offsetof(ViewStd140, floor) == 64 && offsetof(ViewStd140, shading) == 80,
               "std140 mat4, vec4, vec4");
@@ -115,6 +181,9 @@ struct BlockCounts {
     int circles = 0;             // SREFL_HOST_CIRCLE_COUNT
     int horizontal_circles = 0;  // SREFL_HOST_HORIZONTAL_CIRCLE_COUNT: the first circles, by characteristic points
     int spheres = 0;             // SREFL_HOST_SPHERE_COUNT
+    int polygons = 0;            // SREFL_HOST_POLYGON_COUNT
+    bool polygon_patches = false;  // SreflPolygonPairs declared (--method paper, polygons > 0)
+    int cylinders = 0;           // SREFL_HOST_CYLINDER_COUNT
 };
 
 // One member of a block as GLSL introspection names it (an array: its first element).
@@ -148,6 +217,21 @@ inline std::vector<BlockLayout> floor_block_layouts(const BlockCounts& c) {
     if (S > 0)
         out.push_back({kBindingSpherePairs, kBlockSpherePairs, L * S * sizeof(SpherePairStd140),
                        {{"srefl_sphere_cutoff[0]", 0}}});
+    const std::size_t P = std::size_t(c.polygons), Y = std::size_t(c.cylinders);
+    if (P > 0)
+        out.push_back({kBindingPolygons, kBlockPolygons, P * 16 * kPolygonVec4s,
+                       {{"srefl_polygon_vertex[0]", 0},
+                        {"srefl_polygon_plane[0]", 16 * P * sizeof(PolygonVertexStd140)},
+                        {"srefl_polygon_normal[0]", 16 * P * sizeof(PolygonVertexStd140) + P * sizeof(PolygonPlaneStd140)}}});
+    if (P > 0 && c.polygon_patches)
+        out.push_back({kBindingPolygonPairs, kBlockPolygonPairs, L * P * 16 * kPolygonVec4s,
+                       {{"srefl_polygon_corner[0]", 0}, {"srefl_polygon_patch[0]", 16 * L * P * sizeof(PolygonCornerStd140)}}});
+    if (Y > 0)
+        out.push_back({kBindingCylinders, kBlockCylinders,
+                       Y * (sizeof(CylinderCenterStd140) + sizeof(CylinderAxisStd140) + sizeof(CylinderMaterialStd140)),
+                       {{"srefl_cylinder_center[0]", 0},
+                        {"srefl_cylinder_axis[0]", Y * sizeof(CylinderCenterStd140)},
+                        {"srefl_cylinder_material[0]", Y * (sizeof(CylinderCenterStd140) + sizeof(CylinderAxisStd140))}}});
     return out;
 }
 inline BlockLayout grid_block_layout() { return {kBindingGrid, kBlockGrid, sizeof(GridStd140), {{"srefl_grid", 0}}}; }
@@ -173,6 +257,9 @@ inline const std::vector<BlockBinding>& block_bindings() {
         {kBindingView, kBlockView, "SREFL_HOST_BINDING_VIEW"},
         {kBindingCirclePairs, kBlockCirclePairs, "SREFL_HOST_BINDING_CIRCLE_PAIRS"},
         {kBindingSpherePairs, kBlockSpherePairs, "SREFL_HOST_BINDING_SPHERE_PAIRS"},
+        {kBindingPolygons, kBlockPolygons, "SREFL_HOST_BINDING_POLYGONS"},
+        {kBindingPolygonPairs, kBlockPolygonPairs, "SREFL_HOST_BINDING_POLYGON_PAIRS"},
+        {kBindingCylinders, kBlockCylinders, "SREFL_HOST_BINDING_CYLINDERS"},
     };
     return all;
 }

@@ -1,5 +1,5 @@
-// srefl_alhazen_reflection_normal: the in-plane reflection problem the sphere and the cylinder
-// share (docs/physics.md "Physically exact", "Cylinder"; Alhazen's problem): a round mirror of
+// srefl_alhazen_reflection_normal: the in-plane reflection problem every round mirror's
+// cross-section poses (docs/physics.md "Physically exact"; Alhazen's problem): a round mirror of
 // radius r around the origin, the light at (a, 0), the receiver at f = b (cos phi, sin phi),
 // fy >= 0.
 //   a  the light's distance from the center; f the receiver point; r the radius [scene units]
@@ -14,8 +14,8 @@
 // [max(0, phi - acos(r/b)), min(phi, acos(r/a))]), then SREFL_ALHAZEN_REFLECTION_NORMAL_STEPS
 // Halley steps, each rotating m by delta as normalize((1 - delta^2/3) m + delta m_perp), a
 // rotation exact to O(delta^5). No trigonometry, no branches in the loop. Error: see
-// srefl_sphere_irradiance_exact (2 steps reach the float32 floor over 1000 random scenes). The
-// cylinder's float32 check is phase 2's. C++ twin: srefl::ref::alhazen_reflection_normal
+// the callers' headers (the sphere's: 2 steps reach the float32 floor over 1000 random scenes;
+// the mirror kinds that call it name no other, so a scene's shader holds no kind it lacks). C++ twin: srefl::ref::alhazen_reflection_normal
 // (host/reference/sphere.hpp; an Illinois root there).
 #ifndef SREFL_ALHAZEN_REFLECTION_NORMAL
 #define SREFL_ALHAZEN_REFLECTION_NORMAL

@@ -15,7 +15,7 @@
 // [max(0, phi - acos(r/b)), min(phi, acos(r/a))]), then SREFL_SPHERE_IRRADIANCE_EXACT_STEPS
 // Halley steps, each rotating m by delta as normalize((1 - delta^2/3) m + delta m_perp), a
 // rotation exact to O(delta^5). No trigonometry, no branches in the loop. The in-plane solver is
-// srefl_alhazen_reflection_normal (shared with the cylinder), which takes its step count from
+// srefl_alhazen_reflection_normal (shared with other round mirrors), which takes its step count from
 // SREFL_SPHERE_IRRADIANCE_EXACT_STEPS when that is defined.
 // Error (float32, against the double reference's Illinois root, host/reference/sphere.cpp,
 // over 1000 random scenes with the light down to 1.01 r from the sphere and F out to 1e3 r;

@@ -24,13 +24,20 @@ DrawList make_draw_list(const Scene& scene, const DrawListOptions& opt) {
             used = used || contributes;
             light_used[k] = light_used[k] || contributes;
         }
-        if (used) (o.type == ObjectType::circle ? d.circles : d.spheres).push_back(o);
+        if (!used) continue;
+        switch (o.type) {
+            case ObjectType::circle: d.circles.push_back(o); break;
+            case ObjectType::sphere: d.spheres.push_back(o); break;
+            case ObjectType::polygon: d.polygons.push_back(o); break;
+            case ObjectType::cylinder: d.cylinders.push_back(o); break;
+        }
     }
     for (size_t k = 0; k < scene.lights.size(); ++k)
         if (light_used[k] || opt.every_light) d.lights.push_back(scene.lights[k]);
     // The paper's closed form holds for horizontal circles: the floor shader takes them first.
     std::stable_partition(d.circles.begin(), d.circles.end(), is_horizontal_circle);
     d.horizontal_circles = int(std::count_if(d.circles.begin(), d.circles.end(), is_horizontal_circle));
+    d.polygon_patches = opt.method == Method::paper && !d.polygons.empty();
     return d;
 }
 
@@ -41,6 +48,9 @@ FloorVariant variant_of(const DrawList& d, Method method, int subsamples, bool d
     v.circles = int(d.circles.size());
     v.spheres = int(d.spheres.size());
     v.horizontal_circles = d.horizontal_circles;
+    v.polygons = int(d.polygons.size());
+    v.polygon_patches = d.polygon_patches;
+    v.cylinders = int(d.cylinders.size());
     v.subsamples = subsamples;
     v.direct_light = direct_light;
     v.sphere_steps = sphere_steps;

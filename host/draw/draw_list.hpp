@@ -27,6 +27,11 @@ struct DrawList {
     std::vector<Light> lights;
     std::vector<Object> circles;  // horizontal ones (|n.y| = 1) first, scene order otherwise
     std::vector<Object> spheres;
+    std::vector<Object> polygons;   // scene order
+    std::vector<Object> cylinders;  // scene order
+    // --method paper: each light x polygon pair's characteristic points (SreflPolygonPairs), the
+    // exact test where the patch is unbounded; exact: the exact test for every polygon.
+    bool polygon_patches = false;
     // The first horizontal_circles circles are horizontal: the floor shader evaluates them by
     // their characteristic points (SREFL_HOST_HORIZONTAL_CIRCLE_COUNT; the paper's closed form is
     // exact for them, so under both methods), the rest by the exact inverse test.

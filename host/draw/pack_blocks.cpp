@@ -2,6 +2,7 @@
 
 #include "draw/float_guard.hpp"
 #include "reference/circle.hpp"
+#include "reference/polygon.hpp"
 #include "reference/sphere_cutoff.hpp"
 
 #include <array>
@@ -43,6 +44,9 @@ BlockCounts block_counts(const DrawList& d) {
     c.circles = int(d.circles.size());
     c.horizontal_circles = d.horizontal_circles;
     c.spheres = int(d.spheres.size());
+    c.polygons = int(d.polygons.size());
+    c.polygon_patches = d.polygon_patches && !d.polygons.empty();
+    c.cylinders = int(d.cylinders.size());
     return c;
 }
 
@@ -50,6 +54,11 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
     if (d.circles.size() > kMaxObjectsPerKind || d.spheres.size() > kMaxObjectsPerKind || d.lights.size() > kMaxLights)
         throw BlockLimitError("the floor shader takes at most " + std::to_string(kMaxObjectsPerKind) +
                               " objects of a kind and " + std::to_string(kMaxLights) + " lights");
+    if (d.polygons.size() > kMaxPolygons || d.cylinders.size() > kMaxCylinders ||
+        (d.polygon_patches && std::max<size_t>(1, d.lights.size()) * d.polygons.size() > kMaxPolygonPairs))
+        throw BlockLimitError("the floor shader takes at most " + std::to_string(kMaxPolygons) + " polygons, " +
+                              std::to_string(kMaxPolygonPairs) + " light x polygon pairs and " +
+                              std::to_string(kMaxCylinders) + " cylinders");
     std::vector<PackedBlock> out;
     auto block = [&](int binding, const char* name) -> std::vector<unsigned char>& {
         out.push_back({binding, name, {}});
@@ -135,6 +144,83 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
             }
         if (d.lights.empty()) cutoffs.resize(d.spheres.size());  // no light: one light's pairs, never lit
         append(block(kBindingSpherePairs, kBlockSpherePairs), cutoffs);
+    }
+    if (!d.polygons.empty()) {
+        std::vector<PolygonVertexStd140> vertices;
+        std::vector<PolygonPlaneStd140> planes;
+        std::vector<PolygonNormalStd140> normals;
+        for (const Object& o : d.polygons) {
+            for (size_t i = 0; i < size_t(ref::kPolygonMaxVertices); ++i) {
+                PolygonVertexStd140 v{};
+                if (i < o.vertices.size()) put3(v.position, glm::vec3(o.vertices[i] - origin));
+                vertices.push_back(v);
+            }
+            PolygonPlaneStd140 p{};
+            put3(p.center, glm::vec3(o.center - origin));
+            p.count = float(o.vertices.size());
+            planes.push_back(p);
+            PolygonNormalStd140 n{};
+            put3(n.normal, glm::vec3(o.normal));
+            n.reflectance = float(o.reflectance);
+            normals.push_back(n);
+        }
+        auto& bytes = block(kBindingPolygons, kBlockPolygons);
+        append(bytes, vertices);
+        append(bytes, planes);
+        append(bytes, normals);
+    }
+    // The paper's characteristic points of every light x polygon pair (glsl/floor/polygon_patches.glsl),
+    // once, in double, relative to the origin; count 0 where the patch is unbounded (the exact test).
+    if (d.polygon_patches && !d.polygons.empty()) {
+        std::vector<PolygonCornerStd140> corners;
+        std::vector<PolygonPatchStd140> patches;
+        for (const Light& l : d.lights)
+            for (const Object& o : d.polygons) {
+                std::vector<glm::dvec3> rel;
+                for (const glm::dvec3& v : o.vertices) rel.push_back(v - origin);
+                const int count = int(rel.size());
+                const ref::PolygonPatch patch = ref::polygon_patch_paper(l.position - origin, o.center - origin, o.normal,
+                                                                         ref::polygon_vertices(rel), count);
+                for (int i = 0; i < ref::kPolygonMaxVertices; ++i) {
+                    PolygonCornerStd140 c{};
+                    if (patch.bounded && i < patch.count) put3(c.position, glm::vec3(patch.points[size_t(i)]));
+                    corners.push_back(c);
+                }
+                PolygonPatchStd140 p{};
+                put3(p.virtual_light, glm::vec3(ref::mirror_virtual_light(l.position - origin, o.center - origin, o.normal)));
+                p.power = float(o.reflectance * l.intensity);
+                p.count = patch.bounded ? float(patch.count) : 0.0f;
+                patches.push_back(p);
+            }
+        if (d.lights.empty()) {  // no light: one light's pairs, never lit
+            corners.resize(d.polygons.size() * size_t(ref::kPolygonMaxVertices));
+            patches.resize(d.polygons.size());
+        }
+        auto& bytes = block(kBindingPolygonPairs, kBlockPolygonPairs);
+        append(bytes, corners);
+        append(bytes, patches);
+    }
+    if (!d.cylinders.empty()) {
+        std::vector<CylinderCenterStd140> centers;
+        std::vector<CylinderAxisStd140> axes;
+        std::vector<CylinderMaterialStd140> materials;
+        for (const Object& o : d.cylinders) {
+            CylinderCenterStd140 c{};
+            put3(c.center, glm::vec3(o.center - origin));
+            c.radius = float(o.radius);
+            centers.push_back(c);
+            CylinderAxisStd140 a{};
+            put3(a.axis, glm::vec3(o.axis));
+            a.height = float(o.height);
+            axes.push_back(a);
+            CylinderMaterialStd140 m{};
+            m.reflectance = float(o.reflectance);
+            materials.push_back(m);
+        }
+        auto& bytes = block(kBindingCylinders, kBlockCylinders);
+        append(bytes, centers);
+        append(bytes, axes);
+        append(bytes, materials);
     }
     return out;
 }

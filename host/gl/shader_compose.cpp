@@ -86,9 +86,10 @@ std::optional<Target> parse_target(const std::string& s) {
 const char* to_string(Target t) { return t == Target::gl330 ? "gl330" : t == Target::es300 ? "es300" : "vk450"; }
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
-    return std::tie(method, lights, circles, horizontal_circles, spheres, subsamples, direct_light, sphere_steps) <
-           std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.subsamples, o.direct_light,
-                    o.sphere_steps);
+    return std::tie(method, lights, circles, horizontal_circles, spheres, polygons, polygon_patches, cylinders,
+                    subsamples, direct_light, sphere_steps) <
+           std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.polygons, o.polygon_patches,
+                    o.cylinders, o.subsamples, o.direct_light, o.sphere_steps);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -143,6 +144,30 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
         append_resolved("floor/spheres.glsl", seen, body);
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_spheres(F, L, I, light)";
+    }
+    if (v.polygons > 0) {
+        // Paper: the characteristic points (the vertices' floor images from L', computed once per
+        // light x polygon in double) where the patch is bounded, the exact test where not; exact:
+        // the inverse test (docs/physics.md "Polygon").
+        defines << "#define SREFL_HOST_POLYGON_COUNT " << v.polygons << "\n"
+                << "#define SREFL_HOST_POLYGON_TERM(F, L, I, light, k) "
+                << (v.polygon_patches ? "srefl_floor_polygon_paper(F, L, I, light, k)" : "srefl_floor_polygon_exact(F, L, I, k)")
+                << "\n";
+        append_resolved("lib/polygon_irradiance_exact.glsl", seen, body);
+        if (v.polygon_patches) {
+            append_resolved("lib/polygon_irradiance_patch.glsl", seen, body);
+        }
+        append_resolved("floor/polygons.glsl", seen, body);
+        if (v.polygon_patches) append_resolved("floor/polygon_patches.glsl", seen, body);
+        append_resolved("floor/polygon_sum.glsl", seen, body);
+        terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_polygons(F, L, I, light)";
+    }
+    if (v.cylinders > 0) {
+        // The paper has no construction for a cylinder: the exact form under both methods.
+        defines << "#define SREFL_HOST_CYLINDER_COUNT " << v.cylinders << "\n";
+        append_resolved("lib/cylinder_irradiance_exact.glsl", seen, body);
+        append_resolved("floor/cylinders.glsl", seen, body);
+        terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_cylinders(F, L, I, light)";
     }
     defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) (" << (terms.empty() ? "vec2(0.0)" : terms) << ")\n";
     if (v.direct_light) {

@@ -24,6 +24,11 @@ struct FloorVariant {
     // points (glsl/floor/circle_patches.glsl), the rest by the exact inverse test; under both
     // methods, as the closed form is exact for horizontal circles.
     int horizontal_circles = 0;
+    int polygons = 0;   // flat convex polygons (glsl/floor/polygons.glsl)
+    // The polygons by their characteristic points where bounded (DrawList::polygon_patches:
+    // --method paper), the exact test otherwise; false: the exact test for all.
+    bool polygon_patches = false;
+    int cylinders = 0;  // cylinders' side surfaces, exact under both methods (glsl/floor/cylinders.glsl)
     // Sub-samples per pixel side of the map pass: ref::kBaseSubsamples with edge refinement (the
     // floor command's pixel means), or 1: one evaluation at the pixel's center, no refinement
     // (what a real-time floor pass pays per fragment).

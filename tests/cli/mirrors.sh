@@ -54,11 +54,22 @@ for s in polygon/hexagon_tilted cylinder/oblique_light_below; do
     expect 0 "" "$SREFL" floor "$SRC/scenes/$s.json" -o "$DIR/m.pfm" --extent -3 -3 3 3 --size 16 16 --cpu
     expect 0 "" "$SREFL" floor "$SRC/scenes/$s.json" -o "$DIR/p.pfm" --extent -3 -3 3 3 --size 16 16 --cpu --method paper
 done
-expect 2 "^srefl: .*/square_horizontal.json: objects\[0\]: polygon objects need --cpu in this build$" \
-    "$SREFL" floor "$SRC/scenes/polygon/square_horizontal.json" -o "$DIR/g.pfm" --size 8 8
+# The GPU floor pass and `srefl shader` take them (tests/gl/test_mirror_floor_pixels.cpp checks the pixels).
+expect 0 "" "$SREFL" floor "$SRC/scenes/polygon/square_horizontal.json" -o "$DIR/g.pfm" --size 8 8
+expect 0 "" "$SREFL" shader "$SRC/scenes/polygon/square_horizontal.json" --method paper
+grep -q "srefl_floor_polygon_paper" "$DIR/out" || fail "srefl shader --method paper: no polygon patches"
+expect 0 "" "$SREFL" shader "$SRC/scenes/cylinder/horizontal_light_below.json"
+grep -q "srefl_cylinder_irradiance_exact" "$DIR/out" || fail "srefl shader: no cylinder term"
 expect 2 "cylinder objects need --cpu in this build$" \
     "$SREFL" render "$SRC/scenes/cylinder/horizontal_light_below.json" -o "$DIR/g.png" --size 8 8
-expect 2 "polygon objects need --cpu in this build$" "$SREFL" shader "$SRC/scenes/polygon/square_horizontal.json"
+
+# More polygons than the floor shader's 16 KiB block holds: exit 2 naming objects, at load.
+python3 - "$DIR/many.json" <<'PY'
+import json, sys
+poly = {"type": "polygon", "vertices": [[0, 2, 0], [0.1, 2, 0], [0.1, 2, 0.1]]}
+json.dump({"light": {"position": [0, 1, 0], "intensity": 1}, "objects": [poly] * 57}, open(sys.argv[1], "w"))
+PY
+expect 2 "^srefl: .*many.json: objects: at most 56 polygons \(has 57\)$" "$SREFL" floor "$DIR/many.json" -o "$DIR/g.pfm" --cpu
 
 [ "$failures" -eq 0 ] && echo "mirrors: all passed"
 exit $((failures > 0))

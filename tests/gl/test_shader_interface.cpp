@@ -49,6 +49,27 @@ srefl::DrawList draw_list_of(const srefl::BlockCounts& c, int lights_drawn) {
         o.reflectance = 0.8;
         d.spheres.push_back(o);
     }
+    for (int k = 0; k < c.polygons; ++k) {
+        srefl::Object o;
+        o.type = srefl::ObjectType::polygon;
+        o.vertices = {{1.0 * k, 2.0, 0.0}, {1.0 * k + 0.5, 2.0, 0.0}, {1.0 * k + 0.5, 2.1, 0.5}};
+        o.center = (o.vertices[0] + o.vertices[1] + o.vertices[2]) / 3.0;
+        o.normal = glm::normalize(glm::cross(o.vertices[1] - o.vertices[0], o.vertices[2] - o.vertices[0]));
+        o.radius = 0.6;
+        o.reflectance = 0.9;
+        d.polygons.push_back(o);
+    }
+    d.polygon_patches = c.polygon_patches && c.polygons > 0;
+    for (int k = 0; k < c.cylinders; ++k) {
+        srefl::Object o;
+        o.type = srefl::ObjectType::cylinder;
+        o.center = {-1.0 * k, 2.0, -1.0};
+        o.axis = {1.0, 0.0, 0.0};
+        o.radius = 0.3;
+        o.height = 1.0;
+        o.reflectance = 0.7;
+        d.cylinders.push_back(o);
+    }
     return d;
 }
 
@@ -121,6 +142,43 @@ TEST(ShaderInterface_GL, EveryVariantMatchesTheHeader) {
                             glDeleteProgram(program);
                             ++programs;
                         }
+    // Polygons (with and without their pairs) and cylinders, beside a horizontal circle.
+    for (srefl::Method method : {srefl::Method::exact, srefl::Method::paper})
+        for (int lights : {0, 1, 3})
+            for (const auto& pc : {std::pair<int, int>{2, 0}, {0, 2}, {1, 1}})
+                for (bool view : {false, true}) {
+                    if (view && lights == 0) continue;
+                    srefl::BlockCounts want{1, 1, 1, 0, pc.first, method == srefl::Method::paper, pc.second};
+                    const srefl::DrawList drawn = draw_list_of(want, lights);
+                    const srefl::FloorVariant v = srefl::variant_of(drawn, method, view ? 1 : 4);
+                    const srefl::BlockCounts counts = srefl::block_counts(drawn);
+                    ASSERT_EQ(counts.polygons, v.polygons);
+                    ASSERT_EQ(counts.polygon_patches, v.polygon_patches);
+                    ASSERT_EQ(counts.cylinders, v.cylinders);
+                    char what[160];
+                    std::snprintf(what, sizeof what, "%s, %d lights, %d polygons, %d cylinders, %s",
+                                  srefl::to_string(method), lights, pc.first, pc.second, view ? "view" : "map");
+                    using srefl::FloorStage;
+                    const GLuint program = srefl::link_program(
+                        for_gl45(srefl::compose_floor_shader(
+                            v, view ? FloorStage::view_vertex : FloorStage::fullscreen_vertex, srefl::Target::vk450)),
+                        for_gl45(srefl::compose_floor_shader(
+                            v, view ? FloorStage::view_fragment : FloorStage::map_fragment, srefl::Target::vk450)));
+                    const std::vector<srefl::BlockLayout> layouts = srefl::floor_block_layouts(counts);
+                    const std::vector<srefl::PackedBlock> packed = srefl::pack_floor_blocks(drawn, {0.5, 0, 0.5});
+                    ASSERT_EQ(packed.size(), layouts.size()) << what;
+                    for (size_t k = 0; k < layouts.size(); ++k) {
+                        expect_block(program, layouts[k], what);
+                        EXPECT_EQ(packed[k].binding, layouts[k].binding) << what;
+                        EXPECT_STREQ(packed[k].name, layouts[k].name) << what;
+                        EXPECT_EQ(packed[k].bytes.size(), layouts[k].size) << what << ", " << layouts[k].name;
+                    }
+                    GLint active = 0;
+                    glGetProgramiv(program, GL_ACTIVE_UNIFORM_BLOCKS, &active);
+                    EXPECT_EQ(size_t(active), layouts.size() + 1) << what;
+                    glDeleteProgram(program);
+                    ++programs;
+                }
     std::printf("%d programs checked against host/shader_interface.hpp\n", programs);
 }
 

@@ -3,6 +3,7 @@
 // relative to the origin, block by block the size host/shader_interface.hpp gives.
 #include "draw/draw_list.hpp"
 #include "draw/pack_blocks.hpp"
+#include "reference/polygon.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
@@ -78,6 +79,73 @@ TEST(PackBlocks, BytesDecodeRelativeToTheOrigin) {
     std::memcpy(&n2, blocks[1].bytes.data() + 3 * sizeof(CircleCenterStd140) + 2 * sizeof(CircleNormalStd140), sizeof n2);
     EXPECT_FLOAT_EQ(n2.normal[0], float(glm::normalize(glm::dvec3(0.2, -1, 0)).x));
     EXPECT_EQ(n2.reflectance, 0.9f);
+}
+
+// Polygons and cylinders: routed to their vectors in scene order; the polygon pairs under the
+// paper's method only, holding ref::polygon_patch_paper's corners relative to the origin.
+TEST(PackBlocks, PolygonsAndCylinders) {
+    Scene s;
+    s.lights = {{{0.2, 1.0, 0.1}, 2.0}};
+    Object square;
+    square.type = ObjectType::polygon;
+    square.vertices = {{-0.5, 2, -0.5}, {0.5, 2, -0.5}, {0.5, 2, 0.5}, {-0.5, 2, 0.5}};
+    square.center = {0, 2, 0};
+    square.normal = {0, 1, 0};
+    square.radius = 0.71;
+    square.reflectance = 0.5;
+    Object can;
+    can.type = ObjectType::cylinder;
+    can.center = {0, 2, 2};
+    can.axis = {1, 0, 0};
+    can.radius = 0.3;
+    can.height = 1.5;
+    can.reflectance = 0.25;
+    s.objects = {can, square};
+    const glm::dvec3 origin{10.0, 0.0, -20.0};
+    for (Method m : {Method::exact, Method::paper}) {
+        const DrawList d = make_draw_list(s, {m, false});
+        ASSERT_EQ(d.polygons.size(), 1u);
+        ASSERT_EQ(d.cylinders.size(), 1u);
+        EXPECT_EQ(d.polygon_patches, m == Method::paper);
+        const std::vector<PackedBlock> blocks = pack_floor_blocks(d, origin);
+        const std::vector<BlockLayout> layouts = floor_block_layouts(block_counts(d));
+        ASSERT_EQ(blocks.size(), layouts.size());
+        ASSERT_EQ(blocks.size(), m == Method::paper ? 4u : 3u);  // lights, polygons, [pairs,] cylinders
+        for (size_t k = 0; k < blocks.size(); ++k) EXPECT_EQ(blocks[k].bytes.size(), layouts[k].size) << layouts[k].name;
+        ASSERT_EQ(blocks[1].binding, kBindingPolygons);
+        PolygonVertexStd140 v2;
+        std::memcpy(&v2, blocks[1].bytes.data() + 2 * sizeof v2, sizeof v2);
+        EXPECT_EQ(v2.position[0], 0.5f - 10.0f);
+        EXPECT_EQ(v2.position[2], 0.5f + 20.0f);
+        PolygonPlaneStd140 plane;
+        std::memcpy(&plane, blocks[1].bytes.data() + 16 * sizeof(PolygonVertexStd140), sizeof plane);
+        EXPECT_EQ(plane.count, 4.0f);
+        EXPECT_EQ(plane.center[1], 2.0f);
+        const PackedBlock& cyl = blocks.back();
+        ASSERT_EQ(cyl.binding, kBindingCylinders);
+        CylinderAxisStd140 axis;
+        std::memcpy(&axis, cyl.bytes.data() + sizeof(CylinderCenterStd140), sizeof axis);
+        EXPECT_EQ(axis.axis[0], 1.0f);
+        EXPECT_EQ(axis.height, 1.5f);
+        if (m == Method::paper) {
+            ASSERT_EQ(blocks[2].binding, kBindingPolygonPairs);
+            const ref::PolygonPatch want = ref::polygon_patch_paper(
+                s.lights[0].position - origin, square.center - origin, square.normal,
+                ref::polygon_vertices({square.vertices[0] - origin, square.vertices[1] - origin,
+                                       square.vertices[2] - origin, square.vertices[3] - origin}),
+                4);
+            ASSERT_TRUE(want.bounded);
+            PolygonCornerStd140 c1;
+            std::memcpy(&c1, blocks[2].bytes.data() + sizeof c1, sizeof c1);
+            EXPECT_FLOAT_EQ(c1.position[0], float(want.points[1].x));
+            EXPECT_FLOAT_EQ(c1.position[2], float(want.points[1].z));
+            PolygonPatchStd140 p;
+            std::memcpy(&p, blocks[2].bytes.data() + 16 * sizeof(PolygonCornerStd140), sizeof p);
+            EXPECT_EQ(p.count, 4.0f);
+            EXPECT_EQ(p.power, 1.0f);  // R I = 0.5 x 2
+            EXPECT_FLOAT_EQ(p.virtual_light[1], 3.0f);  // L mirrored in y = 2
+        }
+    }
 }
 
 TEST(PackBlocks, PastTheLimitsThrows) {

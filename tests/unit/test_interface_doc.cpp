@@ -39,7 +39,7 @@ size_t size_formula(const std::string& f, const srefl::BlockCounts& c) {
     std::string factor;
     while (s >> factor) {
         const std::map<std::string, int> n{{"N_L", c.lights}, {"N_C", c.circles}, {"N_H", c.horizontal_circles},
-                                           {"N_S", c.spheres}};
+                                           {"N_S", c.spheres}, {"N_P", c.polygons}, {"N_Y", c.cylinders}};
         EXPECT_TRUE(n.count(factor)) << "unknown count " << factor << " in " << f;
         value *= n.count(factor) ? size_t(n.at(factor)) : 0;
     }
@@ -49,7 +49,7 @@ size_t size_formula(const std::string& f, const srefl::BlockCounts& c) {
 TEST(InterfaceDoc, BlockTableMatchesTheHeader) {
     const std::string doc = read_doc();
     ASSERT_FALSE(doc.empty()) << "docs/interface.md not found";
-    const srefl::BlockCounts counts{3, 5, 2, 4};
+    const srefl::BlockCounts counts{3, 5, 2, 4, 2, true, 3};
     std::vector<srefl::BlockLayout> layouts = srefl::floor_block_layouts(counts);
     layouts.push_back(srefl::grid_block_layout());
     layouts.push_back(srefl::view_block_layout());
@@ -90,7 +90,7 @@ TEST(InterfaceDoc, BlockTableMatchesTheHeader) {
 
 // The header's own promise: the first member of each block at 0, the members inside the block.
 TEST(InterfaceDoc, LayoutsAreConsistent) {
-    for (const srefl::BlockLayout& b : srefl::floor_block_layouts({2, 3, 1, 2})) {
+    for (const srefl::BlockLayout& b : srefl::floor_block_layouts({2, 3, 1, 2, 3, true, 2})) {
         ASSERT_FALSE(b.members.empty());
         EXPECT_EQ(b.members.front().offset, 0u) << b.name;
         for (const srefl::MemberLayout& m : b.members) EXPECT_LT(m.offset, b.size) << b.name << "." << m.name;

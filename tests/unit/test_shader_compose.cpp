@@ -69,6 +69,35 @@ TEST(ShaderCompose, NothingToDrawHoldsNoObjectCode) {
     EXPECT_NE(s.find("srefl_host_object_terms(f, l, i, light) (vec2(0.0))"), std::string::npos);
 }
 
+// Polygons and cylinders (issue 12): a scene without them compiles none of their code, and a
+// scene of one kind none of the others'.
+TEST(ShaderCompose, PolygonsAndCylindersOnlyWhereUsed) {
+    for (Target t : kTargets)
+        for (Method m : {Method::paper, Method::exact}) {
+            const std::string others = lower(compose_floor_shader({m, 2, 3, 2, 1}, FloorStage::map_fragment, t));
+            EXPECT_EQ(others.find("polygon"), std::string::npos) << to_string(t) << " " << to_string(m);
+            EXPECT_EQ(others.find("cylinder"), std::string::npos) << to_string(t) << " " << to_string(m);
+            FloorVariant polygons{m, 2};
+            polygons.polygons = 3;
+            polygons.polygon_patches = m == Method::paper;
+            const std::string p = lower(compose_floor_shader(polygons, FloorStage::map_fragment, t));
+            EXPECT_EQ(p.find("cylinder"), std::string::npos);
+            EXPECT_EQ(p.find("sphere"), std::string::npos);
+            EXPECT_EQ(p.find("circle"), std::string::npos);
+            EXPECT_NE(p.find("float srefl_polygon_irradiance_exact("), std::string::npos);  // the fallback
+            // The characteristic points (and their block) under the paper's method only.
+            EXPECT_EQ(p.find("float srefl_polygon_irradiance_patch(") != std::string::npos, m == Method::paper);
+            EXPECT_EQ(p.find("sreflpolygonpairs") != std::string::npos, m == Method::paper);
+            FloorVariant cylinders{m, 1};
+            cylinders.cylinders = 2;
+            const std::string c = lower(compose_floor_shader(cylinders, FloorStage::map_fragment, t));
+            EXPECT_EQ(c.find("polygon"), std::string::npos);
+            EXPECT_EQ(c.find("circle"), std::string::npos);
+            EXPECT_NE(c.find("float srefl_cylinder_irradiance_exact("), std::string::npos);  // both methods
+            EXPECT_NE(c.find("srefl_floor_cylinders(f, l, i, light)"), std::string::npos);
+        }
+}
+
 TEST(ShaderCompose, VersionLineFirstAndIncludesResolved) {
     const std::pair<Target, const char*> expected[] = {
         {Target::gl330, "#version 330 core\n"}, {Target::es300, "#version 300 es\n"}, {Target::vk450, "#version 450\n"}};

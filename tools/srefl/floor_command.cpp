@@ -43,7 +43,6 @@ int floor_command(Args args) {
     const std::string path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(path);
     args.expect_empty();
-    if (!cpu) require_gpu_kinds(scene, path);
 
     Image map;
     if (cpu) {  // the double-precision reference; the brute force's twin is the photon tracer

@@ -22,7 +22,6 @@ int shader_command(Args args) {
     const std::string path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(path);
     args.expect_empty();
-    require_gpu_kinds(scene, path);
     const FloorVariant v = variant_of(map_draw_list(scene, method, grid), method);
     std::cout << compose_floor_shader(v, vertex ? FloorStage::fullscreen_vertex : FloorStage::map_fragment, target);
     return 0;

@@ -1,0 +1,25 @@
+// The project's floor shader, part for mirror cylinders (their outer side surface): their block
+// and their sum. Compiled in only when the scene has cylinders; the exact form under both methods
+// (the paper has no construction for a cylinder: docs/physics.md "Cylinder"). Positions are
+// relative to the floor map's origin. Interface: docs/interface.md.
+// Host inputs:
+//   SREFL_HOST_CYLINDER_COUNT      cylinders drawn, >= 1
+//   SREFL_HOST_BINDING_CYLINDERS   SreflCylinders' binding (host/shader_interface.hpp)
+
+SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CYLINDERS) SreflCylinders {
+    vec4 srefl_cylinder_center[SREFL_HOST_CYLINDER_COUNT];    // xyz: C, w: r
+    vec4 srefl_cylinder_axis[SREFL_HOST_CYLINDER_COUNT];      // xyz: unit axis, w: height h
+    vec4 srefl_cylinder_material[SREFL_HOST_CYLINDER_COUNT];  // x: R
+};
+
+// (E, how many cylinders light F): the count lets the map pass see one patch's edge inside another.
+vec2 srefl_floor_cylinders(vec3 F, vec3 L, float I, int light) {
+    vec2 E = vec2(0.0);
+    for (int k = 0; k < SREFL_HOST_CYLINDER_COUNT; ++k) {
+        float e = srefl_cylinder_irradiance_exact(F, L, I, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz,
+                                                  srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w,
+                                                  srefl_cylinder_material[k].x);
+        E += vec2(e, e > 0.0 ? 1.0 : 0.0);
+    }
+    return E;
+}
