@@ -15,7 +15,12 @@
 // E_perp = R I r c/((1 + kappa^2)(s_perp + t_perp)(r c (s_perp + t_perp) + 2 s_perp t_perp)),
 // E = E_perp (S.y - F.y)/t, written as a product so grazing incidence (c -> 0) gives 0, not 1/0.
 // The formula matches a finite-difference Jacobian of the traced ray map to <= 1e-6 over 3000
-// random configurations (tests/unit/test_cylinder_reference.cpp). Float32 error: phase 2's check.
+// random configurations (tests/unit/test_cylinder_reference.cpp). Float32 error against the
+// double reference over 1200 random scenes (axes horizontal, vertical, oblique; a third with the
+// light within 0.1-10 % of r of the surface; floor points out to 60 units), pooled rel-L1 (worst
+// scene): 1 Halley step 2.1e-3 (9.2e-3), 2 steps 8.9e-7 (3.4e-6) and no lit/unlit flip, 3 steps
+// 8.1e-7 (3.9e-6); never NaN (tests/gl/test_mirror_twins.cpp, CylinderSolverFloat32Steps).
+// 2 steps, the default, reach the float32 floor.
 // C++ twin: srefl::ref::cylinder_irradiance_exact (host/reference/cylinder.hpp).
 #ifndef SREFL_CYLINDER_IRRADIANCE_EXACT
 #define SREFL_CYLINDER_IRRADIANCE_EXACT

@@ -1,6 +1,6 @@
 // The GLSL library's polygon and cylinder functions against their double C++ twins, evaluated in
-// float32 at chosen floor points by a compute shader (Mesa llvmpipe here). A first check; the
-// float32 study of the cylinder's solver over >= 1000 scenes is phase 2's (with the shared harness).
+// float32 at chosen floor points by a compute shader (Mesa llvmpipe here), and the cylinder
+// solver's float32 error over 1200 random scenes per Halley step count.
 #include "gl/gl_program.hpp"
 #include "gl/shader_compose.hpp"
 #include "../support/gl_fixture.hpp"
@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -45,10 +47,13 @@ void main() {
 }
 )";
 
-std::vector<float> run(int kind, const Params& params, const std::vector<glm::vec4>& points) {
-    static GLuint program = 0;
+// steps: the Alhazen solver's Halley steps (SREFL_ALHAZEN_REFLECTION_NORMAL_STEPS); 0: the default.
+std::vector<float> run(int kind, const Params& params, const std::vector<glm::vec4>& points, int steps = 0) {
+    static std::map<int, GLuint> programs;
+    GLuint& program = programs[steps];
     if (!program) {
         std::string src = "#version 430 core\n";
+        if (steps > 0) src += "#define SREFL_ALHAZEN_REFLECTION_NORMAL_STEPS " + std::to_string(steps) + "\n";
         for (const char* f : {"lib/cylinder_irradiance_exact.glsl", "lib/polygon_irradiance_exact.glsl",
                               "lib/polygon_irradiance_patch.glsl"})
             src += srefl::resolve_includes(f);
@@ -130,6 +135,90 @@ TEST(MirrorTwins_GL, CylinderExactFloat32) {
                 worst_flips);
     EXPECT_LT(worst, 1e-4);
     EXPECT_LT(worst_flips, 2e-3);
+}
+
+// The cylinder's solver in float32 over 1200 random scenes (issue 12, as SphereExactFloat32 does
+// for the sphere): axes horizontal, vertical and oblique (400 each); in a third of them the light
+// within 0.1 % to 10 % of r of the surface; floor points out to 6 units and, a quarter of them,
+// out to 60 (F far out: grazing reflections). Per Halley step count: the pooled and the worst
+// scene's rel-L1 over points lit in both, the share of lit/unlit flips (an edge within float32
+// rounding of the point), and non-finite values (none allowed).
+//   SREFL_REQUIRE_GL=1 srefl_gl_tests --gtest_filter='*CylinderSolverFloat32*'
+TEST(MirrorTwins_GL, CylinderSolverFloat32Steps) {
+    SREFL_REQUIRE_CONTEXT();
+    struct Scene {
+        Params p;
+        std::vector<glm::vec4> pts;
+        std::vector<double> ref;
+    };
+    std::vector<Scene> scenes;
+    std::mt19937_64 g(12);
+    std::uniform_real_distribution<double> u(-1, 1), u01(0, 1);
+    for (int k = 0; k < 1200; ++k) {
+        const dvec3 axes[3] = {glm::normalize(dvec3(u(g), 0, u(g))), {0, 1, 0},
+                               glm::normalize(dvec3(u(g), 0.3 + 0.7 * u01(g), u(g)))};
+        const dvec3 a = axes[k % 3];
+        const dvec3 C{0.3 * u(g), 1.5 + u01(g), 0.3 * u(g)};
+        const double r = 0.2 + 0.3 * u01(g), h = 1.0 + 2.0 * u01(g);
+        dvec3 L;
+        if (k % 3 == 1) {  // near the surface: r (1 + 1e-3 .. 1e-1) from the axis, within its height
+            dvec3 e = glm::normalize(glm::cross(a, dvec3(u(g), u(g), u(g))));
+            const double d = r * (1.0 + std::pow(10.0, -3.0 + 2.0 * u01(g)));
+            L = C + d * e + 0.4 * h * u(g) * a;
+            if (L.y <= 0.05) L.y = 0.05 + 0.1 * u01(g);
+        } else {
+            do L = {C.x + 1.5 * u(g), std::max(0.1, C.y + 0.8 * u(g)), C.z + 1.5 * u(g)};
+            while (glm::length((L - C) - glm::dot(L - C, a) * a) <= 1.05 * r);
+        }
+        Scene sc;
+        sc.p.L = v4(L, 1.0), sc.p.C = v4(C, r), sc.p.axis = v4(a, h);
+        sc.pts = floor_points(g, 768, 6.0);
+        const auto far = floor_points(g, 256, 60.0);
+        sc.pts.insert(sc.pts.end(), far.begin(), far.end());
+        const dvec3 Lf = dvec3(sc.p.L), Cf = dvec3(sc.p.C), af = dvec3(sc.p.axis);  // the values float holds
+        for (const auto& f : sc.pts)
+            sc.ref.push_back(srefl::ref::cylinder_irradiance_exact(dvec3(f), Lf, 1.0, Cf, af, double(sc.p.C.w),
+                                                                   double(sc.p.axis.w), 1.0));
+        scenes.push_back(std::move(sc));
+    }
+    for (int steps = 1; steps <= 3; ++steps) {
+        double d_all = 0, s_all = 0, worst = 0;
+        long flips = 0, points = 0, non_finite = 0;
+        int lit_scenes = 0;
+        for (const Scene& sc : scenes) {
+            const std::vector<float> e = run(0, sc.p, sc.pts, steps);
+            double d = 0, s = 0;
+            for (size_t i = 0; i < e.size(); ++i) {
+                ++points;
+                if (!std::isfinite(e[i])) {
+                    ++non_finite;
+                    continue;
+                }
+                if ((e[i] > 0.0f) != (sc.ref[i] > 0.0)) {
+                    ++flips;
+                    continue;
+                }
+                d += std::abs(e[i] - sc.ref[i]), s += sc.ref[i];
+            }
+            d_all += d, s_all += s;
+            if (s > 0) worst = std::max(worst, d / s), ++lit_scenes;
+        }
+        std::printf("    cylinder, %d Halley steps, %zu scenes (%d lit) x 1024 points: rel-L1 pooled %.2e, worst "
+                    "scene %.2e, lit/unlit flips %.2e, non-finite %ld\n",
+                    steps, scenes.size(), lit_scenes, d_all / s_all, worst, double(flips) / double(points), non_finite);
+        EXPECT_EQ(non_finite, 0);
+        EXPECT_GT(lit_scenes, 1000);
+        // Measured on llvmpipe: 1 step pooled 2.1e-3 (worst scene 9.2e-3); 2 steps 8.9e-7 (3.4e-6),
+        // no flip; 3 steps 8.1e-7 (3.9e-6): 2 steps (the default) reach the float32 floor. Bounds:
+        // about 5x the measurement, room for GPUs with 2.5-ULP division; 1 step must be visibly worse.
+        if (steps >= 2) {
+            EXPECT_LT(d_all / s_all, 5e-6) << steps;
+            EXPECT_LT(worst, 2e-5) << steps;
+            EXPECT_LT(double(flips) / double(points), 1e-4) << steps;
+        } else {
+            EXPECT_GT(d_all / s_all, 1e-4);  // the test can tell the steps apart
+        }
+    }
 }
 
 TEST(MirrorTwins_GL, PolygonExactAndPatchFloat32) {
