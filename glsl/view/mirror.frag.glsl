@@ -1,4 +1,4 @@
-// The camera view's objects: perfect mirrors (disc: both faces; sphere) shaded with a simple
+// The camera view's objects: perfect mirrors (disc and polygon: both faces; sphere; cylinder) shaded with a simple
 // environment: the view ray reflected about the normal, looked up in a sky/ground gradient, times
 // the reflectance. The light's marker (u_kind 2) is plain emission. Display-linear colours.
 // Host inputs: SREFL_HOST_IN(location), SREFL_HOST_OUT(location).

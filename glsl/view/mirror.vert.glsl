@@ -1,7 +1,11 @@
 // The camera view's objects, one draw each, meshes made from the vertex index (no attributes):
 // u_kind 0: a mirror disc, a fan of SREFL_OPT_DISC_SEGMENTS triangles (3 vertices each) around the
 // center in the plane of u_normal; u_kind 1 (mirror sphere) and 2 (the light's marker): a
-// latitude-longitude sphere, SREFL_OPT_SPHERE_STACKS x 2 SREFL_OPT_SPHERE_STACKS quads (6 vertices each).
+// latitude-longitude sphere, SREFL_OPT_SPHERE_STACKS x 2 SREFL_OPT_SPHERE_STACKS quads (6 vertices each);
+// u_kind 3: a mirror polygon, a fan of u_count triangles (3 vertices each) from the centroid
+// u_center.xyz through the vertices u_vertices[0..u_count); u_kind 4: a mirror cylinder's side, an
+// open tube of SREFL_OPT_DISC_SEGMENTS quads (6 vertices each) around the axis u_normal through
+// u_center.xyz, radius u_center.w, height u_height.
 // Positions relative to the view's origin (host/gl/view_pass.cpp).
 // Options: SREFL_OPT_DISC_SEGMENTS (default 96), SREFL_OPT_SPHERE_STACKS (default 48).
 // Host inputs: SREFL_HOST_VERTEX_ID, SREFL_HOST_OUT(location).
@@ -16,6 +20,9 @@ uniform mat4 u_clip;
 uniform vec4 u_center;  // xyz: center, w: radius
 uniform vec3 u_normal;  // the disc's unit normal
 uniform int u_kind;
+uniform vec4 u_vertices[16];  // u_kind 3: the polygon's vertices (xyz), in order
+uniform int u_count;          // u_kind 3: how many
+uniform float u_height;       // u_kind 4: the cylinder's height
 
 SREFL_HOST_OUT(0) vec3 v_position;
 SREFL_HOST_OUT(1) vec3 v_normal;
@@ -35,6 +42,22 @@ void main() {
         vec3 rim = cos(angle) * u + sin(angle) * v;
         p = u_center.xyz + (corner == 0 ? vec3(0.0) : u_center.w * rim);
         n = u_normal;
+    } else if (u_kind == 3) {
+        int corner = i % 3;
+        int k = i / 3;
+        p = corner == 0 ? u_center.xyz : u_vertices[corner == 1 ? k : (k + 1 == u_count ? 0 : k + 1)].xyz;
+        n = u_normal;
+    } else if (u_kind == 4) {
+        vec3 a = abs(u_normal.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+        vec3 u = normalize(cross(u_normal, a));
+        vec3 v = cross(u_normal, u);
+        int quad = i / 6;
+        int corner = i % 6;
+        int di = (corner == 1 || corner == 2 || corner == 4) ? 1 : 0;
+        int dj = (corner == 2 || corner == 4 || corner == 5) ? 1 : 0;
+        float angle = kTau * float(quad + di) / float(SREFL_OPT_DISC_SEGMENTS);
+        n = cos(angle) * u + sin(angle) * v;
+        p = u_center.xyz + u_center.w * n + (float(dj) - 0.5) * u_height * u_normal;
     } else {
         int quad = i / 6;
         int corner = i % 6;  // two triangles: (0,0) (1,0) (1,1) and (0,0) (1,1) (0,1)

@@ -21,6 +21,7 @@ constexpr double kFloorMargin = 50.0;
 // The mirror meshes of glsl/view/mirror.vert.glsl: vertex counts of its defaults.
 constexpr int kDiscVertices = 3 * 96;
 constexpr int kSphereVertices = 6 * 48 * 96;
+constexpr int kTubeVertices = 6 * 96;  // a cylinder's side: SREFL_OPT_DISC_SEGMENTS quads
 // The light's marker: a small emissive sphere whose radius is this fraction of its distance to
 // the camera, so it looks the same size (about 1 % of the view's height at 45 degrees) anywhere.
 constexpr double kMarkerAngularRadius = 0.006;
@@ -198,8 +199,33 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
             glUniform1f(loc("u_reflectance"), float(reflectance));
             glDrawArrays(GL_TRIANGLES, 0, kind == 0 ? kDiscVertices : kSphereVertices);
         };
-        for (const Object& o : scene.objects)
-            draw_mesh(o.type == ObjectType::circle ? 0 : 1, o.center, o.radius, o.normal, o.reflectance);
+        for (const Object& o : scene.objects) {
+            if (o.type == ObjectType::polygon) {
+                float v[16][4] = {};
+                for (size_t k = 0; k < o.vertices.size() && k < 16; ++k) {
+                    const glm::vec3 q(o.vertices[k] - origin);
+                    v[k][0] = q.x, v[k][1] = q.y, v[k][2] = q.z;
+                }
+                glUniform4fv(loc("u_vertices"), 16, &v[0][0]);
+                glUniform1i(loc("u_count"), int(o.vertices.size()));
+                const glm::vec3 p(o.center - origin);
+                glUniform4f(loc("u_center"), p.x, p.y, p.z, float(o.radius));
+                glUniform3f(loc("u_normal"), float(o.normal.x), float(o.normal.y), float(o.normal.z));
+                glUniform1i(loc("u_kind"), 3);
+                glUniform1f(loc("u_reflectance"), float(o.reflectance));
+                glDrawArrays(GL_TRIANGLES, 0, 3 * int(o.vertices.size()));
+            } else if (o.type == ObjectType::cylinder) {
+                const glm::vec3 p(o.center - origin);
+                glUniform4f(loc("u_center"), p.x, p.y, p.z, float(o.radius));
+                glUniform3f(loc("u_normal"), float(o.axis.x), float(o.axis.y), float(o.axis.z));
+                glUniform1f(loc("u_height"), float(o.height));
+                glUniform1i(loc("u_kind"), 4);
+                glUniform1f(loc("u_reflectance"), float(o.reflectance));
+                glDrawArrays(GL_TRIANGLES, 0, kTubeVertices);
+            } else {
+                draw_mesh(o.type == ObjectType::circle ? 0 : 1, o.center, o.radius, o.normal, o.reflectance);
+            }
+        }
         for (const Light& l : scene.lights)
             draw_mesh(2, l.position, kMarkerAngularRadius * glm::length(l.position - scene.camera.position),
                       glm::dvec3(0.0, 1.0, 0.0), 0.0);

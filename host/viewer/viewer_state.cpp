@@ -15,6 +15,14 @@ namespace {
 // The height the light must stay under for the object: its lowest point.
 double lowest_point(const Object& o) {
     if (o.type == ObjectType::sphere) return o.center.y - o.radius;
+    if (o.type == ObjectType::polygon) {
+        double low = INFINITY;
+        for (const glm::dvec3& v : o.vertices) low = std::min(low, v.y);
+        return low;
+    }
+    if (o.type == ObjectType::cylinder)
+        return o.center.y - o.radius * std::sqrt(std::max(0.0, 1.0 - o.axis.y * o.axis.y)) -
+               0.5 * o.height * std::abs(o.axis.y);
     return o.center.y - o.radius * std::sqrt(std::max(0.0, 1.0 - o.normal.y * o.normal.y));
 }
 
@@ -45,7 +53,7 @@ ViewerState::ViewerState(const Scene& scene, Method method) : initial_(scene), s
 
 bool ViewerState::is_key(char key) {
     const char k = char(std::toupper(static_cast<unsigned char>(key)));
-    return k != '\0' && std::strchr("KLYXCASDVBNM123R", k) != nullptr;
+    return k != '\0' && std::strchr("KLOYXCASDVBNM123R", k) != nullptr;
 }
 
 void ViewerState::rebuild() {
@@ -54,6 +62,19 @@ void ViewerState::rebuild() {
         if (kind_ && o.type != *kind_) {
             o.type = *kind_;
             o.normal = glm::dvec3(0.0, -1.0, 0.0);  // a sphere turned disc: the paper's horizontal one
+            if (o.type == ObjectType::polygon) {
+                // A horizontal square inscribed in the object's radius, counter-clockwise about +y
+                // (the loaded polygon's convention: host/scene.hpp).
+                const double r = o.radius;
+                o.vertices = {o.center + glm::dvec3(r, 0, 0), o.center + glm::dvec3(0, 0, -r),
+                              o.center + glm::dvec3(-r, 0, 0), o.center + glm::dvec3(0, 0, r)};
+                o.normal = glm::dvec3(0.0, 1.0, 0.0);
+            } else if (o.type == ObjectType::cylinder) {
+                // A can lying along x: half the radius, the diameter long.
+                o.axis = glm::dvec3(1.0, 0.0, 0.0);
+                o.height = 2.0 * o.radius;
+                o.radius *= 0.5;
+            }
         }
     }
     if (!scene_.lights.empty()) {
@@ -71,6 +92,14 @@ std::optional<std::string> ViewerState::apply(char key) {
     switch (k) {
         case 'K': kind_ = ObjectType::circle; break;
         case 'L': kind_ = ObjectType::sphere; break;
+        case 'O': {  // cycles circle -> sphere -> polygon -> cylinder -> circle
+            const ObjectType now = kind_ ? *kind_ : (scene_.objects.empty() ? ObjectType::cylinder : scene_.objects[0].type);
+            kind_ = now == ObjectType::circle   ? ObjectType::sphere
+                    : now == ObjectType::sphere ? ObjectType::polygon
+                    : now == ObjectType::polygon ? ObjectType::cylinder
+                                                 : ObjectType::circle;
+            break;
+        }
         case 'Y': case 'X': step = &camera_steps_[0], delta = k == 'Y' ? 1 : -1; break;
         case 'C': case 'A': step = &camera_steps_[1], delta = k == 'C' ? 1 : -1; break;
         case 'S': case 'D': step = &camera_steps_[2], delta = k == 'S' ? 1 : -1; break;

@@ -2,6 +2,8 @@
 // the paper's keys (section IV: K, L; Y, X, C, A, S, D; V, B, N, M) plus the project's.
 //
 //   K / L   every object becomes a circle (horizontal disc, unless it was a disc) / a sphere
+//   O       cycles every object's kind: circle -> sphere -> polygon (a horizontal square inscribed
+//           in its radius) -> cylinder (along x, half its radius, its diameter long) -> circle
 //   Y / X   camera position x + / - 0.25   (the first key of each pair increases, the paper's
 //   C / A   camera position y + / - 0.25    "increasing or decreasing" order; the camera keeps
 //   S / D   camera position z + / - 0.25    looking at its target)
@@ -42,7 +44,7 @@ private:
     static constexpr double kLightStep = 0.1, kCameraStep = 0.25;
     Scene initial_, scene_;
     ViewSettings settings_;
-    std::optional<ObjectType> kind_;  // set by K / L
+    std::optional<ObjectType> kind_;  // set by K / L / O
     int light_steps_[2] = {0, 0};     // x, y
     int camera_steps_[3] = {0, 0, 0};
 };

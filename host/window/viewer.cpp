@@ -60,7 +60,7 @@ int run_viewer(const Scene& scene, const ViewerOptions& options) {
         if (c) static_cast<std::string*>(glfwGetWindowUserPointer(w))->push_back(c);
     });
     if (options.screenshot.empty())
-        std::fputs("srefl view: K/L circle/sphere, Y/X C/A S/D camera x y z +/-, V/B N/M light x y +/-, "
+        std::fputs("srefl view: K/L circle/sphere, O cycles circle/sphere/polygon/cylinder, Y/X C/A S/D camera x y z +/-, V/B N/M light x y +/-, "
                    "1/2/3 paper/exact/splat, R reflection only, Esc quits\n", stderr);
 
     auto pass = std::make_unique<ViewPass>(options.width, options.height);

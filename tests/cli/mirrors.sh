@@ -60,8 +60,8 @@ expect 0 "" "$SREFL" shader "$SRC/scenes/polygon/square_horizontal.json" --metho
 grep -q "srefl_floor_polygon_paper" "$DIR/out" || fail "srefl shader --method paper: no polygon patches"
 expect 0 "" "$SREFL" shader "$SRC/scenes/cylinder/horizontal_light_below.json"
 grep -q "srefl_cylinder_irradiance_exact" "$DIR/out" || fail "srefl shader: no cylinder term"
-expect 2 "cylinder objects need --cpu in this build$" \
-    "$SREFL" render "$SRC/scenes/cylinder/horizontal_light_below.json" -o "$DIR/g.png" --size 8 8
+# render draws them as mirrors (a polygon as a triangle fan, a cylinder as an open tube).
+expect 0 "" "$SREFL" render "$SRC/scenes/cylinder/can_and_plate.json" -o "$DIR/g.png" --size 64 48
 
 # More polygons than the floor shader's 16 KiB block holds: exit 2 naming objects, at load.
 python3 - "$DIR/many.json" <<'PY'

@@ -2,6 +2,7 @@
 #include "viewer/viewer_state.hpp"
 
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 namespace srefl {
 namespace {
@@ -43,6 +44,28 @@ TEST(ViewerState, SwitchesTheObjectUnlessTheLightWouldBeInside) {
     for (int k = 0; k < 6; ++k) EXPECT_FALSE(s.apply('N'));  // y 1.6
     EXPECT_TRUE(s.apply('L'));
     EXPECT_EQ(s.scene().objects[0].type, ObjectType::circle);
+}
+
+// O cycles circle -> sphere -> polygon -> cylinder -> circle; each stays a valid mirror the light
+// is below (the polygon's lowest vertex, the lying can's bottom).
+TEST(ViewerState, ObjectKeyCyclesThroughTheFourKinds) {
+    ViewerState s(disc_scene());
+    const ObjectType order[] = {ObjectType::sphere, ObjectType::polygon, ObjectType::cylinder, ObjectType::circle};
+    for (ObjectType want : order) {
+        EXPECT_FALSE(s.apply('o'));
+        EXPECT_EQ(s.scene().objects[0].type, want);
+    }
+    s.apply('O'), s.apply('O');  // a polygon
+    const Object& p = s.scene().objects[0];
+    ASSERT_EQ(p.vertices.size(), 4u);
+    EXPECT_GT(glm::dot(glm::cross(p.vertices[1] - p.vertices[0], p.vertices[2] - p.vertices[0]), p.normal), 0.0);
+    s.apply('O');
+    EXPECT_EQ(s.scene().objects[0].axis, glm::dvec3(1, 0, 0));
+    // Raise the light to the can's bottom (2 - 0.25): refused, as for the sphere.
+    bool refused = false;
+    for (int k = 0; k < 12 && !refused; ++k) refused = bool(s.apply('N'));
+    EXPECT_TRUE(refused);
+    EXPECT_LT(s.scene().lights[0].position.y, s.scene().objects[0].center.y - s.scene().objects[0].radius);
 }
 
 TEST(ViewerState, StatusShowsTheClosedFormPatch) {

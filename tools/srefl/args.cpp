@@ -105,15 +105,6 @@ void reject_sized_lights_on_gpu(const Scene& scene, const std::string& path) {
                                  ".radius: a light with a size is drawn by --cpu only for now (the GPU passes take it in a later phase)");
 }
 
-void require_gpu_kinds(const Scene& scene, const std::string& path) {
-    for (size_t i = 0; i < scene.objects.size(); ++i) {
-        const ObjectType t = scene.objects[i].type;
-        if (t == ObjectType::polygon || t == ObjectType::cylinder)
-            throw SceneFileError(path + ": objects[" + std::to_string(i) + "]: " + to_string(t) +
-                                 " objects need --cpu in this build");
-    }
-}
-
 Method method_arg(Args& args) {
     const auto name = args.value("--method");
     if (!name) return Method::exact;

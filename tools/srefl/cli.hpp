@@ -42,7 +42,6 @@ Scene load_scene_arg(const std::string& path);
 // The GPU passes (host/gl/) draw circles and spheres only in this build: a scene with a polygon
 // or a cylinder is a SceneFileError there ("FILE: objects[i]: polygon objects need --cpu in this
 // build"); `floor --cpu` and `points` take them.
-void require_gpu_kinds(const Scene& scene, const std::string& path);
 Method method_arg(Args& args);  // --method paper|exact|splat, default exact
 FloorGrid grid_args(Args& args);  // --extent X0 Z0 X1 Z1, --size W H (floor_command.cpp)
 // The GPU passes do not draw lights with a size yet (issue 11's second phase): a light with

@@ -30,7 +30,6 @@ int render_command(Args args) {
     const std::string path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(path);
     args.expect_empty();
-    require_gpu_kinds(scene, path);
     if (settings.method == Method::splat)
         std::fputs("srefl: render: note: the camera view draws the splat method's floor with the exact method "
                    "(its converged limit)\n", stderr);

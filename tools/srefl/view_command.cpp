@@ -38,7 +38,6 @@ int view_command(Args args) {
     const Scene scene = load_scene_arg(path);
     reject_sized_lights_on_gpu(scene, path);
     args.expect_empty();
-    require_gpu_kinds(scene, path);
     return run_viewer(scene, options);
 #else
     (void)args;
