@@ -56,7 +56,12 @@ json object_points(const Light& light, const Object& o) {
     const ref::Reach reach = ref::reflection_reach(light, o);
     json j = o.type == ObjectType::circle ? circle_points(light, o) : sphere_points(light, o);
     j["reflects"] = reach.reflects;
-    if (!reach.reflects) j["reason"] = reach.reason;
+    if (!reach.reflects) {
+        // Only what is drawn (issue 16): an object that does not reflect has no patch on the
+        // floor, whatever its kind; its mirror geometry (virtual light, tangency) stays.
+        for (const char* patch : {"center", "radius", "note", "paper_patch", "patch", "bounded"}) j.erase(patch);
+        j["reason"] = reach.reason;
+    }
     return j;
 }
 

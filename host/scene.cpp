@@ -1,9 +1,16 @@
 #include "scene.hpp"
 
+#include "gl/scene_uniforms.hpp"
+#include "io/printable.hpp"
+
 #include <nlohmann/json.hpp>
 #include <glm/geometric.hpp>
+#include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
@@ -13,8 +20,9 @@ namespace {
 
 using json = nlohmann::json;
 
+// Keys and values quoted from the input are escaped here: the message stays one printable line.
 [[noreturn]] void fail(const std::string& field, const std::string& what) {
-    throw SceneError(field + ": " + what);
+    throw SceneError(printable(field + ": " + what));
 }
 
 std::string fmt(double v) {
@@ -44,9 +52,19 @@ double number(const json& j, const std::string& field) {
     return v;
 }
 
-glm::dvec3 vec3(const json& j, const std::string& field) {
+// A number within the range srefl supports (docs/usage.md, "Limits"): |v| <= limit.
+double bounded(const json& j, const std::string& field, double limit) {
+    const double v = number(j, field);
+    if (!(std::abs(v) <= limit)) fail(field, "must be in [-" + fmt(limit) + ", " + fmt(limit) + "], is " + fmt(v));
+    return v;
+}
+
+// A position (every coordinate within kSceneMaxLength) or, with limit = infinity, a direction.
+glm::dvec3 vec3(const json& j, const std::string& field, double limit = kSceneMaxLength) {
     if (!j.is_array() || j.size() != 3) fail(field, "must be an array of 3 numbers");
-    return {number(j[0], field + "[0]"), number(j[1], field + "[1]"), number(j[2], field + "[2]")};
+    if (!std::isfinite(limit))
+        return {number(j[0], field + "[0]"), number(j[1], field + "[1]"), number(j[2], field + "[2]")};
+    return {bounded(j[0], field + "[0]", limit), bounded(j[1], field + "[1]", limit), bounded(j[2], field + "[2]", limit)};
 }
 
 const json& required(const json& j, const char* key, const std::string& field) {
@@ -60,7 +78,8 @@ Light parse_light(const json& j, const std::string& field) {
     light.position = vec3(required(j, "position", field), field + ".position");
     if (j.contains("intensity")) {
         light.intensity = number(j["intensity"], field + ".intensity");
-        if (light.intensity < 0.0) fail(field + ".intensity", "must be >= 0");
+        if (!(light.intensity >= 0.0 && light.intensity <= kSceneMaxIntensity))
+            fail(field + ".intensity", "must be in [0, " + fmt(kSceneMaxIntensity) + "], is " + fmt(light.intensity));
     }
     return light;
 }
@@ -83,16 +102,18 @@ Object parse_object(const json& j, const std::string& field) {
     o.center = vec3(required(j, "center", field), field + ".center");
     o.radius = number(required(j, "radius", field), field + ".radius");
     if (!(o.radius > 0.0)) fail(field + ".radius", "must be > 0, is " + fmt(o.radius));
+    if (!(o.radius <= kSceneMaxLength)) fail(field + ".radius", "must be <= " + fmt(kSceneMaxLength) + ", is " + fmt(o.radius));
     if (j.contains("reflectance")) {
         o.reflectance = number(j["reflectance"], field + ".reflectance");
         if (o.reflectance < 0.0 || o.reflectance > 1.0)
             fail(field + ".reflectance", "must be in [0, 1], is " + fmt(o.reflectance));
     }
     if (j.contains("normal")) {
-        const glm::dvec3 n = vec3(j["normal"], field + ".normal");
-        const double len = glm::length(n);
-        if (!(len > 0.0) || !std::isfinite(len)) fail(field + ".normal", "must not be zero");
-        o.normal = n / len;
+        // Any finite length: scaled by its largest component first, so the length cannot overflow.
+        const glm::dvec3 n = vec3(j["normal"], field + ".normal", INFINITY);
+        const double big = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
+        if (!(big > 0.0)) fail(field + ".normal", "must not be zero");
+        o.normal = glm::normalize(n / big);
     }
     return o;
 }
@@ -110,32 +131,52 @@ Camera parse_camera(const json& j) {
     return c;
 }
 
-// nlohmann rejects a number that overflows a double (1e999) with no path to it. Each such token
-// is replaced by the string kNonFinite and parsing repeats, so `number` can name the field.
-json parse_json(std::string text) {
-    for (int attempt = 0; attempt < 64; ++attempt) {
-        try {
-            return json::parse(text);
-        } catch (const json::parse_error& e) {
-            throw SceneError(std::string("not valid JSON: ") + e.what());
-        } catch (const json::out_of_range& e) {
-            const std::string what = e.what();
-            const size_t open = what.find('\''), close = what.rfind('\'');
-            if (e.id != 406 || open == std::string::npos || close <= open + 1) throw SceneError(std::string("not valid JSON: ") + what);
-            const std::string token = what.substr(open + 1, close - open - 1);
-            const auto is_number_char = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-'; };
-            bool replaced = false;
-            for (size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + 1)) {
-                const bool starts = at == 0 || !is_number_char(text[at - 1]);
-                const bool ends = at + token.size() == text.size() || !is_number_char(text[at + token.size()]);
-                if (!starts || !ends) continue;
-                text.replace(at, token.size(), std::string("\"") + kNonFinite + "\"");
-                replaced = true;
-            }
-            if (!replaced) throw SceneError(std::string("not valid JSON: ") + what);
+// nlohmann rejects a number that overflows a double (1e999) with no path to it. One pass over
+// the text, outside strings, replaces each such number token by the string kNonFinite, so that
+// `number` can name the field; a token that is not a whole number (1e999x) is left for the parser
+// to report. Linear in the text; keys and strings ("k1e999") are never touched.
+std::string mark_overflowing_numbers(const std::string& text) {
+    std::string out;
+    size_t copied = 0;  // text[0, copied) is in out (out stays empty while nothing is replaced)
+    const auto is_number_char = [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-';
+    };
+    for (size_t i = 0; i < text.size();) {
+        const char c = text[i];
+        if (c == '"') {  // a string: skip to its closing quote, past escaped ones
+            for (++i; i < text.size() && text[i] != '"'; ++i)
+                if (text[i] == '\\') ++i;
+            ++i;
+            continue;
         }
+        if (!(c == '-' || std::isdigit(static_cast<unsigned char>(c)))) {
+            ++i;
+            continue;
+        }
+        size_t end = i;
+        while (end < text.size() && is_number_char(text[end])) ++end;
+        const std::string token = text.substr(i, end - i);
+        char* stop = nullptr;
+        errno = 0;
+        const double v = std::strtod(token.c_str(), &stop);
+        if (*stop == '\0' && errno == ERANGE && std::isinf(v)) {
+            out.append(text, copied, i - copied);
+            out += std::string("\"") + kNonFinite + "\"";
+            copied = end;
+        }
+        i = end;
     }
-    throw SceneError("not valid JSON: too many numbers out of range");
+    if (copied == 0) return text;
+    out.append(text, copied, std::string::npos);
+    return out;
+}
+
+json parse_json(const std::string& text) {
+    try {
+        return json::parse(mark_overflowing_numbers(text));
+    } catch (const json::exception& e) {
+        throw SceneError(printable(std::string("not valid JSON: ") + e.what()));
+    }
 }
 
 }  // namespace
@@ -150,6 +191,8 @@ Scene parse_scene(const std::string& json_text) {
     } else if (j.contains("lights")) {
         const json& lights = j["lights"];
         if (!lights.is_array() || lights.empty()) fail("lights", "must be a non-empty array");
+        if (lights.size() > kMaxLights)
+            fail("lights", "at most " + std::to_string(kMaxLights) + " lights, has " + std::to_string(lights.size()));
         for (size_t i = 0; i < lights.size(); ++i)
             scene.lights.push_back(parse_light(lights[i], "lights[" + std::to_string(i) + "]"));
     } else {
@@ -159,6 +202,14 @@ Scene parse_scene(const std::string& json_text) {
     if (!objects.is_array()) fail("objects", "must be an array");
     for (size_t i = 0; i < objects.size(); ++i)
         scene.objects.push_back(parse_object(objects[i], "objects[" + std::to_string(i) + "]"));
+    // The floor shader's arrays (gl/scene_uniforms.hpp): refused here, before any work.
+    for (ObjectType kind : {ObjectType::circle, ObjectType::sphere}) {
+        size_t n = 0;
+        for (const Object& o : scene.objects) n += o.type == kind;
+        if (n > kMaxObjectsPerKind)
+            fail("objects", "at most " + std::to_string(kMaxObjectsPerKind) + " objects of a kind, has " +
+                                std::to_string(n) + " of type \"" + to_string(kind) + "\"");
+    }
     if (j.contains("floor")) {
         allow_only(j["floor"], "floor", {"albedo"});
         if (j["floor"].contains("albedo")) {
@@ -185,12 +236,23 @@ Scene parse_scene(const std::string& json_text) {
 }
 
 Scene load_scene(const std::string& path) {
+    return parse_scene(read_scene_text(path));
+}
+
+std::string read_scene_text(const std::string& path, size_t limit) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw SceneError("cannot open the file");
-    std::ostringstream text;
-    text << in.rdbuf();
+    if (!in) throw SceneError(std::string("cannot open the file: ") + std::strerror(errno));
+    // At most limit + 1 bytes are read, whatever the file is (/dev/zero, a FIFO).
+    std::string text;
+    char chunk[1 << 16];
+    while (in && text.size() <= limit) {
+        in.read(chunk, static_cast<std::streamsize>(std::min(sizeof chunk, limit + 1 - text.size())));
+        text.append(chunk, static_cast<size_t>(in.gcount()));
+    }
     if (in.bad()) throw SceneError("cannot read the file");
-    return parse_scene(text.str());
+    if (text.size() > limit)
+        throw SceneError("the file is larger than the limit of " + std::to_string(limit) + " bytes");
+    return text;
 }
 
 const char* to_string(ObjectType type) { return type == ObjectType::circle ? "circle" : "sphere"; }

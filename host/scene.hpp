@@ -41,10 +41,20 @@ struct SceneError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// The ranges srefl supports (docs/usage.md, "Limits"); past them, exit 2 naming the field.
+// Lengths: |coordinate| and radius <= kSceneMaxLength, so squared and fourth-power lengths stay
+// far inside double and float32 range. Intensity (W/sr) <= kSceneMaxIntensity, so the irradiance
+// of a valid scene fits a float32 map. A scene file: at most kSceneMaxBytes.
+constexpr double kSceneMaxLength = 1e7;
+constexpr double kSceneMaxIntensity = 1e12;
+constexpr size_t kSceneMaxBytes = 16u << 20;
+
 // Parses and validates a scene's JSON text; throws SceneError on any violation of the contract.
 Scene parse_scene(const std::string& json_text);
 // Reads the file, then parse_scene; a missing or unreadable file is a SceneError too.
 Scene load_scene(const std::string& path);
+// A scene file's text, at most `limit` bytes (SceneError past it, or if it cannot be read).
+std::string read_scene_text(const std::string& path, size_t limit = kSceneMaxBytes);
 
 const char* to_string(ObjectType type);
 

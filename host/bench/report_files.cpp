@@ -1,5 +1,6 @@
 #include "bench/report_files.hpp"
 
+#include "io/atomic_file.hpp"
 #include "io/image_io.hpp"
 
 #include <algorithm>
@@ -22,12 +23,6 @@ std::string fmt(const char* f, double v) {
 
 std::string sci(double v) { return fmt("%.3g", v); }
 
-std::ofstream open(const std::string& path) {
-    std::ofstream out(path);
-    if (!out) throw IoError(path + ": cannot write");
-    return out;
-}
-
 std::string n_text(double n) {
     if (n <= 0) return "";
     const double e = std::floor(std::log10(n));
@@ -38,7 +33,7 @@ std::string n_text(double n) {
 }  // namespace
 
 void write_csv(const std::string& path, const BenchResult& result) {
-    std::ofstream out = open(path);
+    std::ostringstream out;  // written whole, atomically, at the end
     out << "scene,kind,method,variant,samples,objects,drawn_circles,drawn_spheres,width,height,"
            "time_ms_median,time_ms_min,reps,baseline_ms,ratio_to_baseline,"
            "rel_l1,rel_max,iou,error_width,error_height,error_samples\n";
@@ -53,12 +48,12 @@ void write_csv(const std::string& path, const BenchResult& result) {
         else
             out << ",,,,,\n";
     }
-    if (!out) throw IoError(path + ": write failed");
+    write_file_atomic(path, out.str());
 }
 
 void write_report(const std::string& path, const BenchResult& result, const BenchOptions& options,
                   const ReportContext& c) {
-    std::ofstream out = open(path);
+    std::ostringstream out;  // written whole, atomically, at the end
     out << "# srefl bench: error against run time\n\n"
         << "- Command: `" << c.command << "`\n"
         << "- Date: " << c.date << "\n"
@@ -155,7 +150,7 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
     }
     out << "\nFiles: results.csv (every row, all columns), error_vs_time.png (log-log rel-L1 against ms per "
            "frame; one panel per object type).\n";
-    if (!out) throw IoError(path + ": write failed");
+    write_file_atomic(path, out.str());
 }
 
 std::string cpu_description() {

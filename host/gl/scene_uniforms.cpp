@@ -17,10 +17,6 @@
 namespace srefl {
 namespace {
 
-// Largest arrays a variant takes: std140 vec4 arrays in the 16 KiB every GL 3.3 guarantees.
-constexpr size_t kMaxPerKind = 512;
-constexpr size_t kMaxLights = 1024;
-
 void upload(GLuint ubo, const std::vector<glm::vec4>& data) {
     glBindBuffer(GL_UNIFORM_BUFFER, ubo);
     glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(glm::vec4)), data.data(),
@@ -44,8 +40,9 @@ double cached_cutoff_radius(const Light& l, const Object& o, double epsilon) {
 
 SceneUniforms::SceneUniforms(const CulledScene& c, glm::dvec3 origin, double sphere_cutoff)
     : circles_(!c.circles.empty()), spheres_(!c.spheres.empty()) {
-    if (c.circles.size() > kMaxPerKind || c.spheres.size() > kMaxPerKind || c.lights.size() > kMaxLights)
-        throw GlError("the floor shader takes at most 512 objects of a kind and 1024 lights");
+    if (c.circles.size() > kMaxObjectsPerKind || c.spheres.size() > kMaxObjectsPerKind || c.lights.size() > kMaxLights)
+        throw GlError("the floor shader takes at most " + std::to_string(kMaxObjectsPerKind) + " objects of a kind and " +
+                      std::to_string(kMaxLights) + " lights");
     auto rel = [&](glm::dvec3 p, double w) { return glm::vec4(glm::vec3(p - origin), float(w)); };
     std::vector<glm::vec4> lights, circles, spheres;
     for (const Light& l : c.lights) lights.push_back(rel(l.position, l.intensity));

@@ -6,8 +6,14 @@
 #pragma once
 #include <GL/gl.h>
 #include <glm/vec3.hpp>
+#include <cstddef>
 
 namespace srefl {
+
+// Largest arrays a variant takes: std140 vec4 arrays in the 16 KiB every GL 3.3 guarantees.
+// The scene loader refuses more (host/scene.cpp), so a valid scene always fits.
+constexpr size_t kMaxObjectsPerKind = 512;
+constexpr size_t kMaxLights = 1024;
 
 struct CulledScene;  // gl/floor_pass.hpp
 

@@ -1,42 +1,127 @@
 #include "io/image_io.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include <png.h>
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
+#include <fcntl.h>
 #include <memory>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace srefl {
 
 void write_pfm(const std::string& path, const Image& image) {
-    std::ofstream out(path, std::ios::binary);
-    if (!out) throw IoError("cannot write " + path);
-    out << "Pf\n" << image.width << " " << image.height << "\n-1.0\n";
     static_assert(sizeof(float) == 4, "PFM needs 32-bit floats");
+    AtomicFile out(path);
+    out.write("Pf\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n");
     for (int j = image.height - 1; j >= 0; --j)  // bottom row first; x86 and ARM are little endian
-        out.write(reinterpret_cast<const char*>(&image.pixels[static_cast<size_t>(j) * image.width]),
-                  static_cast<std::streamsize>(image.width * sizeof(float)));
-    if (!out) throw IoError("cannot write " + path);
+        out.write(&image.pixels[static_cast<size_t>(j) * image.width], static_cast<size_t>(image.width) * sizeof(float));
+    out.commit();
+}
+
+namespace {
+
+struct PfmHeader {
+    int width = 0, height = 0;
+    size_t length = 0;  // bytes up to the first pixel
+};
+
+// "Pf", white space, width, white space, height, white space, a negative scale, one white space
+// byte. Digits only (no signs, no exponents in the sizes), at most 128 bytes.
+PfmHeader parse_pfm_header(std::string_view b, const std::string& name) {
+    const auto bad = [&](const char* what) { return IoError(name + ": not a little-endian grey PFM (" + what + ")"); };
+    size_t i = 0;
+    const auto space = [&] {
+        if (i >= b.size() || !std::isspace(static_cast<unsigned char>(b[i]))) throw bad("header");
+        while (i < b.size() && i < 128 && std::isspace(static_cast<unsigned char>(b[i]))) ++i;
+    };
+    const auto side = [&] {
+        long long v = 0;
+        size_t digits = 0;
+        while (i < b.size() && std::isdigit(static_cast<unsigned char>(b[i])) && digits < 7) v = v * 10 + (b[i++] - '0'), ++digits;
+        if (digits == 0 || v < 1 || v > kPfmMaxSide) throw bad("size");
+        return static_cast<int>(v);
+    };
+    if (b.substr(0, 2) != "Pf") throw bad("magic");
+    i = 2;
+    space();
+    PfmHeader h;
+    h.width = side();
+    space();
+    h.height = side();
+    space();
+    const size_t start = i;
+    while (i < b.size() && i - start < 32 && !std::isspace(static_cast<unsigned char>(b[i]))) ++i;
+    const std::string scale_text(b.substr(start, i - start));
+    char* end = nullptr;
+    const double scale = std::strtod(scale_text.c_str(), &end);
+    if (scale_text.empty() || *end != '\0' || !(scale < 0.0) || !std::isfinite(scale)) throw bad("scale");
+    if (i >= b.size() || !std::isspace(static_cast<unsigned char>(b[i]))) throw bad("header");
+    h.length = i + 1;
+    if (static_cast<long long>(h.width) * h.height > kPfmMaxPixels)
+        throw IoError(name + ": " + std::to_string(h.width) + "x" + std::to_string(h.height) +
+                      " is past the limit of " + std::to_string(kPfmMaxPixels) + " pixels");
+    return h;
+}
+
+size_t pixel_bytes(const PfmHeader& h) { return static_cast<size_t>(h.width) * h.height * sizeof(float); }
+
+Image pixels_from(const PfmHeader& h, const char* data) {
+    Image image(h.width, h.height);
+    const size_t row = static_cast<size_t>(h.width) * sizeof(float);
+    for (int j = h.height - 1, k = 0; j >= 0; --j, ++k)
+        std::memcpy(&image.pixels[static_cast<size_t>(j) * h.width], data + k * row, row);
+    return image;
+}
+
+std::string size_mismatch(const std::string& name, const PfmHeader& h, size_t have) {
+    return name + ": the header says " + std::to_string(h.width) + "x" + std::to_string(h.height) + " (" +
+           std::to_string(h.length + pixel_bytes(h)) + " bytes), the file has " + std::to_string(have);
+}
+
+}  // namespace
+
+Image decode_pfm(std::string_view bytes, const std::string& name) {
+    const PfmHeader h = parse_pfm_header(bytes, name);
+    if (bytes.size() != h.length + pixel_bytes(h)) throw IoError(size_mismatch(name, h, bytes.size()));
+    return pixels_from(h, bytes.data() + h.length);
 }
 
 Image read_pfm(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw IoError("cannot open " + path);
-    std::string magic;
-    int w = 0, h = 0;
-    double scale = 0.0;
-    in >> magic >> w >> h >> scale;
-    in.get();
-    if (magic != "Pf" || w <= 0 || h <= 0 || scale >= 0.0 || w > 65536 || h > 65536)
-        throw IoError(path + ": not a little-endian grey PFM");
-    Image image(w, h);
-    for (int j = h - 1; j >= 0; --j)
-        in.read(reinterpret_cast<char*>(&image.pixels[static_cast<size_t>(j) * w]),
-                static_cast<std::streamsize>(w * sizeof(float)));
-    if (!in) throw IoError(path + ": truncated");
-    return image;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw IoError(path + ": " + std::strerror(errno));
+    std::unique_ptr<int, void (*)(int*)> closer(new int(fd), [](int* f) { ::close(*f), delete f; });
+    struct stat st;
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) throw IoError(path + ": not a regular file");
+    // Read up to the header's limit first, so that a header promising more than the file holds is
+    // refused before the pixels are allocated.
+    const auto read_all = [&](char* p, size_t n) {
+        size_t got = 0;
+        while (got < n) {
+            const ssize_t r = ::read(fd, p + got, n - got);
+            if (r < 0 && errno == EINTR) continue;
+            if (r < 0) throw IoError(path + ": " + std::strerror(errno));
+            if (r == 0) break;
+            got += static_cast<size_t>(r);
+        }
+        return got;
+    };
+    std::string head(static_cast<size_t>(std::min<off_t>(st.st_size, 256)), '\0');
+    head.resize(read_all(head.data(), head.size()));
+    const PfmHeader h = parse_pfm_header(head, path);
+    const size_t file_size = static_cast<size_t>(st.st_size);
+    if (file_size != h.length + pixel_bytes(h)) throw IoError(size_mismatch(path, h, file_size));
+    std::string bytes(file_size, '\0');
+    std::memcpy(bytes.data(), head.data(), head.size());
+    if (read_all(bytes.data() + head.size(), file_size - head.size()) != file_size - head.size())
+        throw IoError(path + ": truncated while reading");
+    return pixels_from(h, bytes.data() + h.length);
 }
 
 std::uint8_t srgb8(double v) {
@@ -47,27 +132,53 @@ std::uint8_t srgb8(double v) {
 
 namespace {
 
+// libpng reports through these instead of printing to stderr: the first error ends the write
+// (longjmp), warnings are dropped (they are about the data srefl made, not the user's).
+struct PngSink {
+    AtomicFile* file;
+    std::string error;
+};
+
+void png_write_bytes(png_structp png, png_bytep data, png_size_t size) {
+    auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+    try {
+        sink->file->write(data, size);
+        return;
+    } catch (const IoError& e) {
+        sink->error = e.what();
+    }
+    png_error(png, "write failed");  // outside the handler: it does not return
+}
+void png_flush_nothing(png_structp) {}
+void png_on_error(png_structp png, png_const_charp message) {
+    auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
+    if (sink->error.empty()) sink->error = sink->file->path() + ": libpng: " + message;
+    png_longjmp(png, 1);
+}
+void png_on_warning(png_structp, png_const_charp) {}
+
 void write_png(const std::string& path, int width, int height, int color_type, const std::uint8_t* rows,
                size_t stride) {
-    std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
-    if (!file) throw IoError("cannot write " + path);
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    AtomicFile file(path);
+    PngSink sink{&file, {}};
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, png_on_error, png_on_warning);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!info) {
         png_destroy_write_struct(&png, nullptr);
-        throw IoError("libpng: out of memory");
+        throw IoError(path + ": libpng: out of memory");
     }
     if (setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
-        throw IoError("libpng could not write " + path);
+        throw IoError(sink.error.empty() ? path + ": libpng could not write it" : sink.error);
     }
-    png_init_io(png, file.get());
+    png_set_write_fn(png, &sink, png_write_bytes, png_flush_nothing);
     png_set_IHDR(png, info, width, height, 8, color_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     for (int j = 0; j < height; ++j) png_write_row(png, const_cast<png_bytep>(rows + j * stride));
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
+    file.commit();
 }
 
 }  // namespace

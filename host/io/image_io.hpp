@@ -1,22 +1,29 @@
-// Image files: grey float PFM (the floor map's exact values) and PNG (for viewing).
+// Image files: grey float PFM (the floor map's exact values) and PNG (for viewing). Every writer
+// replaces its file atomically and checks every write (io/atomic_file.hpp); failures are IoError
+// "PATH: reason", one line.
 #pragma once
 #include "floor_grid.hpp"
+#include "io/io_error.hpp"
 
 #include <cstdint>
-#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace srefl {
 
-struct IoError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+// The largest PFM read_pfm accepts, per side and in pixels (16384^2: the floor command's largest
+// map, 1 GiB of floats).
+constexpr int kPfmMaxSide = 65536;
+constexpr long long kPfmMaxPixels = 16384LL * 16384LL;
 
 // Grey float32 PFM: "Pf", scale -1.0 (little endian), rows bottom-first as the format defines,
 // so image row height-1 (the bottom of the displayed picture) is written first.
 void write_pfm(const std::string& path, const Image& image);
+// Reads a PFM; its header is checked against the file's real size before anything is allocated.
 Image read_pfm(const std::string& path);
+// The same from the file's bytes (what read_pfm and the fuzz target use); `name` for messages.
+Image decode_pfm(std::string_view bytes, const std::string& name);
 
 // 8-bit grey PNG of a floor map, tone-mapped: E / E_white, E_white the 99.5th percentile of the
 // lit pixels (so a few hot pixels don't darken the rest), clamped, sRGB-encoded.

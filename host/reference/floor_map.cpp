@@ -1,6 +1,7 @@
 #include "reference/floor_map.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/reach.hpp"
 #include "reference/sphere.hpp"
 
 #include <algorithm>
@@ -36,6 +37,7 @@ Terms floor_terms(const Scene& scene, Method method, glm::dvec3 F) {
     Terms t;
     for (const Light& light : scene.lights)
         for (const Object& o : scene.objects) {
+            if (!reflects(light, o)) continue;  // the host's one decision (reference/reach.hpp)
             const double e = object_irradiance(o, light, method, F);
             t.E += e;
             t.lit += e > 0.0;

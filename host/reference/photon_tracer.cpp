@@ -1,5 +1,7 @@
 #include "reference/photon_tracer.hpp"
 
+#include "reference/reach.hpp"
+
 #include <glm/geometric.hpp>
 #include <algorithm>
 #include <cmath>
@@ -131,7 +133,7 @@ Image trace_photons(const Scene& scene, const FloorGrid& grid, long long photons
     for (const Light& l : scene.lights)
         for (const Object& o : scene.objects)
             // A light inside a sphere (an invalid scene) sends nothing out of it.
-            if (o.type != ObjectType::sphere || glm::length(l.position - o.center) > o.radius)
+            if ((o.type != ObjectType::sphere || glm::length(l.position - o.center) > o.radius) && reflects(l, o))
                 pairs.push_back(make_pair(l, o));
 
     const size_t n_pixels = static_cast<size_t>(grid.width) * grid.height;

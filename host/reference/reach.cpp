@@ -9,19 +9,26 @@
 
 namespace srefl::ref {
 
-Reach reflection_reach(const Light& light, const Object& o) {
+bool reflects(const Light& light, const Object& o) {
     const glm::dvec3 L = light.position;
-    if (L.y <= 0.0) return {false, "light at or under the floor (y <= 0)"};
-    if (o.type == ObjectType::sphere) return {};
+    if (!(L.y > 0.0)) return false;
+    if (o.type == ObjectType::sphere) return true;
     const double a = glm::dot(L - o.center, o.normal);
-    if (a == 0.0) return {false, "light in the disc's plane"};
-    const glm::dvec3 Lv = mirror_virtual_light(L, o.center, o.normal);
-    const double lowest = o.center.y - o.radius * std::sqrt(std::max(0.0, 1.0 - o.normal.y * o.normal.y));
-    if (!(lowest < Lv.y)) {
-        return {false, std::abs(o.normal.y) == 1.0 ? "light at or above the disc (yl >= d): its reflection goes up"
-                                                   : "every reflected ray goes up"};
-    }
-    return {};
+    if (a == 0.0) return false;
+    // lowest < L'.y with L'.y = L.y - 2 a n.y, in differences from L.y: forming L' first rounds
+    // L'.y = 2d - yl to d when h = d - yl is below d's ULP (yl = 2 - 2^-52 under d = 2), which
+    // would call a light under the disc one at its height. For a horizontal disc this is h < 2h,
+    // exact; the GPU path (host culling), --cpu and points all follow this one test.
+    const double drop = o.radius * std::sqrt(std::max(0.0, 1.0 - o.normal.y * o.normal.y));
+    return (o.center.y - L.y) - drop < -2.0 * a * o.normal.y;
+}
+
+Reach reflection_reach(const Light& light, const Object& o) {
+    if (reflects(light, o)) return {};
+    if (!(light.position.y > 0.0)) return {false, "light at or under the floor (y <= 0)"};
+    if (glm::dot(light.position - o.center, o.normal) == 0.0) return {false, "light in the disc's plane"};
+    return {false, std::abs(o.normal.y) == 1.0 ? "light at or above the disc (yl >= d): its reflection goes up"
+                                               : "every reflected ray goes up"};
 }
 
 namespace {

@@ -17,7 +17,10 @@ struct Reach {
 // Disc: the light must be above the floor and off the disc's plane, and some reflected ray must
 // go down: rays leave from Q away from L', so one goes down iff the disc's lowest point is
 // below L' (for the paper's horizontal disc: iff yl < d). Sphere: the light above the floor.
+// The one decision (issue 16), made in double on the host; every path (the floor and view passes'
+// culling, the splat pass, the --cpu reference maps and tracer, points) follows it.
 Reach reflection_reach(const Light& light, const Object& object);
+bool reflects(const Light& light, const Object& object);  // reflection_reach(...).reflects, no reason
 
 // Whether the patch can touch the floor rectangle [x0, x1] x [z0, z1] (host-side culling of a
 // floor map, issue 6). Conservative: false only when the patch's bounding box, grown by 1 % and

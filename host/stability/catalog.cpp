@@ -1,6 +1,9 @@
 #include "stability/catalog.hpp"
 
+#include "io/printable.hpp"
+
 #include <nlohmann/json.hpp>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
@@ -28,36 +31,106 @@ std::string find_catalog(const std::string& dir) {
     return has_catalog(beside) ? beside : "";
 }
 
-std::vector<Case> load_catalog(const std::string& dir) {
-    std::ifstream in(dir + "/catalog.json");
-    if (!in) throw SceneError(dir + "/catalog.json: cannot open the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    std::vector<Case> cases;
-    try {
-        const nlohmann::json j = nlohmann::json::parse(text.str());
-        for (const auto& c : j.at("cases")) {
-            Case k;
-            k.name = c.at("name").get<std::string>();
-            k.what = c.at("what").get<std::string>();
-            const std::string file = dir + "/" + c.at("scene").get<std::string>();
-            try {
-                k.scene = load_scene(file);
-            } catch (const SceneError& e) {
-                throw SceneError(file + ": " + e.what());
-            }
-            const auto e = c.at("extent").get<std::vector<double>>();
-            const auto s = c.at("size").get<std::vector<int>>();
-            if (e.size() != 4 || s.size() != 2) throw SceneError(k.name + ": extent needs 4 numbers, size 2");
-            k.grid = {e[0], e[1], e[2], e[3], s[0], s[1]};
-            k.bound = c.at("bound").get<double>();
-            k.bound_why = c.at("bound_why").get<std::string>();
-            cases.push_back(std::move(k));
+namespace {
+
+using json = nlohmann::json;
+
+// Bad catalog input names its field as a scene's does: "FILE: cases[3].size: what is wrong".
+struct CatalogField {
+    const std::string& file;
+    [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+        throw SceneError(printable(file + ": " + field + ": " + what));
+    }
+    const std::string& text(const json& c, const char* key, const std::string& at) const {
+        if (!c.contains(key)) fail(at + "." + key, "missing");
+        if (!c[key].is_string() || c[key].get_ref<const std::string&>().empty()) fail(at + "." + key, "must be a non-empty string");
+        return c[key].get_ref<const std::string&>();
+    }
+    std::vector<double> numbers(const json& c, const char* key, const std::string& at, size_t count) const {
+        if (!c.contains(key)) fail(at + "." + key, "missing");
+        const json& a = c[key];
+        if (!a.is_array() || a.size() != count) fail(at + "." + key, "must be an array of " + std::to_string(count) + " numbers");
+        std::vector<double> v;
+        for (size_t k = 0; k < count; ++k) {
+            if (!a[k].is_number() || !std::isfinite(a[k].get<double>()))
+                fail(at + "." + key + "[" + std::to_string(k) + "]", "must be a finite number");
+            v.push_back(a[k].get<double>());
         }
-    } catch (const nlohmann::json::exception& e) {
-        throw SceneError(dir + "/catalog.json: " + e.what());
+        return v;
+    }
+};
+
+}  // namespace
+
+std::vector<Case> parse_catalog(const std::string& text, const std::string& file,
+                                const std::function<Scene(const std::string& scene_name)>& load) {
+    const CatalogField f{file};
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::exception& e) {
+        throw SceneError(printable(file + ": not valid JSON: " + e.what()));
+    }
+    if (!j.is_object()) f.fail("cases", "the catalog must be an object {\"cases\": [...]}");
+    for (const auto& item : j.items())
+        if (item.key() != "cases") f.fail(item.key(), "unknown key");
+    if (!j.contains("cases") || !j["cases"].is_array()) f.fail("cases", "must be an array");
+    std::vector<Case> cases;
+    for (size_t i = 0; i < j["cases"].size(); ++i) {
+        const json& c = j["cases"][i];
+        const std::string at = "cases[" + std::to_string(i) + "]";
+        if (!c.is_object()) f.fail(at, "must be an object");
+        for (const auto& item : c.items()) {
+            bool known = false;
+            for (const char* k : {"name", "what", "scene", "extent", "size", "bound", "bound_why"}) known = known || item.key() == k;
+            if (!known) f.fail(at + "." + item.key(), "unknown key");
+        }
+        Case k;
+        k.name = f.text(c, "name", at);
+        k.what = f.text(c, "what", at);
+        const std::string scene = f.text(c, "scene", at);
+        const std::vector<double> e = f.numbers(c, "extent", at, 4);
+        const std::vector<double> s = f.numbers(c, "size", at, 2);
+        for (size_t a = 0; a < 2; ++a)
+            if (!(s[a] >= 1 && s[a] <= kCatalogMaxSide && s[a] == std::floor(s[a])))
+                f.fail(at + ".size[" + std::to_string(a) + "]", "must be an integer in [1, " + std::to_string(kCatalogMaxSide) + "]");
+        for (size_t a = 0; a < 4; ++a)
+            if (!(std::abs(e[a]) <= kSceneMaxLength))
+                f.fail(at + ".extent[" + std::to_string(a) + "]", "must be in [-1e+07, 1e+07]");
+        k.grid = {e[0], e[1], e[2], e[3], int(s[0]), int(s[1])};
+        if (!(e[2] > e[0]) || !(e[3] > e[1]) || !(k.grid.dx() > 0.0) || !(k.grid.dz() > 0.0))
+            f.fail(at + ".extent", "needs X1 > X0 and Z1 > Z0, by more than a pixel's rounding");
+        if (!c.contains("bound")) f.fail(at + ".bound", "missing");
+        if (!c["bound"].is_number() || !(c["bound"].get<double>() > 0.0 && c["bound"].get<double>() <= 1.0))
+            f.fail(at + ".bound", "must be a number in (0, 1]");
+        k.bound = c["bound"].get<double>();
+        k.bound_why = f.text(c, "bound_why", at);
+        try {
+            k.scene = load(scene);
+        } catch (const SceneError& err) {
+            throw SceneError(printable(file + ": " + at + ".scene: " + err.what()));
+        }
+        cases.push_back(std::move(k));
     }
     return cases;
+}
+
+std::vector<Case> load_catalog(const std::string& dir) {
+    const std::string file = dir + "/catalog.json";
+    std::string text;
+    try {
+        text = read_scene_text(file);
+    } catch (const SceneError& e) {
+        throw SceneError(printable(file + ": " + e.what()));
+    }
+    return parse_catalog(text, file, [&](const std::string& scene) {
+        const std::string path = dir + "/" + scene;
+        try {
+            return load_scene(path);
+        } catch (const SceneError& e) {
+            throw SceneError(path + ": " + e.what());
+        }
+    });
 }
 
 }  // namespace srefl::stability

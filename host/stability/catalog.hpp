@@ -5,6 +5,7 @@
 #include "floor_grid.hpp"
 #include "scene.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,15 @@ struct Case {
     std::string bound_why;  // why the bound is what it is (float32 rounding only, or the cause)
 };
 
-// Reads DIR/catalog.json and every scene it names; SceneError (naming the file) on bad input.
+// A case's map is at most this many pixels a side (the catalog runs at 128).
+constexpr int kCatalogMaxSide = 2048;
+
+// Reads DIR/catalog.json (at most kSceneMaxBytes) and every scene it names; SceneError on bad
+// input, naming the file and the field ("DIR/catalog.json: cases[3].size[0]: ...").
 std::vector<Case> load_catalog(const std::string& dir);
+// The catalog's text; `file` names it in messages, `load` reads the scene a case names.
+std::vector<Case> parse_catalog(const std::string& text, const std::string& file,
+                                const std::function<Scene(const std::string& scene_name)>& load);
 
 // The catalog's directory: DIR itself if given, else tests/stability under the working directory,
 // else ../tests/stability beside the running executable (build/srefl in a checkout). Empty if none.

@@ -1,5 +1,7 @@
 #include "cli.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -96,6 +98,15 @@ Scene load_scene_arg(const std::string& path) {
     } catch (const SceneError& e) {
         throw SceneFileError(path + ": " + e.what());
     }
+}
+
+std::string output_arg(const char* option, const std::string& path) {
+    try {
+        check_output_path(path);
+    } catch (const IoError& e) {
+        throw UsageError(std::string(option) + ": " + e.what());
+    }
+    return path;
 }
 
 Method method_arg(Args& args) {

@@ -21,6 +21,7 @@ int bench_command(Args args) {
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
     if (ec || !std::filesystem::is_directory(out)) throw UsageError("--out: cannot create the folder " + out);
+    for (const char* name : {"/results.csv", "/report.md", "/error_vs_time.png"}) output_arg("--out", out + name);
 
     auto context = EglContext::create();
     std::fprintf(stderr, "[bench] %s\n", context->description().c_str());

@@ -40,6 +40,9 @@ struct SceneFileError : std::runtime_error {
 };
 Scene load_scene_arg(const std::string& path);
 Method method_arg(Args& args);  // --method paper|exact|splat, default exact
+// An output file named by `option`, checked before the work (io/atomic_file.hpp's
+// check_output_path): UsageError "OPTION: PATH: reason" if it cannot be written.
+std::string output_arg(const char* option, const std::string& path);
 
 int floor_command(Args args);
 int points_command(Args args);

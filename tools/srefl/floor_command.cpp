@@ -42,6 +42,7 @@ int floor_command(Args args) {
     const bool cpu = args.flag("--cpu");
     const Scene scene = load_scene_arg(args.positional("SCENE.json"));
     args.expect_empty();
+    output_arg("-o", *out);  // before the work, not after it
 
     Image map;
     if (cpu) {  // the double-precision reference; the brute force's twin is the photon tracer

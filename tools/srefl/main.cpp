@@ -2,11 +2,14 @@
 // Exit codes (contract): 0 success, 2 bad input or usage, 3 no OpenGL context; 1 anything else.
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
+#include "io/atomic_file.hpp"
+#include "io/printable.hpp"
 
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <map>
+#include <unistd.h>
 
 namespace {
 
@@ -20,39 +23,66 @@ const char* kUsage =
     "  bench  [--out DIR] [--quick] [--size W H]\n"
     "  view   SCENE.json [--keys KEYS] [--screenshot OUT.png --frames N]\n"
     "  stability [--out docs/stability.md] [--catalog DIR] [--cpu] [--only CASE]\n"
-    "  compare MAP.pfm REFERENCE.pfm   (rel-L1, max relative error, IoU of the lit masks)\n";
+    "  compare MAP.pfm REFERENCE.pfm   (rel-L1, max relative error, IoU of the lit masks)\n"
+    "Exit codes: 0 success, 2 bad input or usage, 3 no OpenGL context, 1 anything else (a failed write).\n";
+
+// One line on stderr, whatever the message quotes from the input (issue 16).
+void report(const std::string& message) { std::fprintf(stderr, "srefl: %s\n", srefl::printable(message).c_str()); }
 
 }  // namespace
 
 int main(int argc, char** argv) {
     using namespace srefl::cli;
+    // Output to a file or pipe is held until the end (up to 1 MiB), so that a failed write is
+    // seen by the final flush with its reason (errno) rather than lost in an early one.
+    // (glibc ignores setvbuf's size without a buffer of the caller's; a static array outlives
+    // the stdio cleanup at exit, which a destructed object would not.)
+    static char stdout_buffer[1 << 20];
+    if (!isatty(STDOUT_FILENO)) std::setvbuf(stdout, stdout_buffer, _IOFBF, sizeof stdout_buffer);
     const std::map<std::string, int (*)(Args)> commands = {
         {"floor", floor_command}, {"points", points_command}, {"render", render_command},
         {"shader", shader_command}, {"bench", bench_command},   {"view", view_command},
         {"stability", stability_command},
         {"compare", compare_command}};
-    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-        std::fputs(kUsage, argc < 2 ? stderr : stdout);
-        return argc < 2 ? 2 : 0;
+    std::string names;
+    for (const auto& c : commands) names += (names.empty() ? "" : ", ") + c.first;
+    if (argc >= 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))) {
+        std::fputs(kUsage, stdout);
+        try {
+            srefl::finish_stdout();
+        } catch (const std::exception& e) {
+            report(e.what());
+            return 1;
+        }
+        return 0;
+    }
+    if (argc < 2) {  // the contract's one line; the usage itself on --help
+        report("usage: srefl COMMAND ... (commands: " + names + "; srefl --help for each one's options)");
+        return 2;
     }
     auto command = commands.find(argv[1]);
     if (command == commands.end()) {
-        std::fprintf(stderr, "srefl: unknown command \"%s\" (floor, render, points, shader, bench, view)\n", argv[1]);
+        report("unknown command \"" + std::string(argv[1]) + "\" (commands: " + names + ")");
         return 2;
     }
     try {
-        return command->second(Args(std::vector<std::string>(argv + 2, argv + argc)));
+        const int code = command->second(Args(std::vector<std::string>(argv + 2, argv + argc)));
+        srefl::finish_stdout();  // what went to stdout went out whole, or the exit says it did not
+        return code;
     } catch (const UsageError& e) {
-        std::fprintf(stderr, "srefl: %s %s\n", argv[1], e.what());
+        report(std::string(argv[1]) + " " + e.what());
         return 2;
     } catch (const SceneFileError& e) {
-        std::fprintf(stderr, "srefl: %s\n", e.what());
+        report(e.what());
         return 2;
     } catch (const srefl::ContextError& e) {
-        std::fprintf(stderr, "srefl: %s\n", e.what());
+        report(e.what());
         return 3;
+    } catch (const srefl::IoError& e) {
+        report(e.what());
+        return 1;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "srefl: error: %s\n", e.what());
+        report(std::string("error: ") + e.what());
         return 1;
     }
 }

@@ -29,6 +29,7 @@ int render_command(Args args) {
     }
     const Scene scene = load_scene_arg(args.positional("SCENE.json"));
     args.expect_empty();
+    output_arg("-o", *out);  // before the work, not after it
     if (settings.method == Method::splat)
         std::fputs("srefl: render: note: the camera view draws the splat method's floor with the exact method "
                    "(its converged limit)\n", stderr);

@@ -3,10 +3,10 @@
 // Exit 0 when every case passes (no NaN/Inf, GPU exact within its bound), 1 when one does not.
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
+#include "io/atomic_file.hpp"
 #include "stability/report.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -18,6 +18,7 @@ int stability_command(Args args) {
     const auto only = args.value("--only");
     const bool cpu = args.flag("--cpu");
     args.expect_empty();
+    if (out) output_arg("--out", *out);
     const std::string dir = stability::find_catalog(dir_arg.value_or(""));
     if (dir.empty())
         throw UsageError(dir_arg ? "--catalog: no catalog.json in \"" + *dir_arg + "\""
@@ -44,8 +45,7 @@ int stability_command(Args args) {
     if (cpu) command += " --cpu";
     const std::string page = stability::markdown(results, context ? context->description() : "none (--cpu)", command);
     if (out) {
-        std::ofstream file(*out);
-        if (!(file << page)) throw std::runtime_error("cannot write " + *out);
+        write_file_atomic(*out, page);
     } else {
         std::cout << page;
     }

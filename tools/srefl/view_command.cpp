@@ -26,7 +26,7 @@ int view_command(Args args) {
     }
     if (auto shot = args.value("--screenshot")) {
         if (!ends_with(*shot, ".png")) throw UsageError("--screenshot: the file must end in .png");
-        options.screenshot = *shot;
+        options.screenshot = output_arg("--screenshot", *shot);
     }
     if (auto n = args.integer("--frames", 1, 1'000'000)) {
         if (*n < (long long)options.keys.size())

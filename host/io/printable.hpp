@@ -1,0 +1,13 @@
+// Messages stay one printable line (issue 16): what a message quotes from the input (a key, a
+// type, a file name, an argument) may hold newlines, NUL, terminal escape sequences or bytes
+// that are not UTF-8. printable() writes those as \n, \r, \t, \0 and \xNN, keeps valid UTF-8
+// (but escapes C1 controls, U+0080..U+009F) and leaves the rest as it is; it is idempotent.
+#pragma once
+#include <string>
+#include <string_view>
+
+namespace srefl {
+
+std::string printable(std::string_view text);
+
+}  // namespace srefl
