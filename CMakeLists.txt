@@ -82,11 +82,14 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sreflConfig.cmake ${CMAKE_CURRENT_BINA
 add_subdirectory(host/examples)
 
 if(SREFL_FUZZ)
-  # libFuzzer target (clang; tools/fuzz.sh): the scene loader and `points` on arbitrary bytes.
+  # libFuzzer targets (clang; tools/fuzz.sh): the scene loader and `points`, the stability
+  # catalog's reader, the PFM reader, each on arbitrary bytes.
   set(SREFL_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_compile_options(srefl_host PRIVATE -fsanitize=fuzzer-no-link ${SREFL_FUZZ_FLAGS})
-  add_executable(fuzz_scene fuzz/fuzz_scene.cpp)
-  target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer ${SREFL_FUZZ_FLAGS})
-  target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer ${SREFL_FUZZ_FLAGS})
-  target_link_libraries(fuzz_scene PRIVATE srefl_host)
+  foreach(target fuzz_scene fuzz_catalog fuzz_pfm)
+    add_executable(${target} fuzz/${target}.cpp)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer ${SREFL_FUZZ_FLAGS})
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer ${SREFL_FUZZ_FLAGS})
+    target_link_libraries(${target} PRIVATE srefl_host)
+  endforeach()
 endif()
