@@ -1,6 +1,6 @@
 #include "scene.hpp"
 
-#include "gl/scene_uniforms.hpp"
+#include "shader_interface.hpp"
 #include "io/printable.hpp"
 
 #include <nlohmann/json.hpp>

@@ -7,7 +7,7 @@
 #include "io/printable.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/reach.hpp"
-#include "gl/scene_uniforms.hpp"
+#include "shader_interface.hpp"
 #include "scene.hpp"
 
 #include <gtest/gtest.h>

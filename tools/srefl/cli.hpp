@@ -43,6 +43,7 @@ Method method_arg(Args& args);  // --method paper|exact|splat, default exact
 // An output file named by `option`, checked before the work (io/atomic_file.hpp's
 // check_output_path): UsageError "OPTION: PATH: reason" if it cannot be written.
 std::string output_arg(const char* option, const std::string& path);
+FloorGrid grid_args(Args& args);  // --extent X0 Z0 X1 Z1, --size W H (floor_command.cpp)
 
 int floor_command(Args args);
 int points_command(Args args);
