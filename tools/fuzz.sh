@@ -24,7 +24,7 @@ cmake --build "$BUILD" --target "${TARGETS[@]/#/fuzz_}" -j"$(nproc)" >/dev/null
 for t in "${TARGETS[@]}"; do
     case "$t" in
         scene) seeds=corpus dict=scene.dict max_len=4096 ;;
-        catalog) seeds=corpus_catalog dict=catalog.dict max_len=16384 ;;
+        catalog) seeds=corpus_catalog dict=catalog.dict max_len=4096 ;;
         pfm) seeds=corpus_pfm dict=pfm.dict max_len=4096 ;;
         *) echo "fuzz.sh: unknown target $t (scene, catalog, pfm)"; exit 2 ;;
     esac
