@@ -2,6 +2,7 @@
 
 #include "shader_interface.hpp"
 #include "io/printable.hpp"
+#include "reference/reach.hpp"
 
 #include <nlohmann/json.hpp>
 #include <glm/geometric.hpp>
@@ -179,6 +180,30 @@ json parse_json(const std::string& text) {
     }
 }
 
+// A disc's reflection peaks at E = R I / h'^2, h' the virtual light's height over the floor (E is
+// R I cos / |F - L'|^2 <= R I / h'^2). Past kSceneMaxIrradiance a float32 map cannot hold it (a
+// disc 1e-30 over the floor, a light just under it): refused at load rather than an Inf map.
+void check_peak_irradiance(const Scene& scene, bool single_light) {
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        if (o.type != ObjectType::circle || !(o.reflectance > 0.0)) continue;
+        for (size_t k = 0; k < scene.lights.size(); ++k) {
+            const Light& l = scene.lights[k];
+            if (!(l.intensity > 0.0) || !ref::reflects(l, o)) continue;
+            const double a = glm::dot(l.position - o.center, o.normal);
+            const double height = l.position.y - 2.0 * a * o.normal.y;  // L'.y
+            const double peak = o.reflectance * l.intensity / (height * height);
+            if (!(peak <= kSceneMaxIrradiance)) {
+                const std::string light = single_light ? "light" : "lights[" + std::to_string(k) + "]";
+                fail("objects[" + std::to_string(i) + "]", "the reflection of " + light + " peaks at " + fmt(peak) +
+                                                               " W/m2 (R I / h'^2, h' = " + fmt(height) +
+                                                               " the virtual light's height), past the " +
+                                                               fmt(kSceneMaxIrradiance) + " srefl supports");
+            }
+        }
+    }
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& json_text) {
@@ -232,6 +257,7 @@ Scene parse_scene(const std::string& json_text) {
             }
         }
     }
+    check_peak_irradiance(scene, j.contains("light"));
     return scene;
 }
 

@@ -47,6 +47,8 @@ struct SceneError : std::runtime_error {
 // of a valid scene fits a float32 map. A scene file: at most kSceneMaxBytes.
 constexpr double kSceneMaxLength = 1e7;
 constexpr double kSceneMaxIntensity = 1e12;
+// The peak reflected irradiance of a light x disc pair (W/m2), far inside float32's 3.4e38.
+constexpr double kSceneMaxIrradiance = 1e30;
 constexpr size_t kSceneMaxBytes = 16u << 20;
 
 // Parses and validates a scene's JSON text; throws SceneError on any violation of the contract.

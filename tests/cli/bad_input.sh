@@ -70,6 +70,8 @@ python3 -c "import json; print(json.dumps({'light': {'position': [0, 1, 0]}, 'ob
 row 2 "srefl: $D/objects.json: objects: at most 512 objects of a kind, has 100000 of type \"sphere\"" "$SREFL" floor "$D/objects.json" -o "$D/m.pfm" --size 8 8
 python3 -c "import json; print(json.dumps({'lights': [{'position': [0, 1, 0]}] * 100000, 'objects': []}))" >"$D/lights.json"
 row 2 "srefl: $D/lights.json: lights: at most 1024 lights, has 100000" "$SREFL" floor "$D/lights.json" -o "$D/m.pfm" --size 8 8
+s low_disc '{"light": {"position": [0, 1e-31, 0], "intensity": 1e12}, "objects": [{"type": "circle", "center": [0, 1e-30, 0], "radius": 1}]}'
+row 2 "srefl: $D/low_disc.json: objects[0]: the reflection of light peaks at 2.77008e+71 W/m2 (R I / h'^2, h' = 1.9e-30 the virtual light's height), past the 1e+30 srefl supports" "$SREFL" floor "$D/low_disc.json" -o "$D/m.pfm" --size 8 8 --cpu
 # The corners of the supported ranges are computed, finite, exit 0.
 s corner '{"light": {"position": [1e7, 1e-7, -1e7], "intensity": 1e12}, "objects": [{"type": "sphere", "center": [-1e7, 1e7, 1e7], "radius": 1e7}, {"type": "circle", "center": [1e7, 1e7, 1e7], "radius": 1e7, "normal": [1e-300, -1e300, 0]}]}'
 "$SREFL" floor "$D/corner.json" -o "$D/corner.pfm" --extent -1e7 -1e7 1e7 1e7 --size 16 16 --cpu 2>"$D/err" || fail "the ranges' corner: $(cat "$D/err")"

@@ -27,9 +27,16 @@ bool ends_with(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-void check_finite(const Image& image) {
-    for (float v : image.pixels)
-        if (!std::isfinite(v)) throw std::runtime_error("internal error: the map holds a non-finite value");
+// A valid scene's map is finite (the ranges checked at load, docs/usage.md "Limits"); an Inf
+// left is irradiance past float32 (a sphere's reflection, which has no load-time bound): the
+// scene's, exit 2. A NaN is a fault of srefl's.
+void check_finite(const Image& image, const std::string& scene_path) {
+    size_t inf = 0, nan = 0;
+    for (float v : image.pixels) inf += std::isinf(v), nan += std::isnan(v);
+    if (nan) throw std::runtime_error("internal error: the map holds " + std::to_string(nan) + " NaN");
+    if (inf)
+        throw SceneFileError(scene_path + ": the reflected irradiance passes float32's range (3.4e38 W/m2) at " +
+                             std::to_string(inf) + " pixels: lower the intensity");
 }
 
 int floor_command(Args args) {
@@ -40,7 +47,8 @@ int floor_command(Args args) {
     const Method method = method_arg(args);
     const long long samples = args.integer("--samples", 1, 1'000'000'000).value_or(1'000'000);
     const bool cpu = args.flag("--cpu");
-    const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+    const std::string scene_path = args.positional("SCENE.json");
+    const Scene scene = load_scene_arg(scene_path);
     args.expect_empty();
     output_arg("-o", *out);  // before the work, not after it
 
@@ -51,7 +59,7 @@ int floor_command(Args args) {
         auto context = EglContext::create();
         map = method == Method::splat ? SplatPass(scene, grid, samples).render() : MapPass(scene, method, grid).render();
     }
-    check_finite(map);
+    check_finite(map, scene_path);
     if (ends_with(*out, ".pfm")) write_pfm(*out, map);
     else write_png_tonemapped(*out, map);
     return 0;
