@@ -56,6 +56,7 @@ int floor_command(Args args) {
     if (cpu) {  // the double-precision reference; the brute force's twin is the photon tracer
         map = method == Method::splat ? ref::trace_photons(scene, grid, samples, 1) : ref::floor_map(scene, method, grid);
     } else {
+        reject_sized_lights_on_gpu(scene, scene_path);
         auto context = EglContext::create();
         map = method == Method::splat ? SplatPass(scene, grid, samples).render() : MapPass(scene, method, grid).render();
     }
