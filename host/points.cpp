@@ -109,7 +109,12 @@ json object_points(const Light& light, const Object& o) {
              : o.type == ObjectType::polygon ? polygon_points(light, o)
                                              : cylinder_points(light, o);
     j["reflects"] = reach.reflects;
-    if (!reach.reflects) j["reason"] = reach.reason;
+    if (!reach.reflects) {
+        // Only what is drawn (issue 16): an object that does not reflect has no patch on the
+        // floor, whatever its kind; its mirror geometry (virtual light, tangency) stays.
+        for (const char* patch : {"center", "radius", "note", "paper_patch", "patch", "bounded"}) j.erase(patch);
+        j["reason"] = reach.reason;
+    }
     return j;
 }
 

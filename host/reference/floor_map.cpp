@@ -3,6 +3,7 @@
 #include "reference/circle.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/polygon.hpp"
+#include "reference/reach.hpp"
 #include "reference/sized_light.hpp"
 #include "reference/sized_light_exact.hpp"
 #include "reference/sphere.hpp"
@@ -80,6 +81,7 @@ Terms floor_terms(const Scene& scene, Method method, glm::dvec3 F) {
     Terms t;
     for (const Light& light : scene.lights)
         for (const Object& o : scene.objects) {
+            if (!reflects(light, o)) continue;  // the host's one decision (reference/reach.hpp)
             const double e = object_irradiance(o, light, method, F);
             t.E += e;
             t.lit += e > 0.0;
