@@ -1,5 +1,7 @@
 #include "reference/photon_tracer.hpp"
 
+#include "reference/reach.hpp"
+
 #include <glm/geometric.hpp>
 #include <algorithm>
 #include <cmath>
@@ -207,7 +209,7 @@ Image trace_photons(const Scene& scene, const FloorGrid& grid, long long photons
         for (const Object& o : scene.objects)
             // A light inside a sphere (an invalid scene) sends nothing out of it (a cylinder's
             // inside likewise, in hit_object).
-            if (o.type != ObjectType::sphere || glm::length(l.position - o.center) > o.radius)
+            if ((o.type != ObjectType::sphere || glm::length(l.position - o.center) > o.radius) && reflects(l, o))
                 pairs.push_back(make_pair(l, o));
 
     const size_t n_pixels = static_cast<size_t>(grid.width) * grid.height;
