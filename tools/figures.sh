@@ -30,6 +30,12 @@ for case in below offset; do
     done
 done
 
+# Issue 12: a square mirror plate and a lying can; camera view and the floor map from above.
+for case in plate can; do
+    "$srefl" render "scenes/$case.json" -o "$out/$case.png" --size "${size[@]}"
+    "$srefl" floor "scenes/$case.json" -o "$out/$case.floor.png" --extent -4 -4 4 4 --size 256 256
+done
+
 # Fig. 5: the application's view, reached with the paper's keys: V x3 (light x + 0.3), L (sphere).
 if command -v xvfb-run >/dev/null; then
     xvfb-run -a -s "-screen 0 1280x720x24" "$srefl" view scenes/paper_fig3_circle_below.json \

@@ -134,7 +134,9 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     // ratio gives the timed map's statistics (kErrorScale^2 fewer photons for as many fewer pixels).
     const double pixel_ratio = double(error_grid.width) * error_grid.height / (double(grid.width) * grid.height);
     const long long max_n = o.quick ? 100'000 : 100'000'000;
-    for (long long n = 1000; n <= max_n; n *= 10) {
+    // The GPU brute force intersects discs and spheres only: no splat rows for the other kinds.
+    const bool splat_takes_it = s.kind != "polygon" && s.kind != "cylinder";
+    for (long long n = 1000; splat_takes_it && n <= max_n; n *= 10) {
         BenchRow r = row_of(s, "splat", grid);
         r.samples = n;
         {

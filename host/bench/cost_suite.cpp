@@ -17,6 +17,13 @@ FloorVariant floor_with(int circles, int horizontal_circles, int spheres, Method
     return v;
 }
 
+// The same with one polygon (its pairs under the paper's method) or one cylinder.
+FloorVariant floor_with_mirror(int polygons, int cylinders, Method method = Method::exact) {
+    FloorVariant v = floor_with(0, 0, 0, method);
+    v.polygons = polygons, v.polygon_patches = polygons > 0 && method == Method::paper, v.cylinders = cylinders;
+    return v;
+}
+
 }  // namespace
 
 std::vector<CostCase> cost_cases() {
@@ -30,6 +37,10 @@ std::vector<CostCase> cost_cases() {
         {"sphere_exact_halley_3", "sphere, exact: 3 Halley steps", floor_with(0, 0, 1, Method::exact, 3)},
         {"sphere_exact_cut_off", "sphere, exact, a fragment past the cutoff (its cheapest path)", floor_with(0, 0, 1),
          CostPath::shortest},
+        {"polygon_exact", "polygon (16 vertex slots), the exact inverse test", floor_with_mirror(1, 0)},
+        {"polygon_points", "polygon by its characteristic points (paper; the exact test where unbounded)",
+         floor_with_mirror(1, 0, Method::paper)},
+        {"cylinder_exact", "cylinder's side, exact: 2 Halley steps (both methods)", floor_with_mirror(0, 1)},
     };
 }
 

@@ -17,6 +17,22 @@ Object sphere(glm::dvec3 center, double r) {
     return o;
 }
 
+// A horizontal square plate of half-side a at height y (the loaded polygon's fields: centroid,
+// normal for counter-clockwise vertices, bounding radius).
+Object square_plate(double y, double a) {
+    Object o;
+    o.type = ObjectType::polygon;
+    o.vertices = {{a, y, 0}, {0, y, -a}, {-a, y, 0}, {0, y, a}};  // a diamond: a square turned 45 degrees
+    o.center = {0, y, 0}, o.normal = {0, 1, 0}, o.radius = a;
+    return o;
+}
+
+Object lying_can(glm::dvec3 center, double r, double h) {
+    Object o;
+    o.type = ObjectType::cylinder, o.center = center, o.axis = {1, 0, 0}, o.radius = r, o.height = h;
+    return o;
+}
+
 BenchScene make(std::string name, std::string kind, std::string note, glm::dvec3 light, std::vector<Object> objects,
                 double cx, double cz, double half_z) {
     BenchScene b{std::move(name), std::move(kind), std::move(note), Scene{}, cx, cz, half_z};
@@ -48,6 +64,12 @@ std::vector<BenchScene> accuracy_suite(bool quick) {
                      {0.3, 1.0, 0}, {sphere({0, 2, 0}, 0.5)}, -0.6, 0.0, 1.8));
     // Hard: the light beside the sphere, near its surface (D = 2.01 r): the paper's tangency
     // disc is steep and its projected patch is no longer an ellipse.
+    // Issue 12: a square plate (the paper's method is exact: its characteristic points) and a
+    // horizontal can (exact under both methods: the sphere's in-plane solver, 2 Halley steps).
+    s.push_back(make("polygon_plate", "polygon", "square plate (diagonal 1) at height 2, light below at (0.2, 1, 0.1)",
+                     {0.2, 1.0, 0.1}, {square_plate(2.0, 0.5)}, 0.2, 0.1, 2.0));
+    s.push_back(make("cylinder_can", "cylinder", "horizontal can r 0.4, length 2 at height 2, light below at (0.1, 1, 0.05)",
+                     {0.1, 1.0, 0.05}, {lying_can({0, 2, 0}, 0.4, 2.0)}, 0.0, 0.0, 3.0));
     // A wide floor (107 x 60 units) under Fig. 4a: where the spheres' early-out (E < 1e-3 of the
     // peak, ref::sphere_cutoff_radius) skips the solve on most fragments.
     s.push_back(make("sphere_wide", "sphere", "Fig. 4a on a wide floor, 30 units each side of the sphere in z",

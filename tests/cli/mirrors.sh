@@ -60,6 +60,8 @@ expect 0 "" "$SREFL" shader "$SRC/scenes/polygon/square_horizontal.json" --metho
 grep -q "srefl_floor_polygon_paper" "$DIR/out" || fail "srefl shader --method paper: no polygon patches"
 expect 0 "" "$SREFL" shader "$SRC/scenes/cylinder/horizontal_light_below.json"
 grep -q "srefl_cylinder_irradiance_exact" "$DIR/out" || fail "srefl shader: no cylinder term"
+expect 2 "objects\[0\]: --method splat takes polygon objects with --cpu only in this build$" \
+    "$SREFL" floor "$SRC/scenes/polygon/square_horizontal.json" -o "$DIR/g.pfm" --size 8 8 --method splat
 # render draws them as mirrors (a polygon as a triangle fan, a cylinder as an open tube).
 expect 0 "" "$SREFL" render "$SRC/scenes/cylinder/can_and_plate.json" -o "$DIR/g.png" --size 64 48
 

@@ -39,9 +39,6 @@ struct SceneFileError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 Scene load_scene_arg(const std::string& path);
-// The GPU passes (host/gl/) draw circles and spheres only in this build: a scene with a polygon
-// or a cylinder is a SceneFileError there ("FILE: objects[i]: polygon objects need --cpu in this
-// build"); `floor --cpu` and `points` take them.
 Method method_arg(Args& args);  // --method paper|exact|splat, default exact
 // An output file named by `option`, checked before the work (io/atomic_file.hpp's
 // check_output_path): UsageError "OPTION: PATH: reason" if it cannot be written.

@@ -57,6 +57,11 @@ int floor_command(Args args) {
         map = method == Method::splat ? ref::trace_photons(scene, grid, samples, 1) : ref::floor_map(scene, method, grid);
     } else {
         reject_sized_lights_on_gpu(scene, path);
+        // The GPU brute force (glsl/splat/) intersects discs and spheres only.
+        for (size_t i = 0; method == Method::splat && i < scene.objects.size(); ++i)
+            if (scene.objects[i].type == ObjectType::polygon || scene.objects[i].type == ObjectType::cylinder)
+                throw SceneFileError(path + ": objects[" + std::to_string(i) + "]: --method splat takes " +
+                                     to_string(scene.objects[i].type) + " objects with --cpu only in this build");
         auto context = EglContext::create();
         map = method == Method::splat ? SplatPass(scene, grid, samples).render() : MapPass(scene, method, grid).render();
     }
