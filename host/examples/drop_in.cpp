@@ -2,7 +2,7 @@
 // library from SREFL_GLSL_DIR, resolves its #include lines, and sets its own uniforms. It draws
 // the disc's reflection onto a 64x64 floor map, seen from above, and checks two pixels against
 // docs/physics.md's closed form. Exit 0: right, 1: wrong, 77: no OpenGL context here.
-#include "gl/egl_context.hpp"  // stands in for your app's own context (GLFW, SDL, Qt, ...)
+#include <srefl/gl/egl_context.hpp>  // stands in for your app's own context (GLFW, SDL, Qt, ...)
 
 #include <GL/gl.h>
 #include <GL/glext.h>

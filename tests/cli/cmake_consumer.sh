@@ -22,9 +22,19 @@ out=$("$dir/installed/consumer")
 echo "find_package: $out"
 case "$out" in *"$dir/prefix/share/srefl/glsl"*) ;; *) echo "FAIL: SREFL_GLSL_DIR is not the installed copy"; exit 1 ;; esac
 
+echo "find_package, srefl::reference: $("$dir/installed/consumer_reference")"
+# srefl::reference alone: configured where OpenGL cannot be found, it still builds and runs.
+cmake -S "$tests/cmake_consumer" -B "$dir/reference" -DCMAKE_PREFIX_PATH="$dir/prefix" -DCMAKE_BUILD_TYPE=Release \
+    -DSREFL_CONSUMER_REFERENCE_ONLY=ON -DCMAKE_DISABLE_FIND_PACKAGE_OpenGL=TRUE >/dev/null
+cmake --build "$dir/reference" -j2 >/dev/null
+echo "find_package(srefl COMPONENTS reference), no OpenGL: $("$dir/reference/consumer_reference")"
+if ldd "$dir/reference/consumer_reference" | grep -qE "lib(GL|EGL|OpenGL)"; then
+    echo "FAIL: consumer_reference links OpenGL"; exit 1
+fi
+
 if [ "${SREFL_CONSUMER_SKIP_SUBDIRECTORY:-0}" != 1 ]; then
     cmake -S "$tests/cmake_consumer" -B "$dir/subdir" -DSREFL_SOURCE_DIR="$tests/.." -DCMAKE_BUILD_TYPE=Release >/dev/null
-    cmake --build "$dir/subdir" -j2 --target consumer >/dev/null
-    echo "add_subdirectory: $("$dir/subdir/consumer")"
+    cmake --build "$dir/subdir" -j2 --target consumer consumer_reference >/dev/null
+    echo "add_subdirectory: $("$dir/subdir/consumer"); srefl::reference: $("$dir/subdir/consumer_reference")"
 fi
 echo "cmake consumer: both ways work"
