@@ -3,6 +3,8 @@
 // rim; the tangency circle from |T - C| = r and (T - L).(T - C) = 0), to 1e-9 relative.
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+#include "../support/mirror_landing.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <array>
@@ -41,11 +43,7 @@ std::string num(double v) {
 std::string arr(dvec3 v) { return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]"; }
 
 // Where the ray from L through Q lands after a horizontal mirror at Q (normal -y).
-dvec3 landing(dvec3 L, dvec3 Q) {
-    dvec3 d = glm::normalize(Q - L);
-    d.y = -d.y;
-    return Q + d * (Q.y / -d.y);
-}
+dvec3 landing(dvec3 L, dvec3 Q) { return srefl::test::mirror_landing(L, Q, {0, -1, 0}); }
 
 TEST(CliPoints, CircleMatchesReflectedRays) {
     std::mt19937_64 rng(3);

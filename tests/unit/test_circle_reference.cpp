@@ -1,5 +1,6 @@
 // The disc's closed forms (paper eq. 2-3, generalized) and the exact inverse test against a brute
 // force: rays from the light through points of the disc, reflected by the law of reflection.
+#include "../support/mirror_landing.hpp"
 #include "reference/circle.hpp"
 #include "reference/reach.hpp"
 
@@ -14,14 +15,7 @@ namespace {
 using glm::dvec3;
 using namespace srefl::ref;
 
-// Where the ray from L through disc point Q lands on the floor after the mirror (law of
-// reflection, not the virtual light), or y = 1 when it does not go down.
-dvec3 brute_force_landing(dvec3 L, dvec3 Q, dvec3 n) {
-    const dvec3 d = glm::normalize(Q - L);
-    const dvec3 out = d - 2.0 * glm::dot(d, n) * n;
-    if (out.y >= 0.0) return {0, 1, 0};
-    return Q + out * (Q.y / -out.y);
-}
+using srefl::test::mirror_landing;
 
 TEST(CircleReference, ClosedFormMatchesBruteForceRim) {
     std::mt19937_64 rng(7);
@@ -32,14 +26,14 @@ TEST(CircleReference, ClosedFormMatchesBruteForceRim) {
         const dvec3 L{P.x + 2 * u(rng), P.y * (0.05 + 0.45 * (u(rng) + 1)), P.z + 2 * u(rng)};
         const dvec3 patch = circle_patch_paper(L, P, r);
         ASSERT_GT(patch.z, 0.0);
-        const dvec3 center = brute_force_landing(L, P, {0, -1, 0});
+        const dvec3 center = mirror_landing(L, P, {0, -1, 0});
         const double scale = patch.z;
         EXPECT_NEAR(center.x, patch.x, 1e-12 * (scale + std::abs(patch.x)));
         EXPECT_NEAR(center.z, patch.y, 1e-12 * (scale + std::abs(patch.y)));
         for (int k = 0; k < 64; ++k) {  // the rim lands on the patch circle
             const double t = 2 * M_PI * k / 64;
             const dvec3 Q = P + r * dvec3(std::cos(t), 0, std::sin(t));
-            const dvec3 F = brute_force_landing(L, Q, {0, -1, 0});
+            const dvec3 F = mirror_landing(L, Q, {0, -1, 0});
             EXPECT_NEAR(std::hypot(F.x - patch.x, F.z - patch.y), patch.z, 1e-11 * scale);
         }
     }
@@ -96,7 +90,7 @@ TEST(CircleReference, InverseTestMatchesBruteForceTilted) {
                 if (dir.y >= 0) continue;
                 const dvec3 F = Q + dir * (Q.y / -dir.y);
                 if (f < 1) {
-                    const dvec3 G = brute_force_landing(L, Q, n);
+                    const dvec3 G = mirror_landing(L, Q, n);
                     ASSERT_NEAR(glm::length(G - F), 0.0, 1e-9 * (1 + glm::length(F)));
                 }
                 EXPECT_EQ(disc_coverage(F, L, P, n, r), f < 1 ? 1.0 : 0.0);

@@ -3,6 +3,7 @@
 // (the patch is the disc seen from L', E = R I cos / |F - L'|^2), not from the library.
 // docs/physics.md: 4x4 against 32x32 differs by 0.2-0.3 % at 64x64 pixels; the adaptive scheme must
 // do far better, and be within the 1e-3 the acceptance checks allow, at small and large grids.
+#include "../support/pixel_mean.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
 
@@ -27,15 +28,8 @@ double brute_irradiance(dvec3 F, dvec3 L, dvec3 P, double r) {
 srefl::Image brute_map(const srefl::FloorGrid& g, dvec3 L, dvec3 P, double r, int k) {
     srefl::Image m(g.width, g.height);
     for (int j = 0; j < g.height; ++j)
-        for (int i = 0; i < g.width; ++i) {
-            double sum = 0;
-            for (int b = 0; b < k; ++b)
-                for (int a = 0; a < k; ++a) {
-                    const glm::dvec2 xz = g.at(i + (a + 0.5) / k, j + (b + 0.5) / k);
-                    sum += brute_irradiance({xz.x, 0, xz.y}, L, P, r);
-                }
-            m.at(i, j) = float(sum / (k * k));
-        }
+        for (int i = 0; i < g.width; ++i)
+            m.at(i, j) = float(srefl::test::pixel_mean(g, i, j, k, [&](dvec3 F) { return brute_irradiance(F, L, P, r); }));
     return m;
 }
 

@@ -1,5 +1,6 @@
 // The photon tracer (docs/physics.md "Brute force") against the exact closed forms: an independent
 // check of both. Tolerances come from the photon noise, computed per test from the reference.
+#include "../support/pixel_mean.hpp"
 #include "reference/circle.hpp"
 #include "reference/photon_tracer.hpp"
 #include "reference/sphere.hpp"
@@ -33,15 +34,9 @@ double exact_at(const Scene& sc, dvec3 F) {
 std::vector<double> exact_map(const Scene& sc, const FloorGrid& g, int k) {
     std::vector<double> m(static_cast<size_t>(g.width) * g.height, 0.0);
     for (int j = 0; j < g.height; ++j)
-        for (int i = 0; i < g.width; ++i) {
-            double sum = 0.0;
-            for (int b = 0; b < k; ++b)
-                for (int a = 0; a < k; ++a) {
-                    const glm::dvec2 p = g.at(i + (a + 0.5) / k, j + (b + 0.5) / k);
-                    sum += exact_at(sc, {p.x, 0.0, p.y});
-                }
-            m[static_cast<size_t>(j) * g.width + i] = sum / (k * k);
-        }
+        for (int i = 0; i < g.width; ++i)
+            m[static_cast<size_t>(j) * g.width + i] =
+                srefl::test::pixel_mean(g, i, j, k, [&](dvec3 F) { return exact_at(sc, F); });
     return m;
 }
 

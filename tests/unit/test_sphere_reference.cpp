@@ -1,5 +1,6 @@
-// The mirror sphere's double reference (host/reference/sphere.hpp, docs/physics.md "Sphere") and the
-// float32 port of its GLSL twin (glsl/lib/sphere_irradiance_exact.glsl).
+// The mirror sphere's double reference (host/reference/sphere.hpp, docs/physics.md "Sphere"). Its
+// GLSL twin's float32 figures are measured on the GLSL itself: tests/gl/test_sphere_exact_glsl.cpp.
+#include "../support/random_sphere_scene.hpp"
 #include "reference/circle.hpp"
 #include "reference/sphere.hpp"
 
@@ -17,22 +18,8 @@ using glm::dvec2;
 using glm::dvec3;
 using namespace srefl::ref;
 
-// A random scene: r in [0.1, 1.1], the sphere 0.05..3.05 above the floor, the light in a cube
-// of +-3 r around the center, outside the sphere by >= 1 %, above the floor.
-struct RandomScene {
-    dvec3 L, C;
-    double r;
-};
-RandomScene random_scene(std::mt19937_64& g) {
-    std::uniform_real_distribution<double> U(0.0, 1.0);
-    RandomScene s;
-    s.r = 0.1 + U(g);
-    s.C = {2 * U(g) - 1, s.r + 0.05 + 3 * U(g), 2 * U(g) - 1};
-    do {
-        s.L = s.C + dvec3(6 * U(g) - 3, 6 * U(g) - 3, 6 * U(g) - 3) * s.r;
-    } while (glm::length(s.L - s.C) <= 1.01 * s.r || s.L.y <= 0.01);
-    return s;
-}
+using RandomScene = srefl::test::RandomSphereScene;
+RandomScene random_scene(std::mt19937_64& g) { return srefl::test::random_sphere_scene(g); }
 
 double rel(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
 
@@ -333,10 +320,6 @@ TEST(SphereExact, GoesToZeroAtTheShadowEdge) {
     EXPECT_EQ(sphere_irradiance_exact({dark, 0, 0}, L, 1.0, C, r, 1.0), 0.0);
 }
 
-// The float32 port is defined further down; the sweep checks both.
-float sphere_irradiance_exact_f32(glm::vec3 F, glm::vec3 L, float I, glm::vec3 C, float r,
-                                  float R, int steps);
-
 TEST(SphereExact, NeverNaNOverDegenerateSweeps) {
     std::vector<std::pair<dvec3, dvec3>> lc;  // (L, C) pairs, r = 0.5
     lc.push_back({{0, 0.8, 0}, {0, 2, 0}});          // straight below
@@ -357,129 +340,12 @@ TEST(SphereExact, NeverNaNOverDegenerateSweeps) {
                                                 : dvec3(C.x + u, 0, C.z + 0.7 * u);
                     const double e = sphere_irradiance_exact(F, L, 1.0, C, r, 1.0);
                     ASSERT_TRUE(std::isfinite(e) && e >= 0.0) << F.x << " " << F.z;
-                    // The float port with the origin at (C.x, 0, C.z), as the shader gets it.
-                    const dvec3 o{C.x, 0, C.z};
-                    const float ef = sphere_irradiance_exact_f32(glm::vec3(F - o), glm::vec3(L - o),
-                                                                 1.0f, glm::vec3(C - o), 0.5f, 1.0f, 2);
-                    ASSERT_TRUE(std::isfinite(ef) && ef >= 0.0f) << F.x << " " << F.z;
+                    // The GLSL's float32 on the same sweep: SphereExactGlsl_GL.NeverNaNOverDegenerateSweeps.
                 }
             }
     // F inside the sphere (it touches the floor at its foot) and at the foot point itself.
     EXPECT_EQ(sphere_irradiance_exact({0, 0, 0}, {0, 1e-9, 0.7}, 1.0, {0, 0.5, 0}, 0.5, 1.0), 0.0);
     EXPECT_EQ(sphere_irradiance_exact({0, 0.5, 0}, {1, 1, 0}, 1.0, {0, 0.5, 0}, 0.5, 1.0), 0.0);
-}
-
-// ---- the float32 port of glsl/lib/sphere_irradiance_exact.glsl, statement for statement ----
-// This is how its step count was chosen: run
-//   srefl_unit_tests --gtest_filter='SphereExactFloat32*'
-// which prints rel-L1 per step count.
-
-float sphere_irradiance_exact_f32(glm::vec3 F, glm::vec3 L, float I, glm::vec3 C, float r,
-                                  float R, int steps) {
-    using glm::vec2;
-    using glm::vec3;
-    const vec3 V = L - C, w = F - C;
-    const float a = glm::length(V), b = glm::length(w);
-    const vec3 ex = V / a;
-    const float fx = glm::dot(w, ex);
-    const vec3 e = w - fx * ex;
-    const float fy = glm::length(e);
-    const vec3 ey = e * glm::inversesqrt(std::max(fy * fy, 1e-30f));
-    const vec2 u = vec2(fx, fy) / b;
-    const float ra = r / a, rb = r / b;
-    const float qa = std::sqrt(std::max(1.0f - ra * ra, 0.0f)),
-                qb = std::sqrt(std::max(1.0f - rb * rb, 0.0f));
-    const bool lit = a > r && b > r && L.y > 0.0f && u.x > ra * rb - qa * qb;
-    const vec2 m_lo = u.x < rb ? vec2(u.x * rb + u.y * qb, u.y * rb - u.x * qb) : vec2(1.0f, 0.0f);
-    const vec2 m_hi = u.x < ra ? vec2(ra, qa) : u;
-    vec2 m = m_lo + m_hi;
-    m *= glm::inversesqrt(std::max(glm::dot(m, m), 1e-30f));
-    for (int i = 0; i < steps; ++i) {
-        const float sa = u.y * m.x - u.x * m.y, ca = u.x * m.x + u.y * m.y;
-        const float p = m.y * ca - m.x * sa, q = m.x * ca + m.y * sa;
-        const float g = p - rb * m.y + ra * sa;
-        const float g1 = 2.0f * q - rb * m.x - ra * ca;
-        const float d = -g * g1 / std::max(g1 * g1 + 0.5f * g * (3.0f * p + g), 1e-30f);
-        m = glm::normalize((1.0f - d * d / 3.0f) * m + d * vec2(-m.y, m.x));
-    }
-    const float s = glm::length(vec2(a - r * m.x, -r * m.y));
-    const float t = glm::length(vec2(fx - r * m.x, fy - r * m.y));
-    const float cos_i = (a * m.x - r) / s;
-    const float down = r * (m.x * ex.y + m.y * ey.y) - w.y;
-    const float kt = r * cos_i + 2.0f * s, ks = r + 2.0f * s * cos_i;
-    const float st = s * r * cos_i / kt, ss = s * r / ks;
-    const float E = R * I * r * r * cos_i / (kt * ks * (st + t) * (ss + t)) * down / t;
-    return lit && cos_i > 0.0f && down > 0.0f ? E : 0.0f;
-}
-
-// rel-L1 of the float32 port against the double reference: per scene over random floor points
-// (a quarter out to 1e3 r, a quarter to 30 r, half to 5 r, weighted by the area each stands for)
-// over 1000 random scenes, and over three 64x64 maps. Positions go in relative to (C.x, 0, C.z)
-// as the shader gets them.
-struct F32Error {
-    double worst_scene = 0.0, pooled = 0.0, worst_map = 0.0;
-    int non_finite = 0;
-};
-F32Error float32_error(int steps) {
-    F32Error err;
-    std::mt19937_64 g(6);
-    std::uniform_real_distribution<double> U(-1.0, 1.0);
-    double sum_diff = 0.0, sum_ref = 0.0;
-    for (int sc = 0; sc < 1000; ++sc) {
-        const RandomScene s = random_scene(g);
-        const dvec3 o{s.C.x, 0, s.C.z};
-        double diff = 0.0, ref = 0.0;
-        for (int k = 0; k < 400; ++k) {
-            const double ext = (k % 4 == 0 ? 1000.0 : k % 4 == 1 ? 30.0 : 5.0) * s.r;
-            const dvec3 F{s.C.x + ext * U(g), 0.0, s.C.z + ext * U(g)};
-            const double e = sphere_irradiance_exact(F, s.L, 1.0, s.C, s.r, 1.0);
-            const float ef = sphere_irradiance_exact_f32(glm::vec3(F - o), glm::vec3(s.L - o), 1.0f,
-                                                         glm::vec3(s.C - o), float(s.r), 1.0f, steps);
-            if (!std::isfinite(ef)) {
-                ++err.non_finite;
-                continue;
-            }
-            diff += ext * ext * std::abs(ef - e);
-            ref += ext * ext * e;
-        }
-        if (ref > 0.0) err.worst_scene = std::max(err.worst_scene, diff / ref);
-        sum_diff += diff, sum_ref += ref;
-    }
-    err.pooled = sum_diff / sum_ref;
-    const dvec3 maps[3][2] = {{{0, 0.8, 0}, {0, 2, 0}},                       // straight below
-                              {{0.9, 1.0, 0.2}, {0, 2, 0}},                   // offset
-                              {{1000.7, 1.6, 999.6}, {1000, 2.2, 1000}}};     // far from the origin
-    for (const auto& lc : maps) {
-        const dvec3 L = lc[0], C = lc[1], o{C.x, 0, C.z};
-        double diff = 0.0, ref = 0.0;
-        for (int j = 0; j < 64; ++j)
-            for (int i = 0; i < 64; ++i) {
-                const dvec3 F{C.x - 4 + (i + 0.5) / 8, 0, C.z - 4 + (j + 0.5) / 8};
-                const double e = sphere_irradiance_exact(F, L, 1.0, C, 0.5, 1.0);
-                const float ef = sphere_irradiance_exact_f32(glm::vec3(F - o), glm::vec3(L - o), 1.0f,
-                                                             glm::vec3(C - o), 0.5f, 1.0f, steps);
-                err.non_finite += !std::isfinite(ef);
-                diff += std::abs(ef - e), ref += e;
-            }
-        err.worst_map = std::max(err.worst_map, diff / ref);
-    }
-    return err;
-}
-
-TEST(SphereExactFloat32, TwoHalleyStepsReachTheFloat32Floor) {
-    for (int steps = 1; steps <= 2; ++steps) {
-        const F32Error e = float32_error(steps);
-        std::printf("    %d steps: rel-L1 worst scene %.2e, pooled %.2e, worst 64x64 map %.2e, "
-                    "non-finite %d\n", steps, e.worst_scene, e.pooled, e.worst_map, e.non_finite);
-        EXPECT_EQ(e.non_finite, 0);
-        if (steps == 1) {  // one step is not enough ...
-            EXPECT_GT(e.worst_scene, 1e-3);
-        } else {           // ... two are: the count in the GLSL
-            EXPECT_LT(e.worst_scene, 1e-5);
-            EXPECT_LT(e.pooled, 1e-6);
-            EXPECT_LT(e.worst_map, 1e-5);
-        }
-    }
 }
 
 }  // namespace
