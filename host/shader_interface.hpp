@@ -34,6 +34,7 @@ enum Binding : int {
     kBindingView = 4,          // SreflView: the camera view
     kBindingCirclePairs = 5,   // SreflCirclePairs: light x horizontal circle
     kBindingSpherePairs = 6,   // SreflSpherePairs: light x sphere
+    kBindingMirror = 7,        // SreflMirror: the camera view's objects (glsl/view/mirror.*)
 };
 
 constexpr const char* kBlockLights = "SreflLights";
@@ -43,6 +44,7 @@ constexpr const char* kBlockGrid = "SreflGrid";
 constexpr const char* kBlockView = "SreflView";
 constexpr const char* kBlockCirclePairs = "SreflCirclePairs";
 constexpr const char* kBlockSpherePairs = "SreflSpherePairs";
+constexpr const char* kBlockMirror = "SreflMirror";
 
 // Largest arrays a variant takes: std140 vec4 arrays in the 16 KiB every GL 3.3 guarantees
 // (GL_MAX_UNIFORM_BLOCK_SIZE >= 16384: 1024 lights x 16 B; 512 objects x 2 vec4).
@@ -97,6 +99,18 @@ struct ViewStd140 {     // SreflView
     float shading[4];   // srefl_view_shading: albedo, exposure, 1 with the direct light / 0 without, unused
 };
 
+enum class MirrorKind : int { disc = 0, sphere = 1, light_marker = 2 };  // srefl_mirror_kind
+// SreflMirror: one mirror (or light marker) of the camera view, one draw; its clip matrix is
+// SreflView's. draw/pack_blocks.hpp's pack_mirror_block fills it.
+struct MirrorStd140 {
+    float center[4];    // srefl_mirror_center: xyz relative to the view's origin, w: radius
+    float normal[4];    // srefl_mirror_normal: xyz the disc's unit normal, w unused
+    float eye[4];       // srefl_mirror_eye: xyz the camera's position relative to the origin, w unused
+    float reflectance;  // srefl_mirror_reflectance: R in [0, 1]
+    int kind;           // srefl_mirror_kind: 0 disc, 1 sphere, 2 the light's marker
+    float unused[2];
+};
+
 static_assert(sizeof(LightStd140) == 16 && offsetof(LightStd140, intensity) == 12, "std140 vec4");
 static_assert(sizeof(CircleCenterStd140) == 16 && offsetof(CircleCenterStd140, radius) == 12, "std140 vec4");
 static_assert(sizeof(CircleNormalStd140) == 16 && offsetof(CircleNormalStd140, reflectance) == 12, "std140 vec4");
@@ -108,6 +122,9 @@ static_assert(sizeof(SpherePairStd140) == 16 && offsetof(SpherePairStd140, cutof
 static_assert(sizeof(GridStd140) == 16 && offsetof(GridStd140, dz) == 12, "std140 vec4");
 static_assert(sizeof(ViewStd140) == 96 && offsetof(ViewStd140, floor) == 64 && offsetof(ViewStd140, shading) == 80,
               "std140 mat4, vec4, vec4");
+static_assert(sizeof(MirrorStd140) == 64 && offsetof(MirrorStd140, eye) == 32 &&
+                  offsetof(MirrorStd140, reflectance) == 48 && offsetof(MirrorStd140, kind) == 52,
+              "std140 vec4, vec4, vec4, float, int");
 
 // The counts a floor variant's arrays are sized by (the SREFL_HOST_..._COUNT defines).
 struct BlockCounts {
@@ -158,6 +175,15 @@ inline BlockLayout view_block_layout() {
              {"srefl_view_shading", offsetof(ViewStd140, shading)}}};
 }
 
+inline BlockLayout mirror_block_layout() {
+    return {kBindingMirror, kBlockMirror, sizeof(MirrorStd140),
+            {{"srefl_mirror_center", offsetof(MirrorStd140, center)},
+             {"srefl_mirror_normal", offsetof(MirrorStd140, normal)},
+             {"srefl_mirror_eye", offsetof(MirrorStd140, eye)},
+             {"srefl_mirror_reflectance", offsetof(MirrorStd140, reflectance)},
+             {"srefl_mirror_kind", offsetof(MirrorStd140, kind)}}};
+}
+
 // Every block name and binding, for the GL binding and the prologue's defines.
 struct BlockBinding {
     int binding;
@@ -173,16 +199,19 @@ inline const std::vector<BlockBinding>& block_bindings() {
         {kBindingView, kBlockView, "SREFL_HOST_BINDING_VIEW"},
         {kBindingCirclePairs, kBlockCirclePairs, "SREFL_HOST_BINDING_CIRCLE_PAIRS"},
         {kBindingSpherePairs, kBlockSpherePairs, "SREFL_HOST_BINDING_SPHERE_PAIRS"},
+        {kBindingMirror, kBlockMirror, "SREFL_HOST_BINDING_MIRROR"},
     };
     return all;
 }
 
 // The brute force's compute passes (glsl/splat/, `--method splat`): their own programs, so their
-// binding points are apart from the floor shader's. One uniform block, two storage buffers.
+// binding points are apart from the floor shader's. Two uniform blocks, two storage buffers.
 constexpr int kBindingSplatPair = 0;    // uniform SreflSplatPair
+constexpr int kBindingSplatResolve = 1; // uniform SreflSplatResolve
 constexpr int kBindingSplatCounts = 0;  // buffer SreflSplatCounts (std430 uint[])
 constexpr int kBindingSplatMap = 1;     // buffer SreflSplatMap (std430 float[])
 constexpr const char* kBlockSplatPair = "SreflSplatPair";
+constexpr const char* kBlockSplatResolve = "SreflSplatResolve";
 
 struct SplatPairStd140 {  // SreflSplatPair, one light x object pair
     float light[4];       // xyz: L relative to the map's origin
@@ -198,6 +227,19 @@ struct SplatPairStd140 {  // SreflSplatPair, one light x object pair
 static_assert(sizeof(SplatPairStd140) == 144 && offsetof(SplatPairStd140, grid) == 96 &&
                   offsetof(SplatPairStd140, info) == 112 && offsetof(SplatPairStd140, info2) == 128,
               "std140: nine vec4 / uvec4");
+
+struct SplatResolveStd140 {  // SreflSplatResolve, the resolve pass of one pair
+    float weight;            // srefl_splat_weight: w = R I Omega / (N dx dz) [W/m^2 per photon]
+    unsigned pixels;         // srefl_splat_pixels: width * height
+    unsigned unused[2];
+};
+static_assert(sizeof(SplatResolveStd140) == 16 && offsetof(SplatResolveStd140, pixels) == 4, "std140 float, uint");
+
+inline BlockLayout splat_resolve_block_layout() {
+    return {kBindingSplatResolve, kBlockSplatResolve, sizeof(SplatResolveStd140),
+            {{"srefl_splat_weight", offsetof(SplatResolveStd140, weight)},
+             {"srefl_splat_pixels", offsetof(SplatResolveStd140, pixels)}}};
+}
 
 inline BlockLayout splat_pair_block_layout() {
     return {kBindingSplatPair, kBlockSplatPair, sizeof(SplatPairStd140),
@@ -215,6 +257,7 @@ inline BlockLayout splat_pair_block_layout() {
 // The compute prologue's defines of these bindings.
 inline std::string splat_binding_defines() {
     return "#define SREFL_HOST_BINDING_SPLAT_PAIR " + std::to_string(kBindingSplatPair) +
+           "\n#define SREFL_HOST_BINDING_SPLAT_RESOLVE " + std::to_string(kBindingSplatResolve) +
            "\n#define SREFL_HOST_BINDING_SPLAT_COUNTS " + std::to_string(kBindingSplatCounts) +
            "\n#define SREFL_HOST_BINDING_SPLAT_MAP " + std::to_string(kBindingSplatMap) + "\n";
 }

@@ -1,10 +1,11 @@
 // The camera view's objects, one draw each, meshes made from the vertex index (no attributes):
-// u_kind 0: a mirror disc, a fan of SREFL_OPT_DISC_SEGMENTS triangles (3 vertices each) around the
-// center in the plane of u_normal; u_kind 1 (mirror sphere) and 2 (the light's marker): a
+// srefl_mirror_kind 0: a mirror disc, a fan of SREFL_OPT_DISC_SEGMENTS triangles (3 vertices each)
+// around the center in the plane of srefl_mirror_normal; 1 (mirror sphere) and 2 (the light's marker): a
 // latitude-longitude sphere, SREFL_OPT_SPHERE_STACKS x 2 SREFL_OPT_SPHERE_STACKS quads (6 vertices each).
 // Positions relative to the view's origin (host/gl/view_pass.cpp).
 // Options: SREFL_OPT_DISC_SEGMENTS (default 96), SREFL_OPT_SPHERE_STACKS (default 48).
-// Host inputs: SREFL_HOST_VERTEX_ID, SREFL_HOST_OUT(location).
+// Host inputs: SREFL_HOST_VERTEX_ID, SREFL_HOST_OUT(location); the blocks' (view_block.glsl,
+// mirror_block.glsl).
 #ifndef SREFL_OPT_DISC_SEGMENTS
 #define SREFL_OPT_DISC_SEGMENTS 96
 #endif
@@ -12,10 +13,8 @@
 #define SREFL_OPT_SPHERE_STACKS 48
 #endif
 
-uniform mat4 u_clip;
-uniform vec4 u_center;  // xyz: center, w: radius
-uniform vec3 u_normal;  // the disc's unit normal
-uniform int u_kind;
+#include "view/view_block.glsl"
+#include "view/mirror_block.glsl"
 
 SREFL_HOST_OUT(0) vec3 v_position;
 SREFL_HOST_OUT(1) vec3 v_normal;
@@ -25,16 +24,16 @@ const float kTau = 6.28318530718;
 void main() {
     int i = SREFL_HOST_VERTEX_ID;
     vec3 p, n;
-    if (u_kind == 0) {
+    if (srefl_mirror_kind == 0) {
         // Any two unit vectors orthogonal to n span the disc's plane.
-        vec3 a = abs(u_normal.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
-        vec3 u = normalize(cross(u_normal, a));
-        vec3 v = cross(u_normal, u);
+        vec3 a = abs(srefl_mirror_normal.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+        vec3 u = normalize(cross(srefl_mirror_normal.xyz, a));
+        vec3 v = cross(srefl_mirror_normal.xyz, u);
         int corner = i % 3;
         float angle = kTau * float(i / 3 + (corner == 2 ? 1 : 0)) / float(SREFL_OPT_DISC_SEGMENTS);
         vec3 rim = cos(angle) * u + sin(angle) * v;
-        p = u_center.xyz + (corner == 0 ? vec3(0.0) : u_center.w * rim);
-        n = u_normal;
+        p = srefl_mirror_center.xyz + (corner == 0 ? vec3(0.0) : srefl_mirror_center.w * rim);
+        n = srefl_mirror_normal.xyz;
     } else {
         int quad = i / 6;
         int corner = i % 6;  // two triangles: (0,0) (1,0) (1,1) and (0,0) (1,1) (0,1)
@@ -43,9 +42,9 @@ void main() {
         float theta = 0.5 * kTau * float(quad / (2 * SREFL_OPT_SPHERE_STACKS) + dj) / float(SREFL_OPT_SPHERE_STACKS);
         float phi = kTau * float(quad % (2 * SREFL_OPT_SPHERE_STACKS) + di) / float(2 * SREFL_OPT_SPHERE_STACKS);
         n = vec3(sin(theta) * cos(phi), cos(theta), sin(theta) * sin(phi));
-        p = u_center.xyz + u_center.w * n;
+        p = srefl_mirror_center.xyz + srefl_mirror_center.w * n;
     }
     v_position = p;
     v_normal = n;
-    gl_Position = u_clip * vec4(p, 1.0);
+    gl_Position = srefl_view_clip * vec4(p, 1.0);
 }

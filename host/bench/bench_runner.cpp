@@ -44,6 +44,26 @@ void print(const BenchRow& r) {
     std::fprintf(stderr, "\n");
 }
 
+// The real-time floor pass's options (one evaluation a fragment), each named.
+MapPassOptions real_time(bool cull = true) {
+    MapPassOptions o;
+    o.subsamples = 1;
+    o.cull = cull;
+    return o;
+}
+MapPassOptions with_direct_light(MapPassOptions o) {
+    o.direct_light = true;
+    return o;
+}
+MapPassOptions with_sphere_cutoff(MapPassOptions o, double epsilon) {
+    o.sphere_cutoff = epsilon;
+    return o;
+}
+MapPassOptions with_sphere_steps(MapPassOptions o, int steps) {
+    o.sphere_steps = steps;
+    return o;
+}
+
 void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& timing, std::vector<BenchRow>& rows) {
     const FloorGrid grid = grid_of(s, o.width, o.height);
     const FloorGrid error_grid =
@@ -56,20 +76,20 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     // The baseline and the closed forms, timed interleaved (frame_timer.hpp).
     Scene empty = s.scene;
     empty.objects.clear();
-    MapPass base_pass(empty, Method::exact, grid, MapPassOptions{1, true});
-    MapPass paper_pass(s.scene, Method::paper, grid, MapPassOptions{1, true});  // real time: 1 sample
-    MapPass exact_pass(s.scene, Method::exact, grid, MapPassOptions{1, true});
+    MapPass base_pass(empty, Method::exact, grid, real_time());
+    MapPass paper_pass(s.scene, Method::paper, grid, real_time());  // real time: 1 sample
+    MapPass exact_pass(s.scene, Method::exact, grid, real_time());
     // The same three on a floor that also shows the lights' direct irradiance: what an app's
     // floor pass computes anyway, so the reflection's cost is seen against a shaded floor too.
-    const MapPassOptions direct{1, true, true};
+    const MapPassOptions direct = with_direct_light(real_time());
     MapPass base_direct(empty, Method::exact, grid, direct), paper_direct(s.scene, Method::paper, grid, direct),
         exact_direct(s.scene, Method::exact, grid, direct);
     // Spheres: the exact method with its early-out past E < 1e-3 of the peak (issue 6).
-    const MapPassOptions cutoff{1, true, false, 1e-3};
+    const MapPassOptions cutoff = with_sphere_cutoff(real_time(), 1e-3);
     MapPass exact_cut(s.scene, Method::exact, grid, cutoff);
     // Spheres: the exact solver with 1 and 3 Halley steps beside the default 2.
-    MapPass exact_1(s.scene, Method::exact, grid, MapPassOptions{1, true, false, 0.0, 1});
-    MapPass exact_3(s.scene, Method::exact, grid, MapPassOptions{1, true, false, 0.0, 3});
+    MapPass exact_1(s.scene, Method::exact, grid, with_sphere_steps(real_time(), 1));
+    MapPass exact_3(s.scene, Method::exact, grid, with_sphere_steps(real_time(), 3));
     const std::vector<FrameTime> times = time_interleaved(
         {[&] { base_pass.draw(); }, [&] { paper_pass.draw(); }, [&] { exact_pass.draw(); },
          [&] { base_direct.draw(); }, [&] { paper_direct.draw(); }, [&] { exact_direct.draw(); },
@@ -176,11 +196,11 @@ void composition_scene(const BenchScene& s, const BenchOptions& o, const Timing&
                                  {"everything", with_every_kind(s.scene), false}};
     Scene empty = s.scene;
     empty.objects.clear();
-    MapPass base_pass(empty, Method::exact, grid, MapPassOptions{1, true});
+    MapPass base_pass(empty, Method::exact, grid, real_time());
     std::vector<std::unique_ptr<MapPass>> passes;
     std::vector<std::function<void()>> draws = {[&] { base_pass.draw(); }};
     for (const Variant& v : variants) {
-        passes.push_back(std::make_unique<MapPass>(v.scene, Method::exact, grid, MapPassOptions{1, v.cull}));
+        passes.push_back(std::make_unique<MapPass>(v.scene, Method::exact, grid, real_time(v.cull)));
         MapPass* p = passes.back().get();
         draws.push_back([p] { p->draw(); });
     }

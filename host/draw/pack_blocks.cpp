@@ -37,6 +37,20 @@ void append(std::vector<unsigned char>& bytes, const std::vector<T>& elements) {
 
 }  // namespace
 
+PackedBlock pack_mirror_block(MirrorKind kind, glm::dvec3 center, double radius, glm::dvec3 normal,
+                              double reflectance, glm::dvec3 eye, glm::dvec3 origin) {
+    MirrorStd140 m{};
+    put3(m.center, glm::vec3(center - origin));
+    m.center[3] = float(radius);
+    put3(m.normal, glm::vec3(normal));
+    put3(m.eye, glm::vec3(eye - origin));
+    m.reflectance = float(reflectance);
+    m.kind = int(kind);
+    PackedBlock out{kBindingMirror, kBlockMirror, std::vector<unsigned char>(sizeof m)};
+    std::memcpy(out.bytes.data(), &m, sizeof m);
+    return out;
+}
+
 BlockCounts block_counts(const DrawList& d) {
     BlockCounts c;
     c.lights = std::max<int>(1, int(d.lights.size()));

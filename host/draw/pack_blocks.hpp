@@ -33,6 +33,11 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& drawn, glm::dvec3 ori
 // SreflGrid for a map of this grid, relative to `origin`.
 PackedBlock pack_grid_block(const FloorGrid& grid, glm::dvec3 origin);
 
+// SreflMirror for one draw of the camera view: a disc or sphere (MirrorKind) or a light's marker,
+// center, eye relative to `origin` (subtracted in double, as the scene blocks).
+PackedBlock pack_mirror_block(MirrorKind kind, glm::dvec3 center, double radius, glm::dvec3 normal,
+                              double reflectance, glm::dvec3 eye, glm::dvec3 origin);
+
 // The counts the draw list's variant sizes its arrays by.
 BlockCounts block_counts(const DrawList& drawn);
 

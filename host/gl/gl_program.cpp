@@ -1,56 +1,73 @@
 #include "gl/gl_program.hpp"
 
+#include "gl/shader_compose.hpp"
+
+#include <cctype>
 #include <vector>
 
 namespace srefl {
 namespace {
 
-GLuint compile(GLenum stage, const std::string& source) {
-    GLuint shader = glCreateShader(stage);
-    const char* text = source.c_str();
-    glShaderSource(shader, 1, &text, nullptr);
-    glCompileShader(shader);
-    GLint ok = GL_FALSE, length = 0;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (ok == GL_TRUE) return shader;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::vector<char> log(static_cast<size_t>(length) + 1, '\0');
-    glGetShaderInfoLog(shader, length, nullptr, log.data());
-    glDeleteShader(shader);
-    throw GlError(std::string("shader compilation failed: ") + log.data());
+const char* stage_name(GLenum stage) {
+    return stage == GL_VERTEX_SHADER ? "vertex" : stage == GL_FRAGMENT_SHADER ? "fragment" : "compute";
 }
 
-GLuint link(std::initializer_list<GLuint> shaders) {
-    GLuint program = glCreateProgram();
-    for (GLuint s : shaders) glAttachShader(program, s);
-    glLinkProgram(program);
-    for (GLuint s : shaders) glDeleteShader(s);
+// "glsl/FILE:LINE" at the start of the first line of a named log that has one.
+std::string first_file(const std::string& named_log) {
+    for (size_t at = named_log.find("glsl/"); at != std::string::npos; at = named_log.find("glsl/", at + 1)) {
+        size_t end = named_log.find(':', at);
+        if (end == std::string::npos) break;
+        size_t digits = end + 1;
+        while (digits < named_log.size() && std::isdigit(static_cast<unsigned char>(named_log[digits]))) ++digits;
+        if (digits > end + 1) return named_log.substr(at, digits - at);
+    }
+    return "";
+}
+
+GlShader compile(GLenum stage, const std::string& source) {
+    GlShader shader(glCreateShader(stage));
+    const char* text = source.c_str();
+    glShaderSource(shader.get(), 1, &text, nullptr);
+    glCompileShader(shader.get());
     GLint ok = GL_FALSE, length = 0;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (ok == GL_TRUE) return program;
-    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
+    if (ok == GL_TRUE) return shader;
+    glGetShaderiv(shader.get(), GL_INFO_LOG_LENGTH, &length);
     std::vector<char> log(static_cast<size_t>(length) + 1, '\0');
-    glGetProgramInfoLog(program, length, nullptr, log.data());
-    glDeleteProgram(program);
-    throw GlError(std::string("program link failed: ") + log.data());
+    glGetShaderInfoLog(shader.get(), length, nullptr, log.data());
+    const std::string named = name_glsl_lines(log.data());
+    const std::string file = first_file(named);
+    throw GlError(std::string(stage_name(stage)) + " shader compilation failed" +
+                      (file.empty() ? "" : " at " + file) + ": " + named,
+                  stage_name(stage), file);
+}
+
+GlProgram link(std::initializer_list<const GlShader*> shaders) {
+    GlProgram program = GlProgram::create();
+    for (const GlShader* s : shaders) glAttachShader(program.get(), s->get());
+    glLinkProgram(program.get());
+    for (const GlShader* s : shaders) glDetachShader(program.get(), s->get());
+    GLint ok = GL_FALSE, length = 0;
+    glGetProgramiv(program.get(), GL_LINK_STATUS, &ok);
+    if (ok == GL_TRUE) return program;
+    glGetProgramiv(program.get(), GL_INFO_LOG_LENGTH, &length);
+    std::vector<char> log(static_cast<size_t>(length) + 1, '\0');
+    glGetProgramInfoLog(program.get(), length, nullptr, log.data());
+    const std::string named = name_glsl_lines(log.data());
+    throw GlError("program link failed: " + named, "link", first_file(named));
 }
 
 }  // namespace
 
-GLuint link_program(const std::string& vertex_source, const std::string& fragment_source) {
-    GLuint vs = compile(GL_VERTEX_SHADER, vertex_source);
-    GLuint fs;
-    try {
-        fs = compile(GL_FRAGMENT_SHADER, fragment_source);
-    } catch (...) {
-        glDeleteShader(vs);
-        throw;
-    }
-    return link({vs, fs});
+GlProgram link_program(const std::string& vertex_source, const std::string& fragment_source) {
+    const GlShader vs = compile(GL_VERTEX_SHADER, vertex_source);
+    const GlShader fs = compile(GL_FRAGMENT_SHADER, fragment_source);
+    return link({&vs, &fs});
 }
 
-GLuint link_compute_program(const std::string& compute_source) {
-    return link({compile(GL_COMPUTE_SHADER, compute_source)});
+GlProgram link_compute_program(const std::string& compute_source) {
+    const GlShader cs = compile(GL_COMPUTE_SHADER, compute_source);
+    return link({&cs});
 }
 
 void bind_uniform_block(GLuint program, const char* name, GLuint binding) {

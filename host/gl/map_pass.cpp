@@ -29,48 +29,40 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
     variant_ = variant_of(drawn, method, options.subsamples, options.direct_light, options.sphere_steps);
     program_ = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
                             compose_floor_shader(variant_, FloorStage::map_fragment, Target::gl330));
-    SceneUniforms::bind_blocks(program_);
-    bind_uniform_block(program_, kBlockGrid, kBindingGrid);
+    SceneUniforms::bind_blocks(program_.get());
+    bind_uniform_block(program_.get(), kBlockGrid, kBindingGrid);
 
     const PackedBlock grid_block = pack_grid_block(grid, origin);
-    glGenBuffers(1, &grid_ubo_);
-    glBindBuffer(GL_UNIFORM_BUFFER, grid_ubo_);
+    grid_ubo_ = GlBuffer::create();
+    glBindBuffer(GL_UNIFORM_BUFFER, grid_ubo_.get());
     glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(grid_block.bytes.size()), grid_block.bytes.data(), GL_STATIC_DRAW);
 
-    glGenVertexArrays(1, &vao_);
-    glGenTextures(1, &texture_);
-    glBindTexture(GL_TEXTURE_2D, texture_);
+    vao_ = GlVertexArray::create();
+    texture_ = GlTexture::create();
+    glBindTexture(GL_TEXTURE_2D, texture_.get());
     glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, grid.width, grid.height, 0, GL_RED, GL_FLOAT, nullptr);
-    glGenFramebuffers(1, &fbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+    fbo_ = GlFramebuffer::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_.get(), 0);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw GlError("the float framebuffer (GL_R32F " + std::to_string(grid.width) + "x" +
                       std::to_string(grid.height) + ") is not complete");
     check_gl("map pass set-up");
 }
 
-MapPass::~MapPass() {
-    glDeleteFramebuffers(1, &fbo_);
-    glDeleteTextures(1, &texture_);
-    glDeleteVertexArrays(1, &vao_);
-    glDeleteBuffers(1, &grid_ubo_);
-    glDeleteProgram(program_);
-}
-
 void MapPass::draw() {
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
     glViewport(0, 0, grid_.width, grid_.height);
-    glUseProgram(program_);
+    glUseProgram(program_.get());
     uniforms_->bind();
-    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingGrid, grid_ubo_);
-    glBindVertexArray(vao_);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingGrid, grid_ubo_.get());
+    glBindVertexArray(vao_.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
 Image MapPass::read() {
     Image image(grid_.width, grid_.height);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, grid_.width, grid_.height, GL_RED, GL_FLOAT, image.pixels.data());
     check_gl("map pass read-back");

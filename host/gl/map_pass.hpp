@@ -1,6 +1,7 @@
 // The floor map pass on the GPU (`srefl floor`): the composed floor shader drawn over a float
 // framebuffer of the grid's size, read back. Needs a current OpenGL context (EglContext).
 #pragma once
+#include "gl/gl_object.hpp"
 #include "draw/draw_list.hpp"
 #include "floor_grid.hpp"
 #include "gl/scene_uniforms.hpp"
@@ -27,7 +28,6 @@ DrawList map_draw_list(const Scene& scene, Method method, const FloorGrid& grid,
 class MapPass {
 public:
     MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPassOptions options = {});
-    ~MapPass();
     MapPass(const MapPass&) = delete;
     MapPass& operator=(const MapPass&) = delete;
 
@@ -39,9 +39,12 @@ public:
 private:
     FloorGrid grid_;
     FloorVariant variant_;
-    GLuint program_ = 0, vao_ = 0, fbo_ = 0, texture_ = 0;
     std::unique_ptr<SceneUniforms> uniforms_;  // the scene's blocks
-    GLuint grid_ubo_ = 0;                       // SreflGrid
+    GlProgram program_;
+    GlBuffer grid_ubo_;  // SreflGrid
+    GlVertexArray vao_;
+    GlTexture texture_;
+    GlFramebuffer fbo_;
 };
 
 }  // namespace srefl

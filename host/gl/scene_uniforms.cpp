@@ -22,27 +22,21 @@ SceneUniforms::SceneUniforms(const DrawList& drawn, glm::dvec3 origin, double sp
             throw GlError("the floor shader takes at most " + std::to_string(max_block / 32) +
                           " light x disc pairs on this OpenGL (GL_MAX_UNIFORM_BLOCK_SIZE)");
     for (const PackedBlock& b : blocks) {
-        Buffer buffer{b.binding, 0};
-        glGenBuffers(1, &buffer.ubo);
-        buffers_.push_back(buffer);
-        glBindBuffer(GL_UNIFORM_BUFFER, buffer.ubo);
+        buffers_.push_back({b.binding, GlBuffer::create()});
+        glBindBuffer(GL_UNIFORM_BUFFER, buffers_.back().ubo.get());
         glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(b.bytes.size()), b.bytes.data(), GL_STATIC_DRAW);
     }
     check_gl("scene uniform blocks");
 }
 
-SceneUniforms::~SceneUniforms() {
-    for (const Buffer& b : buffers_) glDeleteBuffers(1, &b.ubo);
-}
-
 void SceneUniforms::bind_blocks(GLuint program) {
     for (const BlockBinding& b : block_bindings())
-        if (b.binding != kBindingGrid && b.binding != kBindingView)  // the passes' own
+        if (b.binding != kBindingGrid && b.binding != kBindingView && b.binding != kBindingMirror)  // the passes' own
             bind_uniform_block(program, b.name, b.binding);
 }
 
 void SceneUniforms::bind() const {
-    for (const Buffer& b : buffers_) glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(b.binding), b.ubo);
+    for (const Buffer& b : buffers_) glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(b.binding), b.ubo.get());
 }
 
 }  // namespace srefl

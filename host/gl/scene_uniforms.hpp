@@ -2,6 +2,7 @@
 // it (the map pass, the camera view): the bytes of draw/pack_blocks.hpp in one buffer a block,
 // bound at the bindings of shader_interface.hpp. Needs a current OpenGL context.
 #pragma once
+#include "gl/gl_object.hpp"
 #include "draw/draw_list.hpp"
 
 #include <GL/gl.h>
@@ -15,7 +16,6 @@ public:
     // The blocks of pack_floor_blocks(drawn, origin, sphere_cutoff), uploaded. Throws GlError past
     // the arrays' limits (512 objects of a kind, 1024 lights) or GL_MAX_UNIFORM_BLOCK_SIZE.
     SceneUniforms(const DrawList& drawn, glm::dvec3 origin, double sphere_cutoff = 0.0);
-    ~SceneUniforms();
     SceneUniforms(const SceneUniforms&) = delete;
     SceneUniforms& operator=(const SceneUniforms&) = delete;
 
@@ -28,7 +28,7 @@ public:
 private:
     struct Buffer {
         int binding;
-        GLuint ubo;
+        GlBuffer ubo;
     };
     std::vector<Buffer> buffers_;
 };

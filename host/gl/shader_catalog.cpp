@@ -2,18 +2,27 @@
 
 #include "gl/glsl_sources.hpp"
 
+#include <algorithm>
+
 namespace srefl {
 
 std::vector<CatalogShader> shader_catalog(Target target) {
     std::vector<CatalogShader> out;
     // Floor shaders: each method with each set of kinds, one and several of each, one and several
     // lights, both sub-sampling modes; and the empty variant (nothing reaches the floor).
-    // {method, lights, circles, spheres, horizontal circles}: all, none and some discs horizontal.
-    const FloorVariant kinds[] = {{Method::exact, 1, 0, 0, 0}, {Method::exact, 1, 1, 0, 1}, {Method::exact, 1, 1, 0, 0},
-                                  {Method::exact, 1, 0, 1, 0}, {Method::exact, 3, 4, 5, 2}};
+    // {lights, circles, spheres, horizontal circles}: all, none and some discs horizontal.
+    struct Kinds {
+        int lights, circles, spheres, horizontal_circles;
+    };
+    const Kinds kinds[] = {{1, 0, 0, 0}, {1, 1, 0, 1}, {1, 1, 0, 0}, {1, 0, 1, 0}, {3, 4, 5, 2}};
     for (Method method : {Method::paper, Method::exact})
-        for (FloorVariant v : kinds)
+        for (const Kinds& k : kinds)
             for (int subsamples : {1, 4}) {
+                FloorVariant v;
+                v.lights = k.lights;
+                v.circles = k.circles;
+                v.spheres = k.spheres;
+                v.horizontal_circles = k.horizontal_circles;
                 v.method = method;
                 v.subsamples = subsamples;
                 const std::string name = std::string(to_string(method)) + ".c" + std::to_string(v.circles) + "h" +
@@ -35,6 +44,22 @@ std::vector<CatalogShader> shader_catalog(Target target) {
                            "layout(location = 0) out vec4 srefl_check;\nvoid main() { srefl_check = vec4(0.0); }\n"});
     }
     out.push_back({"floor_view", "vert", compose_floor_shader({}, FloorStage::view_vertex, target)});
+    // The camera view's mirrors (view_pass.cpp).
+    out.push_back({"mirror", "vert", compose_shader("", "view/mirror.vert.glsl", target)});
+    out.push_back({"mirror", "frag", compose_shader("", "view/mirror.frag.glsl", target)});
+    return out;
+}
+
+std::vector<CatalogShader> compute_shader_catalog(ComputeTarget target) {
+    std::vector<CatalogShader> out;
+    for (const auto& [file, text] : glsl_sources()) {
+        const std::string suffix = ".comp.glsl";
+        if (file.size() <= suffix.size() || file.compare(file.size() - suffix.size(), suffix.size(), suffix) != 0)
+            continue;
+        std::string name = file.substr(0, file.size() - suffix.size());
+        std::replace(name.begin(), name.end(), '/', '.');  // splat/photons -> splat.photons
+        out.push_back({name, "comp", compose_compute_shader(file, 64, target)});
+    }
     return out;
 }
 

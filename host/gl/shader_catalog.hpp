@@ -15,5 +15,7 @@ struct CatalogShader {
 };
 
 std::vector<CatalogShader> shader_catalog(Target target);
+// The compute shaders (glsl/splat/*.comp.glsl), for their own targets (ComputeTarget).
+std::vector<CatalogShader> compute_shader_catalog(ComputeTarget target);
 
 }  // namespace srefl

@@ -5,6 +5,8 @@
 #include "shader_interface.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -20,15 +22,29 @@ const std::string& source(const std::string& file) {
     return it->second;
 }
 
+// Appends the file with its includes resolved, each under a `#line N K // file` directive so a
+// compiler's log names the file and line (GLSL's #line takes a source-string number, not a
+// name: K is glsl_file_number(file), and name_glsl_lines maps "K:N" back to the file).
 void append_resolved(const std::string& file, std::set<std::string>& seen, std::string& out) {
     if (!seen.insert(file).second) return;
+    const std::string number = std::to_string(glsl_file_number(file));
+    out += "#line 1 " + number + " // " + file + "\n";
     std::istringstream lines(source(file));
     std::string line;
+    int line_number = 0;
     while (std::getline(lines, line)) {
+        ++line_number;
         const std::string directive = "#include \"";
         if (line.rfind(directive, 0) == 0) {
-            append_resolved(line.substr(directive.size(), line.find('"', directive.size()) - directive.size()),
-                            seen, out);
+            const std::string included =
+                line.substr(directive.size(), line.find('"', directive.size()) - directive.size());
+            if (seen.count(included)) {  // already in: an empty line keeps the numbering
+                out += "\n";
+                continue;
+            }
+            append_resolved(included, seen, out);
+            // Since GLSL 3.30 / ES 3.00, #line N numbers the line after it N.
+            out += "#line " + std::to_string(line_number + 1) + " " + number + "\n";
         } else {
             out += line + "\n";
         }
@@ -76,6 +92,56 @@ std::string prologue(Target target, const std::string& text) { return target_pro
 
 }  // namespace
 
+int glsl_file_number(const std::string& file) {
+    const auto& all = glsl_sources();
+    auto it = all.find(file);
+    if (it == all.end()) throw std::logic_error("no GLSL file " + file + " embedded");
+    return 1 + int(std::distance(all.begin(), it));
+}
+
+std::optional<std::string> glsl_file_of_number(int number) {
+    const auto& all = glsl_sources();
+    if (number < 1 || number > int(all.size())) return std::nullopt;
+    return std::next(all.begin(), number - 1)->first;
+}
+
+namespace {
+
+// "K:N" or "K(N)" at `at` (digits, a ':' or '(', digits): the file of K and its position.
+bool read_location(const std::string& s, size_t at, size_t& end, int& number, std::string& line) {
+    size_t i = at;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    if (i == at || i - at > 6 || i >= s.size() || (s[i] != ':' && s[i] != '(')) return false;
+    size_t j = i + 1;
+    while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
+    if (j == i + 1) return false;
+    number = std::stoi(s.substr(at, i - at));
+    line = s.substr(i + 1, j - i - 1);
+    end = j + (s[i] == '(' && j < s.size() && s[j] == ')' ? 1 : 0);
+    return true;
+}
+
+}  // namespace
+
+std::string name_glsl_lines(const std::string& log) {
+    std::istringstream in(log);
+    std::string line, out;
+    while (std::getline(in, line)) {
+        // Mesa "K:N(C): error", NVIDIA "K(N) : error", glslang "ERROR: K:N: ...".
+        size_t at = 0;
+        for (const char* prefix : {"ERROR: ", "WARNING: "})
+            if (line.rfind(prefix, 0) == 0) at = std::string(prefix).size();
+        size_t end = 0;
+        int number = 0;
+        std::string row;
+        if (read_location(line, at, end, number, row)) {
+            if (auto file = glsl_file_of_number(number)) line = line.substr(0, at) + "glsl/" + *file + ":" + row + line.substr(end);
+        }
+        out += line + "\n";
+    }
+    return out;
+}
+
 std::optional<Target> parse_target(const std::string& s) {
     if (s == "gl330") return Target::gl330;
     if (s == "es300") return Target::es300;
@@ -84,6 +150,14 @@ std::optional<Target> parse_target(const std::string& s) {
 }
 
 const char* to_string(Target t) { return t == Target::gl330 ? "gl330" : t == Target::es300 ? "es300" : "vk450"; }
+
+const char* to_string(ComputeTarget t) { return t == ComputeTarget::gl430 ? "gl430" : "vk450"; }
+
+std::string compose_compute_shader(const std::string& glsl_file, int local_size, ComputeTarget target) {
+    return std::string(target == ComputeTarget::gl430 ? "#version 430 core\n" : "#version 450\n") +
+           "#define SREFL_SPLAT_LOCAL_SIZE " + std::to_string(local_size) + "\n" + splat_binding_defines() +
+           resolve_includes(glsl_file);
+}
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
     return std::tie(method, lights, circles, horizontal_circles, spheres, subsamples, direct_light, sphere_steps) <

@@ -48,8 +48,29 @@ std::string compose_floor_shader(const FloorVariant& variant, FloorStage stage, 
 // with its #include lines resolved; for the project's other passes and for tests.
 std::string compose_shader(const std::string& defines, const std::string& glsl_file, Target target);
 
+// The brute force's compute shaders (glsl/splat/*.comp.glsl) have their own targets: GLSL 4.30
+// core (GL 4.3+, what SplatPass compiles) and Vulkan GLSL 450. GLSL ES 3.00 (WebGL 2) has no
+// compute shaders, and GLSL 3.30 neither.
+enum class ComputeTarget { gl430, vk450 };
+const char* to_string(ComputeTarget t);
+// The complete compute shader: #version, the local size, the splat bindings, the file resolved.
+std::string compose_compute_shader(const std::string& glsl_file, int local_size, ComputeTarget target);
+
 // The text of a file of glsl/ with its `#include "x.glsl"` lines replaced by the files (each
-// file once: the library's include guards would drop the repeats anyway).
+// file once: the library's include guards would drop the repeats anyway). Each file's text
+// starts with `#line 1 K // FILE` and the including file resumes with `#line N K'`: K is the
+// file's source-string number, glsl_file_number (docs/interface.md "Line numbers"); the host's
+// own text (prologue, defines) is string 0.
 std::string resolve_includes(const std::string& glsl_file);
+
+// The source-string number of a file of glsl/ in #line directives: its position, from 1, in the
+// sorted list of embedded files (glsl_sources()). Throws std::logic_error for a file not embedded.
+int glsl_file_number(const std::string& glsl_file);
+// The file of a number, nullopt for none (0: the host's text).
+std::optional<std::string> glsl_file_of_number(int number);
+
+// A compiler's log with each leading "K:N" (Mesa, glslang "ERROR: K:N") or "K(N)" (NVIDIA)
+// written as "glsl/FILE:N".
+std::string name_glsl_lines(const std::string& log);
 
 }  // namespace srefl

@@ -20,8 +20,7 @@ constexpr GLuint kMaxGroups = 65535;  // the least GL_MAX_COMPUTE_WORK_GROUP_COU
 
 std::string compute_source(const char* file) {
     // Compute shaders need GLSL 4.30; the floor's gl330 prologue is not for them.
-    return "#version 430 core\n#define SREFL_SPLAT_LOCAL_SIZE " + std::to_string(kLocalSize) + "\n" +
-           splat_binding_defines() + resolve_includes(file);
+    return compose_compute_shader(file, kLocalSize, ComputeTarget::gl430);
 }
 
 GLuint groups_for(long long n) {
@@ -36,8 +35,6 @@ SplatPass::SplatPass(const Scene& scene, const FloorGrid& grid, long long photon
         throw GlError("the splat takes 1 to 2^32 - 1 photons per pair");
     photons_program_ = link_compute_program(compute_source("splat/photons.comp.glsl"));
     resolve_program_ = link_compute_program(compute_source("splat/resolve.comp.glsl"));
-    weight_location_ = glGetUniformLocation(resolve_program_, "srefl_splat_weight");
-    pixels_location_ = glGetUniformLocation(resolve_program_, "srefl_splat_pixels");
 
     // Relative to the map's center in double before the cast to float (as MapPass does).
     const glm::dvec3 origin{(grid.x0 + grid.x1) / 2, 0.0, (grid.z0 + grid.z1) / 2};
@@ -71,50 +68,45 @@ SplatPass::SplatPass(const Scene& scene, const FloorGrid& grid, long long photon
             put_u(b.info, glm::uvec4(std::uint32_t(photons_per_pair), std::uint32_t(pairs_.size()), seed,
                                      std::uint32_t(grid.width)));
             put_u(b.info2, glm::uvec4(std::uint32_t(grid.height), 0u, 0u, 0u));
-            Pair p{0, float(o.reflectance * light.intensity * 2.0 * M_PI * one_minus_cos /
-                            (double(photons_per_pair) * area))};
-            glGenBuffers(1, &p.ubo);
-            glBindBuffer(GL_UNIFORM_BUFFER, p.ubo);
+            SplatResolveStd140 r{};
+            r.weight = float(o.reflectance * light.intensity * 2.0 * M_PI * one_minus_cos /
+                             (double(photons_per_pair) * area));
+            r.pixels = std::uint32_t(std::int64_t(grid.width) * grid.height);
+            Pair p{GlBuffer::create(), GlBuffer::create()};
+            glBindBuffer(GL_UNIFORM_BUFFER, p.ubo.get());
             glBufferData(GL_UNIFORM_BUFFER, sizeof b, &b, GL_STATIC_DRAW);
-            pairs_.push_back(p);
+            glBindBuffer(GL_UNIFORM_BUFFER, p.resolve_ubo.get());
+            glBufferData(GL_UNIFORM_BUFFER, sizeof r, &r, GL_STATIC_DRAW);
+            pairs_.push_back(std::move(p));
         }
 
     const GLsizeiptr pixels = GLsizeiptr(grid.width) * grid.height;
-    glGenBuffers(1, &counts_);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, counts_);
+    counts_ = GlBuffer::create();
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, counts_.get());
     glBufferData(GL_SHADER_STORAGE_BUFFER, pixels * sizeof(std::uint32_t), nullptr, GL_DYNAMIC_COPY);
-    glGenBuffers(1, &map_);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, map_);
+    map_ = GlBuffer::create();
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, map_.get());
     glBufferData(GL_SHADER_STORAGE_BUFFER, pixels * sizeof(float), nullptr, GL_DYNAMIC_READ);
     check_gl("splat pass set-up");
 }
 
-SplatPass::~SplatPass() {
-    for (const Pair& p : pairs_) glDeleteBuffers(1, &p.ubo);
-    glDeleteBuffers(1, &counts_);
-    glDeleteBuffers(1, &map_);
-    glDeleteProgram(photons_program_);
-    glDeleteProgram(resolve_program_);
-}
-
 void SplatPass::draw() {
     const GLuint zero = 0;
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, counts_);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, counts_.get());
     glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, map_);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, map_.get());
     glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32F, GL_RED, GL_FLOAT, nullptr);  // nullptr: zeros
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBindingSplatCounts, counts_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBindingSplatMap, map_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBindingSplatCounts, counts_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBindingSplatMap, map_.get());
     const long long pixels = (long long)grid_.width * grid_.height;
     for (const Pair& p : pairs_) {
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-        glUseProgram(photons_program_);
-        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingSplatPair, p.ubo);
+        glUseProgram(photons_program_.get());
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingSplatPair, p.ubo.get());
         glDispatchCompute(groups_for(photons_), 1, 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-        glUseProgram(resolve_program_);
-        glUniform1f(weight_location_, p.weight);
-        glUniform1ui(pixels_location_, GLuint(pixels));
+        glUseProgram(resolve_program_.get());
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingSplatResolve, p.resolve_ubo.get());
         glDispatchCompute(groups_for(pixels), 1, 1);
     }
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
@@ -123,7 +115,7 @@ void SplatPass::draw() {
 Image SplatPass::read() {
     Image image(grid_.width, grid_.height);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, map_);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, map_.get());
     glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(image.pixels.size() * sizeof(float)),
                        image.pixels.data());
     check_gl("splat pass read-back");

@@ -6,6 +6,7 @@
 // context (EglContext makes 4.5). The estimate of each pixel's mean is unbiased (box binning
 // into the pixel is the pixel mean's definition); its noise falls as N^-1/2.
 #pragma once
+#include "gl/gl_object.hpp"
 #include "floor_grid.hpp"
 #include "scene.hpp"
 
@@ -20,7 +21,6 @@ public:
     // photons_per_pair in [1, 2^32 - 1]: a pixel's count is a uint (no overflow even if every
     // photon of a pair lands in one pixel). Pairs that cannot reach the floor are skipped.
     SplatPass(const Scene& scene, const FloorGrid& grid, long long photons_per_pair, std::uint32_t seed = 1);
-    ~SplatPass();
     SplatPass(const SplatPass&) = delete;
     SplatPass& operator=(const SplatPass&) = delete;
 
@@ -31,15 +31,14 @@ public:
 
 private:
     struct Pair {
-        GLuint ubo;
-        float weight;  // R I Omega / (N dx dz)
+        GlBuffer ubo;          // SreflSplatPair
+        GlBuffer resolve_ubo;  // SreflSplatResolve: w = R I Omega / (N dx dz), the pixels
     };
     FloorGrid grid_;
     long long photons_;
     std::vector<Pair> pairs_;
-    GLuint photons_program_ = 0, resolve_program_ = 0;
-    GLuint counts_ = 0, map_ = 0;
-    GLint weight_location_ = -1, pixels_location_ = -1;
+    GlProgram photons_program_, resolve_program_;
+    GlBuffer counts_, map_;
 };
 
 }  // namespace srefl

@@ -1,6 +1,7 @@
 #include "gl/view_pass.hpp"
 
 #include "draw/draw_list.hpp"
+#include "draw/pack_blocks.hpp"
 #include "shader_interface.hpp"
 #include "gl/gl_program.hpp"
 #include "io/image_io.hpp"
@@ -90,27 +91,30 @@ ViewPass::ViewPass(int width, int height, int samples) : width_(width), height_(
 
     mirror_program_ = link_program(compose_shader("", "view/mirror.vert.glsl", Target::gl330),
                                    compose_shader("", "view/mirror.frag.glsl", Target::gl330));
-    glGenVertexArrays(1, &vao_);
-    glGenBuffers(1, &view_ubo_);
+    bind_uniform_block(mirror_program_.get(), kBlockView, kBindingView);
+    bind_uniform_block(mirror_program_.get(), kBlockMirror, kBindingMirror);
+    vao_ = GlVertexArray::create();
+    view_ubo_ = GlBuffer::create();
+    mirror_ubo_ = GlBuffer::create();
 
-    glGenRenderbuffers(1, &msaa_colour_);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour_);
+    msaa_colour_ = GlRenderbuffer::create();
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour_.get());
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
-    glGenRenderbuffers(1, &msaa_depth_);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+    msaa_depth_ = GlRenderbuffer::create();
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_.get());
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width, height);
-    glGenFramebuffers(1, &msaa_fbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+    msaa_fbo_ = GlFramebuffer::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour_.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_.get());
     const bool msaa_ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 
-    glGenRenderbuffers(1, &resolved_colour_);
-    glBindRenderbuffer(GL_RENDERBUFFER, resolved_colour_);
+    resolved_colour_ = GlRenderbuffer::create();
+    glBindRenderbuffer(GL_RENDERBUFFER, resolved_colour_.get());
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    glGenFramebuffers(1, &resolved_fbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_colour_);
+    resolved_fbo_ = GlFramebuffer::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo_.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_colour_.get());
     const bool resolved_ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
     if (!msaa_ok || !resolved_ok)
         throw GlError("the view's framebuffers (" + std::to_string(width) + "x" + std::to_string(height) + ", " +
@@ -118,27 +122,14 @@ ViewPass::ViewPass(int width, int height, int samples) : width_(width), height_(
     check_gl("view pass set-up");
 }
 
-ViewPass::~ViewPass() {
-    for (auto& p : floor_programs_) glDeleteProgram(p.second);
-    glDeleteProgram(mirror_program_);
-    glDeleteVertexArrays(1, &vao_);
-    glDeleteBuffers(1, &view_ubo_);
-    glDeleteFramebuffers(1, &msaa_fbo_);
-    glDeleteFramebuffers(1, &resolved_fbo_);
-    glDeleteRenderbuffers(1, &msaa_colour_);
-    glDeleteRenderbuffers(1, &msaa_depth_);
-    glDeleteRenderbuffers(1, &resolved_colour_);
-}
-
 GLuint ViewPass::floor_program(const FloorVariant& v) {
     auto it = floor_programs_.find(v);
-    if (it != floor_programs_.end()) return it->second;
-    const GLuint program = link_program(compose_floor_shader(v, FloorStage::view_vertex, Target::gl330),
-                                        compose_floor_shader(v, FloorStage::view_fragment, Target::gl330));
-    SceneUniforms::bind_blocks(program);
-    bind_uniform_block(program, kBlockView, kBindingView);
-    floor_programs_[v] = program;
-    return program;
+    if (it != floor_programs_.end()) return it->second.get();
+    GlProgram program = link_program(compose_floor_shader(v, FloorStage::view_vertex, Target::gl330),
+                                     compose_floor_shader(v, FloorStage::view_fragment, Target::gl330));
+    SceneUniforms::bind_blocks(program.get());
+    bind_uniform_block(program.get(), kBlockView, kBindingView);
+    return floor_programs_.emplace(v, std::move(program)).first->second.get();
 }
 
 void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
@@ -168,40 +159,36 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     block.shading[0] = float(scene.floor_albedo);
     block.shading[1] = float(exposure);
     block.shading[2] = settings.reflection_only ? 0.0f : 1.0f;
-    glBindBuffer(GL_UNIFORM_BUFFER, view_ubo_);
+    glBindBuffer(GL_UNIFORM_BUFFER, view_ubo_.get());
     glBufferData(GL_UNIFORM_BUFFER, sizeof block, &block, GL_STREAM_DRAW);
 
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
     glViewport(0, 0, width_, height_);
     const glm::vec3 bg = settings.reflection_only ? glm::vec3(0.0f) : background();
     glClearColor(srgb8(bg.r) / 255.0f, srgb8(bg.g) / 255.0f, srgb8(bg.b) / 255.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
-    glBindVertexArray(vao_);
+    glBindVertexArray(vao_.get());
 
     glUseProgram(floor_program(variant));
     uniforms.bind();
-    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 
     if (!settings.reflection_only) {
-        glUseProgram(mirror_program_);
-        auto loc = [&](const char* name) { return glGetUniformLocation(mirror_program_, name); };
-        const glm::vec3 eye(scene.camera.position - origin);
-        glUniformMatrix4fv(loc("u_clip"), 1, GL_FALSE, glm::value_ptr(clip));
-        glUniform3fv(loc("u_eye"), 1, glm::value_ptr(eye));
-        auto draw_mesh = [&](int kind, glm::dvec3 center, double radius, glm::dvec3 normal, double reflectance) {
-            const glm::vec3 p(center - origin);
-            glUniform4f(loc("u_center"), p.x, p.y, p.z, float(radius));
-            glUniform3f(loc("u_normal"), float(normal.x), float(normal.y), float(normal.z));
-            glUniform1i(loc("u_kind"), kind);
-            glUniform1f(loc("u_reflectance"), float(reflectance));
-            glDrawArrays(GL_TRIANGLES, 0, kind == 0 ? kDiscVertices : kSphereVertices);
+        glUseProgram(mirror_program_.get());
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingMirror, mirror_ubo_.get());
+        auto draw_mesh = [&](MirrorKind kind, glm::dvec3 center, double radius, glm::dvec3 normal, double reflectance) {
+            const PackedBlock block = pack_mirror_block(kind, center, radius, normal, reflectance,
+                                                        scene.camera.position, origin);
+            glBindBuffer(GL_UNIFORM_BUFFER, mirror_ubo_.get());
+            glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.bytes.size()), block.bytes.data(), GL_STREAM_DRAW);
+            glDrawArrays(GL_TRIANGLES, 0, kind == MirrorKind::disc ? kDiscVertices : kSphereVertices);
         };
         for (const Object& o : scene.objects)
-            draw_mesh(o.type == ObjectType::circle ? 0 : 1, o.center, o.radius, o.normal, o.reflectance);
+            draw_mesh(o.type == ObjectType::circle ? MirrorKind::disc : MirrorKind::sphere, o.center, o.radius, o.normal, o.reflectance);
         for (const Light& l : scene.lights)
-            draw_mesh(2, l.position, kMarkerAngularRadius * glm::length(l.position - scene.camera.position),
+            draw_mesh(MirrorKind::light_marker, l.position, kMarkerAngularRadius * glm::length(l.position - scene.camera.position),
                       glm::dvec3(0.0, 1.0, 0.0), 0.0);
     }
     glDisable(GL_DEPTH_TEST);
@@ -209,14 +196,14 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
 }
 
 void ViewPass::resolve() {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_fbo_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_.get());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_fbo_.get());
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 void ViewPass::blit_to(GLuint framebuffer, int width, int height) {
     resolve();
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_.get());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
     check_gl("view pass blit");
@@ -225,7 +212,7 @@ void ViewPass::blit_to(GLuint framebuffer, int width, int height) {
 std::vector<std::uint8_t> ViewPass::read_rgb() {
     resolve();
     std::vector<std::uint8_t> rgba(size_t(width_) * height_ * 4), rgb(size_t(width_) * height_ * 3);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_.get());
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     check_gl("view pass read-back");

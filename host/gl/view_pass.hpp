@@ -10,6 +10,7 @@
 // y = (1 - 2 (j + 0.5)/H).
 #pragma once
 #include "floor_grid.hpp"
+#include "gl/gl_object.hpp"
 #include "gl/scene_uniforms.hpp"
 #include "gl/shader_compose.hpp"
 #include "scene.hpp"
@@ -53,7 +54,6 @@ glm::dvec3 view_origin(const Scene& scene);
 class ViewPass {
 public:
     ViewPass(int width, int height, int samples = 4);  // samples clamped to GL_MAX_SAMPLES
-    ~ViewPass();
     ViewPass(const ViewPass&) = delete;
     ViewPass& operator=(const ViewPass&) = delete;
 
@@ -69,9 +69,12 @@ private:
     void resolve();
 
     int width_, height_, samples_ = 1;
-    std::map<FloorVariant, GLuint> floor_programs_;
-    GLuint mirror_program_ = 0, vao_ = 0, view_ubo_ = 0;
-    GLuint msaa_fbo_ = 0, msaa_colour_ = 0, msaa_depth_ = 0, resolved_fbo_ = 0, resolved_colour_ = 0;
+    std::map<FloorVariant, GlProgram> floor_programs_;
+    GlProgram mirror_program_;
+    GlVertexArray vao_;
+    GlBuffer view_ubo_, mirror_ubo_;
+    GlRenderbuffer msaa_colour_, msaa_depth_, resolved_colour_;
+    GlFramebuffer msaa_fbo_, resolved_fbo_;
 };
 
 }  // namespace srefl

@@ -26,7 +26,14 @@ expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --size 0 10
 expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --method fast
 expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --exposure -1
 expect_exit 2 render "$dir/missing.json" -o "$dir/x.png"
+expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --samples 100  # photons: splat's alone
+expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --method exact --samples 100
 SREFL_DISABLE_EGL=1 expect_exit 3 render "$dir/disc.json" -o "$dir/x.png"
+
+# --samples with --method splat: accepted, and the note says it is not used.
+"$srefl" render "$dir/disc.json" -o "$dir/splat.png" --size 32 18 --method splat --samples 100 2>"$dir/err" ||
+    fail "render --method splat --samples: $(cat "$dir/err")"
+grep -q "samples is not used" "$dir/err" || fail "render --method splat --samples: no note on stderr"
 
 # Default size, the full picture.
 "$srefl" render "$dir/disc.json" -o "$dir/full.png" 2>"$dir/err" || { cat "$dir/err"; exit 1; }

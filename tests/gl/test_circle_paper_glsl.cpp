@@ -30,8 +30,9 @@ std::string fragment(const std::string& call) {
 
 // E at the centers of a kSide x kSide grid over [x0, x0 + w] x [z0, z0 + w], row-major, z up.
 std::vector<float> gpu_map(glm::dvec3 L, glm::dvec3 P, double r, double x0, double z0, double w) {
-    const GLuint program =
+    const srefl::GlProgram owned =
         srefl::link_program(kVertex, fragment("srefl_circle_irradiance_paper(F, u_light, 1.5, u_disc.xyz, u_disc.w, 0.8)"));
+    const GLuint program = owned.get();
     GLuint vao = 0, fbo = 0, texture = 0;
     glUseProgram(program);
     glUniform3f(glGetUniformLocation(program, "u_light"), float(L.x), float(L.y), float(L.z));
@@ -53,7 +54,6 @@ std::vector<float> gpu_map(glm::dvec3 L, glm::dvec3 P, double r, double x0, doub
     glDeleteFramebuffers(1, &fbo);
     glDeleteTextures(1, &texture);
     glDeleteVertexArrays(1, &vao);
-    glDeleteProgram(program);
     srefl::check_gl("circle_irradiance_paper map");
     return map;
 }

@@ -100,11 +100,12 @@ TEST(ShaderInterface_GL, EveryVariantMatchesTheHeader) {
                                           srefl::to_string(method), lights, circles, horizontal, spheres,
                                           view ? "view" : "map");
                             using srefl::FloorStage;
-                            const GLuint program = srefl::link_program(
+                            const srefl::GlProgram owned = srefl::link_program(
                                 for_gl45(srefl::compose_floor_shader(
                                     v, view ? FloorStage::view_vertex : FloorStage::fullscreen_vertex, srefl::Target::vk450)),
                                 for_gl45(srefl::compose_floor_shader(
                                     v, view ? FloorStage::view_fragment : FloorStage::map_fragment, srefl::Target::vk450)));
+                            const GLuint program = owned.get();
                             const std::vector<srefl::BlockLayout> layouts = srefl::floor_block_layouts(counts);
                             const std::vector<srefl::PackedBlock> packed = srefl::pack_floor_blocks(drawn, {0.5, 0, 0.5});
                             ASSERT_EQ(packed.size(), layouts.size()) << what;
@@ -118,7 +119,6 @@ TEST(ShaderInterface_GL, EveryVariantMatchesTheHeader) {
                             GLint active = 0;  // no block the header does not know
                             glGetProgramiv(program, GL_ACTIVE_UNIFORM_BLOCKS, &active);
                             EXPECT_EQ(size_t(active), layouts.size() + 1) << what;
-                            glDeleteProgram(program);
                             ++programs;
                         }
     std::printf("%d programs checked against host/shader_interface.hpp\n", programs);
@@ -136,7 +136,8 @@ TEST(ShaderInterface_GL, SplatBlocksMatchTheHeader) {
         return "#version 430 core\n#define SREFL_SPLAT_LOCAL_SIZE 64\n" + srefl::splat_binding_defines() +
                srefl::resolve_includes(file);
     };
-    const GLuint photons = srefl::link_compute_program(compose("splat/photons.comp.glsl"));
+    const srefl::GlProgram photons_program = srefl::link_compute_program(compose("splat/photons.comp.glsl"));
+    const GLuint photons = photons_program.get();
     expect_block(photons, srefl::splat_pair_block_layout(), "photons.comp.glsl");
     auto buffer_binding = [](GLuint program, const char* name) {
         const GLuint index = glGetProgramResourceIndex(program, GL_SHADER_STORAGE_BLOCK, name);
@@ -147,11 +148,38 @@ TEST(ShaderInterface_GL, SplatBlocksMatchTheHeader) {
         return binding;
     };
     EXPECT_EQ(buffer_binding(photons, "SreflSplatCounts"), srefl::kBindingSplatCounts);
-    const GLuint resolve = srefl::link_compute_program(compose("splat/resolve.comp.glsl"));
+    const srefl::GlProgram resolve_program = srefl::link_compute_program(compose("splat/resolve.comp.glsl"));
+    const GLuint resolve = resolve_program.get();
+    expect_block(resolve, srefl::splat_resolve_block_layout(), "resolve.comp.glsl");
     EXPECT_EQ(buffer_binding(resolve, "SreflSplatCounts"), srefl::kBindingSplatCounts);
     EXPECT_EQ(buffer_binding(resolve, "SreflSplatMap"), srefl::kBindingSplatMap);
-    glDeleteProgram(photons);
-    glDeleteProgram(resolve);
+}
+
+}  // namespace
+
+namespace {
+
+// The camera view's mirrors: SreflView and SreflMirror as the GLSL compiler lays them out.
+TEST(ShaderInterface_GL, MirrorBlocksMatchTheHeader) {
+    SREFL_REQUIRE_CONTEXT();
+    const srefl::GlProgram program =
+        srefl::link_program(for_gl45(srefl::compose_shader("", "view/mirror.vert.glsl", srefl::Target::vk450)),
+                            for_gl45(srefl::compose_shader("", "view/mirror.frag.glsl", srefl::Target::vk450)));
+    expect_block(program.get(), srefl::mirror_block_layout(), "mirror");
+    expect_block(program.get(), srefl::view_block_layout(), "mirror");
+    GLint active = 0;
+    glGetProgramiv(program.get(), GL_ACTIVE_UNIFORM_BLOCKS, &active);
+    EXPECT_EQ(active, 2);
+    GLint loose = 0;  // every uniform in a block: no location to look up
+    glGetProgramiv(program.get(), GL_ACTIVE_UNIFORMS, &loose);
+    GLint in_blocks = 0;
+    for (GLint k = 0; k < loose; ++k) {
+        const GLuint index = GLuint(k);
+        GLint block = -1;
+        glGetActiveUniformsiv(program.get(), 1, &index, GL_UNIFORM_BLOCK_INDEX, &block);
+        in_blocks += block >= 0;
+    }
+    EXPECT_EQ(in_blocks, loose);
 }
 
 }  // namespace

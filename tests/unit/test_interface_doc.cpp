@@ -31,6 +31,15 @@ std::vector<std::string> cells(const std::string& row) {
     return out;
 }
 
+srefl::BlockCounts counts_of(int lights, int circles, int horizontal_circles, int spheres) {
+    srefl::BlockCounts c;
+    c.lights = lights;
+    c.circles = circles;
+    c.horizontal_circles = horizontal_circles;
+    c.spheres = spheres;
+    return c;
+}
+
 // The size formula of the doc ("16 N_L", "32 N_L N_H", "96") evaluated at the counts.
 size_t size_formula(const std::string& f, const srefl::BlockCounts& c) {
     std::stringstream s(f);
@@ -49,10 +58,11 @@ size_t size_formula(const std::string& f, const srefl::BlockCounts& c) {
 TEST(InterfaceDoc, BlockTableMatchesTheHeader) {
     const std::string doc = read_doc();
     ASSERT_FALSE(doc.empty()) << "docs/interface.md not found";
-    const srefl::BlockCounts counts{3, 5, 2, 4};
+    const srefl::BlockCounts counts = counts_of(3, 5, 2, 4);
     std::vector<srefl::BlockLayout> layouts = srefl::floor_block_layouts(counts);
     layouts.push_back(srefl::grid_block_layout());
     layouts.push_back(srefl::view_block_layout());
+    layouts.push_back(srefl::mirror_block_layout());
     ASSERT_EQ(layouts.size(), srefl::block_bindings().size());  // every binding has a layout
 
     std::map<std::string, std::vector<std::string>> rows;
@@ -90,7 +100,7 @@ TEST(InterfaceDoc, BlockTableMatchesTheHeader) {
 
 // The header's own promise: the first member of each block at 0, the members inside the block.
 TEST(InterfaceDoc, LayoutsAreConsistent) {
-    for (const srefl::BlockLayout& b : srefl::floor_block_layouts({2, 3, 1, 2})) {
+    for (const srefl::BlockLayout& b : srefl::floor_block_layouts(counts_of(2, 3, 1, 2))) {
         ASSERT_FALSE(b.members.empty());
         EXPECT_EQ(b.members.front().offset, 0u) << b.name;
         for (const srefl::MemberLayout& m : b.members) EXPECT_LT(m.offset, b.size) << b.name << "." << m.name;

@@ -21,7 +21,11 @@ int render_command(Args args) {
     if (auto s = args.integers("--size", 2, 1, 8192)) width = (*s)[0], height = (*s)[1];
     ViewSettings settings;
     settings.method = method_arg(args);
-    args.integer("--samples", 1, 1'000'000'000);  // photons of --method splat; see below
+    // --samples is the splat method's photon count (contract); the view draws splat's converged
+    // limit, so it takes no photons: accepted with --method splat (the contract's form), an error
+    // without, where it could only be mistaken for the 4x MSAA.
+    if (args.integer("--samples", 1, 1'000'000'000) && settings.method != Method::splat)
+        throw UsageError("--samples: only with --method splat (photons; the view draws splat's converged limit)");
     settings.reflection_only = args.flag("--reflection-only");
     if (auto e = args.numbers("--exposure", 1)) {
         if ((*e)[0] < 0.0) throw UsageError("--exposure: must be >= 0");
@@ -31,7 +35,7 @@ int render_command(Args args) {
     args.expect_empty();
     if (settings.method == Method::splat)
         std::fputs("srefl: render: note: the camera view draws the splat method's floor with the exact method "
-                   "(its converged limit)\n", stderr);
+                   "(its converged limit); --samples is not used\n", stderr);
 
     auto context = EglContext::create();
     ViewPass pass(width, height);
