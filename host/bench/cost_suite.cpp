@@ -1,0 +1,104 @@
+#include "bench/cost_suite.hpp"
+
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+
+namespace srefl::bench {
+namespace {
+
+// The real-time floor with the lights' direct irradiance, one light, one sample a fragment, and
+// these objects. One object of a kind, so every loop left in the code (over lights, objects,
+// sub-samples) runs once: the fragment's count is then its count per execution.
+FloorVariant floor_with(int circles, int horizontal_circles, int spheres, Method method = Method::exact, int steps = 0) {
+    FloorVariant v;
+    v.method = method, v.lights = 1, v.circles = circles, v.horizontal_circles = horizontal_circles, v.spheres = spheres;
+    v.subsamples = 1, v.direct_light = true, v.sphere_steps = steps;
+    return v;
+}
+
+}  // namespace
+
+std::vector<CostCase> cost_cases() {
+    return {
+        {"floor", "the empty floor: 1 sample, 1 light's direct irradiance, no object", floor_with(0, 0, 0)},
+        {"disc_points", "horizontal disc by its characteristic points (both methods)", floor_with(1, 1, 0)},
+        {"disc_exact", "tilted disc, the exact inverse test", floor_with(1, 0, 0)},
+        {"sphere_paper", "sphere, the paper's model", floor_with(0, 0, 1, Method::paper)},
+        {"sphere_exact", "sphere, exact: 2 Halley steps (the default)", floor_with(0, 0, 1)},
+        {"sphere_exact_halley_1", "sphere, exact: 1 Halley step", floor_with(0, 0, 1, Method::exact, 1)},
+        {"sphere_exact_halley_3", "sphere, exact: 3 Halley steps", floor_with(0, 0, 1, Method::exact, 3)},
+        {"sphere_exact_cut_off", "sphere, exact, a fragment past the cutoff (its cheapest path)", floor_with(0, 0, 1),
+         CostPath::shortest},
+    };
+}
+
+std::vector<CostRow> measure_costs(const std::vector<CostCase>& cases) {
+    auto fragment_shader = [](const FloorVariant& v) {
+        return compose_floor_shader(v, FloorStage::map_fragment, Target::vk450);
+    };
+    std::vector<CostRow> rows;
+    for (const CostCase& c : cases) {
+        CostRow r{c, shader_cost(fragment_shader(c.variant), "frag"), {}, {}};
+        r.fragment = c.path == CostPath::all ? r.cost.all : r.cost.shortest_path;
+        rows.push_back(r);
+    }
+    if (rows.empty()) return rows;
+    // A term is its row less the empty floor. Where the row's object loop stays a loop (the
+    // sphere's, whose `continue` spirv-opt's unroller does not take), the loops around it
+    // (lights, sub-samples) stay too: such a row is compared with the empty floor compiled with
+    // its loops kept, so that the term holds the control of its own loop only (one trip).
+    const SpirvCost empty = rows.front().cost;
+    const SpirvCost empty_kept = shader_cost(fragment_shader(cases.front().variant), "frag", Loops::kept);
+    for (CostRow& r : rows) {
+        const SpirvCost& base = r.cost.loops_left > 0 && empty_kept.loops_left < r.cost.loops_left ? empty_kept : empty;
+        r.term = r.fragment - (r.source.path == CostPath::all ? base.all : base.shortest_path);
+    }
+    return rows;
+}
+
+std::vector<CostRow> bench_cost_table(std::string& why_not) {
+    why_not = spirv_tools_missing();
+    std::vector<CostRow> rows;
+    if (why_not.empty()) {
+        try {
+            rows = measure_costs(cost_cases());
+        } catch (const std::exception& e) {
+            why_not = e.what();
+            rows.clear();
+        }
+    }
+    if (!why_not.empty()) {
+        std::fprintf(stderr, "[bench] no instruction counts: %s\n", why_not.c_str());
+        return rows;
+    }
+    for (const CostRow& r : rows)
+        std::fprintf(stderr,
+                     "[bench] cost %-22s ALU %4d  transcendental %3d  texture %2d  branch %2d  | term: ALU %4d  "
+                     "transcendental %3d  texture %2d  branch %2d%s\n",
+                     r.source.name.c_str(), r.fragment.alu, r.fragment.transcendental, r.fragment.texture,
+                     r.fragment.branch, r.term.alu, r.term.transcendental, r.term.texture, r.term.branch,
+                     r.source.path == CostPath::shortest ? "  (cheapest path)" : "");
+    return rows;
+}
+
+void attach_shader_costs(std::vector<BenchRow>& rows) {
+    std::map<FloorVariant, InstructionMix> counted;
+    try {
+        for (BenchRow& r : rows) {
+            if (!r.shader) continue;
+            const FloorVariant& v = *r.shader;
+            if (v.lights != 1 || v.circles > 1 || v.spheres > 1 || v.subsamples != 1) continue;
+            auto it = counted.find(v);
+            if (it == counted.end())
+                it = counted.emplace(v, shader_cost(compose_floor_shader(v, FloorStage::map_fragment, Target::vk450),
+                                                    "frag").all).first;
+            r.has_cost = true, r.cost = it->second;
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "[bench] no instruction counts on the timed rows: %s\n", e.what());
+        for (BenchRow& r : rows) r.has_cost = false;
+    }
+}
+
+}  // namespace srefl::bench

@@ -1,0 +1,81 @@
+// Closed forms for lights with a size (docs/physics.md, "Lights with a size"). Each has a GLSL
+// twin in glsl/lib/ (srefl_<name>) with the same parameters in the same order. Their error
+// against the exact integral (sized_light_exact.hpp) is measured in
+// tests/unit/test_sized_light_closed.cpp, which prints the table.
+#pragma once
+#include <glm/vec3.hpp>
+
+#include <array>
+
+namespace srefl::ref {
+
+// The fraction of circle 1 (radius r1, its center at distance d from circle 2's) that lies
+// inside circle 2 (radius r2): the two-circle lens area over pi r1^2. Fast paths without
+// trigonometry: wholly inside (1), wholly outside (0), circle 2 inside circle 1 (r2^2/r1^2);
+// only a partial overlap pays two acos. r1 = 0: a point test (1 if d <= r2).
+double disc_overlap_fraction(double d, double r1, double r2);
+
+// E(F) at the receiver (F, N) from a light of radius rho by the disc (center P, unit normal n,
+// radius r, reflectance R): the point formula at L' times the fraction of the cone to the
+// virtual sphere that passes the aperture. The cone's trace on the mirror's plane is nearly an
+// ellipse centered at Q0 (where F -> L' crosses the plane), semi-axes k and k/cos(gamma),
+// k = s rho/sqrt(1 - rho^2/|L' - F|^2), s = |Q0 - F|/|L' - F|, gamma the axis' incidence. It is
+// replaced by the circle whose radius is the ellipse's support in the direction from P to Q0,
+// h = k sqrt(1 + (u.v_t)^2/(v.n)^2) (v = L' - F, v_t its in-plane part, u = (Q0 - P)/|Q0 - P|):
+// near the rim an ellipse and that circle cover the same fraction of any half-plane, and the
+// lens area adds the rim's curvature. No loops; no trigonometry unless the trace straddles the
+// rim. rho = 0 is circle_irradiance_point (up to the aperture test's rounding at the rim).
+// Ignored: the cosine's variation over the cone, the trace's O(beta^2) shift from Q0, and the
+// horizon of N cutting the cone (grazing receivers).
+// Measured (tests/unit/test_sized_light_closed.cpp, SizedLightClosed.DiscErrorTable: rel-L1 along
+// a line across the patch against circle_irradiance_sized_cone / max |error| over the peak):
+//   rho/|L - P|               1e-3            1e-2            0.03            0.1             0.3
+//   horizontal, light below   2.8e-8/2.0e-5   2.8e-6/2.0e-4   2.5e-5/6.3e-4   2.8e-4/2.3e-3   2.5e-3/8.2e-3
+//   horizontal, light offset  3.6e-8/5.4e-6   3.8e-6/5.6e-5   3.6e-5/1.8e-4   5.0e-4/1.3e-3   6.6e-3/1.3e-2
+//   tilted 17 deg             3.6e-8/5.7e-5   3.6e-6/5.6e-4   3.2e-5/1.7e-3   3.5e-4/5.6e-3   3.2e-3/1.8e-2
+//   tilted 30 deg             4.2e-8/6.4e-5   4.1e-6/6.4e-4   3.8e-5/1.9e-3   4.2e-4/6.7e-3   4.1e-3/2.2e-2
+// The rel-L1 grows as (rho/|L - P|)^2 (a penumbra O(rho) wide, wrong by O(rho) in it), the max as
+// rho/|L - P| (~0.07 rho/|L - P|). Past 1e-3 (rel-L1 from rho/|L - P| ~ 0.15; the max from ~0.015
+// on tilted discs, ~0.05 on horizontal ones) the neglected
+// terms grow as beta: the cosine N.omega varies by ~beta across the cone, and the trace's true
+// center lies O(beta^2) from Q0 along the tilt (an ellipse of a cone is not centered on the
+// axis' crossing), which moves a tilted disc's penumbra.
+double circle_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
+                               glm::dvec3 P, glm::dvec3 n, double r, double R);
+
+// The fraction of a disc of radius h whose center is at signed distance t from a line (t > 0:
+// inside the half-plane) that lies in the half-plane: 1/2 + (x sqrt(1 - x^2) + asin x)/pi,
+// x = t/h clamped to [-1, 1]; 1 or 0 without trigonometry when |t| >= h. h = 0: a step.
+double halfplane_disc_fraction(double t, double h);
+
+// E(F) at the receiver (F, N) from a light of radius rho by a flat convex polygon (vertices
+// V[0..count) in order, either winding, on the plane through P with unit normal n; the
+// polygon's PolygonVertices): circle_irradiance_sized with the disc's lens replaced by per-edge
+// coverage. For each edge, the trace (the support circle towards that edge's normal, as for the
+// disc) loses the part beyond the edge's line, 1 - halfplane_disc_fraction; the losses are
+// summed and the fraction is 1 minus the sum (clamped at 0). Exact where the trace meets one
+// edge at a time; within a trace's size of a corner the two losses overlap and are counted
+// twice (a convex corner: the error is the overlap, at most a quarter of the trace). One loop
+// over the edges, no trigonometry unless the trace straddles an edge.
+// Measured (SizedLightClosed.PolygonErrorTable: rel-L1 along a line across the patch against
+// polygon_irradiance_sized_cone / max |error| over the peak):
+//   rho/|L - P|          1e-3            1e-2            0.03            0.1             0.3
+//   square, horizontal   4.0e-8/2.4e-5   4.1e-6/2.4e-4   3.6e-5/7.2e-4   4.0e-4/2.4e-3   4.3e-3/1.5e-2
+//   triangle, tilted     6.4e-8/4.6e-5   6.3e-6/4.5e-4   5.7e-5/1.4e-3   6.4e-4/4.7e-3   5.7e-3/1.4e-2
+// Past 1e-3 for the same reasons as the disc (the cosine over the cone, the trace's shift).
+double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
+                                glm::dvec3 P, glm::dvec3 n, const std::array<glm::dvec3, 16>& V, int count,
+                                double R);
+
+// The sphere has no function of its own: its closed form is the point formula at the light's
+// center (sphere_irradiance_exact on the floor, sphere_irradiance_point for any receiver). The
+// light's image in a convex mirror is small and the field smooth, so the error is the
+// convolution's second-order term, growing as (rho/D)^2 (D = |L - C|); measured by
+// SizedLightClosed.SpherePointAtCenterErrorTable against the surface integral (rel-L1 / max over peak):
+//   rho/D     1e-3            1e-2            0.1             0.3
+//   below     2.1e-7/2.2e-7   6.2e-5/6.6e-5   5.5e-3/5.8e-3   5.2e-2/5.6e-2
+//   beside    2.4e-7/2.5e-7   3.4e-5/3.5e-5   3.4e-3/3.5e-3   3.2e-2/3.4e-2
+// Past 1e-3 from rho/D ~ 0.04: the peak is flattened and the shadow's edge softened by the
+// light's size, which the point formula cannot show.
+
+}  // namespace srefl::ref
