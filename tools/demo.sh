@@ -5,7 +5,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out}
-tools/build.sh build
+# Only what the demo runs: the srefl target, not the test suite (tools/build.sh builds all).
+tools/setup.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$(nproc)" --target srefl >/dev/null
 mkdir -p "$out"
 srefl=build/srefl
 extent=(-4 -4 4 4)

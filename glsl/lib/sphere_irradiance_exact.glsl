@@ -17,8 +17,8 @@
 // rotation exact to O(delta^5). No trigonometry, no branches in the loop.
 // Error (float32, against the double reference's Illinois root, host/reference/sphere.cpp,
 // over 1000 random scenes with the light down to 1.01 r from the sphere and F out to 1e3 r;
-// test SphereExactFloat32 in tests/unit/test_sphere_reference.cpp): rel-L1 of E, 2 steps:
-// <= 2.4e-6 per scene, 2.5e-7 pooled, 1.7e-7 over 64x64 maps (the float32 floor; 3 steps give
+// test SphereExactGlsl_GL in tests/gl/test_sphere_exact_glsl.cpp, this file run on the GPU): rel-L1 of E, 2 steps:
+// <= 2.3e-6 per scene, 2.4e-7 pooled, 1.7e-7 over 64x64 maps (the float32 floor; 3 steps give
 // the same); 1 step: 5.9e-3 per scene. Newton instead of Halley needs 3 steps for the same.
 // Through Mesa llvmpipe, a 256x256 map (light (0.3, 0.8, 0.1), r = 0.5 at (0, 2, 0)) matches the
 // double reference to 7.3e-8 rel-L1. Cost: each step ~40 flops, one division, one inversesqrt.
