@@ -52,7 +52,7 @@ std::vector<float> run(int kind, const Params& params, const std::vector<glm::ve
         for (const char* f : {"lib/cylinder_irradiance_exact.glsl", "lib/polygon_irradiance_exact.glsl",
                               "lib/polygon_irradiance_patch.glsl"})
             src += srefl::resolve_includes(f);
-        program = srefl::link_compute_program(src + kMain);
+        program = srefl::link_compute_program(src + kMain).release();  // kept for the process: one context
     }
     GLuint buf[3];
     glGenBuffers(3, buf);
