@@ -34,6 +34,7 @@ enum Binding : int {
     kBindingView = 4,          // SreflView: the camera view
     kBindingCirclePairs = 5,   // SreflCirclePairs: light x horizontal circle
     kBindingSpherePairs = 6,   // SreflSpherePairs: light x sphere
+    kBindingLightSizes = 7,    // SreflLightSizes: only when some drawn light has a radius
 };
 
 constexpr const char* kBlockLights = "SreflLights";
@@ -43,6 +44,7 @@ constexpr const char* kBlockGrid = "SreflGrid";
 constexpr const char* kBlockView = "SreflView";
 constexpr const char* kBlockCirclePairs = "SreflCirclePairs";
 constexpr const char* kBlockSpherePairs = "SreflSpherePairs";
+constexpr const char* kBlockLightSizes = "SreflLightSizes";
 
 // Largest arrays a variant takes: std140 vec4 arrays in the 16 KiB every GL 3.3 guarantees
 // (GL_MAX_UNIFORM_BLOCK_SIZE >= 16384: 1024 lights x 16 B; 512 objects x 2 vec4).
@@ -55,6 +57,12 @@ constexpr float kNoCutoff = 3e38f;
 struct LightStd140 {  // SreflLights.srefl_light[SREFL_HOST_LIGHT_COUNT]
     float position[3];
     float intensity;  // I [W/sr]
+};
+// Lights with a size: a block of their own rather than a LightStd140 member, so a scene of point
+// lights declares and uploads none of it (its shader holds no size code).
+struct LightSizeStd140 {  // SreflLightSizes.srefl_light_size[SREFL_HOST_LIGHT_COUNT]
+    float radius;         // rho, the light sphere's radius (0: a point)
+    float unused[3];
 };
 struct CircleCenterStd140 {  // SreflCircles.srefl_circle_center[SREFL_HOST_CIRCLE_COUNT]
     float center[3];         // P
@@ -98,6 +106,7 @@ struct ViewStd140 {     // SreflView
 };
 
 static_assert(sizeof(LightStd140) == 16 && offsetof(LightStd140, intensity) == 12, "std140 vec4");
+static_assert(sizeof(LightSizeStd140) == 16 && offsetof(LightSizeStd140, radius) == 0, "std140 vec4");
 static_assert(sizeof(CircleCenterStd140) == 16 && offsetof(CircleCenterStd140, radius) == 12, "std140 vec4");
 static_assert(sizeof(CircleNormalStd140) == 16 && offsetof(CircleNormalStd140, reflectance) == 12, "std140 vec4");
 static_assert(sizeof(SphereCenterStd140) == 16 && offsetof(SphereCenterStd140, radius) == 12, "std140 vec4");
@@ -115,6 +124,7 @@ struct BlockCounts {
     int circles = 0;             // SREFL_HOST_CIRCLE_COUNT
     int horizontal_circles = 0;  // SREFL_HOST_HORIZONTAL_CIRCLE_COUNT: the first circles, by characteristic points
     int spheres = 0;             // SREFL_HOST_SPHERE_COUNT
+    bool sized_lights = false;   // some drawn light has a radius > 0: SreflLightSizes (with discs)
 };
 
 // One member of a block as GLSL introspection names it (an array: its first element).
@@ -148,6 +158,8 @@ inline std::vector<BlockLayout> floor_block_layouts(const BlockCounts& c) {
     if (S > 0)
         out.push_back({kBindingSpherePairs, kBlockSpherePairs, L * S * sizeof(SpherePairStd140),
                        {{"srefl_sphere_cutoff[0]", 0}}});
+    if (c.sized_lights && C > 0)  // only the discs read it (spheres: the point formula at the center)
+        out.push_back({kBindingLightSizes, kBlockLightSizes, L * sizeof(LightSizeStd140), {{"srefl_light_size[0]", 0}}});
     return out;
 }
 inline BlockLayout grid_block_layout() { return {kBindingGrid, kBlockGrid, sizeof(GridStd140), {{"srefl_grid", 0}}}; }
@@ -173,6 +185,7 @@ inline const std::vector<BlockBinding>& block_bindings() {
         {kBindingView, kBlockView, "SREFL_HOST_BINDING_VIEW"},
         {kBindingCirclePairs, kBlockCirclePairs, "SREFL_HOST_BINDING_CIRCLE_PAIRS"},
         {kBindingSpherePairs, kBlockSpherePairs, "SREFL_HOST_BINDING_SPHERE_PAIRS"},
+        {kBindingLightSizes, kBlockLightSizes, "SREFL_HOST_BINDING_LIGHT_SIZES"},
     };
     return all;
 }

@@ -7,6 +7,8 @@
 //   SREFL_HOST_HORIZONTAL_CIRCLE_COUNT   the first ones, horizontal, summed by SREFL_HOST_CIRCLE_PATCH_TERMS
 //                                        from their characteristic points (glsl/floor/circle_patches.glsl)
 //   SREFL_HOST_CIRCLE_PATCH_TERMS(F, light)  their (E, lit count), or vec2(0.0) when there are none
+//   SREFL_HOST_CIRCLE_TERM(F, L, I, light, k)  E of the others' disc k: the exact inverse test
+//                                        (point lights) or the closed form of lights with a size
 //   SREFL_HOST_BINDING_CIRCLES           SreflCircles' binding (host/shader_interface.hpp)
 
 SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CIRCLES) SreflCircles {
@@ -20,8 +22,7 @@ vec2 srefl_floor_circles(vec3 F, vec3 L, float I, int light) {
     vec2 E = SREFL_HOST_CIRCLE_PATCH_TERMS(F, light);
 #if SREFL_HOST_HORIZONTAL_CIRCLE_COUNT < SREFL_HOST_CIRCLE_COUNT
     for (int k = SREFL_HOST_HORIZONTAL_CIRCLE_COUNT; k < SREFL_HOST_CIRCLE_COUNT; ++k) {
-        float e = srefl_circle_irradiance_exact(F, L, I, srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz,
-                                                srefl_circle_center[k].w, srefl_circle_normal[k].w);
+        float e = SREFL_HOST_CIRCLE_TERM(F, L, I, light, k);
         E += vec2(e, e > 0.0 ? 1.0 : 0.0);
     }
 #endif

@@ -133,7 +133,9 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     // The splat's noise depends on photons per pixel: on the error grid, N scaled by the pixel
     // ratio gives the timed map's statistics (kErrorScale^2 fewer photons for as many fewer pixels).
     const double pixel_ratio = double(error_grid.width) * error_grid.height / (double(grid.width) * grid.height);
-    const long long max_n = o.quick ? 100'000 : 100'000'000;
+    // The GPU splat emits from points only: no splat rows for a light with a size.
+    const bool sized = std::any_of(s.scene.lights.begin(), s.scene.lights.end(), [](const Light& l) { return l.radius > 0.0; });
+    const long long max_n = sized ? 0 : o.quick ? 100'000 : 100'000'000;
     for (long long n = 1000; n <= max_n; n *= 10) {
         BenchRow r = row_of(s, "splat", grid);
         r.samples = n;

@@ -10,10 +10,11 @@ namespace {
 // The real-time floor with the lights' direct irradiance, one light, one sample a fragment, and
 // these objects. One object of a kind, so every loop left in the code (over lights, objects,
 // sub-samples) runs once: the fragment's count is then its count per execution.
-FloorVariant floor_with(int circles, int horizontal_circles, int spheres, Method method = Method::exact, int steps = 0) {
+FloorVariant floor_with(int circles, int horizontal_circles, int spheres, Method method = Method::exact, int steps = 0,
+                        bool sized = false) {
     FloorVariant v;
     v.method = method, v.lights = 1, v.circles = circles, v.horizontal_circles = horizontal_circles, v.spheres = spheres;
-    v.subsamples = 1, v.direct_light = true, v.sphere_steps = steps;
+    v.subsamples = 1, v.direct_light = true, v.sphere_steps = steps, v.sized_lights = sized;
     return v;
 }
 
@@ -24,6 +25,8 @@ std::vector<CostCase> cost_cases() {
         {"floor", "the empty floor: 1 sample, 1 light's direct irradiance, no object", floor_with(0, 0, 0)},
         {"disc_points", "horizontal disc by its characteristic points (both methods)", floor_with(1, 1, 0)},
         {"disc_exact", "tilted disc, the exact inverse test", floor_with(1, 0, 0)},
+        {"disc_sized", "disc, a light with a size: the sized closed form (its penumbra's lens area)",
+         floor_with(1, 0, 0, Method::exact, 0, true)},
         {"sphere_paper", "sphere, the paper's model", floor_with(0, 0, 1, Method::paper)},
         {"sphere_exact", "sphere, exact: 2 Halley steps (the default)", floor_with(0, 0, 1)},
         {"sphere_exact_halley_1", "sphere, exact: 1 Halley step", floor_with(0, 0, 1, Method::exact, 1)},

@@ -31,7 +31,12 @@ DrawList make_draw_list(const Scene& scene, const DrawListOptions& opt) {
     // The paper's closed form holds for horizontal circles: the floor shader takes them first.
     std::stable_partition(d.circles.begin(), d.circles.end(), is_horizontal_circle);
     d.horizontal_circles = int(std::count_if(d.circles.begin(), d.circles.end(), is_horizontal_circle));
+    if (has_sized_light(d)) d.horizontal_circles = 0;  // a penumbra: the sized closed form for every disc
     return d;
+}
+
+bool has_sized_light(const DrawList& d) {
+    return std::any_of(d.lights.begin(), d.lights.end(), [](const Light& l) { return l.radius > 0.0; });
 }
 
 FloorVariant variant_of(const DrawList& d, Method method, int subsamples, bool direct_light, int sphere_steps) {
@@ -40,10 +45,11 @@ FloorVariant variant_of(const DrawList& d, Method method, int subsamples, bool d
     v.lights = std::max<int>(1, int(d.lights.size()));
     v.circles = int(d.circles.size());
     v.spheres = int(d.spheres.size());
-    v.horizontal_circles = d.horizontal_circles;
+    v.horizontal_circles = has_sized_light(d) ? 0 : d.horizontal_circles;
     v.subsamples = subsamples;
     v.direct_light = direct_light;
     v.sphere_steps = sphere_steps;
+    v.sized_lights = has_sized_light(d);
     return v;
 }
 

@@ -35,6 +35,11 @@ struct DrawList {
 
 DrawList make_draw_list(const Scene& scene, const DrawListOptions& options);
 
+// Some drawn light has a radius > 0: the variant compiles the size code (FloorVariant::sized_lights),
+// and every disc, horizontal ones too, takes the sized closed form (srefl_circle_irradiance_sized):
+// the characteristic points give a sharp circle, a sized light's patch has a penumbra.
+bool has_sized_light(const DrawList& drawn);
+
 // A horizontal circle: the characteristic-point path applies.
 bool is_horizontal_circle(const Object& o);
 

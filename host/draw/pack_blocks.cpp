@@ -41,8 +41,9 @@ BlockCounts block_counts(const DrawList& d) {
     BlockCounts c;
     c.lights = std::max<int>(1, int(d.lights.size()));
     c.circles = int(d.circles.size());
-    c.horizontal_circles = d.horizontal_circles;
+    c.horizontal_circles = has_sized_light(d) ? 0 : d.horizontal_circles;  // sized: every disc by the closed form
     c.spheres = int(d.spheres.size());
+    c.sized_lights = has_sized_light(d);
     return c;
 }
 
@@ -106,7 +107,7 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
     // The paper's characteristic points of every light x horizontal circle pair
     // (glsl/floor/circle_patches.glsl), once, in double, relative to the origin: the shader's
     // per-fragment test is then one distance.
-    if (d.horizontal_circles > 0) {
+    if (d.horizontal_circles > 0 && !has_sized_light(d)) {
         std::vector<CirclePairStd140> pairs;
         for (const Light& l : d.lights)
             for (int k = 0; k < d.horizontal_circles; ++k) {
@@ -135,6 +136,16 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
             }
         if (d.lights.empty()) cutoffs.resize(d.spheres.size());  // no light: one light's pairs, never lit
         append(block(kBindingSpherePairs, kBlockSpherePairs), cutoffs);
+    }
+    // The lights' radii, where a disc reads them (spheres take the point formula at the center).
+    if (has_sized_light(d) && !d.circles.empty()) {
+        std::vector<LightSizeStd140> sizes;
+        for (const Light& l : d.lights) {
+            LightSizeStd140 e{};
+            e.radius = float(l.radius);
+            sizes.push_back(e);
+        }
+        append(block(kBindingLightSizes, kBlockLightSizes), sizes);
     }
     return out;
 }

@@ -86,9 +86,10 @@ std::optional<Target> parse_target(const std::string& s) {
 const char* to_string(Target t) { return t == Target::gl330 ? "gl330" : t == Target::es300 ? "es300" : "vk450"; }
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
-    return std::tie(method, lights, circles, horizontal_circles, spheres, subsamples, direct_light, sphere_steps) <
+    return std::tie(method, lights, circles, horizontal_circles, spheres, subsamples, direct_light, sphere_steps,
+                    sized_lights) <
            std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.subsamples, o.direct_light,
-                    o.sphere_steps);
+                    o.sphere_steps, o.sized_lights);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -122,7 +123,10 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         // exact lit region (docs/physics.md: the projection from L' is a homothety), one distance test
         // a fragment, and precise where float32 cannot hold the disc and the light (a patch 4e4
         // away). Tilted discs, which have no closed form, take the exact inverse test.
-        const int horizontal = std::clamp(v.horizontal_circles, 0, v.circles);
+        // A light with a size: every disc (the draw list then counts no horizontal one) takes the
+        // sized closed form, the point formula times the fraction of the cone to the virtual
+        // sphere that passes the aperture.
+        const int horizontal = v.sized_lights ? 0 : std::clamp(v.horizontal_circles, 0, v.circles);
         defines << "#define SREFL_HOST_CIRCLE_COUNT " << v.circles << "\n"
                 << "#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT " << horizontal << "\n"
                 << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, light) "
@@ -131,14 +135,26 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
             append_resolved("lib/circle_irradiance_patch.glsl", seen, body);
             append_resolved("floor/circle_patches.glsl", seen, body);
         }
-        if (horizontal < v.circles) append_resolved("lib/circle_irradiance_exact.glsl", seen, body);
+        const char* disc = "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w, "
+                           "srefl_circle_normal[k].w)";
+        if (v.sized_lights) {
+            defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_sized(F, "
+                       "vec3(0.0, 1.0, 0.0), L, I, srefl_light_size[light].x, " << disc << "\n";
+            append_resolved("lib/circle_irradiance_sized.glsl", seen, body);
+            append_resolved("floor/light_sizes.glsl", seen, body);
+        } else if (horizontal < v.circles) {
+            defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_exact(F, L, I, " << disc
+                    << "\n";
+            append_resolved("lib/circle_irradiance_exact.glsl", seen, body);
+        }
         append_resolved("floor/circles.glsl", seen, body);
         terms += "srefl_floor_circles(F, L, I, light)";
     }
     if (v.spheres > 0) {
         if (v.sphere_steps > 0 && !paper) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
-        defines << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n"
-                << "#define SREFL_HOST_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
+        defines << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n";
+        // A light with a size: the point formula at its center (sized_light.hpp: the sphere's closed form).
+        defines << "#define SREFL_HOST_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
                 << "\n";
         append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
         append_resolved("floor/spheres.glsl", seen, body);

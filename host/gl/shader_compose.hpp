@@ -34,6 +34,10 @@ struct FloorVariant {
     // The exact sphere's Halley steps (SREFL_SPHERE_IRRADIANCE_EXACT_STEPS); 0: the library's
     // default (2). srefl bench measures 1 and 3 beside it: the solver's error against its time.
     int sphere_steps = 0;
+    // Some light has a radius > 0: discs take srefl_circle_irradiance_sized (under either
+    // method) with the light's radius from SreflLightSizes; spheres keep the point formula at the
+    // light's center (their closed form, host/reference/sized_light.hpp). false: none of the size code.
+    bool sized_lights = false;
     bool operator<(const FloorVariant& o) const;
 };
 

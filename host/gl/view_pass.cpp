@@ -200,8 +200,10 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
         };
         for (const Object& o : scene.objects)
             draw_mesh(o.type == ObjectType::circle ? 0 : 1, o.center, o.radius, o.normal, o.reflectance);
+        // A light with a size is drawn as the sphere of its radius (the marker's size at least).
         for (const Light& l : scene.lights)
-            draw_mesh(2, l.position, kMarkerAngularRadius * glm::length(l.position - scene.camera.position),
+            draw_mesh(2, l.position,
+                      std::max(l.radius, kMarkerAngularRadius * glm::length(l.position - scene.camera.position)),
                       glm::dvec3(0.0, 1.0, 0.0), 0.0);
     }
     glDisable(GL_DEPTH_TEST);

@@ -52,8 +52,15 @@ bool patch_may_touch(const Light& light, const Object& o, bool paper_model, doub
                      double z1, double margin) {
     Box box;
     if (o.type == ObjectType::circle) {
-        if (!disc_patch_box(mirror_virtual_light(light.position, o.center, o.normal), o.center, o.normal, o.radius, box))
-            return true;
+        // A light with a size: the penumbra is the rim projected from every point of the virtual
+        // sphere. A rim point's floor image is monotone in each coordinate of the light point
+        // (y above the rim), so the cube's 8 corners about L' bound it: conservative.
+        const glm::dvec3 Lv = mirror_virtual_light(light.position, o.center, o.normal);
+        const double rho = light.radius;
+        for (int c = 0; c < (rho > 0.0 ? 8 : 1); ++c) {
+            const glm::dvec3 corner = rho > 0.0 ? Lv + rho * glm::dvec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1) : Lv;
+            if (!disc_patch_box(corner, o.center, o.normal, o.radius, box)) return true;
+        }
     } else {
         if (!paper_model) return true;
         const TangencyCircle t = sphere_tangency(light.position, o.center, o.radius);

@@ -25,7 +25,18 @@ std::string light_refusal(const Scene& scene, glm::dvec3 L) {
         std::snprintf(buf, sizeof buf, "the light must stay above the floor (y > 0), y = %.2f refused", L.y);
         return buf;
     }
+    const double rho = scene.lights.empty() ? 0.0 : scene.lights[0].radius;
+    if (rho < 0.0) return "the light's radius must stay >= 0";
+    if (rho > 0.0 && !(L.y > rho)) {
+        std::snprintf(buf, sizeof buf, "the light sphere must stay above the floor (radius < y = %.2f), radius %.2f refused",
+                      L.y, rho);
+        return buf;
+    }
     for (size_t k = 0; k < scene.objects.size(); ++k) {
+        if (rho > 0.0 && light_object_distance(L, scene.objects[k]) < rho) {
+            std::snprintf(buf, sizeof buf, "the light sphere must not meet objects[%zu], radius %.2f refused", k, rho);
+            return buf;
+        }
         const double low = lowest_point(scene.objects[k]);
         if (!(L.y < low)) {
             std::snprintf(buf, sizeof buf, "the light must stay below objects[%zu], a %s (y < %.2f), y = %.2f refused",
@@ -45,7 +56,7 @@ ViewerState::ViewerState(const Scene& scene, Method method) : initial_(scene), s
 
 bool ViewerState::is_key(char key) {
     const char k = char(std::toupper(static_cast<unsigned char>(key)));
-    return k != '\0' && std::strchr("KLYXCASDVBNM123R", k) != nullptr;
+    return k != '\0' && std::strchr("KLYXCASDVBNMGH123R", k) != nullptr;
 }
 
 void ViewerState::rebuild() {
@@ -59,6 +70,8 @@ void ViewerState::rebuild() {
     if (!scene_.lights.empty()) {
         scene_.lights[0].position.x += light_steps_[0] * kLightStep;
         scene_.lights[0].position.y += light_steps_[1] * kLightStep;
+        scene_.lights[0].radius += radius_steps_ * kRadiusStep;
+        if (std::abs(scene_.lights[0].radius) < 1e-12) scene_.lights[0].radius = 0.0;  // back to a point exactly
     }
     for (int a = 0; a < 3; ++a) scene_.camera.position[a] += camera_steps_[a] * kCameraStep;
 }
@@ -76,6 +89,7 @@ std::optional<std::string> ViewerState::apply(char key) {
         case 'S': case 'D': step = &camera_steps_[2], delta = k == 'S' ? 1 : -1; break;
         case 'V': case 'B': step = &light_steps_[0], delta = k == 'V' ? 1 : -1; break;
         case 'N': case 'M': step = &light_steps_[1], delta = k == 'N' ? 1 : -1; break;
+        case 'G': case 'H': step = &radius_steps_, delta = k == 'G' ? 1 : -1; break;
         case '1': settings_.method = Method::paper; return std::nullopt;
         case '2': settings_.method = Method::exact; return std::nullopt;
         case '3': settings_.method = Method::splat; return std::nullopt;
@@ -103,6 +117,10 @@ std::string ViewerState::status() const {
     const glm::dvec3 L = scene_.lights[0].position;
     std::snprintf(buf, sizeof buf, "light (%.2f, %.2f, %.2f)", L.x, L.y, L.z);
     s += buf;
+    if (scene_.lights[0].radius > 0.0) {
+        std::snprintf(buf, sizeof buf, " radius %.2f", scene_.lights[0].radius);
+        s += buf;
+    }
     if (!scene_.objects.empty()) {
         const Object& o = scene_.objects[0];
         std::snprintf(buf, sizeof buf, "  h %.2f", o.center.y - L.y);

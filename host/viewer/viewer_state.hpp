@@ -7,8 +7,10 @@
 //   S / D   camera position z + / - 0.25    looking at its target)
 //   V / B   light x + / - 0.1              (the first light)
 //   N / M   light y + / - 0.1
+//   G / H   light radius + / - 0.02        (the first light; a sphere of that radius, 0 a point)
 //   1 2 3   method paper / exact / splat (splat draws the exact floor: host/gl/view_pass.hpp)
 //   R       the floor's reflected term alone, on and off
+// A radius below 0, or one whose light sphere would meet an object or the floor, is refused.
 // A move that would put the light at or above an object's lowest point (a disc's rim, a sphere's
 // bottom), or at or under the floor, is refused with a message, as is a switch of the object
 // that would do the same. Positions are the scene's plus a whole number of steps, so repeated
@@ -39,11 +41,12 @@ public:
 
 private:
     void rebuild();
-    static constexpr double kLightStep = 0.1, kCameraStep = 0.25;
+    static constexpr double kLightStep = 0.1, kCameraStep = 0.25, kRadiusStep = 0.02;
     Scene initial_, scene_;
     ViewSettings settings_;
     std::optional<ObjectType> kind_;  // set by K / L
     int light_steps_[2] = {0, 0};     // x, y
+    int radius_steps_ = 0;
     int camera_steps_[3] = {0, 0, 0};
 };
 

@@ -30,7 +30,7 @@ std::string for_gl45(std::string s) {
 
 srefl::DrawList draw_list_of(const srefl::BlockCounts& c, int lights_drawn) {
     srefl::DrawList d;
-    for (int k = 0; k < lights_drawn; ++k) d.lights.push_back({{0.3 * k, 5.0, 0.2}, 10.0});
+    for (int k = 0; k < lights_drawn; ++k) d.lights.push_back({{0.3 * k, 5.0, 0.2}, 10.0, c.sized_lights ? 0.1 : 0.0});
     for (int k = 0; k < c.circles; ++k) {
         srefl::Object o;
         o.type = srefl::ObjectType::circle;
@@ -88,17 +88,18 @@ TEST(ShaderInterface_GL, EveryVariantMatchesTheHeader) {
             for (int circles : {0, 1, 3})
                 for (int horizontal = 0; horizontal <= circles; ++horizontal)
                     for (int spheres : {0, 2})
-                        for (bool view : {false, true}) {
-                            if (view && lights == 0) continue;
-                            const srefl::DrawList drawn = draw_list_of({1, circles, horizontal, spheres}, lights);
+                        for (bool view : {false, true})
+                        for (bool sized : {false, true}) {
+                            if ((view || sized) && lights == 0) continue;
+                            const srefl::DrawList drawn = draw_list_of({1, circles, horizontal, spheres, sized}, lights);
                             const srefl::FloorVariant v = srefl::variant_of(drawn, method, view ? 1 : 4);
                             const srefl::BlockCounts counts = srefl::block_counts(drawn);
                             ASSERT_EQ(counts.lights, v.lights);  // the variant's defines and the layouts' counts
                             ASSERT_EQ(counts.horizontal_circles, v.horizontal_circles);
                             char what[160];
-                            std::snprintf(what, sizeof what, "%s, %d lights, %d circles (%d horizontal), %d spheres, %s",
-                                          srefl::to_string(method), lights, circles, horizontal, spheres,
-                                          view ? "view" : "map");
+                            std::snprintf(what, sizeof what, "%s, %d lights%s, %d circles (%d horizontal), %d spheres, %s",
+                                          srefl::to_string(method), lights, sized ? " with a size" : "", circles,
+                                          horizontal, spheres, view ? "view" : "map");
                             using srefl::FloorStage;
                             const GLuint program = srefl::link_program(
                                 for_gl45(srefl::compose_floor_shader(

@@ -49,7 +49,7 @@ size_t size_formula(const std::string& f, const srefl::BlockCounts& c) {
 TEST(InterfaceDoc, BlockTableMatchesTheHeader) {
     const std::string doc = read_doc();
     ASSERT_FALSE(doc.empty()) << "docs/interface.md not found";
-    const srefl::BlockCounts counts{3, 5, 2, 4};
+    const srefl::BlockCounts counts{3, 5, 2, 4, true};  // a light with a size: every block declared
     std::vector<srefl::BlockLayout> layouts = srefl::floor_block_layouts(counts);
     layouts.push_back(srefl::grid_block_layout());
     layouts.push_back(srefl::view_block_layout());

@@ -52,6 +52,32 @@ TEST(ShaderCompose, PaperDiscsUseTheirCharacteristicPoints) {
     EXPECT_EQ(exact.find("float srefl_circle_irradiance_exact("), std::string::npos);
 }
 
+// Lights with a size (issue 11): a scene of point lights compiles none of the size code, in any
+// stage, target, method or kind; a sized one takes the sized closed form for every disc
+// (horizontal ones too: their penumbra) and declares the radii.
+TEST(ShaderCompose, PointLightsHoldNoSizeCode) {
+    for (Target t : kTargets)
+        for (Method m : {Method::paper, Method::exact})
+            for (FloorStage st : {FloorStage::map_fragment, FloorStage::view_fragment}) {
+                FloorVariant v{m, 2, 3, 2, 1};
+                const std::string s = lower(compose_floor_shader(v, st, t));
+                for (const char* word : {"sized", "light_size", "overlap_fraction", "penumbra", "radius rho"})
+                    EXPECT_EQ(s.find(word), std::string::npos) << word << " " << to_string(t) << " " << to_string(m);
+                v.sized_lights = true;
+                const std::string z = compose_floor_shader(v, st, t);
+                EXPECT_NE(z.find("float srefl_circle_irradiance_sized("), std::string::npos);
+                EXPECT_NE(z.find("srefl_light_size[SREFL_HOST_LIGHT_COUNT]"), std::string::npos);
+                EXPECT_EQ(z.find("float srefl_circle_irradiance_patch("), std::string::npos);
+                EXPECT_EQ(z.find("float srefl_circle_irradiance_exact("), std::string::npos);
+                EXPECT_NE(z.find("#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT 0"), std::string::npos);
+            }
+    // Spheres alone: the point formula at the light's center (their closed form), no size code
+    // even with a radius.
+    FloorVariant spheres{Method::exact, 1, 0, 2, 0};
+    spheres.sized_lights = true;
+    EXPECT_EQ(lower(compose_floor_shader(spheres, FloorStage::map_fragment, Target::gl330)).find("sized"), std::string::npos);
+}
+
 TEST(ShaderCompose, MethodNotUsedIsLeftOut) {
     const std::string exact = compose_floor_shader({Method::exact, 1, 1, 1}, FloorStage::map_fragment, Target::gl330);
     // Definitions, not mentions: a library comment may name its twin.

@@ -34,6 +34,23 @@ TEST(ViewerState, RefusesTheLightAtTheDiscOrTheFloor) {
     EXPECT_TRUE(s.apply('M'));                                // 0.0: on the floor
 }
 
+TEST(ViewerState, GrowsAndShrinksTheLightUntilItsSphereMeetsTheDisc) {
+    ViewerState s(disc_scene());  // light at y = 1, the disc's plane at y = 2: distance 1
+    EXPECT_TRUE(s.apply('H'));    // below 0: refused
+    EXPECT_EQ(s.scene().lights[0].radius, 0.0);
+    for (int k = 0; k < 49; ++k) EXPECT_FALSE(s.apply('G')) << k;
+    EXPECT_NEAR(s.scene().lights[0].radius, 0.98, 1e-12);
+    EXPECT_NE(s.status().find("radius 0.98"), std::string::npos) << s.status();
+    const auto refused = s.apply('G');  // 1.00 would touch the floor (y = 1)
+    ASSERT_TRUE(refused);
+    EXPECT_NE(refused->find("radius"), std::string::npos) << *refused;
+    EXPECT_NEAR(s.scene().lights[0].radius, 0.98, 1e-12);
+    EXPECT_TRUE(s.apply('N'));  // up 0.1: the sphere (0.98) would meet the disc 0.9 away
+    for (int k = 0; k < 49; ++k) EXPECT_FALSE(s.apply('h'));
+    EXPECT_EQ(s.scene().lights[0].radius, 0.0);  // a point again, exactly
+    EXPECT_EQ(s.status().find("radius"), std::string::npos);
+}
+
 TEST(ViewerState, SwitchesTheObjectUnlessTheLightWouldBeInside) {
     ViewerState s(disc_scene());
     EXPECT_FALSE(s.apply('L'));  // y 1 < sphere bottom 1.5

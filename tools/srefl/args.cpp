@@ -98,13 +98,6 @@ Scene load_scene_arg(const std::string& path) {
     }
 }
 
-void reject_sized_lights_on_gpu(const Scene& scene, const std::string& path) {
-    for (size_t k = 0; k < scene.lights.size(); ++k)
-        if (scene.lights[k].radius > 0.0)
-            throw SceneFileError(path + ": " + (scene.lights.size() == 1 ? std::string("light") : "lights[" + std::to_string(k) + "]") +
-                                 ".radius: a light with a size is drawn by --cpu only for now (the GPU passes take it in a later phase)");
-}
-
 Method method_arg(Args& args) {
     const auto name = args.value("--method");
     if (!name) return Method::exact;

@@ -41,9 +41,6 @@ struct SceneFileError : std::runtime_error {
 Scene load_scene_arg(const std::string& path);
 Method method_arg(Args& args);  // --method paper|exact|splat, default exact
 FloorGrid grid_args(Args& args);  // --extent X0 Z0 X1 Z1, --size W H (floor_command.cpp)
-// The GPU passes do not draw lights with a size yet (issue 11's second phase): a light with
-// radius > 0 is a SceneFileError "PATH: light.radius: ..." (exit 2) rather than a silent point.
-void reject_sized_lights_on_gpu(const Scene& scene, const std::string& path);
 
 int floor_command(Args args);
 int points_command(Args args);

@@ -48,7 +48,12 @@ int floor_command(Args args) {
     if (cpu) {  // the double-precision reference; the brute force's twin is the photon tracer
         map = method == Method::splat ? ref::trace_photons(scene, grid, samples, 1) : ref::floor_map(scene, method, grid);
     } else {
-        reject_sized_lights_on_gpu(scene, scene_path);
+        // The GPU's photon splat emits from points only (its CPU twin, --cpu, from the light sphere).
+        for (size_t k = 0; method == Method::splat && k < scene.lights.size(); ++k)
+            if (scene.lights[k].radius > 0.0)
+                throw SceneFileError(scene_path + ": " +
+                                     (scene.lights.size() == 1 ? std::string("light") : "lights[" + std::to_string(k) + "]") +
+                                     ".radius: --method splat on the GPU emits from points only for now (--cpu traces the light sphere)");
         auto context = EglContext::create();
         map = method == Method::splat ? SplatPass(scene, grid, samples).render() : MapPass(scene, method, grid).render();
     }

@@ -34,7 +34,6 @@ int render_command(Args args) {
         std::fputs("srefl: render: note: the camera view draws the splat method's floor with the exact method "
                    "(its converged limit)\n", stderr);
 
-    reject_sized_lights_on_gpu(scene, scene_path);
     auto context = EglContext::create();
     ViewPass pass(width, height);
     pass.draw(scene, settings);

@@ -36,7 +36,6 @@ int view_command(Args args) {
     }
     const std::string scene_path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(scene_path);
-    reject_sized_lights_on_gpu(scene, scene_path);
     args.expect_empty();
     return run_viewer(scene, options);
 #else

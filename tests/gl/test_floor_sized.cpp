@@ -1,0 +1,142 @@
+// GPU floor maps of lights with a size (issue 11, phase 2) against the double EXACT integral
+// (ref::floor_map with Method::exact: the disc by the cone quadrature, the sphere by the integral
+// over the light's surface, sized_light_exact.hpp). The GPU evaluates the closed forms (discs:
+// srefl_circle_irradiance_sized, horizontal ones too; spheres: the point formula at the light's
+// center), so this measures the closed forms' error plus float32, on the same sub-sample points.
+// Bound: rel-L1 <= 2e-3 (issue 11's "done when") where the closed forms reach it. At rho/D = 0.3
+// the disc's closed form itself is off by more (its header's table: 2.5e-3 to 6.6e-3 along a
+// line; over these maps 5.7e-3 tilted, 7.6e-3 offset, on llvmpipe): bound 1e-2, the closed
+// form's error and not float32's (the small radii, same code, sit at 1.5e-4). The sphere's
+// closed form, the point formula at the light's center, misses the convolution's second-order
+// term (host/reference/sized_light.hpp: 5.5e-3 below, 3.4e-3 beside at rho/D = 0.1; 5.2e-2 and
+// 3.2e-2 at 0.3; here 3.6e-3 beside at 0.1 (6.1e-3 on an 8x8 map), 4.8e-2 below at 0.3): bounds
+// 1e-2 and 6e-2, the
+// issue's 2e-3 is not met there. (A 4-point rule over the light's disc measured worse: the rays
+// from the light's points reach different reflection points, so the disc's mean is not the
+// integral.) Maps are 24x24 (discs), 8x8 (spheres below) and 4x4 (beside, whose shadow edge's
+// pixels are refined 32x32): the exact CPU integral costs ~1.5 ms a disc sample point's pixel and
+// ~25 ms a sphere's; the error is a mean over the patch and its penumbra, which the edge pixels'
+// 32x32 refinement resolves on both sides alike.
+// Also: a point-light scene compiles none of the size code (tests/unit/test_shader_compose.cpp
+// checks the text); radius 1e-7 gives the point light's map.
+#include "../support/gl_fixture.hpp"
+#include "gl/map_pass.hpp"
+#include "reference/floor_map.hpp"
+#include "reference/map_error.hpp"
+
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+// FloorSizedExtremes_GL's bounds: measured rel-L1 8.8e-2 (touching) and 5.5e-2 (huge) on
+// llvmpipe, the sized closed form's neglected terms at rho/D ~ 1 (the cosine's variation over a
+// cone of half-angle ~90 degrees); the bounds leave 1.7x for other GPUs' rounding.
+constexpr double kBoundTouching = 0.15, kBoundHuge = 0.1;
+
+namespace {
+
+struct SizedCase {
+    const char* name;
+    const char* json;
+    double x0, z0, x1, z1;
+    int size = 24;
+    double bound = 2e-3;
+};
+
+class FloorSized_GL : public ::testing::TestWithParam<SizedCase> {};
+
+TEST_P(FloorSized_GL, GpuMatchesExactIntegral) {
+    SREFL_REQUIRE_CONTEXT();
+    const SizedCase c = GetParam();
+    const srefl::Scene scene = srefl::parse_scene(c.json);
+    const srefl::FloorGrid grid{c.x0, c.z0, c.x1, c.z1, c.size, c.size};
+    const srefl::Image gpu = srefl::MapPass(scene, srefl::Method::exact, grid).render();
+    const srefl::Image cpu = srefl::ref::floor_map(scene, srefl::Method::exact, grid);
+    const srefl::MapError e = srefl::compare_maps(gpu, cpu);
+    std::printf("%-28s rel-L1 %.2e  max %.2e\n", c.name, e.rel_l1, e.rel_max);
+    ASSERT_TRUE(e.finite);
+    EXPECT_GT(*std::max_element(cpu.pixels.begin(), cpu.pixels.end()), 0.0f) << "the patch must be in the extent";
+    EXPECT_LE(e.rel_l1, c.bound) << c.name;
+}
+
+// Light-to-object distance D = 1 in every case (center to center), so radius = rho/D.
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, FloorSized_GL,
+    ::testing::Values(
+        SizedCase{"disc_below_rho001",
+                  R"({"light": {"position": [0, 1, 0], "radius": 0.01}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1}]})",
+                  -3.5, -3.5, 3.5, 3.5},
+        SizedCase{"disc_below_rho01",
+                  R"({"light": {"position": [0, 1, 0], "radius": 0.1}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1}]})",
+                  -3.8, -3.8, 3.8, 3.8},
+        SizedCase{"disc_offset_rho03",
+                  R"({"light": {"position": [0.6, 1.2, 0], "radius": 0.3}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1}]})",
+                  -8.5, -6, 3.5, 6, 24, 1e-2},
+        SizedCase{"disc_tilted_rho003",
+                  R"({"light": {"position": [0.3, 1.05, 0], "radius": 0.03}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1, "normal": [0.3, -1, 0.2]}]})",
+                  -6, -5, 4, 5},
+        SizedCase{"disc_tilted_rho03",
+                  R"({"light": {"position": [0.3, 1.05, 0], "radius": 0.3}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1, "normal": [0.3, -1, 0.2]}]})",
+                  -7, -6, 5, 6, 24, 1e-2},
+        SizedCase{"sphere_below_rho001",
+                  R"({"light": {"position": [0, 1, 0], "radius": 0.01}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+                  -4, -4, 4, 4, 8},
+        SizedCase{"sphere_below_rho03",
+                  R"({"light": {"position": [0, 1, 0], "radius": 0.3}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+                  -4, -4, 4, 4, 8, 6e-2},
+        SizedCase{"sphere_beside_rho001",
+                  R"({"light": {"position": [0.8, 2.6, 0], "radius": 0.01}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+                  -6, -3, 2, 3, 4},
+        SizedCase{"sphere_beside_rho01",
+                  R"({"light": {"position": [0.8, 2.6, 0], "radius": 0.1}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+                  -6, -3, 2, 3, 4, 1e-2}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// Radius 1e-7 (the stability catalog's case): the sized closed form's map equals the point
+// light's to float32 rounding at the edge pixels (a penumbra 1e-7 wide moves no sub-sample).
+TEST(FloorSizedTiny_GL, TinyRadiusIsThePointLight) {
+    SREFL_REQUIRE_CONTEXT();
+    const char* point = R"({"light": {"position": [0.3, 1, 0.2]}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1}, {"type": "circle", "center": [0.5, 2.5, 0], "radius": 0.5, "normal": [0.2, -1, 0]}]})";
+    const char* tiny = R"({"light": {"position": [0.3, 1, 0.2], "radius": 1e-7}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1}, {"type": "circle", "center": [0.5, 2.5, 0], "radius": 0.5, "normal": [0.2, -1, 0]}]})";
+    const srefl::FloorGrid grid{-5, -5, 5, 5, 64, 64};
+    const srefl::Image a = srefl::MapPass(srefl::parse_scene(point), srefl::Method::exact, grid).render();
+    const srefl::Image b = srefl::MapPass(srefl::parse_scene(tiny), srefl::Method::exact, grid).render();
+    const srefl::MapError e = srefl::compare_maps(b, a);
+    std::printf("radius 1e-7 vs point: rel-L1 %.2e  max %.2e  IoU %.6f\n", e.rel_l1, e.rel_max, e.iou);
+    EXPECT_LE(e.rel_l1, 1e-5);
+    EXPECT_GE(e.iou, 0.999);
+}
+
+// Extremes (issue 11's stability cases; not in tests/stability/catalog.json, whose long-double
+// twin has no light with a size and whose 128x128 maps the exact cone integral makes minutes
+// long): a light sphere 5e-4 from the disc's plane (rho/D ~ 1: the cone's trace reaches to the
+// horizon) and a huge light (radius 99.9) 0.1 under a disc of radius 100. No NaN, no negative,
+// and the closed form's error at rho/D ~ 1, measured on llvmpipe (printed), within its bound.
+TEST(FloorSizedExtremes_GL, FiniteAndBoundedAtRhoOverDNearOne) {
+    SREFL_REQUIRE_CONTEXT();
+    struct Extreme {
+        const char* name;
+        const char* json;
+        double half, bound;
+    } cases[] = {
+        {"touching the plane", R"({"light": {"position": [0, 1.5, 0], "radius": 0.4995}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 0.5}]})",
+         7.0, kBoundTouching},
+        {"huge under the disc", R"({"light": {"position": [0, 100, 0], "radius": 99.9}, "objects": [{"type": "circle", "center": [0, 200, 0], "radius": 100}]})",
+         700.0, kBoundHuge},
+    };
+    for (const Extreme& c : cases) {
+        const srefl::Scene scene = srefl::parse_scene(c.json);
+        const srefl::FloorGrid grid{-c.half, -c.half, c.half, c.half, 16, 16};
+        const srefl::Image gpu = srefl::MapPass(scene, srefl::Method::exact, grid).render();
+        const srefl::Image cpu = srefl::ref::floor_map(scene, srefl::Method::exact, grid);
+        const srefl::MapError e = srefl::compare_maps(gpu, cpu);
+        std::printf("%-20s rel-L1 %.2e  max %.2e\n", c.name, e.rel_l1, e.rel_max);
+        ASSERT_TRUE(e.finite) << c.name;
+        EXPECT_GE(*std::min_element(gpu.pixels.begin(), gpu.pixels.end()), 0.0f) << c.name;
+        EXPECT_GT(*std::max_element(cpu.pixels.begin(), cpu.pixels.end()), 0.0f) << c.name;
+        EXPECT_LE(e.rel_l1, c.bound) << c.name;
+    }
+}
+
+}  // namespace
