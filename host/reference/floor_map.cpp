@@ -1,6 +1,8 @@
 #include "reference/floor_map.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/cylinder.hpp"
+#include "reference/polygon.hpp"
 #include "reference/sized_light.hpp"
 #include "reference/sized_light_exact.hpp"
 #include "reference/sphere.hpp"
@@ -24,6 +26,16 @@ double sized_object_irradiance(const Object& o, const Light& light, Method metho
     if (o.type == ObjectType::circle)
         return method == Method::paper ? circle_irradiance_sized(F, up, L, I, rho, o.center, o.normal, o.radius, o.reflectance)
                                        : circle_irradiance_sized_cone(F, up, L, I, rho, o.center, o.normal, o.radius, o.reflectance);
+    if (o.type == ObjectType::polygon) {
+        const PolygonVertices V = polygon_vertices(o.vertices);
+        const int count = static_cast<int>(o.vertices.size());
+        return method == Method::paper ? polygon_irradiance_sized(F, up, L, I, rho, o.center, o.normal, V, count, o.reflectance)
+                                       : polygon_irradiance_sized_cone(F, up, L, I, rho, o.center, o.normal, V, count, o.reflectance);
+    }
+    // The cylinder has no surface integral yet: the point formula at the light's center (the
+    // sphere's closed form; a convex mirror's image of the light is small), not the exact integral.
+    if (o.type == ObjectType::cylinder)
+        return cylinder_irradiance_exact(F, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
     if (method == Method::paper) {
         const TangencyCircle t = sphere_tangency(L, o.center, o.radius);
         return circle_irradiance_sized(F, up, L, I, rho, t.center, t.normal, t.radius, o.reflectance);
@@ -36,6 +48,16 @@ double object_irradiance(const Object& o, const Light& light, Method method, glm
     const glm::dvec3 L = light.position;
     const double I = light.intensity;
     if (light.radius > 0.0) return sized_object_irradiance(o, light, method, F);
+    if (o.type == ObjectType::polygon) {
+        // The paper's construction is exact for a flat mirror; where its patch is unbounded it has
+        // none, and polygon_irradiance_paper falls back to the exact test.
+        const PolygonVertices V = polygon_vertices(o.vertices);
+        const int count = static_cast<int>(o.vertices.size());
+        return method == Method::paper ? polygon_irradiance_paper(F, L, I, o.center, o.normal, V, count, o.reflectance)
+                                       : polygon_irradiance_exact(F, L, I, o.center, o.normal, V, count, o.reflectance);
+    }
+    if (o.type == ObjectType::cylinder)  // the paper has no construction: every method is exact
+        return cylinder_irradiance_exact(F, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
     if (o.type == ObjectType::circle) {
         // The paper's closed form exists for horizontal discs only; tilted ones are exact.
         const bool horizontal = std::abs(o.normal.y) == 1.0;

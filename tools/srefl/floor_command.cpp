@@ -40,9 +40,10 @@ int floor_command(Args args) {
     const Method method = method_arg(args);
     const long long samples = args.integer("--samples", 1, 1'000'000'000).value_or(1'000'000);
     const bool cpu = args.flag("--cpu");
-    const std::string scene_path = args.positional("SCENE.json");
-    const Scene scene = load_scene_arg(scene_path);
+    const std::string path = args.positional("SCENE.json");
+    const Scene scene = load_scene_arg(path);
     args.expect_empty();
+    if (!cpu) require_gpu_kinds(scene, path);
 
     Image map;
     if (cpu) {  // the double-precision reference; the brute force's twin is the photon tracer
@@ -51,7 +52,7 @@ int floor_command(Args args) {
         // The GPU's photon splat emits from points only (its CPU twin, --cpu, from the light sphere).
         for (size_t k = 0; method == Method::splat && k < scene.lights.size(); ++k)
             if (scene.lights[k].radius > 0.0)
-                throw SceneFileError(scene_path + ": " +
+                throw SceneFileError(path + ": " +
                                      (scene.lights.size() == 1 ? std::string("light") : "lights[" + std::to_string(k) + "]") +
                                      ".radius: --method splat on the GPU emits from points only for now (--cpu traces the light sphere)");
         auto context = EglContext::create();
