@@ -20,6 +20,11 @@ for case in below offset; do
     "$srefl" floor "$scene" -o "$out/fig3_circle_$case.floor.png" --extent -4 -4 4 4 --size 256 256
 done
 
+# Lights with a size: Fig. 3's offset disc lit by a light of radius 0.15 (rho/D = 0.15): the
+# soft patch, its penumbra by the sized closed form on the GPU.
+"$srefl" render scenes/sized_light_disc.json -o "$out/sized_light_disc.png" --size "${size[@]}"
+"$srefl" floor scenes/sized_light_disc.json -o "$out/sized_light_disc.floor.png" --extent -4 -4 4 4 --size 256 256
+
 # Fig. 4: the sphere, the paper's tangency-disc model beside the exact reflection.
 for case in below offset; do
     scene=scenes/paper_fig4_sphere_$case.json
