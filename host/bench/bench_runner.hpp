@@ -11,7 +11,7 @@
 namespace srefl::bench {
 
 struct BenchOptions {
-    bool quick = false;               // CI: three scenes, N <= 1e5, 1 and 4 objects
+    bool quick = false;               // CI: two scenes, N <= 1e5, 1 and 4 objects
     int width = 1920, height = 1080;  // the timed pass
 };
 

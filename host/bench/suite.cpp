@@ -35,13 +35,14 @@ std::vector<BenchScene> accuracy_suite(bool quick) {
     // Fig. 4a: the docs/physics.md example (only 0.41 of 0.59 units of power land within 8 radii).
     s.push_back(make("sphere_fig4a", "sphere", "Fig. 4a: sphere r 0.5 at height 2, light straight below at 0.8",
                      {0, 0.8, 0}, {sphere({0, 2, 0}, 0.5)}, 0.0, 0.0, 1.8));
+    if (quick) return s;
     // Fig. 3a with a light of radius 0.1 (rho/D = 0.1): the sized closed form, its penumbra, against
-    // the exact cone integral; the point light's rows are circle_fig3a's. (A sized sphere's exact
+    // the exact cone integral; the point light's rows are circle_fig3a's. Full runs only: its
+    // exact reference costs ~10 ms a pixel (minutes at the error grid's 384x216). (A sized sphere's exact
     // reference, the surface integral, costs ~25 ms a pixel: not in the bench.)
     s.push_back(make("circle_fig3a_sized", "circle", "Fig. 3a with a light of radius 0.1 (rho/D = 0.1)", {0, 1, 0},
                      {circle({0, 2, 0}, 0.5)}, 0.0, 0.0, 1.8));
     s.back().scene.lights[0].radius = 0.1;
-    if (quick) return s;
     // Fig. 3b: h = 0.8: patch center x = -d xl/h = -1.5, r1 = 1.75.
     s.push_back(make("circle_fig3b", "circle", "Fig. 3b: the same disc, light offset to (0.6, 1.2, 0)",
                      {0.6, 1.2, 0}, {circle({0, 2, 0}, 0.5)}, -1.5, 0.0, 2.0));

@@ -18,7 +18,7 @@ struct BenchScene {
     double cx, cz, half_z;  // the floor map: centered at (cx, cz), z in [cz - half_z, cz + half_z]
 };
 
-// The accuracy suite: every method, error and time. quick: the two light-below scenes and Fig. 3a's light with a size only.
+// The accuracy suite: every method, error and time. quick: the two light-below scenes only.
 std::vector<BenchScene> accuracy_suite(bool quick);
 
 // Scenes of n objects (kinds alternating circle, sphere; every second circle sits under the
