@@ -9,14 +9,12 @@
 // function for a horizontal disc in exact arithmetic; in float32 it degrades as h = d - yl -> 0
 // (see srefl_circle_patch_paper). Per fragment it recomputes the characteristic points: where
 // L and P are the same for many fragments, compute them once and call
-// srefl_circle_irradiance_patch (the project's floor shader does).
+// srefl_circle_irradiance_patch (the project's floor shader does). The floor's form of
+// srefl_circle_irradiance_paper_at (F.y = 0, N = (0, 1, 0)).
 #ifndef SREFL_CIRCLE_IRRADIANCE_PAPER
 #define SREFL_CIRCLE_IRRADIANCE_PAPER
-#include "lib/circle_irradiance_patch.glsl"
-#include "lib/circle_patch_paper.glsl"
-#include "lib/mirror_virtual_light.glsl"
+#include "lib/circle_irradiance_paper_at.glsl"
 float srefl_circle_irradiance_paper(vec3 F, vec3 L, float I, vec3 P, float r, float R) {
-    return srefl_circle_irradiance_patch(F, srefl_circle_patch_paper(L, P, r),
-                                         srefl_mirror_virtual_light(L, P, vec3(0.0, -1.0, 0.0)), R * I);
+    return srefl_circle_irradiance_paper_at(F, vec3(0.0, 1.0, 0.0), L, I, P, r, R);
 }
 #endif

@@ -3,12 +3,12 @@
 //   Lv  the source's position (a virtual light, for a reflection)
 //   I   its radiant intensity [W/sr]
 // Returns I cos(theta)/|F - Lv|^2 [W/m^2], cos(theta) = (Lv.y - F.y)/|Lv - F|; 0 where the source
-// is at or below the floor point. inversesqrt (2 ULP) instead of length and a division.
+// is at or below the floor point. The floor's form of srefl_point_irradiance_at (N = (0, 1, 0):
+// dot(N, v) is v.y exactly, so the values are those of the receiver form bit for bit).
 #ifndef SREFL_POINT_IRRADIANCE
 #define SREFL_POINT_IRRADIANCE
+#include "lib/point_irradiance_at.glsl"
 float srefl_point_irradiance(vec3 F, vec3 Lv, float I) {
-    vec3 v = Lv - F;
-    float inv_d = inversesqrt(max(dot(v, v), 1e-30));  // max: F == Lv has no direction
-    return I * max(v.y, 0.0) * inv_d * inv_d * inv_d;
+    return srefl_point_irradiance_at(F, vec3(0.0, 1.0, 0.0), Lv, I);
 }
 #endif

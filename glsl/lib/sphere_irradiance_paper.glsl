@@ -1,21 +1,14 @@
-// srefl_sphere_irradiance_paper: E(F) of a mirror sphere by the paper's model (paper section
-// III.B as docs/physics.md reads it): the tangency disc as a planar mirror.
+// srefl_sphere_irradiance_paper: E(F) of a mirror sphere on the floor by the paper's model (paper
+// section III.B as docs/physics.md reads it): the tangency disc as a planar mirror. The floor's
+// form of srefl_sphere_irradiance_paper_at (N = (0, 1, 0)), where the model is described.
 //   F  the floor point; L the light, outside the sphere, I its intensity [W/sr]
 //   C  the sphere's center, r its radius, R its reflectance in [0, 1]
-// Returns R I cos(theta)/|F - L'|^2 [W/m^2] where F is lit through the tangency disc (center Ct,
-// unit normal V/D, radius rt; L' = L mirrored in its plane), else 0. An approximation of
-// srefl_sphere_irradiance_exact: a bounded patch where the exact reflection has none, at the
-// brightness of a flat mirror. Pass positions relative to an origin (ox, 0, oz) near C.
+// Returns R I cos(theta)/|F - L'|^2 [W/m^2] where F is lit through the tangency disc, else 0.
+// Pass positions relative to an origin (ox, 0, oz) near C.
 #ifndef SREFL_SPHERE_IRRADIANCE_PAPER
 #define SREFL_SPHERE_IRRADIANCE_PAPER
-#include "lib/sphere_tangency.glsl"
-#include "lib/disc_coverage.glsl"
-#include "lib/mirror_virtual_light.glsl"
-#include "lib/point_irradiance.glsl"
+#include "lib/sphere_irradiance_paper_at.glsl"
 float srefl_sphere_irradiance_paper(vec3 F, vec3 L, float I, vec3 C, float r, float R) {
-    vec4 t = srefl_sphere_tangency(L, C, r);
-    vec3 n = normalize(L - C);
-    return R * srefl_disc_coverage(F, L, t.xyz, n, t.w)
-             * srefl_point_irradiance(F, srefl_mirror_virtual_light(L, t.xyz, n), I);
+    return srefl_sphere_irradiance_paper_at(F, vec3(0.0, 1.0, 0.0), L, I, C, r, R);
 }
 #endif

@@ -21,8 +21,10 @@ std::vector<CatalogShader> shader_catalog(Target target) {
                                          std::to_string(v.spheres) + "l" + std::to_string(v.lights) + ".k" +
                                          std::to_string(subsamples);
                 out.push_back({"floor_map." + name, "frag", compose_floor_shader(v, FloorStage::map_fragment, target)});
-                if (subsamples == 1)  // the camera view draws one sample a fragment
+                if (subsamples == 1) {  // the camera view and the probe draw one sample a fragment
                     out.push_back({"floor_view." + name, "frag", compose_floor_shader(v, FloorStage::view_fragment, target)});
+                    out.push_back({"probe." + name, "frag", compose_probe_shader(v, target, 0)});
+                }
             }
     out.push_back({"floor_map", "vert", compose_floor_shader({}, FloorStage::fullscreen_vertex, target)});
     // Every file of the drop-in library on its own, as a user would include it (glslang checks

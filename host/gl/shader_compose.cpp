@@ -155,4 +155,48 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     return prologue(target, text) + text;
 }
 
+std::string compose_probe_shader(const FloorVariant& v, Target target, int probe_unit) {
+    // The floor's per-kind files give the blocks (their floor sums go in unused: one declaration
+    // of each block); the probe's give the receiver sums. Only the kinds present go in.
+    const bool paper = v.method == Method::paper;
+    std::ostringstream defines;
+    defines << "#define SREFL_HOST_LIGHT_COUNT " << v.lights << "\n"
+            << "#define SREFL_HOST_UNIT_PROBE_RECEIVERS " << probe_unit << "\n"
+            << "#define SREFL_HOST_SAMPLER_2D(u) "
+            << (target == Target::vk450 ? "layout(binding = u) uniform sampler2D"
+                                        : target == Target::es300 ? "uniform highp sampler2D" : "uniform sampler2D")
+            << "\n";
+    std::set<std::string> seen;
+    std::string body, terms, inside = "false";
+    if (v.circles > 0) {
+        defines << "#define SREFL_HOST_CIRCLE_COUNT " << v.circles << "\n"
+                << "#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT 0\n"
+                << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, light) vec2(0.0)\n";
+        append_resolved("lib/circle_irradiance_exact.glsl", seen, body);
+        append_resolved("floor/circles.glsl", seen, body);
+        append_resolved("floor/probe_circles.glsl", seen, body);
+        terms += "srefl_probe_circles(F, N, L, I)";
+    }
+    if (v.spheres > 0) {
+        if (v.sphere_steps > 0 && !paper) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
+        defines << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n"
+                << "#define SREFL_HOST_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
+                << "\n"
+                << "#define SREFL_HOST_PROBE_SPHERE_TERM "
+                << (paper ? "srefl_sphere_irradiance_paper_at" : "srefl_sphere_irradiance_exact_at") << "\n";
+        append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
+        append_resolved("floor/spheres.glsl", seen, body);
+        append_resolved("floor/probe_spheres.glsl", seen, body);
+        terms += std::string(terms.empty() ? "" : " + ") + "srefl_probe_spheres(F, N, L, I)";
+        inside = "srefl_probe_inside_spheres(F)";
+    }
+    defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec2(0.0)\n"
+            << "#define SREFL_HOST_PROBE_TERMS(F, N, L, I) (" << (terms.empty() ? "0.0" : terms) << ")\n"
+            << "#define SREFL_HOST_PROBE_INSIDE(F) (" << inside << ")\n";
+    append_resolved("floor/reflected.glsl", seen, body);
+    append_resolved("floor/probe.frag.glsl", seen, body);
+    const std::string text = defines.str() + body;
+    return prologue(target, text) + text;
+}
+
 }  // namespace srefl

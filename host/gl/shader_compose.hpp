@@ -44,6 +44,12 @@ enum class FloorStage { map_fragment, fullscreen_vertex, view_fragment, view_ver
 // The complete shader source for the target, #version line first.
 std::string compose_floor_shader(const FloorVariant& variant, FloorStage stage, Target target);
 
+// The probe pass's fragment shader (glsl/floor/probe.frag.glsl, `srefl probe`): E at receivers of
+// any orientation, the variant's kinds and method compiled in (its subsamples, direct_light and
+// horizontal_circles play no part: every disc takes the inverse test). probe_unit: the receivers'
+// texture unit (SREFL_HOST_UNIT_PROBE_RECEIVERS). Its vertex shader is FloorStage::fullscreen_vertex's.
+std::string compose_probe_shader(const FloorVariant& variant, Target target, int probe_unit);
+
 // The prologue alone (#version, precision, target macros) followed by the given library text
 // with its #include lines resolved; for the project's other passes and for tests.
 std::string compose_shader(const std::string& defines, const std::string& glsl_file, Target target);

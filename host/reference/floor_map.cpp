@@ -5,6 +5,7 @@
 #include "reference/sized_light_exact.hpp"
 #include "reference/sphere.hpp"
 
+#include <glm/geometric.hpp>
 #include <algorithm>
 #include <cmath>
 #include <thread>
@@ -18,33 +19,44 @@ namespace {
 // form; the paper's sphere model is its tangency disc, so the same closed form on that disc.
 constexpr int kSpherePolarNodes = 12, kSphereAzimuthNodes = 24;
 
-double sized_object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F) {
-    const glm::dvec3 L = light.position, up{0.0, 1.0, 0.0};
+double sized_object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F, glm::dvec3 N) {
+    const glm::dvec3 L = light.position;
     const double I = light.intensity, rho = light.radius;
     if (o.type == ObjectType::circle)
-        return method == Method::paper ? circle_irradiance_sized(F, up, L, I, rho, o.center, o.normal, o.radius, o.reflectance)
-                                       : circle_irradiance_sized_cone(F, up, L, I, rho, o.center, o.normal, o.radius, o.reflectance);
+        return method == Method::paper ? circle_irradiance_sized(F, N, L, I, rho, o.center, o.normal, o.radius, o.reflectance)
+                                       : circle_irradiance_sized_cone(F, N, L, I, rho, o.center, o.normal, o.radius, o.reflectance);
     if (method == Method::paper) {
         const TangencyCircle t = sphere_tangency(L, o.center, o.radius);
-        return circle_irradiance_sized(F, up, L, I, rho, t.center, t.normal, t.radius, o.reflectance);
+        return circle_irradiance_sized(F, N, L, I, rho, t.center, t.normal, t.radius, o.reflectance);
     }
-    return sphere_irradiance_sized_surface(F, up, L, I, rho, o.center, o.radius, o.reflectance, kSpherePolarNodes,
+    return sphere_irradiance_sized_surface(F, N, L, I, rho, o.center, o.radius, o.reflectance, kSpherePolarNodes,
                                            kSphereAzimuthNodes);
 }
 
-double object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F) {
+// One light x object term at the receiver (F, N) (docs/physics.md, "Any receiver").
+double object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F, glm::dvec3 N) {
     const glm::dvec3 L = light.position;
     const double I = light.intensity;
-    if (light.radius > 0.0) return sized_object_irradiance(o, light, method, F);
+    if (light.radius > 0.0) return sized_object_irradiance(o, light, method, F, N);
     if (o.type == ObjectType::circle) {
         // The paper's closed form exists for horizontal discs only; tilted ones are exact.
         const bool horizontal = std::abs(o.normal.y) == 1.0;
         return method == Method::paper && horizontal
-                   ? circle_irradiance_paper(F, L, I, o.center, o.radius, o.reflectance)
-                   : circle_irradiance_exact(F, L, I, o.center, o.normal, o.radius, o.reflectance);
+                   ? circle_irradiance_paper_at(F, N, L, I, o.center, o.radius, o.reflectance)
+                   : circle_irradiance_exact_at(F, N, L, I, o.center, o.normal, o.radius, o.reflectance);
     }
-    return method == Method::paper ? sphere_irradiance_paper(F, L, I, o.center, o.radius, o.reflectance)
-                                   : sphere_irradiance_exact(F, L, I, o.center, o.radius, o.reflectance);
+    return method == Method::paper ? sphere_irradiance_paper_at(F, N, L, I, o.center, o.radius, o.reflectance)
+                                   : sphere_irradiance_exact_at(F, N, L, I, o.center, o.radius, o.reflectance);
+}
+
+// F strictly inside a solid object (contract, "Light on any surface"): a sphere's ball. Discs
+// (and polygons) have no inside.
+bool inside_object(const Object& o, glm::dvec3 F) {
+    if (o.type == ObjectType::sphere) {
+        const glm::dvec3 w = F - o.center;
+        return glm::dot(w, w) < o.radius * o.radius;
+    }
+    return false;
 }
 
 // E at F and how many light x object terms are nonzero there (the twin of
@@ -54,15 +66,19 @@ struct Terms {
     int lit = 0;
 };
 
-Terms floor_terms(const Scene& scene, Method method, glm::dvec3 F) {
+Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3 N) {
     Terms t;
     for (const Light& light : scene.lights)
         for (const Object& o : scene.objects) {
-            const double e = object_irradiance(o, light, method, F);
+            const double e = object_irradiance(o, light, method, F, N);
             t.E += e;
             t.lit += e > 0.0;
         }
     return t;
+}
+
+Terms floor_terms(const Scene& scene, Method method, glm::dvec3 F) {
+    return receiver_terms(scene, method, F, {0.0, 1.0, 0.0});
 }
 
 glm::dvec3 floor_point(const FloorGrid& grid, double u, double v) {
@@ -99,6 +115,12 @@ LatticeMean lattice_mean(const Scene& scene, Method method, const FloorGrid& gri
 }
 
 }  // namespace
+
+double receiver_irradiance(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3 N) {
+    for (const Object& o : scene.objects)
+        if (inside_object(o, F)) return 0.0;
+    return receiver_terms(scene, method, F, N).E;
+}
 
 double floor_irradiance(const Scene& scene, Method method, glm::dvec3 F) { return floor_terms(scene, method, F).E; }
 

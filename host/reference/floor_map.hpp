@@ -24,7 +24,18 @@ constexpr int kEdgeSubsamples = 32;
 // rho/D = 0.3, 6e-4 at 0.1, measured in test_sized_light_exact.cpp); paper, the disc's closed
 // form (sized_light.hpp), the sphere's tangency disc through the same. Radius 0: unchanged.
 // Method::splat has no per-point form; it is evaluated as Method::exact here.
+// floor_irradiance is receiver_irradiance's floor form, y = 0 and N = (0, 1, 0), without the
+// inside test: the floor map (GPU and CPU alike) does not look for objects that dip into the
+// floor (a sphere whose center is lower than its radius); elsewhere the two are the same.
 double floor_irradiance(const Scene& scene, Method method, glm::dvec3 F);
+
+// E [W/m^2] at a receiver on any surface: the point F with unit normal N (its front side), every
+// light's reflection off every object (docs/physics.md, "Any receiver"). Front side only (light
+// from behind counts 0), and 0 for F inside an object (a sphere: |F - C| < r). The same methods
+// as floor_irradiance: the horizontal disc's paper form is eq. 2-3 on the horizontal plane
+// through F (circle_irradiance_paper_at), the sphere's paper model its tangency disc seen from F.
+// `srefl probe --cpu` prints it.
+double receiver_irradiance(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3 N);
 
 // The map of pixel means of floor_irradiance over the grid (both cores).
 Image floor_map(const Scene& scene, Method method, const FloorGrid& grid);

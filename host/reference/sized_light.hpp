@@ -24,7 +24,7 @@ double disc_overlap_fraction(double d, double r1, double r2);
 // h = k sqrt(1 + (u.v_t)^2/(v.n)^2) (v = L' - F, v_t its in-plane part, u = (Q0 - P)/|Q0 - P|):
 // near the rim an ellipse and that circle cover the same fraction of any half-plane, and the
 // lens area adds the rim's curvature. No loops; no trigonometry unless the trace straddles the
-// rim. rho = 0 is circle_irradiance_point (up to the aperture test's rounding at the rim).
+// rim. rho = 0 is circle_irradiance_exact_at (up to the aperture test's rounding at the rim).
 // Ignored: the cosine's variation over the cone, the trace's O(beta^2) shift from Q0, and the
 // horizon of N cutting the cone (grazing receivers).
 // Measured (tests/unit/test_sized_light_closed.cpp, SizedLightClosed.DiscErrorTable: rel-L1 along
@@ -68,7 +68,7 @@ double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double
                                 double R);
 
 // The sphere has no function of its own: its closed form is the point formula at the light's
-// center (sphere_irradiance_exact on the floor, sphere_irradiance_point for any receiver). The
+// center (sphere_irradiance_exact on the floor, sphere_irradiance_exact_at for any receiver). The
 // light's image in a convex mirror is small and the field smooth, so the error is the
 // convolution's second-order term, growing as (rho/D)^2 (D = |L - C|); measured by
 // SizedLightClosed.SpherePointAtCenterErrorTable against the surface integral (rel-L1 / max over peak):

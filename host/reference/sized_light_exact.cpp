@@ -59,7 +59,7 @@ double disc_G(glm::dvec3 F, glm::dvec3 N, glm::dvec3 x, glm::dvec3 P, glm::dvec3
     const glm::dvec3 xv = mirror_virtual_light(x, P, n);
     const double a = glm::dot(x - P, n), b = glm::dot(F - P, n);
     S = F + (a * b > 0.0 ? b / (a + b) : 0.0) * (xv - F);
-    return circle_irradiance_point(F, N, x, 1.0, P, n, r, R);
+    return circle_irradiance_exact_at(F, N, x, 1.0, P, n, r, R);
 }
 
 // Route (b)'s tensor rule over the light sphere about the axis from L to S0 (the reflection point
@@ -102,30 +102,6 @@ double surface_integral(glm::dvec3 L, double I, double rho, glm::dvec3 S0, int n
 }
 
 }  // namespace
-
-double circle_irradiance_point(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
-                               double r, double R) {
-    if (!(disc_coverage(F, L, P, n, r) > 0.0)) return 0.0;
-    const glm::dvec3 v = mirror_virtual_light(L, P, n) - F;
-    const double d2 = glm::dot(v, v), c = glm::dot(N, v);
-    return c > 0.0 ? R * (I * c / (d2 * std::sqrt(d2))) : 0.0;  // as circle_irradiance_exact's rounding
-}
-
-double sphere_irradiance_point(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C, double r,
-                               double R) {
-    if (!(L.y > 0.0)) return 0.0;
-    const SphereReflection res = sphere_reflection_point(F, L, C, r);
-    if (!res.found) return 0.0;
-    const glm::dvec3 Srel = res.S - C;
-    const glm::dvec3 dL = (L - C) - Srel, dF = (F - C) - Srel;  // S -> L, S -> F
-    const double s = glm::length(dL), t = glm::length(dF);
-    const double cos_i = glm::dot(Srel, dL) / (r * s);
-    const double cos_n = -glm::dot(N, dF) / t;  // N.(S - F)/t
-    if (!(cos_i > 0.0) || !(cos_n > 0.0)) return 0.0;
-    const double s_t = s * r * cos_i / (r * cos_i + 2.0 * s);  // Coddington, as in sphere.cpp
-    const double s_s = s * r / (r + 2.0 * s * cos_i);
-    return R * I * s_t * s_s / (s * s * (s_t + t) * (s_s + t)) * cos_n;
-}
 
 namespace {
 
@@ -232,7 +208,7 @@ double sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho
 
 double circle_irradiance_sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 P,
                                     glm::dvec3 n, double r, double R, double tol) {
-    if (!(rho > 0.0)) return circle_irradiance_point(F, N, L, I, P, n, r, R);
+    if (!(rho > 0.0)) return circle_irradiance_exact_at(F, N, L, I, P, n, r, R);
     if (std::abs(glm::dot(L - P, n)) < rho) return circle_irradiance_sized_surface(F, N, L, I, rho, P, n, r, R, 100, 200);
     return sized_cone(F, N, L, I, rho, P, n, DiscAperture{r}, R, tol);
 }
@@ -251,7 +227,7 @@ double polygon_irradiance_sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, d
 double circle_irradiance_sized_surface(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
                                        glm::dvec3 P, glm::dvec3 n, double r, double R, int n_polar,
                                        int n_azimuth) {
-    if (!(rho > 0.0)) return circle_irradiance_point(F, N, L, I, P, n, r, R);
+    if (!(rho > 0.0)) return circle_irradiance_exact_at(F, N, L, I, P, n, r, R);
     glm::dvec3 S0;  // where F -> L' crosses the plane (inside the disc or not)
     disc_G(F, N, L, P, n, r, R, S0);
     if (!(glm::length(S0 - L) > rho)) S0 = P;
@@ -261,12 +237,12 @@ double circle_irradiance_sized_surface(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L,
 
 double sphere_irradiance_sized_surface(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
                                        glm::dvec3 C, double r, double R, int n_polar, int n_azimuth) {
-    if (!(rho > 0.0)) return sphere_irradiance_point(F, N, L, I, C, r, R);
+    if (!(rho > 0.0)) return sphere_irradiance_exact_at(F, N, L, I, C, r, R);
     const SphereReflection s0 = sphere_reflection_point(F, L, C, r);
     return surface_integral(L, I, rho, s0.found ? s0.S : C, n_polar, n_azimuth, [&](glm::dvec3 x, glm::dvec3& S) {
         const SphereReflection res = sphere_reflection_point(F, x, C, r);
         S = res.S;
-        return res.found ? sphere_irradiance_point(F, N, x, 1.0, C, r, R) : 0.0;
+        return res.found ? sphere_irradiance_exact_at(F, N, x, 1.0, C, r, R) : 0.0;
     });
 }
 

@@ -6,26 +6,30 @@
 //       with the aperture test (circle_irradiance_sized_cone);
 //   (b) any mirror: the point formula integrated over the light sphere's visible surface
 //       (*_irradiance_sized_surface).
-// rho = 0 gives the point formulas (circle_irradiance_point, sphere_irradiance_point) exactly.
+// rho = 0 gives the point formulas (circle_irradiance_exact_at, sphere_irradiance_exact_at) exactly.
 #pragma once
+#include "reference/circle.hpp"
+#include "reference/sphere.hpp"
+
 #include <glm/vec3.hpp>
 
 #include <array>
 
 namespace srefl::ref {
 
-// A point light's E at the receiver (F, N) by the disc (center P, unit normal n, radius r,
-// reflectance R): R I max(N.(L' - F), 0)/|L' - F|^3 where F -> L' crosses the disc
-// (disc_coverage), else 0 (docs/physics.md, "Any receiver"). With N = (0, 1, 0) it is
-// circle_irradiance_exact's value.
-double circle_irradiance_point(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 P,
-                               glm::dvec3 n, double r, double R);
-
-// A point light's E at (F, N) by the sphere (center C, radius r): Coddington's E_perp times
-// max(N.(S - F), 0)/t (docs/physics.md, "Any receiver"); 0 where there is no reflection point or
-// L.y <= 0. With N = (0, 1, 0) it is sphere_irradiance_exact's value (to rounding).
-double sphere_irradiance_point(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C,
-                               double r, double R);
+// A point light's E at the receiver (F, N): circle_irradiance_exact_at (circle.hpp) and
+// sphere_irradiance_exact_at (sphere.hpp), the point formulas every route below integrates. The
+// names circle_irradiance_point and sphere_irradiance_point are the same functions under the
+// name they had before the library's receiver forms (kept for callers on other branches; use
+// the _at names).
+inline double circle_irradiance_point(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 P,
+                                      glm::dvec3 n, double r, double R) {
+    return circle_irradiance_exact_at(F, N, L, I, P, n, r, R);
+}
+inline double sphere_irradiance_point(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C,
+                                      double r, double R) {
+    return sphere_irradiance_exact_at(F, N, L, I, C, r, R);
+}
 
 // Route (a), the disc. The cone from F to the virtual sphere (center L', angular radius
 // beta = asin(rho/|L' - F|)) in polar coordinates (delta from the axis, azimuth phi). At a fixed
@@ -55,8 +59,8 @@ double polygon_irradiance_sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, d
                                      int count, double R, double tol = 1e-9);
 
 // Route (b): E = Integral over the light sphere of Le max(m_x.(S_x - x)/|S_x - x|, 0) G(x, F) dA_x,
-// G the point formula per unit intensity for a light at x (circle_irradiance_point,
-// sphere_irradiance_point), S_x its reflection point, m_x the sphere's outward normal at x.
+// G the point formula per unit intensity for a light at x (circle_irradiance_exact_at,
+// sphere_irradiance_exact_at), S_x its reflection point, m_x the sphere's outward normal at x.
 // Tensor rule: about the axis from L towards S_0 (the reflection point of the light's center; for
 // the disc where F -> L' crosses its plane), n_polar Gauss-Legendre nodes in cos(theta) on each
 // side of the visible cap's rim cos(theta) = rho/|S_0 - L| (where max(cos_e, 0) kinks), times

@@ -141,12 +141,16 @@ glm::dvec3 sphere_virtual_light_paper(glm::dvec3 L, glm::dvec3 C, double r) {
     return C - (1.0 - 2.0 * r * r / glm::dot(V, V)) * V;
 }
 
-double sphere_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 C, double r,
-                               double R) {
+double sphere_irradiance_paper_at(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C, double r,
+                                  double R) {
     const TangencyCircle tc = sphere_tangency(L, C, r);
     const double lit = disc_coverage(F, L, tc.center, tc.normal, tc.radius);
-    return lit > 0.0 ? R * point_irradiance(F, mirror_virtual_light(L, tc.center, tc.normal), I)
-                     : 0.0;
+    return lit > 0.0 ? R * point_irradiance_at(F, N, mirror_virtual_light(L, tc.center, tc.normal), I) : 0.0;
+}
+
+double sphere_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 C, double r,
+                               double R) {
+    return sphere_irradiance_paper_at(F, {0.0, 1.0, 0.0}, L, I, C, r, R);
 }
 
 SpherePatchPaper sphere_patch_paper(glm::dvec3 L, glm::dvec3 C, double r, int n_points) {
@@ -180,6 +184,11 @@ SphereReflection sphere_reflection_point(glm::dvec3 F, glm::dvec3 L, glm::dvec3 
 
 double sphere_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 C, double r,
                                double R) {
+    return sphere_irradiance_exact_at(F, {0.0, 1.0, 0.0}, L, I, C, r, R);
+}
+
+double sphere_irradiance_exact_at(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C, double r,
+                                  double R) {
     if (!(L.y > 0.0)) return 0.0;  // light at or under the floor
     const glm::dvec3 V = L - C, w = F - C;
     const SphereReflection res = reflection_point_relative(V, w, r);
@@ -187,7 +196,7 @@ double sphere_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 
     const glm::dvec3 dL = V - res.S, dF = w - res.S;  // S -> L, S -> F
     const double s = glm::length(dL), t = glm::length(dF);
     const double cos_i = glm::dot(res.S, dL) / (r * s);  // m = (S - C)/r
-    const double cos_down = (res.S.y - w.y) / t;         // (S.y - F.y)/t
+    const double cos_down = glm::dot(N, res.S - w) / t;  // N.(S - F)/t; the floor: (S.y - F.y)/t
     if (!(cos_i > 0.0) || !(cos_down > 0.0)) return 0.0;
     // Coddington, written as products so that cos_i -> 0 (grazing) gives s_t -> 0, not 1/0.
     const double s_t = s * r * cos_i / (r * cos_i + 2.0 * s);

@@ -53,6 +53,13 @@ glm::dvec3 sphere_virtual_light_paper(glm::dvec3 L, glm::dvec3 C, double r);
 double sphere_irradiance_paper(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 C, double r,
                                double R);
 
+// The same model at any receiver (F, unit normal N): the tangency disc is a flat mirror seen from
+// anywhere, so its aperture test stands and only the cosine is N's (docs/physics.md, "Any
+// receiver"). It does not test F inside the sphere (the disc lies inside it): receiver_irradiance
+// does. sphere_irradiance_paper is this with N = (0, 1, 0).
+double sphere_irradiance_paper_at(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C, double r,
+                                  double R);
+
 // The floor points of the paper model's patch: the tangency circle (n_points around it) and its
 // center projected from L'_paper onto y = 0. bounded: every ray from L'_paper through the
 // tangency circle goes down to the floor from a point above it (decided analytically from the
@@ -85,5 +92,12 @@ SphereReflection sphere_reflection_point(glm::dvec3 F, glm::dvec3 L, glm::dvec3 
 // floor (L.y <= 0). Never NaN or Inf for finite input with D > r.
 double sphere_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 C, double r,
                                double R);
+
+// The same at any receiver (F, unit normal N): E = E_perp max(N.(S - F), 0)/t (docs/physics.md,
+// "Any receiver"). The solver (the plane of L, C, F, the arcs seen from L and from F, the shadow)
+// is the receiver's and never assumed F on the floor; the floor enters only through L.y > 0.
+// sphere_irradiance_exact is this with N = (0, 1, 0) (bit for bit: N.(S - F) is S.y - F.y exactly).
+double sphere_irradiance_exact_at(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C, double r,
+                                  double R);
 
 }  // namespace srefl::ref

@@ -102,7 +102,7 @@ TEST(SizedLightClosed, SpherePointAtCenterErrorTable) {
             const double rho = frac * glm::length(c.L - C);
             const Row row = measure(
                 dvec3(-6.0, 0.0, 0.07), dvec3(6.0, 0.0, 0.07),
-                [&](dvec3 F) { return sphere_irradiance_point(F, kUp, c.L, 1.0, C, r, 1.0); },
+                [&](dvec3 F) { return sphere_irradiance_exact_at(F, kUp, c.L, 1.0, C, r, 1.0); },
                 [&](dvec3 F) { return sphere_irradiance_sized_surface(F, kUp, c.L, 1.0, rho, C, r, 1.0, 24, 48); });
             std::printf("   %4.1e/%4.1e", row.rel_l1, row.rim_max);
             // It grows as (rho/D)^2 (the point formula is the integral's first term): the header's bounds.

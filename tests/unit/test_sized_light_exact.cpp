@@ -73,7 +73,7 @@ TEST(SizedLightExact, TinyRadiusIsThePointLight) {
     const DiscCase& c = kDiscs[2];
     for (double x = -3.0; x <= 3.0; x += 0.25) {
         const dvec3 F{x, 0.0, 0.1};
-        const double point = circle_irradiance_point(F, kUp, c.L, 1.0, c.P, c.n, c.r, 1.0);
+        const double point = circle_irradiance_exact_at(F, kUp, c.L, 1.0, c.P, c.n, c.r, 1.0);
         const double sized = circle_irradiance_sized_cone(F, kUp, c.L, 1.0, 1e-7, c.P, c.n, c.r, 1.0);
         EXPECT_NEAR(sized, point, 1e-6 * std::max(point, 1e-3)) << x;
     }
@@ -84,10 +84,10 @@ TEST(SizedLightExact, PointFormulasWithTheFloorNormalAreTheFloors) {
     const dvec3 L{0.4, 1.0, -0.2}, C{0.0, 2.0, 0.0};
     for (double x = -3.0; x <= 3.0; x += 0.3) {
         const dvec3 F{x, 0.0, 0.37 * x};
-        EXPECT_EQ(circle_irradiance_point(F, kUp, L, 2.0, C, dvec3(0, -1, 0), 1.0, 0.9),
+        EXPECT_EQ(circle_irradiance_exact_at(F, kUp, L, 2.0, C, dvec3(0, -1, 0), 1.0, 0.9),
                   circle_irradiance_exact(F, L, 2.0, C, dvec3(0, -1, 0), 1.0, 0.9));
         const double e = sphere_irradiance_exact(F, L, 2.0, C, 0.5, 0.9);
-        EXPECT_NEAR(sphere_irradiance_point(F, kUp, L, 2.0, C, 0.5, 0.9), e, 1e-13 * e);
+        EXPECT_NEAR(sphere_irradiance_exact_at(F, kUp, L, 2.0, C, 0.5, 0.9), e, 1e-13 * e);
     }
 }
 
@@ -103,7 +103,7 @@ TEST(SizedLightExact, SphereSurfaceIntegralConverges) {
                 const dvec3 F{x, 0.0, 0.2};
                 const double lo = sphere_irradiance_sized_surface(F, kUp, L, 1.0, rho, C, 0.5, 1.0, 12, 24);
                 const double hi = sphere_irradiance_sized_surface(F, kUp, L, 1.0, rho, C, 0.5, 1.0, 48, 96);
-                const double point = sphere_irradiance_point(F, kUp, L, 1.0, C, 0.5, 1.0);
+                const double point = sphere_irradiance_exact_at(F, kUp, L, 1.0, C, 0.5, 1.0);
                 EXPECT_NEAR(lo, hi, 3e-3 * std::max(hi, point)) << L.x << " " << rho << " " << x;
                 EXPECT_NEAR(sphere_irradiance_sized_surface(F, kUp, L, 1.0, 1e-7, C, 0.5, 1.0, 12, 24), point, 1e-6 * point);
             }

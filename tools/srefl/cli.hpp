@@ -53,5 +53,6 @@ int bench_command(Args args);
 int view_command(Args args);
 int stability_command(Args args);  // issue 5: the stability catalog's table
 int compare_command(Args args);
+int probe_command(Args args);  // E at receivers on any surface (probe_command.cpp)
 
 }  // namespace srefl::cli

@@ -16,6 +16,7 @@ const char* kUsage =
     "         [--samples N] [--cpu]\n"
     "  render SCENE.json -o OUT.png [--size W H] [--method ...] [--samples N]\n"
     "  points SCENE.json\n"
+    "  probe  SCENE.json --points FILE [--method paper|exact] [--cpu]   (E at receivers x y z nx ny nz)\n"
     "  shader SCENE.json [--target gl330|es300|vk450] [--method paper|exact]\n"
     "  bench  [--out DIR] [--quick] [--size W H]\n"
     "  view   SCENE.json [--keys KEYS] [--screenshot OUT.png --frames N]\n"
@@ -30,14 +31,14 @@ int main(int argc, char** argv) {
         {"floor", floor_command}, {"points", points_command}, {"render", render_command},
         {"shader", shader_command}, {"bench", bench_command},   {"view", view_command},
         {"stability", stability_command},
-        {"compare", compare_command}};
+        {"compare", compare_command}, {"probe", probe_command}};
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
         std::fputs(kUsage, argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;
     }
     auto command = commands.find(argv[1]);
     if (command == commands.end()) {
-        std::fprintf(stderr, "srefl: unknown command \"%s\" (floor, render, points, shader, bench, view)\n", argv[1]);
+        std::fprintf(stderr, "srefl: unknown command \"%s\" (floor, render, points, probe, shader, bench, view)\n", argv[1]);
         return 2;
     }
     try {

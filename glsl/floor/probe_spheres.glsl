@@ -1,0 +1,25 @@
+// The probe pass's part for mirror spheres: their sum at a receiver (F, N) of any orientation,
+// and whether F is inside one (docs/physics.md, "Any receiver"). The blocks are
+// floor/spheres.glsl's, which the host puts before this file; no cutoff (one evaluation a
+// receiver). Interface: docs/interface.md.
+// Host inputs:
+//   SREFL_HOST_SPHERE_COUNT        spheres drawn, >= 1
+//   SREFL_HOST_PROBE_SPHERE_TERM   the method's receiver form (srefl_sphere_irradiance_exact_at or
+//                                  _paper_at), whose file the host puts before this one
+
+float srefl_probe_spheres(vec3 F, vec3 N, vec3 L, float I) {
+    float E = 0.0;
+    for (int k = 0; k < SREFL_HOST_SPHERE_COUNT; ++k)
+        E += SREFL_HOST_PROBE_SPHERE_TERM(F, N, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w,
+                                          srefl_sphere_material[k].x);
+    return E;
+}
+
+// F strictly inside a sphere: its receivers get 0 (contract, "Light on any surface").
+bool srefl_probe_inside_spheres(vec3 F) {
+    for (int k = 0; k < SREFL_HOST_SPHERE_COUNT; ++k) {
+        vec3 w = F - srefl_sphere_center[k].xyz;
+        if (dot(w, w) < srefl_sphere_center[k].w * srefl_sphere_center[k].w) return true;
+    }
+    return false;
+}

@@ -1,0 +1,27 @@
+// srefl_sphere_irradiance_paper_at: E at a receiver from a mirror sphere by the paper's model
+// (paper section III.B as docs/physics.md reads it): the tangency disc as a planar mirror.
+//   F  the receiver point, N its unit normal (its front side; the floor: (0, 1, 0))
+//   L  the light, outside the sphere, I its intensity [W/sr]
+//   C  the sphere's center, r its radius, R its reflectance in [0, 1]
+// Returns R I max(N.(L' - F), 0)/|L' - F|^3 [W/m^2] where F is lit through the tangency disc (center Ct,
+// unit normal V/D, radius rt; L' = L mirrored in its plane), else 0. An approximation of
+// srefl_sphere_irradiance_exact: a bounded patch where the exact reflection has none, at the
+// brightness of a flat mirror. Pass positions relative to an origin (ox, 0, oz) near C.
+// Off the floor the model is the same flat mirror (the tangency disc) seen from any receiver: its
+// aperture test holds anywhere, and only the cosine is the receiver's (docs/physics.md, "Any
+// receiver"). It does not test F inside the sphere (the tangency disc lies inside it): a caller
+// that can put receivers there tests that first (srefl probe does). Twin:
+// srefl::ref::sphere_irradiance_paper_at.
+#ifndef SREFL_SPHERE_IRRADIANCE_PAPER_AT
+#define SREFL_SPHERE_IRRADIANCE_PAPER_AT
+#include "lib/sphere_tangency.glsl"
+#include "lib/disc_coverage.glsl"
+#include "lib/mirror_virtual_light.glsl"
+#include "lib/point_irradiance_at.glsl"
+float srefl_sphere_irradiance_paper_at(vec3 F, vec3 N, vec3 L, float I, vec3 C, float r, float R) {
+    vec4 t = srefl_sphere_tangency(L, C, r);
+    vec3 n = normalize(L - C);
+    return R * srefl_disc_coverage(F, L, t.xyz, n, t.w)
+             * srefl_point_irradiance_at(F, N, srefl_mirror_virtual_light(L, t.xyz, n), I);
+}
+#endif

@@ -1,0 +1,55 @@
+// `srefl probe`: the reflected irradiance at receivers on any surface (contract: "Light on any
+// surface"; docs/usage.md, "probe").
+#include "cli.hpp"
+#include "gl/egl_context.hpp"
+#include "gl/probe_pass.hpp"
+#include "io/receiver_file.hpp"
+#include "reference/floor_map.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace srefl::cli {
+
+int probe_command(Args args) {
+    const auto points = args.value("--points");
+    if (!points) throw UsageError("needs --points FILE");
+    const Method method = method_arg(args);
+    if (method == Method::splat) throw UsageError("--method: paper or exact (splat has no per-point form)");
+    const bool cpu = args.flag("--cpu");
+    const std::string scene_path = args.positional("SCENE.json");
+    const Scene scene = load_scene_arg(scene_path);
+    args.expect_empty();
+    std::vector<Receiver> receivers;
+    try {
+        receivers = read_receivers(*points);
+    } catch (const ReceiverFileError& e) {
+        throw SceneFileError(e.what());  // "srefl: FILE: line K: ...", exit 2
+    }
+
+    std::vector<double> E(receivers.size());
+    if (cpu) {
+        for (std::size_t i = 0; i < receivers.size(); ++i)
+            E[i] = ref::receiver_irradiance(scene, method, receivers[i].point, receivers[i].normal);
+    } else if (!receivers.empty()) {
+        reject_sized_lights_on_gpu(scene, scene_path);
+        auto context = EglContext::create();
+        const std::vector<float> e = ProbePass(scene, method, receivers).render();
+        for (std::size_t i = 0; i < e.size(); ++i) E[i] = e[i];
+    }
+    std::string out;
+    char line[40];
+    for (double e : E) {
+        if (!std::isfinite(e)) throw std::runtime_error("internal error: a receiver's E is not finite");
+        std::snprintf(line, sizeof line, "%.9g\n", e);
+        out += line;
+    }
+    if (std::fwrite(out.data(), 1, out.size(), stdout) != out.size() || std::fflush(stdout) != 0)
+        throw std::runtime_error("cannot write to stdout");
+    return 0;
+}
+
+}  // namespace srefl::cli
