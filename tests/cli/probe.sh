@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# `srefl probe` at the command line (contract: "Light on any surface"; docs/usage.md, "probe"):
+# one line per receiver in order, %.9g; a zero normal or a malformed line is exit 2 naming the
+# line; comments and blank lines are skipped; GPU and --cpu agree; a wall beside the paper's
+# Fig. 3 patch is lit with I N.(L' - F)/|L' - F|^3 (L' = (0.5, 3, 0)), facing away 0.
+set -u
+SREFL="$1"
+ROOT="$2/.."
+DIR="$(mktemp -d)"
+trap 'rm -rf "$DIR"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+expect() {  # expect CODE PATTERN CMD...: exit CODE and, if PATTERN, one stderr line matching it
+    local code="$1" pattern="$2"
+    shift 2
+    "$@" >"$DIR/out" 2>"$DIR/err"
+    local rc=$?
+    [ "$rc" -eq "$code" ] || { fail "$* -> exit $rc, expected $code: $(head -c 300 "$DIR/err")"; return; }
+    if [ -n "$pattern" ]; then
+        [ "$(wc -l <"$DIR/err")" -eq 1 ] || fail "$* -> stderr is not one line: $(cat "$DIR/err")"
+        grep -Eq "$pattern" "$DIR/err" || fail "$* -> stderr \"$(cat "$DIR/err")\" does not match /$pattern/"
+    fi
+}
+SCENE="$ROOT/scenes/paper_fig3_circle_offset.json"
+cat >"$DIR/wall.txt" <<'PTS'
+# the wall x = -2 facing +x, beside the floor patch
+-2 0.2 0   1 0 0
+
+-2 0.2 0  -1 0 0   # facing away
+-2 1.0 0   2 0 0   # above the cone's edge, normal not unit
+0 0 0 0 1 0
+PTS
+expect 0 "" "$SREFL" probe "$SCENE" --points "$DIR/wall.txt" --cpu
+cp "$DIR/out" "$DIR/cpu"
+[ "$(wc -l <"$DIR/cpu")" -eq 4 ] || fail "4 receivers, $(wc -l <"$DIR/cpu") lines"
+python3 - "$DIR/cpu" <<'PY' || fail "the wall's values"
+import sys
+v = [float(x) for x in open(sys.argv[1])]
+# F = (-2, 0.2, 0), L' = (0.5, 3, 0): N.(L' - F) = 2.5, |L' - F|^2 = 2.5^2 + 2.8^2
+e = 2.5 / (2.5**2 + 2.8**2) ** 1.5
+assert abs(v[0] - e) <= 1e-8 * e, (v[0], e)
+assert v[1] == 0.0 and v[2] == 0.0, v
+# the floor below the disc's center: inside the patch, E = 3/|(0.5, 3, 0)|^3
+e = 3.0 / (0.25 + 9.0) ** 1.5
+assert abs(v[3] - e) <= 1e-8 * e, (v[3], e)
+PY
+"$SREFL" probe "$SCENE" --points "$DIR/wall.txt" >"$DIR/gpu" 2>"$DIR/err"
+rc=$?
+if [ $rc -eq 3 ]; then
+    echo "no OpenGL context: the GPU half skipped"
+elif [ $rc -ne 0 ]; then
+    fail "GPU probe exit $rc: $(cat "$DIR/err")"
+else
+    python3 - "$DIR/gpu" "$DIR/cpu" <<'PY' || fail "GPU and --cpu differ"
+import sys
+g = [float(x) for x in open(sys.argv[1])]
+c = [float(x) for x in open(sys.argv[2])]
+assert len(g) == len(c) and all(abs(a - b) <= 1e-5 * abs(b) for a, b in zip(g, c)), (g, c)
+PY
+fi
+printf '0 0 0 0 1 0\n\n# x\n1 2 3 0 0 0\n' >"$DIR/zero.txt"
+expect 2 "^srefl: .*zero.txt: line 4: the normal \(nx ny nz\) is zero$" "$SREFL" probe "$SCENE" --points "$DIR/zero.txt" --cpu
+expect 2 "zero.txt: line 4: " "$SREFL" probe "$SCENE" --points "$DIR/zero.txt"
+printf '0 0 0 0 1\n' >"$DIR/short.txt"
+expect 2 "short.txt: line 1: needs 6 numbers" "$SREFL" probe "$SCENE" --points "$DIR/short.txt" --cpu
+printf '0 0 0 0 1 z\n' >"$DIR/word.txt"
+expect 2 "word.txt: line 1: not a finite number: \"z\"" "$SREFL" probe "$SCENE" --points "$DIR/word.txt" --cpu
+expect 2 "missing.txt: cannot be opened" "$SREFL" probe "$SCENE" --points "$DIR/missing.txt" --cpu
+expect 2 "needs --points" "$SREFL" probe "$SCENE" --cpu
+expect 2 "probe --method: paper or exact" "$SREFL" probe "$SCENE" --points "$DIR/wall.txt" --method splat --cpu
+: >"$DIR/empty.txt"
+expect 0 "" "$SREFL" probe "$SCENE" --points "$DIR/empty.txt"
+[ -s "$DIR/out" ] && fail "no receivers, some output"
+[ $failures -eq 0 ] && echo "probe: all passed"
+exit $((failures > 0))
