@@ -234,7 +234,7 @@ TEST(ReceiverIrradiance, PointsOnASphereAroundTheMirrorCarryItsReflectedPower) {
     const double D = glm::length(L - C);
     const double expected = R * 1.0 * 2.0 * M_PI * (1.0 - std::sqrt(1.0 - r * r / (D * D)));
     EXPECT_NEAR(power, expected, 3e-3 * expected);
-    std::printf("reflected power through the enclosing sphere %.6f, R I Omega %.6f\n", power, expected);
+    std::printf("reflected power through the enclosing sphere %.9f, R I Omega %.9f\n", power, expected);
 }
 
 TEST(ReceiverIrradiance, InsideASphereIsZero) {
