@@ -1,6 +1,8 @@
 #include "reference/floor_map.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/cylinder.hpp"
+#include "reference/polygon.hpp"
 #include "reference/sized_light.hpp"
 #include "reference/sized_light_exact.hpp"
 #include "reference/sphere.hpp"
@@ -25,6 +27,16 @@ double sized_object_irradiance(const Object& o, const Light& light, Method metho
     if (o.type == ObjectType::circle)
         return method == Method::paper ? circle_irradiance_sized(F, N, L, I, rho, o.center, o.normal, o.radius, o.reflectance)
                                        : circle_irradiance_sized_cone(F, N, L, I, rho, o.center, o.normal, o.radius, o.reflectance);
+    if (o.type == ObjectType::polygon) {
+        const PolygonVertices V = polygon_vertices(o.vertices);
+        const int count = static_cast<int>(o.vertices.size());
+        return method == Method::paper ? polygon_irradiance_sized(F, N, L, I, rho, o.center, o.normal, V, count, o.reflectance)
+                                       : polygon_irradiance_sized_cone(F, N, L, I, rho, o.center, o.normal, V, count, o.reflectance);
+    }
+    // The cylinder has no surface integral yet: the point formula at the light's center (the
+    // sphere's closed form; a convex mirror's image of the light is small), not the exact integral.
+    if (o.type == ObjectType::cylinder)
+        return cylinder_irradiance_exact_at(F, N, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
     if (method == Method::paper) {
         const TangencyCircle t = sphere_tangency(L, o.center, o.radius);
         return circle_irradiance_sized(F, N, L, I, rho, t.center, t.normal, t.radius, o.reflectance);
@@ -38,6 +50,20 @@ double object_irradiance(const Object& o, const Light& light, Method method, glm
     const glm::dvec3 L = light.position;
     const double I = light.intensity;
     if (light.radius > 0.0) return sized_object_irradiance(o, light, method, F, N);
+    if (o.type == ObjectType::polygon) {
+        // The paper's construction is exact for a flat mirror; where its patch is unbounded it has
+        // none, and polygon_irradiance_paper falls back to the exact test.
+        const PolygonVertices V = polygon_vertices(o.vertices);
+        const int count = static_cast<int>(o.vertices.size());
+        // The patch polygon is the floor's; off the floor (or facing elsewhere) the exact test,
+        // for a flat mirror the same lit set.
+        const bool floor = F.y == 0.0 && N == glm::dvec3(0.0, 1.0, 0.0);
+        return method == Method::paper && floor
+                   ? polygon_irradiance_paper(F, L, I, o.center, o.normal, V, count, o.reflectance)
+                   : polygon_irradiance_exact_at(F, N, L, I, o.center, o.normal, V, count, o.reflectance);
+    }
+    if (o.type == ObjectType::cylinder)  // the paper has no construction: every method is exact
+        return cylinder_irradiance_exact_at(F, N, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
     if (o.type == ObjectType::circle) {
         // The paper's closed form exists for horizontal discs only; tilted ones are exact.
         const bool horizontal = std::abs(o.normal.y) == 1.0;
@@ -49,12 +75,15 @@ double object_irradiance(const Object& o, const Light& light, Method method, glm
                                    : sphere_irradiance_exact_at(F, N, L, I, o.center, o.radius, o.reflectance);
 }
 
-// F strictly inside a solid object (contract, "Light on any surface"): a sphere's ball. Discs
-// (and polygons) have no inside.
+// F inside a solid object (contract, "Light on any surface"): a sphere's ball, a cylinder's
+// (closer to its axis than r, within its height). Discs and polygons have no inside.
 bool inside_object(const Object& o, glm::dvec3 F) {
-    if (o.type == ObjectType::sphere) {
-        const glm::dvec3 w = F - o.center;
-        return glm::dot(w, w) < o.radius * o.radius;
+    const glm::dvec3 w = F - o.center;
+    if (o.type == ObjectType::sphere) return glm::dot(w, w) < o.radius * o.radius;
+    if (o.type == ObjectType::cylinder) {
+        const double along = glm::dot(w, o.axis);
+        const glm::dvec3 off = w - along * o.axis;
+        return std::abs(along) <= 0.5 * o.height && glm::dot(off, off) < o.radius * o.radius;
     }
     return false;
 }

@@ -6,6 +6,8 @@
 // Coddington, no cosine: only ray-sphere and ray-plane intersections).
 #include "io/receiver_file.hpp"
 #include "reference/circle.hpp"
+#include "reference/cylinder.hpp"
+#include "reference/polygon.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/sphere.hpp"
 #include "scene.hpp"
@@ -276,6 +278,36 @@ TEST(ReceiverForms, PaperDiscOffTheFloorIsTheExactTest) {
     }
     EXPECT_GT(lit, 300);
     EXPECT_GT(above_light, 50);
+}
+
+// The polygon's and the cylinder's receiver forms: their floor forms bit for bit at N = (0, 1, 0),
+// the back side 0; a receiver inside a cylinder (closer to its axis than r, within its height)
+// gets 0 from every object.
+TEST(ReceiverForms, PolygonAndCylinder) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    const PolygonVertices V = polygon_vertices({{-0.5, 2.0, -0.4}, {0.6, 2.1, -0.3}, {0.2, 2.2, 0.7}});
+    const dvec3 P = (V[0] + V[1] + V[2]) / 3.0, n = glm::normalize(glm::cross(V[1] - V[0], V[2] - V[0]));
+    const dvec3 C{0.0, 2.0, 0.0}, axis = glm::normalize(dvec3(1.0, 0.2, 0.3));
+    int lit = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const dvec3 F{u(rng), 0.0, u(rng)}, L{0.3 * u(rng), 1.0 + 0.2 * u(rng), 0.3 * u(rng)};
+        const double p = polygon_irradiance_exact(F, L, 1.3, P, n, V, 3, 0.9);
+        EXPECT_EQ(p, polygon_irradiance_exact_at(F, kUp, L, 1.3, P, n, V, 3, 0.9));
+        const double c = cylinder_irradiance_exact(F, L, 1.3, C, axis, 0.4, 1.5, 0.9);
+        EXPECT_EQ(c, cylinder_irradiance_exact_at(F, kUp, L, 1.3, C, axis, 0.4, 1.5, 0.9));
+        EXPECT_EQ(cylinder_irradiance_exact_at(F, -kUp, L, 1.3, C, axis, 0.4, 1.5, 0.9), 0.0);
+        EXPECT_EQ(polygon_irradiance_exact_at(F, -kUp, L, 1.3, P, n, V, 3, 0.9), 0.0);
+        lit += p > 0.0 && c > 0.0;
+    }
+    EXPECT_GT(lit, 10);
+    const srefl::Scene scene = scene_of(
+        "{\"type\": \"cylinder\", \"center\": [0, 2, 0], \"axis\": [1, 0, 0], \"radius\": 0.3, \"height\": 1.0},"
+        "{\"type\": \"circle\", \"center\": [0, 2.6, 0], \"radius\": 3.0}",
+        "[0.0, 0.8, 0.0]");
+    const dvec3 inside{0.45, 2.0, 0.1}, beyond_end{0.55, 2.0, 0.1};  // within h/2 = 0.5 of the center along x, and past it
+    EXPECT_GT(receiver_irradiance(scene, srefl::Method::exact, beyond_end, kUp), 0.0);  // the disc lights it
+    EXPECT_EQ(receiver_irradiance(scene, srefl::Method::exact, inside, kUp), 0.0);
 }
 
 TEST(ReceiverFile, ParsesCommentsBlankLinesAndNormalizes) {

@@ -35,6 +35,7 @@ int probe_command(Args args) {
         for (std::size_t i = 0; i < receivers.size(); ++i)
             E[i] = ref::receiver_irradiance(scene, method, receivers[i].point, receivers[i].normal);
     } else if (!receivers.empty()) {
+        require_gpu_kinds(scene, scene_path);
         reject_sized_lights_on_gpu(scene, scene_path);
         auto context = EglContext::create();
         const std::vector<float> e = ProbePass(scene, method, receivers).render();

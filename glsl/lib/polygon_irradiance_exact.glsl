@@ -1,0 +1,13 @@
+// srefl_polygon_irradiance_exact: E(F) reflected by a flat convex mirror polygon, exact
+// (docs/physics.md "Polygon"): R I cos(theta)/|F - L'|^2 where srefl_polygon_coverage, else 0.
+//   F  the floor point; L the light, I its intensity [W/sr]
+//   P, n, V, count  the polygon as in srefl_polygon_coverage; R its reflectance in [0, 1]
+// Returns E [W/m^2]. The floor's form of srefl_polygon_irradiance_exact_at (N = (0, 1, 0)).
+// C++ twin: srefl::ref::polygon_irradiance_exact.
+#ifndef SREFL_POLYGON_IRRADIANCE_EXACT
+#define SREFL_POLYGON_IRRADIANCE_EXACT
+#include "lib/polygon_irradiance_exact_at.glsl"
+float srefl_polygon_irradiance_exact(vec3 F, vec3 L, float I, vec3 P, vec3 n, vec4 V[16], int count, float R) {
+    return srefl_polygon_irradiance_exact_at(F, vec3(0.0, 1.0, 0.0), L, I, P, n, V, count, R);
+}
+#endif
