@@ -3,6 +3,7 @@
 #include "reference/circle.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/polygon.hpp"
+#include "reference/reach.hpp"
 #include "reference/sized_light.hpp"
 #include "reference/sized_light_exact.hpp"
 #include "reference/sphere.hpp"
@@ -95,10 +96,13 @@ struct Terms {
     int lit = 0;
 };
 
-Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3 N) {
+Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3 N, bool floor_only) {
     Terms t;
     for (const Light& light : scene.lights)
         for (const Object& o : scene.objects) {
+            // The host's one decision (reference/reach.hpp) is the floor's: a disc lit from above
+            // lights no floor, but it does light a ceiling.
+            if (floor_only && !reflects(light, o)) continue;
             const double e = object_irradiance(o, light, method, F, N);
             t.E += e;
             t.lit += e > 0.0;
@@ -107,7 +111,7 @@ Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3
 }
 
 Terms floor_terms(const Scene& scene, Method method, glm::dvec3 F) {
-    return receiver_terms(scene, method, F, {0.0, 1.0, 0.0});
+    return receiver_terms(scene, method, F, {0.0, 1.0, 0.0}, true);
 }
 
 glm::dvec3 floor_point(const FloorGrid& grid, double u, double v) {
@@ -148,7 +152,7 @@ LatticeMean lattice_mean(const Scene& scene, Method method, const FloorGrid& gri
 double receiver_irradiance(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3 N) {
     for (const Object& o : scene.objects)
         if (inside_object(o, F)) return 0.0;
-    return receiver_terms(scene, method, F, N).E;
+    return receiver_terms(scene, method, F, N, false).E;
 }
 
 double floor_irradiance(const Scene& scene, Method method, glm::dvec3 F) { return floor_terms(scene, method, F).E; }

@@ -20,7 +20,10 @@ struct Reach {
 // Polygon: as the disc (its lowest vertex below L'), and some of it above the floor. Cylinder:
 // the light farther from the axis than r (else it sees only the inside) and the cylinder not
 // wholly under the floor.
+// The one decision (issue 16), made in double on the host; every path (the floor and view passes'
+// culling, the splat pass, the --cpu reference maps and tracer, points) follows it.
 Reach reflection_reach(const Light& light, const Object& object);
+bool reflects(const Light& light, const Object& object);  // reflection_reach(...).reflects, no reason
 
 // Whether the patch can touch the floor rectangle [x0, x1] x [z0, z1] (host-side culling of a
 // floor map, issue 6). Conservative: false only when the patch's bounding box, grown by 1 % and

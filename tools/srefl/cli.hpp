@@ -44,6 +44,9 @@ Scene load_scene_arg(const std::string& path);
 // build"); `floor --cpu` and `points` take them.
 void require_gpu_kinds(const Scene& scene, const std::string& path);
 Method method_arg(Args& args);  // --method paper|exact|splat, default exact
+// An output file named by `option`, checked before the work (io/atomic_file.hpp's
+// check_output_path): UsageError "OPTION: PATH: reason" if it cannot be written.
+std::string output_arg(const char* option, const std::string& path);
 FloorGrid grid_args(Args& args);  // --extent X0 Z0 X1 Z1, --size W H (floor_command.cpp)
 // The GPU passes do not draw lights with a size yet (issue 11's second phase): a light with
 // radius > 0 is a SceneFileError "PATH: light.radius: ..." (exit 2) rather than a silent point.
