@@ -124,8 +124,8 @@ s type '{"light": {"position": [0, 1, 0]}, "objects": [{"type": "cu\nbe"}]}'
 row 2 "srefl: $D/type.json: objects[0].type: must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\", not \"cu\\nbe\"" "$SREFL" points "$D/type.json"
 printf '{"light": {"position": [0, 1, 0]}, "objects": [], "\xff\xfe": 1}' >"$D/utf8.json"
 row 2 "srefl: $D/utf8.json: not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 52: syntax error while parsing object key - invalid string: ill-formed UTF-8 byte; last read: '\"\\xFF'; expected string literal" "$SREFL" points "$D/utf8.json"
-row 2 "srefl: usage: srefl COMMAND ... (commands: bench, compare, floor, points, render, shader, stability, view; srefl --help for each one's options)" "$SREFL"
-row 2 "srefl: unknown command \"\\x1B[2J\" (commands: bench, compare, floor, points, render, shader, stability, view)" "$SREFL" "$(printf '\033[2J')"
+row 2 "srefl: usage: srefl COMMAND ... (commands: bench, compare, floor, points, probe, render, shader, stability, view; srefl --help for each one's options)" "$SREFL"
+row 2 "srefl: unknown command \"\\x1B[2J\" (commands: bench, compare, floor, points, probe, render, shader, stability, view)" "$SREFL" "$(printf '\033[2J')"
 "$SREFL" --help >"$D/out" 2>&1 && [ "$(wc -l <"$D/out")" -gt 5 ] || fail "--help prints no usage"
 
 # 1 (atomic). A write killed at any moment (SIGXFSZ after 1, 4, 16, 64 KiB of a 256 KiB map, and
