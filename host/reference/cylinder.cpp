@@ -42,8 +42,13 @@ double cylinder_irradiance_receiver(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, do
 
 double cylinder_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 C, glm::dvec3 axis, double r,
                                  double h, double R) {
+    return cylinder_irradiance_exact_at(F, {0.0, 1.0, 0.0}, L, I, C, axis, r, h, R);
+}
+
+double cylinder_irradiance_exact_at(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C, glm::dvec3 axis,
+                                    double r, double h, double R) {
     if (!(L.y > 0.0)) return 0.0;  // light at or under the floor
-    return cylinder_irradiance_receiver(F, {0.0, 1.0, 0.0}, L, I, C, axis, r, h, R);
+    return cylinder_irradiance_receiver(F, N, L, I, C, axis, r, h, R);
 }
 
 }  // namespace srefl::ref

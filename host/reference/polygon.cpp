@@ -28,9 +28,15 @@ double polygon_coverage(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, glm::dvec3 n, 
     return lo >= 0.0 || hi <= 0.0 ? 1.0 : 0.0;
 }
 
+double polygon_irradiance_exact_at(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
+                                   const PolygonVertices& V, int count, double R) {
+    return polygon_coverage(F, L, P, n, V, count) > 0.0 ? R * point_irradiance_at(F, N, mirror_virtual_light(L, P, n), I)
+                                                        : 0.0;
+}
+
 double polygon_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
                                 const PolygonVertices& V, int count, double R) {
-    return polygon_coverage(F, L, P, n, V, count) > 0.0 ? R * point_irradiance(F, mirror_virtual_light(L, P, n), I) : 0.0;
+    return polygon_irradiance_exact_at(F, {0.0, 1.0, 0.0}, L, I, P, n, V, count, R);
 }
 
 PolygonPatch polygon_patch_paper(glm::dvec3 L, glm::dvec3 P, glm::dvec3 n, const PolygonVertices& V, int count) {

@@ -10,13 +10,13 @@
 
 namespace {
 
-// lib/point_irradiance.glsl's line 11 is its only line with `inversesqrt(`; defined away, that
+// lib/point_irradiance_at.glsl's line 12 is its only line with `inversesqrt(`; defined away, that
 // line (and only it) no longer parses.
-const char* kBrokenLine = "glsl/lib/point_irradiance.glsl:11";
+const char* kBrokenLine = "glsl/lib/point_irradiance_at.glsl:12";
 
 std::string broken_fragment() {
-    return srefl::compose_shader("#define inversesqrt )\n", "lib/point_irradiance.glsl", srefl::Target::gl330) +
-           "out vec4 srefl_check;\nvoid main() { srefl_check = vec4(srefl_point_irradiance(vec3(0.0), vec3(1.0), 1.0)); }\n";
+    return srefl::compose_shader("#define inversesqrt )\n", "lib/point_irradiance_at.glsl", srefl::Target::gl330) +
+           "out vec4 srefl_check;\nvoid main() { srefl_check = vec4(srefl_point_irradiance_at(vec3(0.0), vec3(0.0, 1.0, 0.0), vec3(1.0), 1.0)); }\n";
 }
 
 TEST(GlDiagnostics_GL, ACompileLogNamesTheFileAndLine) {
@@ -38,15 +38,15 @@ TEST(GlDiagnostics_GL, ACompileLogNamesTheFileAndLine) {
 }
 
 TEST(GlDiagnostics, NamesEachCompilersLocations) {
-    const int k = srefl::glsl_file_number("lib/point_irradiance.glsl");
+    const int k = srefl::glsl_file_number("lib/point_irradiance_at.glsl");
     const std::string K = std::to_string(k);
-    EXPECT_EQ(srefl::name_glsl_lines(K + ":11(23): error: syntax error"),
+    EXPECT_EQ(srefl::name_glsl_lines(K + ":12(23): error: syntax error"),
               std::string(kBrokenLine) + "(23): error: syntax error\n");                        // Mesa
-    EXPECT_EQ(srefl::name_glsl_lines("ERROR: " + K + ":11: '' : syntax error"),
+    EXPECT_EQ(srefl::name_glsl_lines("ERROR: " + K + ":12: '' : syntax error"),
               std::string("ERROR: ") + kBrokenLine + ": '' : syntax error\n");                 // glslang
-    EXPECT_EQ(srefl::name_glsl_lines(K + "(11) : error C0000"), std::string(kBrokenLine) + " : error C0000\n");  // NVIDIA
+    EXPECT_EQ(srefl::name_glsl_lines(K + "(12) : error C0000"), std::string(kBrokenLine) + " : error C0000\n");  // NVIDIA
     EXPECT_EQ(srefl::name_glsl_lines("0:3(1): error: x"), "0:3(1): error: x\n");  // 0: the host's text stays
-    EXPECT_EQ(srefl::glsl_file_of_number(k), std::optional<std::string>("lib/point_irradiance.glsl"));
+    EXPECT_EQ(srefl::glsl_file_of_number(k), std::optional<std::string>("lib/point_irradiance_at.glsl"));
     EXPECT_FALSE(srefl::glsl_file_of_number(0));
 }
 

@@ -22,8 +22,8 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (argc == 3 && std::strcmp(argv[1], "--broken") == 0) {
-        // inversesqrt is on line 11 of lib/point_irradiance.glsl alone: defined away, that line fails.
-        const std::string file = "lib/point_irradiance.glsl";
+        // inversesqrt is on a line of lib/point_irradiance_at.glsl alone: defined away, that line fails.
+        const std::string file = "lib/point_irradiance_at.glsl";
         std::istringstream lines(srefl::glsl_sources().at(file));
         std::string line;
         int n = 0, at = 0;
