@@ -253,7 +253,7 @@ json parse_json(std::string text) {
 
 Scene parse_scene(const std::string& json_text) {
     const json j = parse_json(json_text);
-    allow_only(j, "", {"light", "lights", "objects", "floor", "camera"});
+    allow_only(j, "", {"light", "lights", "objects", "floor", "camera", "occlusion"});
     Scene scene;
     if (j.contains("light") && j.contains("lights")) fail("lights", "give either \"light\" or \"lights\", not both");
     if (j.contains("light")) {
@@ -278,6 +278,10 @@ Scene parse_scene(const std::string& json_text) {
         }
     }
     if (j.contains("camera")) scene.camera = parse_camera(j["camera"]);
+    if (j.contains("occlusion")) {
+        if (!j["occlusion"].is_boolean()) fail("occlusion", "must be true or false");
+        scene.occlusion = j["occlusion"].get<bool>();
+    }
 
     // A light inside (or on) a sphere has no outside to reflect: docs/physics.md needs D > r.
     for (size_t i = 0; i < scene.objects.size(); ++i) {

@@ -44,6 +44,9 @@ struct Scene {
     std::vector<Object> objects;
     double floor_albedo = 0.8;
     Camera camera;
+    // Objects block each other's reflected light in the exact method (docs/physics.md
+    // "Occlusion"); false: every term is added as if the others were not there.
+    bool occlusion = true;
 };
 
 // Bad scene input. what() is "FIELD: what is wrong", e.g. "objects[1].radius: must be > 0".

@@ -2,6 +2,7 @@
 
 #include "reference/circle.hpp"
 #include "reference/cylinder.hpp"
+#include "reference/occlusion.hpp"
 #include "reference/polygon.hpp"
 #include "reference/sized_light.hpp"
 #include "reference/sized_light_exact.hpp"
@@ -78,9 +79,14 @@ struct Terms {
 
 Terms floor_terms(const Scene& scene, Method method, glm::dvec3 F) {
     Terms t;
+    // docs/physics.md "Occlusion": the exact method drops a blocked term (a sized light is tested
+    // from its center); the paper's additive model never does.
+    const bool occlusion = scene.occlusion && method != Method::paper && scene.objects.size() > 1;
     for (const Light& light : scene.lights)
-        for (const Object& o : scene.objects) {
-            const double e = object_irradiance(o, light, method, F);
+        for (size_t k = 0; k < scene.objects.size(); ++k) {
+            const Object& o = scene.objects[k];
+            double e = object_irradiance(o, light, method, F);
+            if (occlusion && e > 0.0 && term_blocked(scene, k, light.position, F)) e = 0.0;
             t.E += e;
             t.lit += e > 0.0;
         }

@@ -26,6 +26,9 @@ constexpr int kEdgeSubsamples = 32;
 // Method::splat has no per-point form; it is evaluated as Method::exact here. Polygons:
 // Method::paper is the patch polygon of the vertices' images (exact for a flat mirror) where it is
 // bounded, the exact test where not. Cylinders: every method is exact (the paper has none).
+// With scene.occlusion, every method but paper drops a term whose path L -> S -> F another object
+// blocks (occlusion.hpp; docs/physics.md "Occlusion"); a blocked term counts as unlit for the
+// pixel's edge test, so a shadow's edge gets the fine grid too.
 double floor_irradiance(const Scene& scene, Method method, glm::dvec3 F);
 
 // The map of pixel means of floor_irradiance over the grid (both cores).

@@ -159,9 +159,57 @@ bool hit_object(const Pair& p, glm::dvec3 origin, glm::dvec3 d, glm::dvec3& hit,
     return true;
 }
 
-// Photons [first, last) of pair p, binned into acc (power per pixel, W).
+// Nearest-hit tracing (docs/physics.md "Occlusion"): whether the ray origin + t d meets object o
+// at some t in (0, t_max) -- a sphere's or a cylinder's side surface at a root of its quadratic
+// (the cylinder's within its height), a disc's or polygon's plane inside its outline. Written
+// from the ray's roots, not from reference/occlusion.cpp's closest approach, so that the two
+// are independent.
+bool ray_meets(const Object& o, glm::dvec3 origin, glm::dvec3 d, double t_max) {
+    const glm::dvec3 oc = origin - o.center;
+    auto root_in_range = [&](double A, double B, double C, auto&& accept) {
+        // A t^2 + B t + C = 0, A > 0.
+        const double disc = B * B - 4.0 * A * C;
+        if (!(A > 0.0) || disc < 0.0) return false;
+        const double sq = std::sqrt(disc);
+        for (double t : {(-B - sq) / (2.0 * A), (-B + sq) / (2.0 * A)})
+            if (t > 0.0 && t < t_max && accept(t)) return true;
+        return false;
+    };
+    if (o.type == ObjectType::sphere)
+        return root_in_range(glm::dot(d, d), 2.0 * glm::dot(oc, d), glm::dot(oc, oc) - o.radius * o.radius,
+                             [](double) { return true; });
+    if (o.type == ObjectType::cylinder) {
+        const glm::dvec3 a = o.axis;
+        const glm::dvec3 op = oc - glm::dot(oc, a) * a, dp = d - glm::dot(d, a) * a;
+        return root_in_range(glm::dot(dp, dp), 2.0 * glm::dot(op, dp), glm::dot(op, op) - o.radius * o.radius,
+                             [&](double t) { return std::abs(glm::dot(oc + t * d, a)) <= 0.5 * o.height; });
+    }
+    const double dn = glm::dot(d, o.normal);
+    if (dn == 0.0) return false;
+    const double t = -glm::dot(oc, o.normal) / dn;
+    if (!(t > 0.0 && t < t_max)) return false;
+    const glm::dvec3 q = o.center + (oc + t * d);
+    if (o.type == ObjectType::circle) return glm::dot(q - o.center, q - o.center) < o.radius * o.radius;
+    const size_t n = o.vertices.size();
+    for (size_t i = 0; i < n; ++i) {
+        const glm::dvec3& v0 = o.vertices[i];
+        if (glm::dot(glm::cross(o.vertices[(i + 1) % n] - v0, q - v0), o.normal) < 0.0) return false;
+    }
+    return true;
+}
+
+// Whether an object other than `self` meets the ray within (0, t_max).
+bool ray_blocked(const std::vector<Object>& objects, size_t self, glm::dvec3 origin, glm::dvec3 d, double t_max) {
+    for (size_t k = 0; k < objects.size(); ++k)
+        if (k != self && ray_meets(objects[k], origin, d, t_max)) return true;
+    return false;
+}
+
+// Photons [first, last) of pair p, binned into acc (power per pixel, W). With `blockers` (the
+// scene's objects, p's own at index self), a photon counts only if its first hit is p's object
+// and its reflected ray reaches the floor before any other object.
 void trace_range(const Pair& p, long long first, long long last, double power, Rng& rng,
-                 const FloorGrid& grid, std::vector<double>& acc) {
+                 const FloorGrid& grid, std::vector<double>& acc, const std::vector<Object>* blockers, size_t self) {
     const glm::dvec3 L = p.light.position;
     const double weight = power * p.object.reflectance;
     const double inv_dx = 1.0 / grid.dx(), inv_dz = 1.0 / grid.dz();
@@ -191,6 +239,10 @@ void trace_range(const Pair& p, long long first, long long last, double power, R
         // met the floor first (or hit the mirror under the floor).
         if (!(origin.y > 0.0) || !(hit.y > 0.0) || !(out.y < 0.0)) continue;
         const double s = -hit.y / out.y;
+        if (blockers) {
+            const double t_hit = glm::dot(hit - origin, d) / glm::dot(d, d);
+            if (ray_blocked(*blockers, self, origin, d, t_hit) || ray_blocked(*blockers, self, hit, out, s)) continue;
+        }
         const double fx = hit.x + s * out.x, fz = hit.z + s * out.z;
         const double fi = std::floor((fx - grid.x0) * inv_dx), fj = std::floor((fz - grid.z0) * inv_dz);
         if (fi < 0.0 || fj < 0.0 || fi >= grid.width || fj >= grid.height) continue;
@@ -203,12 +255,18 @@ void trace_range(const Pair& p, long long first, long long last, double power, R
 Image trace_photons(const Scene& scene, const FloorGrid& grid, long long photons_per_pair,
                     std::uint64_t seed) {
     std::vector<Pair> pairs;
+    std::vector<size_t> object_of;  // pairs[k]'s object in scene.objects
     for (const Light& l : scene.lights)
-        for (const Object& o : scene.objects)
+        for (size_t i = 0; i < scene.objects.size(); ++i) {
+            const Object& o = scene.objects[i];
             // A light inside a sphere (an invalid scene) sends nothing out of it (a cylinder's
             // inside likewise, in hit_object).
-            if (o.type != ObjectType::sphere || glm::length(l.position - o.center) > o.radius)
+            if (o.type != ObjectType::sphere || glm::length(l.position - o.center) > o.radius) {
                 pairs.push_back(make_pair(l, o));
+                object_of.push_back(i);
+            }
+        }
+    const std::vector<Object>* blockers = scene.occlusion && scene.objects.size() > 1 ? &scene.objects : nullptr;
 
     const size_t n_pixels = static_cast<size_t>(grid.width) * grid.height;
     std::vector<std::vector<double>> acc(kStreams, std::vector<double>(n_pixels, 0.0));
@@ -223,7 +281,7 @@ Image trace_photons(const Scene& scene, const FloorGrid& grid, long long photons
                                  static_cast<double>(photons_per_pair);
             const long long first = photons_per_pair * stream / kStreams;
             const long long last = photons_per_pair * (stream + 1) / kStreams;
-            trace_range(p, first, last, power, rng, grid, acc[stream]);
+            trace_range(p, first, last, power, rng, grid, acc[stream], blockers, object_of[k]);
         }
     };
     const int n_threads =

@@ -20,6 +20,9 @@ namespace srefl::ref {
 // uniform over the cone from x that covers the object, weighted by Le cos_e Omega_x 4 pi rho^2
 // (so the total power is 4 pi I, as a point light's; unbiased, docs/physics.md "Lights with a size"). Pixel = binned power / pixel
 // area [W/m^2], the same units and grid as the exact maps. A light inside a sphere gives nothing.
+// With scene.occlusion (docs/physics.md "Occlusion"), nearest-hit tracing: a photon aimed at
+// object j counts only if no other object meets its ray before j, and none meets its reflected
+// ray before the floor (point and sized lights alike: the photon's own path).
 // Deterministic: the result depends only on the arguments (fixed streams of xoshiro256**, seeded
 // by splitmix64, summed in a fixed order), not on the number of cores that run it.
 Image trace_photons(const Scene& scene, const FloorGrid& grid, long long photons_per_pair,

@@ -1,0 +1,51 @@
+// Objects that block each other (docs/physics.md "Occlusion"): in the exact method a term's path
+// L -> S -> F (light, reflection point on mirror j, floor point) is dropped where the segment L-S
+// or S-F meets another object. One segment test a kind of blocker, in double precision; the
+// reflection point S of each kind of mirror; and the term's test over the scene.
+#pragma once
+#include "scene.hpp"
+
+#include <glm/vec3.hpp>
+
+namespace srefl::ref {
+
+// Whether the segment a-b enters the sphere (C, r): its closest approach to C, within the
+// segment, is under r. Touching (distance exactly r) does not block.
+bool segment_meets_sphere(glm::dvec3 a, glm::dvec3 b, glm::dvec3 C, double r);
+
+// Whether the segment a-b crosses the disc (P, unit n, r): a and b strictly on opposite sides
+// of its plane, the crossing strictly inside the rim.
+bool segment_meets_disc(glm::dvec3 a, glm::dvec3 b, glm::dvec3 P, glm::dvec3 n, double r);
+
+// Whether the segment a-b crosses the convex polygon o (its plane through o.center with unit
+// normal o.normal, its outline o.vertices): opposite sides strictly, the crossing inside the
+// outline (on an edge counts as inside, as the tracer's and the coverage test's).
+bool segment_meets_polygon(glm::dvec3 a, glm::dvec3 b, const Object& o);
+
+// Whether the segment a-b meets the cylinder's side surface (axis through C, unit axis, radius
+// r) within its height h: a root t in [0, 1] of |(a + t (b - a) - C)_perp| = r whose axial
+// coordinate is within h/2. A segment wholly inside the side surface, or through both caps
+// only, does not meet it (the caps are open: a cylinder is its side surface).
+bool segment_meets_cylinder(glm::dvec3 a, glm::dvec3 b, glm::dvec3 C, glm::dvec3 axis, double r, double h);
+
+// The kind's test for object o.
+bool segment_meets_object(glm::dvec3 a, glm::dvec3 b, const Object& o);
+
+// The reflection point S on mirror o of the light at L seen from floor point F. A flat mirror
+// (disc, polygon): where F -> L' (L' the mirror image of L in its plane) crosses the plane, found
+// whether or not it lies inside the outline (the caller asks only where the term is lit). A
+// sphere: sphere_reflection_point; a cylinder: cylinder_reflection_point (the solvers the
+// irradiance uses). found is false where the solver has no reflection point.
+struct ReflectionPoint {
+    bool found;
+    glm::dvec3 S;
+};
+ReflectionPoint object_reflection_point(glm::dvec3 F, glm::dvec3 L, const Object& o);
+
+// Whether the term of light L and mirror scene.objects[mirror] at floor point F is blocked:
+// some other object meets L-S or S-F. The floor and the lights block nothing; a mirror does not
+// block its own term. Where S is not found the term is not blocked. A light with a size is
+// tested from its center (the caller passes its position).
+bool term_blocked(const Scene& scene, size_t mirror, glm::dvec3 L, glm::dvec3 F);
+
+}  // namespace srefl::ref
