@@ -41,6 +41,16 @@ else
     "$srefl" render "$tmp/fig5.json" -o "$out/fig5_view.png" --size "${size[@]}"
 fi
 
+# Objects that block each other (docs/physics.md "Occlusion"): a sphere under a disc, between it
+# and the light, shadows part of the disc's reflected light, and the disc part of the sphere's;
+# the exact --cpu floor map with occlusion (the default) beside "occlusion": false. (--cpu: the
+# GPU floor pass does not occlude yet.)
+scene=scenes/occlusion_disc_behind_sphere.json
+sed 's/"objects"/"occlusion": false, "objects"/' "$scene" > "$tmp/occlusion_off.json"
+"$srefl" floor "$scene" -o "$out/occlusion_on.floor.png" --extent -3 -3 4 3 --size 280 240 --method exact --cpu
+"$srefl" floor "$tmp/occlusion_off.json" -o "$out/occlusion_off.floor.png" --extent -3 -3 4 3 --size 280 240 \
+    --method exact --cpu
+
 # The strip: the disc's scene with the light at x = -0.4 ... 0.4; the patch runs the other way,
 # xs = -d xl / h (docs/physics.md).
 frames=()

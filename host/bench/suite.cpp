@@ -75,6 +75,10 @@ std::vector<BenchScene> composition_suite(const std::vector<int>& counts) {
         s.push_back(make("multi_" + std::to_string(n), "multi",
                          std::to_string(n) + " objects, kinds alternating, every second circle under the light",
                          {0.1, 1.0, 0.05}, objects, 0.0, 0.0, 4.5));
+        // These rows measure the cost of composing additive terms (the floor pass does not
+        // occlude yet: docs/physics.md "Occlusion"); the low circles would block some of the
+        // spheres' light in the exact reference.
+        s.back().scene.occlusion = false;
     }
     return s;
 }
