@@ -39,14 +39,13 @@ bool segment_meets_disc(glm::dvec3 a, glm::dvec3 b, glm::dvec3 P, glm::dvec3 n, 
     return glm::dot(rel, rel) < r * r;
 }
 
-bool segment_meets_polygon(glm::dvec3 a, glm::dvec3 b, const Object& o) {
+bool segment_meets_polygon(glm::dvec3 a, glm::dvec3 b, glm::dvec3 P, glm::dvec3 n, const PolygonVertices& V, int count) {
     glm::dvec3 q;
-    if (!plane_crossing(a, b, o.center, o.normal, q)) return false;
+    if (!plane_crossing(a, b, P, n, q)) return false;
     // Convex, counter-clockwise about the normal: inside where no edge has q on its right.
-    const size_t n = o.vertices.size();
-    for (size_t i = 0; i < n; ++i) {
-        const glm::dvec3& v0 = o.vertices[i];
-        if (glm::dot(glm::cross(o.vertices[(i + 1) % n] - v0, q - v0), o.normal) < 0.0) return false;
+    for (int i = 0; i < count; ++i) {
+        const glm::dvec3& v0 = V[i];
+        if (glm::dot(glm::cross(V[(i + 1) % count] - v0, q - v0), n) < 0.0) return false;
     }
     return true;
 }
@@ -75,7 +74,8 @@ bool segment_meets_object(glm::dvec3 a, glm::dvec3 b, const Object& o) {
     switch (o.type) {
         case ObjectType::sphere: return segment_meets_sphere(a, b, o.center, o.radius);
         case ObjectType::circle: return segment_meets_disc(a, b, o.center, o.normal, o.radius);
-        case ObjectType::polygon: return segment_meets_polygon(a, b, o);
+        case ObjectType::polygon:
+            return segment_meets_polygon(a, b, o.center, o.normal, polygon_vertices(o.vertices), int(o.vertices.size()));
         case ObjectType::cylinder: return segment_meets_cylinder(a, b, o.center, o.axis, o.radius, o.height);
     }
     return false;

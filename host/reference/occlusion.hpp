@@ -1,8 +1,10 @@
 // Objects that block each other (docs/physics.md "Occlusion"): in the exact method a term's path
 // L -> S -> F (light, reflection point on mirror j, floor point) is dropped where the segment L-S
 // or S-F meets another object. One segment test a kind of blocker, in double precision; the
-// reflection point S of each kind of mirror; and the term's test over the scene.
+// reflection point S of each kind of mirror; and the term's test over the scene. Twins of
+// glsl/lib/segment_meets_*.glsl (same names, srefl_ prefixed, same parameters).
 #pragma once
+#include "reference/polygon.hpp"
 #include "scene.hpp"
 
 #include <glm/vec3.hpp>
@@ -17,10 +19,10 @@ bool segment_meets_sphere(glm::dvec3 a, glm::dvec3 b, glm::dvec3 C, double r);
 // of its plane, the crossing strictly inside the rim.
 bool segment_meets_disc(glm::dvec3 a, glm::dvec3 b, glm::dvec3 P, glm::dvec3 n, double r);
 
-// Whether the segment a-b crosses the convex polygon o (its plane through o.center with unit
-// normal o.normal, its outline o.vertices): opposite sides strictly, the crossing inside the
-// outline (on an edge counts as inside, as the tracer's and the coverage test's).
-bool segment_meets_polygon(glm::dvec3 a, glm::dvec3 b, const Object& o);
+// Whether the segment a-b crosses the convex polygon (its plane through P with the unit normal n
+// its count vertices V turn counter-clockwise about): opposite sides strictly, the crossing
+// inside the outline (on an edge counts as inside, as the tracer's and the coverage test's).
+bool segment_meets_polygon(glm::dvec3 a, glm::dvec3 b, glm::dvec3 P, glm::dvec3 n, const PolygonVertices& V, int count);
 
 // Whether the segment a-b meets the cylinder's side surface (axis through C, unit axis, radius
 // r) within its height h: a root t in [0, 1] of |(a + t (b - a) - C)_perp| = r whose axial
