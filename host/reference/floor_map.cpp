@@ -4,6 +4,7 @@
 #include "reference/cylinder.hpp"
 #include "reference/occlusion.hpp"
 #include "reference/polygon.hpp"
+#include "reference/reach.hpp"
 #include "reference/sized_light.hpp"
 #include "reference/sized_light_exact.hpp"
 #include "reference/sphere.hpp"
@@ -85,6 +86,7 @@ Terms floor_terms(const Scene& scene, Method method, glm::dvec3 F) {
     for (const Light& light : scene.lights)
         for (size_t k = 0; k < scene.objects.size(); ++k) {
             const Object& o = scene.objects[k];
+            if (!reflects(light, o)) continue;  // the host's one decision (reference/reach.hpp)
             double e = object_irradiance(o, light, method, F);
             if (occlusion && e > 0.0 && term_blocked(scene, k, light.position, F)) e = 0.0;
             t.E += e;

@@ -12,15 +12,22 @@ namespace srefl::ref {
 
 namespace {
 
+// L'.y > y, in differences from L.y: L'.y = L.y - 2 a n.y with a = (L - P).n. Forming L' first
+// rounds L'.y = 2d - yl to d when h = d - yl is below d's ULP (yl = 2 - 2^-52 under d = 2), which
+// would call a light under the disc one at its height. For a horizontal disc this is h < 2h,
+// exact; the GPU path (host culling), --cpu and points all follow this one test.
+bool below_virtual_light(double y, glm::dvec3 L, double a, glm::dvec3 n) { return y - L.y < -2.0 * a * n.y; }
+
 // As the disc: off the plane, and some reflected ray goes down (the lowest vertex below L');
 // and some of the polygon above the floor.
 Reach polygon_reach(glm::dvec3 L, const Object& o) {
-    if (glm::dot(L - o.center, o.normal) == 0.0) return {false, "light in the polygon's plane"};
-    const glm::dvec3 Lv = mirror_virtual_light(L, o.center, o.normal);
+    const double a = glm::dot(L - o.center, o.normal);
+    if (a == 0.0) return {false, "light in the polygon's plane"};
     double lowest = INFINITY, highest = -INFINITY;
     for (const glm::dvec3& v : o.vertices) lowest = std::min(lowest, v.y), highest = std::max(highest, v.y);
     if (!(highest > 0.0)) return {false, "the polygon is at or under the floor"};
-    if (!(lowest < Lv.y)) return {false, "every reflected ray goes up (the light at or above the polygon's plane)"};
+    if (!below_virtual_light(lowest, L, a, o.normal))
+        return {false, "every reflected ray goes up (the light at or above the polygon's plane)"};
     return {};
 }
 
@@ -37,21 +44,29 @@ Reach cylinder_reach(glm::dvec3 L, const Object& o) {
 
 }  // namespace
 
-Reach reflection_reach(const Light& light, const Object& o) {
+bool reflects(const Light& light, const Object& o) {
     const glm::dvec3 L = light.position;
-    if (L.y <= 0.0) return {false, "light at or under the floor (y <= 0)"};
-    if (o.type == ObjectType::sphere) return {};
-    if (o.type == ObjectType::polygon) return polygon_reach(L, o);
-    if (o.type == ObjectType::cylinder) return cylinder_reach(L, o);
-    const double a = glm::dot(L - o.center, o.normal);
-    if (a == 0.0) return {false, "light in the disc's plane"};
-    const glm::dvec3 Lv = mirror_virtual_light(L, o.center, o.normal);
-    const double lowest = o.center.y - o.radius * std::sqrt(std::max(0.0, 1.0 - o.normal.y * o.normal.y));
-    if (!(lowest < Lv.y)) {
-        return {false, std::abs(o.normal.y) == 1.0 ? "light at or above the disc (yl >= d): its reflection goes up"
-                                                   : "every reflected ray goes up"};
+    if (!(L.y > 0.0)) return false;
+    switch (o.type) {
+        case ObjectType::sphere: return true;
+        case ObjectType::polygon: return polygon_reach(L, o).reflects;
+        case ObjectType::cylinder: return cylinder_reach(L, o).reflects;
+        case ObjectType::circle: break;
     }
-    return {};
+    const double a = glm::dot(L - o.center, o.normal);
+    if (a == 0.0) return false;
+    const double drop = o.radius * std::sqrt(std::max(0.0, 1.0 - o.normal.y * o.normal.y));
+    return below_virtual_light(o.center.y - drop, L, a, o.normal);
+}
+
+Reach reflection_reach(const Light& light, const Object& o) {
+    if (reflects(light, o)) return {};
+    if (!(light.position.y > 0.0)) return {false, "light at or under the floor (y <= 0)"};
+    if (o.type == ObjectType::polygon) return polygon_reach(light.position, o);
+    if (o.type == ObjectType::cylinder) return cylinder_reach(light.position, o);
+    if (glm::dot(light.position - o.center, o.normal) == 0.0) return {false, "light in the disc's plane"};
+    return {false, std::abs(o.normal.y) == 1.0 ? "light at or above the disc (yl >= d): its reflection goes up"
+                                               : "every reflected ray goes up"};
 }
 
 namespace {
