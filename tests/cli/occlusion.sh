@@ -20,7 +20,8 @@ for bad in 1 '"false"' null '[true]'; do
     "$SREFL" floor "$DIR/bad.json" -o "$DIR/bad.pfm" --cpu >/dev/null 2>"$DIR/err"
     rc=$?
     [ "$rc" -eq 2 ] || fail "occlusion $bad -> exit $rc, expected 2"
-    [ "$(wc -l <"$DIR/err")" -eq 1 ] && grep -q "occlusion" "$DIR/err" || fail "occlusion $bad -> stderr \"$(cat "$DIR/err")\""
+    [ "$(cat "$DIR/err")" = "srefl: $DIR/bad.json: occlusion: must be true or false" ] ||
+        fail "occlusion $bad -> stderr \"$(cat "$DIR/err")\""
 done
 
 with_occlusion() {  # with_occlusion SCENE true|false OUT

@@ -106,6 +106,19 @@ for delta, tag in ((1e-2, "1e-2"), (1e-4, "1e-4")):
     u = 1 / math.sqrt(2)
     add(f"tilted_near_edge_on_{tag}", f"light {tag} off a 45-degree disc's plane",
         scene([1.0 + delta * u, 3.0 - delta * u, 0.0], [circle([0, d, 0], r, n=n)]), box(-2, 0, 1.0))
+# 11. A blocker that grazes a path (docs/physics.md "Occlusion"): touching does not block, so the
+# map is the disc's alone (the floor pass, which does not occlude yet, must match it). The disc's
+# beam leaves its rim point (r, d, 0) along (1, -2, 0)/sqrt(5), from L' = (0, 3, 0).
+s5 = math.sqrt(5.0)
+g = [r + 0.8 / s5, d - 1.6 / s5]  # a point of that edge ray, 0.8 below the rim
+# A sphere of radius 0.2 tangent to the beam's surface from outside, at g.
+add("occlusion_sphere_tangent", "a sphere tangent to the outside of a disc's reflected beam (touching: no block)",
+    scene([0.0, 1.0, 0.0], [circle([0, d, 0], r), sphere([g[0] + 0.2 * 2 / s5, g[1] + 0.2 / s5, 0.0], 0.2)]),
+    box(0, 0, 2.5))
+# A horizontal disc in the plane through g whose rim touches the beam's cross-section at g.
+add("occlusion_disc_edge", "a disc whose rim touches a disc's reflected beam from outside (no block)",
+    scene([0.0, 1.0, 0.0], [circle([0, d, 0], r), circle([g[0] + 0.3, g[1], 0.0], 0.3, n=[0, 1, 0])]),
+    box(0, 0, 2.5))
 with open(os.path.join(out, "catalog.json"), "w") as f:
     json.dump({"cases": cases}, f, indent=1); f.write("\n")
 print(len(cases), "cases")
