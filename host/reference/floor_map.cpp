@@ -2,6 +2,7 @@
 
 #include "reference/circle.hpp"
 #include "reference/cylinder.hpp"
+#include "reference/occlusion.hpp"
 #include "reference/polygon.hpp"
 #include "reference/reach.hpp"
 #include "reference/sized_light.hpp"
@@ -98,12 +99,17 @@ struct Terms {
 
 Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3 N, bool floor_only) {
     Terms t;
+    // docs/physics.md "Occlusion": the exact method drops a blocked term (a sized light is tested
+    // from its center); the paper's additive model never does.
+    const bool occlusion = scene.occlusion && method != Method::paper && scene.objects.size() > 1;
     for (const Light& light : scene.lights)
-        for (const Object& o : scene.objects) {
+        for (size_t k = 0; k < scene.objects.size(); ++k) {
+            const Object& o = scene.objects[k];
             // The host's one decision (reference/reach.hpp) is the floor's: a disc lit from above
             // lights no floor, but it does light a ceiling.
             if (floor_only && !reflects(light, o)) continue;
-            const double e = object_irradiance(o, light, method, F, N);
+            double e = object_irradiance(o, light, method, F, N);
+            if (occlusion && e > 0.0 && term_blocked(scene, k, light.position, F)) e = 0.0;
             t.E += e;
             t.lit += e > 0.0;
         }

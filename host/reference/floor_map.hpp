@@ -29,6 +29,9 @@ constexpr int kEdgeSubsamples = 32;
 // floor_irradiance is receiver_irradiance's floor form, y = 0 and N = (0, 1, 0), without the
 // inside test: the floor map (GPU and CPU alike) does not look for objects that dip into the
 // floor (a sphere whose center is lower than its radius); elsewhere the two are the same.
+// With scene.occlusion, every method but paper drops a term whose path L -> S -> F another object
+// blocks (occlusion.hpp; docs/physics.md "Occlusion"); a blocked term counts as unlit for the
+// pixel's edge test, so a shadow's edge gets the fine grid too.
 double floor_irradiance(const Scene& scene, Method method, glm::dvec3 F);
 
 // E [W/m^2] at a receiver on any surface: the point F with unit normal N (its front side), every

@@ -1,4 +1,5 @@
 // `srefl floor`: the floor's reflected irradiance seen straight from above (contract).
+#include "draw/occlusion_pairs.hpp"
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
 #include "gl/map_pass.hpp"
@@ -7,6 +8,7 @@
 #include "reference/floor_map.hpp"
 #include "reference/photon_tracer.hpp"
 
+#include <cstdio>
 #include <cmath>
 
 namespace srefl::cli {
@@ -64,6 +66,10 @@ int floor_command(Args args) {
                                      (scene.lights.size() == 1 ? std::string("light") : "lights[" + std::to_string(k) + "]") +
                                      ".radius: --method splat on the GPU emits from points only for now (--cpu traces the light sphere)");
         auto context = EglContext::create();
+        // The GPU floor pass does not occlude yet (the reference does): say so where it matters.
+        if (method == Method::exact && scene_may_occlude(scene, grid.x0, grid.z0, grid.x1, grid.z1))
+            std::fprintf(stderr, "srefl: note: objects of this scene may block each other's light; the GPU map "
+                                 "does not occlude yet (the --cpu reference does; or set \"occlusion\": false)\n");
         map = method == Method::splat ? SplatPass(scene, grid, samples).render() : MapPass(scene, method, grid).render();
     }
     check_finite(map, path);
