@@ -34,9 +34,11 @@ enum Binding : int {
     kBindingView = 4,          // SreflView: the camera view
     kBindingCirclePairs = 5,   // SreflCirclePairs: light x horizontal circle
     kBindingSpherePairs = 6,   // SreflSpherePairs: light x sphere
-    kBindingPolygons = 7,      // SreflPolygons
-    kBindingPolygonPairs = 8,  // SreflPolygonPairs: light x polygon (--method paper only)
-    kBindingCylinders = 9,     // SreflCylinders
+    kBindingMirror = 7,        // SreflMirror: the camera view's objects (glsl/view/mirror.*)
+    kBindingLightSizes = 8,    // SreflLightSizes: only when some drawn light has a radius
+    kBindingPolygons = 9,      // SreflPolygons
+    kBindingPolygonPairs = 10, // SreflPolygonPairs: light x polygon (--method paper only)
+    kBindingCylinders = 11,    // SreflCylinders
 };
 
 constexpr const char* kBlockLights = "SreflLights";
@@ -46,6 +48,8 @@ constexpr const char* kBlockGrid = "SreflGrid";
 constexpr const char* kBlockView = "SreflView";
 constexpr const char* kBlockCirclePairs = "SreflCirclePairs";
 constexpr const char* kBlockSpherePairs = "SreflSpherePairs";
+constexpr const char* kBlockMirror = "SreflMirror";
+constexpr const char* kBlockLightSizes = "SreflLightSizes";
 constexpr const char* kBlockPolygons = "SreflPolygons";
 constexpr const char* kBlockPolygonPairs = "SreflPolygonPairs";
 constexpr const char* kBlockCylinders = "SreflCylinders";
@@ -70,6 +74,12 @@ constexpr float kNoCutoff = 3e38f;
 struct LightStd140 {  // SreflLights.srefl_light[SREFL_HOST_LIGHT_COUNT]
     float position[3];
     float intensity;  // I [W/sr]
+};
+// Lights with a size: a block of their own rather than a LightStd140 member, so a scene of point
+// lights declares and uploads none of it (its shader holds no size code).
+struct LightSizeStd140 {  // SreflLightSizes.srefl_light_size[SREFL_HOST_LIGHT_COUNT]
+    float radius;         // rho, the light sphere's radius (0: a point)
+    float unused[3];
 };
 struct CircleCenterStd140 {  // SreflCircles.srefl_circle_center[SREFL_HOST_CIRCLE_COUNT]
     float center[3];         // P
@@ -152,7 +162,22 @@ struct ViewStd140 {     // SreflView
     float shading[4];   // srefl_view_shading: albedo, exposure, 1 with the direct light / 0 without, unused
 };
 
+enum class MirrorKind : int { disc = 0, sphere = 1, light_marker = 2, polygon = 3, cylinder = 4 };  // srefl_mirror_kind
+// SreflMirror: one mirror (or light marker) of the camera view, one draw; its clip matrix is
+// SreflView's. draw/pack_blocks.hpp's pack_mirror_block fills it.
+struct MirrorStd140 {
+    float center[4];    // srefl_mirror_center: xyz relative to the view's origin, w: radius
+    float normal[4];    // srefl_mirror_normal: xyz the disc's unit normal, w unused
+    float eye[4];       // srefl_mirror_eye: xyz the camera's position relative to the origin, w unused
+    float reflectance;  // srefl_mirror_reflectance: R in [0, 1]
+    int kind;           // srefl_mirror_kind: MirrorKind
+    int count;          // srefl_mirror_count: a polygon's vertex count
+    float height;       // srefl_mirror_height: a cylinder's height
+    float vertex[16][4];  // srefl_mirror_vertex: a polygon's vertices relative to the origin (xyz), w unused
+};
+
 static_assert(sizeof(LightStd140) == 16 && offsetof(LightStd140, intensity) == 12, "std140 vec4");
+static_assert(sizeof(LightSizeStd140) == 16 && offsetof(LightSizeStd140, radius) == 0, "std140 vec4");
 static_assert(sizeof(CircleCenterStd140) == 16 && offsetof(CircleCenterStd140, radius) == 12, "std140 vec4");
 static_assert(sizeof(CircleNormalStd140) == 16 && offsetof(CircleNormalStd140, reflectance) == 12, "std140 vec4");
 static_assert(sizeof(SphereCenterStd140) == 16 && offsetof(SphereCenterStd140, radius) == 12, "std140 vec4");
@@ -174,6 +199,11 @@ static_assert(sizeof(CylinderMaterialStd140) == 16 && offsetof(CylinderMaterialS
 static_assert(sizeof(GridStd140) == 16 && offsetof(GridStd140, dz) == 12, "std140 vec4");
 static_assert(sizeof(ViewStd140) == 96 && offsetof(ViewStd140, floor) == 64 && offsetof(ViewStd140, shading) == 80,
               "std140 mat4, vec4, vec4");
+static_assert(sizeof(MirrorStd140) == 320 && offsetof(MirrorStd140, eye) == 32 &&
+                  offsetof(MirrorStd140, reflectance) == 48 && offsetof(MirrorStd140, kind) == 52 &&
+                  offsetof(MirrorStd140, count) == 56 && offsetof(MirrorStd140, height) == 60 &&
+                  offsetof(MirrorStd140, vertex) == 64,
+              "std140 vec4, vec4, vec4, float, int, int, float, vec4[16]");
 
 // The counts a floor variant's arrays are sized by (the SREFL_HOST_..._COUNT defines).
 struct BlockCounts {
@@ -184,6 +214,7 @@ struct BlockCounts {
     int polygons = 0;            // SREFL_HOST_POLYGON_COUNT
     bool polygon_patches = false;  // SreflPolygonPairs declared (--method paper, polygons > 0)
     int cylinders = 0;           // SREFL_HOST_CYLINDER_COUNT
+    bool sized_lights = false;   // some drawn light has a radius > 0: SreflLightSizes (with discs)
 };
 
 // One member of a block as GLSL introspection names it (an array: its first element).
@@ -217,6 +248,8 @@ inline std::vector<BlockLayout> floor_block_layouts(const BlockCounts& c) {
     if (S > 0)
         out.push_back({kBindingSpherePairs, kBlockSpherePairs, L * S * sizeof(SpherePairStd140),
                        {{"srefl_sphere_cutoff[0]", 0}}});
+    if (c.sized_lights && C > 0)  // only the discs read it (spheres: the point formula at the center)
+        out.push_back({kBindingLightSizes, kBlockLightSizes, L * sizeof(LightSizeStd140), {{"srefl_light_size[0]", 0}}});
     const std::size_t P = std::size_t(c.polygons), Y = std::size_t(c.cylinders);
     if (P > 0)
         out.push_back({kBindingPolygons, kBlockPolygons, P * 16 * kPolygonVec4s,
@@ -242,6 +275,18 @@ inline BlockLayout view_block_layout() {
              {"srefl_view_shading", offsetof(ViewStd140, shading)}}};
 }
 
+inline BlockLayout mirror_block_layout() {
+    return {kBindingMirror, kBlockMirror, sizeof(MirrorStd140),
+            {{"srefl_mirror_center", offsetof(MirrorStd140, center)},
+             {"srefl_mirror_normal", offsetof(MirrorStd140, normal)},
+             {"srefl_mirror_eye", offsetof(MirrorStd140, eye)},
+             {"srefl_mirror_reflectance", offsetof(MirrorStd140, reflectance)},
+             {"srefl_mirror_kind", offsetof(MirrorStd140, kind)},
+             {"srefl_mirror_count", offsetof(MirrorStd140, count)},
+             {"srefl_mirror_height", offsetof(MirrorStd140, height)},
+             {"srefl_mirror_vertex[0]", offsetof(MirrorStd140, vertex)}}};
+}
+
 // Every block name and binding, for the GL binding and the prologue's defines.
 struct BlockBinding {
     int binding;
@@ -257,6 +302,8 @@ inline const std::vector<BlockBinding>& block_bindings() {
         {kBindingView, kBlockView, "SREFL_HOST_BINDING_VIEW"},
         {kBindingCirclePairs, kBlockCirclePairs, "SREFL_HOST_BINDING_CIRCLE_PAIRS"},
         {kBindingSpherePairs, kBlockSpherePairs, "SREFL_HOST_BINDING_SPHERE_PAIRS"},
+        {kBindingMirror, kBlockMirror, "SREFL_HOST_BINDING_MIRROR"},
+        {kBindingLightSizes, kBlockLightSizes, "SREFL_HOST_BINDING_LIGHT_SIZES"},
         {kBindingPolygons, kBlockPolygons, "SREFL_HOST_BINDING_POLYGONS"},
         {kBindingPolygonPairs, kBlockPolygonPairs, "SREFL_HOST_BINDING_POLYGON_PAIRS"},
         {kBindingCylinders, kBlockCylinders, "SREFL_HOST_BINDING_CYLINDERS"},
@@ -265,11 +312,13 @@ inline const std::vector<BlockBinding>& block_bindings() {
 }
 
 // The brute force's compute passes (glsl/splat/, `--method splat`): their own programs, so their
-// binding points are apart from the floor shader's. One uniform block, two storage buffers.
+// binding points are apart from the floor shader's. Two uniform blocks, two storage buffers.
 constexpr int kBindingSplatPair = 0;    // uniform SreflSplatPair
+constexpr int kBindingSplatResolve = 1; // uniform SreflSplatResolve
 constexpr int kBindingSplatCounts = 0;  // buffer SreflSplatCounts (std430 uint[])
 constexpr int kBindingSplatMap = 1;     // buffer SreflSplatMap (std430 float[])
 constexpr const char* kBlockSplatPair = "SreflSplatPair";
+constexpr const char* kBlockSplatResolve = "SreflSplatResolve";
 
 struct SplatPairStd140 {  // SreflSplatPair, one light x object pair
     float light[4];       // xyz: L relative to the map's origin
@@ -285,6 +334,19 @@ struct SplatPairStd140 {  // SreflSplatPair, one light x object pair
 static_assert(sizeof(SplatPairStd140) == 144 && offsetof(SplatPairStd140, grid) == 96 &&
                   offsetof(SplatPairStd140, info) == 112 && offsetof(SplatPairStd140, info2) == 128,
               "std140: nine vec4 / uvec4");
+
+struct SplatResolveStd140 {  // SreflSplatResolve, the resolve pass of one pair
+    float weight;            // srefl_splat_weight: w = R I Omega / (N dx dz) [W/m^2 per photon]
+    unsigned pixels;         // srefl_splat_pixels: width * height
+    unsigned unused[2];
+};
+static_assert(sizeof(SplatResolveStd140) == 16 && offsetof(SplatResolveStd140, pixels) == 4, "std140 float, uint");
+
+inline BlockLayout splat_resolve_block_layout() {
+    return {kBindingSplatResolve, kBlockSplatResolve, sizeof(SplatResolveStd140),
+            {{"srefl_splat_weight", offsetof(SplatResolveStd140, weight)},
+             {"srefl_splat_pixels", offsetof(SplatResolveStd140, pixels)}}};
+}
 
 inline BlockLayout splat_pair_block_layout() {
     return {kBindingSplatPair, kBlockSplatPair, sizeof(SplatPairStd140),
@@ -302,6 +364,7 @@ inline BlockLayout splat_pair_block_layout() {
 // The compute prologue's defines of these bindings.
 inline std::string splat_binding_defines() {
     return "#define SREFL_HOST_BINDING_SPLAT_PAIR " + std::to_string(kBindingSplatPair) +
+           "\n#define SREFL_HOST_BINDING_SPLAT_RESOLVE " + std::to_string(kBindingSplatResolve) +
            "\n#define SREFL_HOST_BINDING_SPLAT_COUNTS " + std::to_string(kBindingSplatCounts) +
            "\n#define SREFL_HOST_BINDING_SPLAT_MAP " + std::to_string(kBindingSplatMap) + "\n";
 }

@@ -20,6 +20,11 @@ for case in below offset; do
     "$srefl" floor "$scene" -o "$out/fig3_circle_$case.floor.png" --extent -4 -4 4 4 --size 256 256
 done
 
+# Lights with a size: Fig. 3's offset disc lit by a light of radius 0.15 (rho/D = 0.15): the
+# soft patch, its penumbra by the sized closed form on the GPU.
+"$srefl" render scenes/sized_light_disc.json -o "$out/sized_light_disc.png" --size "${size[@]}"
+"$srefl" floor scenes/sized_light_disc.json -o "$out/sized_light_disc.floor.png" --extent -4 -4 4 4 --size 256 256
+
 # Fig. 4: the sphere, the paper's tangency-disc model beside the exact reflection.
 for case in below offset; do
     scene=scenes/paper_fig4_sphere_$case.json
@@ -46,6 +51,16 @@ else
         scenes/paper_fig3_circle_below.json > "$tmp/fig5.json"
     "$srefl" render "$tmp/fig5.json" -o "$out/fig5_view.png" --size "${size[@]}"
 fi
+
+# Objects that block each other (docs/physics.md "Occlusion"): a sphere under a disc, between it
+# and the light, shadows part of the disc's reflected light, and the disc part of the sphere's;
+# the exact --cpu floor map with occlusion (the default) beside "occlusion": false. (--cpu: the
+# GPU floor pass does not occlude yet.)
+scene=scenes/occlusion_disc_behind_sphere.json
+sed 's/"objects"/"occlusion": false, "objects"/' "$scene" > "$tmp/occlusion_off.json"
+"$srefl" floor "$scene" -o "$out/occlusion_on.floor.png" --extent -3 -3 4 3 --size 280 240 --method exact --cpu
+"$srefl" floor "$tmp/occlusion_off.json" -o "$out/occlusion_off.floor.png" --extent -3 -3 4 3 --size 280 240 \
+    --method exact --cpu
 
 # The strip: the disc's scene with the light at x = -0.4 ... 0.4; the patch runs the other way,
 # xs = -d xl / h (docs/physics.md).

@@ -38,7 +38,12 @@ DrawList make_draw_list(const Scene& scene, const DrawListOptions& opt) {
     std::stable_partition(d.circles.begin(), d.circles.end(), is_horizontal_circle);
     d.horizontal_circles = int(std::count_if(d.circles.begin(), d.circles.end(), is_horizontal_circle));
     d.polygon_patches = opt.method == Method::paper && !d.polygons.empty();
+    if (has_sized_light(d)) d.horizontal_circles = 0;  // a penumbra: the sized closed form for every disc
     return d;
+}
+
+bool has_sized_light(const DrawList& d) {
+    return std::any_of(d.lights.begin(), d.lights.end(), [](const Light& l) { return l.radius > 0.0; });
 }
 
 FloorVariant variant_of(const DrawList& d, Method method, int subsamples, bool direct_light, int sphere_steps) {
@@ -47,13 +52,14 @@ FloorVariant variant_of(const DrawList& d, Method method, int subsamples, bool d
     v.lights = std::max<int>(1, int(d.lights.size()));
     v.circles = int(d.circles.size());
     v.spheres = int(d.spheres.size());
-    v.horizontal_circles = d.horizontal_circles;
+    v.horizontal_circles = has_sized_light(d) ? 0 : d.horizontal_circles;
     v.polygons = int(d.polygons.size());
     v.polygon_patches = d.polygon_patches;
     v.cylinders = int(d.cylinders.size());
     v.subsamples = subsamples;
     v.direct_light = direct_light;
     v.sphere_steps = sphere_steps;
+    v.sized_lights = has_sized_light(d);
     return v;
 }
 

@@ -5,6 +5,7 @@
 #include "reference/polygon.hpp"
 #include "reference/sphere_cutoff.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -38,15 +39,35 @@ void append(std::vector<unsigned char>& bytes, const std::vector<T>& elements) {
 
 }  // namespace
 
+PackedBlock pack_mirror_block(MirrorKind kind, glm::dvec3 center, double radius, glm::dvec3 normal,
+                              double reflectance, glm::dvec3 eye, glm::dvec3 origin, double height,
+                              const std::vector<glm::dvec3>& vertices) {
+    MirrorStd140 m{};
+    const size_t count = std::min<size_t>(vertices.size(), 16);
+    for (size_t k = 0; k < count; ++k) put3(m.vertex[k], glm::vec3(vertices[k] - origin));
+    m.count = int(count);
+    m.height = float(height);
+    put3(m.center, glm::vec3(center - origin));
+    m.center[3] = float(radius);
+    put3(m.normal, glm::vec3(normal));
+    put3(m.eye, glm::vec3(eye - origin));
+    m.reflectance = float(reflectance);
+    m.kind = int(kind);
+    PackedBlock out{kBindingMirror, kBlockMirror, std::vector<unsigned char>(sizeof m)};
+    std::memcpy(out.bytes.data(), &m, sizeof m);
+    return out;
+}
+
 BlockCounts block_counts(const DrawList& d) {
     BlockCounts c;
     c.lights = std::max<int>(1, int(d.lights.size()));
     c.circles = int(d.circles.size());
-    c.horizontal_circles = d.horizontal_circles;
+    c.horizontal_circles = has_sized_light(d) ? 0 : d.horizontal_circles;  // sized: every disc by the closed form
     c.spheres = int(d.spheres.size());
     c.polygons = int(d.polygons.size());
     c.polygon_patches = d.polygon_patches && !d.polygons.empty();
     c.cylinders = int(d.cylinders.size());
+    c.sized_lights = has_sized_light(d);
     return c;
 }
 
@@ -115,7 +136,7 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
     // The paper's characteristic points of every light x horizontal circle pair
     // (glsl/floor/circle_patches.glsl), once, in double, relative to the origin: the shader's
     // per-fragment test is then one distance.
-    if (d.horizontal_circles > 0) {
+    if (d.horizontal_circles > 0 && !has_sized_light(d)) {
         std::vector<CirclePairStd140> pairs;
         for (const Light& l : d.lights)
             for (int k = 0; k < d.horizontal_circles; ++k) {
@@ -144,6 +165,16 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
             }
         if (d.lights.empty()) cutoffs.resize(d.spheres.size());  // no light: one light's pairs, never lit
         append(block(kBindingSpherePairs, kBlockSpherePairs), cutoffs);
+    }
+    // The lights' radii, where a disc reads them (spheres take the point formula at the center).
+    if (has_sized_light(d) && !d.circles.empty()) {
+        std::vector<LightSizeStd140> sizes;
+        for (const Light& l : d.lights) {
+            LightSizeStd140 e{};
+            e.radius = float(l.radius);
+            sizes.push_back(e);
+        }
+        append(block(kBindingLightSizes, kBlockLightSizes), sizes);
     }
     if (!d.polygons.empty()) {
         std::vector<PolygonVertexStd140> vertices;

@@ -5,6 +5,8 @@
 #include "shader_interface.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -20,15 +22,29 @@ const std::string& source(const std::string& file) {
     return it->second;
 }
 
+// Appends the file with its includes resolved, each under a `#line N K // file` directive so a
+// compiler's log names the file and line (GLSL's #line takes a source-string number, not a
+// name: K is glsl_file_number(file), and name_glsl_lines maps "K:N" back to the file).
 void append_resolved(const std::string& file, std::set<std::string>& seen, std::string& out) {
     if (!seen.insert(file).second) return;
+    const std::string number = std::to_string(glsl_file_number(file));
+    out += "#line 1 " + number + " // " + file + "\n";
     std::istringstream lines(source(file));
     std::string line;
+    int line_number = 0;
     while (std::getline(lines, line)) {
+        ++line_number;
         const std::string directive = "#include \"";
         if (line.rfind(directive, 0) == 0) {
-            append_resolved(line.substr(directive.size(), line.find('"', directive.size()) - directive.size()),
-                            seen, out);
+            const std::string included =
+                line.substr(directive.size(), line.find('"', directive.size()) - directive.size());
+            if (seen.count(included)) {  // already in: an empty line keeps the numbering
+                out += "\n";
+                continue;
+            }
+            append_resolved(included, seen, out);
+            // Since GLSL 3.30 / ES 3.00, #line N numbers the line after it N.
+            out += "#line " + std::to_string(line_number + 1) + " " + number + "\n";
         } else {
             out += line + "\n";
         }
@@ -76,6 +92,56 @@ std::string prologue(Target target, const std::string& text) { return target_pro
 
 }  // namespace
 
+int glsl_file_number(const std::string& file) {
+    const auto& all = glsl_sources();
+    auto it = all.find(file);
+    if (it == all.end()) throw std::logic_error("no GLSL file " + file + " embedded");
+    return 1 + int(std::distance(all.begin(), it));
+}
+
+std::optional<std::string> glsl_file_of_number(int number) {
+    const auto& all = glsl_sources();
+    if (number < 1 || number > int(all.size())) return std::nullopt;
+    return std::next(all.begin(), number - 1)->first;
+}
+
+namespace {
+
+// "K:N" or "K(N)" at `at` (digits, a ':' or '(', digits): the file of K and its position.
+bool read_location(const std::string& s, size_t at, size_t& end, int& number, std::string& line) {
+    size_t i = at;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    if (i == at || i - at > 6 || i >= s.size() || (s[i] != ':' && s[i] != '(')) return false;
+    size_t j = i + 1;
+    while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
+    if (j == i + 1) return false;
+    number = std::stoi(s.substr(at, i - at));
+    line = s.substr(i + 1, j - i - 1);
+    end = j + (s[i] == '(' && j < s.size() && s[j] == ')' ? 1 : 0);
+    return true;
+}
+
+}  // namespace
+
+std::string name_glsl_lines(const std::string& log) {
+    std::istringstream in(log);
+    std::string line, out;
+    while (std::getline(in, line)) {
+        // Mesa "K:N(C): error", NVIDIA "K(N) : error", glslang "ERROR: K:N: ...".
+        size_t at = 0;
+        for (const char* prefix : {"ERROR: ", "WARNING: "})
+            if (line.rfind(prefix, 0) == 0) at = std::string(prefix).size();
+        size_t end = 0;
+        int number = 0;
+        std::string row;
+        if (read_location(line, at, end, number, row)) {
+            if (auto file = glsl_file_of_number(number)) line = line.substr(0, at) + "glsl/" + *file + ":" + row + line.substr(end);
+        }
+        out += line + "\n";
+    }
+    return out;
+}
+
 std::optional<Target> parse_target(const std::string& s) {
     if (s == "gl330") return Target::gl330;
     if (s == "es300") return Target::es300;
@@ -85,11 +151,19 @@ std::optional<Target> parse_target(const std::string& s) {
 
 const char* to_string(Target t) { return t == Target::gl330 ? "gl330" : t == Target::es300 ? "es300" : "vk450"; }
 
+const char* to_string(ComputeTarget t) { return t == ComputeTarget::gl430 ? "gl430" : "vk450"; }
+
+std::string compose_compute_shader(const std::string& glsl_file, int local_size, ComputeTarget target) {
+    return std::string(target == ComputeTarget::gl430 ? "#version 430 core\n" : "#version 450\n") +
+           "#define SREFL_SPLAT_LOCAL_SIZE " + std::to_string(local_size) + "\n" + splat_binding_defines() +
+           resolve_includes(glsl_file);
+}
+
 bool FloorVariant::operator<(const FloorVariant& o) const {
     return std::tie(method, lights, circles, horizontal_circles, spheres, polygons, polygon_patches, cylinders,
-                    subsamples, direct_light, sphere_steps) <
+                    subsamples, direct_light, sphere_steps, sized_lights) <
            std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.polygons, o.polygon_patches,
-                    o.cylinders, o.subsamples, o.direct_light, o.sphere_steps);
+                    o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -123,7 +197,10 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         // exact lit region (docs/physics.md: the projection from L' is a homothety), one distance test
         // a fragment, and precise where float32 cannot hold the disc and the light (a patch 4e4
         // away). Tilted discs, which have no closed form, take the exact inverse test.
-        const int horizontal = std::clamp(v.horizontal_circles, 0, v.circles);
+        // A light with a size: every disc (the draw list then counts no horizontal one) takes the
+        // sized closed form, the point formula times the fraction of the cone to the virtual
+        // sphere that passes the aperture.
+        const int horizontal = v.sized_lights ? 0 : std::clamp(v.horizontal_circles, 0, v.circles);
         defines << "#define SREFL_HOST_CIRCLE_COUNT " << v.circles << "\n"
                 << "#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT " << horizontal << "\n"
                 << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, light) "
@@ -132,14 +209,26 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
             append_resolved("lib/circle_irradiance_patch.glsl", seen, body);
             append_resolved("floor/circle_patches.glsl", seen, body);
         }
-        if (horizontal < v.circles) append_resolved("lib/circle_irradiance_exact.glsl", seen, body);
+        const char* disc = "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w, "
+                           "srefl_circle_normal[k].w)";
+        if (v.sized_lights) {
+            defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_sized(F, "
+                       "vec3(0.0, 1.0, 0.0), L, I, srefl_light_size[light].x, " << disc << "\n";
+            append_resolved("lib/circle_irradiance_sized.glsl", seen, body);
+            append_resolved("floor/light_sizes.glsl", seen, body);
+        } else if (horizontal < v.circles) {
+            defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_exact(F, L, I, " << disc
+                    << "\n";
+            append_resolved("lib/circle_irradiance_exact.glsl", seen, body);
+        }
         append_resolved("floor/circles.glsl", seen, body);
         terms += "srefl_floor_circles(F, L, I, light)";
     }
     if (v.spheres > 0) {
         if (v.sphere_steps > 0 && !paper) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
-        defines << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n"
-                << "#define SREFL_HOST_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
+        defines << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n";
+        // A light with a size: the point formula at its center (sized_light.hpp: the sphere's closed form).
+        defines << "#define SREFL_HOST_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
                 << "\n";
         append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
         append_resolved("floor/spheres.glsl", seen, body);
@@ -176,6 +265,53 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     }
     append_resolved("floor/reflected.glsl", seen, body);
     append_resolved(stage == FloorStage::view_fragment ? "view/floor.frag.glsl" : "floor/map.frag.glsl", seen, body);
+    const std::string text = defines.str() + body;
+    return prologue(target, text) + text;
+}
+
+std::string compose_probe_shader(const FloorVariant& v, Target target, int probe_unit) {
+    // The floor's per-kind files give the blocks (their floor sums go in unused: one declaration
+    // of each block); the probe's give the receiver sums. Only the kinds present go in.
+    const bool paper = v.method == Method::paper;
+    std::ostringstream defines;
+    defines << "#define SREFL_HOST_LIGHT_COUNT " << v.lights << "\n"
+            << "#define SREFL_HOST_UNIT_PROBE_RECEIVERS " << probe_unit << "\n"
+            << "#define SREFL_HOST_SAMPLER_2D(u) "
+            << (target == Target::vk450 ? "layout(binding = u) uniform sampler2D"
+                                        : target == Target::es300 ? "uniform highp sampler2D" : "uniform sampler2D")
+            << "\n";
+    std::set<std::string> seen;
+    std::string body, terms, inside = "false";
+    if (v.circles > 0) {
+        defines << "#define SREFL_HOST_CIRCLE_COUNT " << v.circles << "\n"
+                << "#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT 0\n"
+                << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, light) vec2(0.0)\n"
+                << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_exact(F, L, I, "
+                   "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w, "
+                   "srefl_circle_normal[k].w)\n";
+        append_resolved("lib/circle_irradiance_exact.glsl", seen, body);
+        append_resolved("floor/circles.glsl", seen, body);
+        append_resolved("floor/probe_circles.glsl", seen, body);
+        terms += "srefl_probe_circles(F, N, L, I)";
+    }
+    if (v.spheres > 0) {
+        if (v.sphere_steps > 0 && !paper) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
+        defines << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n"
+                << "#define SREFL_HOST_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
+                << "\n"
+                << "#define SREFL_HOST_PROBE_SPHERE_TERM "
+                << (paper ? "srefl_sphere_irradiance_paper_at" : "srefl_sphere_irradiance_exact_at") << "\n";
+        append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
+        append_resolved("floor/spheres.glsl", seen, body);
+        append_resolved("floor/probe_spheres.glsl", seen, body);
+        terms += std::string(terms.empty() ? "" : " + ") + "srefl_probe_spheres(F, N, L, I)";
+        inside = "srefl_probe_inside_spheres(F)";
+    }
+    defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec2(0.0)\n"
+            << "#define SREFL_HOST_PROBE_TERMS(F, N, L, I) (" << (terms.empty() ? "0.0" : terms) << ")\n"
+            << "#define SREFL_HOST_PROBE_INSIDE(F) (" << inside << ")\n";
+    append_resolved("floor/reflected.glsl", seen, body);
+    append_resolved("floor/probe.frag.glsl", seen, body);
     const std::string text = defines.str() + body;
     return prologue(target, text) + text;
 }

@@ -39,6 +39,10 @@ struct FloorVariant {
     // The exact sphere's Halley steps (SREFL_SPHERE_IRRADIANCE_EXACT_STEPS); 0: the library's
     // default (2). srefl bench measures 1 and 3 beside it: the solver's error against its time.
     int sphere_steps = 0;
+    // Some light has a radius > 0: discs take srefl_circle_irradiance_sized (under either
+    // method) with the light's radius from SreflLightSizes; spheres keep the point formula at the
+    // light's center (their closed form, host/reference/sized_light.hpp). false: none of the size code.
+    bool sized_lights = false;
     bool operator<(const FloorVariant& o) const;
 };
 
@@ -49,12 +53,39 @@ enum class FloorStage { map_fragment, fullscreen_vertex, view_fragment, view_ver
 // The complete shader source for the target, #version line first.
 std::string compose_floor_shader(const FloorVariant& variant, FloorStage stage, Target target);
 
+// The probe pass's fragment shader (glsl/floor/probe.frag.glsl, `srefl probe`): E at receivers of
+// any orientation, the variant's kinds and method compiled in (its subsamples, direct_light and
+// horizontal_circles play no part: every disc takes the inverse test). probe_unit: the receivers'
+// texture unit (SREFL_HOST_UNIT_PROBE_RECEIVERS). Its vertex shader is FloorStage::fullscreen_vertex's.
+std::string compose_probe_shader(const FloorVariant& variant, Target target, int probe_unit);
+
 // The prologue alone (#version, precision, target macros) followed by the given library text
 // with its #include lines resolved; for the project's other passes and for tests.
 std::string compose_shader(const std::string& defines, const std::string& glsl_file, Target target);
 
+// The brute force's compute shaders (glsl/splat/*.comp.glsl) have their own targets: GLSL 4.30
+// core (GL 4.3+, what SplatPass compiles) and Vulkan GLSL 450. GLSL ES 3.00 (WebGL 2) has no
+// compute shaders, and GLSL 3.30 neither.
+enum class ComputeTarget { gl430, vk450 };
+const char* to_string(ComputeTarget t);
+// The complete compute shader: #version, the local size, the splat bindings, the file resolved.
+std::string compose_compute_shader(const std::string& glsl_file, int local_size, ComputeTarget target);
+
 // The text of a file of glsl/ with its `#include "x.glsl"` lines replaced by the files (each
-// file once: the library's include guards would drop the repeats anyway).
+// file once: the library's include guards would drop the repeats anyway). Each file's text
+// starts with `#line 1 K // FILE` and the including file resumes with `#line N K'`: K is the
+// file's source-string number, glsl_file_number (docs/interface.md "Line numbers"); the host's
+// own text (prologue, defines) is string 0.
 std::string resolve_includes(const std::string& glsl_file);
+
+// The source-string number of a file of glsl/ in #line directives: its position, from 1, in the
+// sorted list of embedded files (glsl_sources()). Throws std::logic_error for a file not embedded.
+int glsl_file_number(const std::string& glsl_file);
+// The file of a number, nullopt for none (0: the host's text).
+std::optional<std::string> glsl_file_of_number(int number);
+
+// A compiler's log with each leading "K:N" (Mesa, glslang "ERROR: K:N") or "K(N)" (NVIDIA)
+// written as "glsl/FILE:N".
+std::string name_glsl_lines(const std::string& log);
 
 }  // namespace srefl

@@ -33,8 +33,13 @@ CylinderReflection cylinder_reflection_point(glm::dvec3 F, glm::dvec3 L, glm::dv
 double cylinder_irradiance_receiver(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C, glm::dvec3 axis,
                                     double r, double h, double R);
 
+// E at the receiver (F, unit normal N): cylinder_irradiance_receiver, and 0 where the light is at
+// or under the floor (L.y <= 0), as every object's; the twin of srefl_cylinder_irradiance_exact_at.
+double cylinder_irradiance_exact_at(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C, glm::dvec3 axis,
+                                    double r, double h, double R);
+
 // E(F) on the floor (N = (0, 1, 0)): the twin of srefl_cylinder_irradiance_exact; 0 also where the
-// light is at or under the floor (L.y <= 0).
+// light is at or under the floor (L.y <= 0). cylinder_irradiance_exact_at with N = (0, 1, 0).
 double cylinder_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 C, glm::dvec3 axis, double r,
                                  double h, double R);
 

@@ -2,12 +2,14 @@
 
 #include "reference/circle.hpp"
 #include "reference/cylinder.hpp"
+#include "reference/occlusion.hpp"
 #include "reference/polygon.hpp"
 #include "reference/reach.hpp"
 #include "reference/sized_light.hpp"
 #include "reference/sized_light_exact.hpp"
 #include "reference/sphere.hpp"
 
+#include <glm/geometric.hpp>
 #include <algorithm>
 #include <cmath>
 #include <thread>
@@ -21,53 +23,71 @@ namespace {
 // form; the paper's sphere model is its tangency disc, so the same closed form on that disc.
 constexpr int kSpherePolarNodes = 12, kSphereAzimuthNodes = 24;
 
-double sized_object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F) {
-    const glm::dvec3 L = light.position, up{0.0, 1.0, 0.0};
+double sized_object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F, glm::dvec3 N) {
+    const glm::dvec3 L = light.position;
     const double I = light.intensity, rho = light.radius;
     if (o.type == ObjectType::circle)
-        return method == Method::paper ? circle_irradiance_sized(F, up, L, I, rho, o.center, o.normal, o.radius, o.reflectance)
-                                       : circle_irradiance_sized_cone(F, up, L, I, rho, o.center, o.normal, o.radius, o.reflectance);
+        return method == Method::paper ? circle_irradiance_sized(F, N, L, I, rho, o.center, o.normal, o.radius, o.reflectance)
+                                       : circle_irradiance_sized_cone(F, N, L, I, rho, o.center, o.normal, o.radius, o.reflectance);
     if (o.type == ObjectType::polygon) {
         const PolygonVertices V = polygon_vertices(o.vertices);
         const int count = static_cast<int>(o.vertices.size());
-        return method == Method::paper ? polygon_irradiance_sized(F, up, L, I, rho, o.center, o.normal, V, count, o.reflectance)
-                                       : polygon_irradiance_sized_cone(F, up, L, I, rho, o.center, o.normal, V, count, o.reflectance);
+        return method == Method::paper ? polygon_irradiance_sized(F, N, L, I, rho, o.center, o.normal, V, count, o.reflectance)
+                                       : polygon_irradiance_sized_cone(F, N, L, I, rho, o.center, o.normal, V, count, o.reflectance);
     }
     // The cylinder has no surface integral yet: the point formula at the light's center (the
     // sphere's closed form; a convex mirror's image of the light is small), not the exact integral.
     if (o.type == ObjectType::cylinder)
-        return cylinder_irradiance_exact(F, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
+        return cylinder_irradiance_exact_at(F, N, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
     if (method == Method::paper) {
         const TangencyCircle t = sphere_tangency(L, o.center, o.radius);
-        return circle_irradiance_sized(F, up, L, I, rho, t.center, t.normal, t.radius, o.reflectance);
+        return circle_irradiance_sized(F, N, L, I, rho, t.center, t.normal, t.radius, o.reflectance);
     }
-    return sphere_irradiance_sized_surface(F, up, L, I, rho, o.center, o.radius, o.reflectance, kSpherePolarNodes,
+    return sphere_irradiance_sized_surface(F, N, L, I, rho, o.center, o.radius, o.reflectance, kSpherePolarNodes,
                                            kSphereAzimuthNodes);
 }
 
-double object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F) {
+// One light x object term at the receiver (F, N) (docs/physics.md, "Any receiver").
+double object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F, glm::dvec3 N) {
     const glm::dvec3 L = light.position;
     const double I = light.intensity;
-    if (light.radius > 0.0) return sized_object_irradiance(o, light, method, F);
+    if (light.radius > 0.0) return sized_object_irradiance(o, light, method, F, N);
     if (o.type == ObjectType::polygon) {
         // The paper's construction is exact for a flat mirror; where its patch is unbounded it has
         // none, and polygon_irradiance_paper falls back to the exact test.
         const PolygonVertices V = polygon_vertices(o.vertices);
         const int count = static_cast<int>(o.vertices.size());
-        return method == Method::paper ? polygon_irradiance_paper(F, L, I, o.center, o.normal, V, count, o.reflectance)
-                                       : polygon_irradiance_exact(F, L, I, o.center, o.normal, V, count, o.reflectance);
+        // The patch polygon is the floor's; off the floor (or facing elsewhere) the exact test,
+        // for a flat mirror the same lit set.
+        const bool floor = F.y == 0.0 && N == glm::dvec3(0.0, 1.0, 0.0);
+        return method == Method::paper && floor
+                   ? polygon_irradiance_paper(F, L, I, o.center, o.normal, V, count, o.reflectance)
+                   : polygon_irradiance_exact_at(F, N, L, I, o.center, o.normal, V, count, o.reflectance);
     }
     if (o.type == ObjectType::cylinder)  // the paper has no construction: every method is exact
-        return cylinder_irradiance_exact(F, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
+        return cylinder_irradiance_exact_at(F, N, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
     if (o.type == ObjectType::circle) {
         // The paper's closed form exists for horizontal discs only; tilted ones are exact.
         const bool horizontal = std::abs(o.normal.y) == 1.0;
         return method == Method::paper && horizontal
-                   ? circle_irradiance_paper(F, L, I, o.center, o.radius, o.reflectance)
-                   : circle_irradiance_exact(F, L, I, o.center, o.normal, o.radius, o.reflectance);
+                   ? circle_irradiance_paper_at(F, N, L, I, o.center, o.radius, o.reflectance)
+                   : circle_irradiance_exact_at(F, N, L, I, o.center, o.normal, o.radius, o.reflectance);
     }
-    return method == Method::paper ? sphere_irradiance_paper(F, L, I, o.center, o.radius, o.reflectance)
-                                   : sphere_irradiance_exact(F, L, I, o.center, o.radius, o.reflectance);
+    return method == Method::paper ? sphere_irradiance_paper_at(F, N, L, I, o.center, o.radius, o.reflectance)
+                                   : sphere_irradiance_exact_at(F, N, L, I, o.center, o.radius, o.reflectance);
+}
+
+// F inside a solid object (contract, "Light on any surface"): a sphere's ball, a cylinder's
+// (closer to its axis than r, within its height). Discs and polygons have no inside.
+bool inside_object(const Object& o, glm::dvec3 F) {
+    const glm::dvec3 w = F - o.center;
+    if (o.type == ObjectType::sphere) return glm::dot(w, w) < o.radius * o.radius;
+    if (o.type == ObjectType::cylinder) {
+        const double along = glm::dot(w, o.axis);
+        const glm::dvec3 off = w - along * o.axis;
+        return std::abs(along) <= 0.5 * o.height && glm::dot(off, off) < o.radius * o.radius;
+    }
+    return false;
 }
 
 // E at F and how many light x object terms are nonzero there (the twin of
@@ -77,16 +97,27 @@ struct Terms {
     int lit = 0;
 };
 
-Terms floor_terms(const Scene& scene, Method method, glm::dvec3 F) {
+Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3 N, bool floor_only) {
     Terms t;
+    // docs/physics.md "Occlusion": the exact method drops a blocked term (a sized light is tested
+    // from its center); the paper's additive model never does.
+    const bool occlusion = scene.occlusion && method != Method::paper && scene.objects.size() > 1;
     for (const Light& light : scene.lights)
-        for (const Object& o : scene.objects) {
-            if (!reflects(light, o)) continue;  // the host's one decision (reference/reach.hpp)
-            const double e = object_irradiance(o, light, method, F);
+        for (size_t k = 0; k < scene.objects.size(); ++k) {
+            const Object& o = scene.objects[k];
+            // The host's one decision (reference/reach.hpp) is the floor's: a disc lit from above
+            // lights no floor, but it does light a ceiling.
+            if (floor_only && !reflects(light, o)) continue;
+            double e = object_irradiance(o, light, method, F, N);
+            if (occlusion && e > 0.0 && term_blocked(scene, k, light.position, F)) e = 0.0;
             t.E += e;
             t.lit += e > 0.0;
         }
     return t;
+}
+
+Terms floor_terms(const Scene& scene, Method method, glm::dvec3 F) {
+    return receiver_terms(scene, method, F, {0.0, 1.0, 0.0}, true);
 }
 
 glm::dvec3 floor_point(const FloorGrid& grid, double u, double v) {
@@ -123,6 +154,12 @@ LatticeMean lattice_mean(const Scene& scene, Method method, const FloorGrid& gri
 }
 
 }  // namespace
+
+double receiver_irradiance(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3 N) {
+    for (const Object& o : scene.objects)
+        if (inside_object(o, F)) return 0.0;
+    return receiver_terms(scene, method, F, N, false).E;
+}
 
 double floor_irradiance(const Scene& scene, Method method, glm::dvec3 F) { return floor_terms(scene, method, F).E; }
 

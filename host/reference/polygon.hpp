@@ -25,7 +25,13 @@ PolygonVertices polygon_vertices(const std::vector<glm::dvec3>& vertices);
 // it stays accurate as the light nears the plane. Returns 1 (lit) or 0.
 double polygon_coverage(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, glm::dvec3 n, const PolygonVertices& V, int count);
 
-// E(F) of the polygon, exact: R I cos(theta)/|F - L'|^2 where polygon_coverage, else 0.
+// E at the receiver (F, unit normal N) of the polygon, exact: R I max(N.(L' - F), 0)/|L' - F|^3
+// where polygon_coverage, else 0 (docs/physics.md, "Any receiver").
+double polygon_irradiance_exact_at(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
+                                   const PolygonVertices& V, int count, double R);
+
+// E(F) of the polygon on the floor, exact: R I cos(theta)/|F - L'|^2 where polygon_coverage, else 0.
+// polygon_irradiance_exact_at with N = (0, 1, 0).
 double polygon_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 P, glm::dvec3 n,
                                 const PolygonVertices& V, int count, double R);
 

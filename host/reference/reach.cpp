@@ -122,14 +122,23 @@ bool patch_may_touch(const Light& light, const Object& o, bool paper_model, doub
     Box box;
     if (o.type == ObjectType::cylinder) return cylinder_may_touch(light.position, o, x0, z0, x1, z1, margin);
     if (o.type == ObjectType::polygon) {
+        // A light with a size widens the patch by its penumbra: not bounded here, so it may touch.
+        if (light.radius > 0.0) return true;
         // The patch polygon is the lit region exactly (docs/physics.md "Polygon"); unbounded: may.
         const PolygonPatch patch = polygon_patch_paper(light.position, o.center, o.normal, polygon_vertices(o.vertices),
                                                        static_cast<int>(o.vertices.size()));
         if (!patch.bounded) return true;
         for (int i = 0; i < patch.count; ++i) box.add(patch.points[i]);
     } else if (o.type == ObjectType::circle) {
-        if (!disc_patch_box(mirror_virtual_light(light.position, o.center, o.normal), o.center, o.normal, o.radius, box))
-            return true;
+        // A light with a size: the penumbra is the rim projected from every point of the virtual
+        // sphere. A rim point's floor image is monotone in each coordinate of the light point
+        // (y above the rim), so the cube's 8 corners about L' bound it: conservative.
+        const glm::dvec3 Lv = mirror_virtual_light(light.position, o.center, o.normal);
+        const double rho = light.radius;
+        for (int c = 0; c < (rho > 0.0 ? 8 : 1); ++c) {
+            const glm::dvec3 corner = rho > 0.0 ? Lv + rho * glm::dvec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1) : Lv;
+            if (!disc_patch_box(corner, o.center, o.normal, o.radius, box)) return true;
+        }
     } else {
         if (!paper_model) return true;
         const TangencyCircle t = sphere_tangency(light.position, o.center, o.radius);

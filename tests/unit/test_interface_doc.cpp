@@ -31,6 +31,15 @@ std::vector<std::string> cells(const std::string& row) {
     return out;
 }
 
+srefl::BlockCounts counts_of(int lights, int circles, int horizontal_circles, int spheres) {
+    srefl::BlockCounts c;
+    c.lights = lights;
+    c.circles = circles;
+    c.horizontal_circles = horizontal_circles;
+    c.spheres = spheres;
+    return c;
+}
+
 // The size formula of the doc ("16 N_L", "32 N_L N_H", "96") evaluated at the counts.
 size_t size_formula(const std::string& f, const srefl::BlockCounts& c) {
     std::stringstream s(f);
@@ -49,10 +58,12 @@ size_t size_formula(const std::string& f, const srefl::BlockCounts& c) {
 TEST(InterfaceDoc, BlockTableMatchesTheHeader) {
     const std::string doc = read_doc();
     ASSERT_FALSE(doc.empty()) << "docs/interface.md not found";
-    const srefl::BlockCounts counts{3, 5, 2, 4, 2, true, 3};
+    srefl::BlockCounts counts{3, 5, 2, 4, 2, true, 3};
+    counts.sized_lights = true;  // a light with a size: every block declared
     std::vector<srefl::BlockLayout> layouts = srefl::floor_block_layouts(counts);
     layouts.push_back(srefl::grid_block_layout());
     layouts.push_back(srefl::view_block_layout());
+    layouts.push_back(srefl::mirror_block_layout());
     ASSERT_EQ(layouts.size(), srefl::block_bindings().size());  // every binding has a layout
 
     std::map<std::string, std::vector<std::string>> rows;

@@ -1,4 +1,5 @@
 // `srefl floor`: the floor's reflected irradiance seen straight from above (contract).
+#include "draw/occlusion_pairs.hpp"
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
 #include "gl/map_pass.hpp"
@@ -7,6 +8,7 @@
 #include "reference/floor_map.hpp"
 #include "reference/photon_tracer.hpp"
 
+#include <cstdio>
 #include <cmath>
 
 namespace srefl::cli {
@@ -56,13 +58,22 @@ int floor_command(Args args) {
     if (cpu) {  // the double-precision reference; the brute force's twin is the photon tracer
         map = method == Method::splat ? ref::trace_photons(scene, grid, samples, 1) : ref::floor_map(scene, method, grid);
     } else {
-        reject_sized_lights_on_gpu(scene, path);
         // The GPU brute force (glsl/splat/) intersects discs and spheres only.
         for (size_t i = 0; method == Method::splat && i < scene.objects.size(); ++i)
             if (scene.objects[i].type == ObjectType::polygon || scene.objects[i].type == ObjectType::cylinder)
                 throw SceneFileError(path + ": objects[" + std::to_string(i) + "]: --method splat takes " +
                                      to_string(scene.objects[i].type) + " objects with --cpu only in this build");
+        // The GPU's photon splat emits from points only (its CPU twin, --cpu, from the light sphere).
+        for (size_t k = 0; method == Method::splat && k < scene.lights.size(); ++k)
+            if (scene.lights[k].radius > 0.0)
+                throw SceneFileError(path + ": " +
+                                     (scene.lights.size() == 1 ? std::string("light") : "lights[" + std::to_string(k) + "]") +
+                                     ".radius: --method splat on the GPU emits from points only for now (--cpu traces the light sphere)");
         auto context = EglContext::create();
+        // The GPU floor pass does not occlude yet (the reference does): say so where it matters.
+        if (method == Method::exact && scene_may_occlude(scene, grid.x0, grid.z0, grid.x1, grid.z1))
+            std::fprintf(stderr, "srefl: note: objects of this scene may block each other's light; the GPU map "
+                                 "does not occlude yet (the --cpu reference does; or set \"occlusion\": false)\n");
         map = method == Method::splat ? SplatPass(scene, grid, samples).render() : MapPass(scene, method, grid).render();
     }
     check_finite(map, path);

@@ -36,7 +36,6 @@ int view_command(Args args) {
     }
     const std::string path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(path);
-    reject_sized_lights_on_gpu(scene, path);
     args.expect_empty();
     return run_viewer(scene, options);
 #else
