@@ -301,10 +301,11 @@ TEST(ReceiverForms, PolygonAndCylinder) {
         lit += p > 0.0 && c > 0.0;
     }
     EXPECT_GT(lit, 10);
-    const srefl::Scene scene = scene_of(
+    srefl::Scene scene = scene_of(
         "{\"type\": \"cylinder\", \"center\": [0, 2, 0], \"axis\": [1, 0, 0], \"radius\": 0.3, \"height\": 1.0},"
         "{\"type\": \"circle\", \"center\": [0, 2.6, 0], \"radius\": 3.0}",
         "[0.0, 0.8, 0.0]");
+    scene.occlusion = false;  // the inside test alone: the cylinder's side does block the disc's path to beyond_end
     const dvec3 inside{0.45, 2.0, 0.1}, beyond_end{0.55, 2.0, 0.1};  // within h/2 = 0.5 of the center along x, and past it
     EXPECT_GT(receiver_irradiance(scene, srefl::Method::exact, beyond_end, kUp), 0.0);  // the disc lights it
     EXPECT_EQ(receiver_irradiance(scene, srefl::Method::exact, inside, kUp), 0.0);
