@@ -7,20 +7,7 @@ SREFL="$1"
 SRC="$2"
 DIR="$(mktemp -d)"
 trap 'rm -rf "$DIR"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-expect() {  # expect CODE PATTERN CMD...: as tests/cli/exit_codes.sh
-    local code="$1" pattern="$2"
-    shift 2
-    "$@" >"$DIR/out" 2>"$DIR/err"
-    local rc=$?
-    [ "$rc" -eq "$code" ] || { fail "$* -> exit $rc, expected $code: $(head -c 300 "$DIR/err")"; return; }
-    if [ -n "$pattern" ]; then
-        [ "$(wc -l <"$DIR/err")" -eq 1 ] || fail "$* -> stderr is not one line: $(cat "$DIR/err")"
-        grep -Eq "$pattern" "$DIR/err" || fail "$* -> stderr \"$(cat "$DIR/err")\" does not match /$pattern/"
-    fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../support/cli_expect.sh"
 
 polygon() {  # polygon NAME VERTICES
     printf '{"light": {"position": [0.1, 1, 0]}, "objects": [{"type": "polygon", "vertices": %s}]}\n' "$2" >"$DIR/$1.json"

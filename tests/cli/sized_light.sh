@@ -9,19 +9,7 @@ SREFL="$1"
 SCENES="$2/scenes/sized"
 DIR="$(mktemp -d)"
 trap 'rm -rf "$DIR"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect() {  # expect CODE PATTERN CMD...: exit CODE and, if PATTERN, one stderr line matching it
-    local code="$1" pattern="$2"
-    shift 2
-    "$@" >"$DIR/out" 2>"$DIR/err"
-    local rc=$?
-    [ "$rc" -eq "$code" ] || { fail "$* -> exit $rc, expected $code: $(head -c 300 "$DIR/err")"; return; }
-    if [ -n "$pattern" ]; then
-        [ "$(wc -l <"$DIR/err")" -eq 1 ] || fail "$* -> stderr is not one line: $(cat "$DIR/err")"
-        grep -Eq "$pattern" "$DIR/err" || fail "$* -> stderr \"$(cat "$DIR/err")\" does not match /$pattern/"
-    fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../support/cli_expect.sh"
 
 for s in "$SCENES"/*.json; do
     expect 0 "" "$SREFL" floor "$s" -o "$DIR/map.pfm" --extent -4 -4 4 4 --size 8 8 --cpu
