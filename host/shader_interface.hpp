@@ -41,6 +41,10 @@ enum Binding : int {
     kBindingCylinders = 11,    // SreflCylinders
 };
 
+// The tabulated spheres' texture array (glsl/floor/sphere_tables.glsl): its GL texture unit and
+// its Vulkan binding (one number, clear of the blocks' bindings).
+constexpr int kUnitSphereTables = 14;
+
 constexpr const char* kBlockLights = "SreflLights";
 constexpr const char* kBlockCircles = "SreflCircles";
 constexpr const char* kBlockSpheres = "SreflSpheres";
@@ -110,7 +114,7 @@ struct CirclePairStd140 {
 struct SpherePairStd140 {
     float center_xz[2];  // the floor point below the sphere's center
     float cutoff2;       // rho_c^2 (ref::sphere_cutoff_radius); kNoCutoff: none
-    float unused;
+    float table_scale;   // c, the center's height: the tabulated field's warp (glsl/lib/sphere_table_warp.glsl)
 };
 // SreflPolygons: srefl_polygon_vertex[16 * SREFL_HOST_POLYGON_COUNT] (polygon k's vertex i at
 // 16 k + i; unused ones zero), then srefl_polygon_plane[N_P], then srefl_polygon_normal[N_P].

@@ -27,10 +27,16 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
     const glm::dvec3 origin{(grid.x0 + grid.x1) / 2, 0.0, (grid.z0 + grid.z1) / 2};
     uniforms_ = std::make_unique<SceneUniforms>(drawn, origin, options.sphere_cutoff);
     variant_ = variant_of(drawn, method, options.subsamples, options.direct_light, options.sphere_steps);
+    if (method == Method::exact && !drawn.spheres.empty()) variant_.sphere_table = options.sphere_table;
     program_ = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
                             compose_floor_shader(variant_, FloorStage::map_fragment, Target::gl330));
     SceneUniforms::bind_blocks(program_.get());
     bind_uniform_block(program_.get(), kBlockGrid, kBindingGrid);
+    if (variant_.sphere_table > 0) {
+        sphere_tables_ = std::make_unique<SphereTables>(variant_);
+        SphereTables::bind_sampler(program_.get());
+        sphere_tables_->fill(*uniforms_);
+    }
 
     const PackedBlock grid_block = pack_grid_block(grid, origin);
     grid_ubo_ = GlBuffer::create();
@@ -56,8 +62,13 @@ void MapPass::draw() {
     glUseProgram(program_.get());
     uniforms_->bind();
     glBindBufferBase(GL_UNIFORM_BUFFER, kBindingGrid, grid_ubo_.get());
+    if (sphere_tables_) sphere_tables_->bind();
     glBindVertexArray(vao_.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void MapPass::fill_sphere_tables() {
+    if (sphere_tables_) sphere_tables_->fill(*uniforms_);
 }
 
 Image MapPass::read() {

@@ -6,6 +6,7 @@
 #include "floor_grid.hpp"
 #include "gl/scene_uniforms.hpp"
 #include "gl/shader_compose.hpp"
+#include "gl/sphere_tables.hpp"
 #include "scene.hpp"
 
 #include <GL/gl.h>
@@ -20,6 +21,7 @@ struct MapPassOptions {
     bool direct_light = false;  // FloorVariant::direct_light (srefl bench); every light then drawn
     double sphere_cutoff = 0.0;  // the spheres' early-out, ref::sphere_cutoff_radius's epsilon; 0: none
     int sphere_steps = 0;        // FloorVariant::sphere_steps: the exact sphere's Halley steps; 0: default
+    int sphere_table = 0;        // FloorVariant::sphere_table: the exact spheres tabulated at n x n; 0: solved
 };
 
 // The draw list a map pass of this grid draws (what `srefl shader` prints the variant of).
@@ -34,12 +36,15 @@ public:
     void draw();     // one frame into the framebuffer
     Image read();    // the framebuffer's map
     Image render() { draw(); return read(); }
+    // Fills the sphere tables again (what a moved light or sphere costs); a no-op without tables.
+    void fill_sphere_tables();
     const FloorVariant& variant() const { return variant_; }
 
 private:
     FloorGrid grid_;
     FloorVariant variant_;
     std::unique_ptr<SceneUniforms> uniforms_;  // the scene's blocks
+    std::unique_ptr<SphereTables> sphere_tables_;  // null unless variant_.sphere_table
     GlProgram program_;
     GlBuffer grid_ubo_;  // SreflGrid
     GlVertexArray vao_;

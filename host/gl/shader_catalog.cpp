@@ -35,6 +35,13 @@ std::vector<CatalogShader> shader_catalog(Target target) {
                     out.push_back({"probe." + name, "frag", compose_probe_shader(v, target, 0)});
                 }
             }
+    // The tabulated spheres (gl/sphere_tables.hpp): their floor parts on every target, their fill
+    // on GL's (the host's pass).
+    FloorVariant tables;
+    tables.lights = 3, tables.spheres = 5, tables.subsamples = 1, tables.sphere_table = 256;
+    out.push_back({"floor_map.exact.s5l3.table", "frag", compose_floor_shader(tables, FloorStage::map_fragment, target)});
+    out.push_back({"floor_view.exact.s5l3.table", "frag", compose_floor_shader(tables, FloorStage::view_fragment, target)});
+    if (target == Target::gl330) out.push_back({"sphere_table_fill.s5l3", "frag", compose_sphere_table_fill_shader(tables)});
     out.push_back({"floor_map", "vert", compose_floor_shader({}, FloorStage::fullscreen_vertex, target)});
     // Every file of the drop-in library on its own, as a user would include it (glslang checks
     // the functions a main does not call too).

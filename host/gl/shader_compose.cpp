@@ -90,6 +90,19 @@ std::string target_prologue(Target target) {
 // The prologue of a shader whose text after it is `text`.
 std::string prologue(Target target, const std::string& text) { return target_prologue(target) + binding_defines(text); }
 
+// The declaration of a highp sampler of `type` on unit / binding u (a macro's body: u is its parameter).
+std::string sampler_declaration(Target target, const std::string& type) {
+    return target == Target::vk450 ? "layout(binding = u) uniform " + type
+                                   : target == Target::es300 ? "uniform highp " + type : "uniform " + type;
+}
+
+// SREFL_HOST_SPHERE_TERM(F, L, I, light, k): the method's function on sphere k.
+std::string sphere_term_define(bool paper) {
+    return std::string("#define SREFL_HOST_SPHERE_TERM(F, L, I, light, k) ") +
+           (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact") +
+           "(F, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w, srefl_sphere_material[k].x)\n";
+}
+
 }  // namespace
 
 int glsl_file_number(const std::string& file) {
@@ -161,9 +174,9 @@ std::string compose_compute_shader(const std::string& glsl_file, int local_size,
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
     return std::tie(method, lights, circles, horizontal_circles, spheres, polygons, polygon_patches, cylinders,
-                    subsamples, direct_light, sphere_steps, sized_lights) <
+                    subsamples, direct_light, sphere_steps, sized_lights, sphere_table) <
            std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.polygons, o.polygon_patches,
-                    o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights);
+                    o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights, o.sphere_table);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -227,10 +240,18 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     if (v.spheres > 0) {
         if (v.sphere_steps > 0 && !paper) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
         defines << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n";
-        // A light with a size: the point formula at its center (sized_light.hpp: the sphere's closed form).
-        defines << "#define SREFL_HOST_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
-                << "\n";
-        append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
+        if (v.sphere_table > 0 && !paper) {
+            // The exact field, tabulated per light x sphere by the exact solver (sphere_tables.hpp),
+            // read with one bilinear fetch (docs/physics.md "The sphere in one fetch").
+            defines << "#define SREFL_HOST_SPHERE_TERM(F, L, I, light, k) srefl_floor_sphere_table(F, light, k)\n"
+                    << "#define SREFL_HOST_UNIT_SPHERE_TABLES " << kUnitSphereTables << "\n"
+                    << "#define SREFL_HOST_SAMPLER_2D_ARRAY(u) " << sampler_declaration(target, "sampler2DArray") << "\n";
+            append_resolved("floor/sphere_tables.glsl", seen, body);
+        } else {
+            // A light with a size: the point formula at its center (sized_light.hpp: the sphere's closed form).
+            defines << sphere_term_define(paper);
+            append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
+        }
         append_resolved("floor/spheres.glsl", seen, body);
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_spheres(F, L, I, light)";
     }
@@ -276,10 +297,7 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
     std::ostringstream defines;
     defines << "#define SREFL_HOST_LIGHT_COUNT " << v.lights << "\n"
             << "#define SREFL_HOST_UNIT_PROBE_RECEIVERS " << probe_unit << "\n"
-            << "#define SREFL_HOST_SAMPLER_2D(u) "
-            << (target == Target::vk450 ? "layout(binding = u) uniform sampler2D"
-                                        : target == Target::es300 ? "uniform highp sampler2D" : "uniform sampler2D")
-            << "\n";
+            << "#define SREFL_HOST_SAMPLER_2D(u) " << sampler_declaration(target, "sampler2D") << "\n";
     std::set<std::string> seen;
     std::string body, terms, inside = "false";
     if (v.circles > 0) {
@@ -297,8 +315,7 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
     if (v.spheres > 0) {
         if (v.sphere_steps > 0 && !paper) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
         defines << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n"
-                << "#define SREFL_HOST_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
-                << "\n"
+                << sphere_term_define(paper)
                 << "#define SREFL_HOST_PROBE_SPHERE_TERM "
                 << (paper ? "srefl_sphere_irradiance_paper_at" : "srefl_sphere_irradiance_exact_at") << "\n";
         append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
@@ -314,6 +331,22 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
     append_resolved("floor/probe.frag.glsl", seen, body);
     const std::string text = defines.str() + body;
     return prologue(target, text) + text;
+}
+
+std::string compose_sphere_table_fill_shader(const FloorVariant& v) {
+    std::ostringstream defines;
+    defines << "#define SREFL_HOST_LIGHT_COUNT " << v.lights << "\n"
+            << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n"
+            << "#define SREFL_HOST_SPHERE_TABLE_SIZE " << v.sphere_table << "\n"
+            << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec2(0.0)\n";
+    if (v.sphere_steps > 0) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
+    std::set<std::string> seen;
+    std::string body;
+    append_resolved("lib/sphere_irradiance_exact.glsl", seen, body);
+    append_resolved("floor/reflected.glsl", seen, body);
+    append_resolved("floor/sphere_table_fill.frag.glsl", seen, body);
+    const std::string text = defines.str() + body;
+    return prologue(Target::gl330, text) + text;
 }
 
 }  // namespace srefl

@@ -43,6 +43,10 @@ struct FloorVariant {
     // method) with the light's radius from SreflLightSizes; spheres keep the point formula at the
     // light's center (their closed form, host/reference/sized_light.hpp). false: none of the size code.
     bool sized_lights = false;
+    // The exact spheres tabulated: the side n of each light x sphere's table (host/gl/sphere_tables.hpp,
+    // glsl/floor/sphere_tables.glsl), one fetch a fragment instead of the solve; 0: the solve (the
+    // default, and what every map takes). Ignored under the paper's method.
+    int sphere_table = 0;
     bool operator<(const FloorVariant& o) const;
 };
 
@@ -58,6 +62,10 @@ std::string compose_floor_shader(const FloorVariant& variant, FloorStage stage, 
 // horizontal_circles play no part: every disc takes the inverse test). probe_unit: the receivers'
 // texture unit (SREFL_HOST_UNIT_PROBE_RECEIVERS). Its vertex shader is FloorStage::fullscreen_vertex's.
 std::string compose_probe_shader(const FloorVariant& variant, Target target, int probe_unit);
+
+// The fragment shader that fills the variant's sphere tables (glsl/floor/sphere_table_fill.frag.glsl),
+// one layer a draw, with FloorStage::fullscreen_vertex's vertex shader; GL 3.3 (the host's pass).
+std::string compose_sphere_table_fill_shader(const FloorVariant& variant);
 
 // The prologue alone (#version, precision, target macros) followed by the given library text
 // with its #include lines resolved; for the project's other passes and for tests.

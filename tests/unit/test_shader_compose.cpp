@@ -88,6 +88,26 @@ TEST(ShaderCompose, MethodNotUsedIsLeftOut) {
     EXPECT_NE(paper.find("float srefl_sphere_irradiance_paper("), std::string::npos);
 }
 
+// The tabulated spheres (issue 15): only where asked for, and then one fetch a fragment, no solver
+// in the floor shader (the fill holds it); the paper's method never tabulates.
+TEST(ShaderCompose, SphereTablesOnlyWhereAsked) {
+    FloorVariant solved{Method::exact, 2, 0, 3};
+    const std::string plain = lower(compose_floor_shader(solved, FloorStage::map_fragment, Target::gl330));
+    EXPECT_EQ(plain.find("table"), std::string::npos);
+    FloorVariant tables = solved;
+    tables.sphere_table = 128;
+    for (FloorStage stage : {FloorStage::map_fragment, FloorStage::view_fragment})
+        for (Target target : {Target::gl330, Target::es300, Target::vk450}) {
+            const std::string s = compose_floor_shader(tables, stage, target);
+            EXPECT_NE(s.find("float srefl_floor_sphere_table("), std::string::npos);
+            EXPECT_EQ(s.find("float srefl_sphere_irradiance_exact("), std::string::npos);
+            EXPECT_EQ(s.find("alhazen"), std::string::npos);
+        }
+    EXPECT_NE(compose_sphere_table_fill_shader(tables).find("float srefl_sphere_irradiance_exact("), std::string::npos);
+    tables.method = Method::paper;
+    EXPECT_EQ(lower(compose_floor_shader(tables, FloorStage::map_fragment, Target::gl330)).find("table"), std::string::npos);
+}
+
 TEST(ShaderCompose, NothingToDrawHoldsNoObjectCode) {
     const std::string s = lower(compose_floor_shader({Method::exact, 1, 0, 0}, FloorStage::map_fragment, Target::gl330));
     EXPECT_EQ(s.find("circle"), std::string::npos);
