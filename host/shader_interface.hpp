@@ -114,7 +114,7 @@ struct CirclePairStd140 {
 struct SpherePairStd140 {
     float center_xz[2];  // the floor point below the sphere's center
     float cutoff2;       // rho_c^2 (ref::sphere_cutoff_radius); kNoCutoff: none
-    float table_scale;   // c, the center's height: the tabulated field's warp (glsl/lib/sphere_table_warp.glsl)
+    float table_scale;   // 1/c, c the center's height: the tabulated field's warp (glsl/lib/sphere_table_warp.glsl)
 };
 // SreflPolygons: srefl_polygon_vertex[16 * SREFL_HOST_POLYGON_COUNT] (polygon k's vertex i at
 // 16 k + i; unused ones zero), then srefl_polygon_plane[N_P], then srefl_polygon_normal[N_P].

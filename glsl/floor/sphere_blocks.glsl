@@ -7,7 +7,7 @@ SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_SPHERE_PAIRS) SreflSpherePairs {
     // Per light x sphere (p = light x SREFL_HOST_SPHERE_COUNT + sphere): xy = the floor point below
     // the center, z = rho_c^2; past rho_c, E < epsilon E_peak (ref::sphere_cutoff_radius), so the
     // solve is skipped. The floor map uses no cutoff (rho_c^2 = 3e38); the camera view epsilon 1e-3.
-    // w = c, the center's height: the width of its light's peak (docs/interface.md says who reads it).
+    // w = 1/c, c the center's height: the width of its light's peak (docs/interface.md says who reads it).
     vec4 srefl_sphere_cutoff[SREFL_HOST_LIGHT_COUNT * SREFL_HOST_SPHERE_COUNT];
 };
 

@@ -20,9 +20,9 @@ void main() {
     int light = p / SREFL_HOST_SPHERE_COUNT, k = p - light * SREFL_HOST_SPHERE_COUNT;
     vec4 pair = srefl_sphere_cutoff[p];
     vec2 uv = gl_FragCoord.xy / float(SREFL_HOST_SPHERE_TABLE_SIZE);
-    vec2 d = srefl_sphere_table_offset(uv, pair.w);
-    vec3 F = vec3(pair.x + d.x, 0.0, pair.y + d.y);
+    vec2 e = srefl_sphere_table_offset(uv);
+    vec3 F = vec3(pair.xy + e / pair.w, 0.0).xzy;
     float E = srefl_sphere_irradiance_exact(F, srefl_light[light].xyz, srefl_light[light].w, srefl_sphere_center[k].xyz,
                                             srefl_sphere_center[k].w, srefl_sphere_material[k].x);
-    srefl_frag_table = vec4(E * srefl_sphere_table_weight(d, pair.w), 0.0, 0.0, 1.0);
+    srefl_frag_table = vec4(E / srefl_sphere_table_weight_inverse(e), 0.0, 0.0, 1.0);
 }

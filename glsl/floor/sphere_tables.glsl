@@ -11,14 +11,13 @@
 #include "floor/sphere_blocks.glsl"
 
 // Layer p: E w at uv (lib/sphere_table_warp.glsl), GL_LINEAR, clamped to the edge (past the
-// outermost texel centers, |d| > c tan(pi (1/2 - 1/(2 n))), E w is its limit, constant).
+// outermost texel centers, |d| > c (n - 1), E w is near its limit, constant).
 SREFL_HOST_SAMPLER_2D_ARRAY(SREFL_HOST_UNIT_SPHERE_TABLES) srefl_sphere_tables;
 
 // E [W/m^2] of sphere k under light `light` at floor point F (relative to the origin).
 float srefl_floor_sphere_table(vec3 F, int light, int k) {
     int p = light * SREFL_HOST_SPHERE_COUNT + k;
     vec4 pair = srefl_sphere_cutoff[p];
-    vec2 d = F.xz - pair.xy;
-    vec2 uv = srefl_sphere_table_uv(d, pair.w);
-    return texture(srefl_sphere_tables, vec3(uv, float(p))).r / srefl_sphere_table_weight(d, pair.w);
+    vec2 e = (F.xz - pair.xy) * pair.w;
+    return texture(srefl_sphere_tables, vec3(srefl_sphere_table_uv(e), float(p))).r * srefl_sphere_table_weight_inverse(e);
 }

@@ -1,23 +1,27 @@
-// The warp of a tabulated sphere field (docs/physics.md, "The sphere in one fetch"): a floor
-// offset d = F.xz - P from the peak's foot P and the table coordinate uv in (0, 1)^2, per axis
-//   uv = 1/2 + atan(d / c)/pi,   d = c tan(pi (uv - 1/2)),
-// so a table of any size covers the whole floor (|d| -> infinity at the borders) with its texels
-// densest under the peak, and the stored value is E w, w = (1 + |d|^2/c^2)^(3/2): the reflected
-// field falls as 1/rho^3, so E w stays O(1) out to the horizon and bilinear filtering in uv is
-// second order everywhere (tests/gl/test_sphere_table.cpp measures it).
-//   d  the floor offset [scene units]; uv the table coordinate; c > 0 the warp scale [scene
-//      units], the sphere center's height (the width of its light's peak)
-// Twins: srefl::ref::sphere_table_uv, sphere_table_offset, sphere_table_weight.
+// The warp of a tabulated sphere field (docs/physics.md, "The sphere in one fetch"): the floor
+// offset d = F.xz - P from the peak's foot P, in units of the warp scale c (e = d/c), and the
+// table coordinate uv in (0, 1)^2, per axis
+//   uv = 1/2 + (e / (1 + |e|))/2,   e = s / (1 - |s|) with s = 2 uv - 1,
+// so a table of any size covers the whole floor (|d| -> infinity at its borders, as for a tan
+// warp, whose tails it resolves as well, at one reciprocal instead of an atan), its texels densest
+// under the peak. The stored value is E w, w = (1 + |e|^2)^(3/2): the reflected field falls as
+// 1/rho^3, so E w stays O(1) out to the horizon and bilinear filtering in uv is second order
+// (tests/gl/test_sphere_table.cpp measures it).
+//   e  the floor offset over the warp scale (c > 0: the sphere center's height, the width of its
+//      light's peak) [1]; uv the table coordinate [1]
+// Twins: srefl::ref::sphere_table_uv, sphere_table_offset, sphere_table_weight_inverse.
 #ifndef SREFL_SPHERE_TABLE_WARP
 #define SREFL_SPHERE_TABLE_WARP
-vec2 srefl_sphere_table_uv(vec2 d, float c) {
-    return 0.5 + atan(d / c) * 0.31830988618;
+vec2 srefl_sphere_table_uv(vec2 e) {
+    return 0.5 + 0.5 * e / (1.0 + abs(e));
 }
-vec2 srefl_sphere_table_offset(vec2 uv, float c) {
-    return c * tan(3.14159265359 * (uv - 0.5));
+vec2 srefl_sphere_table_offset(vec2 uv) {
+    vec2 s = 2.0 * uv - 1.0;
+    return s / (1.0 - abs(s));
 }
-float srefl_sphere_table_weight(vec2 d, float c) {
-    float q = 1.0 + dot(d, d) / (c * c);
-    return q * sqrt(q);
+// 1/w = (1 + |e|^2)^(-3/2): one inversesqrt.
+float srefl_sphere_table_weight_inverse(vec2 e) {
+    float t = inversesqrt(1.0 + dot(e, e));
+    return t * t * t;
 }
 #endif

@@ -24,6 +24,7 @@ struct BenchRow {
     MapError error;              // against ref::floor_map(exact) on the error grid
     int error_width = 0, error_height = 0;
     long long error_samples = 0;  // splat: photons per pair on the error grid (same per pixel)
+    FrameTime fill;              // tabulated spheres (variant table_N): filling the tables once
 
     // The timed pass's floor shader (unset: splat, or not a map pass), and its instruction count
     // (issue 15, spirv_cost.hpp: every block of the fragment shader) where every loop of it runs

@@ -1,5 +1,6 @@
 #include "bench/bench_runner.hpp"
 
+#include "bench/sphere_table_rows.hpp"
 #include "bench/suite.hpp"
 #include "gl/map_pass.hpp"
 #include "gl/splat_pass.hpp"
@@ -149,6 +150,11 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
         rows.push_back(r);
         print(r);
     }
+
+    if (s.kind == "sphere")
+        append_sphere_table_rows(s, grid, error_grid, reference, o.quick, [&](const std::vector<std::function<void()>>& draws) {
+            return time_interleaved(draws, timing.warmup, timing.min_reps, timing.max_reps, draws.size() * timing.budget_s);
+        }, rows);
 
     // The splat's noise depends on photons per pixel: on the error grid, N scaled by the pixel
     // ratio gives the timed map's statistics (kErrorScale^2 fewer photons for as many fewer pixels).

@@ -14,6 +14,7 @@ constexpr Rgb kWhite{255, 255, 255}, kBlack{0, 0, 0}, kGrid{225, 225, 225}, kGre
 Rgb method_colour(const std::string& m) {
     if (m == "splat") return {31, 119, 180};
     if (m == "paper") return {230, 110, 0};
+    if (m == "table") return {150, 60, 180};  // the exact sphere tabulated (variant table_N)
     return {30, 150, 30};  // exact
 }
 
@@ -66,10 +67,11 @@ void panel(Canvas& c, const Axes& a, const std::string& kind, const std::vector<
     for (size_t s = 0; s < scenes.size(); ++s) {
         const double shade = 0.45 * s / std::max<size_t>(1, scenes.size() - 1);
         const Marker mk = kSceneMarkers[s % 4];
-        std::vector<const BenchRow*> splat;
+        std::vector<const BenchRow*> splat, table;
         for (const BenchRow& r : rows)
             if (r.scene == scenes[s] && r.has_error) {
                 if (r.method == "splat") splat.push_back(&r);
+                else if (r.variant.rfind("table_", 0) == 0) table.push_back(&r);
                 else  // paper larger, under exact: both stay visible where they coincide
                     c.marker(a.px(r.time.median_ms), a.py(clamp_e(r.error.rel_l1)), mk, r.method == "paper" ? 10 : 6,
                              lighten(method_colour(r.method), shade));
@@ -81,6 +83,14 @@ void panel(Canvas& c, const Axes& a, const std::string& kind, const std::vector<
             if (k > 0)
                 c.line(a.px(splat[k - 1]->time.median_ms), a.py(clamp_e(splat[k - 1]->error.rel_l1)), x, y, col, 2);
             c.marker(x, y, mk, 5, col);
+        }
+        // The tables in the order of their side, joined (rows come so): error against time as n grows.
+        for (size_t k = 0; k < table.size(); ++k) {
+            const double x = a.px(table[k]->time.median_ms), y = a.py(clamp_e(table[k]->error.rel_l1));
+            if (k > 0)
+                c.line(a.px(table[k - 1]->time.median_ms), a.py(clamp_e(table[k - 1]->error.rel_l1)), x, y,
+                       lighten(method_colour("table"), shade), 2);
+            c.marker(x, y, mk, 5, lighten(method_colour("table"), shade));
         }
         // Legend: the scene's marker and name.
         const int ly = a.y1 + 60 + 22 * int(s);  // under the panel, clear of the data
@@ -115,10 +125,13 @@ void write_error_time_plot(const std::string& path, const std::vector<BenchRow>&
     int x = 20;
     c.text(x, 12, "REL-L1 AGAINST THE DOUBLE EXACT MAP VS MS PER FRAME:", kBlack);
     x += Canvas::text_width("REL-L1 AGAINST THE DOUBLE EXACT MAP VS MS PER FRAME:") + 16;
-    for (const char* m : {"splat", "paper", "exact"}) {
+    for (const char* m : {"splat", "paper", "exact", "table"}) {
+        const std::string what = std::string(m) == "splat"   ? "splat (N = 1E3, 1E4, ...)"
+                                 : std::string(m) == "table" ? "sphere table (N = 64 ... 1024, lit floor)"
+                                                             : m;
         c.fill_rect(x, 12, x + 14, 26, method_colour(m));
-        c.text(x + 20, 12, std::string(m) + (std::string(m) == "splat" ? " (N = 1E3, 1E4, ...)" : ""), kBlack);
-        x += 20 + Canvas::text_width(std::string(m) + (std::string(m) == "splat" ? " (N = 1E3, 1E4, ...)" : "")) + 24;
+        c.text(x + 20, 12, what, kBlack);
+        x += 20 + Canvas::text_width(what) + 24;
     }
     c.write_png(path);
 }

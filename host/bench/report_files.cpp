@@ -1,5 +1,7 @@
 #include "bench/report_files.hpp"
 
+#include "bench/sphere_table_rows.hpp"
+
 #include "io/atomic_file.hpp"
 #include "io/image_io.hpp"
 
@@ -37,7 +39,7 @@ void write_csv(const std::string& path, const BenchResult& result) {
     out << "scene,kind,method,variant,samples,objects,drawn_circles,drawn_spheres,width,height,"
            "time_ms_median,time_ms_min,reps,baseline_ms,ratio_to_baseline,"
            "rel_l1,rel_max,iou,error_width,error_height,error_samples,"
-           "spv_alu,spv_transcendental,spv_texture,spv_branch\n";
+           "spv_alu,spv_transcendental,spv_texture,spv_branch,fill_ms\n";
     for (const BenchRow& r : result.rows) {
         out << r.scene << ',' << r.kind << ',' << r.method << ',' << r.variant << ',' << r.samples << ','
             << r.objects << ',' << r.drawn_circles << ',' << r.drawn_spheres << ',' << r.width << ',' << r.height
@@ -49,9 +51,10 @@ void write_csv(const std::string& path, const BenchResult& result) {
         else
             out << ",,,,,,";
         if (r.has_cost)
-            out << r.cost.alu << ',' << r.cost.transcendental << ',' << r.cost.texture << ',' << r.cost.branch << '\n';
+            out << r.cost.alu << ',' << r.cost.transcendental << ',' << r.cost.texture << ',' << r.cost.branch << ',';
         else
-            out << ",,,\n";
+            out << ",,,,";
+        out << (r.fill.reps > 0 ? fmt("%.4f", r.fill.median_ms) : "") << '\n';
     }
     write_file_atomic(path, out.str());
 }
@@ -143,6 +146,8 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
         out << "| " << r.scene << " | " << (two ? "2" : r.variant.substr(7)) << " | " << fmt("%.2f", r.time.median_ms)
             << " | " << fmt("%.2f", r.ratio()) << " | " << sci(r.error.rel_l1) << " |\n";
     }
+
+    write_sphere_table_section(out, result.rows);
 
     out << "\n## The brute force at equal error\n\n"
         << "The splat's N and frame time at each closed form's rel-L1, and the ratio of the times "

@@ -161,7 +161,7 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
                 p.center_xz[0] = float(o.center.x - origin.x);
                 p.center_xz[1] = float(o.center.z - origin.z);
                 p.cutoff2 = std::isfinite(rho) && rho * rho < 1e38 ? float(rho * rho) : kNoCutoff;
-                p.table_scale = float(o.center.y);
+                p.table_scale = float(1.0 / std::max(o.center.y, o.radius));  // > 0 even for a sphere the floor cuts
                 cutoffs.push_back(p);
             }
         if (d.lights.empty()) cutoffs.resize(d.spheres.size());  // no light: one light's pairs, never lit

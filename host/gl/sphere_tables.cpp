@@ -40,6 +40,7 @@ void SphereTables::fill(const SceneUniforms& uniforms) {
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    ++fills_;
     check_gl("sphere tables fill");
 }
 

@@ -27,9 +27,10 @@ public:
     // has no layout(binding) for samplers).
     void bind() const;
     static void bind_sampler(GLuint floor_program);
+    int fills() const { return fills_; }  // how many times fill() ran (the view fills on change only)
 
 private:
-    int size_, pairs_;
+    int size_, pairs_, fills_ = 0;
     GlProgram program_;
     GLint pair_location_ = -1;
     GlTexture texture_;

@@ -130,7 +130,22 @@ GLuint ViewPass::floor_program(const FloorVariant& v) {
                                      compose_floor_shader(v, FloorStage::view_fragment, Target::gl330));
     SceneUniforms::bind_blocks(program.get());
     bind_uniform_block(program.get(), kBlockView, kBindingView);
+    if (v.sphere_table > 0) SphereTables::bind_sampler(program.get());
     return floor_programs_.emplace(v, std::move(program)).first->second.get();
+}
+
+void ViewPass::update_sphere_tables(const FloorVariant& variant, const DrawList& drawn, glm::dvec3 origin,
+                                    const SceneUniforms& uniforms) {
+    if (variant.sphere_table == 0) return;
+    std::vector<double> inputs{origin.x, origin.z};
+    for (const Light& l : drawn.lights) inputs.insert(inputs.end(), {l.position.x, l.position.y, l.position.z, l.intensity});
+    for (const Object& o : drawn.spheres)
+        inputs.insert(inputs.end(), {o.center.x, o.center.y, o.center.z, o.radius, o.reflectance});
+    const bool same_variant = !(variant < sphere_tables_variant_) && !(sphere_tables_variant_ < variant);
+    if (sphere_tables_ && same_variant && inputs == sphere_tables_inputs_) return;
+    if (!sphere_tables_ || !same_variant) sphere_tables_ = std::make_unique<SphereTables>(variant);
+    sphere_tables_->fill(uniforms);
+    sphere_tables_variant_ = variant, sphere_tables_inputs_ = std::move(inputs);
 }
 
 void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
@@ -151,7 +166,9 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     options.every_light = true;
     const DrawList drawn = make_draw_list(scene, options);
     const SceneUniforms uniforms(drawn, origin, settings.sphere_cutoff);
-    const FloorVariant variant = variant_of(drawn, settings.method, 1);
+    FloorVariant variant = variant_of(drawn, settings.method, 1);
+    if (settings.method != Method::paper && variant.spheres > 0) variant.sphere_table = settings.sphere_table;
+    update_sphere_tables(variant, drawn, origin, uniforms);
     const double exposure = settings.exposure > 0.0 ? settings.exposure : auto_exposure(scene);
     ViewStd140 block{};
     std::copy(glm::value_ptr(clip), glm::value_ptr(clip) + 16, block.clip);
@@ -173,6 +190,7 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
 
     glUseProgram(floor_program(variant));
     uniforms.bind();
+    if (variant.sphere_table > 0) sphere_tables_->bind();
     glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 

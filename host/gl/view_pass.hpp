@@ -13,6 +13,7 @@
 #include "gl/gl_object.hpp"
 #include "gl/scene_uniforms.hpp"
 #include "gl/shader_compose.hpp"
+#include "gl/sphere_tables.hpp"
 #include "scene.hpp"
 
 #include <GL/gl.h>
@@ -32,6 +33,9 @@ struct ViewSettings {
     // The spheres' per-fragment early-out: skip the solve where E < 1e-3 of its peak
     // (ref::sphere_cutoff_radius), below what 8 bits show after tone mapping.
     double sphere_cutoff = 1e-3;
+    // The exact spheres tabulated at n x n per light x sphere (gl/sphere_tables.hpp: one fetch a
+    // fragment; filled again only when a light or a sphere moves); 0: solved per fragment.
+    int sphere_table = 0;
 };
 
 // An exposure that maps the brightest floor point under a light to x = 2 on the Reinhard curve
@@ -63,13 +67,21 @@ public:
     void blit_to(GLuint framebuffer, int width, int height);  // resolve into e.g. a window's (0)
     int width() const { return width_; }
     int height() const { return height_; }
+    int sphere_table_fills() const { return sphere_tables_ ? sphere_tables_->fills() : 0; }  // of the current tables
 
 private:
     GLuint floor_program(const FloorVariant& variant);
+    // The variant's sphere tables, filled for the drawn lights and spheres: again only when they
+    // or the variant changed since the last frame.
+    void update_sphere_tables(const FloorVariant& variant, const DrawList& drawn, glm::dvec3 origin,
+                              const SceneUniforms& uniforms);
     void resolve();
 
     int width_, height_, samples_ = 1;
     std::map<FloorVariant, GlProgram> floor_programs_;
+    std::unique_ptr<SphereTables> sphere_tables_;
+    FloorVariant sphere_tables_variant_;
+    std::vector<double> sphere_tables_inputs_;  // what they were filled from (lights, spheres, origin)
     GlProgram mirror_program_;
     GlVertexArray vao_;
     GlBuffer view_ubo_, mirror_ubo_;

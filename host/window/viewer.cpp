@@ -83,7 +83,9 @@ int run_viewer(const Scene& scene, const ViewerOptions& options) {
             pass = std::make_unique<ViewPass>(fb_width, fb_height);  // follow the window's size
 
         const auto start = std::chrono::steady_clock::now();
-        pass->draw(state.scene(), state.settings());
+        ViewSettings settings = state.settings();
+        settings.sphere_table = options.sphere_table;
+        pass->draw(state.scene(), settings);
         pass->blit_to(0, fb_width, fb_height);
         glFinish();  // llvmpipe defers work: time the frame to its end (machine-notes.md)
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -15,6 +15,7 @@ struct ViewerOptions {
     std::string keys;        // replayed one per frame from the first frame on
     std::string screenshot;  // if set: after `frames` frames, the frame is saved and the viewer exits
     int frames = 0;          // 0: run until Esc or the window is closed (or keys + 1 with a screenshot)
+    int sphere_table = 0;    // ViewSettings::sphere_table: the exact spheres read from n x n tables
 };
 
 // Runs the window; returns the exit code. No display or no OpenGL 3.3 core context: ContextError.

@@ -17,10 +17,13 @@
 // variant holds no solver in its floor shader.
 #include "../support/gl_fixture.hpp"
 #include "gl/map_pass.hpp"
+#include "gl/view_pass.hpp"
 #include "reference/map_error.hpp"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace {
@@ -99,3 +102,31 @@ TEST(SphereTableFill_GL, PaperAndMapsSolve) {
 }
 
 }  // namespace
+
+// The camera view with tables: the same picture as the solve (within one 8-bit level: the
+// table's 1e-4 is far below a level), and the tables filled again only when a sphere moves.
+TEST(SphereTableView_GL, SamePictureFilledOnChangeOnly) {
+    SREFL_REQUIRE_CONTEXT();
+    srefl::Scene scene = srefl::parse_scene(kCases[1].json);
+    srefl::ViewPass pass(320, 180);
+    srefl::ViewSettings settings;
+    pass.draw(scene, settings);
+    const std::vector<std::uint8_t> solved = pass.read_rgb();
+    settings.sphere_table = 256;
+    pass.draw(scene, settings);
+    const std::vector<std::uint8_t> tabulated = pass.read_rgb();
+    ASSERT_EQ(tabulated.size(), solved.size());
+    int worst = 0, differ = 0;
+    for (size_t k = 0; k < solved.size(); ++k) {
+        worst = std::max(worst, std::abs(int(tabulated[k]) - int(solved[k])));
+        differ += tabulated[k] != solved[k];
+    }
+    std::printf("view: %d of %zu bytes differ, by at most %d\n", differ, solved.size(), worst);
+    EXPECT_LE(worst, 1);
+    EXPECT_EQ(pass.sphere_table_fills(), 1);
+    pass.draw(scene, settings);
+    EXPECT_EQ(pass.sphere_table_fills(), 1) << "nothing moved: no fill";
+    scene.objects[0].center.x += 0.1;
+    pass.draw(scene, settings);
+    EXPECT_EQ(pass.sphere_table_fills(), 2) << "the sphere moved: one fill";
+}

@@ -1,7 +1,8 @@
 // `srefl render`: the camera's view (contract): the floor lit directly and by the reflection,
 // the objects as mirrors, a marker at each light. Options beyond the contract (additions):
 // --reflection-only (the floor's reflected term alone, nothing else drawn: what the tests use to
-// find the patch) and --exposure X (0 or absent: host/gl/view_pass.hpp's auto_exposure).
+// find the patch), --exposure X (0 or absent: host/gl/view_pass.hpp's auto_exposure) and
+// --sphere-table N (the exact spheres read from N x N tables, host/gl/sphere_tables.hpp).
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
 #include "gl/view_pass.hpp"
@@ -31,6 +32,7 @@ int render_command(Args args) {
         if ((*e)[0] < 0.0) throw UsageError("--exposure: must be >= 0");
         settings.exposure = (*e)[0];
     }
+    if (auto n = args.integer("--sphere-table", 16, 4096)) settings.sphere_table = int(*n);
     const std::string path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(path);
     args.expect_empty();

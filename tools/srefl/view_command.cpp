@@ -1,6 +1,7 @@
 // `srefl view`: the interactive window (contract; issue 7). Keys: host/viewer/viewer_state.hpp.
 // --keys replays keys one per frame; --screenshot OUT.png saves frame --frames N (default: one
-// after the last key) and exits, printing the state line; --frames alone runs N frames and exits.
+// after the last key) and exits, printing the state line; --frames alone runs N frames and exits;
+// --sphere-table N reads the exact spheres from N x N tables (host/gl/sphere_tables.hpp).
 #include "cli.hpp"
 #include "viewer/viewer_state.hpp"
 #ifdef SREFL_HAS_WINDOW
@@ -34,6 +35,7 @@ int view_command(Args args) {
                              std::to_string(options.keys.size()) + " --keys (one key a frame)");
         options.frames = int(*n);
     }
+    if (auto n = args.integer("--sphere-table", 16, 4096)) options.sphere_table = int(*n);
     const std::string path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(path);
     args.expect_empty();
