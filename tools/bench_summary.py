@@ -53,6 +53,21 @@ for scene in ("sphere_fig4a", "sphere_fig4b", "sphere_wide", "sphere_beside"):
     r = {1: get(scene, "exact", "halley_1"), 2: get(scene, "exact"), 3: get(scene, "exact", "halley_3")}
     print(f"| {names[scene]} | " + " | ".join(f"{ms(r[k]):.1f} ms, rel-L1 {float(r[k]['rel_l1']):.1e}" for k in (1, 2, 3)) + " |")
 
+# The exact sphere in one fetch (issue 15): per table side, time against the lit floor, fill, rel-L1.
+table_rows = [r for r in rows if r["variant"].startswith("table_")]
+if table_rows:
+    sides = sorted({int(r["variant"][6:]) for r in table_rows})
+    print()
+    print("| scene | lit floor | solve | " + " | ".join(f"table {n}²: x lit floor, fill, rel-L1" for n in sides) + " |")
+    print("|---|---|---|" + "---|" * len(sides))
+    for scene in dict.fromkeys(r["scene"] for r in table_rows):
+        lit, solve = get(scene, "exact", "lit_floor"), get(scene, "exact", "solve")
+        cells = []
+        for n in sides:
+            t = get(scene, "exact", f"table_{n}")
+            cells.append(f"{ms(t) / ms(lit):.2f}×, {float(t['fill_ms']):.2f} ms, {float(t['rel_l1']):.1e}")
+        print(f"| {names[scene]} | {ms(lit):.2f} ms | {ms(solve) / ms(lit):.2f}× | " + " | ".join(cells) + " |")
+
 # The device-independent cost (issue 15): shader_cost.csv's counts beside what llvmpipe adds for
 # the same term on the lit floor (direct_light rows; the Halley and cutoff variants are timed on
 # the unlit floor, so their difference to the default exact pass is added to its lit figure).

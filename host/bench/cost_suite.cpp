@@ -18,6 +18,13 @@ FloorVariant floor_with(int circles, int horizontal_circles, int spheres, Method
     return v;
 }
 
+// The exact sphere read from its table (gl/sphere_tables.hpp) of side n.
+FloorVariant floor_with_sphere_table(int n) {
+    FloorVariant v = floor_with(0, 0, 1);
+    v.sphere_table = n;
+    return v;
+}
+
 // The same with one polygon (its pairs under the paper's method) or one cylinder.
 FloorVariant floor_with_mirror(int polygons, int cylinders, Method method = Method::exact) {
     FloorVariant v = floor_with(0, 0, 0, method);
@@ -40,6 +47,8 @@ std::vector<CostCase> cost_cases() {
         {"sphere_exact_halley_3", "sphere, exact: 3 Halley steps", floor_with(0, 0, 1, Method::exact, 3)},
         {"sphere_exact_cut_off", "sphere, exact, a fragment past the cutoff (its cheapest path)", floor_with(0, 0, 1),
          CostPath::shortest},
+        {"sphere_table", "sphere, exact, read from its table: one bilinear fetch (any table size)",
+         floor_with_sphere_table(256)},
         {"polygon_exact", "polygon (16 vertex slots), the exact inverse test", floor_with_mirror(1, 0)},
         {"polygon_points", "polygon by its characteristic points (paper; the exact test where unbounded)",
          floor_with_mirror(1, 0, Method::paper)},
