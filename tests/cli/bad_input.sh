@@ -126,6 +126,7 @@ printf '{"light": {"position": [0, 1, 0]}, "objects": [], "\xff\xfe": 1}' >"$D/u
 row 2 "srefl: $D/utf8.json: not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 52: syntax error while parsing object key - invalid string: ill-formed UTF-8 byte; last read: '\"\\xFF'; expected string literal" "$SREFL" points "$D/utf8.json"
 row 2 "srefl: usage: srefl COMMAND ... (commands: bench, compare, floor, points, probe, render, shader, stability, view; srefl --help for each one's options)" "$SREFL"
 row 2 "srefl: unknown command \"\\x1B[2J\" (commands: bench, compare, floor, points, probe, render, shader, stability, view)" "$SREFL" "$(printf '\033[2J')"
+row 2 "srefl: render --sphere-table: 8 is out of range [16, 4096]" "$SREFL" render "$D/valid.json" -o "$D/table.png" --sphere-table 8
 "$SREFL" --help >"$D/out" 2>&1 && [ "$(wc -l <"$D/out")" -gt 5 ] || fail "--help prints no usage"
 
 # 1 (atomic). A write killed at any moment (SIGXFSZ after 1, 4, 16, 64 KiB of a 256 KiB map, and
