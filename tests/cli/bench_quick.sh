@@ -35,8 +35,10 @@ NR == 1 { next }
     if ($t + 0 <= 0) { print "row " NR ": no time"; bad = 1 }
     if ($r == "" || $r + 0 <= 0) { print "row " NR ": no ratio to the baseline"; bad = 1 }
     if ($m == "baseline" && ($r + 0 != 1)) { print "row " NR ": the baseline ratio is not 1"; bad = 1 }
-    # direct_light rows are timing only: their error is that of the composed row
-    if ($k != "multi" && $v != "direct_light" && $m != "baseline" && $e == "") { print "row " NR ": no error"; bad = 1 }
+    # direct_light, and the lit_floor and solve rows of the sphere tables, are timing only: their error
+    # is that of the composed row
+    timing_only = $v == "direct_light" || $v == "lit_floor" || $v == "solve"
+    if ($k != "multi" && !timing_only && $m != "baseline" && $e == "") { print "row " NR ": no error"; bad = 1 }
     if ($e != "" && $e != $e + 0) { print "row " NR ": error not a number"; bad = 1 }
     seen[$s "," $m] = 1; scenes[$s] = $k
     if ($m == "splat") splat[$s "," $n] = 1
@@ -61,6 +63,8 @@ grep -q "Renderer: " "$DIR/report.md" || fail "report.md: no renderer"
 grep -q "Date: " "$DIR/report.md" || fail "report.md: no date"
 grep -q "| splat |" "$DIR/report.md" || fail "report.md: no splat rows"
 grep -q "equal error" "$DIR/report.md" || fail "report.md: no equal-error table"
+grep -q "^sphere_fig4a,sphere,exact,table_64," "$DIR/results.csv" || fail "no sphere table row"
+grep -q "one fetch" "$DIR/report.md" || fail "report.md: no sphere-table section"
 
 # Bad usage: exit 2 and one line.
 "$SREFL" bench --size 0 10 2>"$DIR/err"; [ $? -eq 2 ] || fail "--size 0 10 must exit 2"
