@@ -5,11 +5,15 @@
 // holds an edge and the mean of an SREFL_HOST_EDGE_SUBSAMPLES^2 midpoint grid replaces it. "Lit"
 // counts the nonzero light x object terms, so one patch's edge inside another object's light
 // (which may cover the whole floor) is an edge too: the count's min and max over it differ.
-// SREFL_HOST_BASE_SUBSAMPLES = 1 is the real-time pass: one evaluation at the pixel's center.
+// SREFL_HOST_BASE_SUBSAMPLES = 1 is the real-time pass: one evaluation at the pixel's center,
+// through SREFL_HOST_FLOOR_REFLECTED with the grid cell as the pixel's extent on the floor.
 // Framebuffer row y is the map's row j = y, covering z in [z0 + y dz, z0 + (y + 1) dz].
 // Host inputs:
 //   SREFL_HOST_BASE_SUBSAMPLES    lattice intervals per pixel side; 1: the real-time pass
 //   SREFL_HOST_EDGE_SUBSAMPLES    the edge pixels' midpoint grid side
+//   SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy)  E of the pixel centered on F whose floor steps along
+//                                 the screen's x and y are Fx, Fy (srefl_floor_reflected(F), or
+//                                 the variant whose edges are blurred over that area)
 //   SREFL_HOST_BINDING_GRID       SreflGrid's binding (host/shader_interface.hpp)
 
 SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_GRID) SreflGrid {
@@ -51,7 +55,8 @@ vec3 srefl_lattice_mean(vec2 pixel, int k) {
 void main() {
     vec2 pixel = floor(gl_FragCoord.xy);
 #if SREFL_HOST_BASE_SUBSAMPLES == 1
-    float E = srefl_grid_mean(pixel, 1);
+    float E = SREFL_HOST_FLOOR_REFLECTED(srefl_floor_point(pixel + 0.5), vec3(srefl_grid.z, 0.0, 0.0),
+                                         vec3(0.0, 0.0, srefl_grid.w));
 #else
     vec3 m = srefl_lattice_mean(pixel, SREFL_HOST_BASE_SUBSAMPLES);
     float E = m.y != m.z ? srefl_grid_mean(pixel, SREFL_HOST_EDGE_SUBSAMPLES) : m.x;

@@ -1,8 +1,14 @@
 // The camera view's floor, per fragment: a Lambertian floor's radiance albedo/pi * E, with E the
 // direct irradiance of every light (I cos(theta)/d^2, docs/physics.md "Setting") plus the reflected
-// irradiance of the same composed functions the floor map evaluates (srefl_floor_reflected, one
-// evaluation at the fragment's center). Exposed, tone-mapped, sRGB-encoded.
-// Host inputs: those of glsl/floor/reflected.glsl, SREFL_HOST_IN(location).
+// irradiance of the same composed functions the floor map evaluates (srefl_floor_reflected), at
+// SREFL_HOST_VIEW_SAMPLES points of the pixel's parallelogram on the floor (1: its center), each
+// through SREFL_HOST_FLOOR_REFLECTED with its share of the parallelogram. Exposed, tone-mapped,
+// sRGB-encoded.
+// Host inputs: those of glsl/floor/reflected.glsl, SREFL_HOST_IN(location),
+//   SREFL_HOST_VIEW_SAMPLES                shading samples per pixel, >= 1
+//   SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy)  E of the sample centered on F whose floor steps along
+//                                          the screen's x and y are Fx, Fy (srefl_floor_reflected(F),
+//                                          or the variant whose edges are blurred over that area)
 #include "lib/point_irradiance.glsl"
 #include "view/view_block.glsl"
 #include "view/reinhard.glsl"
@@ -13,7 +19,20 @@ SREFL_HOST_OUT(0) vec4 srefl_frag_color;
 
 void main() {
     vec3 F = vec3(srefl_view_position.x, 0.0, srefl_view_position.z);
-    float E = srefl_floor_reflected(F);
+    // The pixel's parallelogram on the floor, taken here in uniform control flow (derivatives are
+    // undefined inside the terms' branches).
+    vec3 Fx = dFdx(F);
+    vec3 Fy = dFdy(F);
+    float E = 0.0;
+    // Samples (i + 1/2)/n across x and the golden-ratio sequence across y: stratified for any n;
+    // each takes a 1/sqrt(n) share of the parallelogram's sides.
+    float share = inversesqrt(float(SREFL_HOST_VIEW_SAMPLES));
+    for (int i = 0; i < SREFL_HOST_VIEW_SAMPLES; ++i) {
+        float u = (float(i) + 0.5) / float(SREFL_HOST_VIEW_SAMPLES) - 0.5;
+        float v = fract(float(i) * 0.6180339887 + 0.5) - 0.5;
+        E += SREFL_HOST_FLOOR_REFLECTED(F + u * Fx + v * Fy, share * Fx, share * Fy);
+    }
+    E /= float(SREFL_HOST_VIEW_SAMPLES);
     if (srefl_view_shading.z > 0.0) {
         for (int k = 0; k < SREFL_HOST_LIGHT_COUNT; ++k) {
             E += srefl_point_irradiance(F, srefl_light[k].xyz, srefl_light[k].w);

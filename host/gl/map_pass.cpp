@@ -27,6 +27,7 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
     const glm::dvec3 origin{(grid.x0 + grid.x1) / 2, 0.0, (grid.z0 + grid.z1) / 2};
     uniforms_ = std::make_unique<SceneUniforms>(drawn, origin, options.sphere_cutoff);
     variant_ = variant_of(drawn, method, options.subsamples, options.direct_light, options.sphere_steps);
+    variant_.filtered_edges = options.filtered_edges && options.subsamples <= 1;
     program_ = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
                             compose_floor_shader(variant_, FloorStage::map_fragment, Target::gl330));
     SceneUniforms::bind_blocks(program_.get());

@@ -20,6 +20,9 @@ struct MapPassOptions {
     bool direct_light = false;  // FloorVariant::direct_light (srefl bench); every light then drawn
     double sphere_cutoff = 0.0;  // the spheres' early-out, ref::sphere_cutoff_radius's epsilon; 0: none
     int sphere_steps = 0;        // FloorVariant::sphere_steps: the exact sphere's Halley steps; 0: default
+    // FloorVariant::filtered_edges: with subsamples 1, the flat mirrors' edges filtered over the
+    // grid cell (the real-time pass's form); ignored with subsamples > 1 (the refined means).
+    bool filtered_edges = false;
 };
 
 // The draw list a map pass of this grid draws (what `srefl shader` prints the variant of).

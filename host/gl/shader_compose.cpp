@@ -161,9 +161,10 @@ std::string compose_compute_shader(const std::string& glsl_file, int local_size,
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
     return std::tie(method, lights, circles, horizontal_circles, spheres, polygons, polygon_patches, cylinders,
-                    subsamples, direct_light, sphere_steps, sized_lights) <
+                    subsamples, direct_light, sphere_steps, sized_lights, filtered_edges, view_samples) <
            std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.polygons, o.polygon_patches,
-                    o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights);
+                    o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights, o.filtered_edges,
+                    o.view_samples);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -191,6 +192,15 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
             << "#define SREFL_HOST_EDGE_SUBSAMPLES " << (v.subsamples > 1 ? ref::kEdgeSubsamples : 1) << "\n";
     std::set<std::string> seen;
     std::string body, terms;
+    // The real-time passes' filtered edges: the footprint's globals first, the terms read them.
+    const bool view = stage == FloorStage::view_fragment;
+    const bool filtered = v.filtered_edges && (view || v.subsamples <= 1);
+    const char* rho = v.sized_lights ? "srefl_light_size[light].x" : "0.0";
+    if (filtered) append_resolved("floor/pixel_footprint.glsl", seen, body);
+    if (v.sized_lights && v.circles > 0) append_resolved("floor/light_sizes.glsl", seen, body);
+    defines << "#define SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy) "
+            << (filtered ? "srefl_floor_reflected_filtered(F, Fx, Fy)" : "srefl_floor_reflected(F)") << "\n";
+    if (view) defines << "#define SREFL_HOST_VIEW_SAMPLES " << std::max(1, v.view_samples) << "\n";
     if (v.circles > 0) {
         // Horizontal discs (sorted first) are summed by their characteristic points, computed
         // once per light x disc in double on the host: for them the paper's closed form IS the
@@ -199,8 +209,9 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         // away). Tilted discs, which have no closed form, take the exact inverse test.
         // A light with a size: every disc (the draw list then counts no horizontal one) takes the
         // sized closed form, the point formula times the fraction of the cone to the virtual
-        // sphere that passes the aperture.
-        const int horizontal = v.sized_lights ? 0 : std::clamp(v.horizontal_circles, 0, v.circles);
+        // sphere that passes the aperture. Filtered edges: every disc takes that fraction with
+        // the pixel's footprint added to the trace.
+        const int horizontal = (v.sized_lights || filtered) ? 0 : std::clamp(v.horizontal_circles, 0, v.circles);
         defines << "#define SREFL_HOST_CIRCLE_COUNT " << v.circles << "\n"
                 << "#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT " << horizontal << "\n"
                 << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, light) "
@@ -211,11 +222,15 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         }
         const char* disc = "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w, "
                            "srefl_circle_normal[k].w)";
-        if (v.sized_lights) {
+        if (filtered) {
+            defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_filtered(F, "
+                       "vec3(0.0, 1.0, 0.0), srefl_pixel_footprint_x, srefl_pixel_footprint_y, L, I, " << rho << ", "
+                    << disc << "\n";
+            append_resolved("lib/circle_irradiance_filtered.glsl", seen, body);
+        } else if (v.sized_lights) {
             defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_sized(F, "
                        "vec3(0.0, 1.0, 0.0), L, I, srefl_light_size[light].x, " << disc << "\n";
             append_resolved("lib/circle_irradiance_sized.glsl", seen, body);
-            append_resolved("floor/light_sizes.glsl", seen, body);
         } else if (horizontal < v.circles) {
             defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_exact(F, L, I, " << disc
                     << "\n";
@@ -228,26 +243,40 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         if (v.sphere_steps > 0 && !paper) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
         defines << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n";
         // A light with a size: the point formula at its center (sized_light.hpp: the sphere's closed form).
-        defines << "#define SREFL_HOST_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
-                << "\n";
-        append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
+        // Filtered edges: the paper's model has the tangency disc's hard edge, which takes the
+        // disc's filter (at the light's center); the exact field falls to 0 at its edge and
+        // needs none (docs/physics.md, "Filtered edges").
+        if (paper && filtered) {
+            defines << "#define SREFL_HOST_SPHERE_TERM(F, L, I, C, r, R) srefl_sphere_irradiance_paper_filtered(F, "
+                       "srefl_pixel_footprint_x, srefl_pixel_footprint_y, L, I, 0.0, C, r, R)\n";
+            append_resolved("lib/sphere_irradiance_paper_filtered.glsl", seen, body);
+        } else {
+            defines << "#define SREFL_HOST_SPHERE_TERM "
+                    << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact") << "\n";
+            append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
+        }
         append_resolved("floor/spheres.glsl", seen, body);
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_spheres(F, L, I, light)";
     }
     if (v.polygons > 0) {
         // Paper: the characteristic points (the vertices' floor images from L', computed once per
         // light x polygon in double) where the patch is bounded, the exact test where not; exact:
-        // the inverse test (docs/physics.md "Polygon").
+        // the inverse test (docs/physics.md "Polygon"). Filtered edges: the per-edge coverage of
+        // the pixel's footprint, under both methods (at the light's center, as the polygons' other
+        // floor terms: SreflLightSizes is the discs' block).
+        const bool patches = v.polygon_patches && !filtered;
         defines << "#define SREFL_HOST_POLYGON_COUNT " << v.polygons << "\n"
                 << "#define SREFL_HOST_POLYGON_TERM(F, L, I, light, k) "
-                << (v.polygon_patches ? "srefl_floor_polygon_paper(F, L, I, light, k)" : "srefl_floor_polygon_exact(F, L, I, k)")
+                << (filtered ? std::string("srefl_floor_polygon_filtered(F, L, I, 0.0, k)")
+                    : patches ? std::string("srefl_floor_polygon_paper(F, L, I, light, k)")
+                              : std::string("srefl_floor_polygon_exact(F, L, I, k)"))
                 << "\n";
         append_resolved("lib/polygon_irradiance_exact.glsl", seen, body);
-        if (v.polygon_patches) {
-            append_resolved("lib/polygon_irradiance_patch.glsl", seen, body);
-        }
+        if (patches) append_resolved("lib/polygon_irradiance_patch.glsl", seen, body);
+        if (filtered) append_resolved("lib/polygon_irradiance_filtered.glsl", seen, body);
         append_resolved("floor/polygons.glsl", seen, body);
-        if (v.polygon_patches) append_resolved("floor/polygon_patches.glsl", seen, body);
+        if (patches) append_resolved("floor/polygon_patches.glsl", seen, body);
+        if (filtered) append_resolved("floor/polygons_filtered.glsl", seen, body);
         append_resolved("floor/polygon_sum.glsl", seen, body);
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_polygons(F, L, I, light)";
     }
@@ -264,7 +293,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         append_resolved("lib/point_irradiance.glsl", seen, body);
     }
     append_resolved("floor/reflected.glsl", seen, body);
-    append_resolved(stage == FloorStage::view_fragment ? "view/floor.frag.glsl" : "floor/map.frag.glsl", seen, body);
+    append_resolved(view ? "view/floor.frag.glsl" : "floor/map.frag.glsl", seen, body);
     const std::string text = defines.str() + body;
     return prologue(target, text) + text;
 }

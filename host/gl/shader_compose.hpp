@@ -43,6 +43,17 @@ struct FloorVariant {
     // method) with the light's radius from SreflLightSizes; spheres keep the point formula at the
     // light's center (their closed form, host/reference/sized_light.hpp). false: none of the size code.
     bool sized_lights = false;
+    // The flat mirrors' patch edges (discs, polygons, the paper's sphere) filtered over the pixel's
+    // footprint on the floor, in quadrature with the light's own trace (docs/physics.md, "Filtered
+    // edges"): the real-time passes' form, where one evaluation a pixel would draw a staircase. Takes
+    // effect in the camera view and in the map pass of subsamples 1 (the grid cell as footprint);
+    // the floor command's refined means need none. false: none of its code. Every disc then takes
+    // srefl_circle_irradiance_filtered (horizontal ones too: their closed form has no edge to blur).
+    bool filtered_edges = false;
+    // The camera view's shading samples per pixel (srefl render --samples N): the reflected term at
+    // N points of the pixel's parallelogram on the floor, each filtered over its share when
+    // filtered_edges. >= 1; the map pass ignores it.
+    int view_samples = 1;
     bool operator<(const FloorVariant& o) const;
 };
 

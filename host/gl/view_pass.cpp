@@ -151,7 +151,9 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     options.every_light = true;
     const DrawList drawn = make_draw_list(scene, options);
     const SceneUniforms uniforms(drawn, origin, settings.sphere_cutoff);
-    const FloorVariant variant = variant_of(drawn, settings.method, 1);
+    FloorVariant variant = variant_of(drawn, settings.method, 1);
+    variant.filtered_edges = settings.filtered_edges;
+    variant.view_samples = std::max(1, settings.shading_samples);
     const double exposure = settings.exposure > 0.0 ? settings.exposure : auto_exposure(scene);
     ViewStd140 block{};
     std::copy(glm::value_ptr(clip), glm::value_ptr(clip) + 16, block.clip);

@@ -32,6 +32,11 @@ struct ViewSettings {
     // The spheres' per-fragment early-out: skip the solve where E < 1e-3 of its peak
     // (ref::sphere_cutoff_radius), below what 8 bits show after tone mapping.
     double sphere_cutoff = 1e-3;
+    // The flat mirrors' patch edges filtered over each pixel's footprint on the floor
+    // (FloorVariant::filtered_edges, docs/physics.md "Filtered edges"); false: the staircase of one
+    // evaluation at the pixel's center.
+    bool filtered_edges = true;
+    int shading_samples = 1;  // FloorVariant::view_samples: the floor's reflected term at N points a pixel
 };
 
 // An exposure that maps the brightest floor point under a light to x = 2 on the Reinhard curve

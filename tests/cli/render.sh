@@ -26,8 +26,9 @@ expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --size 0 10
 expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --method fast
 expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --exposure -1
 expect_exit 2 render "$dir/missing.json" -o "$dir/x.png"
-expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --samples 100  # photons: splat's alone
-expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --method exact --samples 100
+expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --samples 0
+expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --method exact --samples 257  # shading samples: at most 256
+expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --method paper --samples x
 SREFL_DISABLE_EGL=1 expect_exit 3 render "$dir/disc.json" -o "$dir/x.png"
 
 # --samples with --method splat: accepted, and the note says it is not used.
@@ -35,14 +36,30 @@ SREFL_DISABLE_EGL=1 expect_exit 3 render "$dir/disc.json" -o "$dir/x.png"
     fail "render --method splat --samples: $(cat "$dir/err")"
 grep -q "samples is not used" "$dir/err" || fail "render --method splat --samples: no note on stderr"
 
+# --samples N under exact and paper: N shading samples of the floor a pixel. Far from the patch's
+# edge they change nothing; across it they are a finer mean, so a reflected-only picture with 64
+# samples and with 1 (filtered) differ only at the edge, by little, and the unfiltered staircase
+# (--no-edge-filter, 1 sample) differs from the 64-sample picture by more.
+for method in exact paper; do
+    "$srefl" render "$dir/disc.json" -o "$dir/s64.png" --size 240 135 --reflection-only --method $method --samples 64 ||
+        fail "render --method $method --samples 64"
+    "$srefl" render "$dir/disc.json" -o "$dir/s1.png" --size 240 135 --reflection-only --method $method
+    "$srefl" render "$dir/disc.json" -o "$dir/stair.png" --size 240 135 --reflection-only --method $method --no-edge-filter
+    read -r filtered stair <<<"$($check diff "$dir/s64.png" "$dir/s1.png") $($check diff "$dir/s64.png" "$dir/stair.png")"
+    echo "$method: mean |64 samples - 1 filtered| $filtered, |64 samples - unfiltered| $stair (per pixel, 0..255)"
+    python3 -c "import sys; sys.exit(not (0 < $filtered < 0.6 * $stair))" ||
+        fail "$method: 64 samples must be closer to the filtered picture than to the staircase"
+done
+
 # Default size, the full picture.
 "$srefl" render "$dir/disc.json" -o "$dir/full.png" 2>"$dir/err" || { cat "$dir/err"; exit 1; }
 [ "$($check size "$dir/full.png")" = "960 540" ] || fail "default size is not 960x540"
 
 # The reflected term alone: its lit pixels' centroid and count against the projected closed form.
 # Tolerances: the prediction is the exact area centroid of the projected circle; the picture's
-# mask counts every pixel a 4x MSAA edge touches, which widens the ellipse by about half a pixel
-# all round (symmetric, so the centroid moves by far less): 1 px on the centroid and 3 % on the
+# mask counts every pixel the filtered edge touches (its blur reaches ~0.6 px beyond the edge,
+# docs/physics.md "Filtered edges"), which widens the ellipse by about half a pixel all round
+# (measured: 5871 px against 5727, 2.5 %; symmetric, so the centroid moves by far less): 1 px on the centroid and 3 % on the
 # area (perimeter ~ 300 px of a 5700 px ellipse) are several times what that can explain, and a
 # patch misplaced by one floor-pixel-sized error in h or xs fails them.
 for method in exact paper; do

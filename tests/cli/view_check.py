@@ -6,6 +6,7 @@
                                                  pixel (i, j) at (i + 0.5, j + 0.5)) and count of the
                                                  pixels whose brightest channel exceeds THRESHOLD (8)
   view_check.py pixel PNG X Y                 -> "r g b"
+  view_check.py diff PNG_A PNG_B              -> mean |a - b| over every channel of every pixel (0..255)
   view_check.py predict SCENE W H [LX LY LZ]  -> "cx cy area": the first object's (a horizontal disc)
                                                  lit patch on the floor by docs/physics.md's closed form,
                                                  xs = xp - d (xl - xp)/h, zs likewise, r1 = r (2d - yl)/h,
@@ -88,6 +89,12 @@ def main():
         _, _, ch, rows = read_png(sys.argv[2])
         x, y = int(sys.argv[3]), int(sys.argv[4])
         print(*rows[y][x * ch:(x + 1) * ch])
+    elif cmd == "diff":  # mean |a - b| over every channel of every pixel, 0..255
+        wa, ha, ca, ra = read_png(sys.argv[2])
+        wb, hb, cb, rb = read_png(sys.argv[3])
+        assert (wa, ha, ca) == (wb, hb, cb), "the pictures differ in size"
+        total = sum(abs(x - y) for la, lb in zip(ra, rb) for x, y in zip(la, lb))
+        print(f"{total / (wa * ha * ca):.5f}")
     elif cmd == "lit":
         w, h, ch, rows = read_png(sys.argv[2])
         threshold = int(sys.argv[3]) if len(sys.argv) > 3 else 8

@@ -135,3 +135,48 @@ TEST(ShaderCompose, VersionLineFirstAndIncludesResolved) {
 }
 
 }  // namespace
+
+// Filtered edges (issue 11 item 3): only a variant that asks for them, and only where one
+// evaluation a pixel draws the edge (the camera view, the map of subsamples 1), compiles the
+// footprint code; the floor command's refined means (subsamples 4) hold none of it.
+TEST(ShaderCompose, FilteredEdgesOnlyWhereAskedAndOneSampleAPixel) {
+    const char* words[] = {"filtered", "footprint", "dfdx"};
+    for (Target t : kTargets)
+        for (Method m : {Method::paper, Method::exact}) {
+            FloorVariant v{m, 2, 3, 2, 1};  // 2 lights, 3 discs (1 horizontal), 2 spheres
+            v.polygons = 2;
+            for (int subsamples : {1, 4}) {
+                v.subsamples = subsamples;
+                v.filtered_edges = false;
+                const std::string plain = lower(compose_floor_shader(v, FloorStage::map_fragment, t));
+                for (const char* w : words) EXPECT_EQ(plain.find(w), std::string::npos) << w << " " << subsamples;
+                v.filtered_edges = true;
+                const std::string map = compose_floor_shader(v, FloorStage::map_fragment, t);
+                if (subsamples == 4) {
+                    for (const char* w : words) EXPECT_EQ(lower(map).find(w), std::string::npos) << w << " refined map";
+                } else {
+                    EXPECT_NE(map.find("float srefl_circle_irradiance_filtered("), std::string::npos);
+                    EXPECT_NE(map.find("float srefl_polygon_irradiance_filtered("), std::string::npos);
+                    EXPECT_NE(map.find("vec3 srefl_pixel_footprint_x;"), std::string::npos);
+                    // every disc filtered: none by its characteristic points, none by the step
+                    EXPECT_EQ(map.find("float srefl_circle_irradiance_patch("), std::string::npos);
+                    EXPECT_EQ(map.find("float srefl_circle_irradiance_exact("), std::string::npos);
+                    EXPECT_EQ(map.find("float srefl_polygon_irradiance_patch("), std::string::npos);
+                    // the paper's sphere has the disc's hard edge; the exact one's field falls to 0
+                    EXPECT_EQ(map.find("float srefl_sphere_irradiance_paper_filtered(") != std::string::npos,
+                              m == Method::paper);
+                    // point lights: no radii block
+                    EXPECT_EQ(map.find("srefl_light_size"), std::string::npos);
+                }
+            }
+            v.subsamples = 1;
+            v.filtered_edges = false;
+            const std::string view_plain = lower(compose_floor_shader(v, FloorStage::view_fragment, t));
+            for (const char* w : {"filtered", "footprint_"}) EXPECT_EQ(view_plain.find(w), std::string::npos) << w;
+            v.filtered_edges = true;
+            v.sized_lights = true;
+            const std::string view = compose_floor_shader(v, FloorStage::view_fragment, t);
+            EXPECT_NE(view.find("srefl_floor_reflected_filtered(F, Fx, Fy)"), std::string::npos);
+            EXPECT_NE(view.find("srefl_light_size[light].x"), std::string::npos) << "a sized light's trace joins the pixel's";
+        }
+}

@@ -1,7 +1,10 @@
 // `srefl render`: the camera's view (contract): the floor lit directly and by the reflection,
 // the objects as mirrors, a marker at each light. Options beyond the contract (additions):
 // --reflection-only (the floor's reflected term alone, nothing else drawn: what the tests use to
-// find the patch) and --exposure X (0 or absent: host/gl/view_pass.hpp's auto_exposure).
+// find the patch), --exposure X (0 or absent: host/gl/view_pass.hpp's auto_exposure) and
+// --no-edge-filter (the patch edges of one evaluation a pixel, unfiltered: the staircase, for
+// comparison). --samples N: under exact and paper, N shading samples of the floor a pixel
+// (FloorVariant::view_samples; 1 by default, the filtered edge); under splat its photon count.
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
 #include "gl/view_pass.hpp"
@@ -21,11 +24,16 @@ int render_command(Args args) {
     if (auto s = args.integers("--size", 2, 1, 8192)) width = (*s)[0], height = (*s)[1];
     ViewSettings settings;
     settings.method = method_arg(args);
-    // --samples is the splat method's photon count (contract); the view draws splat's converged
-    // limit, so it takes no photons: accepted with --method splat (the contract's form), an error
-    // without, where it could only be mistaken for the 4x MSAA.
-    if (args.integer("--samples", 1, 1'000'000'000) && settings.method != Method::splat)
-        throw UsageError("--samples: only with --method splat (photons; the view draws splat's converged limit)");
+    // --samples: the splat method's photon count (contract), which the view, drawing splat's
+    // converged limit, takes no use of; under exact and paper the floor's shading samples a pixel
+    // (at most 256: 16 x 16's worth).
+    if (auto n = args.integer("--samples", 1, 1'000'000'000)) {
+        if (settings.method != Method::splat) {
+            if (*n > 256) throw UsageError("--samples: at most 256 shading samples a pixel (exact, paper)");
+            settings.shading_samples = int(*n);
+        }
+    }
+    settings.filtered_edges = !args.flag("--no-edge-filter");
     settings.reflection_only = args.flag("--reflection-only");
     if (auto e = args.numbers("--exposure", 1)) {
         if ((*e)[0] < 0.0) throw UsageError("--exposure: must be >= 0");

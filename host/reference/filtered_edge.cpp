@@ -1,0 +1,89 @@
+#include "reference/filtered_edge.hpp"
+
+#include "reference/circle.hpp"
+#include "reference/sized_light.hpp"
+#include "reference/sphere.hpp"
+
+#include <glm/geometric.hpp>
+#include <algorithm>
+#include <cmath>
+
+namespace srefl::ref {
+
+double mirror_footprint_width(glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 v, glm::dvec3 n, double a, double b,
+                              glm::dvec3 u) {
+    const double s = b / (a + b);
+    const double g = a / ((a + b) * (a + b)) * glm::dot(v, u);
+    const double wx = (1.0 - s) * glm::dot(Fx, u) + g * glm::dot(Fx, n);
+    const double wy = (1.0 - s) * glm::dot(Fy, u) + g * glm::dot(Fy, n);
+    return std::sqrt((wx * wx + wy * wy) / 3.0);
+}
+
+double circle_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double I,
+                                  double rho, glm::dvec3 P, glm::dvec3 n, double r, double R) {
+    const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
+    if (a * b <= 0.0 || L.y <= 0.0) return 0.0;
+    const glm::dvec3 v = mirror_virtual_light(L, P, n) - F;
+    const double d2 = glm::dot(v, v), c = glm::dot(N, v);
+    if (!(c > 0.0)) return 0.0;
+    const double s = b / (a + b);
+    const glm::dvec3 q = (F - P) + s * v;  // Q0 - P, in the plane
+    const double q2 = glm::dot(q, q);
+    if (q.y + P.y < 0.0) return 0.0;
+    // Across the rim: radially; at the center any in-plane direction gives the same overlap.
+    const glm::dvec3 u = q2 > 0.0 ? q / std::sqrt(q2)
+                                  : glm::normalize(glm::cross(n, std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+    const glm::dvec3 t = glm::cross(n, u);  // along the rim
+    const double vn = glm::dot(v, n);
+    const double uvt = glm::dot(u, v - vn * n), tvt = glm::dot(t, v - vn * n);
+    const double k = s * rho / std::sqrt(std::max(1e-300, 1.0 - rho * rho / d2));
+    const double wu = mirror_footprint_width(Fx, Fy, v, n, a, b, u), wt = mirror_footprint_width(Fx, Fy, v, n, a, b, t);
+    const double h2 = k * k * (1.0 + uvt * uvt / (vn * vn)) + wu * wu;
+    const double ht2 = k * k * (1.0 + tvt * tvt / (vn * vn)) + wt * wt;
+    const double h = std::sqrt(h2), d = std::sqrt(q2);
+    // The rim's bend over the blur along it (ht2/(8 r)), beyond the lens's own disc's (h2/(8 r));
+    // under r/50 the rim as straight (the lens's tiny segment is unstable in float).
+    const double fraction = h > 0.02 * r ? disc_overlap_fraction(d + (ht2 - h2) / (8.0 * r), h, r)
+                          : h > 0.0      ? halfplane_disc_fraction(r - d - ht2 / (8.0 * r), h)
+                                         : (q2 <= r * r ? 1.0 : 0.0);
+    return fraction > 0.0 ? R * I * c / (d2 * std::sqrt(d2)) * fraction : 0.0;
+}
+
+double polygon_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double I,
+                                   double rho, glm::dvec3 P, glm::dvec3 n, const std::array<glm::dvec3, 16>& V,
+                                   int count, double R) {
+    const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
+    if (a * b <= 0.0 || L.y <= 0.0) return 0.0;
+    const glm::dvec3 v = mirror_virtual_light(L, P, n) - F;
+    const double d2 = glm::dot(v, v), c = glm::dot(N, v);
+    if (!(c > 0.0)) return 0.0;
+    const double s = b / (a + b);
+    const glm::dvec3 q = (F - P) + s * v;  // Q0 - P, in the plane
+    if (q.y + P.y < 0.0) return 0.0;
+    const double vn = glm::dot(v, n);
+    const glm::dvec3 vt = v - vn * n;
+    const double k = s * rho / std::sqrt(std::max(1e-300, 1.0 - rho * rho / d2));
+    glm::dvec3 area(0.0);
+    for (int i = 0; i < count; ++i) area += glm::cross(V[i] - P, V[(i + 1) % count] - P);
+    const double orientation = glm::dot(area, n) > 0.0 ? 1.0 : -1.0;
+    double lost = 0.0;
+    for (int i = 0; i < count; ++i) {
+        const glm::dvec3 m = orientation * glm::cross(n, V[(i + 1) % count] - V[i]);  // inward
+        const glm::dvec3 u = m / glm::length(m);
+        const double t = glm::dot(u, q - (V[i] - P));
+        const double uvt = glm::dot(u, vt);
+        const double w = mirror_footprint_width(Fx, Fy, v, n, a, b, u);
+        const double h = std::sqrt(k * k * (1.0 + uvt * uvt / (vn * vn)) + w * w);
+        lost += 1.0 - halfplane_disc_fraction(t, h);
+    }
+    const double fraction = std::max(0.0, 1.0 - lost);
+    return fraction > 0.0 ? R * I * c / (d2 * std::sqrt(d2)) * fraction : 0.0;
+}
+
+double sphere_irradiance_paper_filtered(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double I, double rho,
+                                        glm::dvec3 C, double r, double R) {
+    const TangencyCircle t = sphere_tangency(L, C, r);
+    return circle_irradiance_filtered(F, glm::dvec3(0, 1, 0), Fx, Fy, L, I, rho, t.center, t.normal, t.radius, R);
+}
+
+}  // namespace srefl::ref
