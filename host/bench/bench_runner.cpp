@@ -66,8 +66,9 @@ MapPassOptions with_sphere_steps(MapPassOptions o, int steps) {
 
 void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& timing, std::vector<BenchRow>& rows) {
     const FloorGrid grid = grid_of(s, o.width, o.height);
-    const FloorGrid error_grid =
-        grid_of(s, std::max(8, o.width / kErrorScale), std::max(8, o.height / kErrorScale));
+    const FloorGrid error_grid = o.quick && s.quick_error_width > 0
+                                     ? grid_of(s, s.quick_error_width, s.quick_error_height)
+                                     : grid_of(s, std::max(8, o.width / kErrorScale), std::max(8, o.height / kErrorScale));
     const auto t0 = clock::now();
     const Image reference = ref::floor_map(s.scene, Method::exact, error_grid);
     std::fprintf(stderr, "[bench] %s: %s\n[bench] %s: reference %dx%d (double, exact) in %.1f s\n", s.name.c_str(),
@@ -178,6 +179,62 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     }
 }
 
+// The filtered edges (issue 11): the real-time pass (one evaluation a pixel) with and without
+// MapPassOptions::filtered_edges, for each method whose edge it changes (the disc: exact, whose
+// horizontal disc is also the paper's; the sphere: paper, whose tangency disc has the hard
+// edge, and exact, whose field falls to 0 and which the filter leaves as it is), timed
+// interleaved with the baseline. Error: rel-L1 against the floor command's map on the GPU (pixel
+// means, 32x32 at edges; exact coverage, the same closed forms), on the error grid.
+void edge_scene(const BenchScene& s, const BenchOptions& o, const Timing& timing, std::vector<BenchRow>& rows) {
+    const FloorGrid grid = grid_of(s, o.width, o.height);
+    const FloorGrid error_grid = grid_of(s, std::max(8, o.width / kErrorScale), std::max(8, o.height / kErrorScale));
+    std::fprintf(stderr, "[bench] %s: %s\n", s.name.c_str(), s.note.c_str());
+    const bool sphere = s.scene.objects.at(0).type == ObjectType::sphere;
+    const std::vector<Method> methods = sphere ? std::vector<Method>{Method::paper, Method::exact}
+                                               : std::vector<Method>{Method::exact};
+    Scene empty = s.scene;
+    empty.objects.clear();
+    MapPass base_pass(empty, Method::exact, grid, real_time());
+    std::vector<std::unique_ptr<MapPass>> passes;
+    std::vector<std::function<void()>> draws = {[&] { base_pass.draw(); }};
+    for (Method m : methods)
+        for (bool filtered : {false, true}) {
+            MapPassOptions opt = real_time();
+            opt.filtered_edges = filtered;
+            passes.push_back(std::make_unique<MapPass>(s.scene, m, grid, opt));
+            MapPass* p = passes.back().get();
+            draws.push_back([p] { p->draw(); });
+        }
+    const std::vector<FrameTime> times =
+        time_interleaved(draws, timing.warmup, timing.min_reps, timing.max_reps, double(draws.size()) * timing.budget_s);
+    BenchRow base = row_of(s, "baseline", grid);
+    base.time = times[0];
+    base.baseline_ms = base.time.median_ms;
+    base.shader = base_pass.variant();
+    rows.push_back(base);
+    print(base);
+    size_t k = 0;
+    for (Method m : methods) {
+        const Image reference = MapPass(s.scene, m, error_grid).render();  // the refined pixel means
+        for (bool filtered : {false, true}) {
+            BenchRow r = row_of(s, to_string(m), grid);
+            r.variant = filtered ? "edge_filtered" : "edge_unfiltered";
+            r.shader = passes[k]->variant();
+            r.drawn_circles = r.shader->circles, r.drawn_spheres = r.shader->spheres;
+            r.time = times[1 + k];
+            MapPassOptions opt = real_time();
+            opt.filtered_edges = filtered;
+            r.error = compare_maps(MapPass(s.scene, m, error_grid, opt).render(), reference);
+            r.has_error = true;
+            r.error_width = error_grid.width, r.error_height = error_grid.height;
+            r.baseline_ms = base.time.median_ms;
+            rows.push_back(r);
+            print(r);
+            ++k;
+        }
+    }
+}
+
 // A copy of the scene with a zero-reflectance object of each missing kind, so the pass has
 // both kinds compiled in (with culling off, it draws them): "everything compiled in".
 Scene with_every_kind(Scene scene) {
@@ -237,6 +294,7 @@ BenchResult run_bench(const BenchOptions& o) {
     const Timing timing = o.quick ? Timing{1, 5, 5, 0.0} : Timing{1, 5, 30, 0.5};
     BenchResult result;
     for (const BenchScene& s : accuracy_suite(o.quick)) accuracy_scene(s, o, timing, result.rows);
+    for (const BenchScene& s : edge_suite()) edge_scene(s, o, timing, result.rows);
     for (const BenchScene& s : composition_suite(o.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16}))
         composition_scene(s, o, timing, result.rows);
     result.equal = equal_error(result.rows);

@@ -18,6 +18,12 @@ FloorVariant floor_with(int circles, int horizontal_circles, int spheres, Method
     return v;
 }
 
+// The same with the flat mirrors' edges filtered over the pixel's footprint (FloorVariant::filtered_edges).
+FloorVariant filtered(FloorVariant v) {
+    v.filtered_edges = true;
+    return v;
+}
+
 // The same with one polygon (its pairs under the paper's method) or one cylinder.
 FloorVariant floor_with_mirror(int polygons, int cylinders, Method method = Method::exact) {
     FloorVariant v = floor_with(0, 0, 0, method);
@@ -34,7 +40,13 @@ std::vector<CostCase> cost_cases() {
         {"disc_exact", "tilted disc, the exact inverse test", floor_with(1, 0, 0)},
         {"disc_sized", "disc, a light with a size: the sized closed form (its penumbra's lens area)",
          floor_with(1, 0, 0, Method::exact, 0, true)},
+        {"disc_filtered", "disc, point light, its edge filtered over the pixel's footprint (the real-time default)",
+         filtered(floor_with(1, 0, 0))},
+        {"disc_sized_filtered", "disc, a light with a size, its edge filtered: the footprint and the trace in quadrature",
+         filtered(floor_with(1, 0, 0, Method::exact, 0, true))},
         {"sphere_paper", "sphere, the paper's model", floor_with(0, 0, 1, Method::paper)},
+        {"sphere_paper_filtered", "sphere, the paper's model, its tangency disc's edge filtered",
+         filtered(floor_with(0, 0, 1, Method::paper))},
         {"sphere_exact", "sphere, exact: 2 Halley steps (the default)", floor_with(0, 0, 1)},
         {"sphere_exact_halley_1", "sphere, exact: 1 Halley step", floor_with(0, 0, 1, Method::exact, 1)},
         {"sphere_exact_halley_3", "sphere, exact: 3 Halley steps", floor_with(0, 0, 1, Method::exact, 3)},
@@ -43,6 +55,8 @@ std::vector<CostCase> cost_cases() {
         {"polygon_exact", "polygon (16 vertex slots), the exact inverse test", floor_with_mirror(1, 0)},
         {"polygon_points", "polygon by its characteristic points (paper; the exact test where unbounded)",
          floor_with_mirror(1, 0, Method::paper)},
+        {"polygon_filtered", "polygon (16 vertex slots), its edges filtered over the pixel's footprint",
+         filtered(floor_with_mirror(1, 0))},
         {"cylinder_exact", "cylinder's side, exact: 2 Halley steps (both methods)", floor_with_mirror(0, 1)},
     };
 }

@@ -144,6 +144,19 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
             << " | " << fmt("%.2f", r.ratio()) << " | " << sci(r.error.rel_l1) << " |\n";
     }
 
+    out << "\n## Filtered edges (issue 11)\n\n"
+        << "The real-time pass (one evaluation a pixel) with the flat mirrors' patch edge filtered over the "
+           "pixel's footprint, in quadrature with the light's trace (docs/physics.md \"Filtered edges\"), and "
+           "without (the staircase); rel-L1 against the floor command's map of the same method on the GPU "
+           "(pixel means, 32x32 at edges) on the error grid. The exact sphere's field falls to 0 at its edge: "
+           "the filter leaves its term as it is.\n\n"
+        << "| scene | method | edge | ms / frame | x baseline | rel-L1 | max |\n|---|---|---|---|---|---|---|\n";
+    for (const BenchRow& r : result.rows) {
+        if (r.variant != "edge_filtered" && r.variant != "edge_unfiltered") continue;
+        out << "| " << r.scene << " | " << r.method << " | " << r.variant.substr(5) << " | " << fmt("%.2f", r.time.median_ms)
+            << " | " << fmt("%.2f", r.ratio()) << " | " << sci(r.error.rel_l1) << " | " << sci(r.error.rel_max) << " |\n";
+    }
+
     out << "\n## The brute force at equal error\n\n"
         << "The splat's N and frame time at each closed form's rel-L1, and the ratio of the times "
            "(goal: at least 1000x); for closed forms better than 1e-2, also at 1e-2 (a visible-noise level: "

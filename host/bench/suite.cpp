@@ -35,7 +35,7 @@ Object lying_can(glm::dvec3 center, double r, double h) {
 
 BenchScene make(std::string name, std::string kind, std::string note, glm::dvec3 light, std::vector<Object> objects,
                 double cx, double cz, double half_z) {
-    BenchScene b{std::move(name), std::move(kind), std::move(note), Scene{}, cx, cz, half_z};
+    BenchScene b{std::move(name), std::move(kind), std::move(note), Scene{}, cx, cz, half_z, 0, 0};
     b.scene.lights = {Light{light, 1.0}};
     b.scene.objects = std::move(objects);
     return b;
@@ -51,14 +51,16 @@ std::vector<BenchScene> accuracy_suite(bool quick) {
     // Fig. 4a: the docs/physics.md example (only 0.41 of 0.59 units of power land within 8 radii).
     s.push_back(make("sphere_fig4a", "sphere", "Fig. 4a: sphere r 0.5 at height 2, light straight below at 0.8",
                      {0, 0.8, 0}, {sphere({0, 2, 0}, 0.5)}, 0.0, 0.0, 1.8));
-    if (quick) return s;
     // Fig. 3a with a light of radius 0.1 (rho/D = 0.1): the sized closed form, its penumbra, against
-    // the exact cone integral; the point light's rows are circle_fig3a's. Full runs only: its
-    // exact reference costs ~10 ms a pixel (minutes at the error grid's 384x216). (A sized sphere's exact
-    // reference, the surface integral, costs ~25 ms a pixel: not in the bench.)
+    // the exact cone integral; the point light's rows are circle_fig3a's. Its exact reference costs
+    // ~10 ms a pixel (minutes at the error grid's 384x216): --quick measures its error on a 48x27
+    // grid (~10 s). (A sized sphere's exact reference, the surface integral, costs ~25 ms a pixel:
+    // not in the accuracy suite; edge_suite() has its real-time rows.)
     s.push_back(make("circle_fig3a_sized", "circle", "Fig. 3a with a light of radius 0.1 (rho/D = 0.1)", {0, 1, 0},
                      {circle({0, 2, 0}, 0.5)}, 0.0, 0.0, 1.8));
     s.back().scene.lights[0].radius = 0.1;
+    s.back().quick_error_width = 48, s.back().quick_error_height = 27;
+    if (quick) return s;
     // Fig. 3b: h = 0.8: patch center x = -d xl/h = -1.5, r1 = 1.75.
     s.push_back(make("circle_fig3b", "circle", "Fig. 3b: the same disc, light offset to (0.6, 1.2, 0)",
                      {0.6, 1.2, 0}, {circle({0, 2, 0}, 0.5)}, -1.5, 0.0, 2.0));
@@ -83,6 +85,22 @@ std::vector<BenchScene> accuracy_suite(bool quick) {
                      {0, 0.8, 0}, {sphere({0, 2, 0}, 0.5)}, 0.0, 0.0, 30.0));
     s.push_back(make("sphere_beside", "sphere", "hard: light beside the sphere at (0.9, 1.6, 0.2), D = 2.01 r",
                      {0.9, 1.6, 0.2}, {sphere({0, 2, 0}, 0.5)}, -1.5, 0.0, 2.0));
+    return s;
+}
+
+std::vector<BenchScene> edge_suite() {
+    std::vector<BenchScene> s;
+    for (double rho : {0.0, 0.1}) {
+        const std::string light = rho > 0.0 ? "sized" : "point";
+        const std::string size = rho > 0.0 ? "a light of radius 0.1 (rho/D = 0.1)" : "a point light";
+        s.push_back(make("edge_circle_" + light, "edge", "Fig. 3a's disc, " + size, {0, 1, 0}, {circle({0, 2, 0}, 0.5)},
+                         0.0, 0.0, 1.8));
+        s.back().scene.lights[0].radius = rho;
+        // Fig. 4b: the paper's model has the tangency disc's hard edge; the exact field none.
+        s.push_back(make("edge_sphere_" + light, "edge", "Fig. 4b's sphere, " + size, {0.3, 1.0, 0},
+                         {sphere({0, 2, 0}, 0.5)}, -0.6, 0.0, 1.8));
+        s.back().scene.lights[0].radius = rho;
+    }
     return s;
 }
 

@@ -16,6 +16,9 @@ struct BenchScene {
     std::string note;  // one line: what the scene is
     Scene scene;
     double cx, cz, half_z;  // the floor map: centered at (cx, cz), z in [cz - half_z, cz + half_z]
+    // The error grid's size in --quick runs; 0: the timed size / kErrorScale as in full runs (a
+    // sized light's double reference costs ~10 ms a pixel: --quick takes a coarser grid).
+    int quick_error_width = 0, quick_error_height = 0;
 };
 
 // The accuracy suite: every method, error and time. quick: the two light-below scenes only.
@@ -25,6 +28,10 @@ std::vector<BenchScene> accuracy_suite(bool quick);
 // light, so it reflects nothing and culling drops it), for n in counts.
 std::vector<BenchScene> composition_suite(const std::vector<int>& counts);
 
+// The filtered edges' scenes (issue 11 items 3 and 5): a disc and a sphere, each with a point
+// light and with a light of radius 0.1 (rho/D = 0.1); in quick runs too (their error is against
+// the GPU's refined map, no double reference to wait for).
+std::vector<BenchScene> edge_suite();
 // The grid of width x height square pixels over the scene's map (x extent from the aspect).
 FloorGrid grid_of(const BenchScene& s, int width, int height);
 

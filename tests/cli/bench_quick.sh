@@ -39,15 +39,23 @@ NR == 1 { next }
     if ($k != "multi" && $v != "direct_light" && $m != "baseline" && $e == "") { print "row " NR ": no error"; bad = 1 }
     if ($e != "" && $e != $e + 0) { print "row " NR ": error not a number"; bad = 1 }
     seen[$s "," $m] = 1; scenes[$s] = $k
+    if ($v ~ /^edge_/) edge[$s "," $v] = 1
     if ($m == "splat") splat[$s "," $n] = 1
 }
 END {
     if (rows < 10) { print "too few rows: " rows; bad = 1 }
     for (sc in scenes) {
-        need = scenes[sc] == "multi" ? "baseline exact" : "baseline paper exact splat"
+        # the filtered edges (issue 11): the real-time pass with and without, for the disc and the
+        # sphere, point and sized lights; a sized light has no splat rows (the GPU splat emits from points)
+        sized = sc ~ /_sized$/
+        need = scenes[sc] == "multi" ? "baseline exact" : scenes[sc] == "edge" ? "baseline exact" \
+             : sized ? "baseline paper exact" : "baseline paper exact splat"
         split(need, ms, " ")
         for (i in ms) if (!((sc "," ms[i]) in seen)) { print sc ": no " ms[i] " row"; bad = 1 }
-        if (scenes[sc] != "multi")
+        if (scenes[sc] == "edge")
+            for (i = 0; i < 2; ++i) if (!((sc "," (i ? "edge_filtered" : "edge_unfiltered")) in edge)) {
+                print sc ": no " (i ? "edge_filtered" : "edge_unfiltered") " row"; bad = 1 }
+        if (scenes[sc] != "multi" && scenes[sc] != "edge" && !sized)
             for (N = 1000; N <= 100000; N *= 10)
                 if (!((sc "," N) in splat)) { print sc ": no splat N=" N; bad = 1 }
     }
@@ -56,6 +64,10 @@ END {
 
 grep -q "circle_fig3a" "$DIR/results.csv" || fail "no Fig. 3 scene"
 grep -q "sphere_fig4a" "$DIR/results.csv" || fail "no Fig. 4 scene"
+for sc in circle_fig3a_sized edge_circle_point edge_circle_sized edge_sphere_point edge_sphere_sized; do
+    grep -q "^$sc," "$DIR/results.csv" || fail "no $sc rows in --quick"
+done
+grep -q "Filtered edges" "$DIR/report.md" || fail "report.md: no filtered edges table"
 grep -q "^,*multi_4" <(cut -d, -f1 "$DIR/results.csv") || fail "no composition scene"
 grep -q "Renderer: " "$DIR/report.md" || fail "report.md: no renderer"
 grep -q "Date: " "$DIR/report.md" || fail "report.md: no date"
