@@ -9,9 +9,17 @@
 // (1e-3, 1 - 1e-3); interior pixels: coverage >= 1 - 1e-3 with all eight neighbours so (the
 // curvature of the field over a pixel is ~1e-5 of it at these sizes, well inside the band).
 // Figures: sum |map - ref| / sum ref over the edge pixels ("edge") and over all ("whole").
-// Measured on llvmpipe (float32); filtered / unfiltered:
-//   scene                     256^2           512^2           1024^2          2048^2
-//   (filled in from the printout below, see the report)
+// Measured on llvmpipe (float32), edge pixels, filtered / unfiltered:
+//   scene              256^2           512^2           1024^2          2048^2
+//   disc_horizontal    1.77e-2/4.10e-1 1.79e-2/3.98e-1 1.76e-2/3.98e-1 1.85e-2/4.07e-1
+//   disc_tilted        1.82e-2/3.80e-1 1.73e-2/4.05e-1 1.78e-2/3.93e-1 1.82e-2/4.03e-1
+//   polygon_tilted     1.52e-2/4.07e-1 1.54e-2/4.07e-1 1.49e-2/4.08e-1 1.49e-2/4.08e-1
+//   sphere_paper       1.93e-2/3.99e-1 1.91e-2/4.07e-1 1.91e-2/4.06e-1 1.87e-2/4.06e-1
+// whole map, 256^2 -> 2048^2: disc 1.1e-4 -> 1.4e-5 (unfiltered 2.5e-3 -> 3.0e-4), tilted 1.9e-4 ->
+// 2.1e-5 (3.4e-3 -> 4.5e-4), polygon 2.8e-4 -> 3.3e-5 (7.2e-3 -> 9.0e-4), paper sphere 3.3e-4 ->
+// 3.9e-5 (6.2e-3 -> 8.2e-4); interior pixels change by <= 4e-7. (With the lens area for every
+// trace size, before the straight-rim branch, the disc's edge grew with the map from 3 % to 18 %:
+// float32 and llvmpipe's acos in the lens's segment of the mirror disc.)
 // The unfiltered edge sits near 50 % at every size (a point sample is 0 or 1 where the mean is
 // the covered fraction: mean |step - c| over c uniform is 1/4 of a mean coverage of 1/2). The
 // filtered edge's error is the shape of the disc's chord profile against the pixel's box (same
@@ -28,6 +36,7 @@
 #include "gl/view_pass.hpp"
 #include "reference/circle.hpp"
 #include "reference/filtered_edge.hpp"
+#include "reference/floor_map.hpp"
 #include "reference/sphere.hpp"
 
 #include <glm/geometric.hpp>
@@ -372,6 +381,47 @@ TEST(FilteredEdgeTwins_GL, DiscPolygonAndPaperSphereMatchTheirTwins) {
                     f == 0 ? "disc" : f == 1 ? "polygon" : "paper sphere", worst[f] / peak[f], peak[f], partial[f]);
         EXPECT_GT(partial[f], 100);
         EXPECT_LE(worst[f], 3e-3 * peak[f]);
+    }
+}
+
+}  // namespace
+
+namespace {
+
+// Lights with a size: the filtered one-sample pass against the double EXACT integral
+// (ref::floor_map, Method::exact: the cone quadrature, sized_light_exact.hpp) on a strip of
+// pixels across the patch's edge, at the pixel sizes of 256^2 and 2048^2 maps of the horizontal
+// disc's scene. rho 0.003: a penumbra ~1.3 pixels wide at 256^2, ~10 at 2048^2 (where the pixel's
+// blur and the light's in quadrature matter most); rho 0.03: the true penumbra, 13 to 100 pixels.
+// (The refined map of the sized closed form is no reference here: in float its lens area's
+// segment of the mirror disc, a difference of near-equal terms, is off by 0.7 % at rho 0.003.)
+// Measured rel-L1 over the strip, llvmpipe: filtered / the refined closed form / unfiltered
+//   rho 0.003, 256^2:  8.0e-3 / 4.3e-3 / 3.4e-2      2048^2:  5.9e-4 / 6.9e-3 / 7.1e-3
+//   rho 0.03,  256^2:  1.2e-3 / 8.8e-4 / 1.1e-3      2048^2:  1.7e-3 / 1.3e-3 / 1.3e-3
+// (rho 0.03: the closed form's own error, its header's table.) Bound: the edge target, 2 %.
+TEST(FilteredEdgeSized_GL, PenumbraMatchesTheExactIntegral) {
+    SREFL_REQUIRE_CONTEXT();
+    for (const char* rho : {"0.003", "0.03"}) {
+        const srefl::Scene scene = srefl::parse_scene(
+            std::string(R"({"light": {"position": [0.4, 1.2, 0.3], "radius": )") + rho +
+            R"(}, "objects": [{"type": "circle", "center": [0.2, 2, -0.1], "radius": 0.5}]})");
+        const glm::dvec3 spot = srefl::ref::circle_patch_paper(scene.lights[0].position, scene.objects[0].center, 0.5);
+        for (int size : {256, 2048}) {
+            const double w = 3.0 / size, xe = spot.x + spot.z;  // the patch's rightmost point
+            const bool wide = std::string(rho) == "0.03";
+            const int n = size == 256 ? (wide ? 30 : 8) : (wide ? 160 : 40);  // the penumbra and a pixel each side
+            const FloorGrid g{xe - n / 2 * w, spot.y - 0.5 * w, xe + n / 2 * w, spot.y + 0.5 * w, n, 1};
+            srefl::MapPassOptions one;
+            one.subsamples = 1, one.filtered_edges = true;
+            const Image filtered = srefl::MapPass(scene, srefl::Method::exact, g, one).render();
+            const Image exact = srefl::ref::floor_map(scene, srefl::Method::exact, g);
+            double err = 0, sum = 0;
+            for (int i = 0; i < n; ++i) err += std::abs(filtered.at(i, 0) - exact.at(i, 0)), sum += exact.at(i, 0);
+            std::printf("rho %-5s %4d^2: filtered against the exact integral, rel-L1 %.2e over %d pixels\n", rho, size,
+                        err / sum, n);
+            ASSERT_GT(sum, 0.0);
+            EXPECT_LE(err / sum, 0.02) << rho << " " << size;
+        }
     }
 }
 
