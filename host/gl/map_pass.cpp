@@ -28,6 +28,7 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
     uniforms_ = std::make_unique<SceneUniforms>(drawn, origin, options.sphere_cutoff);
     variant_ = variant_of(drawn, method, options.subsamples, options.direct_light, options.sphere_steps);
     if (method == Method::exact && !drawn.spheres.empty()) variant_.sphere_table = options.sphere_table;
+    variant_.filtered_edges = options.filtered_edges && options.subsamples <= 1;
     program_ = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
                             compose_floor_shader(variant_, FloorStage::map_fragment, Target::gl330));
     SceneUniforms::bind_blocks(program_.get());

@@ -22,6 +22,9 @@ struct MapPassOptions {
     double sphere_cutoff = 0.0;  // the spheres' early-out, ref::sphere_cutoff_radius's epsilon; 0: none
     int sphere_steps = 0;        // FloorVariant::sphere_steps: the exact sphere's Halley steps; 0: default
     int sphere_table = 0;        // FloorVariant::sphere_table: the exact spheres tabulated at n x n; 0: solved
+    // FloorVariant::filtered_edges: with subsamples 1, the flat mirrors' edges filtered over the
+    // grid cell (the real-time pass's form); ignored with subsamples > 1 (the refined means).
+    bool filtered_edges = false;
 };
 
 // The draw list a map pass of this grid draws (what `srefl shader` prints the variant of).

@@ -167,6 +167,8 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     const DrawList drawn = make_draw_list(scene, options);
     const SceneUniforms uniforms(drawn, origin, settings.sphere_cutoff);
     FloorVariant variant = variant_of(drawn, settings.method, 1);
+    variant.filtered_edges = settings.filtered_edges;
+    variant.view_samples = std::max(1, settings.shading_samples);
     if (settings.method != Method::paper && variant.spheres > 0) variant.sphere_table = settings.sphere_table;
     update_sphere_tables(variant, drawn, origin, uniforms);
     const double exposure = settings.exposure > 0.0 ? settings.exposure : auto_exposure(scene);

@@ -36,6 +36,11 @@ struct ViewSettings {
     // The exact spheres tabulated at n x n per light x sphere (gl/sphere_tables.hpp: one fetch a
     // fragment; filled again only when a light or a sphere moves); 0: solved per fragment.
     int sphere_table = 0;
+    // The flat mirrors' patch edges filtered over each pixel's footprint on the floor
+    // (FloorVariant::filtered_edges, docs/physics.md "Filtered edges"); false: the staircase of one
+    // evaluation at the pixel's center.
+    bool filtered_edges = true;
+    int shading_samples = 1;  // FloorVariant::view_samples: the floor's reflected term at N points a pixel
 };
 
 // An exposure that maps the brightest floor point under a light to x = 2 on the Reinhard curve
