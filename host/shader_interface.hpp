@@ -214,7 +214,7 @@ struct BlockCounts {
     int polygons = 0;            // SREFL_HOST_POLYGON_COUNT
     bool polygon_patches = false;  // SreflPolygonPairs declared (--method paper, polygons > 0)
     int cylinders = 0;           // SREFL_HOST_CYLINDER_COUNT
-    bool sized_lights = false;   // some drawn light has a radius > 0: SreflLightSizes (with discs)
+    bool sized_lights = false;   // some drawn light has a radius > 0: SreflLightSizes (with discs or polygons)
 };
 
 // One member of a block as GLSL introspection names it (an array: its first element).
@@ -248,7 +248,7 @@ inline std::vector<BlockLayout> floor_block_layouts(const BlockCounts& c) {
     if (S > 0)
         out.push_back({kBindingSpherePairs, kBlockSpherePairs, L * S * sizeof(SpherePairStd140),
                        {{"srefl_sphere_cutoff[0]", 0}}});
-    if (c.sized_lights && C > 0)  // only the discs read it (spheres: the point formula at the center)
+    if (c.sized_lights && (C > 0 || c.polygons > 0))  // discs and polygons read it (spheres: the point formula at the center)
         out.push_back({kBindingLightSizes, kBlockLightSizes, L * sizeof(LightSizeStd140), {{"srefl_light_size[0]", 0}}});
     const std::size_t P = std::size_t(c.polygons), Y = std::size_t(c.cylinders);
     if (P > 0)

@@ -3,15 +3,16 @@
 // floor/spheres.glsl's, which the host puts before this file; no cutoff (one evaluation a
 // receiver). Interface: docs/interface.md.
 // Host inputs:
-//   SREFL_HOST_SPHERE_COUNT        spheres drawn, >= 1
-//   SREFL_HOST_PROBE_SPHERE_TERM   the method's receiver form (srefl_sphere_irradiance_exact_at or
-//                                  _paper_at), whose file the host puts before this one
+//   SREFL_HOST_SPHERE_COUNT                          spheres drawn, >= 1
+//   SREFL_HOST_PROBE_SPHERE_TERM(F, N, L, I, light, k)  E of sphere k for the light of index `light`:
+//                                                    the method's receiver form (exact: the point formula at
+//                                                    the light's center whatever its size; paper: the
+//                                                    tangency model, with the light's size where one has
+//                                                    one), whose file the host puts before this one
 
-float srefl_probe_spheres(vec3 F, vec3 N, vec3 L, float I) {
+float srefl_probe_spheres(vec3 F, vec3 N, vec3 L, float I, int light) {
     float E = 0.0;
-    for (int k = 0; k < SREFL_HOST_SPHERE_COUNT; ++k)
-        E += SREFL_HOST_PROBE_SPHERE_TERM(F, N, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w,
-                                          srefl_sphere_material[k].x);
+    for (int k = 0; k < SREFL_HOST_SPHERE_COUNT; ++k) E += SREFL_HOST_PROBE_SPHERE_TERM(F, N, L, I, light, k);
     return E;
 }
 

@@ -19,6 +19,10 @@
 //   square, horizontal   4.0e-8/2.4e-5   4.1e-6/2.4e-4   3.6e-5/7.2e-4   4.0e-4/2.4e-3   4.3e-3/1.5e-2
 //   triangle, tilted     6.4e-8/4.6e-5   6.3e-6/4.5e-4   5.7e-5/1.4e-3   6.4e-4/4.7e-3   5.7e-3/1.4e-2
 // Past 1e-3 for the same reasons as the disc (the cosine over the cone, the trace's shift).
+// Over a whole floor map the corners dominate (the line above misses them): within a trace's size
+// of a vertex the losses overlap and the clamped fraction reads 0 where the true one is the
+// corner's share (tests/gl/test_floor_sized_polygons.cpp, rel-L1 over a map: square 3.4e-5 at
+// rho/D = 0.01, 3.4e-3 at 0.1; hexagon tilted 1.5e-3 at 0.03, 1.7e-2 at 0.1, 1.5e-1 at 0.3).
 #ifndef SREFL_POLYGON_IRRADIANCE_SIZED
 #define SREFL_POLYGON_IRRADIANCE_SIZED
 #include "lib/halfplane_disc_fraction.glsl"

@@ -38,7 +38,10 @@ DrawList make_draw_list(const Scene& scene, const DrawListOptions& opt) {
     std::stable_partition(d.circles.begin(), d.circles.end(), is_horizontal_circle);
     d.horizontal_circles = int(std::count_if(d.circles.begin(), d.circles.end(), is_horizontal_circle));
     d.polygon_patches = opt.method == Method::paper && !d.polygons.empty();
-    if (has_sized_light(d)) d.horizontal_circles = 0;  // a penumbra: the sized closed form for every disc
+    if (has_sized_light(d)) {  // a penumbra: the sized closed form for every disc and polygon
+        d.horizontal_circles = 0;
+        d.polygon_patches = false;
+    }
     return d;
 }
 
@@ -54,7 +57,7 @@ FloorVariant variant_of(const DrawList& d, Method method, int subsamples, bool d
     v.spheres = int(d.spheres.size());
     v.horizontal_circles = has_sized_light(d) ? 0 : d.horizontal_circles;
     v.polygons = int(d.polygons.size());
-    v.polygon_patches = d.polygon_patches;
+    v.polygon_patches = d.polygon_patches && !has_sized_light(d);
     v.cylinders = int(d.cylinders.size());
     v.subsamples = subsamples;
     v.direct_light = direct_light;

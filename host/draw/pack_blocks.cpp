@@ -58,6 +58,19 @@ PackedBlock pack_mirror_block(MirrorKind kind, glm::dvec3 center, double radius,
     return out;
 }
 
+PackedBlock pack_light_sizes_block(const DrawList& d) {
+    std::vector<LightSizeStd140> sizes;
+    for (const Light& l : d.lights) {
+        LightSizeStd140 e{};
+        e.radius = float(l.radius);
+        sizes.push_back(e);
+    }
+    if (sizes.empty()) sizes.push_back(LightSizeStd140{});  // the block needs one element
+    PackedBlock out{kBindingLightSizes, kBlockLightSizes, {}};
+    append(out.bytes, sizes);
+    return out;
+}
+
 BlockCounts block_counts(const DrawList& d) {
     BlockCounts c;
     c.lights = std::max<int>(1, int(d.lights.size()));
@@ -65,7 +78,7 @@ BlockCounts block_counts(const DrawList& d) {
     c.horizontal_circles = has_sized_light(d) ? 0 : d.horizontal_circles;  // sized: every disc by the closed form
     c.spheres = int(d.spheres.size());
     c.polygons = int(d.polygons.size());
-    c.polygon_patches = d.polygon_patches && !d.polygons.empty();
+    c.polygon_patches = d.polygon_patches && !d.polygons.empty() && !has_sized_light(d);
     c.cylinders = int(d.cylinders.size());
     c.sized_lights = has_sized_light(d);
     return c;
@@ -166,16 +179,9 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
         if (d.lights.empty()) cutoffs.resize(d.spheres.size());  // no light: one light's pairs, never lit
         append(block(kBindingSpherePairs, kBlockSpherePairs), cutoffs);
     }
-    // The lights' radii, where a disc reads them (spheres take the point formula at the center).
-    if (has_sized_light(d) && !d.circles.empty()) {
-        std::vector<LightSizeStd140> sizes;
-        for (const Light& l : d.lights) {
-            LightSizeStd140 e{};
-            e.radius = float(l.radius);
-            sizes.push_back(e);
-        }
-        append(block(kBindingLightSizes, kBlockLightSizes), sizes);
-    }
+    // The lights' radii, where a disc or a polygon reads them (spheres take the point formula at
+    // the center, cylinders too).
+    if (has_sized_light(d) && (!d.circles.empty() || !d.polygons.empty())) out.push_back(pack_light_sizes_block(d));
     if (!d.polygons.empty()) {
         std::vector<PolygonVertexStd140> vertices;
         std::vector<PolygonPlaneStd140> planes;

@@ -35,6 +35,29 @@ std::vector<CatalogShader> shader_catalog(Target target) {
                     out.push_back({"probe." + name, "frag", compose_probe_shader(v, target, 0)});
                 }
             }
+    // The second round's kinds and lights with a size: polygons and cylinders beside discs and
+    // spheres, point and sized lights, one sample a fragment (map, view, probe) under each method.
+    struct More {
+        const char* name;
+        int circles, spheres, polygons, cylinders;
+        bool sized;
+    };
+    const More more[] = {{"p2y1", 0, 0, 2, 1, false}, {"c1s1p2y1.sized", 1, 1, 2, 1, true}, {"s2.sized", 0, 2, 0, 0, true},
+                         {"p1.sized", 0, 0, 1, 0, true}};
+    for (Method method : {Method::paper, Method::exact})
+        for (const More& m : more) {
+            FloorVariant v;
+            v.method = method;
+            v.lights = 2;
+            v.circles = m.circles, v.spheres = m.spheres, v.polygons = m.polygons, v.cylinders = m.cylinders;
+            v.polygon_patches = method == Method::paper && !m.sized && m.polygons > 0;
+            v.sized_lights = m.sized;
+            v.subsamples = 1;
+            const std::string name = std::string(to_string(method)) + "." + m.name;
+            out.push_back({"floor_map." + name, "frag", compose_floor_shader(v, FloorStage::map_fragment, target)});
+            out.push_back({"floor_view." + name, "frag", compose_floor_shader(v, FloorStage::view_fragment, target)});
+            out.push_back({"probe." + name, "frag", compose_probe_shader(v, target, 0)});
+        }
     out.push_back({"floor_map", "vert", compose_floor_shader({}, FloorStage::fullscreen_vertex, target)});
     // Every file of the drop-in library on its own, as a user would include it (glslang checks
     // the functions a main does not call too).

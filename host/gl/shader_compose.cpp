@@ -191,6 +191,9 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
             << "#define SREFL_HOST_EDGE_SUBSAMPLES " << (v.subsamples > 1 ? ref::kEdgeSubsamples : 1) << "\n";
     std::set<std::string> seen;
     std::string body, terms;
+    // The lights' radii, read by the discs' and polygons' sized closed forms (spheres keep the
+    // point formula at the light's center, cylinders too).
+    if (v.sized_lights && (v.circles > 0 || v.polygons > 0)) append_resolved("floor/light_sizes.glsl", seen, body);
     if (v.circles > 0) {
         // Horizontal discs (sorted first) are summed by their characteristic points, computed
         // once per light x disc in double on the host: for them the paper's closed form IS the
@@ -215,7 +218,6 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
             defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_sized(F, "
                        "vec3(0.0, 1.0, 0.0), L, I, srefl_light_size[light].x, " << disc << "\n";
             append_resolved("lib/circle_irradiance_sized.glsl", seen, body);
-            append_resolved("floor/light_sizes.glsl", seen, body);
         } else if (horizontal < v.circles) {
             defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_exact(F, L, I, " << disc
                     << "\n";
@@ -238,16 +240,21 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         // Paper: the characteristic points (the vertices' floor images from L', computed once per
         // light x polygon in double) where the patch is bounded, the exact test where not; exact:
         // the inverse test (docs/physics.md "Polygon").
+        // A light with a size: the sized closed form under both methods (the characteristic
+        // points give a sharp outline; its patch has a penumbra).
+        const bool patches = v.polygon_patches && !v.sized_lights;
         defines << "#define SREFL_HOST_POLYGON_COUNT " << v.polygons << "\n"
                 << "#define SREFL_HOST_POLYGON_TERM(F, L, I, light, k) "
-                << (v.polygon_patches ? "srefl_floor_polygon_paper(F, L, I, light, k)" : "srefl_floor_polygon_exact(F, L, I, k)")
+                << (v.sized_lights ? "srefl_floor_polygon_sized(F, L, I, light, k)"
+                    : patches      ? "srefl_floor_polygon_paper(F, L, I, light, k)"
+                                   : "srefl_floor_polygon_exact(F, L, I, k)")
                 << "\n";
         append_resolved("lib/polygon_irradiance_exact.glsl", seen, body);
-        if (v.polygon_patches) {
-            append_resolved("lib/polygon_irradiance_patch.glsl", seen, body);
-        }
+        if (patches) append_resolved("lib/polygon_irradiance_patch.glsl", seen, body);
+        if (v.sized_lights) append_resolved("lib/polygon_irradiance_sized.glsl", seen, body);
         append_resolved("floor/polygons.glsl", seen, body);
-        if (v.polygon_patches) append_resolved("floor/polygon_patches.glsl", seen, body);
+        if (patches) append_resolved("floor/polygon_patches.glsl", seen, body);
+        if (v.sized_lights) append_resolved("floor/polygon_sized.glsl", seen, body);
         append_resolved("floor/polygon_sum.glsl", seen, body);
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_polygons(F, L, I, light)";
     }
@@ -271,8 +278,12 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
 
 std::string compose_probe_shader(const FloorVariant& v, Target target, int probe_unit) {
     // The floor's per-kind files give the blocks (their floor sums go in unused: one declaration
-    // of each block); the probe's give the receiver sums. Only the kinds present go in.
-    const bool paper = v.method == Method::paper;
+    // of each block); the probe's give the receiver sums. Only the kinds present go in, and the
+    // size code only where a light has a size (the reference's forms, host/reference/floor_map.cpp:
+    // discs and polygons their sized closed forms under both methods; spheres under the paper's
+    // method their tangency disc's, under the exact one the point formula at the light's center,
+    // which needs no radius; cylinders that point formula too).
+    const bool paper = v.method == Method::paper, sized = v.sized_lights;
     std::ostringstream defines;
     defines << "#define SREFL_HOST_LIGHT_COUNT " << v.lights << "\n"
             << "#define SREFL_HOST_UNIT_PROBE_RECEIVERS " << probe_unit << "\n"
@@ -281,35 +292,71 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
                                         : target == Target::es300 ? "uniform highp sampler2D" : "uniform sampler2D")
             << "\n";
     std::set<std::string> seen;
-    std::string body, terms, inside = "false";
+    std::string body, terms, inside;
+    auto add = [](std::string& sum, const std::string& term, const char* op) { sum += (sum.empty() ? "" : op) + term; };
+    if (sized && (v.circles > 0 || v.polygons > 0 || (v.spheres > 0 && paper)))
+        append_resolved("floor/light_sizes.glsl", seen, body);
     if (v.circles > 0) {
+        const char* disc = "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w, "
+                           "srefl_circle_normal[k].w)";
         defines << "#define SREFL_HOST_CIRCLE_COUNT " << v.circles << "\n"
                 << "#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT 0\n"
                 << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, light) vec2(0.0)\n"
-                << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_exact(F, L, I, "
-                   "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w, "
-                   "srefl_circle_normal[k].w)\n";
-        append_resolved("lib/circle_irradiance_exact.glsl", seen, body);
+                << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) 0.0\n"
+                << "#define SREFL_HOST_PROBE_CIRCLE_TERM(F, N, L, I, light, k) "
+                << (sized ? "srefl_circle_irradiance_sized(F, N, L, I, srefl_light_size[light].x, "
+                          : "srefl_circle_irradiance_exact_at(F, N, L, I, ")
+                << disc << "\n";
+        append_resolved(sized ? "lib/circle_irradiance_sized.glsl" : "lib/circle_irradiance_exact_at.glsl", seen, body);
         append_resolved("floor/circles.glsl", seen, body);
         append_resolved("floor/probe_circles.glsl", seen, body);
-        terms += "srefl_probe_circles(F, N, L, I)";
+        add(terms, "srefl_probe_circles(F, N, L, I, light)", " + ");
     }
     if (v.spheres > 0) {
         if (v.sphere_steps > 0 && !paper) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
+        const char* sphere = "srefl_sphere_center[k].xyz, srefl_sphere_center[k].w, srefl_sphere_material[k].x)";
+        const bool sized_paper = sized && paper;
         defines << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n"
-                << "#define SREFL_HOST_SPHERE_TERM " << (paper ? "srefl_sphere_irradiance_paper" : "srefl_sphere_irradiance_exact")
-                << "\n"
-                << "#define SREFL_HOST_PROBE_SPHERE_TERM "
-                << (paper ? "srefl_sphere_irradiance_paper_at" : "srefl_sphere_irradiance_exact_at") << "\n";
-        append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
+                << "#define SREFL_HOST_SPHERE_TERM(F, L, I, C, r, R) 0.0\n"
+                << "#define SREFL_HOST_PROBE_SPHERE_TERM(F, N, L, I, light, k) "
+                << (sized_paper ? "srefl_sphere_irradiance_paper_sized(F, N, L, I, srefl_light_size[light].x, "
+                    : paper     ? "srefl_sphere_irradiance_paper_at(F, N, L, I, "
+                                : "srefl_sphere_irradiance_exact_at(F, N, L, I, ")
+                << sphere << "\n";
+        append_resolved(sized_paper ? "lib/sphere_irradiance_paper_sized.glsl"
+                        : paper     ? "lib/sphere_irradiance_paper_at.glsl"
+                                    : "lib/sphere_irradiance_exact_at.glsl",
+                        seen, body);
         append_resolved("floor/spheres.glsl", seen, body);
         append_resolved("floor/probe_spheres.glsl", seen, body);
-        terms += std::string(terms.empty() ? "" : " + ") + "srefl_probe_spheres(F, N, L, I)";
-        inside = "srefl_probe_inside_spheres(F)";
+        add(terms, "srefl_probe_spheres(F, N, L, I, light)", " + ");
+        add(inside, "srefl_probe_inside_spheres(F)", " || ");
+    }
+    if (v.polygons > 0) {
+        defines << "#define SREFL_HOST_POLYGON_COUNT " << v.polygons << "\n"
+                << "#define SREFL_HOST_PROBE_POLYGON_TERM(F, N, L, I, light, V, k) "
+                << (sized ? "srefl_polygon_irradiance_sized(F, N, L, I, srefl_light_size[light].x, "
+                          : "srefl_polygon_irradiance_exact_at(F, N, L, I, ")
+                << "srefl_polygon_plane[k].xyz, srefl_polygon_normal[k].xyz, V, int(srefl_polygon_plane[k].w), "
+                   "srefl_polygon_normal[k].w)\n";
+        // floor/polygons.glsl's floor form (unused here) needs its function.
+        append_resolved("lib/polygon_irradiance_exact.glsl", seen, body);
+        if (sized) append_resolved("lib/polygon_irradiance_sized.glsl", seen, body);
+        append_resolved("floor/polygons.glsl", seen, body);
+        append_resolved("floor/probe_polygons.glsl", seen, body);
+        add(terms, "srefl_probe_polygons(F, N, L, I, light)", " + ");
+    }
+    if (v.cylinders > 0) {
+        defines << "#define SREFL_HOST_CYLINDER_COUNT " << v.cylinders << "\n";
+        append_resolved("lib/cylinder_irradiance_exact.glsl", seen, body);
+        append_resolved("floor/cylinders.glsl", seen, body);
+        append_resolved("floor/probe_cylinders.glsl", seen, body);
+        add(terms, "srefl_probe_cylinders(F, N, L, I)", " + ");
+        add(inside, "srefl_probe_inside_cylinders(F)", " || ");
     }
     defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec2(0.0)\n"
-            << "#define SREFL_HOST_PROBE_TERMS(F, N, L, I) (" << (terms.empty() ? "0.0" : terms) << ")\n"
-            << "#define SREFL_HOST_PROBE_INSIDE(F) (" << inside << ")\n";
+            << "#define SREFL_HOST_PROBE_TERMS(F, N, L, I, light) (" << (terms.empty() ? "0.0" : terms) << ")\n"
+            << "#define SREFL_HOST_PROBE_INSIDE(F) (" << (inside.empty() ? "false" : inside) << ")\n";
     append_resolved("floor/reflected.glsl", seen, body);
     append_resolved("floor/probe.frag.glsl", seen, body);
     const std::string text = defines.str() + body;

@@ -39,10 +39,7 @@ double sized_object_irradiance(const Object& o, const Light& light, Method metho
     // sphere's closed form; a convex mirror's image of the light is small), not the exact integral.
     if (o.type == ObjectType::cylinder)
         return cylinder_irradiance_exact_at(F, N, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
-    if (method == Method::paper) {
-        const TangencyCircle t = sphere_tangency(L, o.center, o.radius);
-        return circle_irradiance_sized(F, N, L, I, rho, t.center, t.normal, t.radius, o.reflectance);
-    }
+    if (method == Method::paper) return sphere_irradiance_paper_sized(F, N, L, I, rho, o.center, o.radius, o.reflectance);
     return sphere_irradiance_sized_surface(F, N, L, I, rho, o.center, o.radius, o.reflectance, kSpherePolarNodes,
                                            kSphereAzimuthNodes);
 }

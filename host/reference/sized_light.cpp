@@ -1,6 +1,7 @@
 #include "reference/sized_light.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/sphere.hpp"
 
 #include <glm/geometric.hpp>
 #include <algorithm>
@@ -8,15 +9,36 @@
 
 namespace srefl::ref {
 
+double circular_segment(double s, double c) {
+    // Double keeps digits the float32 twin cannot: the series only where it is exact to double
+    // (s <= 0.01: truncation ~1e-21 relative), atan2 elsewhere (cancellation <= 2e-12 relative).
+    if (c > 0.0 && s <= 0.01) {
+        const double s2 = s * s;
+        return s2 * s * (2.0 / 3.0 + s2 * (0.2 + s2 * (3.0 / 28.0 + s2 * (5.0 / 72.0 + s2 * (35.0 / 704.0)))));
+    }
+    return std::atan2(s, c) - s * c;
+}
+
+double disc_overlap_chord_offset(double d, double ri, double rj) {
+    const double num = d <= std::min(ri, rj) ? (ri - rj) * (ri + rj) + d * d
+                       : ri <= std::min(d, rj) ? (d - rj) * (d + rj) + ri * ri
+                                               : d * d + ri * ri - rj * rj;
+    return num / (2.0 * d);
+}
+
 double disc_overlap_fraction(double d, double r1, double r2) {
     if (d + r1 <= r2) return 1.0;
     if (d >= r1 + r2) return 0.0;
     if (d + r2 <= r1) return r2 * r2 / (r1 * r1);
-    // The lens: two circular segments; c1, c2 the cosines of the half-angles the chord subtends.
-    const double c1 = std::clamp((d * d + r1 * r1 - r2 * r2) / (2.0 * d * r1), -1.0, 1.0);
-    const double c2 = std::clamp((d * d + r2 * r2 - r1 * r1) / (2.0 * d * r2), -1.0, 1.0);
-    const double area = r1 * r1 * (std::acos(c1) - c1 * std::sqrt(1.0 - c1 * c1)) +
-                        r2 * r2 * (std::acos(c2) - c2 * std::sqrt(1.0 - c2 * c2));
+    // The lens: two circular segments; y the half-chord (from the triangle's area, stable Heron),
+    // x1, x2 the signed distances of the chord from each center.
+    const double a = std::max({d, r1, r2}), c = std::min({d, r1, r2});
+    const double b = std::max(std::min(d, r1), std::min(std::max(d, r1), r2));
+    const double K4 = std::sqrt(std::max(0.0, (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c))));
+    const double y = 0.5 * K4 / d;
+    const double x1 = disc_overlap_chord_offset(d, r1, r2), x2 = disc_overlap_chord_offset(d, r2, r1);
+    const double area = r1 * r1 * circular_segment(std::min(y / r1, 1.0), std::clamp(x1 / r1, -1.0, 1.0)) +
+                        r2 * r2 * circular_segment(std::min(y / r2, 1.0), std::clamp(x2 / r2, -1.0, 1.0));
     return std::clamp(area / (M_PI * r1 * r1), 0.0, 1.0);
 }
 
@@ -43,8 +65,9 @@ double circle_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double 
 double halfplane_disc_fraction(double t, double h) {
     if (t >= h) return 1.0;
     if (t <= -h) return 0.0;
-    const double x = t / h;
-    return 0.5 + (x * std::sqrt(1.0 - x * x) + std::asin(x)) / M_PI;
+    const double x = std::abs(t / h);
+    const double beyond = circular_segment(std::sqrt((1.0 - x) * (1.0 + x)), x) / M_PI;
+    return t > 0.0 ? 1.0 - beyond : beyond;
 }
 
 double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 P,
@@ -76,6 +99,12 @@ double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double
     }
     const double fraction = std::max(0.0, 1.0 - lost);
     return fraction > 0.0 ? R * I * c / (d2 * std::sqrt(d2)) * fraction : 0.0;
+}
+
+double sphere_irradiance_paper_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 C,
+                                     double r, double R) {
+    const TangencyCircle t = sphere_tangency(L, C, r);
+    return circle_irradiance_sized(F, N, L, I, rho, t.center, t.normal, t.radius, R);
 }
 
 }  // namespace srefl::ref

@@ -9,10 +9,23 @@
 
 namespace srefl::ref {
 
+// theta - sin(theta) cos(theta) (a circular segment's area over r^2) for the half-angle theta in
+// [0, pi], from s = sin(theta) >= 0 and the signed c = cos(theta): for s <= 0.01 and c > 0 the
+// series s^3 (2/3 + s^2/5 + 3 s^4/28 + 5 s^6/72 + 35 s^8/704), else atan2(s, c) - s c; to ~1e-12
+// relative. The GLSL twin takes the series up to s = 0.3 (truncation <= 4e-7) and its own atan
+// (half-angle steps): float32 acos(c) - c s cancels, and GLSL's trigonometry has no stated precision.
+double circular_segment(double s, double c);
+
+// (d^2 + ri^2 - rj^2)/(2 d): the signed distance from circle i's center to the common chord of
+// two crossing circles d > 0 apart, with the two largest of d, ri, rj subtracted first (exact in
+// floating point), so nearly coincident circles and a small circle on a large rim do not cancel.
+double disc_overlap_chord_offset(double d, double ri, double rj);
+
 // The fraction of circle 1 (radius r1, its center at distance d from circle 2's) that lies
 // inside circle 2 (radius r2): the two-circle lens area over pi r1^2. Fast paths without
 // trigonometry: wholly inside (1), wholly outside (0), circle 2 inside circle 1 (r2^2/r1^2);
-// only a partial overlap pays two acos. r1 = 0: a point test (1 if d <= r2).
+// a partial overlap is two circular_segment calls (the half-chord from the triangle's area by
+// the stable Heron form; no cosine near 1 is formed). r1 = 0: a point test (1 if d <= r2).
 double disc_overlap_fraction(double d, double r1, double r2);
 
 // E(F) at the receiver (F, N) from a light of radius rho by the disc (center P, unit normal n,
@@ -45,7 +58,8 @@ double circle_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double 
 
 // The fraction of a disc of radius h whose center is at signed distance t from a line (t > 0:
 // inside the half-plane) that lies in the half-plane: 1/2 + (x sqrt(1 - x^2) + asin x)/pi,
-// x = t/h clamped to [-1, 1]; 1 or 0 without trigonometry when |t| >= h. h = 0: a step.
+// x = t/h; computed as the circular_segment beyond the line (sine sqrt(1 - x^2), cosine |x|) over
+// pi, from 1 where x > 0. 1 or 0 without trigonometry when |t| >= h. h = 0: a step.
 double halfplane_disc_fraction(double t, double h);
 
 // E(F) at the receiver (F, N) from a light of radius rho by a flat convex polygon (vertices
@@ -63,11 +77,22 @@ double halfplane_disc_fraction(double t, double h);
 //   square, horizontal   4.0e-8/2.4e-5   4.1e-6/2.4e-4   3.6e-5/7.2e-4   4.0e-4/2.4e-3   4.3e-3/1.5e-2
 //   triangle, tilted     6.4e-8/4.6e-5   6.3e-6/4.5e-4   5.7e-5/1.4e-3   6.4e-4/4.7e-3   5.7e-3/1.4e-2
 // Past 1e-3 for the same reasons as the disc (the cosine over the cone, the trace's shift).
+// Over a whole floor map the corners dominate (the line above misses them): within a trace's size
+// of a vertex the losses overlap and the clamped fraction reads 0 where the true one is the
+// corner's share (tests/gl/test_floor_sized_polygons.cpp, rel-L1 over a map: square 3.4e-5 at
+// rho/D = 0.01, 3.4e-3 at 0.1; hexagon tilted 1.5e-3 at 0.03, 1.7e-2 at 0.1, 1.5e-1 at 0.3).
 double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
                                 glm::dvec3 P, glm::dvec3 n, const std::array<glm::dvec3, 16>& V, int count,
                                 double R);
 
-// The sphere has no function of its own: its closed form is the point formula at the light's
+// The paper's sphere model (its tangency disc as a flat mirror, sphere_irradiance_paper_at) with a
+// light of a size: circle_irradiance_sized on the tangency disc (center C + (r^2/D^2)(L - C),
+// unit normal (L - C)/D, radius r sqrt(D^2 - r^2)/D). Its error is the paper model's plus the disc
+// closed form's on that disc (the table above). No test of F inside the sphere.
+double sphere_irradiance_paper_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 C,
+                                     double r, double R);
+
+// The exact sphere has no function of its own: its closed form is the point formula at the light's
 // center (sphere_irradiance_exact on the floor, sphere_irradiance_exact_at for any receiver). The
 // light's image in a convex mirror is small and the field smooth, so the error is the
 // convolution's second-order term, growing as (rho/D)^2 (D = |L - C|); measured by

@@ -14,23 +14,6 @@
 
 namespace srefl::cli {
 
-namespace {
-
-// The probe pass composes discs and spheres lit by point lights; the rest is --cpu only for now.
-void reject_beyond_probe_pass(const Scene& scene, const std::string& path) {
-    for (size_t i = 0; i < scene.objects.size(); ++i) {
-        const ObjectType t = scene.objects[i].type;
-        if (t == ObjectType::polygon || t == ObjectType::cylinder)
-            throw SceneFileError(path + ": objects[" + std::to_string(i) + "]: the GPU probe takes discs and spheres; " +
-                                 to_string(t) + " objects need --cpu");
-    }
-    for (size_t k = 0; k < scene.lights.size(); ++k)
-        if (scene.lights[k].radius > 0.0)
-            throw SceneFileError(path + ": lights[" + std::to_string(k) + "].radius: the GPU probe takes point lights; a light with a size needs --cpu");
-}
-
-}  // namespace
-
 int probe_command(Args args) {
     const auto points = args.value("--points");
     if (!points) throw UsageError("needs --points FILE");
@@ -52,7 +35,6 @@ int probe_command(Args args) {
         for (std::size_t i = 0; i < receivers.size(); ++i)
             E[i] = ref::receiver_irradiance(scene, method, receivers[i].point, receivers[i].normal);
     } else if (!receivers.empty()) {
-        reject_beyond_probe_pass(scene, scene_path);
         if (method == Method::exact && scene.occlusion && scene.objects.size() > 1)
             std::fprintf(stderr, "srefl: note: the GPU probe does not occlude yet (the --cpu reference does; or set "
                                  "\"occlusion\": false)\n");

@@ -1,0 +1,28 @@
+// The probe pass's part for mirror cylinders (their outer side surface): their sum at a receiver
+// (F, N) of any orientation, and whether F is inside one (docs/physics.md, "Cylinder" and "Any
+// receiver"). The block is floor/cylinders.glsl's, which the host puts before this file. The exact
+// form under both methods; a light of a size: the point formula at its center (the reference's
+// form too, host/reference/floor_map.cpp). Interface: docs/interface.md.
+// Host inputs: SREFL_HOST_CYLINDER_COUNT (>= 1), as floor/cylinders.glsl.
+
+float srefl_probe_cylinders(vec3 F, vec3 N, vec3 L, float I) {
+    float E = 0.0;
+    for (int k = 0; k < SREFL_HOST_CYLINDER_COUNT; ++k)
+        E += srefl_cylinder_irradiance_exact_at(F, N, L, I, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz,
+                                                srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w,
+                                                srefl_cylinder_material[k].x);
+    return E;
+}
+
+// F inside a cylinder (closer to its axis than r, within its height): 0 (contract, "Light on any
+// surface"), as the reference's test.
+bool srefl_probe_inside_cylinders(vec3 F) {
+    for (int k = 0; k < SREFL_HOST_CYLINDER_COUNT; ++k) {
+        vec3 w = F - srefl_cylinder_center[k].xyz;
+        float along = dot(w, srefl_cylinder_axis[k].xyz);
+        vec3 off = w - along * srefl_cylinder_axis[k].xyz;
+        float r = srefl_cylinder_center[k].w;
+        if (abs(along) <= 0.5 * srefl_cylinder_axis[k].w && dot(off, off) < r * r) return true;
+    }
+    return false;
+}

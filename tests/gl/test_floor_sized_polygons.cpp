@@ -1,0 +1,106 @@
+// GPU floor maps of flat convex polygons lit by lights with a size (issue 12's "with a size").
+// Before this the floor pass took a sized light's polygons by the point formula (a sharp patch,
+// the radius ignored). Now every polygon takes srefl_polygon_irradiance_sized (the point formula
+// times the fraction of the cone that passes the aperture, per-edge half-plane losses) with the
+// light's radius, under both methods, and the paper's characteristic points are not used.
+//  - exact: against ref::floor_map exact, the cone quadrature (polygon_irradiance_sized_cone),
+//    on the same sub-sample points: rel-L1 within the closed form's error. Its header's table is
+//    taken along a line across the patch (square horizontal 4.0e-4 at rho/D = 0.1); over a whole
+//    map the corners dominate: near a vertex the two edges' losses overlap (the wedge outside
+//    both is counted twice) and the fraction, clamped at 0, reads 0 where the true one is the
+//    corner's share of the trace (1/4 for a square, 1/3 for a hexagon at the vertex). Measured
+//    here (llvmpipe; the GPU is the closed form to 2.5e-7, see paper): square 3.4e-5 at
+//    rho/D = 0.01, 3.4e-3 at 0.1; triangle tilted 1.7e-3 at 0.1; hexagon tilted (short edges,
+//    six corners) 1.5e-3 at 0.03, 1.7e-2 at 0.1, 1.5e-1 at 0.3. Bounds: those rounded up ~1.5x,
+//    i.e. issue 12's 2e-3 "with a size" is met only while the trace is small against the edges
+//    (the square at 0.01, the hexagon at 0.03); a corner term is what the closed form lacks.
+//  - paper: against ref::floor_map paper, which takes the same closed form in double: float32
+//    only, rel-L1 <= 2e-5 (the fraction's float32 error is <= 1e-6 absolute,
+//    ProbeKinds_GL.OverlapFractionsFloat32, amplified where the penumbra is narrow).
+// Maps are 16x16 (the cone quadrature costs ~1.5 ms a sample point).
+#include "../support/gl_fixture.hpp"
+#include "gl/map_pass.hpp"
+#include "gl/shader_compose.hpp"
+#include "draw/draw_list.hpp"
+#include "reference/floor_map.hpp"
+#include "reference/map_error.hpp"
+
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+namespace {
+
+struct Case {
+    const char* name;
+    const char* json;
+    double x0, z0, x1, z1, exact_bound;
+};
+
+// Light-to-polygon distance D ~ 1, so radius ~ rho/D.
+const Case kCases[] = {
+    {"square horizontal rho 0.01",
+     R"({"light": {"position": [0.2, 1, 0.1], "radius": 0.01}, "objects": [{"type": "polygon", "vertices": [[-0.6, 2, -0.6], [0.6, 2, -0.6], [0.6, 2, 0.6], [-0.6, 2, 0.6]]}]})",
+     -2.5, -2.5, 2.5, 2.5, 2e-3},
+    {"square horizontal rho 0.1",
+     R"({"light": {"position": [0.2, 1, 0.1], "radius": 0.1}, "objects": [{"type": "polygon", "vertices": [[-0.6, 2, -0.6], [0.6, 2, -0.6], [0.6, 2, 0.6], [-0.6, 2, 0.6]]}]})",
+     -2.8, -2.8, 2.8, 2.8, 5e-3},
+    {"triangle tilted rho 0.1",
+     R"({"light": {"position": [0, 1, 0.2], "radius": 0.1}, "objects": [{"type": "polygon", "vertices": [[-0.7, 2.2, -0.5], [0.8, 1.9, -0.4], [0.1, 2.1, 0.8]]}]})",
+     -3, -3, 3, 3, 2.5e-3},
+    {"hexagon tilted rho 0.03",
+     R"({"light": {"position": [0.3, 0.9, 0], "radius": 0.03}, "objects": [{"type": "polygon", "vertices": [[0.5, 2.1, 0], [0.25, 2.05, 0.43], [-0.25, 1.95, 0.43], [-0.5, 1.9, 0], [-0.25, 1.95, -0.43], [0.25, 2.05, -0.43]]}]})",
+     -4, -3.5, 3, 3.5, 2.5e-3},
+    {"hexagon tilted rho 0.1",
+     R"({"light": {"position": [0.3, 0.9, 0], "radius": 0.1}, "objects": [{"type": "polygon", "vertices": [[0.5, 2.1, 0], [0.25, 2.05, 0.43], [-0.25, 1.95, 0.43], [-0.5, 1.9, 0], [-0.25, 1.95, -0.43], [0.25, 2.05, -0.43]]}]})",
+     -4, -3.5, 3, 3.5, 2.5e-2},
+    {"hexagon tilted rho 0.3",
+     R"({"light": {"position": [0.3, 0.9, 0], "radius": 0.3}, "objects": [{"type": "polygon", "vertices": [[0.5, 2.1, 0], [0.25, 2.05, 0.43], [-0.25, 1.95, 0.43], [-0.5, 1.9, 0], [-0.25, 1.95, -0.43], [0.25, 2.05, -0.43]]}]})",
+     -4, -3.5, 3, 3.5, 0.2},
+};
+
+TEST(FloorSizedPolygons_GL, GpuMatchesTheExactIntegralAndTheClosedForm) {
+    SREFL_REQUIRE_CONTEXT();
+    for (const Case& c : kCases) {
+        const srefl::Scene scene = srefl::parse_scene(c.json);
+        const srefl::FloorGrid grid{c.x0, c.z0, c.x1, c.z1, 16, 16};
+        for (srefl::Method method : {srefl::Method::exact, srefl::Method::paper}) {
+            const srefl::Image gpu = srefl::MapPass(scene, method, grid).render();
+            const srefl::Image cpu = srefl::ref::floor_map(scene, method, grid);
+            const srefl::MapError e = srefl::compare_maps(gpu, cpu);
+            const double bound = method == srefl::Method::exact ? c.exact_bound : 2e-5;
+            std::printf("%-28s %-5s rel-L1 %.2e  max %.2e  (bound %.0e)\n", c.name, srefl::to_string(method), e.rel_l1,
+                        e.rel_max, bound);
+            ASSERT_TRUE(e.finite);
+            EXPECT_GT(*std::max_element(cpu.pixels.begin(), cpu.pixels.end()), 0.0f) << "the patch must be in the extent";
+            EXPECT_LE(e.rel_l1, bound) << c.name << " " << srefl::to_string(method);
+        }
+    }
+}
+
+// The composed floor shader: sized polygons take the sized form and no characteristic points,
+// under both methods; point lights none of the size code.
+TEST(FloorSizedPolygons, ComposedText) {
+    for (srefl::Method m : {srefl::Method::exact, srefl::Method::paper}) {
+        srefl::FloorVariant v{m, 2};
+        v.polygons = 2;
+        v.polygon_patches = m == srefl::Method::paper;
+        const std::string point = srefl::compose_floor_shader(v, srefl::FloorStage::map_fragment, srefl::Target::gl330);
+        EXPECT_EQ(point.find("srefl_polygon_irradiance_sized"), std::string::npos);
+        EXPECT_EQ(point.find("srefl_light_size"), std::string::npos);
+        v.sized_lights = true;
+        const std::string sized = srefl::compose_floor_shader(v, srefl::FloorStage::map_fragment, srefl::Target::gl330);
+        EXPECT_NE(sized.find("float srefl_polygon_irradiance_sized("), std::string::npos);
+        EXPECT_NE(sized.find("srefl_light_size[SREFL_HOST_LIGHT_COUNT]"), std::string::npos);
+        EXPECT_EQ(sized.find("float srefl_polygon_irradiance_patch("), std::string::npos);
+        EXPECT_EQ(sized.find("SreflPolygonPairs"), std::string::npos);
+    }
+    // The draw list drops the characteristic points for a sized light.
+    const srefl::Scene scene = srefl::parse_scene(kCases[0].json);
+    const srefl::DrawList d = srefl::make_draw_list(scene, {srefl::Method::paper, false});
+    EXPECT_FALSE(d.polygon_patches);
+    EXPECT_FALSE(srefl::variant_of(d, srefl::Method::paper).polygon_patches);
+}
+
+}  // namespace
