@@ -52,6 +52,13 @@ else
     "$srefl" render "$tmp/fig5.json" -o "$out/fig5_view.png" --size "${size[@]}"
 fi
 
+# Shadows of the direct light in render and view: a sphere, a tilted disc, a plate and a lying can
+# around a low light; a point light (hard shadows) and the same light with radius 0.15 (soft:
+# the closed forms of glsl/lib/*_light_visibility.glsl; the can's shadow stays hard).
+"$srefl" render scenes/shadows.json -o "$out/shadows_point.png" --size "${size[@]}"
+sed 's/"intensity": 4}/"intensity": 4, "radius": 0.15}/' scenes/shadows.json > "$tmp/shadows_sized.json"
+"$srefl" render "$tmp/shadows_sized.json" -o "$out/shadows_sized.png" --size "${size[@]}"
+
 # Objects that block each other (docs/physics.md "Occlusion"): a sphere under a disc, between it
 # and the light, shadows part of the disc's reflected light, and the disc part of the sphere's;
 # the exact --cpu floor map with occlusion (the default) beside "occlusion": false. (--cpu: the

@@ -57,6 +57,9 @@ std::vector<CatalogShader> shader_catalog(Target target) {
             out.push_back({"floor_map." + name, "frag", compose_floor_shader(v, FloorStage::map_fragment, target)});
             out.push_back({"floor_view." + name, "frag", compose_floor_shader(v, FloorStage::view_fragment, target)});
             out.push_back({"probe." + name, "frag", compose_probe_shader(v, target, 0)});
+            FloorVariant shadowed = v;  // the camera view's shadows of the direct light
+            shadowed.direct_shadows = true;
+            out.push_back({"floor_view_shadows." + name, "frag", compose_floor_shader(shadowed, FloorStage::view_fragment, target)});
         }
     out.push_back({"floor_map", "vert", compose_floor_shader({}, FloorStage::fullscreen_vertex, target)});
     // Every file of the drop-in library on its own, as a user would include it (glslang checks

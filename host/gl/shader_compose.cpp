@@ -161,9 +161,9 @@ std::string compose_compute_shader(const std::string& glsl_file, int local_size,
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
     return std::tie(method, lights, circles, horizontal_circles, spheres, polygons, polygon_patches, cylinders,
-                    subsamples, direct_light, sphere_steps, sized_lights) <
+                    subsamples, direct_light, sphere_steps, sized_lights, direct_shadows) <
            std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.polygons, o.polygon_patches,
-                    o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights);
+                    o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights, o.direct_shadows);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -177,6 +177,65 @@ std::string compose_shader(const std::string& defines, const std::string& glsl_f
     const std::string text = defines + resolve_includes(glsl_file);
     return prologue(target, text) + text;
 }
+
+namespace {
+
+// The camera view's shadows of the direct light (FloorVariant::direct_shadows): per kind drawn, its
+// visibility product (glsl/view/shadow_*.glsl) with the term the lights need: the segment test
+// F -> L (a point), or the soft-shadow closed form where the light has a size (cylinders: hard
+// from the light's center, no closed form). SREFL_HOST_DIRECT_VISIBILITY(F, L, light) multiplies them.
+void append_direct_shadows(const FloorVariant& v, std::ostringstream& defines, std::set<std::string>& seen,
+                           std::string& body) {
+    const bool sized = v.sized_lights;
+    if (sized) append_resolved("floor/light_sizes.glsl", seen, body);
+    auto soft = [&](const std::string& closed, const std::string& hard) {
+        return sized ? "(srefl_light_size[light].x > 0.0 ? " + closed + " : (" + hard + " ? 0.0 : 1.0))"
+                     : "(" + hard + " ? 0.0 : 1.0)";
+    };
+    std::string product;
+    auto add = [&](const std::string& f) { product += (product.empty() ? "" : " * ") + f; };
+    if (v.circles > 0) {
+        const std::string disc = "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w";
+        defines << "#define SREFL_HOST_CIRCLE_SHADOW(F, L, light, k) "
+                << soft("srefl_disc_light_visibility(F, L, srefl_light_size[light].x, " + disc + ")",
+                        "srefl_segment_meets_disc(F, L, " + disc + ")")
+                << "\n";
+        append_resolved("lib/segment_meets_disc.glsl", seen, body);
+        if (sized) append_resolved("lib/disc_light_visibility.glsl", seen, body);
+        append_resolved("view/shadow_circles.glsl", seen, body);
+        add("srefl_view_circles_visibility(F, L, light)");
+    }
+    if (v.spheres > 0) {
+        const std::string ball = "srefl_sphere_center[k].xyz, srefl_sphere_center[k].w";
+        defines << "#define SREFL_HOST_SPHERE_SHADOW(F, L, light, k) "
+                << soft("srefl_sphere_light_visibility(F, L, srefl_light_size[light].x, " + ball + ")",
+                        "srefl_segment_meets_sphere(F, L, " + ball + ")")
+                << "\n";
+        append_resolved("lib/segment_meets_sphere.glsl", seen, body);
+        if (sized) append_resolved("lib/sphere_light_visibility.glsl", seen, body);
+        append_resolved("view/shadow_spheres.glsl", seen, body);
+        add("srefl_view_spheres_visibility(F, L, light)");
+    }
+    if (v.polygons > 0) {
+        const std::string plate = "srefl_polygon_plane[k].xyz, srefl_polygon_normal[k].xyz, V, int(srefl_polygon_plane[k].w)";
+        defines << "#define SREFL_HOST_POLYGON_SHADOW(F, L, light, V, k) "
+                << soft("srefl_polygon_light_visibility(F, L, srefl_light_size[light].x, " + plate + ")",
+                        "srefl_segment_meets_polygon(F, L, " + plate + ")")
+                << "\n";
+        append_resolved("lib/segment_meets_polygon.glsl", seen, body);
+        if (sized) append_resolved("lib/polygon_light_visibility.glsl", seen, body);
+        append_resolved("view/shadow_polygons.glsl", seen, body);
+        add("srefl_view_polygons_visibility(F, L, light)");
+    }
+    if (v.cylinders > 0) {
+        append_resolved("lib/segment_meets_cylinder.glsl", seen, body);
+        append_resolved("view/shadow_cylinders.glsl", seen, body);
+        add("srefl_view_cylinders_visibility(F, L)");
+    }
+    defines << "#define SREFL_HOST_DIRECT_VISIBILITY(F, L, light) (" << (product.empty() ? "1.0" : product) << ")\n";
+}
+
+}  // namespace
 
 std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target target) {
     if (stage == FloorStage::fullscreen_vertex) return compose_shader("", "floor/fullscreen.vert.glsl", target);
@@ -271,6 +330,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         append_resolved("lib/point_irradiance.glsl", seen, body);
     }
     append_resolved("floor/reflected.glsl", seen, body);
+    if (stage == FloorStage::view_fragment && v.direct_shadows) append_direct_shadows(v, defines, seen, body);
     append_resolved(stage == FloorStage::view_fragment ? "view/floor.frag.glsl" : "floor/map.frag.glsl", seen, body);
     const std::string text = defines.str() + body;
     return prologue(target, text) + text;

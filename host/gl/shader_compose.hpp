@@ -43,6 +43,13 @@ struct FloorVariant {
     // method) with the light's radius from SreflLightSizes; spheres keep the point formula at the
     // light's center (their closed form, host/reference/sized_light.hpp). false: none of the size code.
     bool sized_lights = false;
+    // The camera view's floor (FloorStage::view_fragment) shadows the lights' direct light: per
+    // light, the visibility of the light from F through every object drawn (a point light: the
+    // segment tests F -> L, glsl/lib/segment_meets_*.glsl; a light with a size: the soft-shadow
+    // closed forms glsl/lib/*_light_visibility.glsl, cylinders hard from the light's center).
+    // Set by the view pass where some object may shadow the visible floor (draw/shadow_pairs.hpp);
+    // false: none of the shadow code. No part in the map and probe stages.
+    bool direct_shadows = false;
     bool operator<(const FloorVariant& o) const;
 };
 

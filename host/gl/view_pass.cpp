@@ -1,6 +1,7 @@
 #include "gl/view_pass.hpp"
 
 #include "draw/draw_list.hpp"
+#include "draw/shadow_pairs.hpp"
 #include "draw/pack_blocks.hpp"
 #include "shader_interface.hpp"
 #include "gl/gl_program.hpp"
@@ -145,13 +146,31 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     const float half = float(extent + kFloorMargin);
     std::optional<FloorGrid> seen = visible_floor(glm::dmat4(clip), half);
     if (seen) seen->x0 += origin.x, seen->x1 += origin.x, seen->z0 += origin.z, seen->z1 += origin.z;
+    // The direct light's shadows: compiled in where some object may stand between a light and
+    // the floor the camera sees (draw/shadow_pairs.hpp); then every object is drawn, as a blocker
+    // need not reflect onto the floor (its reflection terms are 0 where culling would drop it).
+    const bool shadows = !settings.reflection_only &&
+                         (seen ? scene_may_shadow_floor(scene, seen->x0, seen->z0, seen->x1, seen->z1)
+                               : scene_may_shadow_floor(scene, origin.x - half, origin.z - half, origin.x + half,
+                                                        origin.z + half));
     DrawListOptions options;
     options.method = settings.method;
     options.extent = seen ? &*seen : nullptr;
     options.every_light = true;
+    options.cull = !shadows;
     const DrawList drawn = make_draw_list(scene, options);
     const SceneUniforms uniforms(drawn, origin, settings.sphere_cutoff);
-    const FloorVariant variant = variant_of(drawn, settings.method, 1);
+    FloorVariant variant = variant_of(drawn, settings.method, 1);
+    variant.direct_shadows = shadows;
+    // The lights' radii where only the shadows read them (the scene blocks hold them where discs
+    // or polygons do).
+    GlBuffer light_sizes;
+    if (shadows && variant.sized_lights && variant.circles == 0 && variant.polygons == 0) {
+        const PackedBlock sizes = pack_light_sizes_block(drawn);
+        light_sizes = GlBuffer::create();
+        glBindBuffer(GL_UNIFORM_BUFFER, light_sizes.get());
+        glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(sizes.bytes.size()), sizes.bytes.data(), GL_STREAM_DRAW);
+    }
     const double exposure = settings.exposure > 0.0 ? settings.exposure : auto_exposure(scene);
     ViewStd140 block{};
     std::copy(glm::value_ptr(clip), glm::value_ptr(clip) + 16, block.clip);
@@ -173,6 +192,7 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
 
     glUseProgram(floor_program(variant));
     uniforms.bind();
+    if (light_sizes.get() != 0) glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(kBindingLightSizes), light_sizes.get());
     glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 

@@ -1,0 +1,12 @@
+// The camera view's shadows of the direct light by mirror discs: the product over the discs of
+// the light's visibility from F (docs/physics.md "Occlusion"). The block is floor/circles.glsl's.
+// Host inputs:
+//   SREFL_HOST_CIRCLE_COUNT                 discs drawn, >= 1
+//   SREFL_HOST_CIRCLE_SHADOW(F, L, light, k)  disc k's visibility in [0, 1]: the segment test
+//                                           F -> L, or the soft-shadow closed form of a light with a size
+
+float srefl_view_circles_visibility(vec3 F, vec3 L, int light) {
+    float visible = 1.0;
+    for (int k = 0; k < SREFL_HOST_CIRCLE_COUNT; ++k) visible *= SREFL_HOST_CIRCLE_SHADOW(F, L, light, k);
+    return visible;
+}
