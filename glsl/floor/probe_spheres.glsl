@@ -1,6 +1,6 @@
 // The probe pass's part for mirror spheres: their sum at a receiver (F, N) of any orientation,
 // and whether F is inside one (docs/physics.md, "Any receiver"). The blocks are
-// floor/spheres.glsl's, which the host puts before this file; no cutoff (one evaluation a
+// floor/sphere_blocks.glsl's, which the host puts before this file; no cutoff (one evaluation a
 // receiver). Interface: docs/interface.md.
 // Host inputs:
 //   SREFL_HOST_SPHERE_COUNT                          spheres drawn, >= 1
