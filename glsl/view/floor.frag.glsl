@@ -2,13 +2,16 @@
 // direct irradiance of every light (I cos(theta)/d^2, docs/physics.md "Setting") plus the reflected
 // irradiance of the same composed functions the floor map evaluates (srefl_floor_reflected), at
 // SREFL_HOST_VIEW_SAMPLES points of the pixel's parallelogram on the floor (1: its center), each
-// through SREFL_HOST_FLOOR_REFLECTED with its share of the parallelogram. Exposed, tone-mapped,
-// sRGB-encoded.
+// through SREFL_HOST_FLOOR_REFLECTED with its share of the parallelogram. Where the host defines
+// SREFL_HOST_DIRECT_VISIBILITY(F, L, light), each light's direct term is multiplied by it: the
+// fraction of the light that the objects leave visible from F (its shadows; glsl/view/shadow_*.glsl).
+// Exposed, tone-mapped, sRGB-encoded.
 // Host inputs: those of glsl/floor/reflected.glsl, SREFL_HOST_IN(location),
 //   SREFL_HOST_VIEW_SAMPLES                shading samples per pixel, >= 1
 //   SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy)  E of the sample centered on F whose floor steps along
 //                                          the screen's x and y are Fx, Fy (srefl_floor_reflected(F),
 //                                          or the variant whose edges are blurred over that area)
+//   SREFL_HOST_DIRECT_VISIBILITY(F, L, light)  optional: the light's visible fraction from F
 #include "lib/point_irradiance.glsl"
 #include "view/view_block.glsl"
 #include "view/reinhard.glsl"
@@ -35,7 +38,12 @@ void main() {
     E /= float(SREFL_HOST_VIEW_SAMPLES);
     if (srefl_view_shading.z > 0.0) {
         for (int k = 0; k < SREFL_HOST_LIGHT_COUNT; ++k) {
+#ifdef SREFL_HOST_DIRECT_VISIBILITY
+            E += srefl_point_irradiance(F, srefl_light[k].xyz, srefl_light[k].w) *
+                 SREFL_HOST_DIRECT_VISIBILITY(F, srefl_light[k].xyz, k);
+#else
             E += srefl_point_irradiance(F, srefl_light[k].xyz, srefl_light[k].w);
+#endif
         }
     }
     float radiance = srefl_view_shading.x * 0.31830988618 * E;  // albedo/pi * E

@@ -174,10 +174,11 @@ std::string compose_compute_shader(const std::string& glsl_file, int local_size,
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
     return std::tie(method, lights, circles, horizontal_circles, spheres, polygons, polygon_patches, cylinders,
-                    subsamples, direct_light, sphere_steps, sized_lights, sphere_table, filtered_edges, view_samples) <
+                    subsamples, direct_light, sphere_steps, sized_lights, sphere_table, filtered_edges, view_samples,
+                    direct_shadows) <
            std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.polygons, o.polygon_patches,
                     o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights, o.sphere_table,
-                    o.filtered_edges, o.view_samples);
+                    o.filtered_edges, o.view_samples, o.direct_shadows);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -191,6 +192,65 @@ std::string compose_shader(const std::string& defines, const std::string& glsl_f
     const std::string text = defines + resolve_includes(glsl_file);
     return prologue(target, text) + text;
 }
+
+namespace {
+
+// The camera view's shadows of the direct light (FloorVariant::direct_shadows): per kind drawn, its
+// visibility product (glsl/view/shadow_*.glsl) with the term the lights need: the segment test
+// F -> L (a point), or the soft-shadow closed form where the light has a size (cylinders: hard
+// from the light's center, no closed form). SREFL_HOST_DIRECT_VISIBILITY(F, L, light) multiplies them.
+void append_direct_shadows(const FloorVariant& v, std::ostringstream& defines, std::set<std::string>& seen,
+                           std::string& body) {
+    const bool sized = v.sized_lights;
+    if (sized) append_resolved("floor/light_sizes.glsl", seen, body);
+    auto soft = [&](const std::string& closed, const std::string& hard) {
+        return sized ? "(srefl_light_size[light].x > 0.0 ? " + closed + " : (" + hard + " ? 0.0 : 1.0))"
+                     : "(" + hard + " ? 0.0 : 1.0)";
+    };
+    std::string product;
+    auto add = [&](const std::string& f) { product += (product.empty() ? "" : " * ") + f; };
+    if (v.circles > 0) {
+        const std::string disc = "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w";
+        defines << "#define SREFL_HOST_CIRCLE_SHADOW(F, L, light, k) "
+                << soft("srefl_disc_light_visibility(F, L, srefl_light_size[light].x, " + disc + ")",
+                        "srefl_segment_meets_disc(F, L, " + disc + ")")
+                << "\n";
+        append_resolved("lib/segment_meets_disc.glsl", seen, body);
+        if (sized) append_resolved("lib/disc_light_visibility.glsl", seen, body);
+        append_resolved("view/shadow_circles.glsl", seen, body);
+        add("srefl_view_circles_visibility(F, L, light)");
+    }
+    if (v.spheres > 0) {
+        const std::string ball = "srefl_sphere_center[k].xyz, srefl_sphere_center[k].w";
+        defines << "#define SREFL_HOST_SPHERE_SHADOW(F, L, light, k) "
+                << soft("srefl_sphere_light_visibility(F, L, srefl_light_size[light].x, " + ball + ")",
+                        "srefl_segment_meets_sphere(F, L, " + ball + ")")
+                << "\n";
+        append_resolved("lib/segment_meets_sphere.glsl", seen, body);
+        if (sized) append_resolved("lib/sphere_light_visibility.glsl", seen, body);
+        append_resolved("view/shadow_spheres.glsl", seen, body);
+        add("srefl_view_spheres_visibility(F, L, light)");
+    }
+    if (v.polygons > 0) {
+        const std::string plate = "srefl_polygon_plane[k].xyz, srefl_polygon_normal[k].xyz, V, int(srefl_polygon_plane[k].w)";
+        defines << "#define SREFL_HOST_POLYGON_SHADOW(F, L, light, V, k) "
+                << soft("srefl_polygon_light_visibility(F, L, srefl_light_size[light].x, " + plate + ")",
+                        "srefl_segment_meets_polygon(F, L, " + plate + ")")
+                << "\n";
+        append_resolved("lib/segment_meets_polygon.glsl", seen, body);
+        if (sized) append_resolved("lib/polygon_light_visibility.glsl", seen, body);
+        append_resolved("view/shadow_polygons.glsl", seen, body);
+        add("srefl_view_polygons_visibility(F, L, light)");
+    }
+    if (v.cylinders > 0) {
+        append_resolved("lib/segment_meets_cylinder.glsl", seen, body);
+        append_resolved("view/shadow_cylinders.glsl", seen, body);
+        add("srefl_view_cylinders_visibility(F, L)");
+    }
+    defines << "#define SREFL_HOST_DIRECT_VISIBILITY(F, L, light) (" << (product.empty() ? "1.0" : product) << ")\n";
+}
+
+}  // namespace
 
 std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target target) {
     if (stage == FloorStage::fullscreen_vertex) return compose_shader("", "floor/fullscreen.vert.glsl", target);
@@ -210,7 +270,9 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     const bool filtered = v.filtered_edges && (view || v.subsamples <= 1);
     const char* rho = v.sized_lights ? "srefl_light_size[light].x" : "0.0";
     if (filtered) append_resolved("floor/pixel_footprint.glsl", seen, body);
-    if (v.sized_lights && v.circles > 0) append_resolved("floor/light_sizes.glsl", seen, body);
+    // The lights' radii, read by the discs' and polygons' sized closed forms (spheres keep the
+    // point formula at the light's center, cylinders too).
+    if (v.sized_lights && (v.circles > 0 || v.polygons > 0)) append_resolved("floor/light_sizes.glsl", seen, body);
     defines << "#define SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy) "
             << (filtered ? "srefl_floor_reflected_filtered(F, Fx, Fy)" : "srefl_floor_reflected(F)") << "\n";
     if (view) defines << "#define SREFL_HOST_VIEW_SAMPLES " << std::max(1, v.view_samples) << "\n";
@@ -281,21 +343,26 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     if (v.polygons > 0) {
         // Paper: the characteristic points (the vertices' floor images from L', computed once per
         // light x polygon in double) where the patch is bounded, the exact test where not; exact:
-        // the inverse test (docs/physics.md "Polygon"). Filtered edges: the per-edge coverage of
-        // the pixel's footprint, under both methods (at the light's center, as the polygons' other
-        // floor terms: SreflLightSizes is the discs' block).
-        const bool patches = v.polygon_patches && !filtered;
+        // the inverse test (docs/physics.md "Polygon"). A light with a size: the sized closed form
+        // under both methods (the characteristic points give a sharp outline; its patch has a
+        // penumbra). Filtered edges: the per-edge coverage of the pixel's footprint in quadrature
+        // with the light's trace, under both methods.
+        const bool patches = v.polygon_patches && !filtered && !v.sized_lights;
+        const bool sized = v.sized_lights && !filtered;
         defines << "#define SREFL_HOST_POLYGON_COUNT " << v.polygons << "\n"
                 << "#define SREFL_HOST_POLYGON_TERM(F, L, I, light, k) "
-                << (filtered ? std::string("srefl_floor_polygon_filtered(F, L, I, 0.0, k)")
+                << (filtered ? "srefl_floor_polygon_filtered(F, L, I, " + std::string(rho) + ", k)"
+                    : sized   ? std::string("srefl_floor_polygon_sized(F, L, I, light, k)")
                     : patches ? std::string("srefl_floor_polygon_paper(F, L, I, light, k)")
                               : std::string("srefl_floor_polygon_exact(F, L, I, k)"))
                 << "\n";
         append_resolved("lib/polygon_irradiance_exact.glsl", seen, body);
         if (patches) append_resolved("lib/polygon_irradiance_patch.glsl", seen, body);
+        if (sized) append_resolved("lib/polygon_irradiance_sized.glsl", seen, body);
         if (filtered) append_resolved("lib/polygon_irradiance_filtered.glsl", seen, body);
         append_resolved("floor/polygons.glsl", seen, body);
         if (patches) append_resolved("floor/polygon_patches.glsl", seen, body);
+        if (sized) append_resolved("floor/polygon_sized.glsl", seen, body);
         if (filtered) append_resolved("floor/polygons_filtered.glsl", seen, body);
         append_resolved("floor/polygon_sum.glsl", seen, body);
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_polygons(F, L, I, light)";
@@ -313,6 +380,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         append_resolved("lib/point_irradiance.glsl", seen, body);
     }
     append_resolved("floor/reflected.glsl", seen, body);
+    if (view && v.direct_shadows) append_direct_shadows(v, defines, seen, body);
     append_resolved(view ? "view/floor.frag.glsl" : "floor/map.frag.glsl", seen, body);
     const std::string text = defines.str() + body;
     return prologue(target, text) + text;
@@ -320,41 +388,81 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
 
 std::string compose_probe_shader(const FloorVariant& v, Target target, int probe_unit) {
     // The floor's per-kind files give the blocks (their floor sums go in unused: one declaration
-    // of each block); the probe's give the receiver sums. Only the kinds present go in.
-    const bool paper = v.method == Method::paper;
+    // of each block); the probe's give the receiver sums. Only the kinds present go in, and the
+    // size code only where a light has a size (the reference's forms, host/reference/floor_map.cpp:
+    // discs and polygons their sized closed forms under both methods; spheres under the paper's
+    // method their tangency disc's, under the exact one the point formula at the light's center,
+    // which needs no radius; cylinders that point formula too).
+    const bool paper = v.method == Method::paper, sized = v.sized_lights;
     std::ostringstream defines;
     defines << "#define SREFL_HOST_LIGHT_COUNT " << v.lights << "\n"
             << "#define SREFL_HOST_UNIT_PROBE_RECEIVERS " << probe_unit << "\n"
             << "#define SREFL_HOST_SAMPLER_2D(u) " << sampler_declaration(target, "sampler2D") << "\n";
     std::set<std::string> seen;
-    std::string body, terms, inside = "false";
+    std::string body, terms, inside;
+    auto add = [](std::string& sum, const std::string& term, const char* op) { sum += (sum.empty() ? "" : op) + term; };
+    if (sized && (v.circles > 0 || v.polygons > 0 || (v.spheres > 0 && paper)))
+        append_resolved("floor/light_sizes.glsl", seen, body);
     if (v.circles > 0) {
+        const char* disc = "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w, "
+                           "srefl_circle_normal[k].w)";
         defines << "#define SREFL_HOST_CIRCLE_COUNT " << v.circles << "\n"
                 << "#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT 0\n"
                 << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, light) vec2(0.0)\n"
-                << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_exact(F, L, I, "
-                   "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w, "
-                   "srefl_circle_normal[k].w)\n";
-        append_resolved("lib/circle_irradiance_exact.glsl", seen, body);
+                << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) 0.0\n"
+                << "#define SREFL_HOST_PROBE_CIRCLE_TERM(F, N, L, I, light, k) "
+                << (sized ? "srefl_circle_irradiance_sized(F, N, L, I, srefl_light_size[light].x, "
+                          : "srefl_circle_irradiance_exact_at(F, N, L, I, ")
+                << disc << "\n";
+        append_resolved(sized ? "lib/circle_irradiance_sized.glsl" : "lib/circle_irradiance_exact_at.glsl", seen, body);
         append_resolved("floor/circles.glsl", seen, body);
         append_resolved("floor/probe_circles.glsl", seen, body);
-        terms += "srefl_probe_circles(F, N, L, I)";
+        add(terms, "srefl_probe_circles(F, N, L, I, light)", " + ");
     }
     if (v.spheres > 0) {
         if (v.sphere_steps > 0 && !paper) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
+        const char* sphere = "srefl_sphere_center[k].xyz, srefl_sphere_center[k].w, srefl_sphere_material[k].x)";
+        const bool sized_paper = sized && paper;
         defines << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n"
-                << sphere_term_define(paper)
-                << "#define SREFL_HOST_PROBE_SPHERE_TERM "
-                << (paper ? "srefl_sphere_irradiance_paper_at" : "srefl_sphere_irradiance_exact_at") << "\n";
-        append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
-        append_resolved("floor/spheres.glsl", seen, body);
+                << "#define SREFL_HOST_PROBE_SPHERE_TERM(F, N, L, I, light, k) "
+                << (sized_paper ? "srefl_sphere_irradiance_paper_sized(F, N, L, I, srefl_light_size[light].x, "
+                    : paper     ? "srefl_sphere_irradiance_paper_at(F, N, L, I, "
+                                : "srefl_sphere_irradiance_exact_at(F, N, L, I, ")
+                << sphere << "\n";
+        append_resolved(sized_paper ? "lib/sphere_irradiance_paper_sized.glsl"
+                        : paper     ? "lib/sphere_irradiance_paper_at.glsl"
+                                    : "lib/sphere_irradiance_exact_at.glsl",
+                        seen, body);
+        append_resolved("floor/sphere_blocks.glsl", seen, body);
         append_resolved("floor/probe_spheres.glsl", seen, body);
-        terms += std::string(terms.empty() ? "" : " + ") + "srefl_probe_spheres(F, N, L, I)";
-        inside = "srefl_probe_inside_spheres(F)";
+        add(terms, "srefl_probe_spheres(F, N, L, I, light)", " + ");
+        add(inside, "srefl_probe_inside_spheres(F)", " || ");
+    }
+    if (v.polygons > 0) {
+        defines << "#define SREFL_HOST_POLYGON_COUNT " << v.polygons << "\n"
+                << "#define SREFL_HOST_PROBE_POLYGON_TERM(F, N, L, I, light, V, k) "
+                << (sized ? "srefl_polygon_irradiance_sized(F, N, L, I, srefl_light_size[light].x, "
+                          : "srefl_polygon_irradiance_exact_at(F, N, L, I, ")
+                << "srefl_polygon_plane[k].xyz, srefl_polygon_normal[k].xyz, V, int(srefl_polygon_plane[k].w), "
+                   "srefl_polygon_normal[k].w)\n";
+        // floor/polygons.glsl's floor form (unused here) needs its function.
+        append_resolved("lib/polygon_irradiance_exact.glsl", seen, body);
+        if (sized) append_resolved("lib/polygon_irradiance_sized.glsl", seen, body);
+        append_resolved("floor/polygons.glsl", seen, body);
+        append_resolved("floor/probe_polygons.glsl", seen, body);
+        add(terms, "srefl_probe_polygons(F, N, L, I, light)", " + ");
+    }
+    if (v.cylinders > 0) {
+        defines << "#define SREFL_HOST_CYLINDER_COUNT " << v.cylinders << "\n";
+        append_resolved("lib/cylinder_irradiance_exact.glsl", seen, body);
+        append_resolved("floor/cylinders.glsl", seen, body);
+        append_resolved("floor/probe_cylinders.glsl", seen, body);
+        add(terms, "srefl_probe_cylinders(F, N, L, I)", " + ");
+        add(inside, "srefl_probe_inside_cylinders(F)", " || ");
     }
     defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec2(0.0)\n"
-            << "#define SREFL_HOST_PROBE_TERMS(F, N, L, I) (" << (terms.empty() ? "0.0" : terms) << ")\n"
-            << "#define SREFL_HOST_PROBE_INSIDE(F) (" << inside << ")\n";
+            << "#define SREFL_HOST_PROBE_TERMS(F, N, L, I, light) (" << (terms.empty() ? "0.0" : terms) << ")\n"
+            << "#define SREFL_HOST_PROBE_INSIDE(F) (" << (inside.empty() ? "false" : inside) << ")\n";
     append_resolved("floor/reflected.glsl", seen, body);
     append_resolved("floor/probe.frag.glsl", seen, body);
     const std::string text = defines.str() + body;
