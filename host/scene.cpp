@@ -290,24 +290,57 @@ json parse_json(const std::string& text) {
     }
 }
 
-// A disc's reflection peaks at E = R I / h'^2, h' the virtual light's height over the floor (E is
-// R I cos / |F - L'|^2 <= R I / h'^2). Past kSceneMaxIrradiance a float32 map cannot hold it (a
-// disc 1e-30 over the floor, a light just under it): refused at load rather than an Inf map.
+// The lowest height of an object's surface (clamped at the floor): where a convex mirror's
+// reflected path leaves for the floor, |S - F| >= S.y >= this.
+double lowest_height(const Object& o) {
+    double low = o.center.y;
+    if (o.type == ObjectType::sphere) low -= o.radius;
+    if (o.type == ObjectType::cylinder)
+        low -= 0.5 * o.height * std::abs(o.axis.y) + o.radius * std::sqrt(std::max(0.0, 1.0 - o.axis.y * o.axis.y));
+    return std::max(0.0, low);
+}
+
+// The peak reflected irradiance a light x object pair can give the floor, bounded so that a
+// float32 map holds every valid scene (past kSceneMaxIrradiance: refused at load, not an Inf map).
+// A flat mirror (disc, polygon): E = R I cos/|F - L'|^2 <= R I / h'^2, h' the virtual light's
+// height over the floor; a light with a size gives no more (its radiance I/(pi rho^2) times the
+// projected solid angle of the virtual sphere, <= pi rho^2/|F - L'|^2; the closed form is the
+// point formula times a fraction <= 1). A convex mirror (sphere, cylinder) spreads the beam
+// more than a flat one (Coddington's s_t, s_s < s; the cylinder's E_perp <= R I / p^2), so
+// E <= R I / p^2, p = |L - S| + |S - F| the path's length, and p >= max(yl, gap + low): gap
+// the light's distance to the surface, low the surface's lowest height. A light with a size is
+// bounded from its nearest surface point (yl - rho, gap - rho), which covers the sized exact
+// integral as well as the point formula at its center.
+struct PeakBound {
+    double peak;
+    std::string why;
+};
+PeakBound peak_irradiance(const Light& l, const Object& o) {
+    const double RI = o.reflectance * l.intensity;
+    if (o.type == ObjectType::circle || o.type == ObjectType::polygon) {
+        const double a = glm::dot(l.position - o.center, o.normal);
+        const double height = l.position.y - 2.0 * a * o.normal.y;  // L'.y
+        return {RI / (height * height), "R I / h'^2, h' = " + fmt(height) + " the virtual light's height"};
+    }
+    const double rho = l.radius;
+    const double gap = light_object_distance(l.position, o) - rho;
+    const double path = std::max(l.position.y - rho, gap + lowest_height(o));
+    return {RI / (path * path), "R I / p^2, p = " + fmt(path) + " the shortest path from the light by the " +
+                                    to_string(o.type) + " to the floor"};
+}
+
 void check_peak_irradiance(const Scene& scene, bool single_light) {
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
-        if (o.type != ObjectType::circle || !(o.reflectance > 0.0)) continue;
+        if (!(o.reflectance > 0.0)) continue;
         for (size_t k = 0; k < scene.lights.size(); ++k) {
             const Light& l = scene.lights[k];
             if (!(l.intensity > 0.0) || !ref::reflects(l, o)) continue;
-            const double a = glm::dot(l.position - o.center, o.normal);
-            const double height = l.position.y - 2.0 * a * o.normal.y;  // L'.y
-            const double peak = o.reflectance * l.intensity / (height * height);
-            if (!(peak <= kSceneMaxIrradiance)) {
+            const PeakBound b = peak_irradiance(l, o);
+            if (!(b.peak <= kSceneMaxIrradiance)) {
                 const std::string light = single_light ? "light" : "lights[" + std::to_string(k) + "]";
-                fail("objects[" + std::to_string(i) + "]", "the reflection of " + light + " peaks at " + fmt(peak) +
-                                                               " W/m2 (R I / h'^2, h' = " + fmt(height) +
-                                                               " the virtual light's height), past the " +
+                fail("objects[" + std::to_string(i) + "]", "the reflection of " + light + " peaks at " + fmt(b.peak) +
+                                                               " W/m2 (" + b.why + "), past the " +
                                                                fmt(kSceneMaxIrradiance) + " srefl supports");
             }
         }

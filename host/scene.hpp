@@ -60,7 +60,8 @@ struct SceneError : std::runtime_error {
 // of a valid scene fits a float32 map. A scene file: at most kSceneMaxBytes.
 constexpr double kSceneMaxLength = 1e7;
 constexpr double kSceneMaxIntensity = 1e12;
-// The peak reflected irradiance of a light x disc pair (W/m2), far inside float32's 3.4e38.
+// The peak reflected irradiance of a light x object pair (W/m2, a bound from the geometry, any
+// kind, any light size: scene.cpp peak_irradiance), far inside float32's 3.4e38.
 constexpr double kSceneMaxIrradiance = 1e30;
 constexpr size_t kSceneMaxBytes = 16u << 20;
 

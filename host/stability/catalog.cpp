@@ -82,7 +82,7 @@ std::vector<Case> parse_catalog(const std::string& text, const std::string& file
         if (!c.is_object()) f.fail(at, "must be an object");
         for (const auto& item : c.items()) {
             bool known = false;
-            for (const char* k : {"name", "what", "scene", "extent", "size", "bound", "bound_why"}) known = known || item.key() == k;
+            for (const char* k : {"name", "what", "scene", "extent", "size", "bound", "bound_why", "point_bound"}) known = known || item.key() == k;
             if (!known) f.fail(at + "." + item.key(), "unknown key");
         }
         Case k;
@@ -105,6 +105,11 @@ std::vector<Case> parse_catalog(const std::string& text, const std::string& file
             f.fail(at + ".bound", "must be a number in (0, 1]");
         k.bound = c["bound"].get<double>();
         k.bound_why = f.text(c, "bound_why", at);
+        if (c.contains("point_bound")) {
+            if (!c["point_bound"].is_number() || !(c["point_bound"].get<double>() > 0.0 && c["point_bound"].get<double>() <= 1.0))
+                f.fail(at + ".point_bound", "must be a number in (0, 1]");
+            k.point_bound = c["point_bound"].get<double>();
+        }
         try {
             k.scene = load(scene);
         } catch (const SceneError& err) {

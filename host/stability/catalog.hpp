@@ -18,6 +18,9 @@ struct Case {
     FloorGrid grid;
     double bound = 1e-3;    // allowed rel-L1 of the GPU's exact map against the double reference
     std::string bound_why;  // why the bound is what it is (float32 rounding only, or the cause)
+    // Optional ("point_bound"; 0: none): a scene whose lights have a size must give the map of the
+    // same scene with point lights within this rel-L1 (the double exact maps; radius 1e-7, say).
+    double point_bound = 0.0;
 };
 
 // A case's map is at most this many pixels a side (the catalog runs at 128).

@@ -1,7 +1,12 @@
 #include "stability/precise.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/cylinder.hpp"
 #include "reference/floor_map.hpp"
+#include "reference/occlusion.hpp"
+#include "reference/polygon.hpp"
+#include "reference/reach.hpp"
+#include "reference/sized_light.hpp"
 #include "reference/sphere.hpp"
 
 #include <glm/geometric.hpp>
@@ -14,6 +19,7 @@ namespace srefl::stability {
 namespace {
 
 using LD = long double;
+constexpr LD kPi = 3.141592653589793238462643383279502884L;
 
 struct V3 {
     LD x, y, z;
@@ -26,29 +32,90 @@ LD dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 LD len(V3 a) { return std::sqrt(dot(a, a)); }
 
-// docs/physics.md "Circle": lit iff same side and |Q - P| <= r, E = R I cos(theta)/|F - L'|^2.
-LD circle_E(V3 F, V3 L, LD I, V3 P, V3 n, LD r, LD R) {
-    const LD a = dot(L - P, n), b = dot(F - P, n);
-    if (a * b <= 0 || L.y <= 0) return 0;
-    const V3 Lv = L - (2 * a) * n;
-    const V3 q = (F - P) + (b / (a + b)) * (Lv - F);
-    if (dot(q, q) > r * r || q.y + P.y < 0) return 0;
-    const V3 v = Lv - F;
-    const LD d2 = dot(v, v);
-    return v.y > 0 ? R * I * v.y / (d2 * std::sqrt(d2)) : 0;
+V3 unit(V3 a) { return (1 / len(a)) * a; }
+
+// The polygon's vertices and the plane it lies in, as the loader left them (centroid P, unit n).
+struct PolygonLD {
+    std::vector<V3> V;
+};
+PolygonLD polygon_ld(const Object& o) {
+    PolygonLD p;
+    for (const glm::dvec3& v : o.vertices) p.V.push_back(ld(v));
+    return p;
 }
 
-// docs/physics.md "Physically exact", solved by bisection on f(alpha) in the plane of L, C, F.
-LD sphere_E(V3 F, V3 L, LD I, V3 C, LD r, LD R) {
-    if (!(L.y > 0)) return 0;
-    const V3 V = L - C, w = F - C;
+// Whether q (a point of the polygon's plane, relative to P) is inside the convex outline: every
+// edge function of one sign, either winding (on an edge counts as inside, as polygon_coverage).
+bool inside_polygon(V3 q, V3 P, V3 n, const PolygonLD& poly) {
+    LD lo = 0, hi = 0;
+    const size_t m = poly.V.size();
+    for (size_t i = 0; i < m; ++i) {
+        const V3 vi = poly.V[i] - P, vj = poly.V[(i + 1) % m] - P;
+        const LD e = dot(cross(vj - vi, q - vi), n);
+        lo = std::min(lo, e), hi = std::max(hi, e);
+    }
+    return lo >= 0 || hi <= 0;
+}
+
+// One term's irradiance and, where it is lit, its reflection point S (for the occlusion test).
+struct TermLD {
+    LD E = 0;
+    V3 S{0, 0, 0};
+};
+
+// A flat mirror's inverse test (docs/physics.md "Two ways", 2.): same side, the crossing Q of
+// F -> L' with the plane inside the outline; E = R I cos(theta)/|F - L'|^2. Q = P + q.
+struct FlatLD {
+    bool same_side = false;
+    V3 Lv{0, 0, 0}, q{0, 0, 0};
+    LD a = 0, b = 0;
+};
+FlatLD flat(V3 F, V3 L, V3 P, V3 n) {
+    FlatLD f;
+    f.a = dot(L - P, n), f.b = dot(F - P, n);
+    if (f.a * f.b <= 0 || L.y <= 0) return f;
+    f.same_side = true;
+    f.Lv = L - (2 * f.a) * n;
+    f.q = (F - P) + (f.b / (f.a + f.b)) * (f.Lv - F);
+    return f;
+}
+LD point_E(V3 F, V3 Lv, LD RI) {
+    const V3 v = Lv - F;
+    const LD d2 = dot(v, v);
+    return v.y > 0 ? RI * v.y / (d2 * std::sqrt(d2)) : 0;
+}
+
+// docs/physics.md "Circle": lit iff same side and |Q - P| <= r, E = R I cos(theta)/|F - L'|^2.
+TermLD circle_E(V3 F, V3 L, LD I, V3 P, V3 n, LD r, LD R) {
+    const FlatLD f = flat(F, L, P, n);
+    if (!f.same_side || dot(f.q, f.q) > r * r || f.q.y + P.y < 0) return {};
+    return {point_E(F, f.Lv, R * I), P + f.q};
+}
+
+// docs/physics.md "Polygon": the disc's test with the point-in-convex-polygon test for |Q - P| <= r.
+TermLD polygon_E(V3 F, V3 L, LD I, V3 P, V3 n, const PolygonLD& poly, LD R) {
+    const FlatLD f = flat(F, L, P, n);
+    if (!f.same_side || f.q.y + P.y < 0 || !inside_polygon(f.q, P, n, poly)) return {};
+    return {point_E(F, f.Lv, R * I), P + f.q};
+}
+
+// The in-plane problem of the sphere and the cylinder (docs/physics.md "Physically exact"): the
+// reflection point on the circle of radius r about the origin, in the plane of V and w, solved by
+// bisection on f(alpha) to the last bit of long double (not ref's Illinois/Halley). found is false
+// where no point of the circle is seen from both V and w.
+struct InPlaneLD {
+    bool found = false;
+    V3 S{0, 0, 0};  // relative to the circle's center
+};
+InPlaneLD in_plane_reflection(V3 V, V3 w, LD r) {
+    InPlaneLD res;
     const LD a = len(V), b = len(w);
-    if (!(a > r) || !(b > r)) return 0;
+    if (!(a > r) || !(b > r)) return res;
     const V3 ex = (1 / a) * V;
     const LD fx = dot(w, ex), fy = len(cross(w, ex));
     const LD phi = std::atan2(fy, fx);
     const LD lo0 = std::max<LD>(0, phi - std::acos(r / b)), hi0 = std::min(phi, std::acos(r / a));
-    if (lo0 > hi0) return 0;
+    if (lo0 > hi0) return res;
     auto f = [&](LD al) {
         const LD c = std::cos(al), s = std::sin(al);
         return -a * s / std::hypot(a - r * c, r * s) + (fy * c - fx * s) / std::hypot(fx - r * c, fy - r * s);
@@ -60,18 +127,204 @@ LD sphere_E(V3 F, V3 L, LD I, V3 C, LD r, LD R) {
         (f(mid) > 0 ? lo : hi) = mid;
     }
     const LD al = lo + (hi - lo) / 2, c = std::cos(al), s = std::sin(al);
-    if (!(a * c > r) || !(fx * c + fy * s > r)) return 0;
+    if (!(a * c > r) || !(fx * c + fy * s > r)) return res;
     // ey: w's part across ex (any perpendicular on the axis, where alpha = 0 makes it unused).
     V3 e = w - fx * ex;
     const LD el = len(e);
     if (el > 0) e = (1 / el) * e;
-    const V3 S = r * c * ex + r * s * e;  // S - C
+    res.found = true;
+    res.S = r * c * ex + r * s * e;
+    return res;
+}
+
+// docs/physics.md "Physically exact": the in-plane reflection point, then Coddington.
+TermLD sphere_E(V3 F, V3 L, LD I, V3 C, LD r, LD R) {
+    if (!(L.y > 0)) return {};
+    const V3 V = L - C, w = F - C;
+    const InPlaneLD p = in_plane_reflection(V, w, r);
+    if (!p.found) return {};
+    const V3 S = p.S;  // S - C
     const V3 dL = V - S, dF = w - S;
     const LD sl = len(dL), t = len(dF);
     const LD cos_i = dot(S, dL) / (r * sl), down = (S.y - w.y) / t;
-    if (!(cos_i > 0) || !(down > 0)) return 0;
+    if (!(cos_i > 0) || !(down > 0)) return {};
     const LD s_t = sl * r * cos_i / (r * cos_i + 2 * sl), s_s = sl * r / (r + 2 * sl * cos_i);
-    return R * I * s_t * s_s / (sl * sl * (s_t + t) * (s_s + t)) * down;
+    return {R * I * s_t * s_s / (sl * sl * (s_t + t) * (s_s + t)) * down, C + S};
+}
+
+// docs/physics.md "Cylinder": the circle's in-plane problem across the axis, the axial unfolding
+// S_a = L_a + (F_a - L_a) s_perp/(s_perp + t_perp), then the cylinder's irradiance formula (the
+// same formula as ref::cylinder_irradiance_receiver; the reflection point found by bisection).
+TermLD cylinder_E(V3 F, V3 L, LD I, V3 C, V3 axis, LD r, LD h, LD R) {
+    if (!(L.y > 0)) return {};
+    const V3 V = L - C, w = F - C;
+    const LD La = dot(V, axis), Fa = dot(w, axis);
+    const V3 Vp = V - La * axis, wp = w - Fa * axis;
+    const InPlaneLD p = in_plane_reflection(Vp, wp, r);
+    if (!p.found) return {};
+    const V3 Sp = p.S - dot(p.S, axis) * axis;
+    const LD sp = len(Vp - Sp), tp = len(wp - Sp);
+    const LD cos_perp = dot(Sp, Vp - Sp) / (r * sp);
+    const LD Sa = La + (Fa - La) * sp / (sp + tp);
+    if (!(std::abs(Sa) <= h / 2) || !(cos_perp > 0)) return {};
+    const V3 S = Sp + Sa * axis;
+    const V3 dF = S - w;
+    const LD t = len(dF), facing = dF.y / t;
+    if (!(facing > 0)) return {};
+    const LD st = sp + tp, kappa = (Fa - La) / st, rc = r * cos_perp;
+    return {R * I * rc / ((1 + kappa * kappa) * st * (rc * st + 2 * sp * tp)) * facing, C + S};
+}
+
+// Lights with a size (docs/physics.md "Lights with a size"): the library's closed forms
+// (ref::circle_irradiance_sized, ref::polygon_irradiance_sized) in long double, the same formula,
+// so that the comparison isolates rounding; the closed form's own error against the exact
+// integral is measured apart (PointError::closed_vs_exact).
+LD disc_overlap_fraction(LD d, LD r1, LD r2) {
+    if (d + r1 <= r2) return 1;
+    if (d >= r1 + r2) return 0;
+    if (d + r2 <= r1) return r2 * r2 / (r1 * r1);
+    const LD c1 = std::clamp<LD>((d * d + r1 * r1 - r2 * r2) / (2 * d * r1), -1, 1);
+    const LD c2 = std::clamp<LD>((d * d + r2 * r2 - r1 * r1) / (2 * d * r2), -1, 1);
+    const LD area = r1 * r1 * (std::acos(c1) - c1 * std::sqrt(1 - c1 * c1)) + r2 * r2 * (std::acos(c2) - c2 * std::sqrt(1 - c2 * c2));
+    return std::clamp<LD>(area / (kPi * r1 * r1), 0, 1);
+}
+LD halfplane_disc_fraction(LD t, LD h) {
+    if (t >= h) return 1;
+    if (t <= -h) return 0;
+    const LD x = t / h;
+    return LD(0.5) + (x * std::sqrt(1 - x * x) + std::asin(x)) / kPi;
+}
+// The trace of the cone on the plane (sized_light.hpp): k, and the support towards direction u.
+struct TraceLD {
+    LD k = 0, vn = 0;
+    V3 vt{0, 0, 0};
+    LD support(V3 u) const {
+        const LD uvt = dot(u, vt);
+        return k * std::sqrt(1 + uvt * uvt / (vn * vn));
+    }
+};
+TraceLD trace(const FlatLD& f, V3 F, V3 n, LD rho) {
+    TraceLD t;
+    const V3 v = f.Lv - F;
+    const LD d2 = dot(v, v), s = f.b / (f.a + f.b);
+    t.vn = dot(v, n);
+    t.vt = v - t.vn * n;
+    t.k = s * rho / std::sqrt(std::max<LD>(1e-300L, 1 - rho * rho / d2));
+    return t;
+}
+TermLD circle_sized_E(V3 F, V3 L, LD I, LD rho, V3 P, V3 n, LD r, LD R) {
+    const FlatLD f = flat(F, L, P, n);
+    if (!f.same_side || f.q.y + P.y < 0 || !(f.Lv.y - F.y > 0)) return {};
+    const TraceLD tr = trace(f, F, n, rho);
+    const LD q2 = dot(f.q, f.q);
+    const LD h = q2 > 0 ? tr.support((1 / std::sqrt(q2)) * f.q) : tr.k;
+    const LD fraction = h > 0 ? disc_overlap_fraction(std::sqrt(q2), h, r) : (q2 <= r * r ? 1 : 0);
+    if (!(fraction > 0)) return {};
+    return {point_E(F, f.Lv, R * I) * fraction, P + f.q};
+}
+TermLD polygon_sized_E(V3 F, V3 L, LD I, LD rho, V3 P, V3 n, const PolygonLD& poly, LD R) {
+    const FlatLD f = flat(F, L, P, n);
+    if (!f.same_side || f.q.y + P.y < 0 || !(f.Lv.y - F.y > 0)) return {};
+    const TraceLD tr = trace(f, F, n, rho);
+    const size_t m = poly.V.size();
+    V3 area{0, 0, 0};
+    for (size_t i = 0; i < m; ++i) area = area + cross(poly.V[i] - P, poly.V[(i + 1) % m] - P);
+    const LD orientation = dot(area, n) > 0 ? 1 : -1;
+    LD lost = 0;
+    for (size_t i = 0; i < m; ++i) {
+        const V3 vi = poly.V[i] - P, edge = poly.V[(i + 1) % m] - poly.V[i];
+        const V3 inward = orientation * cross(n, edge);
+        const V3 u = unit(inward);
+        lost += 1 - halfplane_disc_fraction(dot(u, f.q - vi), tr.support(u));
+    }
+    const LD fraction = std::max<LD>(0, 1 - lost);
+    if (!(fraction > 0)) return {};
+    return {point_E(F, f.Lv, R * I) * fraction, P + f.q};
+}
+
+// Segment tests of docs/physics.md "Occlusion" in long double: touching does not block.
+bool segment_meets_sphere(V3 a, V3 b, V3 C, LD r) {
+    const V3 d = b - a, ac = C - a;
+    const LD dd = dot(d, d);
+    const LD t = dd > 0 ? std::clamp<LD>(dot(ac, d) / dd, 0, 1) : 0;
+    const V3 q = ac - t * d;
+    return dot(q, q) < r * r;
+}
+bool plane_crossing(V3 a, V3 b, V3 P, V3 n, V3& q) {
+    const LD sa = dot(a - P, n), sb = dot(b - P, n);
+    if (!((sa > 0 && sb < 0) || (sa < 0 && sb > 0))) return false;
+    q = a + (sa / (sa - sb)) * (b - a);
+    return true;
+}
+bool segment_meets_cylinder(V3 a, V3 b, V3 C, V3 axis, LD r, LD h) {
+    const V3 d = b - a, ac = a - C;
+    const V3 op = ac - dot(ac, axis) * axis, dp = d - dot(d, axis) * axis;
+    const LD A = dot(dp, dp), B = dot(op, dp);
+    if (!(A > 0)) return false;
+    // |op + t dp| = r: t = (-B +- sqrt(B^2 - A c))/A, the discriminant as A (r^2 - |closest|^2).
+    const V3 closest = op - (B / A) * dp;
+    const LD disc = A * (r * r - dot(closest, closest));
+    if (disc < 0) return false;
+    for (LD t : {(-B - std::sqrt(disc)) / A, (-B + std::sqrt(disc)) / A})
+        if (t >= 0 && t <= 1 && std::abs(dot(ac + t * d, axis)) <= h / 2) return true;
+    return false;
+}
+bool segment_meets(V3 a, V3 b, const Object& o) {
+    const V3 c = ld(o.center);
+    switch (o.type) {
+        case ObjectType::sphere: return segment_meets_sphere(a, b, c, o.radius);
+        case ObjectType::cylinder: return segment_meets_cylinder(a, b, c, ld(o.axis), o.radius, o.height);
+        case ObjectType::circle: {
+            V3 q;
+            if (!plane_crossing(a, b, c, ld(o.normal), q)) return false;
+            return dot(q - c, q - c) < LD(o.radius) * o.radius;
+        }
+        case ObjectType::polygon: {
+            V3 q;
+            if (!plane_crossing(a, b, c, ld(o.normal), q)) return false;
+            return inside_polygon(q - c, c, ld(o.normal), polygon_ld(o));
+        }
+    }
+    return false;
+}
+
+TermLD term_E(const Light& l, const Object& o, V3 F) {
+    const V3 L = ld(l.position), c = ld(o.center);
+    const LD I = l.intensity, R = o.reflectance, rho = l.radius;
+    switch (o.type) {
+        case ObjectType::circle:
+            return rho > 0 ? circle_sized_E(F, L, I, rho, c, ld(o.normal), o.radius, R) : circle_E(F, L, I, c, ld(o.normal), o.radius, R);
+        case ObjectType::polygon:
+            return rho > 0 ? polygon_sized_E(F, L, I, rho, c, ld(o.normal), polygon_ld(o), R)
+                           : polygon_E(F, L, I, c, ld(o.normal), polygon_ld(o), R);
+        // The library's closed form for a convex mirror and a sized light: the point formula at
+        // the light's center (sized_light.hpp).
+        case ObjectType::sphere: return sphere_E(F, L, I, c, o.radius, R);
+        case ObjectType::cylinder: return cylinder_E(F, L, I, c, ld(o.axis), o.radius, o.height, R);
+    }
+    return {};
+}
+
+// The double reference's terms of the same formulas (for lights with a size the closed forms, not
+// ref::floor_irradiance's exact integral), with its reach decision and its occlusion test.
+double ref_term(const Light& l, const Object& o, glm::dvec3 F) {
+    const glm::dvec3 L = l.position, N{0.0, 1.0, 0.0};
+    const double I = l.intensity, rho = l.radius;
+    switch (o.type) {
+        case ObjectType::circle:
+            return rho > 0 ? ref::circle_irradiance_sized(F, N, L, I, rho, o.center, o.normal, o.radius, o.reflectance)
+                           : ref::circle_irradiance_exact_at(F, N, L, I, o.center, o.normal, o.radius, o.reflectance);
+        case ObjectType::polygon: {
+            const ref::PolygonVertices V = ref::polygon_vertices(o.vertices);
+            const int m = int(o.vertices.size());
+            return rho > 0 ? ref::polygon_irradiance_sized(F, N, L, I, rho, o.center, o.normal, V, m, o.reflectance)
+                           : ref::polygon_irradiance_exact_at(F, N, L, I, o.center, o.normal, V, m, o.reflectance);
+        }
+        case ObjectType::sphere: return ref::sphere_irradiance_exact_at(F, N, L, I, o.center, o.radius, o.reflectance);
+        case ObjectType::cylinder:
+            return ref::cylinder_irradiance_exact_at(F, N, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
+    }
+    return 0.0;
 }
 
 glm::dvec3 grid_center(const FloorGrid& g) { return {(g.x0 + g.x1) / 2, 0.0, (g.z0 + g.z1) / 2}; }
@@ -79,30 +332,68 @@ glm::dvec3 grid_center(const FloorGrid& g) { return {(g.x0 + g.x1) / 2, 0.0, (g.
 }  // namespace
 
 long double precise_irradiance(const Scene& scene, glm::dvec3 F) {
+    const bool occlusion = scene.occlusion && scene.objects.size() > 1;
+    const V3 Fl = ld(F);
     LD E = 0;
     for (const Light& l : scene.lights)
-        for (const Object& o : scene.objects)
-            E += o.type == ObjectType::circle
-                     ? circle_E(ld(F), ld(l.position), l.intensity, ld(o.center), ld(o.normal), o.radius, o.reflectance)
-                     : sphere_E(ld(F), ld(l.position), l.intensity, ld(o.center), o.radius, o.reflectance);
+        for (size_t k = 0; k < scene.objects.size(); ++k) {
+            const Object& o = scene.objects[k];
+            // The host's one reach decision (reference/reach.hpp) is a decision, not arithmetic:
+            // every path follows it, this one too.
+            if (!ref::reflects(l, o)) continue;
+            const TermLD t = term_E(l, o, Fl);
+            if (!(t.E > 0)) continue;
+            bool blocked = false;
+            // A sized light is tested from its center, as host/reference/occlusion does.
+            for (size_t j = 0; occlusion && j < scene.objects.size() && !blocked; ++j)
+                blocked = j != k && (segment_meets(ld(l.position), t.S, scene.objects[j]) ||
+                                     segment_meets(t.S, Fl, scene.objects[j]));
+            if (!blocked) E += t.E;
+        }
     return E;
+}
+
+double closed_form_irradiance(const Scene& scene, glm::dvec3 F) {
+    const bool occlusion = scene.occlusion && scene.objects.size() > 1;
+    double E = 0.0;
+    for (const Light& l : scene.lights)
+        for (size_t k = 0; k < scene.objects.size(); ++k) {
+            if (!ref::reflects(l, scene.objects[k])) continue;
+            const double e = ref_term(l, scene.objects[k], F);
+            if (e > 0.0 && !(occlusion && ref::term_blocked(scene, k, l.position, F))) E += e;
+        }
+    return E;
+}
+
+bool has_sized_light(const Scene& scene) {
+    return std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.radius > 0.0; });
 }
 
 PointError double_vs_long_double(const Scene& scene, const FloorGrid& grid) {
     PointError e;
+    const bool sized = has_sized_light(scene);
     LD diff = 0, sum = 0, max_diff = 0, max_ref = 0;
+    double model_diff = 0.0, exact_sum = 0.0;
     for (int j = 0; j < grid.height; ++j)
         for (int i = 0; i < grid.width; ++i) {
             const glm::dvec2 xz = grid.at(i + 0.5, j + 0.5);
             const glm::dvec3 F{xz.x, 0.0, xz.y};
-            const double Ed = ref::floor_irradiance(scene, Method::exact, F);
+            // Point lights: closed_form_irradiance is ref::floor_irradiance's exact method term
+            // for term; with a size, the closed forms, and the exact integral apart.
+            const double Ed = sized ? closed_form_irradiance(scene, F) : ref::floor_irradiance(scene, Method::exact, F);
             const LD El = precise_irradiance(scene, F);
             if (!std::isfinite(Ed) || !std::isfinite(El)) e.finite = false;
             diff += std::abs(Ed - El), sum += El;
             max_diff = std::max(max_diff, std::abs(Ed - El)), max_ref = std::max(max_ref, El);
+            if (sized) {
+                const double Ex = ref::floor_irradiance(scene, Method::exact, F);
+                if (!std::isfinite(Ex)) e.finite = false;
+                model_diff += std::abs(Ed - Ex), exact_sum += Ex;
+            }
         }
     e.rel_l1 = sum > 0 ? double(diff / sum) : (diff > 0 ? INFINITY : 0.0);
     e.rel_max = max_ref > 0 ? double(max_diff / max_ref) : (max_diff > 0 ? INFINITY : 0.0);
+    if (sized) e.closed_vs_exact = exact_sum > 0.0 ? model_diff / exact_sum : (model_diff > 0.0 ? INFINITY : 0.0);
     return e;
 }
 

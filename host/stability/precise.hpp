@@ -10,18 +10,38 @@
 namespace srefl::stability {
 
 // E(F) of the exact model (docs/physics.md), every light and object, in long double. Written apart
-// from host/reference: the disc by the inverse test, the sphere's reflection point by bisection
-// (not Illinois) to the last bit of long double, then Coddington.
+// from host/reference: discs and polygons by the inverse test, the reflection point of spheres and
+// cylinders by bisection on the in-plane problem (not Illinois/Halley) to the last bit of long
+// double, then Coddington (sphere) or the cylinder's formula. With scene.occlusion a term is dropped
+// where another object meets L-S or S-F (long-double segment tests; touching does not block; a
+// light with a size is tested from its center), as host/reference/occlusion.hpp does. A light
+// with a size: for discs and polygons the library's closed forms (ref::circle_irradiance_sized,
+// ref::polygon_irradiance_sized) in long double; for spheres and cylinders the point formula at
+// the light's center (their closed form, sized_light.hpp). Where the closed form is itself the
+// approximation this checks its rounding, not its model: PointError::closed_vs_exact is that.
+// Terms follow the host's one reach decision (ref::reflects).
 long double precise_irradiance(const Scene& scene, glm::dvec3 F);
+
+// The double reference's sum of the same formulas precise_irradiance evaluates: for point lights
+// the terms of ref::floor_irradiance (Method::exact), for lights with a size the closed forms
+// (ref::circle_irradiance_sized, ref::polygon_irradiance_sized; spheres and cylinders at the
+// light's center), with ref::term_blocked for occlusion.
+double closed_form_irradiance(const Scene& scene, glm::dvec3 F);
+
+bool has_sized_light(const Scene& scene);
 
 struct PointError {
     double rel_l1 = 0.0;   // sum |E - E_precise| / sum E_precise over the points
     double rel_max = 0.0;  // max |E - E_precise| / max E_precise
     bool finite = true;
+    // Lights with a size: the closed forms (closed_form_irradiance) against the exact integral
+    // (ref::floor_irradiance, Method::exact), rel-L1 in double; -1 without a sized light.
+    double closed_vs_exact = -1.0;
 };
 
-// ref::floor_irradiance (double, Method::exact) against precise_irradiance at the grid's pixel
-// centers.
+// The double reference against precise_irradiance at the grid's pixel centers: ref::floor_irradiance
+// (Method::exact) for point lights, closed_form_irradiance where a light has a size (and then
+// closed_vs_exact).
 PointError double_vs_long_double(const Scene& scene, const FloorGrid& grid);
 
 // The circle's two per-fragment tests run in float32 the way a shader runs them (positions made

@@ -30,14 +30,28 @@ std::string num(double v) {
 bool CaseResult::pass() const {
     const bool no_nan = ref_finite && long_double.finite && gpu_exact.finite && gpu_paper.finite &&
                         gpu_unculled_finite;
-    return no_nan && (!gpu || gpu_exact.rel_l1 <= bound);
+    const bool point_ok = !(point_bound > 0.0) || (vs_point >= 0.0 && vs_point <= point_bound);
+    return no_nan && long_double.rel_l1 <= kLongDoubleBound && point_ok && (!gpu || gpu_exact.rel_l1 <= bound);
 }
 
 CaseResult run_case(const Case& c, bool gpu) {
     CaseResult r;
     r.name = c.name, r.what = c.what, r.bound = c.bound, r.bound_why = c.bound_why;
-    for (const Object& o : c.scene.objects) (o.type == ObjectType::circle ? r.circle : r.sphere) = true;
+    for (const Object& o : c.scene.objects)
+        switch (o.type) {
+            case ObjectType::circle: r.circle = true; break;
+            case ObjectType::sphere: r.sphere = true; break;
+            case ObjectType::polygon: r.polygon = true; break;
+            case ObjectType::cylinder: r.cylinder = true; break;
+        }
+    r.sized = has_sized_light(c.scene);
+    r.point_bound = c.point_bound;
     const Image exact = ref::floor_map(c.scene, Method::exact, c.grid);
+    if (r.sized) {
+        Scene points = c.scene;
+        for (Light& l : points.lights) l.radius = 0.0;
+        r.vs_point = compare_maps(exact, ref::floor_map(points, Method::exact, c.grid)).rel_l1;
+    }
     const Image paper = ref::floor_map(c.scene, Method::paper, c.grid);
     r.ref_finite = finite(exact) && finite(paper);
     r.ref_max = *std::max_element(exact.pixels.begin(), exact.pixels.end());
@@ -66,7 +80,11 @@ std::string markdown(const std::vector<CaseResult>& results, const std::string& 
       << "(issue 5); do not edit by hand. GPU: " << renderer << ".\n\n"
       << "Per case (maps of pixel means over the case's extent and grid, docs/physics.md \"Measuring error\"):\n\n"
       << "- **ld**: the double reference (`ref::floor_irradiance`, exact) against an independent long-double "
-         "evaluation at the pixel centers, rel-L1.\n"
+         "evaluation at the pixel centers, rel-L1 (occluding where the scene does, with long-double segment "
+         "tests). A light with a size: both evaluate the library's closed forms (discs, polygons; spheres and "
+         "cylinders at the light's center), so ld is their rounding; **closed/exact** is the closed forms "
+         "against the exact integral in double (the model's error, which the GPU's map carries too); "
+         "**vs point** the sized exact map against the same scene with point lights.\n"
       << "- **GPU exact**: the float32 floor pass (`--method exact`) against the double reference: rel-L1, "
          "rel-max, IoU of the lit masks; **bound** is the rel-L1 the case must meet (1e-3 unless float32 "
          "cannot hold the scene: then the measured bound and its cause, below the table).\n"
@@ -80,15 +98,17 @@ std::string markdown(const std::vector<CaseResult>& results, const std::string& 
          "form / the vector form, max error over r against long double; \"fails\" = no finite point.\n"
       << "- **NaN**: any NaN/Inf in any map (CPU exact and paper, GPU exact, paper, and exact with host "
          "culling off).\n\n"
-      << "| case | ld | GPU exact rel-L1 | rel-max | IoU | bound | GPU paper | CPU paper | fwd32 / inv32 | "
-         "slopes: eq.8 / corrected / vector | NaN | ok |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      << "| case | ld | closed/exact | vs point | GPU exact rel-L1 | rel-max | IoU | bound | GPU paper | CPU paper | "
+         "fwd32 / inv32 | slopes: eq.8 / corrected / vector | NaN | ok |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     int passed = 0;
     double worst_l1 = 0.0;
     for (const CaseResult& r : results) {
         const bool nan = !(r.ref_finite && r.long_double.finite && r.gpu_exact.finite && r.gpu_paper.finite &&
                            r.gpu_unculled_finite);
-        o << "| `" << r.name << "` | " << num(r.long_double.rel_l1) << " | ";
+        o << "| `" << r.name << "` | " << num(r.long_double.rel_l1) << " | "
+          << (r.long_double.closed_vs_exact >= 0.0 ? num(r.long_double.closed_vs_exact) : "-") << " | "
+          << (r.vs_point >= 0.0 ? num(r.vs_point) : "-") << " | ";
         if (r.gpu)
             o << num(r.gpu_exact.rel_l1) << " | " << num(r.gpu_exact.rel_max) << " | " << num(r.gpu_exact.iou)
               << " | " << num(r.bound) << " | " << num(r.gpu_paper.rel_l1);

@@ -12,10 +12,17 @@
 
 namespace srefl::stability {
 
+// The double reference against its long-double twin (same formulas): rounding only. The catalog
+// measures <= 1e-13 (unit tests hold 1e-11); a failed decision or a wrong formula is >= 1e-4.
+constexpr double kLongDoubleBound = 1e-9;
+
 struct CaseResult {
     std::string name, what, bound_why;
     double bound = 1e-3;
-    bool circle = false, sphere = false;  // which kinds the scene holds
+    bool circle = false, sphere = false, polygon = false, cylinder = false;  // which kinds the scene holds
+    bool sized = false;                   // some light has a size
+    double point_bound = 0.0;             // Case::point_bound (0: none)
+    double vs_point = -1.0;               // sized: the exact map against the point lights' (rel-L1), else -1
     double ref_max = 0.0;                 // max of the double reference's exact map
     bool ref_finite = true;               // the CPU maps (exact and paper) hold no NaN/Inf
     PointError long_double;               // double reference against long double
@@ -27,7 +34,8 @@ struct CaseResult {
     MapError gpu_paper;                   // GPU paper against CPU paper
     bool gpu_unculled_finite = true;      // the GPU exact map with host culling off: no NaN/Inf
 
-    // No NaN/Inf anywhere, and the GPU's exact map within the case's bound.
+    // No NaN/Inf anywhere, the double reference within kLongDoubleBound of long double, the point
+    // light's map within point_bound where one is given, and the GPU's exact map within the bound.
     bool pass() const;
 };
 

@@ -72,6 +72,23 @@ python3 -c "import json; print(json.dumps({'lights': [{'position': [0, 1, 0]}] *
 row 2 "srefl: $D/lights.json: lights: at most 1024 lights, has 100000" "$SREFL" floor "$D/lights.json" -o "$D/m.pfm" --size 8 8
 s low_disc '{"light": {"position": [0, 1e-31, 0], "intensity": 1e12}, "objects": [{"type": "circle", "center": [0, 1e-30, 0], "radius": 1}]}'
 row 2 "srefl: $D/low_disc.json: objects[0]: the reflection of light peaks at 2.77008e+71 W/m2 (R I / h'^2, h' = 1.9e-30 the virtual light's height), past the 1e+30 srefl supports" "$SREFL" floor "$D/low_disc.json" -o "$D/m.pfm" --size 8 8 --cpu
+# Every kind's peak bound (scene.cpp peak_irradiance): convex mirrors by the path's length,
+# polygons by the virtual light's height, a light with a size from its nearest surface point.
+s low_sphere '{"light": {"position": [1e-6, 1e-20, 0], "intensity": 1e12}, "objects": [{"type": "sphere", "center": [0, 1, 0], "radius": 1}]}'
+row 2 "srefl: $D/low_sphere.json: objects[0]: the reflection of light peaks at 3.99929e+36 W/m2 (R I / p^2, p = 5.00044e-13 the shortest path from the light by the sphere to the floor), past the 1e+30 srefl supports" "$SREFL" floor "$D/low_sphere.json" -o "$D/m.pfm" --size 8 8 --cpu
+s low_cylinder '{"light": {"position": [0, 1e-20, 1e-6], "intensity": 1e12}, "objects": [{"type": "cylinder", "center": [0, 1, 0], "axis": [1, 0, 0], "radius": 1, "height": 2}]}'
+row 2 "srefl: $D/low_cylinder.json: objects[0]: the reflection of light peaks at 3.99929e+36 W/m2 (R I / p^2, p = 5.00044e-13 the shortest path from the light by the cylinder to the floor), past the 1e+30 srefl supports" "$SREFL" points "$D/low_cylinder.json"
+s low_polygon '{"light": {"position": [0.1, 5e-16, 0.1], "intensity": 10}, "objects": [{"type": "polygon", "vertices": [[-0.5, 1e-15, -0.5], [0.5, 1e-15, -0.5], [0.5, 1e-15, 0.5], [-0.5, 1e-15, 0.5]]}]}'
+row 2 "srefl: $D/low_polygon.json: objects[0]: the reflection of light peaks at 4.44444e+30 W/m2 (R I / h'^2, h' = 1.5e-15 the virtual light's height), past the 1e+30 srefl supports" "$SREFL" points "$D/low_polygon.json"
+s low_sized_disc '{"light": {"position": [0.1, 1e-15, 0], "radius": 5e-16, "intensity": 100}, "objects": [{"type": "circle", "center": [0, 2e-15, 0], "radius": 0.5}]}'
+row 2 "srefl: $D/low_sized_disc.json: objects[0]: the reflection of light peaks at 1.11111e+31 W/m2 (R I / h'^2, h' = 3e-15 the virtual light's height), past the 1e+30 srefl supports" "$SREFL" points "$D/low_sized_disc.json"
+s low_sized_sphere '{"light": {"position": [2e-6, 1e-12, 0], "radius": 9e-13, "intensity": 1e5}, "objects": [{"type": "sphere", "center": [0, 1, 0], "radius": 1}]}'
+row 2 "srefl: $D/low_sized_sphere.json: objects[0]: the reflection of light peaks at 1e+31 W/m2 (R I / p^2, p = 1e-13 the shortest path from the light by the sphere to the floor), past the 1e+30 srefl supports" "$SREFL" points "$D/low_sized_sphere.json"
+# The same sphere with a point light, and with the default intensity, are within the bound.
+s low_point_sphere '{"light": {"position": [2e-6, 1e-12, 0], "intensity": 1e5}, "objects": [{"type": "sphere", "center": [0, 1, 0], "radius": 1}]}'
+"$SREFL" points "$D/low_point_sphere.json" >/dev/null 2>"$D/err" || fail "a sphere scene within the peak bound: $(cat "$D/err")"
+s low_sphere_ok '{"light": {"position": [1e-6, 1e-20, 0]}, "objects": [{"type": "sphere", "center": [0, 1, 0], "radius": 1}]}'
+"$SREFL" points "$D/low_sphere_ok.json" >/dev/null 2>"$D/err" || fail "a sphere scene within the peak bound: $(cat "$D/err")"
 # The corners of the supported ranges are computed, finite, exit 0.
 s corner '{"light": {"position": [1e7, 1e-7, -1e7], "intensity": 1e12}, "objects": [{"type": "sphere", "center": [-1e7, 1e7, 1e7], "radius": 1e7}, {"type": "circle", "center": [1e7, 1e7, 1e7], "radius": 1e7, "normal": [1e-300, -1e300, 0]}]}'
 "$SREFL" floor "$D/corner.json" -o "$D/corner.pfm" --extent -1e7 -1e7 1e7 1e7 --size 16 16 --cpu 2>"$D/err" || fail "the ranges' corner: $(cat "$D/err")"

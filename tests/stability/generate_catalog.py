@@ -2,8 +2,20 @@
 import json, math, os
 out = os.path.dirname(os.path.abspath(__file__))
 cases = []
-def scene(light, objects):
-    return {"light": {"position": light}, "objects": objects}
+def scene(light, objects, radius=None, occlusion=None):
+    lt = {"position": light}
+    if radius is not None: lt["radius"] = radius
+    sc = {"light": lt, "objects": objects}
+    if occlusion is not None: sc["occlusion"] = occlusion
+    return sc
+def polygon(vs, R=1.0):
+    o = {"type": "polygon", "vertices": vs}
+    if R != 1.0: o["reflectance"] = R
+    return o
+def cylinder(c, axis, r, h, R=1.0):
+    o = {"type": "cylinder", "center": c, "axis": axis, "radius": r, "height": h}
+    if R != 1.0: o["reflectance"] = R
+    return o
 def circle(c, r, R=1.0, n=None):
     o = {"type": "circle", "center": c, "radius": r}
     if R != 1.0: o["reflectance"] = R
@@ -13,12 +25,13 @@ def sphere(c, r, R=1.0):
     o = {"type": "sphere", "center": c, "radius": r}
     if R != 1.0: o["reflectance"] = R
     return o
-def add(name, what, sc, extent, size=(128, 128), bound=1e-3, why="float32 rounding only"):
+def add(name, what, sc, extent, size=(128, 128), bound=1e-3, why="float32 rounding only", point_bound=None):
     fn = name + ".json"
     with open(os.path.join(out, fn), "w") as f:
         json.dump(sc, f); f.write("\n")
     cases.append({"name": name, "what": what, "scene": fn, "extent": extent, "size": list(size),
                   "bound": bound, "bound_why": why})
+    if point_bound is not None: cases[-1]["point_bound"] = point_bound
 def box(cx, cz, half):
     return [cx - half, cz - half, cx + half, cz + half]
 
@@ -119,6 +132,124 @@ add("occlusion_sphere_tangent", "a sphere tangent to the outside of a disc's ref
 add("occlusion_disc_edge", "a disc whose rim touches a disc's reflected beam from outside (no block)",
     scene([0.0, 1.0, 0.0], [circle([0, d, 0], r), circle([g[0] + 0.3, g[1], 0.0], 0.3, n=[0, 1, 0])]),
     box(0, 0, 2.5))
+# 12. Lights with a size (issue 11; docs/physics.md "Lights with a size"). The GPU evaluates the
+# disc's closed form (circle_irradiance_sized); the reference's exact map integrates the cone, so
+# the GPU's error holds the closed form's model error (closed/exact) beside float32's rounding.
+# Maps of 32^2: the exact cone quadrature costs ~1 ms a point (the catalog stays ~1 min on two cores).
+SIZED = (32, 32)
+# Inside the patch (r1 = 1.5 about (-0.6, -0.4)): at the rim the reference's cone quadrature at
+# rho = 1e-7 costs ~4 ms a point (its tolerance, 1e-9 of pi sin^2(beta), is below rounding, so it
+# runs to its depth limit: 2 min for a 16^2 map); the closed form at the rim is checked against the
+# point light in tests/unit/test_stability_precise.cpp.
+add("sized_radius_1e-7", "a light of radius 1e-7 under the disc, inside the patch: must equal the point light",
+    scene([0.3, 1.0, 0.2], [circle([0, d, 0], r)], radius=1e-7), box(-0.6, -0.4, 1.0), size=SIZED,
+    point_bound=1e-6)
+# The light sphere's top 1e-6 of its radius under the disc's plane (|(L - P).n| = rho (1 + 1e-6)).
+rho = 0.8
+add("sized_touching_plane", "a light of radius 0.8 whose sphere comes within 8e-7 of the disc's plane",
+    scene([0.2, d - rho * (1 + 1e-6), 0.1], [circle([0, d, 0], r)], radius=rho), box(-0.4, -0.2, 3.0), size=SIZED,
+    bound=0.05, why="the closed form's model error at rho/|L - P| = 1 (closed/exact; sized_light.hpp measures "
+    "it to rho/|L - P| = 0.3): the cone's trace is far from the circle the closed form takes; float32 adds ~1e-6")
+# A light sphere 3.9 times the disc's radius, just under it (gap 1e-4).
+rho = 1.9499
+add("sized_huge_under", "a light of radius 1.95 (3.9 r) just under the disc (its top 1e-4 below the plane)",
+    scene([0.1, 4.0 - 1.95, 0.0], [circle([0, 4.0, 0], r)], radius=rho), box(-0.2, 0, 4.0), size=SIZED,
+    bound=0.2, why="the closed form's model error with the light far larger than the disc (closed/exact): the "
+    "patch is all penumbra; float32 adds ~1e-6")
+# 13. Polygons (issue 12; docs/physics.md "Polygon"): the GPU's exact map is the inverse test per
+# fragment; the paper's map the vertices' floor images from L' computed in double on the host.
+sq = lambda y, hw=0.5: [[-hw, y, -hw], [hw, y, -hw], [hw, y, hw], [-hw, y, hw]]
+t = 1e-3  # nearly edge-on: the plate's normal 1e-3 rad from horizontal
+add("polygon_nearly_edge_on", "a square plate whose normal is 1e-3 from horizontal (seen nearly edge-on)",
+    scene([0.3, 1.0, 0.1], [polygon([[-0.5, 2 - t, -0.5], [0.5, 2 - t, -0.5], [0.5, 2 + t, 0.5], [-0.5, 2 + t, 0.5]])]),
+    box(0, 0, 4.0))
+for k in (4, 6):
+    q = 10.0 ** -k
+    yl = d - q * d; h = d - yl
+    xl, zl = 0.2, 0.1
+    r1 = 0.7 * (2 * d - yl) / h
+    add(f"polygon_h1e-{k}_edge", f"light 1e-{k} d under a quadrilateral's plane; the whole patch (~{r1:.3g})",
+        scene([xl, yl, zl], [polygon([[-0.5, 2, -0.4], [0.6, 2, -0.5], [0.4, 2, 0.6], [-0.5, 2, 0.5]])]),
+        box(-d * xl / h, -d * zl / h, 1.2 * r1))
+add("polygon_h1e-6_near", "light 1e-6 d under a quadrilateral's plane; the floor under it (all lit)",
+    scene([0.2, d * (1 - 1e-6), 0.1], [polygon([[-0.5, 2, -0.4], [0.6, 2, -0.5], [0.4, 2, 0.6], [-0.5, 2, 0.5]])]),
+    box(0, 0, 4.0))
+# Slivers: the patch is the sliver magnified (2 d - yl)/(d - yl) = 3 times; the extent holds it.
+add("polygon_sliver_20", "a sliver triangle 20:1", scene([0.1, 1.0, 0.0], [polygon([[-1, 2, 0], [1, 2, 0.05], [1, 2, 0.15]])]),
+    [-3.5, -0.5, 3.5, 1.0])
+add("polygon_sliver_1e3", "a sliver triangle 1000:1 (2e-3 wide: its patch a few pixels)",
+    scene([0.1, 1.0, 0.0], [polygon([[-1, 2, 0], [1, 2, 0.001], [1, 2, 0.003]])]), [-3.5, -0.05, 3.5, 0.05], size=(128, 32))
+add("polygon_nearly_degenerate", "a triangle with a 1e-4 rad corner (one vertex 1e-4 off the opposite side's line)",
+    scene([0.1, 1.0, 0.0], [polygon([[-1, 2, 0], [1, 2, 0], [0.9, 2, 1e-4]])]), [-3.5, -0.02, 3.5, 0.02], size=(128, 32))
+c16 = [[0.5 * math.cos(2 * math.pi * i / 16), 2.0, 0.5 * math.sin(2 * math.pi * i / 16)] for i in range(16)]
+add("polygon_16gon", "a regular 16-gon (the most vertices a polygon has)", scene([0.3, 1.0, 0.2], [polygon(c16)]),
+    box(-0.6, -0.4, 2.0))
+add("polygon_16gon_tilted", "a 16-gon tilted 30 degrees, light beside",
+    scene([0.9, 1.2, 0.2], [polygon([[v[0] * math.cos(0.5236), 2.0 + v[0] * math.sin(0.5236), v[2]] for v in c16])]),
+    box(-1.5, 0, 3.0))
+for o, tag in ((1e4, "1e4"), (1e6, "1e6")):
+    add(f"polygon_offset_{tag}", f"square plate and light moved by ({tag}, 0, -{tag})",
+        scene([o + 0.3, 1.0, -o + 0.2], [polygon([[o + v[0], v[1], -o + v[2]] for v in sq(2.0)])]),
+        box(o - 0.6, -o - 0.4, 2.0))
+xl = -20000.37; yl = 1.0; h = d - yl
+add("polygon_grazing_1e4", f"light at xl = {xl:g} beside a square plate; patch at xs = {-d * xl / h:.7g}",
+    scene([xl, yl, 0.0], [polygon(sq(2.0))]), box(-d * xl / h, 0, 1.3 * 0.5 * 1.5 * (2 * d - yl) / h), bound=6e-3,
+    why=("known limit: the exact method's per-fragment inverse test in float32, with plate and light 4e4 and 6e4 "
+         "from the map's center (rounded by ~2e-3 and ~4e-3), moves the patch's edge by ~4e-3 of its size: measured "
+         "5.2e-3 rel-L1 (the disc's case was fixed by its host-side patch circle; the polygon's paper map, from the "
+         "vertices' images computed in double on the host, holds it: GPU paper ~3e-7)"))
+add("polygon_light_in_plane", "light exactly in a tilted plate's plane (no reflection)",
+    scene([1.0, 3.0, 0.0], [polygon([[-0.35, 1.65, -0.5], [0.35, 2.35, -0.5], [0.35, 2.35, 0.5], [-0.35, 1.65, 0.5]])]),
+    box(-2, 0, 1.0))
+# 14. Cylinders (issue 12; docs/physics.md "Cylinder"): the exact form under both methods, the
+# in-plane solver of the sphere per fragment in float32.
+add("cylinder_axis_horizontal", "a horizontal can under a light below it",
+    scene([0.3, 1.0, 0.2], [cylinder([0, 2, 0], [1, 0, 0], 0.4, 2.0)]), box(0, 0, 6.0))
+add("cylinder_axis_vertical", "a vertical can, light beside it",
+    scene([1.0, 1.5, 0.2], [cylinder([0, 1.5, 0], [0, 1, 0], 0.4, 1.5)]), box(0, 0, 6.0))
+add("cylinder_axis_oblique", "an oblique can (axis (1, 1, 0.5)), light below",
+    scene([0.2, 0.8, 0.9], [cylinder([0, 2, 0], [1, 1, 0.5], 0.3, 1.5)]), box(0, 0, 6.0))
+add("cylinder_axis_almost_vertical", "a can whose axis is 1e-6 rad from vertical",
+    scene([0.8, 1.0, 0.0], [cylinder([0, 1.5, 0], [1e-6, 1, 0], 0.4, 2.0)]), box(0, 0, 6.0))
+add("cylinder_light_touching_below", "light 1e-7 under a horizontal can's surface",
+    scene([0.0, 1.6 - 1e-7, 0.0], [cylinder([0, 2, 0], [1, 0, 0], 0.4, 2.0)]), box(0, 0, 6.0))
+add("cylinder_light_touching_side", "light 1e-7 beside a horizontal can's surface (at its height)",
+    scene([0.0, 2.0, 0.4 + 1e-7], [cylinder([0, 2, 0], [1, 0, 0], 0.4, 2.0)]), box(0, 1.0, 6.0))
+# F far out: a low light beside a horizontal can throws its light along the floor, the extent
+# 100 to 300 from the can.
+add("cylinder_far_out", "floor points 100 to 300 from the can (a low light beside it)",
+    scene([0.0, 0.5, -1.0], [cylinder([0, 2, 0], [1, 0, 0], 0.4, 2.0)]), [-100, 100, 100, 300])
+for o, tag in ((1e4, "1e4"), (1e6, "1e6")):
+    add(f"cylinder_offset_{tag}", f"horizontal can and light moved by ({tag}, 0, -{tag})",
+        scene([o + 0.3, 1.0, -o + 0.2], [cylinder([o, 2, -o], [1, 0, 0], 0.4, 2.0)]), box(o, -o, 6.0))
+# 15. Blockers that graze paths (issue 13; docs/physics.md "Occlusion"). The long-double twin
+# occludes with its own segment tests (ld); the GPU floor pass does not occlude yet, so its error
+# is the share the blocker takes (stated as the bound where it is not 0).
+def gpu_no_occlusion(share):
+    return ("the GPU floor pass does not occlude yet (the reference does): its rel-L1 is the blocked share of "
+            f"the map, ~{share}; the long-double twin agrees with the reference's blocking (ld)")
+# A sphere whose silhouette cuts the disc's beam: the shadow edge is the paths tangent to it.
+add("occlusion_sphere_shadow_edge", "a sphere half in a disc's reflected beam (paths tangent to it at the shadow's edge)",
+    scene([0.0, 1.0, 0.0], [circle([0, d, 0], r), sphere([0.45, 1.2, 0.0], 0.2)]), box(0, 0, 2.5),
+    bound=0.35, why=gpu_no_occlusion("0.3"))
+# A horizontal disc whose rim crosses a disc's beam: paths through its edge.
+add("occlusion_disc_blocker_rim", "a disc whose rim crosses a disc's reflected beam (paths through the edge)",
+    scene([0.0, 1.0, 0.0], [circle([0, d, 0], r), circle([0.6, 0.8, 0.0], 0.4, n=[0, 1, 0])]), box(0, 0, 2.5),
+    bound=0.4, why=gpu_no_occlusion("0.3"))
+# The tangent sphere of occlusion_sphere_tangent moved 1e-9 into the beam: a sliver of paths, 1e-9
+# wide, enters it; double and long double must agree that (almost) nothing is blocked.
+g2 = [g[0] + (0.2 - 1e-9) * 2 / s5, g[1] + (0.2 - 1e-9) / s5]
+add("occlusion_sphere_tangent_1e-9", "a sphere 1e-9 inside a disc's reflected beam (grazing by rounding's size)",
+    scene([0.0, 1.0, 0.0], [circle([0, d, 0], r), sphere([g2[0], g2[1], 0.0], 0.2)]), box(0, 0, 2.5))
+# A sphere mirror whose incoming light grazes a small sphere between it and the light.
+add("occlusion_sphere_mirror_grazed", "a small sphere between a light and a sphere mirror, grazing the light's paths",
+    scene([0.0, 0.8, 0.0], [sphere([0, d, 0], r), sphere([0.35, 1.25, 0.0], 0.1)]), box(0, 0, 6.0),
+    bound=0.2, why=gpu_no_occlusion("0.1"))
+# A plate over a horizontal can, its edge across the can's reflected light.
+add("occlusion_polygon_over_cylinder", "a plate under a horizontal can, its edge across the can's light",
+    scene([0.2, 0.9, 0.0], [cylinder([0, 2, 0], [0, 0, 1], 0.4, 2.0),
+                            polygon([[0.5, 1.1, -0.6], [1.5, 1.1, -0.6], [1.5, 1.1, 0.6], [0.5, 1.1, 0.6]])]),
+    box(0, 0, 6.0), bound=0.5, why=gpu_no_occlusion("0.3"))
 with open(os.path.join(out, "catalog.json"), "w") as f:
     json.dump({"cases": cases}, f, indent=1); f.write("\n")
 print(len(cases), "cases")

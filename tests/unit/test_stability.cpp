@@ -35,7 +35,16 @@ TEST(StabilityCatalog, CatalogLoadsAndCoversTheIssue) {
                           "sphere_floor_level_1e-30", "circle_offset_1e6", "sphere_offset_1e6", "circle_scale_1e-4",
                           "circle_scale_1e4", "sphere_scale_1e-4", "sphere_scale_1e4", "circle_grazing_1e4",
                           "sphere_grazing_1e4", "sphere_touching_below", "sphere_touching_side", "sphere_xl_eq_r",
-                          "sphere_collinear", "reflectance_0", "tilted_edge_on"})
+                          "sphere_collinear", "reflectance_0", "tilted_edge_on",
+                          // The second round: lights with a size (issue 11), polygons and cylinders (12),
+                          // blockers that graze a path (13).
+                          "sized_radius_1e-7", "sized_touching_plane", "sized_huge_under", "polygon_sliver_1e3",
+                          "polygon_nearly_degenerate", "polygon_16gon", "polygon_offset_1e6", "polygon_grazing_1e4",
+                          "polygon_h1e-6_edge", "polygon_nearly_edge_on", "cylinder_axis_vertical",
+                          "cylinder_axis_horizontal", "cylinder_axis_oblique", "cylinder_axis_almost_vertical",
+                          "cylinder_light_touching_side", "cylinder_far_out", "cylinder_offset_1e6",
+                          "occlusion_sphere_tangent", "occlusion_disc_edge", "occlusion_sphere_tangent_1e-9",
+                          "occlusion_sphere_shadow_edge", "occlusion_disc_blocker_rim"})
         EXPECT_TRUE(names.count(n)) << "missing case " << n;
 }
 
@@ -50,7 +59,12 @@ TEST_P(Stability, ReferenceIsFiniteAndAgreesWithLongDouble) {
     // than 1e-3. Measured <= 5e-14 (the light 1e-6 r from a sphere's side, where the reflection
     // point's angle is conditioned ~1/sqrt(D - r)); 1e-11 leaves room and still fails any real bug.
     EXPECT_LE(r.long_double.rel_l1, 1e-11) << c.name;
-    if (r.circle && !r.sphere) {
+    // A light of radius 1e-7 is the point light (Case::point_bound), and pass() holds every check.
+    if (c.point_bound > 0.0) EXPECT_LE(r.vs_point, c.point_bound) << c.name;
+    // Not where a light has a size (paper: the closed form; exact: the cone's integral) or where
+    // objects may block each other (the paper's model is additive).
+    const bool may_block = c.scene.occlusion && c.scene.objects.size() > 1;
+    if (r.circle && !r.sphere && !r.polygon && !r.cylinder && !r.sized && !may_block) {
         // The paper's forward form (eq. 2-3) in double against the inverse: equal in exact
         // arithmetic, and double holds every catalog case (h/d >= 1e-7: h keeps 30 bits).
         // Measured 0: not one of the ~1e5 sub-samples differs.
