@@ -1,5 +1,6 @@
 #include "draw/draw_list.hpp"
 
+#include "draw/float_guard.hpp"
 #include "reference/reach.hpp"
 
 #include <algorithm>
@@ -37,7 +38,11 @@ DrawList make_draw_list(const Scene& scene, const DrawListOptions& opt) {
     // The paper's closed form holds for horizontal circles: the floor shader takes them first.
     std::stable_partition(d.circles.begin(), d.circles.end(), is_horizontal_circle);
     d.horizontal_circles = int(std::count_if(d.circles.begin(), d.circles.end(), is_horizontal_circle));
-    d.polygon_patches = opt.method == Method::paper && !d.polygons.empty();
+    // Paper: the characteristic points. Exact: the inverse test, unless float32 cannot hold it at
+    // this map (draw/float_guard.hpp): then the characteristic points, the same lit set.
+    const bool far = g && polygons_need_host_patches(d.lights, d.polygons, {(g->x0 + g->x1) / 2, 0.0, (g->z0 + g->z1) / 2},
+                                                     0.5 * std::hypot(g->x1 - g->x0, g->z1 - g->z0));
+    d.polygon_patches = (opt.method == Method::paper || far) && !d.polygons.empty();
     if (has_sized_light(d)) d.horizontal_circles = 0;  // a penumbra: the sized closed form for every disc
     return d;
 }

@@ -44,4 +44,41 @@ float float_sphere_radius(glm::dvec3 C, double r, const std::vector<glm::dvec3>&
     return rf > 0.0f ? rf : float(r);
 }
 
+FloatPolygon float_polygon(glm::dvec3 P, glm::dvec3 n, const std::vector<glm::dvec3>& vertices,
+                           const std::vector<glm::dvec3>& lights) {
+    FloatPolygon f;
+    f.center = float_disc_center(P, n, lights);
+    const glm::vec3 moved = f.center - glm::vec3(P);
+    for (const glm::dvec3& v : vertices) f.vertices.push_back(glm::vec3(v) + moved);
+    return f;
+}
+
+float float_cylinder_radius(glm::dvec3 C, glm::dvec3 axis, double r, const std::vector<glm::dvec3>& lights) {
+    float rf = float(r);
+    const glm::vec3 Cf(C), af(axis);
+    for (const glm::dvec3& L : lights) {
+        const glm::dvec3 V = L - C;
+        if (!(glm::length(V - glm::dot(V, axis) * axis) > r)) continue;
+        const glm::vec3 Vf = glm::vec3(L) - Cf;
+        const float across = glm::length(Vf - glm::dot(Vf, af) * af);
+        // 2 ULP inside the light's distance: the least that keeps the tie apart (measured: 8 ULP, the
+        // sphere's margin, moved a light 1e-7 r away by 4e-6 of rel-L1, 2 ULP by 1.5e-7).
+        const float limit = across * (1.0f - std::ldexp(1.0f, -22));
+        if (!(rf < limit)) rf = limit;
+    }
+    return rf > 0.0f ? rf : float(r);
+}
+
+bool polygons_need_host_patches(const std::vector<Light>& lights, const std::vector<Object>& polygons,
+                                glm::dvec3 origin, double extent_half_diagonal) {
+    const double eps = std::ldexp(1.0, -24);
+    for (const Object& o : polygons)
+        for (const Light& l : lights) {
+            const double scale =
+                std::max({glm::length(l.position - origin), glm::length(o.center - origin), extent_half_diagonal});
+            if (8.0 * eps * scale > kPolygonPatchRounding * o.radius) return true;
+        }
+    return false;
+}
+
 }  // namespace srefl

@@ -181,13 +181,17 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
         std::vector<PolygonPlaneStd140> planes;
         std::vector<PolygonNormalStd140> normals;
         for (const Object& o : d.polygons) {
+            // Rounding must not move a light across a polygon's plane (docs/stability.md).
+            std::vector<glm::dvec3> rel;
+            for (const glm::dvec3& v : o.vertices) rel.push_back(v - origin);
+            const FloatPolygon f = float_polygon(o.center - origin, o.normal, rel, lights_rel);
             for (size_t i = 0; i < size_t(ref::kPolygonMaxVertices); ++i) {
                 PolygonVertexStd140 v{};
-                if (i < o.vertices.size()) put3(v.position, glm::vec3(o.vertices[i] - origin));
+                if (i < f.vertices.size()) put3(v.position, f.vertices[i]);
                 vertices.push_back(v);
             }
             PolygonPlaneStd140 p{};
-            put3(p.center, glm::vec3(o.center - origin));
+            put3(p.center, f.center);
             p.count = float(o.vertices.size());
             planes.push_back(p);
             PolygonNormalStd140 n{};
@@ -238,7 +242,8 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
         for (const Object& o : d.cylinders) {
             CylinderCenterStd140 c{};
             put3(c.center, glm::vec3(o.center - origin));
-            c.radius = float(o.radius);
+            // Rounding must not put a light on or inside a cylinder's side surface (docs/stability.md).
+            c.radius = float_cylinder_radius(o.center - origin, o.axis, o.radius, lights_rel);
             centers.push_back(c);
             CylinderAxisStd140 a{};
             put3(a.axis, glm::vec3(o.axis));

@@ -24,8 +24,8 @@ struct BlockLimitError : std::length_error {
 // The scene blocks a variant of `drawn` declares (floor_block_layouts(block_counts(drawn)), same
 // order), positions relative to `origin` (y = 0, so the floor stays y = 0), subtracted in double
 // before the cast to float: float32 then keeps the scene's detail however far from the world
-// origin it sits. The float values of positions the shader must not see cross a disc's plane or
-// enter a sphere are guarded (draw/float_guard.hpp). sphere_cutoff: the epsilon of
+// origin it sits. The float values of positions the shader must not see cross a disc's or a
+// polygon's plane or enter a sphere or a cylinder are guarded (draw/float_guard.hpp). sphere_cutoff: the epsilon of
 // ref::sphere_cutoff_radius for the spheres' per-fragment early-out; 0: none (kNoCutoff).
 // Throws BlockLimitError past the limits.
 std::vector<PackedBlock> pack_floor_blocks(const DrawList& drawn, glm::dvec3 origin, double sphere_cutoff = 0.0);

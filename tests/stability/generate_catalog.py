@@ -148,14 +148,15 @@ add("sized_radius_1e-7", "a light of radius 1e-7 under the disc, inside the patc
 rho = 0.8
 add("sized_touching_plane", "a light of radius 0.8 whose sphere comes within 8e-7 of the disc's plane",
     scene([0.2, d - rho * (1 + 1e-6), 0.1], [circle([0, d, 0], r)], radius=rho), box(-0.4, -0.2, 3.0), size=SIZED,
-    bound=0.05, why="the closed form's model error at rho/|L - P| = 1 (closed/exact; sized_light.hpp measures "
-    "it to rho/|L - P| = 0.3): the cone's trace is far from the circle the closed form takes; float32 adds ~1e-6")
+    bound=0.05, why="known limit, the closed form's model error at rho/|L - P| ~ 1 (closed/exact, measured 3.3e-2; "
+    "sized_light.hpp measures it to rho/|L - P| = 0.3): the cone's trace is far from the circle the closed form "
+    "takes; float32 adds ~1e-6")
 # A light sphere 3.9 times the disc's radius, just under it (gap 1e-4).
 rho = 1.9499
 add("sized_huge_under", "a light of radius 1.95 (3.9 r) just under the disc (its top 1e-4 below the plane)",
     scene([0.1, 4.0 - 1.95, 0.0], [circle([0, 4.0, 0], r)], radius=rho), box(-0.2, 0, 4.0), size=SIZED,
-    bound=0.2, why="the closed form's model error with the light far larger than the disc (closed/exact): the "
-    "patch is all penumbra; float32 adds ~1e-6")
+    bound=0.2, why="known limit, the closed form's model error with the light far larger than the disc "
+    "(closed/exact, measured 0.16): the patch is all penumbra; float32 adds ~1e-6")
 # 13. Polygons (issue 12; docs/physics.md "Polygon"): the GPU's exact map is the inverse test per
 # fragment; the paper's map the vertices' floor images from L' computed in double on the host.
 sq = lambda y, hw=0.5: [[-hw, y, -hw], [hw, y, -hw], [hw, y, hw], [-hw, y, hw]]
@@ -163,6 +164,8 @@ t = 1e-3  # nearly edge-on: the plate's normal 1e-3 rad from horizontal
 add("polygon_nearly_edge_on", "a square plate whose normal is 1e-3 from horizontal (seen nearly edge-on)",
     scene([0.3, 1.0, 0.1], [polygon([[-0.5, 2 - t, -0.5], [0.5, 2 - t, -0.5], [0.5, 2 + t, 0.5], [-0.5, 2 + t, 0.5]])]),
     box(0, 0, 4.0))
+# The whole patch is 1e4 / 1e6 wide: the guard of polygon_grazing_1e4 takes these from their
+# characteristic points too (h1e-6: 1.5e-4 rel-L1 by the per-fragment test, 1e-5 with the guard).
 for k in (4, 6):
     q = 10.0 ** -k
     yl = d - q * d; h = d - yl
@@ -193,14 +196,18 @@ for o, tag in ((1e4, "1e4"), (1e6, "1e6")):
         box(o - 0.6, -o - 0.4, 2.0))
 xl = -20000.37; yl = 1.0; h = d - yl
 add("polygon_grazing_1e4", f"light at xl = {xl:g} beside a square plate; patch at xs = {-d * xl / h:.7g}",
-    scene([xl, yl, 0.0], [polygon(sq(2.0))]), box(-d * xl / h, 0, 1.3 * 0.5 * 1.5 * (2 * d - yl) / h), bound=6e-3,
-    why=("known limit: the exact method's per-fragment inverse test in float32, with plate and light 4e4 and 6e4 "
-         "from the map's center (rounded by ~2e-3 and ~4e-3), moves the patch's edge by ~4e-3 of its size: measured "
-         "5.2e-3 rel-L1 (the disc's case was fixed by its host-side patch circle; the polygon's paper map, from the "
-         "vertices' images computed in double on the host, holds it: GPU paper ~3e-7)"))
+    scene([xl, yl, 0.0], [polygon(sq(2.0))]), box(-d * xl / h, 0, 1.3 * 0.5 * 1.5 * (2 * d - yl) / h),
+    why=("float32 rounding only, since the host's guard (host/draw/float_guard.hpp, polygons_need_host_patches) "
+         "takes the plate from its characteristic points computed in double: the per-fragment inverse test in "
+         "float32, with plate and light 4e4 and 6e4 from the map's center, moved the patch's edge by ~4e-3 of its "
+         "size (5.2e-3 rel-L1 before the guard)"))
 add("polygon_light_in_plane", "light exactly in a tilted plate's plane (no reflection)",
     scene([1.0, 3.0, 0.0], [polygon([[-0.35, 1.65, -0.5], [0.35, 2.35, -0.5], [0.35, 2.35, 0.5], [-0.35, 1.65, 0.5]])]),
     box(-2, 0, 1.0))
+# Where float32 rounds yl and the plate's height alike (d = 1.05, as circle_h1e-7_tie): without the
+# host's guard (host/draw/float_guard.hpp, float_plane_point) the GPU showed no reflection at all.
+add("polygon_h1e-7_tie", "light 1e-7 d under a square plate at d = 1.05, where float32 rounds yl and d alike",
+    scene([0.2, 1.05 * (1 - 1e-7), 0.1], [polygon(sq(1.05))]), box(0, 0, 4))
 # 14. Cylinders (issue 12; docs/physics.md "Cylinder"): the exact form under both methods, the
 # in-plane solver of the sphere per fragment in float32.
 add("cylinder_axis_horizontal", "a horizontal can under a light below it",
@@ -215,6 +222,10 @@ add("cylinder_light_touching_below", "light 1e-7 under a horizontal can's surfac
     scene([0.0, 1.6 - 1e-7, 0.0], [cylinder([0, 2, 0], [1, 0, 0], 0.4, 2.0)]), box(0, 0, 6.0))
 add("cylinder_light_touching_side", "light 1e-7 beside a horizontal can's surface (at its height)",
     scene([0.0, 2.0, 0.4 + 1e-7], [cylinder([0, 2, 0], [1, 0, 0], 0.4, 2.0)]), box(0, 1.0, 6.0))
+# Where float32 rounds the light's distance from the axis to the radius (1e-8 r outside): without
+# the host's guard (float_cylinder_radius) the shader saw the light on the surface, no reflection.
+add("cylinder_light_touching_1e-8", "light 1e-8 r under a horizontal can's surface: float32 rounds its distance to r",
+    scene([0.0, 1.6 - 0.4e-8, 0.0], [cylinder([0, 2, 0], [1, 0, 0], 0.4, 2.0)]), box(0, 0, 6.0))
 # F far out: a low light beside a horizontal can throws its light along the floor, the extent
 # 100 to 300 from the can.
 add("cylinder_far_out", "floor points 100 to 300 from the can (a low light beside it)",
@@ -227,15 +238,15 @@ for o, tag in ((1e4, "1e4"), (1e6, "1e6")):
 # is the share the blocker takes (stated as the bound where it is not 0).
 def gpu_no_occlusion(share):
     return ("the GPU floor pass does not occlude yet (the reference does): its rel-L1 is the blocked share of "
-            f"the map, ~{share}; the long-double twin agrees with the reference's blocking (ld)")
+            f"the map, measured {share}; the long-double twin agrees with the reference's blocking (ld)")
 # A sphere whose silhouette cuts the disc's beam: the shadow edge is the paths tangent to it.
 add("occlusion_sphere_shadow_edge", "a sphere half in a disc's reflected beam (paths tangent to it at the shadow's edge)",
     scene([0.0, 1.0, 0.0], [circle([0, d, 0], r), sphere([0.45, 1.2, 0.0], 0.2)]), box(0, 0, 2.5),
-    bound=0.35, why=gpu_no_occlusion("0.3"))
+    bound=0.1, why=gpu_no_occlusion("4.4e-2"))
 # A horizontal disc whose rim crosses a disc's beam: paths through its edge.
 add("occlusion_disc_blocker_rim", "a disc whose rim crosses a disc's reflected beam (paths through the edge)",
     scene([0.0, 1.0, 0.0], [circle([0, d, 0], r), circle([0.6, 0.8, 0.0], 0.4, n=[0, 1, 0])]), box(0, 0, 2.5),
-    bound=0.4, why=gpu_no_occlusion("0.3"))
+    bound=0.3, why=gpu_no_occlusion("0.16"))
 # The tangent sphere of occlusion_sphere_tangent moved 1e-9 into the beam: a sliver of paths, 1e-9
 # wide, enters it; double and long double must agree that (almost) nothing is blocked.
 g2 = [g[0] + (0.2 - 1e-9) * 2 / s5, g[1] + (0.2 - 1e-9) / s5]
@@ -244,12 +255,12 @@ add("occlusion_sphere_tangent_1e-9", "a sphere 1e-9 inside a disc's reflected be
 # A sphere mirror whose incoming light grazes a small sphere between it and the light.
 add("occlusion_sphere_mirror_grazed", "a small sphere between a light and a sphere mirror, grazing the light's paths",
     scene([0.0, 0.8, 0.0], [sphere([0, d, 0], r), sphere([0.35, 1.25, 0.0], 0.1)]), box(0, 0, 6.0),
-    bound=0.2, why=gpu_no_occlusion("0.1"))
+    bound=0.05, why=gpu_no_occlusion("2.2e-2"))
 # A plate over a horizontal can, its edge across the can's reflected light.
 add("occlusion_polygon_over_cylinder", "a plate under a horizontal can, its edge across the can's light",
     scene([0.2, 0.9, 0.0], [cylinder([0, 2, 0], [0, 0, 1], 0.4, 2.0),
                             polygon([[0.5, 1.1, -0.6], [1.5, 1.1, -0.6], [1.5, 1.1, 0.6], [0.5, 1.1, 0.6]])]),
-    box(0, 0, 6.0), bound=0.5, why=gpu_no_occlusion("0.3"))
+    box(0, 0, 6.0), bound=0.1, why=gpu_no_occlusion("5.9e-2"))
 with open(os.path.join(out, "catalog.json"), "w") as f:
     json.dump({"cases": cases}, f, indent=1); f.write("\n")
 print(len(cases), "cases")
