@@ -157,6 +157,14 @@ add("sized_huge_under", "a light of radius 1.95 (3.9 r) just under the disc (its
     scene([0.1, 4.0 - 1.95, 0.0], [circle([0, 4.0, 0], r)], radius=rho), box(-0.2, 0, 4.0), size=SIZED,
     bound=0.2, why="known limit, the closed form's model error with the light far larger than the disc "
     "(closed/exact, measured 0.16): the patch is all penumbra; float32 adds ~1e-6")
+# A plate lit by a light of a size: the reference's exact map integrates the cone through the
+# outline; the long-double twin checks the closed form (polygon_irradiance_sized).
+add("sized_polygon", "a square plate lit by a light of radius 0.05 (rho/|L - P| = 0.05)",
+    scene([0.3, 1.0, 0.2], [polygon([[-0.5, 2, -0.5], [0.5, 2, -0.5], [0.5, 2, 0.5], [-0.5, 2, 0.5]])], radius=0.05),
+    box(-0.6, -0.4, 2.0), size=SIZED, bound=0.08,
+    why=("known limit, not rounding: the GPU floor pass draws polygons by the point formula at the light's center "
+         "(no penumbra), so its error is the penumbra's share, measured 5.4e-2 (= vs point); the closed form "
+         "polygon_irradiance_sized, which the long-double twin checks, is 1.7e-3 off the exact integral (closed/exact)"))
 # 13. Polygons (issue 12; docs/physics.md "Polygon"): the GPU's exact map is the inverse test per
 # fragment; the paper's map the vertices' floor images from L' computed in double on the host.
 sq = lambda y, hw=0.5: [[-hw, y, -hw], [hw, y, -hw], [hw, y, hw], [-hw, y, hw]]
