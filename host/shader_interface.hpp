@@ -39,6 +39,7 @@ enum Binding : int {
     kBindingPolygons = 9,      // SreflPolygons
     kBindingPolygonPairs = 10, // SreflPolygonPairs: light x polygon (--method paper only)
     kBindingCylinders = 11,    // SreflCylinders
+    kBindingOcclusion = 12,    // SreflOcclusion: only where some object may block another's light
 };
 
 constexpr const char* kBlockLights = "SreflLights";
@@ -53,6 +54,7 @@ constexpr const char* kBlockLightSizes = "SreflLightSizes";
 constexpr const char* kBlockPolygons = "SreflPolygons";
 constexpr const char* kBlockPolygonPairs = "SreflPolygonPairs";
 constexpr const char* kBlockCylinders = "SreflCylinders";
+constexpr const char* kBlockOcclusion = "SreflOcclusion";
 
 // Largest arrays a variant takes: std140 vec4 arrays in the 16 KiB every GL 3.3 guarantees
 // (GL_MAX_UNIFORM_BLOCK_SIZE >= 16384: 1024 lights x 16 B; 512 objects x 2 vec4).
@@ -152,6 +154,19 @@ struct CylinderMaterialStd140 {
     float reflectance;  // R
     float unused[3];
 };
+// SreflOcclusion (docs/physics.md "Occlusion"; draw/occlusion_table.hpp):
+// srefl_term_blockers[SREFL_HOST_OCCLUSION_TERMS], one per light x drawn mirror, then
+// srefl_blocker[SREFL_HOST_BLOCKER_VEC4S]: the blockers by kind (discs 2 vec4, spheres 1,
+// polygons 18, cylinders 2), each kind from its SREFL_HOST_BLOCKING_<KIND>_AT.
+struct TermBlockersStd140 {
+    unsigned mask[4];  // bit b of word K: blocker b of kind K (discs, spheres, polygons, cylinders)
+};
+struct BlockerStd140 {
+    float value[4];  // per kind: disc (P, r), (n, 0); sphere (C, r); polygon 16 x (V_i, 0), (P, count), (n, 0);
+                     // cylinder (C, r), (axis, h)
+};
+// A blocker's vec4s in srefl_blocker, per kind (discs, spheres, polygons, cylinders).
+constexpr int kBlockerVec4s[4] = {2, 1, 18, 2};
 struct GridStd140 {  // SreflGrid.srefl_grid
     float x0, z0;    // the map's corner (smallest x, z), relative to the origin
     float dx, dz;    // pixel size
@@ -197,6 +212,7 @@ static_assert(sizeof(CylinderCenterStd140) == 16 && offsetof(CylinderCenterStd14
 static_assert(sizeof(CylinderAxisStd140) == 16 && offsetof(CylinderAxisStd140, height) == 12, "std140 vec4");
 static_assert(sizeof(CylinderMaterialStd140) == 16 && offsetof(CylinderMaterialStd140, reflectance) == 0, "std140 vec4");
 static_assert(sizeof(GridStd140) == 16 && offsetof(GridStd140, dz) == 12, "std140 vec4");
+static_assert(sizeof(TermBlockersStd140) == 16 && sizeof(BlockerStd140) == 16, "std140 uvec4, vec4");
 static_assert(sizeof(ViewStd140) == 96 && offsetof(ViewStd140, floor) == 64 && offsetof(ViewStd140, shading) == 80,
               "std140 mat4, vec4, vec4");
 static_assert(sizeof(MirrorStd140) == 320 && offsetof(MirrorStd140, eye) == 32 &&
@@ -215,6 +231,8 @@ struct BlockCounts {
     bool polygon_patches = false;  // SreflPolygonPairs declared (--method paper, polygons > 0)
     int cylinders = 0;           // SREFL_HOST_CYLINDER_COUNT
     bool sized_lights = false;   // some drawn light has a radius > 0: SreflLightSizes (with discs)
+    int occlusion_terms = 0;     // SREFL_HOST_OCCLUSION_TERMS; 0: no SreflOcclusion
+    int blocker_vec4s = 0;       // SREFL_HOST_BLOCKER_VEC4S
 };
 
 // One member of a block as GLSL introspection names it (an array: its first element).
@@ -265,6 +283,11 @@ inline std::vector<BlockLayout> floor_block_layouts(const BlockCounts& c) {
                        {{"srefl_cylinder_center[0]", 0},
                         {"srefl_cylinder_axis[0]", Y * sizeof(CylinderCenterStd140)},
                         {"srefl_cylinder_material[0]", Y * (sizeof(CylinderCenterStd140) + sizeof(CylinderAxisStd140))}}});
+    if (c.occlusion_terms > 0) {
+        const std::size_t T = std::size_t(c.occlusion_terms), B = std::size_t(c.blocker_vec4s);
+        out.push_back({kBindingOcclusion, kBlockOcclusion, T * sizeof(TermBlockersStd140) + B * sizeof(BlockerStd140),
+                       {{"srefl_term_blockers[0]", 0}, {"srefl_blocker[0]", T * sizeof(TermBlockersStd140)}}});
+    }
     return out;
 }
 inline BlockLayout grid_block_layout() { return {kBindingGrid, kBlockGrid, sizeof(GridStd140), {{"srefl_grid", 0}}}; }
@@ -307,6 +330,7 @@ inline const std::vector<BlockBinding>& block_bindings() {
         {kBindingPolygons, kBlockPolygons, "SREFL_HOST_BINDING_POLYGONS"},
         {kBindingPolygonPairs, kBlockPolygonPairs, "SREFL_HOST_BINDING_POLYGON_PAIRS"},
         {kBindingCylinders, kBlockCylinders, "SREFL_HOST_BINDING_CYLINDERS"},
+        {kBindingOcclusion, kBlockOcclusion, "SREFL_HOST_BINDING_OCCLUSION"},
     };
     return all;
 }

@@ -7,6 +7,8 @@
 // Host inputs:
 //   SREFL_HOST_LIGHT_COUNT               lights, >= 1
 //   SREFL_HOST_HORIZONTAL_CIRCLE_COUNT   the horizontal circles (the first ones), >= 1 here
+//   SREFL_HOST_CIRCLE_PATCH_UNBLOCKED(F, L, Lv, light, k, e)  the term e of disc k (virtual light
+//                                        Lv) as it reaches F: e, or 0 where its path is blocked
 //   SREFL_HOST_BINDING_CIRCLE_PAIRS      SreflCirclePairs' binding (host/shader_interface.hpp)
 //   SREFL_HOST_UNIFORM_BLOCK(b)          the target's std140 block declaration
 
@@ -15,13 +17,14 @@ SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CIRCLE_PAIRS) SreflCirclePairs {
     vec4 srefl_circle_pair[2 * SREFL_HOST_LIGHT_COUNT * SREFL_HOST_HORIZONTAL_CIRCLE_COUNT];
 };
 
-// (E, how many of the horizontal discs light F) for the light of index `light`.
-vec2 srefl_floor_circle_patches(vec3 F, int light) {
+// (E, how many of the horizontal discs light F) for the light L of index `light`.
+vec2 srefl_floor_circle_patches(vec3 F, vec3 L, int light) {
     vec2 E = vec2(0.0);
     for (int k = 0; k < SREFL_HOST_HORIZONTAL_CIRCLE_COUNT; ++k) {
         int p = 2 * (light * SREFL_HOST_HORIZONTAL_CIRCLE_COUNT + k);
         float e = srefl_circle_irradiance_patch(F, srefl_circle_pair[p].xyz, srefl_circle_pair[p + 1].xyz,
                                                 srefl_circle_pair[p + 1].w);
+        e = SREFL_HOST_CIRCLE_PATCH_UNBLOCKED(F, L, srefl_circle_pair[p + 1].xyz, light, k, e);
         E += vec2(e, e > 0.0 ? 1.0 : 0.0);
     }
     return E;

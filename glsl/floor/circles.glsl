@@ -6,9 +6,11 @@
 //   SREFL_HOST_CIRCLE_COUNT              circles drawn, >= 1
 //   SREFL_HOST_HORIZONTAL_CIRCLE_COUNT   the first ones, horizontal, summed by SREFL_HOST_CIRCLE_PATCH_TERMS
 //                                        from their characteristic points (glsl/floor/circle_patches.glsl)
-//   SREFL_HOST_CIRCLE_PATCH_TERMS(F, light)  their (E, lit count), or vec2(0.0) when there are none
+//   SREFL_HOST_CIRCLE_PATCH_TERMS(F, L, light)  their (E, lit count), or vec2(0.0) when there are none
 //   SREFL_HOST_CIRCLE_TERM(F, L, I, light, k)  E of the others' disc k: the exact inverse test
 //                                        (point lights) or the closed form of lights with a size
+//   SREFL_HOST_CIRCLE_UNBLOCKED(F, L, light, k, e)  the term e of disc k as it reaches F: e itself,
+//                                        or 0 where another object stands in its path
 //   SREFL_HOST_BINDING_CIRCLES           SreflCircles' binding (host/shader_interface.hpp)
 
 SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CIRCLES) SreflCircles {
@@ -19,10 +21,11 @@ SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CIRCLES) SreflCircles {
 // (E, how many discs light F): the count lets the map pass see one patch's edge inside another.
 // light: the light's index, for the per-pair data of the paper's method.
 vec2 srefl_floor_circles(vec3 F, vec3 L, float I, int light) {
-    vec2 E = SREFL_HOST_CIRCLE_PATCH_TERMS(F, light);
+    vec2 E = SREFL_HOST_CIRCLE_PATCH_TERMS(F, L, light);
 #if SREFL_HOST_HORIZONTAL_CIRCLE_COUNT < SREFL_HOST_CIRCLE_COUNT
     for (int k = SREFL_HOST_HORIZONTAL_CIRCLE_COUNT; k < SREFL_HOST_CIRCLE_COUNT; ++k) {
         float e = SREFL_HOST_CIRCLE_TERM(F, L, I, light, k);
+        e = SREFL_HOST_CIRCLE_UNBLOCKED(F, L, light, k, e);
         E += vec2(e, e > 0.0 ? 1.0 : 0.0);
     }
 #endif

@@ -4,6 +4,8 @@
 // relative to the floor map's origin. Interface: docs/interface.md.
 // Host inputs:
 //   SREFL_HOST_CYLINDER_COUNT      cylinders drawn, >= 1
+//   SREFL_HOST_CYLINDER_UNBLOCKED(F, L, light, k, e)  the term e of cylinder k as it reaches F:
+//                                  e itself, or 0 where another object stands in its path
 //   SREFL_HOST_BINDING_CYLINDERS   SreflCylinders' binding (host/shader_interface.hpp)
 
 SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CYLINDERS) SreflCylinders {
@@ -19,6 +21,7 @@ vec2 srefl_floor_cylinders(vec3 F, vec3 L, float I, int light) {
         float e = srefl_cylinder_irradiance_exact(F, L, I, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz,
                                                   srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w,
                                                   srefl_cylinder_material[k].x);
+        e = SREFL_HOST_CYLINDER_UNBLOCKED(F, L, light, k, e);
         E += vec2(e, e > 0.0 ? 1.0 : 0.0);
     }
     return E;

@@ -6,7 +6,7 @@
 // and its N texel (2 x + 1, y), both RGBA32F. Interface: docs/interface.md.
 // Host inputs:
 //   SREFL_HOST_LIGHT_COUNT                lights, >= 1 (SreflLights: floor/reflected.glsl)
-//   SREFL_HOST_PROBE_TERMS(F, N, L, I)    the per-kind receiver sums compiled in
+//   SREFL_HOST_PROBE_TERMS(F, N, L, I, light)  the per-kind receiver sums compiled in (light: its index)
 //   SREFL_HOST_PROBE_INSIDE(F)            true where F is inside an object (false without spheres)
 //   SREFL_HOST_SAMPLER_2D(u)              the target's declaration of a highp 2-D sampler on unit u
 //   SREFL_HOST_UNIT_PROBE_RECEIVERS       srefl_probe_receivers' texture unit
@@ -22,7 +22,7 @@ void main() {
     float E = 0.0;
     if (!SREFL_HOST_PROBE_INSIDE(F)) {
         for (int k = 0; k < SREFL_HOST_LIGHT_COUNT; ++k)
-            E += SREFL_HOST_PROBE_TERMS(F, N, srefl_light[k].xyz, srefl_light[k].w);
+            E += SREFL_HOST_PROBE_TERMS(F, N, srefl_light[k].xyz, srefl_light[k].w, k);
     }
     srefl_frag_irradiance = vec4(E, 0.0, 0.0, 1.0);
 }

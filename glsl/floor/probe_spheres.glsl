@@ -6,12 +6,16 @@
 //   SREFL_HOST_SPHERE_COUNT        spheres drawn, >= 1
 //   SREFL_HOST_PROBE_SPHERE_TERM   the method's receiver form (srefl_sphere_irradiance_exact_at or
 //                                  _paper_at), whose file the host puts before this one
+//   SREFL_HOST_SPHERE_UNBLOCKED    as floor/spheres.glsl
 
-float srefl_probe_spheres(vec3 F, vec3 N, vec3 L, float I) {
+// light: the light's index (the term's, for SREFL_HOST_SPHERE_UNBLOCKED).
+float srefl_probe_spheres(vec3 F, vec3 N, vec3 L, float I, int light) {
     float E = 0.0;
-    for (int k = 0; k < SREFL_HOST_SPHERE_COUNT; ++k)
-        E += SREFL_HOST_PROBE_SPHERE_TERM(F, N, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w,
-                                          srefl_sphere_material[k].x);
+    for (int k = 0; k < SREFL_HOST_SPHERE_COUNT; ++k) {
+        float e = SREFL_HOST_PROBE_SPHERE_TERM(F, N, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w,
+                                               srefl_sphere_material[k].x);
+        E += SREFL_HOST_SPHERE_UNBLOCKED(F, L, light, k, e);
+    }
     return E;
 }
 

@@ -6,6 +6,8 @@
 //   SREFL_HOST_SPHERE_COUNT       spheres drawn, >= 1
 //   SREFL_HOST_SPHERE_TERM        the method's function (srefl_sphere_irradiance_exact or _paper),
 //                                 whose file the host puts before this one
+//   SREFL_HOST_SPHERE_UNBLOCKED(F, L, light, k, e)  the term e of sphere k as it reaches F: e
+//                                 itself, or 0 where another object stands in its path
 //   SREFL_HOST_BINDING_SPHERES, SREFL_HOST_BINDING_SPHERE_PAIRS   the blocks' bindings
 
 SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_SPHERE_PAIRS) SreflSpherePairs {
@@ -32,6 +34,7 @@ vec2 srefl_floor_spheres(vec3 F, vec3 L, float I, int light) {
         if (dot(d, d) > cut.z) continue;
         float e = SREFL_HOST_SPHERE_TERM(F, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w,
                                     srefl_sphere_material[k].x);
+        e = SREFL_HOST_SPHERE_UNBLOCKED(F, L, light, k, e);
         E += vec2(e, e > 0.0 ? 1.0 : 0.0);
     }
     return E;

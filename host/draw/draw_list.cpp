@@ -3,6 +3,7 @@
 #include "reference/reach.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace srefl {
@@ -13,7 +14,9 @@ DrawList make_draw_list(const Scene& scene, const DrawListOptions& opt) {
     DrawList d;
     const FloorGrid* g = opt.extent;
     std::vector<bool> light_used(scene.lights.size(), !opt.cull);
-    for (const Object& o : scene.objects) {
+    std::array<std::vector<std::size_t>, kOcclusionKinds> drawn;  // scene indices, per kind
+    for (std::size_t index = 0; index < scene.objects.size(); ++index) {
+        const Object& o = scene.objects[index];
         bool used = !opt.cull;
         for (size_t k = 0; opt.cull && k < scene.lights.size(); ++k) {
             const bool contributes =
@@ -26,19 +29,32 @@ DrawList make_draw_list(const Scene& scene, const DrawListOptions& opt) {
         }
         if (!used) continue;
         switch (o.type) {
-            case ObjectType::circle: d.circles.push_back(o); break;
-            case ObjectType::sphere: d.spheres.push_back(o); break;
-            case ObjectType::polygon: d.polygons.push_back(o); break;
-            case ObjectType::cylinder: d.cylinders.push_back(o); break;
+            case ObjectType::circle: drawn[int(OcclusionKind::circle)].push_back(index); break;
+            case ObjectType::sphere: drawn[int(OcclusionKind::sphere)].push_back(index); break;
+            case ObjectType::polygon: drawn[int(OcclusionKind::polygon)].push_back(index); break;
+            case ObjectType::cylinder: drawn[int(OcclusionKind::cylinder)].push_back(index); break;
         }
     }
+    // The paper's closed form holds for horizontal circles: the floor shader takes them first.
+    auto& circles = drawn[int(OcclusionKind::circle)];
+    std::stable_partition(circles.begin(), circles.end(),
+                          [&](std::size_t i) { return is_horizontal_circle(scene.objects[i]); });
+    for (std::size_t i : circles) d.circles.push_back(scene.objects[i]);
+    for (std::size_t i : drawn[int(OcclusionKind::sphere)]) d.spheres.push_back(scene.objects[i]);
+    for (std::size_t i : drawn[int(OcclusionKind::polygon)]) d.polygons.push_back(scene.objects[i]);
+    for (std::size_t i : drawn[int(OcclusionKind::cylinder)]) d.cylinders.push_back(scene.objects[i]);
     for (size_t k = 0; k < scene.lights.size(); ++k)
         if (light_used[k] || opt.every_light) d.lights.push_back(scene.lights[k]);
-    // The paper's closed form holds for horizontal circles: the floor shader takes them first.
-    std::stable_partition(d.circles.begin(), d.circles.end(), is_horizontal_circle);
     d.horizontal_circles = int(std::count_if(d.circles.begin(), d.circles.end(), is_horizontal_circle));
     d.polygon_patches = opt.method == Method::paper && !d.polygons.empty();
     if (has_sized_light(d)) d.horizontal_circles = 0;  // a penumbra: the sized closed form for every disc
+    // docs/physics.md "Occlusion": the exact method only (the paper's model adds every patch).
+    if (opt.method == Method::exact) {
+        const bool decided = opt.occlusion_pairs == OcclusionPairs::decided && g;
+        d.occlusion = make_occlusion_table(scene, d.lights, drawn,
+                                           decided ? OcclusionPairs::decided : OcclusionPairs::every,
+                                           g ? g->x0 : 0.0, g ? g->z0 : 0.0, g ? g->x1 : 0.0, g ? g->z1 : 0.0);
+    }
     return d;
 }
 
@@ -60,6 +76,13 @@ FloorVariant variant_of(const DrawList& d, Method method, int subsamples, bool d
     v.direct_light = direct_light;
     v.sphere_steps = sphere_steps;
     v.sized_lights = has_sized_light(d);
+    if (!d.occlusion.empty()) {
+        v.occlusion_mirrors = d.occlusion.mirrors;
+        for (int k = 0; k < kOcclusionKinds; ++k) {
+            v.blockers[size_t(k)] = int(d.occlusion.blockers[size_t(k)].size());
+            v.tested[size_t(k)] = d.occlusion.tested[size_t(k)];
+        }
+    }
     return v;
 }
 

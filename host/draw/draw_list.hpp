@@ -3,6 +3,7 @@
 // (horizontal circles first), counted, and the shader variant they compile to. GL-free.
 #pragma once
 #include "floor_grid.hpp"
+#include "draw/occlusion_table.hpp"
 #include "gl/shader_compose.hpp"
 #include "method.hpp"
 #include "scene.hpp"
@@ -21,6 +22,9 @@ struct DrawListOptions {
     // Every light is kept (the camera view's and the bench's direct light shine on the floor
     // whatever the objects reflect); objects are still culled.
     bool every_light = false;
+    // Objects that block each other (the exact method, the scene's "occlusion" on): the pairs
+    // decided over `extent` (every pair without one), or every pair.
+    OcclusionPairs occlusion_pairs = OcclusionPairs::decided;
 };
 
 struct DrawList {
@@ -36,6 +40,8 @@ struct DrawList {
     // their characteristic points (SREFL_HOST_HORIZONTAL_CIRCLE_COUNT; the paper's closed form is
     // exact for them, so under both methods), the rest by the exact inverse test.
     int horizontal_circles = 0;
+    // Which blockers each term's paths are tested against (empty: no occlusion code).
+    OcclusionTable occlusion;
 };
 
 DrawList make_draw_list(const Scene& scene, const DrawListOptions& options);

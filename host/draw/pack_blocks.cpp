@@ -37,6 +37,40 @@ void append(std::vector<unsigned char>& bytes, const std::vector<T>& elements) {
     if (!elements.empty()) std::memcpy(bytes.data() + at, elements.data(), elements.size() * sizeof(T));
 }
 
+// SreflOcclusion: the terms' masks, then the blockers by kind, positions relative to the origin.
+void pack_occlusion_block(const DrawList& d, glm::dvec3 origin, std::vector<unsigned char>& bytes) {
+    const BlockCounts counts = block_counts(d);
+    if (d.occlusion.too_many_blockers)
+        throw BlockLimitError("the floor shader's occlusion takes at most " + std::to_string(kMaxBlockersPerKind) +
+                              " objects of a kind that block another's light");
+    if (std::size_t(counts.occlusion_terms + counts.blocker_vec4s) * 16 > kMaxUniformBlockBytes)
+        throw BlockLimitError("the floor shader's occlusion takes at most " + std::to_string(kMaxUniformBlockBytes / 16) +
+                              " light x object terms and blockers' vec4s together");
+    std::vector<TermBlockersStd140> masks;
+    for (const auto& m : d.occlusion.masks) masks.push_back({{m[0], m[1], m[2], m[3]}});
+    masks.resize(size_t(counts.occlusion_terms));  // no light: one light's terms, never lit
+    std::vector<BlockerStd140> blockers;
+    auto put = [&](glm::dvec3 v, double w) {
+        const glm::vec3 f(v);
+        blockers.push_back({{f.x, f.y, f.z, float(w)}});
+    };
+    for (const Object& o : d.occlusion.blockers[int(OcclusionKind::circle)])
+        put(o.center - origin, o.radius), put(o.normal, 0.0);
+    for (const Object& o : d.occlusion.blockers[int(OcclusionKind::sphere)]) put(o.center - origin, o.radius);
+    for (const Object& o : d.occlusion.blockers[int(OcclusionKind::polygon)]) {
+        for (size_t i = 0; i < size_t(ref::kPolygonMaxVertices); ++i)
+            if (i < o.vertices.size()) put(o.vertices[i] - origin, 0.0);
+            else blockers.push_back({{0.0f, 0.0f, 0.0f, 0.0f}});
+        put(o.center - origin, double(o.vertices.size()));
+        put(o.normal, 0.0);
+    }
+    for (const Object& o : d.occlusion.blockers[int(OcclusionKind::cylinder)])
+        put(o.center - origin, o.radius), put(o.axis, o.height);
+    blockers.resize(size_t(counts.blocker_vec4s));
+    append(bytes, masks);
+    append(bytes, blockers);
+}
+
 }  // namespace
 
 PackedBlock pack_mirror_block(MirrorKind kind, glm::dvec3 center, double radius, glm::dvec3 normal,
@@ -68,6 +102,12 @@ BlockCounts block_counts(const DrawList& d) {
     c.polygon_patches = d.polygon_patches && !d.polygons.empty();
     c.cylinders = int(d.cylinders.size());
     c.sized_lights = has_sized_light(d);
+    if (!d.occlusion.empty()) {
+        c.occlusion_terms = c.lights * d.occlusion.mirrors;
+        for (int k = 0; k < kOcclusionKinds; ++k)
+            c.blocker_vec4s += int(d.occlusion.blockers[size_t(k)].size()) * kBlockerVec4s[k];
+        c.blocker_vec4s = std::max(c.blocker_vec4s, 1);
+    }
     return c;
 }
 
@@ -253,6 +293,7 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
         append(bytes, axes);
         append(bytes, materials);
     }
+    if (!d.occlusion.empty()) pack_occlusion_block(d, origin, block(kBindingOcclusion, kBlockOcclusion));
     return out;
 }
 

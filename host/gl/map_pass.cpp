@@ -17,6 +17,7 @@ DrawList map_draw_list(const Scene& scene, Method method, const FloorGrid& grid,
     d.cull = options.cull;
     d.extent = &grid;
     d.every_light = options.direct_light;  // every light shines on the floor directly
+    d.occlusion_pairs = options.occlusion_pairs;
     return make_draw_list(scene, d);
 }
 

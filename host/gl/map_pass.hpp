@@ -20,6 +20,9 @@ struct MapPassOptions {
     bool direct_light = false;  // FloorVariant::direct_light (srefl bench); every light then drawn
     double sphere_cutoff = 0.0;  // the spheres' early-out, ref::sphere_cutoff_radius's epsilon; 0: none
     int sphere_steps = 0;        // FloorVariant::sphere_steps: the exact sphere's Halley steps; 0: default
+    // Which blockers each term is tested against (DrawListOptions::occlusion_pairs): those the
+    // host decides may meet it, or every one (srefl bench's "all tests compiled in").
+    OcclusionPairs occlusion_pairs = OcclusionPairs::decided;
 };
 
 // The draw list a map pass of this grid draws (what `srefl shader` prints the variant of).

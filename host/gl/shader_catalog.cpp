@@ -35,6 +35,28 @@ std::vector<CatalogShader> shader_catalog(Target target) {
                     out.push_back({"probe." + name, "frag", compose_probe_shader(v, target, 0)});
                 }
             }
+    // Objects that block each other (docs/physics.md "Occlusion"): every mirror kind tested
+    // against every blocker kind, horizontal discs among them; and spheres blocked by discs only.
+    for (bool every : {true, false}) {
+        FloorVariant v;
+        v.lights = 2;
+        v.circles = every ? 3 : 1;
+        v.horizontal_circles = every ? 1 : 0;
+        v.spheres = 2;
+        v.polygons = every ? 1 : 0;
+        v.cylinders = every ? 2 : 0;
+        v.occlusion_mirrors = v.circles + v.spheres + v.polygons + v.cylinders;
+        v.blockers = every ? std::array<int, 4>{3, 2, 1, 2} : std::array<int, 4>{1, 0, 0, 0};
+        v.tested = every ? std::array<bool, 4>{true, true, true, true} : std::array<bool, 4>{false, true, false, false};
+        const std::string name = every ? "exact.occlusion_every" : "exact.occlusion_spheres_by_discs";
+        for (int subsamples : {1, 4}) {
+            v.subsamples = subsamples;
+            out.push_back({"floor_map." + name + ".k" + std::to_string(subsamples), "frag",
+                           compose_floor_shader(v, FloorStage::map_fragment, target)});
+        }
+        out.push_back({"floor_view." + name, "frag", compose_floor_shader(v, FloorStage::view_fragment, target)});
+        out.push_back({"probe." + name, "frag", compose_probe_shader(v, target, 0)});
+    }
     out.push_back({"floor_map", "vert", compose_floor_shader({}, FloorStage::fullscreen_vertex, target)});
     // Every file of the drop-in library on its own, as a user would include it (glslang checks
     // the functions a main does not call too).

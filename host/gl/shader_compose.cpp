@@ -161,9 +161,10 @@ std::string compose_compute_shader(const std::string& glsl_file, int local_size,
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
     return std::tie(method, lights, circles, horizontal_circles, spheres, polygons, polygon_patches, cylinders,
-                    subsamples, direct_light, sphere_steps, sized_lights) <
+                    subsamples, direct_light, sphere_steps, sized_lights, occlusion_mirrors, blockers, tested) <
            std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.polygons, o.polygon_patches,
-                    o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights);
+                    o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights, o.occlusion_mirrors,
+                    o.blockers, o.tested);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -178,6 +179,93 @@ std::string compose_shader(const std::string& defines, const std::string& glsl_f
     return prologue(target, text) + text;
 }
 
+namespace {
+
+// Objects that block each other (docs/physics.md "Occlusion"): a variant with occlusion_mirrors
+// > 0 tests each lit term's path L -> S -> F against its blockers (SreflOcclusion's mask of the
+// term). Only the mirror kinds whose terms have blockers find S, and only the blocker kinds in
+// some mask are tested; a variant without blocking gets none of it, and each kind's loop keeps
+// its term unchanged (the hook macro is the term itself).
+bool occludes(const FloorVariant& v) { return v.occlusion_mirrors > 0; }
+
+// A mirror kind's hook: `e` kept, or dropped where the path through S is blocked. S is found only
+// where the term is lit (the ternary: a GPU skips the solve there).
+std::string unblocked_hook(const FloorVariant& v, int kind, const char* name, const std::string& point,
+                           const char* parameters = "(F, L, light, k, e)") {
+    const std::string head = std::string("#define SREFL_HOST_") + name + "_UNBLOCKED" + parameters + " ";
+    if (!occludes(v) || !v.tested[size_t(kind)]) return head + "(e)\n";
+    const int offsets[4] = {0, v.circles, v.circles + v.spheres, v.circles + v.spheres + v.polygons};
+    return head + "srefl_floor_unblocked(e, L, (e) > 0.0 ? " + point + " : vec4(0.0), F, (light) * " +
+           std::to_string(v.occlusion_mirrors) + " + " + std::to_string(offsets[kind]) + " + (k))\n";
+}
+
+// The defines of the hooks of every kind present (the kinds' loops name them).
+void write_unblocked_hooks(const FloorVariant& v, std::ostringstream& defines) {
+    if (v.circles > 0) {
+        defines << unblocked_hook(v, 0, "CIRCLE",
+                                  "srefl_mirror_reflection_point(F, srefl_mirror_virtual_light(L, srefl_circle_center[k].xyz, "
+                                  "srefl_circle_normal[k].xyz), srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz)");
+        // Horizontal discs by their characteristic points: the plane is the one L and L' mirror
+        // each other in (its block is declared after them).
+        defines << unblocked_hook(v, 0, "CIRCLE_PATCH", "srefl_mirror_reflection_point(F, Lv, 0.5 * (L + Lv), L - Lv)",
+                                  "(F, L, Lv, light, k, e)");
+    }
+    if (v.spheres > 0)
+        defines << unblocked_hook(v, 1, "SPHERE",
+                                  "srefl_sphere_reflection_point(F, L, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w)");
+    if (v.polygons > 0)
+        defines << unblocked_hook(v, 2, "POLYGON",
+                                  "srefl_mirror_reflection_point(F, srefl_mirror_virtual_light(L, srefl_polygon_plane[k].xyz, "
+                                  "srefl_polygon_normal[k].xyz), srefl_polygon_plane[k].xyz, srefl_polygon_normal[k].xyz)");
+    if (v.cylinders > 0)
+        defines << unblocked_hook(v, 3, "CYLINDER",
+                                  "srefl_cylinder_reflection_point(F, L, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz, "
+                                  "srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w)");
+}
+
+// What goes before the kinds' files: the hook's declaration and the reflection points it finds.
+void append_occlusion_head(const FloorVariant& v, std::set<std::string>& seen, std::string& body) {
+    if (!occludes(v)) return;
+    append_resolved("floor/occlusion_hook.glsl", seen, body);
+    if (v.tested[0] || v.tested[2]) {
+        append_resolved("lib/mirror_virtual_light.glsl", seen, body);
+        append_resolved("lib/mirror_reflection_point.glsl", seen, body);
+    }
+    if (v.tested[1]) append_resolved("lib/sphere_reflection_point.glsl", seen, body);
+    if (v.tested[3]) append_resolved("lib/cylinder_reflection_point.glsl", seen, body);
+}
+
+// What goes after them: SreflOcclusion, the blocker kinds' tests, the hook's definition.
+void append_occlusion_tail(const FloorVariant& v, std::ostringstream& defines, std::set<std::string>& seen,
+                           std::string& body) {
+    if (!occludes(v)) return;
+    const char* kinds[4] = {"CIRCLE", "SPHERE", "POLYGON", "CYLINDER"};
+    const char* files[4] = {"floor/blocking_circles.glsl", "floor/blocking_spheres.glsl", "floor/blocking_polygons.glsl",
+                            "floor/blocking_cylinders.glsl"};
+    const char* tests[4] = {"srefl_blocked_by_circles(L, S, F, m.x)", "srefl_blocked_by_spheres(L, S, F, m.y)",
+                            "srefl_blocked_by_polygons(L, S, F, m.z)", "srefl_blocked_by_cylinders(L, S, F, m.w)"};
+    const int vec4s[4] = {2, 1, 18, 2};  // a blocker's vec4s in srefl_blocker
+    int at = 0;
+    std::string any;
+    for (int kind = 0; kind < 4; ++kind) {
+        const int n = v.blockers[size_t(kind)];
+        if (n == 0) continue;
+        defines << "#define SREFL_HOST_BLOCKING_" << kinds[kind] << "_COUNT " << n << "\n"
+                << "#define SREFL_HOST_BLOCKING_" << kinds[kind] << "_AT " << at << "\n";
+        at += n * vec4s[kind];
+        any += (any.empty() ? "" : " || ") + std::string(tests[kind]);
+    }
+    defines << "#define SREFL_HOST_OCCLUSION_TERMS " << v.lights * v.occlusion_mirrors << "\n"
+            << "#define SREFL_HOST_BLOCKER_VEC4S " << std::max(at, 1) << "\n"
+            << "#define SREFL_HOST_BLOCKER_TESTS(L, S, F, m) (" << (any.empty() ? "false" : any) << ")\n";
+    append_resolved("floor/occlusion_block.glsl", seen, body);
+    for (int kind = 0; kind < 4; ++kind)
+        if (v.blockers[size_t(kind)] > 0) append_resolved(files[kind], seen, body);
+    append_resolved("floor/occlusion.glsl", seen, body);
+}
+
+}  // namespace
+
 std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target target) {
     if (stage == FloorStage::fullscreen_vertex) return compose_shader("", "floor/fullscreen.vert.glsl", target);
     if (stage == FloorStage::view_vertex) return compose_shader("", "view/floor.vert.glsl", target);
@@ -191,6 +279,8 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
             << "#define SREFL_HOST_EDGE_SUBSAMPLES " << (v.subsamples > 1 ? ref::kEdgeSubsamples : 1) << "\n";
     std::set<std::string> seen;
     std::string body, terms;
+    write_unblocked_hooks(v, defines);
+    append_occlusion_head(v, seen, body);
     if (v.circles > 0) {
         // Horizontal discs (sorted first) are summed by their characteristic points, computed
         // once per light x disc in double on the host: for them the paper's closed form IS the
@@ -203,8 +293,8 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         const int horizontal = v.sized_lights ? 0 : std::clamp(v.horizontal_circles, 0, v.circles);
         defines << "#define SREFL_HOST_CIRCLE_COUNT " << v.circles << "\n"
                 << "#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT " << horizontal << "\n"
-                << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, light) "
-                << (horizontal > 0 ? "srefl_floor_circle_patches(F, light)" : "vec2(0.0)") << "\n";
+                << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, L, light) "
+                << (horizontal > 0 ? "srefl_floor_circle_patches(F, L, light)" : "vec2(0.0)") << "\n";
         if (horizontal > 0) {
             append_resolved("lib/circle_irradiance_patch.glsl", seen, body);
             append_resolved("floor/circle_patches.glsl", seen, body);
@@ -259,6 +349,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_cylinders(F, L, I, light)";
     }
     defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) (" << (terms.empty() ? "vec2(0.0)" : terms) << ")\n";
+    append_occlusion_tail(v, defines, seen, body);
     if (v.direct_light) {
         defines << "#define SREFL_HOST_DIRECT_LIGHT 1\n";
         append_resolved("lib/point_irradiance.glsl", seen, body);
@@ -282,17 +373,24 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
             << "\n";
     std::set<std::string> seen;
     std::string body, terms, inside = "false";
+    // The floor's hooks, for the kinds the probe takes (the floor's others would name a block the
+    // probe does not declare): the probe's sums call them as the floor's do.
+    FloorVariant hooked = v;
+    hooked.tested = {v.tested[0], v.tested[1], false, false};
+    if (!hooked.tested[0] && !hooked.tested[1]) hooked.occlusion_mirrors = 0;
+    write_unblocked_hooks(hooked, defines);
+    append_occlusion_head(hooked, seen, body);
     if (v.circles > 0) {
         defines << "#define SREFL_HOST_CIRCLE_COUNT " << v.circles << "\n"
                 << "#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT 0\n"
-                << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, light) vec2(0.0)\n"
+                << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, L, light) vec2(0.0)\n"
                 << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_exact(F, L, I, "
                    "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w, "
                    "srefl_circle_normal[k].w)\n";
         append_resolved("lib/circle_irradiance_exact.glsl", seen, body);
         append_resolved("floor/circles.glsl", seen, body);
         append_resolved("floor/probe_circles.glsl", seen, body);
-        terms += "srefl_probe_circles(F, N, L, I)";
+        terms += "srefl_probe_circles(F, N, L, I, light)";
     }
     if (v.spheres > 0) {
         if (v.sphere_steps > 0 && !paper) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
@@ -304,12 +402,13 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
         append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
         append_resolved("floor/spheres.glsl", seen, body);
         append_resolved("floor/probe_spheres.glsl", seen, body);
-        terms += std::string(terms.empty() ? "" : " + ") + "srefl_probe_spheres(F, N, L, I)";
+        terms += std::string(terms.empty() ? "" : " + ") + "srefl_probe_spheres(F, N, L, I, light)";
         inside = "srefl_probe_inside_spheres(F)";
     }
     defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec2(0.0)\n"
-            << "#define SREFL_HOST_PROBE_TERMS(F, N, L, I) (" << (terms.empty() ? "0.0" : terms) << ")\n"
+            << "#define SREFL_HOST_PROBE_TERMS(F, N, L, I, light) (" << (terms.empty() ? "0.0" : terms) << ")\n"
             << "#define SREFL_HOST_PROBE_INSIDE(F) (" << inside << ")\n";
+    append_occlusion_tail(hooked, defines, seen, body);
     append_resolved("floor/reflected.glsl", seen, body);
     append_resolved("floor/probe.frag.glsl", seen, body);
     const std::string text = defines.str() + body;

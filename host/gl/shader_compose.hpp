@@ -4,6 +4,7 @@
 #pragma once
 #include "method.hpp"
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -43,6 +44,14 @@ struct FloorVariant {
     // method) with the light's radius from SreflLightSizes; spheres keep the point formula at the
     // light's center (their closed form, host/reference/sized_light.hpp). false: none of the size code.
     bool sized_lights = false;
+    // Objects that block each other (docs/physics.md "Occlusion", glsl/floor/occlusion.glsl; the
+    // draw list's OcclusionTable): the terms per light of SreflOcclusion's masks, 0 for none (then
+    // no occlusion code at all); per blocker kind (circles, spheres, polygons, cylinders) how
+    // many blockers the block holds (0: that kind's segment test is not compiled); per mirror
+    // kind whether its terms' paths are tested (false: its loop keeps today's code).
+    int occlusion_mirrors = 0;
+    std::array<int, 4> blockers{};
+    std::array<bool, 4> tested{};
     bool operator<(const FloorVariant& o) const;
 };
 

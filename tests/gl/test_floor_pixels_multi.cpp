@@ -15,7 +15,10 @@ namespace {
 
 TEST(MultiPixels_GL, SumOfPairs) {
     SREFL_REQUIRE_CONTEXT();
-    const srefl::Scene scene = srefl::load_scene(std::string(SREFL_TEST_SCENES) + "/multi/three_lights_five_objects.json");
+    srefl::Scene scene = srefl::load_scene(std::string(SREFL_TEST_SCENES) + "/multi/three_lights_five_objects.json");
+    // The sum of the pairs is the additive map: occlusion off (its own check is
+    // tests/gl/test_floor_occlusion.cpp).
+    scene.occlusion = false;
     const srefl::FloorGrid grid{-5, -5, 5, 5, 160, 160};
     for (srefl::Method method : {srefl::Method::exact, srefl::Method::paper}) {
         srefl::Image sum(grid.width, grid.height);

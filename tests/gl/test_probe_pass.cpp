@@ -60,8 +60,7 @@ TEST(ProbePass_GL, GpuMatchesTheReferenceOnRandomReceivers) {
     SREFL_REQUIRE_CONTEXT();
     std::mt19937 rng(2026);
     for (const char* name : kScenes) {
-        srefl::Scene scene = srefl::load_scene(std::string(SREFL_TEST_SCENES) + "/" + name);
-        scene.occlusion = false;  // the GPU probe pass does not occlude yet; the reference then does not either
+        const srefl::Scene scene = srefl::load_scene(std::string(SREFL_TEST_SCENES) + "/" + name);
         const std::vector<srefl::Receiver> receivers = random_receivers(rng, scene, 1000);
         for (srefl::Method method : {srefl::Method::exact, srefl::Method::paper}) {
             const std::vector<float> gpu = srefl::ProbePass(scene, method, receivers).render();
@@ -107,8 +106,7 @@ TEST(ProbePass_GL, GpuMatchesTheReferenceOnRandomReceivers) {
 TEST(ProbePass_GL, FloorProbesAreTheOneSampleMap) {
     SREFL_REQUIRE_CONTEXT();
     for (const char* name : kScenes) {
-        srefl::Scene scene = srefl::load_scene(std::string(SREFL_TEST_SCENES) + "/" + name);
-        scene.occlusion = false;  // the GPU probe pass does not occlude yet; the reference then does not either
+        const srefl::Scene scene = srefl::load_scene(std::string(SREFL_TEST_SCENES) + "/" + name);
         const srefl::FloorGrid grid{-3.0, -2.5, 3.0, 3.5, 48, 48};
         for (srefl::Method method : {srefl::Method::exact, srefl::Method::paper}) {
             srefl::MapPassOptions one;

@@ -180,6 +180,35 @@ TEST(ShaderInterface_GL, EveryVariantMatchesTheHeader) {
                     EXPECT_EQ(size_t(active), layouts.size() + 1) << what;
                     ++programs;
                 }
+    // Objects that block each other: SreflOcclusion (binding 12) beside the kinds' blocks, on the
+    // scenes of tests/scenes/occlusion with every pair compiled in (every blocker kind there is).
+    for (const char* name : {"sphere_under_disc_beam", "two_spheres_lit_from_between", "disc_partly_behind_sphere",
+                             "polygon_over_cylinder"})
+        for (bool view : {false, true}) {
+            const srefl::Scene scene = srefl::load_scene(std::string(SREFL_TEST_SCENES) + "/occlusion/" + name + ".json");
+            srefl::DrawListOptions o;
+            o.occlusion_pairs = srefl::OcclusionPairs::every;
+            const srefl::DrawList drawn = srefl::make_draw_list(scene, o);
+            const srefl::FloorVariant v = srefl::variant_of(drawn, srefl::Method::exact, view ? 1 : 4);
+            const srefl::BlockCounts counts = srefl::block_counts(drawn);
+            ASSERT_GT(counts.occlusion_terms, 0) << name;
+            ASSERT_EQ(counts.occlusion_terms, v.lights * v.occlusion_mirrors) << name;
+            using srefl::FloorStage;
+            const srefl::GlProgram owned = srefl::link_program(
+                for_gl45(srefl::compose_floor_shader(v, view ? FloorStage::view_vertex : FloorStage::fullscreen_vertex,
+                                                     srefl::Target::vk450)),
+                for_gl45(srefl::compose_floor_shader(v, view ? FloorStage::view_fragment : FloorStage::map_fragment,
+                                                     srefl::Target::vk450)));
+            const std::vector<srefl::BlockLayout> layouts = srefl::floor_block_layouts(counts);
+            const std::vector<srefl::PackedBlock> packed = srefl::pack_floor_blocks(drawn, {0.5, 0, 0.5});
+            ASSERT_EQ(packed.size(), layouts.size()) << name;
+            for (size_t k = 0; k < layouts.size(); ++k) {
+                expect_block(owned.get(), layouts[k], name);
+                EXPECT_EQ(packed[k].binding, layouts[k].binding) << name;
+                EXPECT_EQ(packed[k].bytes.size(), layouts[k].size) << name << ", " << layouts[k].name;
+            }
+            ++programs;
+        }
     std::printf("%d programs checked against host/shader_interface.hpp\n", programs);
 }
 

@@ -41,14 +41,18 @@ srefl::BlockCounts counts_of(int lights, int circles, int horizontal_circles, in
 }
 
 // The size formula of the doc ("16 N_L", "32 N_L N_H", "96") evaluated at the counts.
+// A sum of such terms: "16 N_T + 16 N_B".
 size_t size_formula(const std::string& f, const srefl::BlockCounts& c) {
+    const size_t plus = f.find(" + ");
+    if (plus != std::string::npos) return size_formula(f.substr(0, plus), c) + size_formula(f.substr(plus + 3), c);
     std::stringstream s(f);
     size_t value = 0;
     s >> value;
     std::string factor;
     while (s >> factor) {
-        const std::map<std::string, int> n{{"N_L", c.lights}, {"N_C", c.circles}, {"N_H", c.horizontal_circles},
-                                           {"N_S", c.spheres}, {"N_P", c.polygons}, {"N_Y", c.cylinders}};
+        const std::map<std::string, int> n{{"N_L", c.lights},   {"N_C", c.circles},  {"N_H", c.horizontal_circles},
+                                           {"N_S", c.spheres},  {"N_P", c.polygons}, {"N_Y", c.cylinders},
+                                           {"N_T", c.occlusion_terms}, {"N_B", c.blocker_vec4s}};
         EXPECT_TRUE(n.count(factor)) << "unknown count " << factor << " in " << f;
         value *= n.count(factor) ? size_t(n.at(factor)) : 0;
     }
@@ -60,6 +64,8 @@ TEST(InterfaceDoc, BlockTableMatchesTheHeader) {
     ASSERT_FALSE(doc.empty()) << "docs/interface.md not found";
     srefl::BlockCounts counts{3, 5, 2, 4, 2, true, 3};
     counts.sized_lights = true;  // a light with a size: every block declared
+    counts.occlusion_terms = 7;  // and objects that block each other
+    counts.blocker_vec4s = 5;
     std::vector<srefl::BlockLayout> layouts = srefl::floor_block_layouts(counts);
     layouts.push_back(srefl::grid_block_layout());
     layouts.push_back(srefl::view_block_layout());

@@ -70,10 +70,11 @@ int floor_command(Args args) {
                                      (scene.lights.size() == 1 ? std::string("light") : "lights[" + std::to_string(k) + "]") +
                                      ".radius: --method splat on the GPU emits from points only for now (--cpu traces the light sphere)");
         auto context = EglContext::create();
-        // The GPU floor pass does not occlude yet (the reference does): say so where it matters.
-        if (method == Method::exact && scene_may_occlude(scene, grid.x0, grid.z0, grid.x1, grid.z1))
-            std::fprintf(stderr, "srefl: note: objects of this scene may block each other's light; the GPU map "
-                                 "does not occlude yet (the --cpu reference does; or set \"occlusion\": false)\n");
+        // The GPU floor pass occludes (docs/physics.md "Occlusion"); the GPU photon splat does not
+        // yet (its --cpu twin, the photon tracer, does): say so where it matters.
+        if (method == Method::splat && scene_may_occlude(scene, grid.x0, grid.z0, grid.x1, grid.z1))
+            std::fprintf(stderr, "srefl: note: objects of this scene may block each other's light; the GPU splat "
+                                 "does not occlude yet (--method exact and --cpu do; or set \"occlusion\": false)\n");
         map = method == Method::splat ? SplatPass(scene, grid, samples).render() : MapPass(scene, method, grid).render();
     }
     check_finite(map, path);

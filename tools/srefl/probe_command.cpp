@@ -53,9 +53,6 @@ int probe_command(Args args) {
             E[i] = ref::receiver_irradiance(scene, method, receivers[i].point, receivers[i].normal);
     } else if (!receivers.empty()) {
         reject_beyond_probe_pass(scene, scene_path);
-        if (method == Method::exact && scene.occlusion && scene.objects.size() > 1)
-            std::fprintf(stderr, "srefl: note: the GPU probe does not occlude yet (the --cpu reference does; or set "
-                                 "\"occlusion\": false)\n");
         auto context = EglContext::create();
         const std::vector<float> e = ProbePass(scene, method, receivers).render();
         for (std::size_t i = 0; i < e.size(); ++i) E[i] = e[i];
