@@ -230,6 +230,57 @@ void composition_scene(const BenchScene& s, const BenchOptions& o, const Timing&
     }
 }
 
+// Objects that block each other: the exact pass with occlusion composed per pair (the default),
+// with every pair's test compiled in, and with occlusion off (today's additive map), timed
+// interleaved on the lit floor; the errors against the exact reference with occlusion.
+void occlusion_scene(const BenchScene& s, const BenchOptions& o, const Timing& timing, std::vector<BenchRow>& rows) {
+    const FloorGrid grid = grid_of(s, o.width, o.height);
+    const FloorGrid error_grid = grid_of(s, std::max(8, o.width / kErrorScale), std::max(8, o.height / kErrorScale));
+    const auto t0 = clock::now();
+    const Image reference = ref::floor_map(s.scene, Method::exact, error_grid);
+    std::fprintf(stderr, "[bench] %s: %s\n[bench] %s: reference %dx%d (double, exact, occlusion) in %.1f s\n",
+                 s.name.c_str(), s.note.c_str(), s.name.c_str(), error_grid.width, error_grid.height, seconds_since(t0));
+    Scene empty = s.scene, off = s.scene;
+    empty.objects.clear();
+    off.occlusion = false;
+    MapPassOptions every = real_time(), every_mean;
+    every.occlusion_pairs = every_mean.occlusion_pairs = OcclusionPairs::every;
+    MapPass base_pass(empty, Method::exact, grid, real_time());
+    MapPass pairs_pass(s.scene, Method::exact, grid, real_time());
+    MapPass every_pass(s.scene, Method::exact, grid, every);
+    MapPass off_pass(off, Method::exact, grid, real_time());
+    const std::vector<FrameTime> times = time_interleaved(
+        {[&] { base_pass.draw(); }, [&] { pairs_pass.draw(); }, [&] { every_pass.draw(); }, [&] { off_pass.draw(); }},
+        timing.warmup, timing.min_reps, timing.max_reps, 4 * timing.budget_s);
+    BenchRow base = row_of(s, "baseline", grid);
+    base.time = times[0];
+    base.baseline_ms = base.time.median_ms;
+    base.shader = base_pass.variant();
+    rows.push_back(base);
+    print(base);
+    const struct {
+        const char* variant;
+        const MapPass& timed;
+        const Scene& scene;
+        MapPassOptions mean;
+    } variants[3] = {{"occlusion_pairs", pairs_pass, s.scene, {}},
+                     {"occlusion_every", every_pass, s.scene, every_mean},
+                     {"occlusion_off", off_pass, off, {}}};
+    for (int k = 0; k < 3; ++k) {
+        BenchRow r = row_of(s, "exact", grid);
+        r.variant = variants[k].variant;
+        r.drawn_circles = variants[k].timed.variant().circles, r.drawn_spheres = variants[k].timed.variant().spheres;
+        r.shader = variants[k].timed.variant();
+        r.time = times[1 + k];
+        r.error = compare_maps(MapPass(variants[k].scene, Method::exact, error_grid, variants[k].mean).render(), reference);
+        r.has_error = true;
+        r.error_width = error_grid.width, r.error_height = error_grid.height;
+        r.baseline_ms = base.time.median_ms;
+        rows.push_back(r);
+        print(r);
+    }
+}
+
 }  // namespace
 
 BenchResult run_bench(const BenchOptions& o) {
@@ -239,6 +290,7 @@ BenchResult run_bench(const BenchOptions& o) {
     for (const BenchScene& s : accuracy_suite(o.quick)) accuracy_scene(s, o, timing, result.rows);
     for (const BenchScene& s : composition_suite(o.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16}))
         composition_scene(s, o, timing, result.rows);
+    for (const BenchScene& s : occlusion_suite()) occlusion_scene(s, o, timing, result.rows);
     result.equal = equal_error(result.rows);
     result.costs = bench_cost_table(result.costs_missing);  // GL-free: the shaders' SPIR-V
     if (result.costs_missing.empty()) attach_shader_costs(result.rows);

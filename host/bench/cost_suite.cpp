@@ -25,6 +25,16 @@ FloorVariant floor_with_mirror(int polygons, int cylinders, Method method = Meth
     return v;
 }
 
+// Objects that block each other (docs/physics.md "Occlusion"): the variant's one mirror tested
+// against one blocker of the given kind (0 disc, 1 sphere, ...): the mirror's reflection point and
+// the blocker's two segment tests.
+FloorVariant occluded(FloorVariant v, int mirror_kind, int blocker_kind) {
+    v.occlusion_mirrors = v.circles + v.spheres + v.polygons + v.cylinders;
+    v.tested[size_t(mirror_kind)] = true;
+    v.blockers[size_t(blocker_kind)] = 1;
+    return v;
+}
+
 }  // namespace
 
 std::vector<CostCase> cost_cases() {
@@ -44,6 +54,10 @@ std::vector<CostCase> cost_cases() {
         {"polygon_points", "polygon by its characteristic points (paper; the exact test where unbounded)",
          floor_with_mirror(1, 0, Method::paper)},
         {"cylinder_exact", "cylinder's side, exact: 2 Halley steps (both methods)", floor_with_mirror(0, 1)},
+        {"disc_exact_occluded", "tilted disc, exact, its path tested against one sphere (S: the plane crossing)",
+         occluded(floor_with(1, 0, 0), 0, 1)},
+        {"sphere_exact_occluded", "sphere, exact, its path tested against one disc (S: a second Alhazen solve)",
+         occluded(floor_with(0, 0, 1), 1, 0)},
     };
 }
 

@@ -102,7 +102,7 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
         << "| scene | method | N | ms / frame (median) | min | x baseline | rel-L1 | max | IoU |\n"
            "|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchRow& r : result.rows) {
-        if (r.kind == "multi" || r.variant != "composed") continue;
+        if (r.kind == "multi" || r.kind == "occlusion" || r.variant != "composed") continue;
         out << "| " << r.scene << " | " << r.method << " | " << (r.method == "splat" ? n_text(double(r.samples)) : "")
             << " | " << fmt("%.2f", r.time.median_ms) << " | " << fmt("%.2f", r.time.min_ms) << " | "
             << fmt("%.2f", r.ratio()) << " | " << (r.has_error ? sci(r.error.rel_l1) : "") << " | " << (r.has_error ? sci(r.error.rel_max) : "") << " | "
@@ -169,6 +169,19 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
         out << "| " << r.scene << " | " << (r.method == "baseline" ? "baseline" : r.variant) << " | "
             << (r.method == "baseline" ? "" : std::to_string(r.drawn_circles) + ", " + std::to_string(r.drawn_spheres))
             << " | " << fmt("%.2f", r.time.median_ms) << " | " << fmt("%.2f", r.ratio()) << " |\n";
+    }
+    out << "\n## Objects that block each other (issue 13)\n\n"
+        << "Exact method, real-time pass (1 sample), the whole floor map timed. occlusion_pairs: the segment tests of "
+           "the (term, blocker) pairs the host decides may block (the default); occlusion_every: every pair's test "
+           "compiled in; occlusion_off: today's additive map. rel-L1 against the exact double reference with "
+           "occlusion, from the floor command's pixel means.\n\n"
+        << "| scene | variant | ms / frame | x baseline | rel-L1 | IoU |\n|---|---|---|---|---|---|\n";
+    for (const BenchRow& r : result.rows) {
+        if (r.kind != "occlusion") continue;
+        out << "| " << r.scene << " | " << (r.method == "baseline" ? "baseline" : r.variant) << " | "
+            << fmt("%.2f", r.time.median_ms) << " | " << fmt("%.2f", r.ratio()) << " | "
+            << (r.has_error ? sci(r.error.rel_l1) : "") << " | " << (r.has_error ? fmt("%.4f", r.error.iou) : "")
+            << " |\n";
     }
     out << "\n## Device-independent cost: instructions of the optimized SPIR-V (issue 15)\n\n";
     if (result.costs.empty()) {

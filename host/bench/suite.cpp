@@ -104,12 +104,18 @@ std::vector<BenchScene> composition_suite(const std::vector<int>& counts) {
         s.push_back(make("multi_" + std::to_string(n), "multi",
                          std::to_string(n) + " objects, kinds alternating, every second circle under the light",
                          {0.1, 1.0, 0.05}, objects, 0.0, 0.0, 4.5));
-        // These rows measure the cost of composing additive terms (the floor pass does not
-        // occlude yet: docs/physics.md "Occlusion"); the low circles would block some of the
-        // spheres' light in the exact reference.
+        // These rows measure the cost of composing additive terms; the low circles would block
+        // some of the spheres' light (docs/physics.md "Occlusion": its own rows, occlusion_suite).
         s.back().scene.occlusion = false;
     }
     return s;
+}
+
+std::vector<BenchScene> occlusion_suite() {
+    Object disc = circle({0, 2, 0}, 0.5);
+    disc.normal = {0, -1, 0};
+    return {make("occlusion_beam", "occlusion", "a sphere r 0.3 under a disc's reflected beam (the disc of Fig. 3a)",
+                 {0.05, 1.0, 0.02}, {disc, sphere({0.7, 0.6, 0.1}, 0.3)}, 0.0, 0.0, 2.0)};
 }
 
 FloorGrid grid_of(const BenchScene& s, int width, int height) {

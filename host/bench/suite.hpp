@@ -25,6 +25,12 @@ std::vector<BenchScene> accuracy_suite(bool quick);
 // light, so it reflects nothing and culling drops it), for n in counts.
 std::vector<BenchScene> composition_suite(const std::vector<int>& counts);
 
+// Objects that block each other (issue 13, docs/physics.md "Occlusion"): a sphere under a disc's
+// reflected beam, on a floor mostly lit by the disc. The host's pair decision leaves the sphere's
+// term untested (the disc sits above the light, out of its paths), so "composed per pair" and
+// "every test compiled in" differ by the sphere's reflection point and the disc test.
+std::vector<BenchScene> occlusion_suite();
+
 // The grid of width x height square pixels over the scene's map (x extent from the aspect).
 FloorGrid grid_of(const BenchScene& s, int width, int height);
 

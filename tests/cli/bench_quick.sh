@@ -37,6 +37,7 @@ NR == 1 { next }
     if ($m == "baseline" && ($r + 0 != 1)) { print "row " NR ": the baseline ratio is not 1"; bad = 1 }
     # direct_light rows are timing only: their error is that of the composed row
     if ($k != "multi" && $v != "direct_light" && $m != "baseline" && $e == "") { print "row " NR ": no error"; bad = 1 }
+    if ($k == "occlusion" && $m == "exact") occlusion[$v] = 1
     if ($e != "" && $e != $e + 0) { print "row " NR ": error not a number"; bad = 1 }
     seen[$s "," $m] = 1; scenes[$s] = $k
     if ($m == "splat") splat[$s "," $n] = 1
@@ -44,13 +45,16 @@ NR == 1 { next }
 END {
     if (rows < 10) { print "too few rows: " rows; bad = 1 }
     for (sc in scenes) {
-        need = scenes[sc] == "multi" ? "baseline exact" : "baseline paper exact splat"
+        need = scenes[sc] == "multi" || scenes[sc] == "occlusion" ? "baseline exact" : "baseline paper exact splat"
         split(need, ms, " ")
         for (i in ms) if (!((sc "," ms[i]) in seen)) { print sc ": no " ms[i] " row"; bad = 1 }
-        if (scenes[sc] != "multi")
+        if (scenes[sc] != "multi" && scenes[sc] != "occlusion")
             for (N = 1000; N <= 100000; N *= 10)
                 if (!((sc "," N) in splat)) { print sc ": no splat N=" N; bad = 1 }
     }
+    # issue 13: objects that block each other, composed per pair, every test, and off
+    split("occlusion_pairs occlusion_every occlusion_off", ov, " ")
+    for (i in ov) if (!(ov[i] in occlusion)) { print "no occlusion row " ov[i]; bad = 1 }
     exit bad
 }' "$DIR/results.csv" || fail "results.csv content"
 

@@ -162,6 +162,13 @@ TEST(CostSuite, TermsOfTheBenchTable) {
     }
     EXPECT_GT(row("sphere_exact").term.alu, row("disc_points").term.alu);
     EXPECT_LT(row("sphere_exact_cut_off").term.counted(), row("sphere_exact_halley_1").term.counted());
+    // Occlusion (issue 13) costs on top of the term it tests: the disc's a plane crossing and a
+    // sphere test, the sphere's a second solve for S (more than the disc's whole test).
+    const int disc_extra = row("disc_exact_occluded").term.counted() - row("disc_exact").term.counted();
+    const int sphere_extra = row("sphere_exact_occluded").term.counted() - row("sphere_exact").term.counted();
+    std::printf("occlusion adds: disc %d, sphere %d counted instructions\n", disc_extra, sphere_extra);
+    EXPECT_GT(disc_extra, 0);
+    EXPECT_GT(sphere_extra, disc_extra);
 }
 
 }  // namespace
