@@ -107,7 +107,7 @@ for delta, tag in ((1e-2, "1e-2"), (1e-4, "1e-4")):
     add(f"tilted_near_edge_on_{tag}", f"light {tag} off a 45-degree disc's plane",
         scene([1.0 + delta * u, 3.0 - delta * u, 0.0], [circle([0, d, 0], r, n=n)]), box(-2, 0, 1.0))
 # 11. A blocker that grazes a path (docs/physics.md "Occlusion"): touching does not block, so the
-# map is the disc's alone (the floor pass, which does not occlude yet, must match it). The disc's
+# map is the disc's alone (the GPU floor pass, which occludes too, must match it). The disc's
 # beam leaves its rim point (r, d, 0) along (1, -2, 0)/sqrt(5), from L' = (0, 3, 0).
 s5 = math.sqrt(5.0)
 g = [r + 0.8 / s5, d - 1.6 / s5]  # a point of that edge ray, 0.8 below the rim

@@ -101,6 +101,7 @@ TEST(PackBlocks, PolygonsAndCylinders) {
     can.height = 1.5;
     can.reflectance = 0.25;
     s.objects = {can, square};
+    s.occlusion = false;  // without an extent every pair would be tested: SreflOcclusion (test_occlusion_compose.cpp)
     const glm::dvec3 origin{10.0, 0.0, -20.0};
     for (Method m : {Method::exact, Method::paper}) {
         const DrawList d = make_draw_list(s, {m, false});
