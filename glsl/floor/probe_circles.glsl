@@ -8,9 +8,14 @@
 //   SREFL_HOST_CIRCLE_COUNT                          discs drawn, >= 1 (as floor/circles.glsl)
 //   SREFL_HOST_PROBE_CIRCLE_TERM(F, N, L, I, light, k)  E of disc k for the light of index `light`,
 //                                                    whose function's file the host puts before this one
+//   SREFL_HOST_CIRCLE_UNBLOCKED                      as floor/circles.glsl
 
+// light: the light's index (the term's, for the size and SREFL_HOST_CIRCLE_UNBLOCKED).
 float srefl_probe_circles(vec3 F, vec3 N, vec3 L, float I, int light) {
     float E = 0.0;
-    for (int k = 0; k < SREFL_HOST_CIRCLE_COUNT; ++k) E += SREFL_HOST_PROBE_CIRCLE_TERM(F, N, L, I, light, k);
+    for (int k = 0; k < SREFL_HOST_CIRCLE_COUNT; ++k) {
+        float e = SREFL_HOST_PROBE_CIRCLE_TERM(F, N, L, I, light, k);
+        E += SREFL_HOST_CIRCLE_UNBLOCKED(F, L, light, k, e);
+    }
     return E;
 }

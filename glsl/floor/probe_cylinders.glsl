@@ -3,14 +3,17 @@
 // receiver"). The block is floor/cylinders.glsl's, which the host puts before this file. The exact
 // form under both methods; a light of a size: the point formula at its center (the reference's
 // form too, host/reference/floor_map.cpp). Interface: docs/interface.md.
-// Host inputs: SREFL_HOST_CYLINDER_COUNT (>= 1), as floor/cylinders.glsl.
+// Host inputs: SREFL_HOST_CYLINDER_COUNT (>= 1) and SREFL_HOST_CYLINDER_UNBLOCKED, as floor/cylinders.glsl.
 
-float srefl_probe_cylinders(vec3 F, vec3 N, vec3 L, float I) {
+// light: the light's index (the term's, for SREFL_HOST_CYLINDER_UNBLOCKED).
+float srefl_probe_cylinders(vec3 F, vec3 N, vec3 L, float I, int light) {
     float E = 0.0;
-    for (int k = 0; k < SREFL_HOST_CYLINDER_COUNT; ++k)
-        E += srefl_cylinder_irradiance_exact_at(F, N, L, I, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz,
-                                                srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w,
-                                                srefl_cylinder_material[k].x);
+    for (int k = 0; k < SREFL_HOST_CYLINDER_COUNT; ++k) {
+        float e = srefl_cylinder_irradiance_exact_at(F, N, L, I, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz,
+                                                     srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w,
+                                                     srefl_cylinder_material[k].x);
+        E += SREFL_HOST_CYLINDER_UNBLOCKED(F, L, light, k, e);
+    }
     return E;
 }
 

@@ -13,7 +13,8 @@ float srefl_probe_polygons(vec3 F, vec3 N, vec3 L, float I, int light) {
     for (int k = 0; k < SREFL_HOST_POLYGON_COUNT; ++k) {
         vec4 V[16];
         for (int i = 0; i < 16; ++i) V[i] = srefl_polygon_vertex[16 * k + i];
-        E += SREFL_HOST_PROBE_POLYGON_TERM(F, N, L, I, light, V, k);
+        float e = SREFL_HOST_PROBE_POLYGON_TERM(F, N, L, I, light, V, k);
+        E += SREFL_HOST_POLYGON_UNBLOCKED(F, L, light, k, e);
     }
     return E;
 }

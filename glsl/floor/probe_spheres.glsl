@@ -9,10 +9,15 @@
 //                                                    the light's center whatever its size; paper: the
 //                                                    tangency model, with the light's size where one has
 //                                                    one), whose file the host puts before this one
+//   SREFL_HOST_SPHERE_UNBLOCKED                      as floor/spheres.glsl
 
+// light: the light's index (the term's, for the size and SREFL_HOST_SPHERE_UNBLOCKED).
 float srefl_probe_spheres(vec3 F, vec3 N, vec3 L, float I, int light) {
     float E = 0.0;
-    for (int k = 0; k < SREFL_HOST_SPHERE_COUNT; ++k) E += SREFL_HOST_PROBE_SPHERE_TERM(F, N, L, I, light, k);
+    for (int k = 0; k < SREFL_HOST_SPHERE_COUNT; ++k) {
+        float e = SREFL_HOST_PROBE_SPHERE_TERM(F, N, L, I, light, k);
+        E += SREFL_HOST_SPHERE_UNBLOCKED(F, L, light, k, e);
+    }
     return E;
 }
 

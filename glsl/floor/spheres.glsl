@@ -7,6 +7,8 @@
 //   SREFL_HOST_SPHERE_TERM(F, L, I, light, k)  E of sphere k under light `light`: the method's
 //                                 function (srefl_sphere_irradiance_exact or _paper) or a precomputed
 //                                 field's read (docs/interface.md), whose file the host puts first
+//   SREFL_HOST_SPHERE_UNBLOCKED(F, L, light, k, e)  the term e of sphere k as it reaches F: e
+//                                 itself, or 0 where another object stands in its path
 //   SREFL_HOST_BINDING_SPHERES, SREFL_HOST_BINDING_SPHERE_PAIRS   the blocks' bindings
 
 #include "floor/sphere_blocks.glsl"
@@ -22,6 +24,7 @@ vec2 srefl_floor_spheres(vec3 F, vec3 L, float I, int light) {
         // turn loop, which it does skip, costs more than it saves: 19 against 16.7 ms at 1080p).
         if (dot(d, d) > cut.z) continue;
         float e = SREFL_HOST_SPHERE_TERM(F, L, I, light, k);
+        e = SREFL_HOST_SPHERE_UNBLOCKED(F, L, light, k, e);
         E += vec2(e, e > 0.0 ? 1.0 : 0.0);
     }
     return E;

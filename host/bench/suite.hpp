@@ -32,6 +32,13 @@ std::vector<BenchScene> composition_suite(const std::vector<int>& counts);
 // light and with a light of radius 0.1 (rho/D = 0.1); in quick runs too (their error is against
 // the GPU's refined map, no double reference to wait for).
 std::vector<BenchScene> edge_suite();
+
+// Objects that block each other (issue 13, docs/physics.md "Occlusion"): a sphere under a disc's
+// reflected beam, on a floor mostly lit by the disc. The host's pair decision leaves the sphere's
+// term untested (the disc sits above the light, out of its paths), so "composed per pair" and
+// "every test compiled in" differ by the sphere's reflection point and the disc test.
+std::vector<BenchScene> occlusion_suite();
+
 // The grid of width x height square pixels over the scene's map (x extent from the aspect).
 FloorGrid grid_of(const BenchScene& s, int width, int height);
 

@@ -25,6 +25,9 @@ struct MapPassOptions {
     // FloorVariant::filtered_edges: with subsamples 1, the flat mirrors' edges filtered over the
     // grid cell (the real-time pass's form); ignored with subsamples > 1 (the refined means).
     bool filtered_edges = false;
+    // Which blockers each term is tested against (DrawListOptions::occlusion_pairs): those the
+    // host decides may meet it, or every one (srefl bench's "all tests compiled in").
+    OcclusionPairs occlusion_pairs = OcclusionPairs::decided;
 };
 
 // The draw list a map pass of this grid draws (what `srefl shader` prints the variant of).

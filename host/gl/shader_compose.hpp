@@ -4,6 +4,7 @@
 #pragma once
 #include "method.hpp"
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -65,6 +66,14 @@ struct FloorVariant {
     // N points of the pixel's parallelogram on the floor, each filtered over its share when
     // filtered_edges. >= 1; the map pass ignores it.
     int view_samples = 1;
+    // Objects that block each other (docs/physics.md "Occlusion", glsl/floor/occlusion.glsl; the
+    // draw list's OcclusionTable): the terms per light of SreflOcclusion's masks, 0 for none (then
+    // no occlusion code at all); per blocker kind (circles, spheres, polygons, cylinders) how
+    // many blockers the block holds (0: that kind's segment test is not compiled); per mirror
+    // kind whether its terms' paths are tested (false: its loop keeps today's code).
+    int occlusion_mirrors = 0;
+    std::array<int, 4> blockers{};
+    std::array<bool, 4> tested{};
     bool operator<(const FloorVariant& o) const;
 };
 

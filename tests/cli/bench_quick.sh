@@ -39,6 +39,7 @@ NR == 1 { next }
     # is that of the composed row
     timing_only = $v == "direct_light" || $v == "lit_floor" || $v == "solve"
     if ($k != "multi" && !timing_only && $m != "baseline" && $e == "") { print "row " NR ": no error"; bad = 1 }
+    if ($k == "occlusion" && $m == "exact") occlusion[$v] = 1
     if ($e != "" && $e != $e + 0) { print "row " NR ": error not a number"; bad = 1 }
     seen[$s "," $m] = 1; scenes[$s] = $k
     if ($v ~ /^edge_/) edge[$s "," $v] = 1
@@ -50,17 +51,20 @@ END {
         # the filtered edges (issue 11): the real-time pass with and without, for the disc and the
         # sphere, point and sized lights; a sized light has no splat rows (the GPU splat emits from points)
         sized = sc ~ /_sized$/
-        need = scenes[sc] == "multi" ? "baseline exact" : scenes[sc] == "edge" ? "baseline exact" \
+        need = scenes[sc] == "multi" || scenes[sc] == "edge" || scenes[sc] == "occlusion" ? "baseline exact" \
              : sized ? "baseline paper exact" : "baseline paper exact splat"
         split(need, ms, " ")
         for (i in ms) if (!((sc "," ms[i]) in seen)) { print sc ": no " ms[i] " row"; bad = 1 }
         if (scenes[sc] == "edge")
             for (i = 0; i < 2; ++i) if (!((sc "," (i ? "edge_filtered" : "edge_unfiltered")) in edge)) {
                 print sc ": no " (i ? "edge_filtered" : "edge_unfiltered") " row"; bad = 1 }
-        if (scenes[sc] != "multi" && scenes[sc] != "edge" && !sized)
+        if (scenes[sc] != "multi" && scenes[sc] != "edge" && scenes[sc] != "occlusion" && !sized)
             for (N = 1000; N <= 100000; N *= 10)
                 if (!((sc "," N) in splat)) { print sc ": no splat N=" N; bad = 1 }
     }
+    # issue 13: objects that block each other, composed per pair, every test, and off
+    split("occlusion_pairs occlusion_every occlusion_off", ov, " ")
+    for (i in ov) if (!(ov[i] in occlusion)) { print "no occlusion row " ov[i]; bad = 1 }
     exit bad
 }' "$DIR/results.csv" || fail "results.csv content"
 

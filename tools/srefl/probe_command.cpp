@@ -35,9 +35,6 @@ int probe_command(Args args) {
         for (std::size_t i = 0; i < receivers.size(); ++i)
             E[i] = ref::receiver_irradiance(scene, method, receivers[i].point, receivers[i].normal);
     } else if (!receivers.empty()) {
-        if (method == Method::exact && scene.occlusion && scene.objects.size() > 1)
-            std::fprintf(stderr, "srefl: note: the GPU probe does not occlude yet (the --cpu reference does; or set "
-                                 "\"occlusion\": false)\n");
         auto context = EglContext::create();
         const std::vector<float> e = ProbePass(scene, method, receivers).render();
         for (std::size_t i = 0; i < e.size(); ++i) E[i] = e[i];
