@@ -546,7 +546,7 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
         append_resolved("lib/cylinder_irradiance_exact.glsl", seen, body);
         append_resolved("floor/cylinders.glsl", seen, body);
         append_resolved("floor/probe_cylinders.glsl", seen, body);
-        add(terms, "srefl_probe_cylinders(F, N, L, I)", " + ");
+        add(terms, "srefl_probe_cylinders(F, N, L, I, light)", " + ");
         add(inside, "srefl_probe_inside_cylinders(F)", " || ");
     }
     defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec2(0.0)\n"
