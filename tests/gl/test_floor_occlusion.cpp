@@ -164,18 +164,19 @@ bool near_an_edge(const Scene& scene, const srefl::Receiver& r) {
     return false;
 }
 
-// The GPU probe takes discs and spheres: on the scenes of those, 1000 random receivers each
+// The GPU probe takes every kind: on every scene, 1000 random receivers each
 // (half on the floor, where the shadows fall, facing up within some 10 degrees; half among the
 // objects with random normals; unlit ones, with occlusion on and off, kept with probability
-// 1/10), GPU against --cpu within 1e-5 relative (+1e-7 of the scene's peak for E -> 0).
+// 1/10), GPU against --cpu within 1e-5 relative (+1e-7 of the scene's peak for E -> 0); 3e-5
+// where a cylinder mirrors (its float32 solver's worst receiver in 1000 is 2.2e-5 without any
+// blocking, tests/gl/test_probe_kinds.cpp).
 TEST(FloorOcclusion_GL, ProbeMatchesTheReference) {
     SREFL_REQUIRE_CONTEXT();
     std::mt19937 rng(1313);
     for (const Case& c : cases()) {
-        const bool probe_kinds = std::all_of(c.scene.objects.begin(), c.scene.objects.end(), [](const Object& o) {
-            return o.type == ObjectType::circle || o.type == ObjectType::sphere;
-        });
-        if (!probe_kinds) continue;
+        const bool cylinder = std::any_of(c.scene.objects.begin(), c.scene.objects.end(),
+                                          [](const Object& o) { return o.type == ObjectType::cylinder; });
+        const double tolerance = cylinder ? 3e-5 : 1e-5;
         std::uniform_real_distribution<double> xz(-3.0, 3.0), y(0.0, 2.5), keep(0.0, 1.0);
         std::normal_distribution<double> g;
         std::vector<srefl::Receiver> receivers;
@@ -203,7 +204,7 @@ TEST(FloorOcclusion_GL, ProbeMatchesTheReference) {
         for (size_t i = 0; i < receivers.size(); ++i) {
             shaded += std::abs(srefl::ref::receiver_irradiance(other, Method::exact, receivers[i].point,
                                                                receivers[i].normal) - cpu[i]) > 1e-3 * peak;
-            if (std::abs(gpu[i] - cpu[i]) <= 1e-5 * cpu[i] + 1e-7 * peak) {
+            if (std::abs(gpu[i] - cpu[i]) <= tolerance * cpu[i] + 1e-7 * peak) {
                 lit += cpu[i] > 0.0;
                 if (cpu[i] > 1e-3 * peak) worst = std::max(worst, std::abs(gpu[i] - cpu[i]) / cpu[i]);
                 continue;
