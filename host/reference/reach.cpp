@@ -5,6 +5,7 @@
 #include "reference/sphere.hpp"
 
 #include <glm/geometric.hpp>
+#include <vector>
 #include <algorithm>
 #include <cmath>
 
@@ -71,23 +72,57 @@ Reach reflection_reach(const Light& light, const Object& o) {
 
 namespace {
 
-struct Box {
-    double x0 = INFINITY, z0 = INFINITY, x1 = -INFINITY, z1 = -INFINITY;
-    void add(glm::dvec3 p) { x0 = std::min(x0, p.x), z0 = std::min(z0, p.z), x1 = std::max(x1, p.x), z1 = std::max(z1, p.z); }
-};
-
-// The floor points of a planar mirror disc's patch: its rim projected from the virtual light;
-// false where some rim ray does not go down (the patch is unbounded).
-bool disc_patch_box(glm::dvec3 Lv, glm::dvec3 P, glm::dvec3 n, double r, Box& box) {
+// The floor points of a planar mirror disc's patch: the corners of the regular 64-gon that
+// circumscribes its rim, projected from the virtual light; false where some corner's ray does not
+// go down (the patch may be unbounded). The disc lies in that polygon, and a central projection
+// whose every corner ray goes down maps a convex polygon to the convex polygon of the corners'
+// images, containment kept: their hull holds the patch exactly, however the projection stretches
+// it (rim samples instead would cut a stretched ellipse's far end by far more than any fixed
+// fraction of its extent).
+bool disc_patch_points(glm::dvec3 Lv, glm::dvec3 P, glm::dvec3 n, double r, std::vector<glm::dvec2>& points) {
     const glm::dvec3 helper = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
     const glm::dvec3 e1 = glm::normalize(glm::cross(n, helper)), e2 = glm::cross(n, e1);
+    const double corner_radius = r / std::cos(M_PI / 64);
     for (int k = 0; k < 64; ++k) {
         const double t = 2.0 * M_PI * k / 64;
-        const glm::dvec3 Q = P + r * (std::cos(t) * e1 + std::sin(t) * e2);
+        const glm::dvec3 Q = P + corner_radius * (std::cos(t) * e1 + std::sin(t) * e2);
         const glm::dvec3 d = Q - Lv;
         if (!(d.y < 0.0) || Q.y < 0.0) return false;
-        box.add(Q + d * (Q.y / -d.y));
+        const glm::dvec3 F = Q + d * (Q.y / -d.y);
+        points.push_back({F.x, F.z});
     }
+    return true;
+}
+
+// Where the sized closed form (circle_irradiance_sized, what the GPU draws) is nonzero: the
+// cone's trace at Q0 (where F -> L' crosses the plane) is replaced by a circle of radius
+// h = k sqrt(1 + (u.v_t)^2/(v.n)^2) <= k |v|/|v.n| = k/cos(gamma), k = s rho/sqrt(1 - rho^2/|v|^2),
+// and F is lit where |Q0 - P| < r + h. That circle reaches past the true trace where the cone is
+// oblique to the plane, so the lit set is the projection from L' of the disc of radius r + H,
+// H the largest h over it: with |v| >= a (L'-to-plane distance a, F-to-plane b, v.n = a + b,
+// s = b/(a + b)), h <= rho/sqrt(1 - rho^2/a^2) * s|v|/(a + b). H is found by iterating from the
+// point light's patch (h grows with the patch), each time over the new polygon's corners, and
+// taken 1.25 times (the bound's largest value may lie between corners).
+bool sized_closed_form_points(glm::dvec3 L, glm::dvec3 Lv, const Object& o, double rho, std::vector<glm::dvec2>& points) {
+    const double a = std::abs(glm::dot(L - o.center, o.normal));
+    if (!(rho < a)) return false;
+    const double cone = rho / std::sqrt(1.0 - rho * rho / (a * a));
+    double H = 0.0;
+    std::vector<glm::dvec2> ring;
+    for (int pass = 0; pass < 4; ++pass) {
+        ring.clear();
+        if (!disc_patch_points(Lv, o.center, o.normal, o.radius + H, ring)) return false;
+        double h = 0.0;
+        for (glm::dvec2 f : ring) {
+            const glm::dvec3 F(f.x, 0.0, f.y), v = Lv - F;
+            const double b = std::abs(glm::dot(F - o.center, o.normal));
+            h = std::max(h, cone * (b / (a + b)) * glm::length(v) / (a + b));
+        }
+        H = std::max(H, 1.25 * h);
+    }
+    ring.clear();
+    if (!disc_patch_points(Lv, o.center, o.normal, o.radius + H, ring)) return false;
+    points.insert(points.end(), ring.begin(), ring.end());
     return true;
 }
 
@@ -117,19 +152,20 @@ bool cylinder_may_touch(glm::dvec3 L, const Object& o, double x0, double z0, dou
 
 }  // namespace
 
-bool patch_may_touch(const Light& light, const Object& o, bool paper_model, double x0, double z0, double x1,
-                     double z1, double margin) {
-    Box box;
-    if (o.type == ObjectType::cylinder) return cylinder_may_touch(light.position, o, x0, z0, x1, z1, margin);
+bool patch_outline(const Light& light, const Object& o, bool paper_model, std::vector<glm::dvec2>& points) {
+    points.clear();
+    if (o.type == ObjectType::cylinder) return false;  // bounded along its axis only
     if (o.type == ObjectType::polygon) {
-        // A light with a size widens the patch by its penumbra: not bounded here, so it may touch.
-        if (light.radius > 0.0) return true;
-        // The patch polygon is the lit region exactly (docs/physics.md "Polygon"); unbounded: may.
+        // A light with a size widens the patch by its penumbra: not bounded here.
+        if (light.radius > 0.0) return false;
+        // The patch polygon is the lit region exactly (docs/physics.md "Polygon").
         const PolygonPatch patch = polygon_patch_paper(light.position, o.center, o.normal, polygon_vertices(o.vertices),
                                                        static_cast<int>(o.vertices.size()));
-        if (!patch.bounded) return true;
-        for (int i = 0; i < patch.count; ++i) box.add(patch.points[i]);
-    } else if (o.type == ObjectType::circle) {
+        if (!patch.bounded) return false;
+        for (int i = 0; i < patch.count; ++i) points.push_back({patch.points[i].x, patch.points[i].z});
+        return true;
+    }
+    if (o.type == ObjectType::circle) {
         // A light with a size: the penumbra is the rim projected from every point of the virtual
         // sphere. A rim point's floor image is monotone in each coordinate of the light point
         // (y above the rim), so the cube's 8 corners about L' bound it: conservative.
@@ -137,18 +173,34 @@ bool patch_may_touch(const Light& light, const Object& o, bool paper_model, doub
         const double rho = light.radius;
         for (int c = 0; c < (rho > 0.0 ? 8 : 1); ++c) {
             const glm::dvec3 corner = rho > 0.0 ? Lv + rho * glm::dvec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1) : Lv;
-            if (!disc_patch_box(corner, o.center, o.normal, o.radius, box)) return true;
+            if (!disc_patch_points(corner, o.center, o.normal, o.radius, points)) return false;
         }
-    } else {
-        if (!paper_model) return true;
-        const TangencyCircle t = sphere_tangency(light.position, o.center, o.radius);
-        if (!disc_patch_box(sphere_virtual_light_paper(light.position, o.center, o.radius), t.center, t.normal,
-                            t.radius, box))
-            return true;
+        return rho > 0.0 ? sized_closed_form_points(light.position, Lv, o, rho, points) : true;
     }
-    // 64 rim samples miss at most 1 - cos(pi/64) = 0.12 % of the ellipse's extent: 1 % covers it.
-    const double grow = 0.01 * std::max(box.x1 - box.x0, box.z1 - box.z0) + margin;
-    return box.x0 - grow <= x1 && box.x1 + grow >= x0 && box.z0 - grow <= z1 && box.z1 + grow >= z0;
+    if (!paper_model) return false;  // the exact sphere's reflection has no edge
+    const TangencyCircle t = sphere_tangency(light.position, o.center, o.radius);
+    return disc_patch_points(sphere_virtual_light_paper(light.position, o.center, o.radius), t.center, t.normal,
+                             t.radius, points);
+}
+
+double patch_outline_growth(const std::vector<glm::dvec2>& points, double margin) {
+    double x0 = INFINITY, z0 = INFINITY, x1 = -INFINITY, z1 = -INFINITY;
+    for (glm::dvec2 p : points) x0 = std::min(x0, p.x), z0 = std::min(z0, p.y), x1 = std::max(x1, p.x), z1 = std::max(z1, p.y);
+    // The hull holds the patch exactly (disc_patch_points); 1 % of its extent is room for the
+    // rounding of the floats that draw it and of the term's own tests.
+    return 0.01 * std::max(x1 - x0, z1 - z0) + margin;
+}
+
+bool patch_may_touch(const Light& light, const Object& o, bool paper_model, double x0, double z0, double x1,
+                     double z1, double margin) {
+    if (o.type == ObjectType::cylinder) return cylinder_may_touch(light.position, o, x0, z0, x1, z1, margin);
+    std::vector<glm::dvec2> points;
+    if (!patch_outline(light, o, paper_model, points)) return true;  // unbounded: may touch
+    double bx0 = INFINITY, bz0 = INFINITY, bx1 = -INFINITY, bz1 = -INFINITY;
+    for (glm::dvec2 p : points)
+        bx0 = std::min(bx0, p.x), bz0 = std::min(bz0, p.y), bx1 = std::max(bx1, p.x), bz1 = std::max(bz1, p.y);
+    const double grow = patch_outline_growth(points, margin);
+    return bx0 - grow <= x1 && bx1 + grow >= x0 && bz0 - grow <= z1 && bz1 + grow >= z0;
 }
 
 }  // namespace srefl::ref

@@ -4,7 +4,9 @@
 #pragma once
 #include "scene.hpp"
 
+#include <glm/vec2.hpp>
 #include <string>
+#include <vector>
 
 namespace srefl::ref {
 
@@ -34,5 +36,16 @@ bool reflects(const Light& light, const Object& object);  // reflection_reach(..
 // the patch is bounded along the axis (reach.cpp, cylinder_may_touch), not across it.
 bool patch_may_touch(const Light& light, const Object& object, bool paper_model, double x0, double z0,
                      double x1, double z1, double margin);
+
+// The one bound of a patch behind patch_may_touch and the footprint (footprint.hpp): floor
+// points (x, z) whose convex hull, grown by patch_outline_growth, contains every floor point the
+// term lights. Disc: the images from L' of the 64 corners of the polygon circumscribing its rim (from the 8 corners of the cube of side 2 rho
+// about L' for a light with a size); the paper's sphere: its tangency disc's; polygon (point
+// light): its patch's corners. false (points empty) where the patch is unbounded or not bounded
+// here: the exact sphere, a cylinder, a sized light over a polygon, a rim ray that goes up.
+bool patch_outline(const Light& light, const Object& object, bool paper_model, std::vector<glm::dvec2>& points);
+// How far beyond the points' hull a pass should grow it: 1 % of their extent (room for rounding;
+// the hull itself holds the patch) plus margin (scene units).
+double patch_outline_growth(const std::vector<glm::dvec2>& points, double margin);
 
 }  // namespace srefl::ref
