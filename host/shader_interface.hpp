@@ -39,6 +39,7 @@ enum Binding : int {
     kBindingPolygons = 9,      // SreflPolygons
     kBindingPolygonPairs = 10, // SreflPolygonPairs: light x polygon (--method paper only)
     kBindingCylinders = 11,    // SreflCylinders
+    kBindingFootprint = 13,    // SreflFootprint: one term's footprint polygon (glsl/floor/footprint.glsl)
 };
 
 constexpr const char* kBlockLights = "SreflLights";
@@ -53,6 +54,7 @@ constexpr const char* kBlockLightSizes = "SreflLightSizes";
 constexpr const char* kBlockPolygons = "SreflPolygons";
 constexpr const char* kBlockPolygonPairs = "SreflPolygonPairs";
 constexpr const char* kBlockCylinders = "SreflCylinders";
+constexpr const char* kBlockFootprint = "SreflFootprint";
 
 // Largest arrays a variant takes: std140 vec4 arrays in the 16 KiB every GL 3.3 guarantees
 // (GL_MAX_UNIFORM_BLOCK_SIZE >= 16384: 1024 lights x 16 B; 512 objects x 2 vec4).
@@ -152,6 +154,15 @@ struct CylinderMaterialStd140 {
     float reflectance;  // R
     float unused[3];
 };
+// SreflFootprint (issue 15): the convex polygon on the floor one light x object term is drawn
+// over (ref::patch_footprint), a triangle fan of its corners, and the pass's clip matrix. A
+// footprint of more corners takes the full floor instead.
+constexpr std::size_t kMaxFootprintCorners = 128;
+struct FootprintStd140 {
+    float clip[16];  // srefl_footprint_clip: column-major, clip from origin-relative floor points
+    float corner[kMaxFootprintCorners][4];  // srefl_footprint_corner: xy the corner's (x, z) relative to the origin, zw unused
+};
+
 struct GridStd140 {  // SreflGrid.srefl_grid
     float x0, z0;    // the map's corner (smallest x, z), relative to the origin
     float dx, dz;    // pixel size
@@ -196,6 +207,8 @@ static_assert(16 * sizeof(PolygonVertexStd140) + sizeof(PolygonPlaneStd140) + si
 static_assert(sizeof(CylinderCenterStd140) == 16 && offsetof(CylinderCenterStd140, radius) == 12, "std140 vec4");
 static_assert(sizeof(CylinderAxisStd140) == 16 && offsetof(CylinderAxisStd140, height) == 12, "std140 vec4");
 static_assert(sizeof(CylinderMaterialStd140) == 16 && offsetof(CylinderMaterialStd140, reflectance) == 0, "std140 vec4");
+static_assert(sizeof(FootprintStd140) == 64 + 16 * kMaxFootprintCorners && offsetof(FootprintStd140, corner) == 64,
+              "std140 mat4, vec4[]");
 static_assert(sizeof(GridStd140) == 16 && offsetof(GridStd140, dz) == 12, "std140 vec4");
 static_assert(sizeof(ViewStd140) == 96 && offsetof(ViewStd140, floor) == 64 && offsetof(ViewStd140, shading) == 80,
               "std140 mat4, vec4, vec4");
@@ -275,6 +288,12 @@ inline BlockLayout view_block_layout() {
              {"srefl_view_shading", offsetof(ViewStd140, shading)}}};
 }
 
+inline BlockLayout footprint_block_layout() {
+    return {kBindingFootprint, kBlockFootprint, sizeof(FootprintStd140),
+            {{"srefl_footprint_clip", offsetof(FootprintStd140, clip)},
+             {"srefl_footprint_corner[0]", offsetof(FootprintStd140, corner)}}};
+}
+
 inline BlockLayout mirror_block_layout() {
     return {kBindingMirror, kBlockMirror, sizeof(MirrorStd140),
             {{"srefl_mirror_center", offsetof(MirrorStd140, center)},
@@ -307,6 +326,7 @@ inline const std::vector<BlockBinding>& block_bindings() {
         {kBindingPolygons, kBlockPolygons, "SREFL_HOST_BINDING_POLYGONS"},
         {kBindingPolygonPairs, kBlockPolygonPairs, "SREFL_HOST_BINDING_POLYGON_PAIRS"},
         {kBindingCylinders, kBlockCylinders, "SREFL_HOST_BINDING_CYLINDERS"},
+        {kBindingFootprint, kBlockFootprint, "SREFL_HOST_BINDING_FOOTPRINT"},
     };
     return all;
 }

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <map>
 
 namespace srefl {
@@ -254,6 +255,20 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
         append(bytes, materials);
     }
     return out;
+}
+
+PackedBlock pack_footprint_block(const std::vector<glm::dvec2>& corners, const glm::dmat4& clip, glm::dvec3 origin) {
+    if (corners.size() > kMaxFootprintCorners)
+        throw BlockLimitError("a footprint takes at most " + std::to_string(kMaxFootprintCorners) + " corners, not " +
+                              std::to_string(corners.size()));
+    FootprintStd140 f{};
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) f.clip[4 * c + r] = float(clip[c][r]);
+    for (size_t i = 0; i < corners.size(); ++i)
+        f.corner[i][0] = float(corners[i].x - origin.x), f.corner[i][1] = float(corners[i].y - origin.z);
+    PackedBlock b{kBindingFootprint, kBlockFootprint, std::vector<unsigned char>(sizeof f)};
+    std::memcpy(b.bytes.data(), &f, sizeof f);
+    return b;
 }
 
 PackedBlock pack_grid_block(const FloorGrid& grid, glm::dvec3 origin) {

@@ -4,6 +4,8 @@
 #include "draw/draw_list.hpp"
 #include "shader_interface.hpp"
 
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <stdexcept>
 #include <vector>
@@ -32,6 +34,11 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& drawn, glm::dvec3 ori
 
 // SreflGrid for a map of this grid, relative to `origin`.
 PackedBlock pack_grid_block(const FloorGrid& grid, glm::dvec3 origin);
+
+// SreflFootprint for one term's footprint (world (x, z) corners, at most kMaxFootprintCorners;
+// unused ones zero), corners relative to `origin`, with the pass's clip matrix (clip from
+// origin-relative world coordinates). Throws BlockLimitError past the limit.
+PackedBlock pack_footprint_block(const std::vector<glm::dvec2>& corners, const glm::dmat4& clip, glm::dvec3 origin);
 
 // SreflMirror for one draw of the camera view: a disc, sphere, polygon or cylinder (MirrorKind) or
 // a light's marker, center, eye and vertices relative to `origin` (subtracted in double, as the

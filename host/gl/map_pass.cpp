@@ -2,6 +2,7 @@
 
 #include "gl/gl_program.hpp"
 #include "gl/scene_uniforms.hpp"
+#include "draw/footprint_terms.hpp"
 #include "draw/pack_blocks.hpp"
 
 #include <glm/vec4.hpp>
@@ -22,9 +23,12 @@ DrawList map_draw_list(const Scene& scene, Method method, const FloorGrid& grid,
 
 MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPassOptions options)
     : grid_(grid) {
-    const DrawList drawn = map_draw_list(scene, method, grid, options);
+    DrawList drawn = map_draw_list(scene, method, grid, options);
     // Everything relative to the map's center (SceneUniforms says why).
     const glm::dvec3 origin{(grid.x0 + grid.x1) / 2, 0.0, (grid.z0 + grid.z1) / 2};
+    if (options.footprints && options.subsamples == 1) {
+        drawn = setup_footprints(drawn, method, origin, options);
+    }
     uniforms_ = std::make_unique<SceneUniforms>(drawn, origin, options.sphere_cutoff);
     variant_ = variant_of(drawn, method, options.subsamples, options.direct_light, options.sphere_steps);
     program_ = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
@@ -50,6 +54,94 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
     check_gl("map pass set-up");
 }
 
+namespace {
+
+// Clip from origin-relative floor points (x, 0, z) of the grid: x to the framebuffer's columns,
+// z to its rows (row y covers the map's row j = y, map.frag.glsl).
+glm::dmat4 map_clip_matrix(const FloorGrid& grid, const glm::dvec3& origin) {
+    glm::dmat4 m(0.0);
+    m[0][0] = 2.0 / (grid.x1 - grid.x0);
+    m[2][1] = 2.0 / (grid.z1 - grid.z0);
+    m[3][0] = -2.0 * (grid.x0 - origin.x) / (grid.x1 - grid.x0) - 1.0;
+    m[3][1] = -2.0 * (grid.z0 - origin.z) / (grid.z1 - grid.z0) - 1.0;
+    m[3][3] = 1.0;
+    return m;
+}
+
+// The area of a convex polygon clipped to the rectangle [x0, x1] x [z0, z1] (Sutherland-Hodgman).
+double clipped_area(std::vector<glm::dvec2> p, double x0, double z0, double x1, double z1) {
+    auto clip = [&](auto inside, auto cross) {
+        std::vector<glm::dvec2> out;
+        for (size_t i = 0; i < p.size(); ++i) {
+            const glm::dvec2 a = p[i], b = p[(i + 1) % p.size()];
+            if (inside(a)) out.push_back(a);
+            if (inside(a) != inside(b)) out.push_back(cross(a, b));
+        }
+        p = out;
+    };
+    auto at_x = [](double x) { return [x](glm::dvec2 a, glm::dvec2 b) { return a + (b - a) * ((x - a.x) / (b.x - a.x)); }; };
+    auto at_z = [](double z) { return [z](glm::dvec2 a, glm::dvec2 b) { return a + (b - a) * ((z - a.y) / (b.y - a.y)); }; };
+    clip([&](glm::dvec2 a) { return a.x >= x0; }, at_x(x0));
+    clip([&](glm::dvec2 a) { return a.x <= x1; }, at_x(x1));
+    clip([&](glm::dvec2 a) { return a.y >= z0; }, at_z(z0));
+    clip([&](glm::dvec2 a) { return a.y <= z1; }, at_z(z1));
+    double area = 0.0;
+    for (size_t i = 0; i < p.size(); ++i) {
+        const glm::dvec2 a = p[i], b = p[(i + 1) % p.size()];
+        area += a.x * b.y - b.x * a.y;
+    }
+    return std::abs(area) / 2.0;
+}
+
+}  // namespace
+
+GLuint MapPass::footprint_program(const FloorVariant& v) {
+    auto it = footprint_programs_.find(v);
+    if (it != footprint_programs_.end()) return it->second.get();
+    GlProgram program = link_program(compose_floor_shader(v, FloorStage::footprint_vertex, Target::gl330),
+                                     compose_floor_shader(v, FloorStage::map_fragment, Target::gl330));
+    SceneUniforms::bind_blocks(program.get());
+    bind_uniform_block(program.get(), kBlockGrid, kBindingGrid);
+    bind_uniform_block(program.get(), kBlockFootprint, kBindingFootprint);
+    return footprint_programs_.emplace(v, std::move(program)).first->second.get();
+}
+
+DrawList MapPass::setup_footprints(const DrawList& drawn, Method method, const glm::dvec3& origin,
+                               const MapPassOptions& options) {
+    const double margin = options.footprint_margin_pixels * std::max(grid_.dx(), grid_.dz());
+    const FootprintSplit split = split_footprints(drawn, method, [margin](const std::vector<glm::dvec2>&) { return margin; });
+    const glm::dmat4 clip = map_clip_matrix(grid_, origin);
+    double area = 0.0;
+    for (const FootprintTerm& t : split.terms) {
+        const FloorVariant v = variant_of(t.drawn, method, 1, false, options.sphere_steps);
+        FootprintDraw d{footprint_program(v), std::make_unique<SceneUniforms>(t.drawn, origin, options.sphere_cutoff),
+                        GlBuffer::create(), int(t.corners.size())};
+        const PackedBlock block = pack_footprint_block(t.corners, clip, origin);
+        glBindBuffer(GL_UNIFORM_BUFFER, d.block.get());
+        glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.bytes.size()), block.bytes.data(), GL_STATIC_DRAW);
+        footprints_.push_back(std::move(d));
+        area += clipped_area(t.corners, grid_.x0, grid_.z0, grid_.x1, grid_.z1);
+    }
+    footprint_share_ = area / ((grid_.x1 - grid_.x0) * (grid_.z1 - grid_.z0));
+    return split.full_floor;
+}
+
+void MapPass::draw_footprints() {
+    if (footprints_.empty()) return;
+    // Added to the full pass's value; alpha stays 1.
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
+    for (const FootprintDraw& d : footprints_) {
+        glUseProgram(d.program);
+        d.uniforms->bind();
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingGrid, grid_ubo_.get());
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingFootprint, d.block.get());
+        glDrawArrays(GL_TRIANGLE_FAN, 0, d.corners);
+    }
+    glDisable(GL_BLEND);
+}
+
 void MapPass::draw() {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
     glViewport(0, 0, grid_.width, grid_.height);
@@ -58,6 +150,7 @@ void MapPass::draw() {
     glBindBufferBase(GL_UNIFORM_BUFFER, kBindingGrid, grid_ubo_.get());
     glBindVertexArray(vao_.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    draw_footprints();
 }
 
 Image MapPass::read() {

@@ -9,6 +9,8 @@
 #include "scene.hpp"
 
 #include <GL/gl.h>
+#include <glm/vec3.hpp>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -20,6 +22,12 @@ struct MapPassOptions {
     bool direct_light = false;  // FloorVariant::direct_light (srefl bench); every light then drawn
     double sphere_cutoff = 0.0;  // the spheres' early-out, ref::sphere_cutoff_radius's epsilon; 0: none
     int sphere_steps = 0;        // FloorVariant::sphere_steps: the exact sphere's Halley steps; 0: default
+    // Draw each bounded light x object term over its footprint only (issue 15, draw/footprint_terms.hpp),
+    // added by blending, the rest over the full map. The real-time pass only (subsamples 1): the
+    // floor command's edge refinement looks at every term of a pixel at once, so it keeps the full pass.
+    bool footprints = false;
+    // The footprints' margin beyond the lit region, in pixels (the map's larger pixel side each).
+    double footprint_margin_pixels = 1.0;
 };
 
 // The draw list a map pass of this grid draws (what `srefl shader` prints the variant of).
@@ -34,9 +42,25 @@ public:
     void draw();     // one frame into the framebuffer
     Image read();    // the framebuffer's map
     Image render() { draw(); return read(); }
+    // The full-map pass's variant (with footprints: the terms left to the full map).
     const FloorVariant& variant() const { return variant_; }
+    // The terms drawn over their footprints, and the share of the map's pixels they cover
+    // together (each footprint's area clipped to the map, summed, over the map's).
+    int footprint_terms() const { return int(footprints_.size()); }
+    double footprint_share() const { return footprint_share_; }
 
 private:
+    struct FootprintDraw {
+        GLuint program;  // of footprint_programs_
+        std::unique_ptr<SceneUniforms> uniforms;
+        GlBuffer block;  // SreflFootprint
+        int corners;
+    };
+    // Compiles and uploads the footprint terms; returns what the full-map pass keeps.
+    DrawList setup_footprints(const DrawList& drawn, Method method, const glm::dvec3& origin, const MapPassOptions& options);
+    GLuint footprint_program(const FloorVariant& variant);
+    void draw_footprints();
+
     FloorGrid grid_;
     FloorVariant variant_;
     std::unique_ptr<SceneUniforms> uniforms_;  // the scene's blocks
@@ -45,6 +69,9 @@ private:
     GlVertexArray vao_;
     GlTexture texture_;
     GlFramebuffer fbo_;
+    std::map<FloorVariant, GlProgram> footprint_programs_;
+    std::vector<FootprintDraw> footprints_;
+    double footprint_share_ = 0.0;
 };
 
 }  // namespace srefl

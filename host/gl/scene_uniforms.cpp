@@ -31,7 +31,8 @@ SceneUniforms::SceneUniforms(const DrawList& drawn, glm::dvec3 origin, double sp
 
 void SceneUniforms::bind_blocks(GLuint program) {
     for (const BlockBinding& b : block_bindings())
-        if (b.binding != kBindingGrid && b.binding != kBindingView && b.binding != kBindingMirror)  // the passes' own
+        if (b.binding != kBindingGrid && b.binding != kBindingView && b.binding != kBindingMirror &&
+            b.binding != kBindingFootprint)  // the passes' own
             bind_uniform_block(program, b.name, b.binding);
 }
 

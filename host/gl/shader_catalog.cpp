@@ -46,6 +46,7 @@ std::vector<CatalogShader> shader_catalog(Target target) {
                            "layout(location = 0) out vec4 srefl_check;\nvoid main() { srefl_check = vec4(0.0); }\n"});
     }
     out.push_back({"floor_view", "vert", compose_floor_shader({}, FloorStage::view_vertex, target)});
+    out.push_back({"floor_footprint", "vert", compose_floor_shader({}, FloorStage::footprint_vertex, target)});
     // The camera view's mirrors (view_pass.cpp).
     out.push_back({"mirror", "vert", compose_shader("", "view/mirror.vert.glsl", target)});
     out.push_back({"mirror", "frag", compose_shader("", "view/mirror.frag.glsl", target)});

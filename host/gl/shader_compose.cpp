@@ -181,6 +181,9 @@ std::string compose_shader(const std::string& defines, const std::string& glsl_f
 std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target target) {
     if (stage == FloorStage::fullscreen_vertex) return compose_shader("", "floor/fullscreen.vert.glsl", target);
     if (stage == FloorStage::view_vertex) return compose_shader("", "view/floor.vert.glsl", target);
+    if (stage == FloorStage::footprint_vertex)
+        return compose_shader("#define SREFL_HOST_FOOTPRINT_CORNERS " + std::to_string(kMaxFootprintCorners) + "\n",
+                              "floor/footprint.vert.glsl", target);
 
     // Only the files of the kinds present and of the method chosen go in, so the source holds no
     // code, and no comment, of what the scene does not use.

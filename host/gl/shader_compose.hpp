@@ -48,7 +48,10 @@ struct FloorVariant {
 
 // Which shader stage, and which main: the floor map pass (fragment, full-screen vertex), or the
 // camera view's floor (glsl/view/floor.*.glsl: world position in, direct light + reflection out).
-enum class FloorStage { map_fragment, fullscreen_vertex, view_fragment, view_vertex };
+// footprint_vertex: one term's footprint polygon (glsl/floor/footprint.vert.glsl, issue 15), the
+// vertex stage of both passes' footprint draws; only a pass that draws a bounded term over its
+// footprint compiles it.
+enum class FloorStage { map_fragment, fullscreen_vertex, view_fragment, view_vertex, footprint_vertex };
 
 // The complete shader source for the target, #version line first.
 std::string compose_floor_shader(const FloorVariant& variant, FloorStage stage, Target target);

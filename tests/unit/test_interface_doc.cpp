@@ -64,6 +64,7 @@ TEST(InterfaceDoc, BlockTableMatchesTheHeader) {
     layouts.push_back(srefl::grid_block_layout());
     layouts.push_back(srefl::view_block_layout());
     layouts.push_back(srefl::mirror_block_layout());
+    layouts.push_back(srefl::footprint_block_layout());
     ASSERT_EQ(layouts.size(), srefl::block_bindings().size());  // every binding has a layout
 
     std::map<std::string, std::vector<std::string>> rows;

@@ -1,0 +1,37 @@
+// Draw only where there is light (issue 15): a pass's draw list split into what takes the full
+// floor (every light's direct irradiance, the objects some light gives an unbounded patch: the
+// exact sphere, cylinders, a polygon under a sized light, a steep disc) and one term per
+// light x object whose patch is bounded, each to be drawn over its footprint polygon
+// (ref::patch_footprint) with additive blending. GL-free.
+#pragma once
+#include "draw/draw_list.hpp"
+#include "shader_interface.hpp"
+
+#include <functional>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <vector>
+
+namespace srefl {
+
+struct FootprintTerm {
+    DrawList drawn;                   // one light, one object: the term alone
+    std::vector<glm::dvec2> corners;  // the footprint (x, z), world coordinates, at most kMaxFootprintCorners
+};
+
+struct FootprintSplit {
+    DrawList full_floor;               // every light of the input, the objects left to the full floor
+    std::vector<FootprintTerm> terms;  // the rest, a term each
+};
+
+// The margin a pass adds beyond a term's lit region [scene units], from its tight footprint
+// (margin 0): e.g. one pixel's floor size for a filtered edge.
+using FootprintMargin = std::function<double(const std::vector<glm::dvec2>& tight)>;
+
+// An object goes to the terms when every light that reaches it (nonzero reflectance and
+// intensity, ref::reflection_reach) gives it a footprint of at most kMaxFootprintCorners corners;
+// pairs no light reaches have no term (the full pass adds zero for them). Objects keep their
+// order; horizontal circles stay first.
+FootprintSplit split_footprints(const DrawList& drawn, Method method, const FootprintMargin& margin);
+
+}  // namespace srefl
