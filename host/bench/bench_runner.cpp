@@ -239,6 +239,7 @@ BenchResult run_bench(const BenchOptions& o) {
     for (const BenchScene& s : accuracy_suite(o.quick)) accuracy_scene(s, o, timing, result.rows);
     for (const BenchScene& s : composition_suite(o.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16}))
         composition_scene(s, o, timing, result.rows);
+    result.footprints = footprint_rows(o.width, o.height, timing.warmup, timing.min_reps, timing.max_reps, 3 * timing.budget_s);
     result.equal = equal_error(result.rows);
     result.costs = bench_cost_table(result.costs_missing);  // GL-free: the shaders' SPIR-V
     if (result.costs_missing.empty()) attach_shader_costs(result.rows);

@@ -5,6 +5,7 @@
 #include "bench/bench_row.hpp"
 #include "bench/cost_suite.hpp"
 #include "bench/equal_error.hpp"
+#include "bench/footprint_rows.hpp"
 
 #include <vector>
 
@@ -22,6 +23,7 @@ constexpr int kErrorScale = 5;
 struct BenchResult {
     std::vector<BenchRow> rows;
     std::vector<EqualError> equal;
+    std::vector<FootprintRow> footprints;  // the bounded-draw rows (footprint_rows.hpp)
     double seconds = 0.0;  // the whole run
     // The device-independent cost table (cost_suite.hpp); empty with costs_missing saying why
     // (glslangValidator or spirv-opt not installed, or failed).

@@ -73,6 +73,23 @@ bool write_cost_csv(const std::string& path, const BenchResult& result) {
     return true;
 }
 
+// The bounded-draw rows (footprint_rows.hpp): the lit-floor ratio full-screen and over the footprint.
+static void write_footprint_table(std::ostream& out, const std::vector<FootprintRow>& rows) {
+    out << "\n## Draw only where there is light (issue 15)\n\n"
+        << "The real-time floor (1 sample, the light's direct irradiance) with one bounded term, drawn full-screen "
+           "and over its footprint (a conservative polygon around the patch, additive blending), timed interleaved "
+           "with the floor without the term. Ratio: ms with the term / ms of the floor alone. Patch: the share of "
+           "the floor's pixels the term lights; footprint: its polygon's share. rel-L1: the footprint map against "
+           "the full-screen one.\n\n"
+        << "| scene | patch | footprint | floor ms | full-screen ratio | footprint ratio | rel-L1 |\n"
+           "|---|---|---|---|---|---|---|\n";
+    for (const FootprintRow& r : rows)
+        out << "| " << r.scene << " | " << fmt("%.1f %%", 100.0 * r.patch_share) << " | "
+            << fmt("%.1f %%", 100.0 * r.footprint_share) << " | " << fmt("%.2f", r.floor.median_ms) << " | "
+            << fmt("%.3f", r.full_screen_ratio()) << " | " << fmt("%.3f", r.footprint_ratio()) << " | "
+            << sci(r.equal.rel_l1) << " |\n";
+}
+
 void write_report(const std::string& path, const BenchResult& result, const BenchOptions& options,
                   const ReportContext& c) {
     std::ostringstream out;  // written whole, atomically, at the end
@@ -170,6 +187,7 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
             << (r.method == "baseline" ? "" : std::to_string(r.drawn_circles) + ", " + std::to_string(r.drawn_spheres))
             << " | " << fmt("%.2f", r.time.median_ms) << " | " << fmt("%.2f", r.ratio()) << " |\n";
     }
+    write_footprint_table(out, result.footprints);
     out << "\n## Device-independent cost: instructions of the optimized SPIR-V (issue 15)\n\n";
     if (result.costs.empty()) {
         out << "Not measured: " << result.costs_missing << ".\n";

@@ -46,7 +46,8 @@ FootprintSplit split_footprints(const DrawList& drawn, Method method, const Foot
             for (const Light& l : drawn.lights) {
                 if (!reaches(l, o)) continue;
                 auto tight = ref::patch_footprint(l, o, paper, 0.0);
-                if (tight) tight = ref::patch_footprint(l, o, paper, margin(*tight));
+                const double m = tight ? margin(*tight) : -1.0;
+                if (tight) tight = m >= 0.0 ? ref::patch_footprint(l, o, paper, m) : std::nullopt;
                 if (!tight || tight->size() > kMaxFootprintCorners) {
                     bounded = false;
                     break;

@@ -25,7 +25,8 @@ struct FootprintSplit {
 };
 
 // The margin a pass adds beyond a term's lit region [scene units], from its tight footprint
-// (margin 0): e.g. one pixel's floor size for a filtered edge.
+// (margin 0): e.g. one pixel's floor size for a filtered edge. A negative margin sends the term
+// to the full floor (the full-screen route through the same targets, for comparisons).
 using FootprintMargin = std::function<double(const std::vector<glm::dvec2>& tight)>;
 
 // An object goes to the terms when every light that reaches it (nonzero reflectance and

@@ -267,7 +267,10 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         append_resolved("lib/point_irradiance.glsl", seen, body);
     }
     append_resolved("floor/reflected.glsl", seen, body);
-    append_resolved(stage == FloorStage::view_fragment ? "view/floor.frag.glsl" : "floor/map.frag.glsl", seen, body);
+    append_resolved(stage == FloorStage::view_fragment              ? "view/floor.frag.glsl"
+                    : stage == FloorStage::view_irradiance_fragment ? "view/floor_irradiance.frag.glsl"
+                                                                    : "floor/map.frag.glsl",
+                    seen, body);
     const std::string text = defines.str() + body;
     return prologue(target, text) + text;
 }

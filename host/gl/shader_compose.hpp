@@ -51,7 +51,9 @@ struct FloorVariant {
 // footprint_vertex: one term's footprint polygon (glsl/floor/footprint.vert.glsl, issue 15), the
 // vertex stage of both passes' footprint draws; only a pass that draws a bounded term over its
 // footprint compiles it.
-enum class FloorStage { map_fragment, fullscreen_vertex, view_fragment, view_vertex, footprint_vertex };
+// view_irradiance_fragment: the camera view's floor irradiance, linear, into a float target the
+// footprint draws add to (glsl/view/floor_irradiance.frag.glsl).
+enum class FloorStage { map_fragment, fullscreen_vertex, view_fragment, view_vertex, footprint_vertex, view_irradiance_fragment };
 
 // The complete shader source for the target, #version line first.
 std::string compose_floor_shader(const FloorVariant& variant, FloorStage stage, Target target);

@@ -1,6 +1,7 @@
 #include "gl/view_pass.hpp"
 
 #include "draw/draw_list.hpp"
+#include "draw/footprint_terms.hpp"
 #include "draw/pack_blocks.hpp"
 #include "shader_interface.hpp"
 #include "gl/gl_program.hpp"
@@ -133,6 +134,122 @@ GLuint ViewPass::floor_program(const FloorVariant& v) {
     return floor_programs_.emplace(v, std::move(program)).first->second.get();
 }
 
+GLuint ViewPass::program_of(std::map<FloorVariant, GlProgram>& cache, const FloorVariant& v, FloorStage vertex,
+                            FloorStage fragment) {
+    auto it = cache.find(v);
+    if (it != cache.end()) return it->second.get();
+    GlProgram program = link_program(compose_floor_shader(v, vertex, Target::gl330), compose_floor_shader(v, fragment, Target::gl330));
+    SceneUniforms::bind_blocks(program.get());
+    bind_uniform_block(program.get(), kBlockView, kBindingView);
+    bind_uniform_block(program.get(), kBlockFootprint, kBindingFootprint);
+    return cache.emplace(v, std::move(program)).first->second.get();
+}
+
+void ViewPass::ensure_irradiance_target() {
+    if (irradiance_.get()) return;
+    irradiance_ = GlTexture::create();
+    glBindTexture(GL_TEXTURE_2D, irradiance_.get());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, width_, height_, 0, GL_RED, GL_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    irradiance_fbo_ = GlFramebuffer::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, irradiance_fbo_.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, irradiance_.get(), 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw GlError("the view's irradiance target (GL_R32F) is not complete");
+    shade_program_ = link_program(compose_shader("", "view/floor.vert.glsl", Target::gl330),
+                                  compose_shader("", "view/floor_shade.frag.glsl", Target::gl330));
+    bind_uniform_block(shade_program_.get(), kBlockView, kBindingView);
+    glUseProgram(shade_program_.get());
+    glUniform1i(glGetUniformLocation(shade_program_.get(), "srefl_view_irradiance"), 0);
+    terms_view_ubo_ = GlBuffer::create();
+    footprint_ubo_ = GlBuffer::create();
+}
+
+namespace {
+
+// The floor length of one pixel at floor point F, seen from eye: |F - eye| times the pixel's
+// angle, stretched by 1/sin(elevation) = |F - eye|/eye.y along the view ray (the longest way).
+double pixel_floor_size(glm::dvec2 F, const Camera& camera, int height) {
+    const double pixel_angle = 2.0 * std::tan(glm::radians(camera.fov_deg) / 2.0) / height;
+    const glm::dvec3 d = glm::dvec3(F.x, 0.0, F.y) - camera.position;
+    return glm::dot(d, d) * pixel_angle / std::max(camera.position.y, 1e-9);
+}
+
+}  // namespace
+
+void ViewPass::draw_floor_by_footprints(const DrawList& drawn, const Scene& scene, const ViewSettings& settings,
+                                        const glm::dvec3& origin, const glm::dmat4& clip, const ViewStd140& view) {
+    ensure_irradiance_target();
+    // The margin: the footprint's largest pixel on the floor (at a corner: |F - eye|^2 is convex).
+    const FootprintMargin margin = [&](const std::vector<glm::dvec2>& tight) {
+        double m = 0.0;
+        for (glm::dvec2 c : tight) m = std::max(m, pixel_floor_size(c, scene.camera, height_));
+        return settings.footprint_margin_pixels * m;
+    };
+    const FootprintSplit split = split_footprints(drawn, settings.method, margin);
+    footprint_terms_ = int(split.terms.size());
+
+    glBindFramebuffer(GL_FRAMEBUFFER, irradiance_fbo_.get());
+    glViewport(0, 0, width_, height_);
+    glDisable(GL_DEPTH_TEST);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBindVertexArray(vao_.get());
+    {
+        const SceneUniforms uniforms(split.full_floor, origin, settings.sphere_cutoff);
+        glUseProgram(program_of(irradiance_programs_, variant_of(split.full_floor, settings.method, 1), FloorStage::view_vertex,
+                                FloorStage::view_irradiance_fragment));
+        uniforms.bind();
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
+    if (!split.terms.empty()) {
+        ViewStd140 terms_view = view;
+        terms_view.shading[2] = 0.0f;  // the direct light is the full floor's
+        glBindBuffer(GL_UNIFORM_BUFFER, terms_view_ubo_.get());
+        glBufferData(GL_UNIFORM_BUFFER, sizeof terms_view, &terms_view, GL_STREAM_DRAW);
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, terms_view_ubo_.get());
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
+        for (const FootprintTerm& t : split.terms) {
+            const SceneUniforms uniforms(t.drawn, origin, settings.sphere_cutoff);
+            const PackedBlock block = pack_footprint_block(t.corners, clip, origin);
+            glBindBuffer(GL_UNIFORM_BUFFER, footprint_ubo_.get());
+            glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.bytes.size()), block.bytes.data(), GL_STREAM_DRAW);
+            glUseProgram(program_of(footprint_programs_, variant_of(t.drawn, settings.method, 1), FloorStage::footprint_vertex,
+                                    FloorStage::view_irradiance_fragment));
+            uniforms.bind();
+            glBindBufferBase(GL_UNIFORM_BUFFER, kBindingFootprint, footprint_ubo_.get());
+            glDrawArrays(GL_TRIANGLE_FAN, 0, GLsizei(t.corners.size()));
+        }
+        glDisable(GL_BLEND);
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
+    }
+
+    // The multisampled frame: the floor shaded from the irradiance at each pixel's center, the
+    // value the one-pass floor computes there (its fragments run once a pixel, at the center).
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
+    glViewport(0, 0, width_, height_);
+    glEnable(GL_DEPTH_TEST);
+    glUseProgram(shade_program_.get());
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, irradiance_.get());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
+std::vector<float> ViewPass::read_irradiance() {
+    std::vector<float> E(size_t(width_) * height_, 0.0f);
+    if (!irradiance_fbo_.get()) return E;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, irradiance_fbo_.get());
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width_, height_, GL_RED, GL_FLOAT, E.data());
+    check_gl("view pass irradiance read-back");
+    return E;
+}
+
 void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     const glm::dvec3 origin = view_origin(scene);
     const glm::mat4 clip(view_clip_matrix(scene.camera, origin, width_, height_));
@@ -171,10 +288,15 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     glEnable(GL_DEPTH_TEST);
     glBindVertexArray(vao_.get());
 
-    glUseProgram(floor_program(variant));
-    uniforms.bind();
-    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    footprint_terms_ = 0;
+    if (settings.footprints) {
+        draw_floor_by_footprints(drawn, scene, settings, origin, glm::dmat4(clip), block);
+    } else {
+        glUseProgram(floor_program(variant));
+        uniforms.bind();
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
 
     if (!settings.reflection_only) {
         glUseProgram(mirror_program_.get());

@@ -13,6 +13,7 @@
 #include "gl/gl_object.hpp"
 #include "gl/scene_uniforms.hpp"
 #include "gl/shader_compose.hpp"
+#include "shader_interface.hpp"
 #include "scene.hpp"
 
 #include <GL/gl.h>
@@ -32,6 +33,14 @@ struct ViewSettings {
     // The spheres' per-fragment early-out: skip the solve where E < 1e-3 of its peak
     // (ref::sphere_cutoff_radius), below what 8 bits show after tone mapping.
     double sphere_cutoff = 1e-3;
+    // Draw each bounded light x object term over its footprint only (issue 15): the floor's
+    // irradiance goes to a float target (the direct light and unbounded terms over the whole
+    // floor, each bounded term added over its footprint), then is shaded and tone-mapped.
+    // false: the one-pass floor (every term on every floor fragment).
+    bool footprints = true;
+    // The footprints' margin beyond the lit region, in pixels of the view (a filtered edge's reach).
+    // Negative: every term over the full floor, through the same irradiance target (a reference).
+    double footprint_margin_pixels = 1.0;
 };
 
 // An exposure that maps the brightest floor point under a light to x = 2 on the Reinhard curve
@@ -64,12 +73,28 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
 
+    // With footprints: the last frame's floor irradiance E [W/m^2] per pixel (rows bottom-first),
+    // and how many terms it drew over their footprints.
+    std::vector<float> read_irradiance();
+    int footprint_terms() const { return footprint_terms_; }
+
 private:
     GLuint floor_program(const FloorVariant& variant);
+    GLuint program_of(std::map<FloorVariant, GlProgram>& cache, const FloorVariant& v, FloorStage vertex, FloorStage fragment);
+    // The footprint route's floor: the irradiance target filled, then the MSAA floor shaded from it.
+    void draw_floor_by_footprints(const DrawList& drawn, const Scene& scene, const ViewSettings& settings,
+                                  const glm::dvec3& origin, const glm::dmat4& clip, const ViewStd140& view);
+    void ensure_irradiance_target();
     void resolve();
 
     int width_, height_, samples_ = 1;
     std::map<FloorVariant, GlProgram> floor_programs_;
+    std::map<FloorVariant, GlProgram> irradiance_programs_, footprint_programs_;
+    GlProgram shade_program_;
+    GlTexture irradiance_;
+    GlFramebuffer irradiance_fbo_;
+    GlBuffer terms_view_ubo_, footprint_ubo_;
+    int footprint_terms_ = 0;
     GlProgram mirror_program_;
     GlVertexArray vao_;
     GlBuffer view_ubo_, mirror_ubo_;

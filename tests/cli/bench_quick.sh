@@ -62,6 +62,11 @@ grep -q "Date: " "$DIR/report.md" || fail "report.md: no date"
 grep -q "| splat |" "$DIR/report.md" || fail "report.md: no splat rows"
 grep -q "equal error" "$DIR/report.md" || fail "report.md: no equal-error table"
 
+# The bounded-draw rows (issue 15): full-screen and footprint ratios side by side, in the report too.
+grep -q '^\[bench\] footprint footprint_disc_15 .*full-screen x[0-9.]*, footprint x[0-9.]*' "$DIR/stderr" ||
+    fail "no footprint row for the disc at 15 % on stderr"
+grep -q '^| footprint_disc_15 |' "$DIR/report.md" || fail "report.md: no footprint table"
+
 # Bad usage: exit 2 and one line.
 "$SREFL" bench --size 0 10 2>"$DIR/err"; [ $? -eq 2 ] || fail "--size 0 10 must exit 2"
 [ "$(wc -l <"$DIR/err")" -eq 1 ] || fail "--size 0 10: not one line on stderr"
