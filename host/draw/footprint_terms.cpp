@@ -22,14 +22,12 @@ std::vector<Object>& kind_list(DrawList& d, ObjectType t) {
     return d.cylinders;
 }
 
-// The term's own draw list: one light, one object, counted as make_draw_list counts.
-DrawList term_list(const DrawList& drawn, const Light& l, const Object& o) {
-    DrawList d;
-    d.lights = {l};
-    kind_list(d, o.type).push_back(o);
-    d.horizontal_circles = is_horizontal_circle(o) && !(l.radius > 0.0) ? 1 : 0;
-    d.polygon_patches = drawn.polygon_patches && o.type == ObjectType::polygon;
-    return d;
+// make_draw_list's counts for a list whose kind vectors are filled.
+void recount(DrawList& d, bool paper) {
+    std::stable_partition(d.circles.begin(), d.circles.end(), is_horizontal_circle);
+    d.horizontal_circles = int(std::count_if(d.circles.begin(), d.circles.end(), is_horizontal_circle));
+    if (has_sized_light(d)) d.horizontal_circles = 0;
+    d.polygon_patches = paper && !d.polygons.empty();
 }
 
 }  // namespace
@@ -37,33 +35,47 @@ DrawList term_list(const DrawList& drawn, const Light& l, const Object& o) {
 FootprintSplit split_footprints(const DrawList& drawn, Method method, const FootprintMargin& margin) {
     FootprintSplit out;
     out.full_floor.lights = drawn.lights;
-    out.full_floor.polygon_patches = drawn.polygon_patches;
     const bool paper = method == Method::paper;
+    std::vector<const Object*> bounded_objects;
+    std::vector<std::vector<glm::dvec2>> hulls;
     for (const std::vector<Object>* kind : {&drawn.circles, &drawn.spheres, &drawn.polygons, &drawn.cylinders})
         for (const Object& o : *kind) {
-            std::vector<FootprintTerm> terms;
+            std::vector<glm::dvec2> corners;
             bool bounded = true;
             for (const Light& l : drawn.lights) {
                 if (!reaches(l, o)) continue;
                 auto tight = ref::patch_footprint(l, o, paper, 0.0);
                 const double m = tight ? margin(*tight) : -1.0;
                 if (tight) tight = m >= 0.0 ? ref::patch_footprint(l, o, paper, m) : std::nullopt;
-                if (!tight || tight->size() > kMaxFootprintCorners) {
+                if (!tight) {
                     bounded = false;
                     break;
                 }
-                terms.push_back({term_list(drawn, l, o), std::move(*tight)});
+                corners.insert(corners.end(), tight->begin(), tight->end());
             }
-            if (bounded) {
-                for (FootprintTerm& t : terms) out.terms.push_back(std::move(t));
+            if (bounded && !corners.empty()) corners = ref::convex_hull(corners);
+            if (bounded && corners.size() >= 3 && corners.size() <= kMaxFootprintCorners) {
+                bounded_objects.push_back(&o);
+                hulls.push_back(std::move(corners));
+            } else if (bounded && corners.empty()) {
+                continue;  // no light reaches it: no term
             } else {
                 kind_list(out.full_floor, o.type).push_back(o);
             }
         }
-    DrawList& f = out.full_floor;
-    f.horizontal_circles = int(std::count_if(f.circles.begin(), f.circles.end(), is_horizontal_circle));
-    if (has_sized_light(f)) f.horizontal_circles = 0;
-    f.polygon_patches = drawn.polygon_patches && !f.polygons.empty();
+    recount(out.full_floor, paper);
+    for (size_t i = 0; i < bounded_objects.size(); ++i) {
+        const Object& o = *bounded_objects[i];
+        FootprintTerm t;
+        t.drawn.lights = drawn.lights;
+        kind_list(t.drawn, o.type).push_back(o);
+        recount(t.drawn, paper);
+        t.with_full_floor = out.full_floor;
+        kind_list(t.with_full_floor, o.type).push_back(o);
+        recount(t.with_full_floor, paper);
+        t.corners = std::move(hulls[i]);
+        out.terms.push_back(std::move(t));
+    }
     return out;
 }
 

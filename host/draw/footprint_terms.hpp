@@ -14,14 +14,20 @@
 
 namespace srefl {
 
+// One bounded object's terms, every light's, over one footprint: the convex hull of its
+// per-light footprints. A pass draws each pixel once where footprints do not overlap (the
+// stencil marks the pixels drawn): with_full_floor where no earlier footprint drew (the full
+// floor's terms plus the object's, blending off), drawn (the object alone, added) where one did;
+// the full floor's draw then takes the pixels no footprint covered.
 struct FootprintTerm {
-    DrawList drawn;                   // one light, one object: the term alone
+    DrawList drawn;            // every light, the object alone
+    DrawList with_full_floor;  // the full floor's list with the object added
     std::vector<glm::dvec2> corners;  // the footprint (x, z), world coordinates, at most kMaxFootprintCorners
 };
 
 struct FootprintSplit {
     DrawList full_floor;               // every light of the input, the objects left to the full floor
-    std::vector<FootprintTerm> terms;  // the rest, a term each
+    std::vector<FootprintTerm> terms;  // the rest, one an object
 };
 
 // The margin a pass adds beyond a term's lit region [scene units], from its tight footprint
@@ -30,9 +36,9 @@ struct FootprintSplit {
 using FootprintMargin = std::function<double(const std::vector<glm::dvec2>& tight)>;
 
 // An object goes to the terms when every light that reaches it (nonzero reflectance and
-// intensity, ref::reflection_reach) gives it a footprint of at most kMaxFootprintCorners corners;
-// pairs no light reaches have no term (the full pass adds zero for them). Objects keep their
-// order; horizontal circles stay first.
+// intensity, ref::reflection_reach) gives it a footprint, and their hull has at most
+// kMaxFootprintCorners corners; lights that do not reach it add zero (the shader's own tests).
+// Objects keep their order; horizontal circles stay first.
 FootprintSplit split_footprints(const DrawList& drawn, Method method, const FootprintMargin& margin);
 
 }  // namespace srefl

@@ -178,9 +178,8 @@ double pixel_floor_size(glm::dvec2 F, const Camera& camera, int height) {
 
 }  // namespace
 
-void ViewPass::draw_floor_by_footprints(const DrawList& drawn, const Scene& scene, const ViewSettings& settings,
+bool ViewPass::draw_floor_by_footprints(const DrawList& drawn, const Scene& scene, const ViewSettings& settings,
                                         const glm::dvec3& origin, const glm::dmat4& clip, const ViewStd140& view) {
-    ensure_irradiance_target();
     // The margin: the footprint's largest pixel on the floor (at a corner: |F - eye|^2 is convex).
     const FootprintMargin margin = [&](const std::vector<glm::dvec2>& tight) {
         double m = 0.0;
@@ -189,6 +188,8 @@ void ViewPass::draw_floor_by_footprints(const DrawList& drawn, const Scene& scen
     };
     const FootprintSplit split = split_footprints(drawn, settings.method, margin);
     footprint_terms_ = int(split.terms.size());
+    if (split.terms.empty() && settings.footprint_margin_pixels >= 0.0) return false;  // the one-pass floor
+    ensure_irradiance_target();
 
     glBindFramebuffer(GL_FRAMEBUFFER, irradiance_fbo_.get());
     glViewport(0, 0, width_, height_);
@@ -196,37 +197,41 @@ void ViewPass::draw_floor_by_footprints(const DrawList& drawn, const Scene& scen
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     glBindVertexArray(vao_.get());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
+    // The full floor first (the direct light and the unbounded terms), then each bounded object
+    // added over its footprint. Unlike the map pass (MapPass::draw_by_footprints: each pixel
+    // shaded once, the footprint's draw with the full floor's terms), the direct light stays the
+    // floor quad's: a view's floor point is interpolated over the triangle drawn, so a footprint
+    // that drew the direct light too would round it differently (measured rel-L1 1.4e-6 against
+    // the full-screen route, against 1.8e-7 so).
     {
         const SceneUniforms uniforms(split.full_floor, origin, settings.sphere_cutoff);
         glUseProgram(program_of(irradiance_programs_, variant_of(split.full_floor, settings.method, 1), FloorStage::view_vertex,
                                 FloorStage::view_irradiance_fragment));
         uniforms.bind();
-        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }
-    if (!split.terms.empty()) {
-        ViewStd140 terms_view = view;
-        terms_view.shading[2] = 0.0f;  // the direct light is the full floor's
-        glBindBuffer(GL_UNIFORM_BUFFER, terms_view_ubo_.get());
-        glBufferData(GL_UNIFORM_BUFFER, sizeof terms_view, &terms_view, GL_STREAM_DRAW);
-        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, terms_view_ubo_.get());
-        glEnable(GL_BLEND);
-        glBlendEquation(GL_FUNC_ADD);
-        glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
-        for (const FootprintTerm& t : split.terms) {
-            const SceneUniforms uniforms(t.drawn, origin, settings.sphere_cutoff);
-            const PackedBlock block = pack_footprint_block(t.corners, clip, origin);
-            glBindBuffer(GL_UNIFORM_BUFFER, footprint_ubo_.get());
-            glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.bytes.size()), block.bytes.data(), GL_STREAM_DRAW);
-            glUseProgram(program_of(footprint_programs_, variant_of(t.drawn, settings.method, 1), FloorStage::footprint_vertex,
-                                    FloorStage::view_irradiance_fragment));
-            uniforms.bind();
-            glBindBufferBase(GL_UNIFORM_BUFFER, kBindingFootprint, footprint_ubo_.get());
-            glDrawArrays(GL_TRIANGLE_FAN, 0, GLsizei(t.corners.size()));
-        }
-        glDisable(GL_BLEND);
-        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
+    ViewStd140 terms_view = view;
+    terms_view.shading[2] = 0.0f;  // the object alone: no direct light
+    glBindBuffer(GL_UNIFORM_BUFFER, terms_view_ubo_.get());
+    glBufferData(GL_UNIFORM_BUFFER, sizeof terms_view, &terms_view, GL_STREAM_DRAW);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, terms_view_ubo_.get());
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
+    for (const FootprintTerm& t : split.terms) {
+        const SceneUniforms alone(t.drawn, origin, settings.sphere_cutoff);
+        const PackedBlock block = pack_footprint_block(t.corners, clip, origin);
+        glBindBuffer(GL_UNIFORM_BUFFER, footprint_ubo_.get());
+        glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.bytes.size()), block.bytes.data(), GL_STREAM_DRAW);
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingFootprint, footprint_ubo_.get());
+        glUseProgram(program_of(footprint_programs_, variant_of(t.drawn, settings.method, 1), FloorStage::footprint_vertex,
+                                FloorStage::view_irradiance_fragment));
+        alone.bind();
+        glDrawArrays(GL_TRIANGLE_FAN, 0, GLsizei(t.corners.size()));
     }
+    glDisable(GL_BLEND);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
 
     // The multisampled frame: the floor shaded from the irradiance at each pixel's center, the
     // value the one-pass floor computes there (its fragments run once a pixel, at the center).
@@ -238,6 +243,7 @@ void ViewPass::draw_floor_by_footprints(const DrawList& drawn, const Scene& scen
     glBindTexture(GL_TEXTURE_2D, irradiance_.get());
     glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    return true;
 }
 
 std::vector<float> ViewPass::read_irradiance() {
@@ -289,9 +295,7 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     glBindVertexArray(vao_.get());
 
     footprint_terms_ = 0;
-    if (settings.footprints) {
-        draw_floor_by_footprints(drawn, scene, settings, origin, glm::dmat4(clip), block);
-    } else {
+    if (!settings.footprints || !draw_floor_by_footprints(drawn, scene, settings, origin, glm::dmat4(clip), block)) {
         glUseProgram(floor_program(variant));
         uniforms.bind();
         glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());

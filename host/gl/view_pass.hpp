@@ -33,9 +33,10 @@ struct ViewSettings {
     // The spheres' per-fragment early-out: skip the solve where E < 1e-3 of its peak
     // (ref::sphere_cutoff_radius), below what 8 bits show after tone mapping.
     double sphere_cutoff = 1e-3;
-    // Draw each bounded light x object term over its footprint only (issue 15): the floor's
+    // Draw each bounded object's terms over its footprint only (issue 15): the floor's
     // irradiance goes to a float target (the direct light and unbounded terms over the whole
-    // floor, each bounded term added over its footprint), then is shaded and tone-mapped.
+    // floor, each bounded object added over its footprint), then is shaded and tone-mapped.
+    // A scene with no bounded term draws the one-pass floor.
     // false: the one-pass floor (every term on every floor fragment).
     bool footprints = true;
     // The footprints' margin beyond the lit region, in pixels of the view (a filtered edge's reach).
@@ -81,8 +82,9 @@ public:
 private:
     GLuint floor_program(const FloorVariant& variant);
     GLuint program_of(std::map<FloorVariant, GlProgram>& cache, const FloorVariant& v, FloorStage vertex, FloorStage fragment);
-    // The footprint route's floor: the irradiance target filled, then the MSAA floor shaded from it.
-    void draw_floor_by_footprints(const DrawList& drawn, const Scene& scene, const ViewSettings& settings,
+    // The footprint route's floor: the irradiance target filled, then the MSAA floor shaded from it;
+    // false (nothing drawn) where no term is bounded: the one-pass floor then, no footprint code.
+    bool draw_floor_by_footprints(const DrawList& drawn, const Scene& scene, const ViewSettings& settings,
                                   const glm::dvec3& origin, const glm::dmat4& clip, const ViewStd140& view);
     void ensure_irradiance_target();
     void resolve();

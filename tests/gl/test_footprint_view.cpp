@@ -44,14 +44,14 @@ TEST(FootprintView_GL, EqualToTheFullScreenFloor) {
         full.method = method, full.footprint_margin_pixels = -1.0;
         pass.draw(scene, full);
         const std::vector<float> a = pass.read_irradiance();
-        EXPECT_EQ(pass.footprint_terms(), 0);
+        EXPECT_EQ(pass.footprint_terms(), 0);  // a negative margin: every term over the full floor
         ViewSettings drawn;
         drawn.method = method;
         pass.draw(scene, drawn);
         const std::vector<float> b = pass.read_irradiance();
         const std::vector<std::uint8_t> rgb = pass.read_rgb();
         const int terms = pass.footprint_terms();
-        EXPECT_GT(terms, 3);
+        EXPECT_GE(terms, 2);  // the discs and the plate: one footprint an object
         double diff = 0.0, sum = 0.0;
         for (size_t i = 0; i < a.size(); ++i) diff += std::abs(double(b[i]) - a[i]), sum += std::abs(double(a[i]));
         ViewSettings one_pass;
