@@ -3,6 +3,7 @@
 #include "floor_grid.hpp"
 #include "gl/map_pass.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -58,7 +59,7 @@ std::vector<FootprintRow> footprint_rows(int width, int height, int warmup, int 
             MapPass floor(empty, Method::exact, grid, lit_floor(false));
             MapPass full(s.scene, Method::exact, grid, lit_floor(false)), drawn(s.scene, Method::exact, grid, lit_floor(true));
             const std::vector<FrameTime> t = time_interleaved({[&] { floor.draw(); }, [&] { full.draw(); }, [&] { drawn.draw(); }},
-                                                              warmup, min_reps, max_reps, budget_s);
+                                                              warmup, std::max(min_reps, 15), std::max(max_reps, 15), budget_s);
             FootprintRow r;
             r.scene = "footprint_" + s.name + "_" + std::to_string(int(std::lround(share * 100)));
             r.note = s.note;

@@ -70,9 +70,6 @@ FootprintSplit split_footprints(const DrawList& drawn, Method method, const Foot
         t.drawn.lights = drawn.lights;
         kind_list(t.drawn, o.type).push_back(o);
         recount(t.drawn, paper);
-        t.with_full_floor = out.full_floor;
-        kind_list(t.with_full_floor, o.type).push_back(o);
-        recount(t.with_full_floor, paper);
         t.corners = std::move(hulls[i]);
         out.terms.push_back(std::move(t));
     }

@@ -15,13 +15,10 @@
 namespace srefl {
 
 // One bounded object's terms, every light's, over one footprint: the convex hull of its
-// per-light footprints. A pass draws each pixel once where footprints do not overlap (the
-// stencil marks the pixels drawn): with_full_floor where no earlier footprint drew (the full
-// floor's terms plus the object's, blending off), drawn (the object alone, added) where one did;
-// the full floor's draw then takes the pixels no footprint covered.
+// per-light footprints. A pass draws the full floor (FootprintSplit::full_floor), then adds
+// each of these over its footprint.
 struct FootprintTerm {
-    DrawList drawn;            // every light, the object alone
-    DrawList with_full_floor;  // the full floor's list with the object added
+    DrawList drawn;                   // every light, the object alone
     std::vector<glm::dvec2> corners;  // the footprint (x, z), world coordinates, at most kMaxFootprintCorners
 };
 

@@ -48,12 +48,6 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
     fbo_ = GlFramebuffer::create();
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_.get(), 0);
-    if (!footprints_.empty()) {
-        stencil_ = GlRenderbuffer::create();
-        glBindRenderbuffer(GL_RENDERBUFFER, stencil_.get());
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, grid.width, grid.height);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, stencil_.get());
-    }
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw GlError("the float framebuffer (GL_R32F " + std::to_string(grid.width) + "x" +
                       std::to_string(grid.height) + ") is not complete");
@@ -119,12 +113,9 @@ DrawList MapPass::setup_footprints(const DrawList& drawn, Method method, const g
     const glm::dmat4 clip = map_clip_matrix(grid_, origin);
     double area = 0.0;
     for (const FootprintTerm& t : split.terms) {
-        const FloorVariant with_floor = variant_of(t.with_full_floor, method, 1, options.direct_light, options.sphere_steps);
         const FloorVariant alone = variant_of(t.drawn, method, 1, false, options.sphere_steps);
-        FootprintDraw d{footprint_program(with_floor), footprint_program(alone),
-                        std::make_unique<SceneUniforms>(t.with_full_floor, origin, options.sphere_cutoff),
-                        std::make_unique<SceneUniforms>(t.drawn, origin, options.sphere_cutoff), GlBuffer::create(),
-                        int(t.corners.size())};
+        FootprintDraw d{footprint_program(alone), std::make_unique<SceneUniforms>(t.drawn, origin, options.sphere_cutoff),
+                        GlBuffer::create(), int(t.corners.size())};
         const PackedBlock block = pack_footprint_block(t.corners, clip, origin);
         glBindBuffer(GL_UNIFORM_BUFFER, d.block.get());
         glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.bytes.size()), block.bytes.data(), GL_STATIC_DRAW);
@@ -135,40 +126,21 @@ DrawList MapPass::setup_footprints(const DrawList& drawn, Method method, const g
     return split.full_floor;
 }
 
-void MapPass::draw_by_footprints() {
-    // Stencil 0: no footprint drew the pixel yet. Each footprint adds its object alone where one
-    // did (1), then draws the full floor's terms with its object where none did, marking them;
-    // the full-map pass takes what is left. A pixel is shaded once outside the overlaps.
-    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-    glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    glEnable(GL_STENCIL_TEST);
+void MapPass::draw_footprints() {
+    // Each bounded object added over its footprint; alpha stays 1. (Shading each pixel once, a
+    // stencil marking what a footprint drew and the footprint drawing the full floor's terms too,
+    // measured slower on llvmpipe: footprint ratio 1.40x at 1 % of the floor, against 0.87x-1.13x
+    // so, on the same loaded machine; a GPU's early stencil test may favour it.)
+    glEnable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
     glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
-    for (size_t i = 0; i < footprints_.size(); ++i) {
-        const FootprintDraw& d = footprints_[i];
+    for (const FootprintDraw& d : footprints_) {
+        glUseProgram(d.program);
+        d.uniforms->bind();
         glBindBufferBase(GL_UNIFORM_BUFFER, kBindingFootprint, d.block.get());
-        if (i > 0) {  // the first footprint meets no earlier one
-            glStencilFunc(GL_EQUAL, 1, 0xFF);
-            glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-            glEnable(GL_BLEND);
-            glUseProgram(d.alone_program);
-            d.alone_uniforms->bind();
-            glDrawArrays(GL_TRIANGLE_FAN, 0, d.corners);
-            glDisable(GL_BLEND);
-        }
-        glStencilFunc(GL_EQUAL, 0, 0xFF);
-        glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
-        glUseProgram(d.with_floor_program);
-        d.with_floor_uniforms->bind();
         glDrawArrays(GL_TRIANGLE_FAN, 0, d.corners);
     }
-    glStencilFunc(GL_EQUAL, 0, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    glUseProgram(program_.get());
-    uniforms_->bind();
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_BLEND);
 }
 
 void MapPass::draw() {
@@ -176,10 +148,10 @@ void MapPass::draw() {
     glViewport(0, 0, grid_.width, grid_.height);
     glBindBufferBase(GL_UNIFORM_BUFFER, kBindingGrid, grid_ubo_.get());
     glBindVertexArray(vao_.get());
-    if (!footprints_.empty()) return draw_by_footprints();
     glUseProgram(program_.get());
     uniforms_->bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (!footprints_.empty()) draw_footprints();
 }
 
 Image MapPass::read() {

@@ -23,8 +23,7 @@ struct MapPassOptions {
     double sphere_cutoff = 0.0;  // the spheres' early-out, ref::sphere_cutoff_radius's epsilon; 0: none
     int sphere_steps = 0;        // FloorVariant::sphere_steps: the exact sphere's Halley steps; 0: default
     // Draw each bounded object's terms over its footprint only (issue 15, draw/footprint_terms.hpp),
-    // each pixel shaded once where footprints do not overlap (a stencil marks the drawn ones),
-    // the rest of the map by the full-map pass. The real-time pass only (subsamples 1): the
+    // added by blending after the full-map pass of the rest (the direct light, unbounded terms). The real-time pass only (subsamples 1): the
     // floor command's edge refinement looks at every term of a pixel at once, so it keeps the full pass.
     bool footprints = false;
     // The footprints' margin beyond the lit region, in pixels (the map's larger pixel side each).
@@ -51,19 +50,18 @@ public:
     double footprint_share() const { return footprint_share_; }
 
 private:
-    // One bounded object over its footprint (FootprintTerm): its programs (of footprint_programs_)
-    // and blocks for the pixels no earlier footprint drew (with the full floor's terms) and for
-    // those one did (the object alone, added).
+    // One bounded object over its footprint (FootprintTerm): its program (of footprint_programs_)
+    // and blocks, the object alone, every light.
     struct FootprintDraw {
-        GLuint with_floor_program, alone_program;
-        std::unique_ptr<SceneUniforms> with_floor_uniforms, alone_uniforms;
+        GLuint program;
+        std::unique_ptr<SceneUniforms> uniforms;
         GlBuffer block;  // SreflFootprint
         int corners;
     };
     // Compiles and uploads the footprint terms; returns what the full-map pass keeps.
     DrawList setup_footprints(const DrawList& drawn, Method method, const glm::dvec3& origin, const MapPassOptions& options);
     GLuint footprint_program(const FloorVariant& variant);
-    void draw_by_footprints();
+    void draw_footprints();
 
     FloorGrid grid_;
     FloorVariant variant_;
@@ -73,7 +71,6 @@ private:
     GlVertexArray vao_;
     GlTexture texture_;
     GlFramebuffer fbo_;
-    GlRenderbuffer stencil_;  // with footprints: which pixels a footprint drew
     std::map<FloorVariant, GlProgram> footprint_programs_;
     std::vector<FootprintDraw> footprints_;
     double footprint_share_ = 0.0;
