@@ -74,3 +74,24 @@ TEST(FootprintView_GL, EqualToTheFullScreenFloor) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FootprintView_GL, NoBoundedTermDrawsTheOnePassFloor) {
+    // The exact sphere only: no footprint, no irradiance target (read_irradiance: zeros), the
+    // frame the one-pass floor's.
+    SREFL_REQUIRE_CONTEXT();
+    Scene s = several_objects();
+    s.objects = {s.objects[3]};
+    ViewPass pass(160, 90);
+    pass.draw(s, ViewSettings{});
+    EXPECT_EQ(pass.footprint_terms(), 0);
+    for (float e : pass.read_irradiance()) ASSERT_EQ(e, 0.0f);
+    const std::vector<std::uint8_t> with = pass.read_rgb();
+    ViewSettings off;
+    off.footprints = false;
+    pass.draw(s, off);
+    EXPECT_EQ(pass.read_rgb(), with);
+}
+
+}  // namespace

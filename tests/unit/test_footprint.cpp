@@ -195,3 +195,19 @@ TEST(Footprint, UnboundedPatchesHaveNone) {
     can.type = ObjectType::cylinder, can.axis = {1, 0, 0}, can.radius = 0.3, can.height = 1.0;
     EXPECT_FALSE(ref::patch_footprint(light, can, false, 0.0));
 }
+
+#include "gl/shader_compose.hpp"
+
+TEST(Footprint, NoFootprintCodeInTheFloorShaders) {
+    // The full-floor and term shaders are the floor shaders of before: the footprint's block and
+    // function live in the footprint vertex stage alone, which only a bounded term's draw compiles
+    // (the view's irradiance stage belongs to the footprint route too: ViewPass compiles it only
+    // where some term is bounded, FootprintView_GL.NoBoundedTermDrawsTheOnePassFloor).
+    FloorVariant v;
+    v.circles = 2, v.horizontal_circles = 1, v.spheres = 1, v.polygons = 1, v.subsamples = 1, v.direct_light = true;
+    for (FloorStage stage : {FloorStage::map_fragment, FloorStage::view_fragment, FloorStage::fullscreen_vertex, FloorStage::view_vertex})
+        EXPECT_EQ(compose_floor_shader(v, stage, Target::gl330).find("ootprint"), std::string::npos) << int(stage);
+    const std::string vertex = compose_floor_shader(v, FloorStage::footprint_vertex, Target::vk450);
+    EXPECT_NE(vertex.find("SreflFootprint"), std::string::npos);
+    EXPECT_NE(vertex.find("#define SREFL_HOST_BINDING_FOOTPRINT 13"), std::string::npos);
+}
