@@ -47,6 +47,11 @@ std::vector<CatalogShader> shader_catalog(Target target) {
     }
     out.push_back({"floor_view", "vert", compose_floor_shader({}, FloorStage::view_vertex, target)});
     out.push_back({"floor_footprint", "vert", compose_floor_shader({}, FloorStage::footprint_vertex, target)});
+    {  // the camera view's footprint route (issue 15): its irradiance stage, one variant of each kind
+        FloorVariant v;
+        v.circles = 2, v.horizontal_circles = 1, v.spheres = 1, v.polygons = 1, v.cylinders = 1, v.subsamples = 1;
+        out.push_back({"floor_view_irradiance", "frag", compose_floor_shader(v, FloorStage::view_irradiance_fragment, target)});
+    }
     // The camera view's mirrors (view_pass.cpp).
     out.push_back({"mirror", "vert", compose_shader("", "view/mirror.vert.glsl", target)});
     out.push_back({"mirror", "frag", compose_shader("", "view/mirror.frag.glsl", target)});
