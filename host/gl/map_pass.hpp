@@ -6,6 +6,7 @@
 #include "floor_grid.hpp"
 #include "gl/scene_uniforms.hpp"
 #include "gl/shader_compose.hpp"
+#include "gl/sphere_tables.hpp"
 #include "scene.hpp"
 
 #include <GL/gl.h>
@@ -22,9 +23,11 @@ struct MapPassOptions {
     bool direct_light = false;  // FloorVariant::direct_light (srefl bench); every light then drawn
     double sphere_cutoff = 0.0;  // the spheres' early-out, ref::sphere_cutoff_radius's epsilon; 0: none
     int sphere_steps = 0;        // FloorVariant::sphere_steps: the exact sphere's Halley steps; 0: default
+    int sphere_table = 0;        // FloorVariant::sphere_table: the exact spheres tabulated at n x n; 0: solved
     // Draw each bounded object's terms over its footprint only (issue 15, draw/footprint_terms.hpp),
-    // added by blending after the full-map pass of the rest (the direct light, unbounded terms). The real-time pass only (subsamples 1): the
-    // floor command's edge refinement looks at every term of a pixel at once, so it keeps the full pass.
+    // added by blending after the full-map pass of the rest (the direct light, unbounded terms).
+    // The real-time pass only (subsamples 1): the floor command's edge refinement looks at every
+    // term of a pixel at once, so it keeps the full pass.
     bool footprints = false;
     // The footprints' margin beyond the lit region, in pixels (the map's larger pixel side each).
     double footprint_margin_pixels = 1.0;
@@ -42,6 +45,8 @@ public:
     void draw();     // one frame into the framebuffer
     Image read();    // the framebuffer's map
     Image render() { draw(); return read(); }
+    // Fills the sphere tables again (what a moved light or sphere costs); a no-op without tables.
+    void fill_sphere_tables();
     // The full-map pass's variant (with footprints: the terms left to the full map).
     const FloorVariant& variant() const { return variant_; }
     // The terms drawn over their footprints, and the share of the map's pixels they cover
@@ -66,6 +71,7 @@ private:
     FloorGrid grid_;
     FloorVariant variant_;
     std::unique_ptr<SceneUniforms> uniforms_;  // the scene's blocks
+    std::unique_ptr<SphereTables> sphere_tables_;  // null unless variant_.sphere_table
     GlProgram program_;
     GlBuffer grid_ubo_;  // SreflGrid
     GlVertexArray vao_;

@@ -131,6 +131,7 @@ GLuint ViewPass::floor_program(const FloorVariant& v) {
                                      compose_floor_shader(v, FloorStage::view_fragment, Target::gl330));
     SceneUniforms::bind_blocks(program.get());
     bind_uniform_block(program.get(), kBlockView, kBindingView);
+    if (v.sphere_table > 0) SphereTables::bind_sampler(program.get());
     return floor_programs_.emplace(v, std::move(program)).first->second.get();
 }
 
@@ -142,6 +143,7 @@ GLuint ViewPass::program_of(std::map<FloorVariant, GlProgram>& cache, const Floo
     SceneUniforms::bind_blocks(program.get());
     bind_uniform_block(program.get(), kBlockView, kBindingView);
     bind_uniform_block(program.get(), kBlockFootprint, kBindingFootprint);
+    if (v.sphere_table > 0) SphereTables::bind_sampler(program.get());
     return cache.emplace(v, std::move(program)).first->second.get();
 }
 
@@ -179,7 +181,8 @@ double pixel_floor_size(glm::dvec2 F, const Camera& camera, int height) {
 }  // namespace
 
 bool ViewPass::draw_floor_by_footprints(const DrawList& drawn, const Scene& scene, const ViewSettings& settings,
-                                        const glm::dvec3& origin, const glm::dmat4& clip, const ViewStd140& view) {
+                                        const glm::dvec3& origin, const glm::dmat4& clip, const ViewStd140& view,
+                                        const FloorVariant& variant) {
     // The margin: the footprint's largest pixel on the floor (at a corner: |F - eye|^2 is convex).
     const FootprintMargin margin = [&](const std::vector<glm::dvec2>& tight) {
         double m = 0.0;
@@ -206,9 +209,13 @@ bool ViewPass::draw_floor_by_footprints(const DrawList& drawn, const Scene& scen
     // the full-screen route, against 1.8e-7 so).
     {
         const SceneUniforms uniforms(split.full_floor, origin, settings.sphere_cutoff);
-        glUseProgram(program_of(irradiance_programs_, variant_of(split.full_floor, settings.method, 1), FloorStage::view_vertex,
-                                FloorStage::view_irradiance_fragment));
+        // The exact spheres are never bounded: the full floor keeps all of the drawn list's, in
+        // its order, so the tables filled for it (update_sphere_tables) serve.
+        FloorVariant full = variant_of(split.full_floor, settings.method, 1);
+        full.sphere_table = full.spheres > 0 ? variant.sphere_table : 0;
+        glUseProgram(program_of(irradiance_programs_, full, FloorStage::view_vertex, FloorStage::view_irradiance_fragment));
         uniforms.bind();
+        if (full.sphere_table > 0) sphere_tables_->bind();
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }
     ViewStd140 terms_view = view;
@@ -256,6 +263,20 @@ std::vector<float> ViewPass::read_irradiance() {
     return E;
 }
 
+void ViewPass::update_sphere_tables(const FloorVariant& variant, const DrawList& drawn, glm::dvec3 origin,
+                                    const SceneUniforms& uniforms) {
+    if (variant.sphere_table == 0) return;
+    std::vector<double> inputs{origin.x, origin.z};
+    for (const Light& l : drawn.lights) inputs.insert(inputs.end(), {l.position.x, l.position.y, l.position.z, l.intensity});
+    for (const Object& o : drawn.spheres)
+        inputs.insert(inputs.end(), {o.center.x, o.center.y, o.center.z, o.radius, o.reflectance});
+    const bool same_variant = !(variant < sphere_tables_variant_) && !(sphere_tables_variant_ < variant);
+    if (sphere_tables_ && same_variant && inputs == sphere_tables_inputs_) return;
+    if (!sphere_tables_ || !same_variant) sphere_tables_ = std::make_unique<SphereTables>(variant);
+    sphere_tables_->fill(uniforms);
+    sphere_tables_variant_ = variant, sphere_tables_inputs_ = std::move(inputs);
+}
+
 void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     const glm::dvec3 origin = view_origin(scene);
     const glm::mat4 clip(view_clip_matrix(scene.camera, origin, width_, height_));
@@ -274,7 +295,9 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     options.every_light = true;
     const DrawList drawn = make_draw_list(scene, options);
     const SceneUniforms uniforms(drawn, origin, settings.sphere_cutoff);
-    const FloorVariant variant = variant_of(drawn, settings.method, 1);
+    FloorVariant variant = variant_of(drawn, settings.method, 1);
+    if (settings.method != Method::paper && variant.spheres > 0) variant.sphere_table = settings.sphere_table;
+    update_sphere_tables(variant, drawn, origin, uniforms);
     const double exposure = settings.exposure > 0.0 ? settings.exposure : auto_exposure(scene);
     ViewStd140 block{};
     std::copy(glm::value_ptr(clip), glm::value_ptr(clip) + 16, block.clip);
@@ -295,9 +318,10 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     glBindVertexArray(vao_.get());
 
     footprint_terms_ = 0;
-    if (!settings.footprints || !draw_floor_by_footprints(drawn, scene, settings, origin, glm::dmat4(clip), block)) {
+    if (!settings.footprints || !draw_floor_by_footprints(drawn, scene, settings, origin, glm::dmat4(clip), block, variant)) {
         glUseProgram(floor_program(variant));
         uniforms.bind();
+        if (variant.sphere_table > 0) sphere_tables_->bind();
         glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }

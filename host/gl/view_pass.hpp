@@ -14,6 +14,7 @@
 #include "gl/scene_uniforms.hpp"
 #include "gl/shader_compose.hpp"
 #include "shader_interface.hpp"
+#include "gl/sphere_tables.hpp"
 #include "scene.hpp"
 
 #include <GL/gl.h>
@@ -42,6 +43,9 @@ struct ViewSettings {
     // The footprints' margin beyond the lit region, in pixels of the view (a filtered edge's reach).
     // Negative: every term over the full floor, through the same irradiance target (a reference).
     double footprint_margin_pixels = 1.0;
+    // The exact spheres tabulated at n x n per light x sphere (gl/sphere_tables.hpp: one fetch a
+    // fragment; filled again only when a light or a sphere moves); 0: solved per fragment.
+    int sphere_table = 0;
 };
 
 // An exposure that maps the brightest floor point under a light to x = 2 on the Reinhard curve
@@ -73,6 +77,7 @@ public:
     void blit_to(GLuint framebuffer, int width, int height);  // resolve into e.g. a window's (0)
     int width() const { return width_; }
     int height() const { return height_; }
+    int sphere_table_fills() const { return sphere_tables_ ? sphere_tables_->fills() : 0; }  // of the current tables
 
     // With footprints: the last frame's floor irradiance E [W/m^2] per pixel (rows bottom-first),
     // and how many terms it drew over their footprints.
@@ -85,8 +90,13 @@ private:
     // The footprint route's floor: the irradiance target filled, then the MSAA floor shaded from it;
     // false (nothing drawn) where no term is bounded: the one-pass floor then, no footprint code.
     bool draw_floor_by_footprints(const DrawList& drawn, const Scene& scene, const ViewSettings& settings,
-                                  const glm::dvec3& origin, const glm::dmat4& clip, const ViewStd140& view);
+                                  const glm::dvec3& origin, const glm::dmat4& clip, const ViewStd140& view,
+                                  const FloorVariant& variant);
     void ensure_irradiance_target();
+    // The variant's sphere tables, filled for the drawn lights and spheres: again only when they
+    // or the variant changed since the last frame.
+    void update_sphere_tables(const FloorVariant& variant, const DrawList& drawn, glm::dvec3 origin,
+                              const SceneUniforms& uniforms);
     void resolve();
 
     int width_, height_, samples_ = 1;
@@ -97,6 +107,9 @@ private:
     GlFramebuffer irradiance_fbo_;
     GlBuffer terms_view_ubo_, footprint_ubo_;
     int footprint_terms_ = 0;
+    std::unique_ptr<SphereTables> sphere_tables_;
+    FloorVariant sphere_tables_variant_;
+    std::vector<double> sphere_tables_inputs_;  // what they were filled from (lights, spheres, origin)
     GlProgram mirror_program_;
     GlVertexArray vao_;
     GlBuffer view_ubo_, mirror_ubo_;
