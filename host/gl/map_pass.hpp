@@ -10,6 +10,8 @@
 #include "scene.hpp"
 
 #include <GL/gl.h>
+#include <glm/vec3.hpp>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -28,6 +30,13 @@ struct MapPassOptions {
     // Which blockers each term is tested against (DrawListOptions::occlusion_pairs): those the
     // host decides may meet it, or every one (srefl bench's "all tests compiled in").
     OcclusionPairs occlusion_pairs = OcclusionPairs::decided;
+    // Draw each bounded object's terms over its footprint only (issue 15, draw/footprint_terms.hpp),
+    // added by blending after the full-map pass of the rest (the direct light, unbounded terms).
+    // The real-time pass only (subsamples 1): the floor command's edge refinement looks at every
+    // term of a pixel at once, so it keeps the full pass.
+    bool footprints = false;
+    // The footprints' margin beyond the lit region, in pixels (the map's larger pixel side each).
+    double footprint_margin_pixels = 1.0;
 };
 
 // The draw list a map pass of this grid draws (what `srefl shader` prints the variant of).
@@ -44,9 +53,27 @@ public:
     Image render() { draw(); return read(); }
     // Fills the sphere tables again (what a moved light or sphere costs); a no-op without tables.
     void fill_sphere_tables();
+    // The full-map pass's variant (with footprints: the terms left to the full map).
     const FloorVariant& variant() const { return variant_; }
+    // The terms drawn over their footprints, and the share of the map's pixels they cover
+    // together (each footprint's area clipped to the map, summed, over the map's).
+    int footprint_terms() const { return int(footprints_.size()); }
+    double footprint_share() const { return footprint_share_; }
 
 private:
+    // One bounded object over its footprint (FootprintTerm): its program (of footprint_programs_)
+    // and blocks, the object alone, every light.
+    struct FootprintDraw {
+        GLuint program;
+        std::unique_ptr<SceneUniforms> uniforms;
+        GlBuffer block;  // SreflFootprint
+        int corners;
+    };
+    // Compiles and uploads the footprint terms; returns what the full-map pass keeps.
+    DrawList setup_footprints(const DrawList& drawn, Method method, const glm::dvec3& origin, const MapPassOptions& options);
+    GLuint footprint_program(const FloorVariant& variant);
+    void draw_footprints();
+
     FloorGrid grid_;
     FloorVariant variant_;
     std::unique_ptr<SceneUniforms> uniforms_;  // the scene's blocks
@@ -56,6 +83,9 @@ private:
     GlVertexArray vao_;
     GlTexture texture_;
     GlFramebuffer fbo_;
+    std::map<FloorVariant, GlProgram> footprint_programs_;
+    std::vector<FootprintDraw> footprints_;
+    double footprint_share_ = 0.0;
 };
 
 }  // namespace srefl

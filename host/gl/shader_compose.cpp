@@ -338,6 +338,9 @@ void append_occlusion_tail(const FloorVariant& v, std::ostringstream& defines, s
 std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target target) {
     if (stage == FloorStage::fullscreen_vertex) return compose_shader("", "floor/fullscreen.vert.glsl", target);
     if (stage == FloorStage::view_vertex) return compose_shader("", "view/floor.vert.glsl", target);
+    if (stage == FloorStage::footprint_vertex)
+        return compose_shader("#define SREFL_HOST_FOOTPRINT_CORNERS " + std::to_string(kMaxFootprintCorners) + "\n",
+                              "floor/footprint.vert.glsl", target);
 
     // Only the files of the kinds present and of the method chosen go in, so the source holds no
     // code, and no comment, of what the scene does not use.
@@ -467,7 +470,10 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     }
     append_resolved("floor/reflected.glsl", seen, body);
     if (view && v.direct_shadows) append_direct_shadows(v, defines, seen, body);
-    append_resolved(view ? "view/floor.frag.glsl" : "floor/map.frag.glsl", seen, body);
+    append_resolved(view                                             ? "view/floor.frag.glsl"
+                    : stage == FloorStage::view_irradiance_fragment ? "view/floor_irradiance.frag.glsl"
+                                                                    : "floor/map.frag.glsl",
+                    seen, body);
     const std::string text = defines.str() + body;
     return prologue(target, text) + text;
 }

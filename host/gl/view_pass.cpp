@@ -2,6 +2,7 @@
 
 #include "draw/draw_list.hpp"
 #include "draw/shadow_pairs.hpp"
+#include "draw/footprint_terms.hpp"
 #include "draw/pack_blocks.hpp"
 #include "shader_interface.hpp"
 #include "gl/gl_program.hpp"
@@ -135,6 +136,134 @@ GLuint ViewPass::floor_program(const FloorVariant& v) {
     return floor_programs_.emplace(v, std::move(program)).first->second.get();
 }
 
+GLuint ViewPass::program_of(std::map<FloorVariant, GlProgram>& cache, const FloorVariant& v, FloorStage vertex,
+                            FloorStage fragment) {
+    auto it = cache.find(v);
+    if (it != cache.end()) return it->second.get();
+    GlProgram program = link_program(compose_floor_shader(v, vertex, Target::gl330), compose_floor_shader(v, fragment, Target::gl330));
+    SceneUniforms::bind_blocks(program.get());
+    bind_uniform_block(program.get(), kBlockView, kBindingView);
+    bind_uniform_block(program.get(), kBlockFootprint, kBindingFootprint);
+    if (v.sphere_table > 0) SphereTables::bind_sampler(program.get());
+    return cache.emplace(v, std::move(program)).first->second.get();
+}
+
+void ViewPass::ensure_irradiance_target() {
+    if (irradiance_.get()) return;
+    irradiance_ = GlTexture::create();
+    glBindTexture(GL_TEXTURE_2D, irradiance_.get());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, width_, height_, 0, GL_RED, GL_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    irradiance_fbo_ = GlFramebuffer::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, irradiance_fbo_.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, irradiance_.get(), 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw GlError("the view's irradiance target (GL_R32F) is not complete");
+    shade_program_ = link_program(compose_shader("", "view/floor.vert.glsl", Target::gl330),
+                                  compose_shader("", "view/floor_shade.frag.glsl", Target::gl330));
+    bind_uniform_block(shade_program_.get(), kBlockView, kBindingView);
+    glUseProgram(shade_program_.get());
+    glUniform1i(glGetUniformLocation(shade_program_.get(), "srefl_view_irradiance"), 0);
+    terms_view_ubo_ = GlBuffer::create();
+    footprint_ubo_ = GlBuffer::create();
+}
+
+namespace {
+
+// The floor length of one pixel at floor point F, seen from eye: |F - eye| times the pixel's
+// angle, stretched by 1/sin(elevation) = |F - eye|/eye.y along the view ray (the longest way).
+double pixel_floor_size(glm::dvec2 F, const Camera& camera, int height) {
+    const double pixel_angle = 2.0 * std::tan(glm::radians(camera.fov_deg) / 2.0) / height;
+    const glm::dvec3 d = glm::dvec3(F.x, 0.0, F.y) - camera.position;
+    return glm::dot(d, d) * pixel_angle / std::max(camera.position.y, 1e-9);
+}
+
+}  // namespace
+
+bool ViewPass::draw_floor_by_footprints(const DrawList& drawn, const Scene& scene, const ViewSettings& settings,
+                                        const glm::dvec3& origin, const glm::dmat4& clip, const ViewStd140& view,
+                                        const FloorVariant& variant) {
+    // The margin: the footprint's largest pixel on the floor (at a corner: |F - eye|^2 is convex).
+    const FootprintMargin margin = [&](const std::vector<glm::dvec2>& tight) {
+        double m = 0.0;
+        for (glm::dvec2 c : tight) m = std::max(m, pixel_floor_size(c, scene.camera, height_));
+        return settings.footprint_margin_pixels * m;
+    };
+    const FootprintSplit split = split_footprints(drawn, settings.method, margin);
+    footprint_terms_ = int(split.terms.size());
+    if (split.terms.empty() && settings.footprint_margin_pixels >= 0.0) return false;  // the one-pass floor
+    ensure_irradiance_target();
+
+    glBindFramebuffer(GL_FRAMEBUFFER, irradiance_fbo_.get());
+    glViewport(0, 0, width_, height_);
+    glDisable(GL_DEPTH_TEST);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBindVertexArray(vao_.get());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
+    // The full floor first (the direct light and the unbounded terms), then each bounded object
+    // added over its footprint. Unlike the map pass (MapPass::draw_by_footprints: each pixel
+    // shaded once, the footprint's draw with the full floor's terms), the direct light stays the
+    // floor quad's: a view's floor point is interpolated over the triangle drawn, so a footprint
+    // that drew the direct light too would round it differently (measured rel-L1 1.4e-6 against
+    // the full-screen route, against 1.8e-7 so).
+    {
+        const SceneUniforms uniforms(split.full_floor, origin, settings.sphere_cutoff);
+        // The exact spheres are never bounded: the full floor keeps all of the drawn list's, in
+        // its order, so the tables filled for it (update_sphere_tables) serve.
+        FloorVariant full = variant_of(split.full_floor, settings.method, 1);
+        full.sphere_table = full.spheres > 0 ? variant.sphere_table : 0;
+        glUseProgram(program_of(irradiance_programs_, full, FloorStage::view_vertex, FloorStage::view_irradiance_fragment));
+        uniforms.bind();
+        if (full.sphere_table > 0) sphere_tables_->bind();
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
+    ViewStd140 terms_view = view;
+    terms_view.shading[2] = 0.0f;  // the object alone: no direct light
+    glBindBuffer(GL_UNIFORM_BUFFER, terms_view_ubo_.get());
+    glBufferData(GL_UNIFORM_BUFFER, sizeof terms_view, &terms_view, GL_STREAM_DRAW);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, terms_view_ubo_.get());
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
+    for (const FootprintTerm& t : split.terms) {
+        const SceneUniforms alone(t.drawn, origin, settings.sphere_cutoff);
+        const PackedBlock block = pack_footprint_block(t.corners, clip, origin);
+        glBindBuffer(GL_UNIFORM_BUFFER, footprint_ubo_.get());
+        glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.bytes.size()), block.bytes.data(), GL_STREAM_DRAW);
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingFootprint, footprint_ubo_.get());
+        glUseProgram(program_of(footprint_programs_, variant_of(t.drawn, settings.method, 1), FloorStage::footprint_vertex,
+                                FloorStage::view_irradiance_fragment));
+        alone.bind();
+        glDrawArrays(GL_TRIANGLE_FAN, 0, GLsizei(t.corners.size()));
+    }
+    glDisable(GL_BLEND);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
+
+    // The multisampled frame: the floor shaded from the irradiance at each pixel's center, the
+    // value the one-pass floor computes there (its fragments run once a pixel, at the center).
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
+    glViewport(0, 0, width_, height_);
+    glEnable(GL_DEPTH_TEST);
+    glUseProgram(shade_program_.get());
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, irradiance_.get());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    return true;
+}
+
+std::vector<float> ViewPass::read_irradiance() {
+    std::vector<float> E(size_t(width_) * height_, 0.0f);
+    if (!irradiance_fbo_.get()) return E;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, irradiance_fbo_.get());
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width_, height_, GL_RED, GL_FLOAT, E.data());
+    check_gl("view pass irradiance read-back");
+    return E;
+}
+
 void ViewPass::update_sphere_tables(const FloorVariant& variant, const DrawList& drawn, glm::dvec3 origin,
                                     const SceneUniforms& uniforms) {
     if (variant.sphere_table == 0) return;
@@ -209,12 +338,20 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     glEnable(GL_DEPTH_TEST);
     glBindVertexArray(vao_.get());
 
-    glUseProgram(floor_program(variant));
-    uniforms.bind();
-    if (light_sizes.get() != 0) glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(kBindingLightSizes), light_sizes.get());
-    if (variant.sphere_table > 0) sphere_tables_->bind();
-    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    footprint_terms_ = 0;
+    // The footprint route (issue 15) adds the reflected terms alone over their footprints: a
+    // variant with filtered edges, several shading samples, shadows of the direct light or
+    // occlusion (whose terms read the other objects) draws the one-pass floor instead.
+    const bool by_footprints = settings.footprints && !variant.filtered_edges && variant.view_samples <= 1 &&
+                               !variant.direct_shadows && variant.occlusion_mirrors == 0;
+    if (!by_footprints || !draw_floor_by_footprints(drawn, scene, settings, origin, glm::dmat4(clip), block, variant)) {
+        glUseProgram(floor_program(variant));
+        uniforms.bind();
+        if (light_sizes.get() != 0) glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(kBindingLightSizes), light_sizes.get());
+        if (variant.sphere_table > 0) sphere_tables_->bind();
+        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
 
     if (!settings.reflection_only) {
         glUseProgram(mirror_program_.get());

@@ -13,6 +13,7 @@
 #include "gl/gl_object.hpp"
 #include "gl/scene_uniforms.hpp"
 #include "gl/shader_compose.hpp"
+#include "shader_interface.hpp"
 #include "gl/sphere_tables.hpp"
 #include "scene.hpp"
 
@@ -33,6 +34,15 @@ struct ViewSettings {
     // The spheres' per-fragment early-out: skip the solve where E < 1e-3 of its peak
     // (ref::sphere_cutoff_radius), below what 8 bits show after tone mapping.
     double sphere_cutoff = 1e-3;
+    // Draw each bounded object's terms over its footprint only (issue 15): the floor's
+    // irradiance goes to a float target (the direct light and unbounded terms over the whole
+    // floor, each bounded object added over its footprint), then is shaded and tone-mapped.
+    // A scene with no bounded term draws the one-pass floor.
+    // false: the one-pass floor (every term on every floor fragment).
+    bool footprints = true;
+    // The footprints' margin beyond the lit region, in pixels of the view (a filtered edge's reach).
+    // Negative: every term over the full floor, through the same irradiance target (a reference).
+    double footprint_margin_pixels = 1.0;
     // The exact spheres tabulated at n x n per light x sphere (gl/sphere_tables.hpp: one fetch a
     // fragment; filled again only when a light or a sphere moves); 0: solved per fragment.
     int sphere_table = 0;
@@ -74,8 +84,20 @@ public:
     int height() const { return height_; }
     int sphere_table_fills() const { return sphere_tables_ ? sphere_tables_->fills() : 0; }  // of the current tables
 
+    // With footprints: the last frame's floor irradiance E [W/m^2] per pixel (rows bottom-first),
+    // and how many terms it drew over their footprints.
+    std::vector<float> read_irradiance();
+    int footprint_terms() const { return footprint_terms_; }
+
 private:
     GLuint floor_program(const FloorVariant& variant);
+    GLuint program_of(std::map<FloorVariant, GlProgram>& cache, const FloorVariant& v, FloorStage vertex, FloorStage fragment);
+    // The footprint route's floor: the irradiance target filled, then the MSAA floor shaded from it;
+    // false (nothing drawn) where no term is bounded: the one-pass floor then, no footprint code.
+    bool draw_floor_by_footprints(const DrawList& drawn, const Scene& scene, const ViewSettings& settings,
+                                  const glm::dvec3& origin, const glm::dmat4& clip, const ViewStd140& view,
+                                  const FloorVariant& variant);
+    void ensure_irradiance_target();
     // The variant's sphere tables, filled for the drawn lights and spheres: again only when they
     // or the variant changed since the last frame.
     void update_sphere_tables(const FloorVariant& variant, const DrawList& drawn, glm::dvec3 origin,
@@ -84,6 +106,12 @@ private:
 
     int width_, height_, samples_ = 1;
     std::map<FloorVariant, GlProgram> floor_programs_;
+    std::map<FloorVariant, GlProgram> irradiance_programs_, footprint_programs_;
+    GlProgram shade_program_;
+    GlTexture irradiance_;
+    GlFramebuffer irradiance_fbo_;
+    GlBuffer terms_view_ubo_, footprint_ubo_;
+    int footprint_terms_ = 0;
     std::unique_ptr<SphereTables> sphere_tables_;
     FloorVariant sphere_tables_variant_;
     std::vector<double> sphere_tables_inputs_;  // what they were filled from (lights, spheres, origin)
