@@ -293,7 +293,7 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     // The direct light's shadows: compiled in where some object may stand between a light and
     // the floor the camera sees (draw/shadow_pairs.hpp); then every object is drawn, as a blocker
     // need not reflect onto the floor (its reflection terms are 0 where culling would drop it).
-    const bool shadows = !settings.reflection_only &&
+    const bool shadows = settings.shadows && !settings.reflection_only &&
                          (seen ? scene_may_shadow_floor(scene, seen->x0, seen->z0, seen->x1, seen->z1)
                                : scene_may_shadow_floor(scene, origin.x - half, origin.z - half, origin.x + half,
                                                         origin.z + half));

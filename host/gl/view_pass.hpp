@@ -43,6 +43,9 @@ struct ViewSettings {
     // The footprints' margin beyond the lit region, in pixels of the view (a filtered edge's reach).
     // Negative: every term over the full floor, through the same irradiance target (a reference).
     double footprint_margin_pixels = 1.0;
+    // The direct light's shadows where some object may cast one on the visible floor
+    // (draw/shadow_pairs.hpp); false: unshadowed direct light.
+    bool shadows = true;
     // The exact spheres tabulated at n x n per light x sphere (gl/sphere_tables.hpp: one fetch a
     // fragment; filled again only when a light or a sphere moves); 0: solved per fragment.
     int sphere_table = 0;

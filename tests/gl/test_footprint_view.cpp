@@ -4,6 +4,8 @@
 // (the bound; the two differ by the interpolation of the floor point over a different
 // triangle and the order of the additions, float32 rounding), and the final 8-bit frame against
 // the one-pass floor (footprints off): a byte may differ by 1 where rounding crosses a step.
+// The route adds terms alone, so the views here draw no shadows and unfiltered edges: with either
+// the view takes the one-pass floor.
 #include "../support/gl_fixture.hpp"
 #include "gl/view_pass.hpp"
 
@@ -42,11 +44,12 @@ TEST(FootprintView_GL, EqualToTheFullScreenFloor) {
         ViewPass pass(320, 180);
         ViewSettings full;
         full.method = method, full.footprint_margin_pixels = -1.0;
+        full.shadows = false, full.filtered_edges = false;
         pass.draw(scene, full);
         const std::vector<float> a = pass.read_irradiance();
         EXPECT_EQ(pass.footprint_terms(), 0);  // a negative margin: every term over the full floor
-        ViewSettings drawn;
-        drawn.method = method;
+        ViewSettings drawn = full;
+        drawn.footprint_margin_pixels = 1.0;
         pass.draw(scene, drawn);
         const std::vector<float> b = pass.read_irradiance();
         const std::vector<std::uint8_t> rgb = pass.read_rgb();
@@ -54,8 +57,8 @@ TEST(FootprintView_GL, EqualToTheFullScreenFloor) {
         EXPECT_GE(terms, 2);  // the discs and the plate: one footprint an object
         double diff = 0.0, sum = 0.0;
         for (size_t i = 0; i < a.size(); ++i) diff += std::abs(double(b[i]) - a[i]), sum += std::abs(double(a[i]));
-        ViewSettings one_pass;
-        one_pass.method = method, one_pass.footprints = false;
+        ViewSettings one_pass = drawn;
+        one_pass.footprints = false;
         pass.draw(scene, one_pass);
         const std::vector<std::uint8_t> rgb_one = pass.read_rgb();
         int off = 0, worst = 0;
@@ -92,6 +95,17 @@ TEST(FootprintView_GL, NoBoundedTermDrawsTheOnePassFloor) {
     off.footprints = false;
     pass.draw(s, off);
     EXPECT_EQ(pass.read_rgb(), with);
+}
+
+// Filtered edges (the view's default) read the pixel's footprint, which a term drawn alone over
+// its polygon does not see: the view then draws the one-pass floor.
+TEST(FootprintView_GL, FilteredEdgesTakeTheOnePassFloor) {
+    SREFL_REQUIRE_CONTEXT();
+    ViewPass pass(160, 90);
+    ViewSettings filtered;
+    filtered.shadows = false;
+    pass.draw(several_objects(), filtered);
+    EXPECT_EQ(pass.footprint_terms(), 0);
 }
 
 }  // namespace
