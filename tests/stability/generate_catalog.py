@@ -161,10 +161,10 @@ add("sized_huge_under", "a light of radius 1.95 (3.9 r) just under the disc (its
 # outline; the long-double twin checks the closed form (polygon_irradiance_sized).
 add("sized_polygon", "a square plate lit by a light of radius 0.05 (rho/|L - P| = 0.05)",
     scene([0.3, 1.0, 0.2], [polygon([[-0.5, 2, -0.5], [0.5, 2, -0.5], [0.5, 2, 0.5], [-0.5, 2, 0.5]])], radius=0.05),
-    box(-0.6, -0.4, 2.0), size=SIZED, bound=0.08,
-    why=("known limit, not rounding: the GPU floor pass draws polygons by the point formula at the light's center "
-         "(no penumbra), so its error is the penumbra's share, measured 5.4e-2 (= vs point); the closed form "
-         "polygon_irradiance_sized, which the long-double twin checks, is 1.7e-3 off the exact integral (closed/exact)"))
+    box(-0.6, -0.4, 2.0), size=SIZED, bound=3e-3,
+    why=("the closed form's own error, not rounding: the GPU floor pass draws the plate by "
+         "polygon_irradiance_sized (its closed form, which the long-double twin checks), measured 1.3e-3 "
+         "against the reference's exact integral (closed/exact 1.7e-3)"))
 # 13. Polygons (issue 12; docs/physics.md "Polygon"): the GPU's exact map is the inverse test per
 # fragment; the paper's map the vertices' floor images from L' computed in double on the host.
 sq = lambda y, hw=0.5: [[-hw, y, -hw], [hw, y, -hw], [hw, y, hw], [-hw, y, hw]]
@@ -242,19 +242,13 @@ for o, tag in ((1e4, "1e4"), (1e6, "1e6")):
     add(f"cylinder_offset_{tag}", f"horizontal can and light moved by ({tag}, 0, -{tag})",
         scene([o + 0.3, 1.0, -o + 0.2], [cylinder([o, 2, -o], [1, 0, 0], 0.4, 2.0)]), box(o, -o, 6.0))
 # 15. Blockers that graze paths (issue 13; docs/physics.md "Occlusion"). The long-double twin
-# occludes with its own segment tests (ld); the GPU floor pass does not occlude yet, so its error
-# is the share the blocker takes (stated as the bound where it is not 0).
-def gpu_no_occlusion(share):
-    return ("the GPU floor pass does not occlude yet (the reference does): its rel-L1 is the blocked share of "
-            f"the map, measured {share}; the long-double twin agrees with the reference's blocking (ld)")
+# occludes with its own segment tests (ld); the GPU floor pass occludes with its float32 ones.
 # A sphere whose silhouette cuts the disc's beam: the shadow edge is the paths tangent to it.
 add("occlusion_sphere_shadow_edge", "a sphere half in a disc's reflected beam (paths tangent to it at the shadow's edge)",
-    scene([0.0, 1.0, 0.0], [circle([0, d, 0], r), sphere([0.45, 1.2, 0.0], 0.2)]), box(0, 0, 2.5),
-    bound=0.1, why=gpu_no_occlusion("4.4e-2"))
+    scene([0.0, 1.0, 0.0], [circle([0, d, 0], r), sphere([0.45, 1.2, 0.0], 0.2)]), box(0, 0, 2.5))
 # A horizontal disc whose rim crosses a disc's beam: paths through its edge.
 add("occlusion_disc_blocker_rim", "a disc whose rim crosses a disc's reflected beam (paths through the edge)",
-    scene([0.0, 1.0, 0.0], [circle([0, d, 0], r), circle([0.6, 0.8, 0.0], 0.4, n=[0, 1, 0])]), box(0, 0, 2.5),
-    bound=0.3, why=gpu_no_occlusion("0.16"))
+    scene([0.0, 1.0, 0.0], [circle([0, d, 0], r), circle([0.6, 0.8, 0.0], 0.4, n=[0, 1, 0])]), box(0, 0, 2.5))
 # The tangent sphere of occlusion_sphere_tangent moved 1e-9 into the beam: a sliver of paths, 1e-9
 # wide, enters it; double and long double must agree that (almost) nothing is blocked.
 g2 = [g[0] + (0.2 - 1e-9) * 2 / s5, g[1] + (0.2 - 1e-9) / s5]
@@ -262,13 +256,12 @@ add("occlusion_sphere_tangent_1e-9", "a sphere 1e-9 inside a disc's reflected be
     scene([0.0, 1.0, 0.0], [circle([0, d, 0], r), sphere([g2[0], g2[1], 0.0], 0.2)]), box(0, 0, 2.5))
 # A sphere mirror whose incoming light grazes a small sphere between it and the light.
 add("occlusion_sphere_mirror_grazed", "a small sphere between a light and a sphere mirror, grazing the light's paths",
-    scene([0.0, 0.8, 0.0], [sphere([0, d, 0], r), sphere([0.35, 1.25, 0.0], 0.1)]), box(0, 0, 6.0),
-    bound=0.05, why=gpu_no_occlusion("2.2e-2"))
+    scene([0.0, 0.8, 0.0], [sphere([0, d, 0], r), sphere([0.35, 1.25, 0.0], 0.1)]), box(0, 0, 6.0))
 # A plate over a horizontal can, its edge across the can's reflected light.
 add("occlusion_polygon_over_cylinder", "a plate under a horizontal can, its edge across the can's light",
     scene([0.2, 0.9, 0.0], [cylinder([0, 2, 0], [0, 0, 1], 0.4, 2.0),
                             polygon([[0.5, 1.1, -0.6], [1.5, 1.1, -0.6], [1.5, 1.1, 0.6], [0.5, 1.1, 0.6]])]),
-    box(0, 0, 6.0), bound=0.1, why=gpu_no_occlusion("5.9e-2"))
+    box(0, 0, 6.0))
 with open(os.path.join(out, "catalog.json"), "w") as f:
     json.dump({"cases": cases}, f, indent=1); f.write("\n")
 print(len(cases), "cases")
