@@ -64,7 +64,7 @@ ViewerState::ViewerState(const Scene& scene, Method method) : initial_(scene), s
 
 bool ViewerState::is_key(char key) {
     const char k = char(std::toupper(static_cast<unsigned char>(key)));
-    return k != '\0' && std::strchr("KLOYXCASDVBNMGH123R", k) != nullptr;
+    return k != '\0' && std::strchr("KLOYXCASDVBNMGH123RE", k) != nullptr;
 }
 
 void ViewerState::rebuild() {
@@ -123,6 +123,7 @@ std::optional<std::string> ViewerState::apply(char key) {
         case '2': settings_.method = Method::exact; return std::nullopt;
         case '3': settings_.method = Method::splat; return std::nullopt;
         case 'R': settings_.reflection_only = !settings_.reflection_only; return std::nullopt;
+        case 'E': settings_.filtered_edges = !settings_.filtered_edges; return std::nullopt;  // the staircase, to compare
         default: return std::string("unknown key '") + key + "'";
     }
     if (step) *step += delta;
@@ -176,6 +177,7 @@ std::string ViewerState::status() const {
     s += std::string("  ") + to_string(settings_.method);
     if (settings_.method == Method::splat) s += " (floor drawn exact)";  // view_pass.hpp
     if (settings_.reflection_only) s += "  reflection only";
+    if (!settings_.filtered_edges) s += "  edges unfiltered";
     return s;
 }
 

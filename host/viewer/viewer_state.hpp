@@ -12,6 +12,7 @@
 //   G / H   light radius + / - 0.02        (the first light; a sphere of that radius, 0 a point)
 //   1 2 3   method paper / exact / splat (splat draws the exact floor: host/gl/view_pass.hpp)
 //   R       the floor's reflected term alone, on and off
+//   E       the patch edges unfiltered (one evaluation a pixel: the staircase), on and off
 // A radius below 0, or one whose light sphere would meet an object or the floor, is refused.
 // A move that would put the light at or above an object's lowest point (a disc's rim, a sphere's
 // bottom), or at or under the floor, is refused with a message, as is a switch of the object

@@ -94,6 +94,12 @@ TEST(ViewerState, StatusShowsTheClosedFormPatch) {
     s.apply('R');
     EXPECT_EQ(s.settings().method, Method::paper);
     EXPECT_TRUE(s.settings().reflection_only);
+    EXPECT_TRUE(s.settings().filtered_edges);  // the view's default
+    s.apply('E');
+    EXPECT_FALSE(s.settings().filtered_edges);
+    EXPECT_NE(s.status().find("edges unfiltered"), std::string::npos);
+    s.apply('e');
+    EXPECT_TRUE(s.settings().filtered_edges);
     EXPECT_TRUE(s.apply('Q'));  // not a key
     EXPECT_FALSE(ViewerState::is_key('Q'));
 }

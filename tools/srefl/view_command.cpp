@@ -21,7 +21,7 @@ int view_command(Args args) {
         for (char c : *keys) {
             if (c == ' ') continue;
             if (!ViewerState::is_key(c))
-                throw UsageError(std::string("--keys: '") + c + "' is not a key (K L Y X C A S D V B N M 1 2 3 R)");
+                throw UsageError(std::string("--keys: '") + c + "' is not a key (K L O Y X C A S D V B N M G H 1 2 3 R E)");
             options.keys.push_back(c);
         }
     }
