@@ -75,8 +75,12 @@ TEST_P(SphereTable_GL, ConvergesToTheSolve) {
         const srefl::MapError e = srefl::compare_maps(pass.render(), solved);
         std::printf("%-30s n = %4d  rel-L1 %.2e  max %.2e\n", c.name, n, e.rel_l1, e.rel_max);
         ASSERT_TRUE(e.finite);
-        if (n == c.side_for_1e3) EXPECT_LE(e.rel_l1, 1e-3) << c.name;
-        if (n > 64) EXPECT_LE(e.rel_l1, previous / 3.5) << c.name << ": not second order at n = " << n;
+        if (n == c.side_for_1e3) {
+            EXPECT_LE(e.rel_l1, 1e-3) << c.name;
+        }
+        if (n > 64) {
+            EXPECT_LE(e.rel_l1, previous / 3.5) << c.name << ": not second order at n = " << n;
+        }
         previous = e.rel_l1;
     }
 }
