@@ -26,6 +26,11 @@ endif()
 file(GLOB SREFL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${SREFL_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
+  # The packaging check builds a consumer project against the library: the Release run's check,
+  # which sanitizers add nothing to (it only slows CI by the consumer's build).
+  if(SREFL_SANITIZE AND name STREQUAL "cmake_consumer")
+    continue()
+  endif()
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:srefl> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli_${name} PROPERTIES LABELS cli SKIP_RETURN_CODE 77
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
