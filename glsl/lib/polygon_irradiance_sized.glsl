@@ -26,6 +26,7 @@
 #ifndef SREFL_POLYGON_IRRADIANCE_SIZED
 #define SREFL_POLYGON_IRRADIANCE_SIZED
 #include "lib/halfplane_disc_fraction.glsl"
+#include "lib/polygon_orientation.glsl"
 #include "lib/mirror_virtual_light.glsl"
 float srefl_polygon_irradiance_sized(vec3 F, vec3 N, vec3 L, float I, float rho, vec3 P, vec3 n, vec4 V[16], int count, float R) {
     float a = dot(L - P, n);
@@ -40,13 +41,7 @@ float srefl_polygon_irradiance_sized(vec3 F, vec3 N, vec3 L, float I, float rho,
     float vn = dot(v, n);
     vec3 vt = v - vn * n;
     float k = s * rho * inversesqrt(max(1e-30, 1.0 - rho * rho / d2));
-    vec3 area = vec3(0.0);
-    for (int i = 0; i < 16; ++i) {
-        if (i >= count) break;
-        int j = i + 1 == count ? 0 : i + 1;
-        area += cross(V[i].xyz - P, V[j].xyz - P);
-    }
-    float orientation = dot(area, n) > 0.0 ? 1.0 : -1.0;
+    float orientation = srefl_polygon_orientation(P, n, V, count);
     float lost = 0.0;
     for (int i = 0; i < 16; ++i) {
         if (i >= count) break;

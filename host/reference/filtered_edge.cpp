@@ -3,6 +3,7 @@
 #include "reference/circle.hpp"
 #include "reference/sized_light.hpp"
 #include "reference/sphere.hpp"
+#include "reference/polygon.hpp"
 
 #include <glm/geometric.hpp>
 #include <algorithm>
@@ -63,9 +64,7 @@ double polygon_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, gl
     const double vn = glm::dot(v, n);
     const glm::dvec3 vt = v - vn * n;
     const double k = s * rho / std::sqrt(std::max(1e-300, 1.0 - rho * rho / d2));
-    glm::dvec3 area(0.0);
-    for (int i = 0; i < count; ++i) area += glm::cross(V[i] - P, V[(i + 1) % count] - P);
-    const double orientation = glm::dot(area, n) > 0.0 ? 1.0 : -1.0;
+    const double orientation = polygon_orientation(P, n, V, count);
     double lost = 0.0;
     for (int i = 0; i < count; ++i) {
         const glm::dvec3 m = orientation * glm::cross(n, V[(i + 1) % count] - V[i]);  // inward

@@ -1,6 +1,7 @@
 #include "reference/light_visibility.hpp"
 
 #include "reference/sized_light.hpp"
+#include "reference/polygon.hpp"
 
 #include <glm/geometric.hpp>
 #include <algorithm>
@@ -54,9 +55,7 @@ double polygon_light_visibility(glm::dvec3 F, glm::dvec3 L, double rho, glm::dve
     const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
     if (a * b >= 0.0) return 1.0;
     const Trace t = cone_trace(F, L, rho, P, n, a, b);
-    glm::dvec3 area(0.0);
-    for (int i = 0; i < count; ++i) area += glm::cross(V[i] - P, V[(i + 1) % count] - P);
-    const double orientation = glm::dot(area, n) > 0.0 ? 1.0 : -1.0;
+    const double orientation = polygon_orientation(P, n, V, count);
     double lost = 0.0;
     for (int i = 0; i < count; ++i) {
         const glm::dvec3 m = orientation * glm::cross(n, V[(i + 1) % count] - V[i]);  // inward, |edge| long

@@ -13,6 +13,12 @@ PolygonVertices polygon_vertices(const std::vector<glm::dvec3>& vertices) {
     return V;
 }
 
+double polygon_orientation(glm::dvec3 P, glm::dvec3 n, const PolygonVertices& V, int count) {
+    glm::dvec3 area(0.0);
+    for (int i = 0; i < count; ++i) area += glm::cross(V[i] - P, V[(i + 1) % count] - P);
+    return glm::dot(area, n) > 0.0 ? 1.0 : -1.0;
+}
+
 double polygon_coverage(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, glm::dvec3 n, const PolygonVertices& V, int count) {
     const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
     if (!(a * b > 0.0) || !(L.y > 0.0)) return 0.0;

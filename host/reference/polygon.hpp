@@ -18,6 +18,10 @@ using PolygonVertices = std::array<glm::dvec3, kPolygonMaxVertices>;
 // The fixed-size form of a scene polygon's vertices (Object::vertices, at most 16), the rest zero.
 PolygonVertices polygon_vertices(const std::vector<glm::dvec3>& vertices);
 
+// The winding of V[0..count) about n, +1 or -1: orientation * cross(n, V[i+1] - V[i]) points into
+// the polygon for every edge (the sign of its area vector along n).
+double polygon_orientation(glm::dvec3 P, glm::dvec3 n, const PolygonVertices& V, int count);
+
 // The exact, inverse aperture test (the disc's, docs/physics.md "Two ways", 2.): F and L on the
 // same side of the plane, and the segment F -> L' crosses the plane at Q inside the polygon: every
 // edge function dot((V[i+1] - V[i]) x (Q - V[i]), n) of one sign (either winding). Q is found as

@@ -2,6 +2,7 @@
 
 #include "reference/circle.hpp"
 #include "reference/sphere.hpp"
+#include "reference/polygon.hpp"
 
 #include <glm/geometric.hpp>
 #include <algorithm>
@@ -83,10 +84,7 @@ double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double
     const double vn = glm::dot(v, n);
     const glm::dvec3 vt = v - vn * n;
     const double k = s * rho / std::sqrt(std::max(1e-300, 1.0 - rho * rho / d2));
-    // The winding: the sign of the polygon's area about n, so that every edge's normal points in.
-    glm::dvec3 area(0.0);
-    for (int i = 0; i < count; ++i) area += glm::cross(V[i] - P, V[(i + 1) % count] - P);
-    const double orientation = glm::dot(area, n) > 0.0 ? 1.0 : -1.0;
+    const double orientation = polygon_orientation(P, n, V, count);
     double lost = 0.0;
     for (int i = 0; i < count; ++i) {
         const glm::dvec3 vi = V[i] - P, edge = V[(i + 1) % count] - V[i];
