@@ -1,6 +1,7 @@
 #include "reference/sized_light.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/disc_polygon_overlap.hpp"
 #include "reference/sphere.hpp"
 #include "reference/polygon.hpp"
 
@@ -86,6 +87,7 @@ double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double
     const double k = s * rho / std::sqrt(std::max(1e-300, 1.0 - rho * rho / d2));
     const double orientation = polygon_orientation(P, n, V, count);
     double lost = 0.0;
+    int straddling = 0;
     for (int i = 0; i < count; ++i) {
         const glm::dvec3 vi = V[i] - P, edge = V[(i + 1) % count] - V[i];
         const glm::dvec3 m = orientation * glm::cross(n, edge);  // inward, |edge| long
@@ -93,9 +95,27 @@ double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double
         const double t = glm::dot(m, q - vi) / len;               // Q0's distance inside the edge
         const double mvt = glm::dot(m, vt) / len;
         const double h = k * std::sqrt(1.0 + mvt * mvt / (vn * vn));  // the trace's support towards the edge
-        lost += 1.0 - halfplane_disc_fraction(t, h);  // h = 0: a step
+        if (t <= -h) return 0.0;                                       // h = 0: a step
+        straddling += std::abs(t) < h;
+        lost += 1.0 - halfplane_disc_fraction(t, h);
     }
-    const double fraction = std::max(0.0, 1.0 - lost);
+    double fraction = 1.0 - lost;  // exact while at most one edge crosses the trace
+    if (straddling >= 2) {
+        // The trace's ellipse (semi-axes k across v_t, k |v|/|v.n| along it) taken to the unit disc:
+        // the polygon's image is convex, the area fraction the same.
+        const double vt_len = glm::length(vt);
+        const glm::dvec3 e2 = vt_len > 1e-9 * std::sqrt(d2)
+                                  ? vt / vt_len
+                                  : glm::normalize(glm::cross(n, std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+        const glm::dvec3 e1 = glm::cross(n, e2);
+        const double sx = 1.0 / k, sy = std::abs(vn) / (std::sqrt(d2) * k);
+        std::array<glm::dvec2, 16> W{};
+        for (int i = 0; i < count; ++i) {
+            const glm::dvec3 x = (V[i] - P) - q;
+            W[i] = glm::dvec2(glm::dot(x, e1) * sx, glm::dot(x, e2) * sy);
+        }
+        fraction = disc_polygon_overlap(W, count).x;
+    }
     return fraction > 0.0 ? R * I * c / (d2 * std::sqrt(d2)) * fraction : 0.0;
 }
 

@@ -64,23 +64,27 @@ double halfplane_disc_fraction(double t, double h);
 
 // E(F) at the receiver (F, N) from a light of radius rho by a flat convex polygon (vertices
 // V[0..count) in order, either winding, on the plane through P with unit normal n; the
-// polygon's PolygonVertices): circle_irradiance_sized with the disc's lens replaced by per-edge
-// coverage. For each edge, the trace (the support circle towards that edge's normal, as for the
-// disc) loses the part beyond the edge's line, 1 - halfplane_disc_fraction; the losses are
-// summed and the fraction is 1 minus the sum (clamped at 0). Exact where the trace meets one
-// edge at a time; within a trace's size of a corner the two losses overlap and are counted
-// twice (a convex corner: the error is the overlap, at most a quarter of the trace). One loop
-// over the edges, no trigonometry unless the trace straddles an edge.
-// Measured (SizedLightClosed.PolygonErrorTable: rel-L1 along a line across the patch against
-// polygon_irradiance_sized_cone / max |error| over the peak):
-//   rho/|L - P|          1e-3            1e-2            0.03            0.1             0.3
-//   square, horizontal   4.0e-8/2.4e-5   4.1e-6/2.4e-4   3.6e-5/7.2e-4   4.0e-4/2.4e-3   4.3e-3/1.5e-2
-//   triangle, tilted     6.4e-8/4.6e-5   6.3e-6/4.5e-4   5.7e-5/1.4e-3   6.4e-4/4.7e-3   5.7e-3/1.4e-2
-// Past 1e-3 for the same reasons as the disc (the cosine over the cone, the trace's shift).
-// Over a whole floor map the corners dominate (the line above misses them): within a trace's size
-// of a vertex the losses overlap and the clamped fraction reads 0 where the true one is the
-// corner's share (tests/gl/test_floor_sized_polygons.cpp, rel-L1 over a map: square 3.4e-5 at
-// rho/D = 0.01, 3.4e-3 at 0.1; hexagon tilted 1.5e-3 at 0.03, 1.7e-2 at 0.1, 1.5e-1 at 0.3).
+// polygon's PolygonVertices): the point formula at L' times the share of the cone's trace (the
+// ellipse of circle_irradiance_sized, semi-axes k across v_t and k |v|/|v.n| along it) inside the
+// outline. With h = k sqrt(1 + (u.v_t)^2/(v.n)^2) the trace's support towards an edge's inward
+// normal u and t Q0's distance inside the edge: an edge with t <= -h gives 0; no edge with |t| < h
+// gives 1; one gives halfplane_disc_fraction(t, h) (exact: an ellipse against a line is the disc
+// of radius h); two or more (near a corner, or a sliver) take the ellipse to the unit disc by the
+// affine map that shrinks v_t's direction by |v.n|/|v| and all by 1/k (the outline stays convex,
+// areas keep their ratio) and disc_polygon_overlap gives the share exactly. No trigonometry.
+// Measured (SizedLightClosed.PolygonErrorTable: rel-L1 along a line across the patch, and along
+// one from its center out through a vertex's image, against polygon_irradiance_sized_cone /
+// max |error| over the peak):
+//   rho/|L - P|            1e-3            1e-2            0.03            0.1             0.3
+//   square, horizontal     4.0e-8/2.4e-5   4.0e-6/2.4e-4   3.7e-5/7.3e-4   4.1e-4/2.4e-3   3.6e-3/7.3e-3
+//   square, at a corner    3.6e-8/4.0e-5   3.3e-6/3.4e-4   3.0e-5/1.0e-3   3.3e-4/3.5e-3   3.1e-3/1.1e-2
+//   triangle, tilted       6.3e-8/4.5e-5   6.4e-6/4.6e-4   5.7e-5/1.4e-3   6.4e-4/4.6e-3   5.7e-3/1.4e-2
+//   triangle, at a corner  3.8e-8/5.9e-5   3.7e-6/6.0e-4   3.4e-5/1.8e-3   3.8e-4/5.6e-3   3.6e-3/1.4e-2
+// (the per-edge losses summed, as before the outline clipped the trace: 1.1e-3/0.13 at a corner
+// at 1e-2). What is left is the disc's (the cosine over the cone, the trace's shift from Q0).
+// Over a whole floor map (tests/gl/test_floor_sized_polygons.cpp, rel-L1): square 1.4e-6 at
+// rho/D = 0.01, 4.0e-4 at 0.1, 6.7e-3 at 0.3; triangle tilted 4.2e-4 at 0.1; hexagon tilted 2.6e-5 at 0.03,
+// 4.2e-4 at 0.1, 6.4e-3 at 0.3.
 double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
                                 glm::dvec3 P, glm::dvec3 n, const std::array<glm::dvec3, 16>& V, int count,
                                 double R);

@@ -222,6 +222,35 @@ TermLD circle_sized_E(V3 F, V3 L, LD I, LD rho, V3 P, V3 n, LD r, LD R) {
     if (!(fraction > 0)) return {};
     return {point_E(F, f.Lv, R * I) * fraction, P + f.q};
 }
+// The unit disc's share inside the convex polygon W (plane coordinates, either winding): the
+// textbook signed sum over the edges of the disc's overlap with the triangle (origin, W_i, W_i+1),
+// the parts of an edge inside the disc as triangles, those outside as sectors by atan2.
+LD disc_polygon_fraction(const std::vector<std::pair<LD, LD>>& W) {
+    const size_t m = W.size();
+    auto cross2 = [](std::pair<LD, LD> a, std::pair<LD, LD> b) { return a.first * b.second - a.second * b.first; };
+    auto angle = [&](std::pair<LD, LD> a, std::pair<LD, LD> b) {
+        return std::atan2(cross2(a, b), a.first * b.first + a.second * b.second);
+    };
+    LD area = 0, twice = 0;
+    for (size_t i = 0; i < m; ++i) twice += cross2(W[i], W[(i + 1) % m]);
+    for (size_t i = 0; i < m; ++i) {
+        const auto a = W[i], b = W[(i + 1) % m];
+        const LD ex = b.first - a.first, ey = b.second - a.second, ee = ex * ex + ey * ey;
+        if (!(ee > 0)) continue;
+        // |a + t e|^2 = 1: t^2 ee + 2 t (a.e) + |a|^2 - 1 = 0, the chord's part within t in [0, 1].
+        const LD ae = a.first * ex + a.second * ey, aa = a.first * a.first + a.second * a.second;
+        const LD disc = ae * ae - ee * (aa - 1);
+        LD t0 = 1, t1 = 0;
+        if (disc > 0) t0 = std::max<LD>(0, (-ae - std::sqrt(disc)) / ee), t1 = std::min<LD>(1, (-ae + std::sqrt(disc)) / ee);
+        if (!(t0 < t1)) {
+            area += angle(a, b) / 2;
+            continue;
+        }
+        const std::pair<LD, LD> p0{a.first + t0 * ex, a.second + t0 * ey}, p1{a.first + t1 * ex, a.second + t1 * ey};
+        area += angle(a, p0) / 2 + cross2(p0, p1) / 2 + angle(p1, b) / 2;
+    }
+    return std::clamp<LD>((twice > 0 ? area : -area) / kPi, 0, 1);
+}
 TermLD polygon_sized_E(V3 F, V3 L, LD I, LD rho, V3 P, V3 n, const PolygonLD& poly, LD R) {
     const FlatLD f = flat(F, L, P, n);
     if (!f.same_side || f.q.y + P.y < 0 || !(f.Lv.y - F.y > 0)) return {};
@@ -231,13 +260,30 @@ TermLD polygon_sized_E(V3 F, V3 L, LD I, LD rho, V3 P, V3 n, const PolygonLD& po
     for (size_t i = 0; i < m; ++i) area = area + cross(poly.V[i] - P, poly.V[(i + 1) % m] - P);
     const LD orientation = dot(area, n) > 0 ? 1 : -1;
     LD lost = 0;
+    int straddling = 0;
     for (size_t i = 0; i < m; ++i) {
         const V3 vi = poly.V[i] - P, edge = poly.V[(i + 1) % m] - poly.V[i];
         const V3 inward = orientation * cross(n, edge);
         const V3 u = unit(inward);
-        lost += 1 - halfplane_disc_fraction(dot(u, f.q - vi), tr.support(u));
+        const LD t = dot(u, f.q - vi), h = tr.support(u);
+        if (t <= -h) return {};
+        straddling += std::abs(t) < h;
+        lost += 1 - halfplane_disc_fraction(t, h);
     }
-    const LD fraction = std::max<LD>(0, 1 - lost);
+    LD fraction = 1 - lost;
+    if (straddling >= 2) {
+        // The trace's ellipse (semi-axes k across v_t, k |v|/|v.n| along it) to the unit disc.
+        const LD vt_len = len(tr.vt), v_len = len(f.Lv - F);
+        const V3 e2 = vt_len > 1e-9L * v_len ? (1 / vt_len) * tr.vt
+                                             : unit(cross(n, std::abs(n.x) < 0.9L ? V3{1, 0, 0} : V3{0, 1, 0}));
+        const V3 e1 = cross(n, e2);
+        std::vector<std::pair<LD, LD>> W;
+        for (const V3& v : poly.V) {
+            const V3 x = (v - P) - f.q;
+            W.push_back({dot(x, e1) / tr.k, dot(x, e2) * std::abs(tr.vn) / (v_len * tr.k)});
+        }
+        fraction = disc_polygon_fraction(W);
+    }
     if (!(fraction > 0)) return {};
     return {point_E(F, f.Lv, R * I) * fraction, P + f.q};
 }

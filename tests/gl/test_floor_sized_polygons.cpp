@@ -1,22 +1,23 @@
 // GPU floor maps of flat convex polygons lit by lights with a size (issue 12's "with a size").
 // Before this the floor pass took a sized light's polygons by the point formula (a sharp patch,
 // the radius ignored). Now every polygon takes srefl_polygon_irradiance_sized (the point formula
-// times the fraction of the cone that passes the aperture, per-edge half-plane losses) with the
-// light's radius, under both methods, and the paper's characteristic points are not used.
+// times the share of the cone's trace inside the outline) with the light's radius, under both
+// methods, and the paper's characteristic points are not used.
 //  - exact: against ref::floor_map exact, the cone quadrature (polygon_irradiance_sized_cone),
-//    on the same sub-sample points: rel-L1 within the closed form's error. Its header's table is
-//    taken along a line across the patch (square horizontal 4.0e-4 at rho/D = 0.1); over a whole
-//    map the corners dominate: near a vertex the two edges' losses overlap (the wedge outside
-//    both is counted twice) and the fraction, clamped at 0, reads 0 where the true one is the
-//    corner's share of the trace (1/4 for a square, 1/3 for a hexagon at the vertex). Measured
-//    here (llvmpipe; the GPU is the closed form to 2.5e-7, see paper): square 3.4e-5 at
-//    rho/D = 0.01, 3.4e-3 at 0.1; triangle tilted 1.7e-3 at 0.1; hexagon tilted (short edges,
-//    six corners) 1.5e-3 at 0.03, 1.7e-2 at 0.1, 1.5e-1 at 0.3. Bounds: those rounded up ~1.5x,
-//    i.e. issue 12's 2e-3 "with a size" is met only while the trace is small against the edges
-//    (the square at 0.01, the hexagon at 0.03); a corner term is what the closed form lacks.
+//    on the same sub-sample points: rel-L1 within the closed form's error. Over a whole map the
+//    corners count: a trace that two edges cross is clipped by the outline exactly
+//    (srefl_disc_polygon_overlap). Measured here (llvmpipe; the GPU is the closed form to 2.5e-7,
+//    see paper): square 1.4e-6 at rho/D = 0.01, 4.0e-4 at 0.1, 6.7e-3 at 0.3; triangle tilted
+//    4.2e-4 at 0.1; hexagon tilted (short edges, six corners) 2.6e-5 at 0.03, 4.2e-4 at 0.1,
+//    6.4e-3 at 0.3. With the per-edge losses summed instead (the overlap near a corner counted
+//    twice) these were 3.4e-5, 3.4e-3; 1.7e-3; 1.5e-3, 1.7e-2, 1.5e-1. Bounds: the measured x1.5
+//    (1e-5 at the least: float), i.e. issue 11's 2e-3 is met up to rho/D = 0.1 with room, not at
+//    0.3: what is left there is the disc's model error (the cosine over the cone, the trace's
+//    shift from Q0), not the corners.
 //  - paper: against ref::floor_map paper, which takes the same closed form in double: float32
 //    only, rel-L1 <= 2e-5 (the fraction's float32 error is <= 1e-6 absolute,
-//    ProbeKinds_GL.OverlapFractionsFloat32, amplified where the penumbra is narrow).
+//    ProbeKinds_GL.OverlapFractionsFloat32 and DiscPolygonOverlap_GL.Float32, amplified where
+//    the penumbra is narrow).
 // Maps are 16x16 (the cone quadrature costs ~1.5 ms a sample point).
 #include "../support/gl_fixture.hpp"
 #include "gl/map_pass.hpp"
@@ -42,22 +43,25 @@ struct Case {
 const Case kCases[] = {
     {"square horizontal rho 0.01",
      R"({"light": {"position": [0.2, 1, 0.1], "radius": 0.01}, "objects": [{"type": "polygon", "vertices": [[-0.6, 2, -0.6], [0.6, 2, -0.6], [0.6, 2, 0.6], [-0.6, 2, 0.6]]}]})",
-     -2.5, -2.5, 2.5, 2.5, 2e-3},
+     -2.5, -2.5, 2.5, 2.5, 1e-5},
     {"square horizontal rho 0.1",
      R"({"light": {"position": [0.2, 1, 0.1], "radius": 0.1}, "objects": [{"type": "polygon", "vertices": [[-0.6, 2, -0.6], [0.6, 2, -0.6], [0.6, 2, 0.6], [-0.6, 2, 0.6]]}]})",
-     -2.8, -2.8, 2.8, 2.8, 5e-3},
+     -2.8, -2.8, 2.8, 2.8, 6e-4},
+    {"square horizontal rho 0.3",
+     R"({"light": {"position": [0.2, 1, 0.1], "radius": 0.3}, "objects": [{"type": "polygon", "vertices": [[-0.6, 2, -0.6], [0.6, 2, -0.6], [0.6, 2, 0.6], [-0.6, 2, 0.6]]}]})",
+     -2.8, -2.8, 2.8, 2.8, 1e-2},
     {"triangle tilted rho 0.1",
      R"({"light": {"position": [0, 1, 0.2], "radius": 0.1}, "objects": [{"type": "polygon", "vertices": [[-0.7, 2.2, -0.5], [0.8, 1.9, -0.4], [0.1, 2.1, 0.8]]}]})",
-     -3, -3, 3, 3, 2.5e-3},
+     -3, -3, 3, 3, 6.5e-4},
     {"hexagon tilted rho 0.03",
      R"({"light": {"position": [0.3, 0.9, 0], "radius": 0.03}, "objects": [{"type": "polygon", "vertices": [[0.5, 2.1, 0], [0.25, 2.05, 0.43], [-0.25, 1.95, 0.43], [-0.5, 1.9, 0], [-0.25, 1.95, -0.43], [0.25, 2.05, -0.43]]}]})",
-     -4, -3.5, 3, 3.5, 2.5e-3},
+     -4, -3.5, 3, 3.5, 4e-5},
     {"hexagon tilted rho 0.1",
      R"({"light": {"position": [0.3, 0.9, 0], "radius": 0.1}, "objects": [{"type": "polygon", "vertices": [[0.5, 2.1, 0], [0.25, 2.05, 0.43], [-0.25, 1.95, 0.43], [-0.5, 1.9, 0], [-0.25, 1.95, -0.43], [0.25, 2.05, -0.43]]}]})",
-     -4, -3.5, 3, 3.5, 2.5e-2},
+     -4, -3.5, 3, 3.5, 6.5e-4},
     {"hexagon tilted rho 0.3",
      R"({"light": {"position": [0.3, 0.9, 0], "radius": 0.3}, "objects": [{"type": "polygon", "vertices": [[0.5, 2.1, 0], [0.25, 2.05, 0.43], [-0.25, 1.95, 0.43], [-0.5, 1.9, 0], [-0.25, 1.95, -0.43], [0.25, 2.05, -0.43]]}]})",
-     -4, -3.5, 3, 3.5, 0.2},
+     -4, -3.5, 3, 3.5, 1e-2},
 };
 
 TEST(FloorSizedPolygons_GL, GpuMatchesTheExactIntegralAndTheClosedForm) {

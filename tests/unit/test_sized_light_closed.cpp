@@ -175,25 +175,35 @@ TEST(SizedLightClosed, PolygonConeRouteIsThePointLightForATinyRadius) {
 }
 
 TEST(SizedLightClosed, PolygonErrorTable) {
-    std::printf("polygon closed form (per-edge coverage) vs exact cone integral: rel-L1 / max |err| / peak\n");
+    std::printf("polygon closed form (trace against the outline) vs exact cone integral: rel-L1 / max |err| / peak\n");
     std::printf("%-26s %10s %10s %10s %10s %10s\n", "case \\ rho/|L-P|", "1e-3", "1e-2", "0.03", "0.1", "0.3");
     for (const PolygonCase& c : {square_case(), triangle_case()}) {
         const dvec3 Lv = mirror_virtual_light(c.L, c.P, c.n);
         const dvec3 spot = Lv + (Lv.y / (Lv.y - c.P.y)) * (c.P - Lv);
-        std::printf("%-26s", c.name);
-        for (double frac : {1e-3, 1e-2, 0.03, 0.1, 0.3}) {
-            const double rho = frac * glm::length(c.L - c.P);
-            const dvec3 from{spot.x - 6.0, 0.0, spot.z + 0.11}, to{spot.x + 6.0, 0.0, spot.z - 0.4};
-            const Row row = measure(
-                from, to, [&](dvec3 F) { return polygon_irradiance_sized(F, kUp, c.L, 1.0, rho, c.P, c.n, c.V, c.count, 1.0); },
-                [&](dvec3 F) { return polygon_irradiance_sized_cone(F, kUp, c.L, 1.0, rho, c.P, c.n, c.V, c.count, 1.0); },
-                std::max(200, int(12.0 / std::min(0.06, rho / 5.0))));
-            std::printf(" %4.1e/%4.1e", row.rel_l1, row.rim_max);
-            // Measured 6.4e-4 and 5.7e-3 at most (the disc's errors, plus the corners a large
-            // trace reaches): the header's bounds.
-            EXPECT_LT(row.rel_l1, frac <= 0.1 ? 2e-3 : 1e-2) << c.name << " " << frac;
+        const dvec3 corner = Lv + (Lv.y / (Lv.y - c.V[0].y)) * (c.V[0] - Lv);  // V[0]'s floor image
+        for (bool across_corner : {false, true}) {
+            std::printf("%-19s%-7s", c.name, across_corner ? " corner" : "");
+            for (double frac : {1e-3, 1e-2, 0.03, 0.1, 0.3}) {
+                const double rho = frac * glm::length(c.L - c.P);
+                // Across the patch, or from its center out through V[0]'s image (where two edges
+                // meet the trace), twice as far.
+                const dvec3 from = across_corner ? spot : dvec3(spot.x - 6.0, 0.0, spot.z + 0.11);
+                const dvec3 to = across_corner ? spot + 2.0 * (corner - spot) : dvec3(spot.x + 6.0, 0.0, spot.z - 0.4);
+                const Row row = measure(
+                    from, to,
+                    [&](dvec3 F) { return polygon_irradiance_sized(F, kUp, c.L, 1.0, rho, c.P, c.n, c.V, c.count, 1.0); },
+                    [&](dvec3 F) { return polygon_irradiance_sized_cone(F, kUp, c.L, 1.0, rho, c.P, c.n, c.V, c.count, 1.0); },
+                    std::max(200, int(glm::length(to - from) / std::min(0.06, rho / 5.0))));
+                std::printf(" %4.1e/%4.1e", row.rel_l1, row.rim_max);
+                // The header's bounds: the measured worst (5.7e-5, 6.4e-4, 5.7e-3; the disc's terms,
+                // the cosine over the cone and the trace's shift, not the corners) x ~1.5. The per-edge
+                // losses summed, before the trace was clipped by the outline, read 1.1e-3 at 1e-2 on
+                // the corner line (max 0.13 of the peak): these rows fail it.
+                const double bound = frac <= 0.03 ? 1e-4 : frac <= 0.1 ? 1e-3 : 8.5e-3;
+                EXPECT_LT(row.rel_l1, bound) << c.name << " " << across_corner << " " << frac;
+            }
+            std::printf("\n");
         }
-        std::printf("\n");
     }
 }
 
