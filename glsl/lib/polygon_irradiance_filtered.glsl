@@ -6,14 +6,19 @@
 //   P       a point of the polygon's plane (its centroid), n the plane's unit normal (either side)
 //   V       the vertices in order (either winding) in V[0..count).xyz, .w unused; count 3 to 16
 //   R       the reflectance in [0, 1]
-// Returns [W/m^2] srefl_polygon_irradiance_sized's per-edge coverage with each edge's disc of
-// radius h = sqrt(h_light^2 + h_pixel^2): the light's trace towards the edge's normal (0 for a
-// point) and the pixel's footprint carried onto the plane (srefl_mirror_footprint_width along the
-// edge's normal) in quadrature. As there, near a corner the two losses are counted twice.
+// Returns [W/m^2] srefl_polygon_irradiance_sized's coverage with the blur whose support towards
+// each edge's inward normal u is h = sqrt(h_light^2 + h_pixel^2): the light's trace (0 for a
+// point) and the pixel's footprint carried onto the plane (srefl_mirror_footprint_width along u)
+// in quadrature. Both squared supports are quadratic forms in u, so the blur is one ellipse (form
+// S, the sum of the two): one edge across it gives its half-plane's share of the disc of radius
+// h, as before; two or more (a corner within the blur) take S = A A^T's ellipse to the unit disc
+// by A^-1 (Cholesky) and clip it by the outline exactly (srefl_disc_polygon_overlap), where the
+// per-edge losses summed had counted the corner's overlap twice.
 // Pass positions relative to P. Twin: srefl::ref::polygon_irradiance_filtered
 // (host/reference/filtered_edge.hpp).
 #ifndef SREFL_POLYGON_IRRADIANCE_FILTERED
 #define SREFL_POLYGON_IRRADIANCE_FILTERED
+#include "lib/disc_polygon_overlap.glsl"
 #include "lib/halfplane_disc_fraction.glsl"
 #include "lib/polygon_orientation.glsl"
 #include "lib/mirror_footprint_width.glsl"
@@ -34,6 +39,7 @@ float srefl_polygon_irradiance_filtered(vec3 F, vec3 N, vec3 Fx, vec3 Fy, vec3 L
     float k = s * rho * inversesqrt(max(1e-30, 1.0 - rho * rho / d2));
     float orientation = srefl_polygon_orientation(P, n, V, count);
     float lost = 0.0;
+    int straddling = 0;
     for (int i = 0; i < 16; ++i) {
         if (i >= count) break;
         int j = i + 1 == count ? 0 : i + 1;
@@ -43,9 +49,36 @@ float srefl_polygon_irradiance_filtered(vec3 F, vec3 N, vec3 Fx, vec3 Fy, vec3 L
         float uvt = dot(u, vt);
         float w = srefl_mirror_footprint_width(Fx, Fy, v, n, a, b, u);
         float h = sqrt(k * k * (1.0 + uvt * uvt / (vn * vn)) + w * w);
+        if (t <= -h) return 0.0;
+        if (abs(t) < h) ++straddling;
         lost += 1.0 - srefl_halfplane_disc_fraction(t, h);
     }
-    float fraction = max(0.0, 1.0 - lost);
-    return R * I * c / (d2 * sqrt(d2)) * fraction;
+    float fraction = 1.0 - lost;  // exact while at most one edge crosses the blur
+    if (straddling >= 2) {
+        // The blur as the ellipse whose squared support towards every u is h^2 above, the form
+        // S = k^2 (1 + v_t v_t^T/(v.n)^2) + (dQx dQx^T + dQy dQy^T)/3 on the plane; S = A A^T
+        // (Cholesky), A^-1 takes it to the unit disc.
+        vec3 e1 = normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+        vec3 e2 = cross(n, e1);
+        float g = a / ((a + b) * (a + b));
+        vec3 dQx = (1.0 - s) * Fx + g * dot(Fx, n) * v, dQy = (1.0 - s) * Fy + g * dot(Fy, n) * v;
+        float t1 = dot(vt, e1) / vn, t2 = dot(vt, e2) / vn;
+        float x1 = dot(dQx, e1), x2 = dot(dQx, e2), y1 = dot(dQy, e1), y2 = dot(dQy, e2);
+        float S11 = k * k * (1.0 + t1 * t1) + (x1 * x1 + y1 * y1) / 3.0;
+        float S12 = k * k * t1 * t2 + (x1 * x2 + y1 * y2) / 3.0;
+        float S22 = k * k * (1.0 + t2 * t2) + (x2 * x2 + y2 * y2) / 3.0;
+        float flat_floor = 1e-12 * (S11 + S22);  // a blur flat to a segment: keep A invertible
+        float l11 = sqrt(max(S11, flat_floor)), l21 = S12 / l11;
+        float l22 = sqrt(max(S22 - l21 * l21, flat_floor));
+        vec2 W[16];
+        for (int i = 0; i < 16; ++i) {
+            if (i >= count) break;
+            vec3 x = (V[i].xyz - P) - q;
+            float c1 = dot(x, e1) / l11;
+            W[i] = vec2(c1, (dot(x, e2) - l21 * c1) / l22);
+        }
+        fraction = srefl_disc_polygon_overlap(W, count).x;
+    }
+    return fraction > 0.0 ? R * I * c / (d2 * sqrt(d2)) * fraction : 0.0;
 }
 #endif

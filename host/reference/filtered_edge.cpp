@@ -1,6 +1,7 @@
 #include "reference/filtered_edge.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/disc_polygon_overlap.hpp"
 #include "reference/sized_light.hpp"
 #include "reference/sphere.hpp"
 #include "reference/polygon.hpp"
@@ -66,6 +67,7 @@ double polygon_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, gl
     const double k = s * rho / std::sqrt(std::max(1e-300, 1.0 - rho * rho / d2));
     const double orientation = polygon_orientation(P, n, V, count);
     double lost = 0.0;
+    int straddling = 0;
     for (int i = 0; i < count; ++i) {
         const glm::dvec3 m = orientation * glm::cross(n, V[(i + 1) % count] - V[i]);  // inward
         const glm::dvec3 u = m / glm::length(m);
@@ -73,9 +75,35 @@ double polygon_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, gl
         const double uvt = glm::dot(u, vt);
         const double w = mirror_footprint_width(Fx, Fy, v, n, a, b, u);
         const double h = std::sqrt(k * k * (1.0 + uvt * uvt / (vn * vn)) + w * w);
+        if (t <= -h) return 0.0;
+        straddling += std::abs(t) < h;
         lost += 1.0 - halfplane_disc_fraction(t, h);
     }
-    const double fraction = std::max(0.0, 1.0 - lost);
+    double fraction = 1.0 - lost;  // exact while at most one edge crosses the blur
+    if (straddling >= 2) {
+        // The blur as the ellipse whose squared support towards every u is h^2 above: the quadratic
+        // form S = k^2 (1 + v_t v_t^T/(v.n)^2) + (dQx dQx^T + dQy dQy^T)/3 on the plane (dQ as
+        // mirror_footprint_width). S = A A^T (Cholesky) and A^-1 takes it to the unit disc.
+        const glm::dvec3 e1 = glm::normalize(glm::cross(n, std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+        const glm::dvec3 e2 = glm::cross(n, e1);
+        const double g = a / ((a + b) * (a + b));
+        const glm::dvec3 dQx = (1.0 - s) * Fx + g * glm::dot(Fx, n) * v, dQy = (1.0 - s) * Fy + g * glm::dot(Fy, n) * v;
+        const double t1 = glm::dot(vt, e1) / vn, t2 = glm::dot(vt, e2) / vn;
+        const double x1 = glm::dot(dQx, e1), x2 = glm::dot(dQx, e2), y1 = glm::dot(dQy, e1), y2 = glm::dot(dQy, e2);
+        const double S11 = k * k * (1.0 + t1 * t1) + (x1 * x1 + y1 * y1) / 3.0;
+        const double S12 = k * k * t1 * t2 + (x1 * x2 + y1 * y2) / 3.0;
+        const double S22 = k * k * (1.0 + t2 * t2) + (x2 * x2 + y2 * y2) / 3.0;
+        const double flat_floor = 1e-12 * (S11 + S22);  // a blur flat to a segment: keep A invertible
+        const double l11 = std::sqrt(std::max(S11, flat_floor)), l21 = S12 / l11;
+        const double l22 = std::sqrt(std::max(S22 - l21 * l21, flat_floor));
+        std::array<glm::dvec2, 16> W{};
+        for (int i = 0; i < count; ++i) {
+            const glm::dvec3 x = (V[i] - P) - q;
+            const double c1 = glm::dot(x, e1) / l11;
+            W[i] = glm::dvec2(c1, (glm::dot(x, e2) - l21 * c1) / l22);
+        }
+        fraction = disc_polygon_overlap(W, count).x;
+    }
     return fraction > 0.0 ? R * I * c / (d2 * std::sqrt(d2)) * fraction : 0.0;
 }
 

@@ -13,11 +13,13 @@
 //   scene              256^2           512^2           1024^2          2048^2
 //   disc_horizontal    1.77e-2/4.10e-1 1.79e-2/3.98e-1 1.76e-2/3.98e-1 1.85e-2/4.07e-1
 //   disc_tilted        1.82e-2/3.80e-1 1.73e-2/4.05e-1 1.78e-2/3.93e-1 1.82e-2/4.03e-1
-//   polygon_tilted     1.52e-2/4.07e-1 1.54e-2/4.07e-1 1.49e-2/4.08e-1 1.49e-2/4.08e-1
+//   polygon_tilted     1.51e-2/4.07e-1 1.50e-2/4.07e-1 1.49e-2/4.08e-1 1.49e-2/4.08e-1
 //   sphere_paper       1.93e-2/3.99e-1 1.91e-2/4.07e-1 1.91e-2/4.06e-1 1.87e-2/4.06e-1
 // whole map, 256^2 -> 2048^2: disc 1.1e-4 -> 1.4e-5 (unfiltered 2.5e-3 -> 3.0e-4), tilted 1.9e-4 ->
-// 2.1e-5 (3.4e-3 -> 4.5e-4), polygon 2.8e-4 -> 3.3e-5 (7.2e-3 -> 9.0e-4), paper sphere 3.3e-4 ->
-// 3.9e-5 (6.2e-3 -> 8.2e-4); interior pixels change by <= 4e-7. (With the lens area for every
+// 2.1e-5 (3.4e-3 -> 4.5e-4), polygon 2.7e-4 -> 3.3e-5 (7.2e-3 -> 9.0e-4), paper sphere 3.3e-4 ->
+// 3.9e-5 (6.2e-3 -> 8.2e-4); interior pixels change by <= 4e-7. (The polygon's corners, clipped
+// exactly since srefl_disc_polygon_overlap, had the losses counted twice: 1.52e-2 and 1.54e-2 at
+// 256^2 and 512^2, the same at the larger maps, where corner pixels are fewer still.) (With the lens area for every
 // trace size, before the straight-rim branch, the disc's edge grew with the map from 3 % to 18 %:
 // float32 and llvmpipe's acos in the lens's segment of the mirror disc.)
 // The unfiltered edge sits near 50 % at every size (a point sample is 0 or 1 where the mean is
