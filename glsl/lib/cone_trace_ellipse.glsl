@@ -15,6 +15,8 @@
 // center + ((u.major) major + (u.minor) minor)/h. No trigonometry; v_n^2 - rho^2 is formed as
 // (|v_n| - rho)(|v_n| + rho) and |v|^2 - rho^2 as |v_t|^2 + that, so a sphere near the plane or a
 // nearly vertical axis keeps its digits. Pass positions relative to an origin near P.
+// Float32 against the twin (tests/gl/test_cone_trace_ellipse.cpp, llvmpipe): center 2.2e-7 of
+// |F - P| + |S - P|, the support and its point <= 9e-6 of A.
 // Twin: srefl::ref::cone_trace_ellipse (host/reference/cone_trace_ellipse.hpp).
 #ifndef SREFL_CONE_TRACE_ELLIPSE
 #define SREFL_CONE_TRACE_ELLIPSE
