@@ -1,9 +1,9 @@
-// srefl_cone_trace_ellipse: where the cone from an apex to a sphere crosses a plane between them,
-// an ellipse (docs/physics.md, "Lights with a size": the trace of the cone to the virtual light).
+// srefl_cone_trace_ellipse: where the cone from an apex to a ball (the virtual light) crosses a
+// plane between them, an ellipse (docs/physics.md, "Lights with a size": the trace of the cone to the virtual light).
 //   F    the cone's apex (the receiver point)
-//   S    the sphere's center (the virtual light L'), rho its radius (>= 0)
+//   S    the ball's center (the virtual light L'), rho its radius (>= 0)
 //   P    a point of the plane, n its unit normal
-// Precondition: F and S on opposite sides of the plane, the sphere clear of it (|(S - P).n| > rho).
+// Precondition: F and S on opposite sides of the plane, the ball clear of it (|(S - P).n| > rho).
 // Returns mat3(center, major, minor): the ellipse's center (a point of the plane, in the inputs'
 // coordinates) and its two semi-axis vectors in the plane, major = A e1 along the axis' tilt,
 // minor = B (n x e1). With b = (F - P).n, v = S - F, v_n = v.n, v_t = v - v_n n (cos^2 gamma =
@@ -13,7 +13,7 @@
 // The ellipse is not centred on Q0: its far end runs further than its near end. The support in an
 // in-plane unit direction u is h = sqrt((u.major)^2 + (u.minor)^2), reached at the point
 // center + ((u.major) major + (u.minor) minor)/h. No trigonometry; v_n^2 - rho^2 is formed as
-// (|v_n| - rho)(|v_n| + rho) and |v|^2 - rho^2 as |v_t|^2 + that, so a sphere near the plane or a
+// (|v_n| - rho)(|v_n| + rho) and |v|^2 - rho^2 as |v_t|^2 + that, so a light near the plane or a
 // nearly vertical axis keeps its digits. Pass positions relative to an origin near P.
 // Float32 against the twin (tests/gl/test_cone_trace_ellipse.cpp, llvmpipe): center 2.2e-7 of
 // |F - P| + |S - P|, the support and its point <= 9e-6 of A.

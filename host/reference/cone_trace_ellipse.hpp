@@ -1,4 +1,4 @@
-// The trace of the cone from an apex to a sphere on a plane between them (docs/physics.md,
+// The trace of the cone from an apex to a ball (the virtual light) on a plane between them (docs/physics.md,
 // "Lights with a size"). GLSL twin: glsl/lib/cone_trace_ellipse.glsl (srefl_cone_trace_ellipse,
 // the same parameters in the same order; it returns mat3(center, major, minor)).
 #pragma once
@@ -13,7 +13,7 @@ struct ConeTraceEllipse {
     glm::dvec3 minor;  // B (n x e1)
 };
 
-// The cone from the apex F to the sphere (center S, radius rho >= 0) crosses the plane (point P,
+// The cone from the apex F to the ball (center S, radius rho >= 0) crosses the plane (point P,
 // unit normal n) in an ellipse. Precondition: F and S on opposite sides, |(S - P).n| > rho. With
 // b = (F - P).n, v = S - F, v_n = v.n, v_t = v - v_n n:
 //   B = |b| rho / sqrt(v_n^2 - rho^2),  A = B sqrt(|v|^2 - rho^2) / sqrt(v_n^2 - rho^2),
