@@ -1,6 +1,7 @@
 #include "reference/sized_light.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/cone_trace_ellipse.hpp"
 #include "reference/disc_polygon_overlap.hpp"
 #include "reference/sphere.hpp"
 #include "reference/polygon.hpp"
@@ -76,45 +77,63 @@ double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double
                                 glm::dvec3 n, const std::array<glm::dvec3, 16>& V, int count, double R) {
     const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
     if (a * b <= 0.0 || L.y <= 0.0) return 0.0;
-    const glm::dvec3 v = mirror_virtual_light(L, P, n) - F;
+    const glm::dvec3 Lv = mirror_virtual_light(L, P, n), v = Lv - F;
     const double d2 = glm::dot(v, v), c = glm::dot(N, v);
     if (!(c > 0.0)) return 0.0;
     const double s = b / (a + b);
     const glm::dvec3 q = (F - P) + s * v;  // Q0 - P, in the plane
     if (q.y + P.y < 0.0) return 0.0;
-    const double vn = glm::dot(v, n);
-    const glm::dvec3 vt = v - vn * n;
-    const double k = s * rho / std::sqrt(std::max(1e-300, 1.0 - rho * rho / d2));
+    // The cone's trace, exactly: an ellipse about a center moved from Q0 along the tilt. A cone
+    // that reaches the plane's direction (the light across the plane, F near it) has no bounded
+    // trace: the light as a point there.
+    const double vn = std::abs(glm::dot(v, n));
+    const ConeTraceEllipse e = cone_trace_ellipse(F - P, Lv - P, vn - rho > 1e-6 * vn ? rho : 0.0, glm::dvec3(0.0), n);
+    const glm::dvec3 X = e.center;  // relative to P
     const double orientation = polygon_orientation(P, n, V, count);
-    double lost = 0.0;
+    double lost = 0.0, lone_h = 0.0, lone_t = 0.0;
+    glm::dvec3 lone_u(0.0);
     int straddling = 0;
     for (int i = 0; i < count; ++i) {
         const glm::dvec3 vi = V[i] - P, edge = V[(i + 1) % count] - V[i];
         const glm::dvec3 m = orientation * glm::cross(n, edge);  // inward, |edge| long
-        const double len = glm::length(m);
-        const double t = glm::dot(m, q - vi) / len;               // Q0's distance inside the edge
-        const double mvt = glm::dot(m, vt) / len;
-        const double h = k * std::sqrt(1.0 + mvt * mvt / (vn * vn));  // the trace's support towards the edge
-        if (t <= -h) return 0.0;                                       // h = 0: a step
-        straddling += std::abs(t) < h;
+        const glm::dvec3 u = m / glm::length(m);
+        const double t = glm::dot(u, X - vi);  // the trace's center's distance inside the edge
+        const double um = glm::dot(u, e.major), uv = glm::dot(u, e.minor);
+        const double h = std::sqrt(um * um + uv * uv);  // the trace's support towards the edge
+        if (t <= -h) return 0.0;                       // h = 0: a step
+        if (std::abs(t) < h) ++straddling, lone_h = h, lone_t = t, lone_u = u;
         lost += 1.0 - halfplane_disc_fraction(t, h);
     }
-    double fraction = 1.0 - lost;  // exact while at most one edge crosses the trace
-    if (straddling >= 2) {
-        // The trace's ellipse (semi-axes k across v_t, k |v|/|v.n| along it) taken to the unit disc:
-        // the polygon's image is convex, the area fraction the same.
-        const double vt_len = glm::length(vt);
-        const glm::dvec3 e2 = vt_len > 1e-9 * std::sqrt(d2)
-                                  ? vt / vt_len
-                                  : glm::normalize(glm::cross(n, std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
-        const glm::dvec3 e1 = glm::cross(n, e2);
-        const double sx = 1.0 / k, sy = std::abs(vn) / (std::sqrt(d2) * k);
-        std::array<glm::dvec2, 16> W{};
-        for (int i = 0; i < count; ++i) {
-            const glm::dvec3 x = (V[i] - P) - q;
-            W[i] = glm::dvec2(glm::dot(x, e1) * sx, glm::dot(x, e2) * sy);
+    double fraction = 1.0;
+    if (straddling > 0) {
+        // The weight over the trace, per unit area of the plane: (N.D) |n.D|/|D|^4, D = X - F, |n.D|
+        // = |b| fixed; linear about the center, w_c (1 + g.(X - X_c)), g = N/(N.D) - 4 D/|D|^2. Its
+        // mean over the trace is w_c (the ellipse's moment about its center is 0), so the fraction
+        // is f + g.M/area, M the first moment of trace and outline about X_c: in the unit disc's
+        // frame (X - X_c = major z1 + minor z2) f + (g.major, g.minor).m.
+        const glm::dvec3 D = X - (F - P);
+        const glm::dvec3 g = N / glm::dot(N, D) - (4.0 / glm::dot(D, D)) * D;
+        const glm::dvec2 gz(glm::dot(g, e.major), glm::dot(g, e.minor));
+        if (straddling == 1) {
+            // One edge: its half-plane, exact and trig-free; the moment (2/3)(1 - x^2)^(3/2)/pi along
+            // the edge's inward normal in the unit disc's frame, (u.major, u.minor)/h, x = t/h.
+            const double x = lone_t / lone_h, w2 = std::max(0.0, (1.0 - x) * (1.0 + x));
+            const glm::dvec2 uz = glm::dvec2(glm::dot(lone_u, e.major), glm::dot(lone_u, e.minor)) / lone_h;
+            fraction = 1.0 - lost + glm::dot(gz, uz) * (2.0 / 3.0) * w2 * std::sqrt(w2) / M_PI;
+        } else {
+            // Two edges or more: the trace to the unit disc (lines stay lines, the outline convex).
+            const double major2 = glm::dot(e.major, e.major), minor2 = glm::dot(e.minor, e.minor);
+            std::array<glm::dvec2, 16> W{};
+            for (int i = 0; i < count; ++i) {
+                const glm::dvec3 x = (V[i] - P) - X;
+                W[i] = glm::dvec2(glm::dot(x, e.major) / major2, glm::dot(x, e.minor) / minor2);
+            }
+            const glm::dvec3 o = disc_polygon_overlap(W, count);
+            fraction = o.x + glm::dot(gz, glm::dvec2(o.y, o.z));
         }
-        fraction = disc_polygon_overlap(W, count).x;
+        // Under 1e-6 (a trace that grazes the outline): 0, as the exact integral's; the GLSL twin's
+        // float rounding is ~1e-7 there, and the maps' edge refinement tests E > 0.
+        fraction = fraction < 1e-6 ? 0.0 : std::min(fraction, 1.0);
     }
     return fraction > 0.0 ? R * I * c / (d2 * std::sqrt(d2)) * fraction : 0.0;
 }

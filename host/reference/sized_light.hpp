@@ -64,27 +64,32 @@ double halfplane_disc_fraction(double t, double h);
 
 // E(F) at the receiver (F, N) from a light of radius rho by a flat convex polygon (vertices
 // V[0..count) in order, either winding, on the plane through P with unit normal n; the
-// polygon's PolygonVertices): the point formula at L' times the share of the cone's trace (the
-// ellipse of circle_irradiance_sized, semi-axes k across v_t and k |v|/|v.n| along it) inside the
-// outline. With h = k sqrt(1 + (u.v_t)^2/(v.n)^2) the trace's support towards an edge's inward
-// normal u and t Q0's distance inside the edge: an edge with t <= -h gives 0; no edge with |t| < h
-// gives 1; one gives halfplane_disc_fraction(t, h) (exact: an ellipse against a line is the disc
-// of radius h); two or more (near a corner, or a sliver) take the ellipse to the unit disc by the
-// affine map that shrinks v_t's direction by |v.n|/|v| and all by 1/k (the outline stays convex,
-// areas keep their ratio) and disc_polygon_overlap gives the share exactly. No trigonometry.
-// Measured (SizedLightClosed.PolygonErrorTable: rel-L1 along a line across the patch, and along
-// one from its center out through a vertex's image, against polygon_irradiance_sized_cone /
-// max |error| over the peak):
+// polygon's PolygonVertices): the point formula at L' times the weighted share of the cone's
+// trace inside the outline. The trace is cone_trace_ellipse's (center X_c, semi-axes major,
+// minor); h = sqrt((u.major)^2 + (u.minor)^2) its support towards an edge's inward normal u, t
+// X_c's distance inside the edge. An edge with t <= -h gives 0; none with |t| < h gives 1; one
+// gives halfplane_disc_fraction(t, h) (exact); two or more (a corner, a sliver) map the ellipse
+// to the unit disc (X_c + major z1 + minor z2 -> z: the outline stays convex, areas keep their
+// ratio) and disc_polygon_overlap gives the share and its first moment. The weight per unit area,
+// (N.D)|n.D|/|D|^4 (D = X - F), is taken linear about X_c with gradient g = N/(N.D) - 4 D/|D|^2:
+// the fraction is the share plus g's pull on the moment. Under 1e-6 it is 0 (a grazing trace).
+// No trigonometry. Measured (SizedLightClosed.PolygonErrorTable: rel-L1 along a line across the
+// patch, and along one from its center out through a vertex's image, against
+// polygon_irradiance_sized_cone / max |error| over the peak):
 //   rho/|L - P|            1e-3            1e-2            0.03            0.1             0.3
-//   square, horizontal     4.0e-8/2.4e-5   4.0e-6/2.4e-4   3.7e-5/7.3e-4   4.1e-4/2.4e-3   3.6e-3/7.3e-3
-//   square, at a corner    3.6e-8/4.0e-5   3.3e-6/3.4e-4   3.0e-5/1.0e-3   3.3e-4/3.5e-3   3.1e-3/1.1e-2
-//   triangle, tilted       6.3e-8/4.5e-5   6.4e-6/4.6e-4   5.7e-5/1.4e-3   6.4e-4/4.6e-3   5.7e-3/1.4e-2
-//   triangle, at a corner  3.8e-8/5.9e-5   3.7e-6/6.0e-4   3.4e-5/1.8e-3   3.8e-4/5.6e-3   3.6e-3/1.4e-2
-// (the per-edge losses summed, as before the outline clipped the trace: 1.1e-3/0.13 at a corner
-// at 1e-2). What is left is the disc's (the cosine over the cone, the trace's shift from Q0).
-// Over a whole floor map (tests/gl/test_floor_sized_polygons.cpp, rel-L1): square 1.4e-6 at
-// rho/D = 0.01, 4.0e-4 at 0.1, 6.7e-3 at 0.3; triangle tilted 4.2e-4 at 0.1; hexagon tilted 2.6e-5 at 0.03,
-// 4.2e-4 at 0.1, 6.4e-3 at 0.3.
+//   square, horizontal     1.2e-11/6.8e-9  1.2e-8/6.8e-7   3.3e-7/6.2e-6   1.2e-5/7.3e-5   3.5e-4/8.6e-4
+//   square, at a corner    3.4e-9/4.1e-5   7.2e-8/7.6e-5   7.3e-7/1.9e-4   1.0e-5/9.3e-5   3.5e-4/9.0e-4
+//   triangle, tilted       2.0e-11/1.4e-8  2.0e-8/1.4e-6   5.5e-7/1.3e-5   2.1e-5/1.7e-4   5.9e-4/2.2e-3
+//   triangle, at a corner  1.3e-11/1.9e-8  1.3e-8/1.9e-6   3.5e-7/1.7e-5   1.5e-5/1.9e-4   6.1e-4/2.0e-3
+// (the corner's max at 1e-3 and 1e-2 is the cone quadrature's: where the trace barely reaches
+// past a vertex its azimuth samples miss the thin wedge, 0 where a Monte Carlo of the cone finds
+// the closed form's share, 8.6e-5 against 8.4e-5.) Before: the per-edge losses summed about Q0
+// (a corner's overlap counted twice) 1.1e-3/0.13 at a corner at 1e-2; the trace as its support
+// circle about Q0 with a uniform weight 6.4e-4 at 0.1, 5.7e-3 at 0.3. What is left is the weight's
+// curvature over the trace, growing as (rho/|L - P|)^3. Over a whole floor map
+// (tests/gl/test_floor_sized_polygons.cpp, rel-L1): square 1.7e-7 at rho/D = 0.01, 1.5e-5 at 0.1,
+// 7.8e-4 at 0.3; triangle tilted 1.0e-5 at 0.1; hexagon tilted 1.9e-7 at 0.03, 8.4e-6 at 0.1,
+// 7.0e-4 at 0.3 (issue 11's 2e-3 to rho/D = 0.3).
 double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
                                 glm::dvec3 P, glm::dvec3 n, const std::array<glm::dvec3, 16>& V, int count,
                                 double R);

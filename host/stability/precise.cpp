@@ -222,19 +222,28 @@ TermLD circle_sized_E(V3 F, V3 L, LD I, LD rho, V3 P, V3 n, LD r, LD R) {
     if (!(fraction > 0)) return {};
     return {point_E(F, f.Lv, R * I) * fraction, P + f.q};
 }
-// The unit disc's share inside the convex polygon W (plane coordinates, either winding): the
-// textbook signed sum over the edges of the disc's overlap with the triangle (origin, W_i, W_i+1),
-// the parts of an edge inside the disc as triangles, those outside as sectors by atan2.
-LD disc_polygon_fraction(const std::vector<std::pair<LD, LD>>& W) {
+// The unit disc against the convex polygon W (plane coordinates, either winding): its share inside
+// and the inside part's first moment over pi, by the textbook signed sum over the edges of the
+// disc's overlap with the triangle (origin, W_i, W_i+1): an edge's part inside the disc as a
+// triangle, its parts outside as sectors by atan2, cos and sin of their end angles.
+struct OverlapLD {
+    LD f = 0, mx = 0, my = 0;
+};
+OverlapLD disc_polygon_overlap(const std::vector<std::pair<LD, LD>>& W) {
     const size_t m = W.size();
-    auto cross2 = [](std::pair<LD, LD> a, std::pair<LD, LD> b) { return a.first * b.second - a.second * b.first; };
-    auto angle = [&](std::pair<LD, LD> a, std::pair<LD, LD> b) {
-        return std::atan2(cross2(a, b), a.first * b.first + a.second * b.second);
-    };
+    using P2 = std::pair<LD, LD>;
+    auto cross2 = [](P2 a, P2 b) { return a.first * b.second - a.second * b.first; };
+    OverlapLD o;
     LD area = 0, twice = 0;
     for (size_t i = 0; i < m; ++i) twice += cross2(W[i], W[(i + 1) % m]);
+    auto sector = [&](P2 a, P2 b) {
+        const LD p1 = std::atan2(a.second, a.first);
+        LD dp = std::atan2(cross2(a, b), a.first * b.first + a.second * b.second);
+        area += dp / 2;
+        o.mx += (std::sin(p1 + dp) - std::sin(p1)) / 3, o.my += (std::cos(p1) - std::cos(p1 + dp)) / 3;
+    };
     for (size_t i = 0; i < m; ++i) {
-        const auto a = W[i], b = W[(i + 1) % m];
+        const P2 a = W[i], b = W[(i + 1) % m];
         const LD ex = b.first - a.first, ey = b.second - a.second, ee = ex * ex + ey * ey;
         if (!(ee > 0)) continue;
         // |a + t e|^2 = 1: t^2 ee + 2 t (a.e) + |a|^2 - 1 = 0, the chord's part within t in [0, 1].
@@ -243,46 +252,76 @@ LD disc_polygon_fraction(const std::vector<std::pair<LD, LD>>& W) {
         LD t0 = 1, t1 = 0;
         if (disc > 0) t0 = std::max<LD>(0, (-ae - std::sqrt(disc)) / ee), t1 = std::min<LD>(1, (-ae + std::sqrt(disc)) / ee);
         if (!(t0 < t1)) {
-            area += angle(a, b) / 2;
+            sector(a, b);
             continue;
         }
-        const std::pair<LD, LD> p0{a.first + t0 * ex, a.second + t0 * ey}, p1{a.first + t1 * ex, a.second + t1 * ey};
-        area += angle(a, p0) / 2 + cross2(p0, p1) / 2 + angle(p1, b) / 2;
+        const P2 p0{a.first + t0 * ex, a.second + t0 * ey}, p1{a.first + t1 * ex, a.second + t1 * ey};
+        if (t0 > 0) sector(a, p0);
+        const LD tri = cross2(p0, p1) / 2;
+        area += tri, o.mx += tri * (p0.first + p1.first) / 3, o.my += tri * (p0.second + p1.second) / 3;
+        if (t1 < 1) sector(p1, b);
     }
-    return std::clamp<LD>((twice > 0 ? area : -area) / kPi, 0, 1);
+    const LD sign = twice > 0 ? 1 : -1;
+    o.f = std::clamp<LD>(sign * area / kPi, 0, 1), o.mx *= sign / kPi, o.my *= sign / kPi;
+    return o;
+}
+// The cone's trace on the plane, exactly (the library's cone_trace_ellipse): center and semi-axes.
+struct EllipseLD {
+    V3 center, major, minor;
+};
+EllipseLD cone_trace_ellipse(V3 F, V3 S, LD rho, V3 P, V3 n) {
+    const LD b = dot(F - P, n);
+    const V3 v = S - F;
+    const LD vn = dot(v, n);
+    const V3 vt = v - vn * n;
+    const LD vt2 = dot(vt, vt), m2 = vn * vn - rho * rho, s = -b / vn;
+    const LD B = std::abs(b) * rho / std::sqrt(m2), A = B * std::sqrt((vt2 + m2) / m2);
+    const V3 e1 = vt2 > 1e-24L * vn * vn ? (1 / std::sqrt(vt2)) * vt
+                                         : unit(cross(n, std::abs(n.x) < 0.9L ? V3{1, 0, 0} : V3{0, 1, 0}));
+    return {F + s * v + (s * rho * rho / m2) * vt, A * e1, B * cross(n, e1)};
 }
 TermLD polygon_sized_E(V3 F, V3 L, LD I, LD rho, V3 P, V3 n, const PolygonLD& poly, LD R) {
     const FlatLD f = flat(F, L, P, n);
     if (!f.same_side || f.q.y + P.y < 0 || !(f.Lv.y - F.y > 0)) return {};
-    const TraceLD tr = trace(f, F, n, rho);
+    const LD vn = std::abs(dot(f.Lv - F, n));
+    const EllipseLD e = cone_trace_ellipse(F - P, f.Lv - P, vn - rho > 1e-6L * vn ? rho : 0, V3{0, 0, 0}, n);
     const size_t m = poly.V.size();
     V3 area{0, 0, 0};
     for (size_t i = 0; i < m; ++i) area = area + cross(poly.V[i] - P, poly.V[(i + 1) % m] - P);
     const LD orientation = dot(area, n) > 0 ? 1 : -1;
-    LD lost = 0;
+    LD lost = 0, lone_t = 0, lone_h = 0;
+    V3 lone_u{0, 0, 0};
     int straddling = 0;
     for (size_t i = 0; i < m; ++i) {
         const V3 vi = poly.V[i] - P, edge = poly.V[(i + 1) % m] - poly.V[i];
-        const V3 inward = orientation * cross(n, edge);
-        const V3 u = unit(inward);
-        const LD t = dot(u, f.q - vi), h = tr.support(u);
+        const V3 u = unit(orientation * cross(n, edge));
+        const LD t = dot(u, e.center - vi), um = dot(u, e.major), uv = dot(u, e.minor);
+        const LD h = std::sqrt(um * um + uv * uv);
         if (t <= -h) return {};
-        straddling += std::abs(t) < h;
+        if (std::abs(t) < h) ++straddling, lone_t = t, lone_h = h, lone_u = u;
         lost += 1 - halfplane_disc_fraction(t, h);
     }
-    LD fraction = 1 - lost;
-    if (straddling >= 2) {
-        // The trace's ellipse (semi-axes k across v_t, k |v|/|v.n| along it) to the unit disc.
-        const LD vt_len = len(tr.vt), v_len = len(f.Lv - F);
-        const V3 e2 = vt_len > 1e-9L * v_len ? (1 / vt_len) * tr.vt
-                                             : unit(cross(n, std::abs(n.x) < 0.9L ? V3{1, 0, 0} : V3{0, 1, 0}));
-        const V3 e1 = cross(n, e2);
-        std::vector<std::pair<LD, LD>> W;
-        for (const V3& v : poly.V) {
-            const V3 x = (v - P) - f.q;
-            W.push_back({dot(x, e1) / tr.k, dot(x, e2) * std::abs(tr.vn) / (v_len * tr.k)});
+    LD fraction = 1;
+    if (straddling > 0) {
+        // The weight (N.D)|n.D|/|D|^4 linear about the center, N = (0, 1, 0): gradient g.
+        const V3 D = e.center - (F - P);
+        const V3 g = (1 / D.y) * V3{0, 1, 0} - (4 / dot(D, D)) * D;
+        const LD gx = dot(g, e.major), gy = dot(g, e.minor);
+        if (straddling == 1) {
+            const LD x = lone_t / lone_h, w = std::sqrt(std::max<LD>(0, 1 - x * x));
+            const LD ux = dot(lone_u, e.major) / lone_h, uy = dot(lone_u, e.minor) / lone_h;
+            fraction = 1 - lost + (gx * ux + gy * uy) * 2 * w * w * w / (3 * kPi);
+        } else {
+            const LD M2 = dot(e.major, e.major), m2 = dot(e.minor, e.minor);
+            std::vector<std::pair<LD, LD>> W;
+            for (const V3& v : poly.V) {
+                const V3 x = (v - P) - e.center;
+                W.push_back({dot(x, e.major) / M2, dot(x, e.minor) / m2});
+            }
+            const OverlapLD o = disc_polygon_overlap(W);
+            fraction = o.f + gx * o.mx + gy * o.my;
         }
-        fraction = disc_polygon_fraction(W);
+        fraction = fraction < 1e-6L ? 0 : std::min<LD>(fraction, 1);
     }
     if (!(fraction > 0)) return {};
     return {point_E(F, f.Lv, R * I) * fraction, P + f.q};

@@ -4,16 +4,16 @@
 // times the share of the cone's trace inside the outline) with the light's radius, under both
 // methods, and the paper's characteristic points are not used.
 //  - exact: against ref::floor_map exact, the cone quadrature (polygon_irradiance_sized_cone),
-//    on the same sub-sample points: rel-L1 within the closed form's error. Over a whole map the
-//    corners count: a trace that two edges cross is clipped by the outline exactly
-//    (srefl_disc_polygon_overlap). Measured here (llvmpipe; the GPU is the closed form to 2.5e-7,
-//    see paper): square 1.4e-6 at rho/D = 0.01, 4.0e-4 at 0.1, 6.7e-3 at 0.3; triangle tilted
-//    4.2e-4 at 0.1; hexagon tilted (short edges, six corners) 2.6e-5 at 0.03, 4.2e-4 at 0.1,
-//    6.4e-3 at 0.3. With the per-edge losses summed instead (the overlap near a corner counted
-//    twice) these were 3.4e-5, 3.4e-3; 1.7e-3; 1.5e-3, 1.7e-2, 1.5e-1. Bounds: the measured x1.5
-//    (1e-5 at the least: float), i.e. issue 11's 2e-3 is met up to rho/D = 0.1 with room, not at
-//    0.3: what is left there is the disc's model error (the cosine over the cone, the trace's
-//    shift from Q0), not the corners.
+//    on the same sub-sample points: rel-L1 within the closed form's error. The closed form takes
+//    the cone's trace exactly (srefl_cone_trace_ellipse), clips it by the outline exactly where
+//    two edges cross it (srefl_disc_polygon_overlap) and weights it linearly. Measured here
+//    (llvmpipe; the GPU is the closed form to 2.5e-7, see paper): square 1.7e-7 at rho/D = 0.01,
+//    1.5e-5 at 0.1, 7.8e-4 at 0.3; triangle tilted 1.0e-5 at 0.1; hexagon tilted (short edges,
+//    six corners) 1.9e-7 at 0.03, 8.4e-6 at 0.1, 7.0e-4 at 0.3. Issue 11's 2e-3 holds in every
+//    case to rho/D = 0.3. Before: with the per-edge losses summed about Q0 (a corner's overlap
+//    counted twice) 3.4e-5, 3.4e-3, -; 1.7e-3; 1.5e-3, 1.7e-2, 1.5e-1; with the corners clipped
+//    but the trace as its support circle about Q0 and a uniform weight 1.4e-6, 4.0e-4, 6.7e-3;
+//    4.2e-4; 2.6e-5, 4.2e-4, 6.4e-3. Bounds: the measured x1.5 (1e-5 at the least: float32).
 //  - paper: against ref::floor_map paper, which takes the same closed form in double: float32
 //    only, rel-L1 <= 2e-5 (the fraction's float32 error is <= 1e-6 absolute,
 //    ProbeKinds_GL.OverlapFractionsFloat32 and DiscPolygonOverlap_GL.Float32, amplified where
@@ -46,22 +46,22 @@ const Case kCases[] = {
      -2.5, -2.5, 2.5, 2.5, 1e-5},
     {"square horizontal rho 0.1",
      R"({"light": {"position": [0.2, 1, 0.1], "radius": 0.1}, "objects": [{"type": "polygon", "vertices": [[-0.6, 2, -0.6], [0.6, 2, -0.6], [0.6, 2, 0.6], [-0.6, 2, 0.6]]}]})",
-     -2.8, -2.8, 2.8, 2.8, 6e-4},
+     -2.8, -2.8, 2.8, 2.8, 2.5e-5},
     {"square horizontal rho 0.3",
      R"({"light": {"position": [0.2, 1, 0.1], "radius": 0.3}, "objects": [{"type": "polygon", "vertices": [[-0.6, 2, -0.6], [0.6, 2, -0.6], [0.6, 2, 0.6], [-0.6, 2, 0.6]]}]})",
-     -2.8, -2.8, 2.8, 2.8, 1e-2},
+     -2.8, -2.8, 2.8, 2.8, 1.2e-3},
     {"triangle tilted rho 0.1",
      R"({"light": {"position": [0, 1, 0.2], "radius": 0.1}, "objects": [{"type": "polygon", "vertices": [[-0.7, 2.2, -0.5], [0.8, 1.9, -0.4], [0.1, 2.1, 0.8]]}]})",
-     -3, -3, 3, 3, 6.5e-4},
+     -3, -3, 3, 3, 1.6e-5},
     {"hexagon tilted rho 0.03",
      R"({"light": {"position": [0.3, 0.9, 0], "radius": 0.03}, "objects": [{"type": "polygon", "vertices": [[0.5, 2.1, 0], [0.25, 2.05, 0.43], [-0.25, 1.95, 0.43], [-0.5, 1.9, 0], [-0.25, 1.95, -0.43], [0.25, 2.05, -0.43]]}]})",
-     -4, -3.5, 3, 3.5, 4e-5},
+     -4, -3.5, 3, 3.5, 1e-5},
     {"hexagon tilted rho 0.1",
      R"({"light": {"position": [0.3, 0.9, 0], "radius": 0.1}, "objects": [{"type": "polygon", "vertices": [[0.5, 2.1, 0], [0.25, 2.05, 0.43], [-0.25, 1.95, 0.43], [-0.5, 1.9, 0], [-0.25, 1.95, -0.43], [0.25, 2.05, -0.43]]}]})",
-     -4, -3.5, 3, 3.5, 6.5e-4},
+     -4, -3.5, 3, 3.5, 1.3e-5},
     {"hexagon tilted rho 0.3",
      R"({"light": {"position": [0.3, 0.9, 0], "radius": 0.3}, "objects": [{"type": "polygon", "vertices": [[0.5, 2.1, 0], [0.25, 2.05, 0.43], [-0.25, 1.95, 0.43], [-0.5, 1.9, 0], [-0.25, 1.95, -0.43], [0.25, 2.05, -0.43]]}]})",
-     -4, -3.5, 3, 3.5, 1e-2},
+     -4, -3.5, 3, 3.5, 1.1e-3},
 };
 
 TEST(FloorSizedPolygons_GL, GpuMatchesTheExactIntegralAndTheClosedForm) {

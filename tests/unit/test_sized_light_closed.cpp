@@ -195,11 +195,12 @@ TEST(SizedLightClosed, PolygonErrorTable) {
                     [&](dvec3 F) { return polygon_irradiance_sized_cone(F, kUp, c.L, 1.0, rho, c.P, c.n, c.V, c.count, 1.0); },
                     std::max(200, int(glm::length(to - from) / std::min(0.06, rho / 5.0))));
                 std::printf(" %4.1e/%4.1e", row.rel_l1, row.rim_max);
-                // The header's bounds: the measured worst (5.7e-5, 6.4e-4, 5.7e-3; the disc's terms,
-                // the cosine over the cone and the trace's shift, not the corners) x ~1.5. The per-edge
-                // losses summed, before the trace was clipped by the outline, read 1.1e-3 at 1e-2 on
-                // the corner line (max 0.13 of the peak): these rows fail it.
-                const double bound = frac <= 0.03 ? 1e-4 : frac <= 0.1 ? 1e-3 : 8.5e-3;
+                // The header's bounds: the measured worst (7.3e-7, 2.1e-5, 6.1e-4: what the weight's
+                // curvature over the trace leaves) x ~1.5. The per-edge losses summed about Q0, before
+                // the trace was clipped by the outline, read 1.1e-3 at 1e-2 on the corner line (max
+                // 0.13 of the peak); the trace as the circle of its support about Q0, with a uniform
+                // weight, 6.4e-4 at 0.1 and 5.7e-3 at 0.3: these rows fail both.
+                const double bound = frac <= 0.03 ? 1.5e-6 : frac <= 0.1 ? 3.5e-5 : 1e-3;
                 EXPECT_LT(row.rel_l1, bound) << c.name << " " << across_corner << " " << frac;
             }
             std::printf("\n");
