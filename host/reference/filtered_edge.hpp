@@ -31,11 +31,14 @@ double circle_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, glm
                                   double rho, glm::dvec3 P, glm::dvec3 n, double r, double R);
 
 // polygon_irradiance_sized with the blur whose support towards each edge's inward normal u is
-// h = sqrt(h_light^2 + mirror_footprint_width^2): both squared supports are quadratic forms in u,
-// so the blur is one ellipse (the forms' sum S). One edge across it: the half-plane's share of the
+// h = sqrt(h_light^2 + mirror_footprint_width^2), h_light the support of the light's trace
+// (cone_trace_ellipse): both squared supports are quadratic forms in u, so the blur is one ellipse
+// (the forms' sum S) about the trace's center. One edge across it: the half-plane's share of the
 // disc of radius h; two or more (a corner within the blur): S = A A^T (Cholesky), A^-1 takes the
 // ellipse to the unit disc and the outline to a convex polygon, disc_polygon_overlap the share.
-// Fx = Fy = 0 is polygon_irradiance_sized.
+// The light's linear weight pulls on the moment by A^-1 S_light g (the light's share of an
+// offset, exact for Gaussians). Fx = Fy = 0 is polygon_irradiance_sized (to rounding:
+// FilteredPolygonCorner.NoFootprintIsTheSizedForm).
 double polygon_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double I,
                                    double rho, glm::dvec3 P, glm::dvec3 n, const std::array<glm::dvec3, 16>& V,
                                    int count, double R);
