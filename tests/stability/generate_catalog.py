@@ -161,10 +161,10 @@ add("sized_huge_under", "a light of radius 1.95 (3.9 r) just under the disc (its
 # outline; the long-double twin checks the closed form (polygon_irradiance_sized).
 add("sized_polygon", "a square plate lit by a light of radius 0.05 (rho/|L - P| = 0.05)",
     scene([0.3, 1.0, 0.2], [polygon([[-0.5, 2, -0.5], [0.5, 2, -0.5], [0.5, 2, 0.5], [-0.5, 2, 0.5]])], radius=0.05),
-    box(-0.6, -0.4, 2.0), size=SIZED, bound=3e-3,
+    box(-0.6, -0.4, 2.0), size=SIZED, bound=2e-5,
     why=("the closed form's own error, not rounding: the GPU floor pass draws the plate by "
-         "polygon_irradiance_sized (its closed form, which the long-double twin checks), measured 1.3e-3 "
-         "against the reference's exact integral (closed/exact 1.7e-3)"))
+         "polygon_irradiance_sized (its closed form, which the long-double twin checks), measured 3.4e-6 "
+         "against the reference's exact integral (closed/exact 5.9e-6; the point formula, vs point, 5.4e-2)"))
 # 13. Polygons (issue 12; docs/physics.md "Polygon"): the GPU's exact map is the inverse test per
 # fragment; the paper's map the vertices' floor images from L' computed in double on the host.
 sq = lambda y, hw=0.5: [[-hw, y, -hw], [hw, y, -hw], [hw, y, hw], [-hw, y, hw]]
