@@ -32,17 +32,29 @@ foreach(script ${SREFL_CLI_TESTS})
     continue()
   endif()
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:srefl> ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(cli_${name} PROPERTIES LABELS cli SKIP_RETURN_CODE 77
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  # The sanitized tree times the quick bench at a small frame (SREFL_BENCH_SIZE): the rows, files
+  # and errors are what it checks there; llvmpipe's fill time at 1080p is not instrumented code.
+  set(env "ASAN_OPTIONS=detect_leaks=0")
+  if(SREFL_SANITIZE AND name STREQUAL "bench_quick")
+    list(APPEND env "SREFL_BENCH_SIZE=480 270")
+  endif()
+  set_tests_properties(cli_${name} PROPERTIES LABELS cli SKIP_RETURN_CODE 77 ENVIRONMENT "${env}")
 endforeach()
 
 # Every composed shader through glslang (tests/glsl/validate.sh), all three targets.
 add_executable(srefl_dump_shaders ${CMAKE_CURRENT_SOURCE_DIR}/glsl/dump_shaders.cpp)
 target_link_libraries(srefl_dump_shaders PRIVATE srefl_host)
+# Under the sanitizers only the composing runs (SREFL_COMPOSE_ONLY): glslang is not this project's
+# code, and validating every shader again there cost CI a minute for nothing a sanitizer sees.
+if(SREFL_SANITIZE)
+  set(SREFL_VALIDATE_ENV "ASAN_OPTIONS=detect_leaks=0;SREFL_COMPOSE_ONLY=1")
+else()
+  set(SREFL_VALIDATE_ENV "ASAN_OPTIONS=detect_leaks=0")
+endif()
 add_test(NAME glslang_all_shaders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl/validate.sh
          $<TARGET_FILE:srefl_dump_shaders>)
 set_tests_properties(glslang_all_shaders PROPERTIES LABELS glsl SKIP_RETURN_CODE 77
-                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+                     ENVIRONMENT "${SREFL_VALIDATE_ENV}")
 
 # The command line through its output (tests/cli/*.cpp): they run build/srefl.
 file(GLOB SREFL_CLI_GTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -2,7 +2,7 @@
 # Another CMake project can consume srefl: install this build into a temporary prefix, then build
 # and run tests/cmake_consumer against it with find_package(srefl); then the same project with
 # add_subdirectory of the source tree (SREFL_CONSUMER_SKIP_SUBDIRECTORY=1 skips that half: it
-# compiles the host library again).
+# compiles the reference library again).
 # Usage: cmake_consumer.sh SREFL_BINARY TESTS_DIR
 set -euo pipefail
 build=$(cd "$(dirname "$1")" && pwd)  # build/srefl sits at the build tree's top
@@ -34,7 +34,9 @@ fi
 
 if [ "${SREFL_CONSUMER_SKIP_SUBDIRECTORY:-0}" != 1 ]; then
     cmake -S "$tests/cmake_consumer" -B "$dir/subdir" -DSREFL_SOURCE_DIR="$tests/.." -DCMAKE_BUILD_TYPE=Release >/dev/null
-    cmake --build "$dir/subdir" -j2 --target consumer consumer_reference >/dev/null
-    echo "add_subdirectory: $("$dir/subdir/consumer"); srefl::reference: $("$dir/subdir/consumer_reference")"
+    # Generating proves srefl::host resolves (a missing ALIAS target fails there); the build is of
+    # consumer_reference alone: the GL half compiles the same sources the find_package half ran.
+    cmake --build "$dir/subdir" -j2 --target consumer_reference >/dev/null
+    echo "add_subdirectory: srefl::host generated; srefl::reference: $("$dir/subdir/consumer_reference")"
 fi
 echo "cmake consumer: both ways work"

@@ -9,6 +9,12 @@ command -v glslangValidator >/dev/null || { echo "glslangValidator not installed
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 "$1" "$dir"
+if [ "${SREFL_COMPOSE_ONLY:-0}" = 1 ]; then
+    n=$(ls "$dir" | wc -l)
+    echo "$n shaders composed (SREFL_COMPOSE_ONLY: glslang not run)"
+    [ "$n" -gt 0 ]
+    exit
+fi
 failed=0
 checked=0
 for f in "$dir"/*; do
