@@ -79,9 +79,9 @@ for x in -0.4 -0.2 0.0 0.2 0.4; do
     frames+=("$tmp/strip_$x.png")
 done
 python3 - "$out/strip_light_x.png" "${frames[@]}" <<'PY'
-import struct, sys, zlib
-sys.path.insert(0, "tests/cli")
-from view_check import read_png  # the tests' PNG reader, standard library only
+import sys
+sys.path.insert(0, "tools")
+from png_rgb import read_png, write_png
 images = [read_png(p) for p in sys.argv[2:]]
 h, gap = images[0][1], 4
 rows = []
@@ -90,10 +90,6 @@ for j in range(h):  # frames side by side, 4 black columns between them
     for k, (w, _, ch, px) in enumerate(images):
         line += px[j] + (bytes(3 * gap) if k + 1 < len(images) else b"")
     rows.append(line)
-width = len(rows[0]) // 3
-chunk = lambda kind, body: struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
-raw = b"".join(b"\0" + bytes(r) for r in rows)
-open(sys.argv[1], "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, h, 8, 2, 0, 0, 0))
-                               + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+write_png(sys.argv[1], len(rows[0]) // 3, h, rows)
 PY
 ls -la "$out"
