@@ -76,4 +76,9 @@ FootprintSplit split_footprints(const DrawList& drawn, Method method, const Foot
     return out;
 }
 
+bool footprints_apply(const FloorVariant& v) {
+    return !v.filtered_edges && v.subsamples <= 1 && v.view_samples <= 1 && !v.direct_shadows &&
+           v.occlusion_mirrors == 0;
+}
+
 }  // namespace srefl

@@ -38,4 +38,10 @@ using FootprintMargin = std::function<double(const std::vector<glm::dvec2>& tigh
 // Objects keep their order; horizontal circles stay first.
 FootprintSplit split_footprints(const DrawList& drawn, Method method, const FootprintMargin& margin);
 
+// Whether a pass of this variant may draw by footprints: each term alone over its footprint is
+// the one-pass floor's sum only when no term reads another object (occlusion, the direct light's
+// shadows) and each pixel is shaded once at its center (no filtered edges, no sub-samples or
+// shading samples). The one rule of the map pass and the camera view.
+bool footprints_apply(const FloorVariant& v);
+
 }  // namespace srefl

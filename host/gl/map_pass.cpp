@@ -27,15 +27,16 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
     DrawList drawn = map_draw_list(scene, method, grid, options);
     // Everything relative to the map's center (SceneUniforms says why).
     const glm::dvec3 origin{(grid.x0 + grid.x1) / 2, 0.0, (grid.z0 + grid.z1) / 2};
-    // Footprints add each bounded term alone: not with filtered edges or occlusion (whose terms
-    // read the other objects), which keep the full-map pass.
-    if (options.footprints && options.subsamples == 1 && !options.filtered_edges && drawn.occlusion.empty()) {
-        drawn = setup_footprints(drawn, method, origin, options);
-    }
+    const auto variant_for = [&](const DrawList& d) {
+        FloorVariant v = variant_of(d, method, options.subsamples, options.direct_light, options.sphere_steps);
+        if (method == Method::exact && !d.spheres.empty()) v.sphere_table = options.sphere_table;
+        v.filtered_edges = options.filtered_edges && options.subsamples <= 1;
+        return v;
+    };
+    // Footprints add each bounded term alone, where footprints_apply; else the full-map pass.
+    if (options.footprints && footprints_apply(variant_for(drawn))) drawn = setup_footprints(drawn, method, origin, options);
     uniforms_ = std::make_unique<SceneUniforms>(drawn, origin, options.sphere_cutoff);
-    variant_ = variant_of(drawn, method, options.subsamples, options.direct_light, options.sphere_steps);
-    if (method == Method::exact && !drawn.spheres.empty()) variant_.sphere_table = options.sphere_table;
-    variant_.filtered_edges = options.filtered_edges && options.subsamples <= 1;
+    variant_ = variant_for(drawn);
     program_ = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
                             compose_floor_shader(variant_, FloorStage::map_fragment, Target::gl330));
     SceneUniforms::bind_blocks(program_.get());

@@ -339,11 +339,8 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     glBindVertexArray(vao_.get());
 
     footprint_terms_ = 0;
-    // The footprint route (issue 15) adds the reflected terms alone over their footprints: a
-    // variant with filtered edges, several shading samples, shadows of the direct light or
-    // occlusion (whose terms read the other objects) draws the one-pass floor instead.
-    const bool by_footprints = settings.footprints && !variant.filtered_edges && variant.view_samples <= 1 &&
-                               !variant.direct_shadows && variant.occlusion_mirrors == 0;
+    // The footprint route (issue 15) where footprints_apply; else the one-pass floor.
+    const bool by_footprints = settings.footprints && footprints_apply(variant);
     if (!by_footprints || !draw_floor_by_footprints(drawn, scene, settings, origin, glm::dmat4(clip), block, variant)) {
         glUseProgram(floor_program(variant));
         uniforms.bind();
