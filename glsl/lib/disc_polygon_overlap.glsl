@@ -16,8 +16,8 @@
 // d is taken from the edge's nearer end: a corner near the disc keeps its digits however far
 // the polygon's other vertices lie. Fast paths, exact and trig-free: an edge with d <= -1 gives 0, none with |d| < 1 gives (1, 0),
 // one gives the half-plane's share (srefl_halfplane_disc_fraction(d, 1), moment
-// (2/3)(1 - d^2)^(3/2)/pi along the inward normal). Float32 error: <= 1e-6 absolute in f
-// (DiscPolygonOverlap_GL.Float32). Twin: srefl::ref::disc_polygon_overlap
+// (2/3)(1 - d^2)^(3/2)/pi along the inward normal). Float32 error (DiscPolygonOverlap_GL.Float32,
+// llvmpipe): 2.2e-7 absolute in f, 5.9e-8 in m. Twin: srefl::ref::disc_polygon_overlap
 // (host/reference/disc_polygon_overlap.hpp).
 #ifndef SREFL_DISC_POLYGON_OVERLAP
 #define SREFL_DISC_POLYGON_OVERLAP

@@ -31,6 +31,12 @@ FloorVariant filtered(FloorVariant v) {
     return v;
 }
 
+// The same with the lights' radii (FloorVariant::sized_lights).
+FloorVariant sized(FloorVariant v) {
+    v.sized_lights = true;
+    return v;
+}
+
 // The same with one polygon (its pairs under the paper's method) or one cylinder.
 FloorVariant floor_with_mirror(int polygons, int cylinders, Method method = Method::exact) {
     FloorVariant v = floor_with(0, 0, 0, method);
@@ -76,6 +82,8 @@ std::vector<CostCase> cost_cases() {
          floor_with_mirror(1, 0, Method::paper)},
         {"polygon_filtered", "polygon (16 vertex slots), its edges filtered over the pixel's footprint",
          filtered(floor_with_mirror(1, 0))},
+        {"polygon_sized", "polygon, a light with a size: the sized closed form (its trace clipped by the outline)",
+         sized(floor_with_mirror(1, 0))},
         {"cylinder_exact", "cylinder's side, exact: 2 Halley steps (both methods)", floor_with_mirror(0, 1)},
         {"disc_exact_occluded", "tilted disc, exact, its path tested against one sphere (S: the plane crossing)",
          occluded(floor_with(1, 0, 0), 0, 1)},
