@@ -370,7 +370,7 @@ constexpr const char* kBlockSplatPair = "SreflSplatPair";
 constexpr const char* kBlockSplatResolve = "SreflSplatResolve";
 
 struct SplatPairStd140 {  // SreflSplatPair, one light x object pair
-    float light[4];       // xyz: L relative to the map's origin
+    float light[4];       // xyz: L relative to the map's origin, w: the light's radius (0 for a point)
     float object[4];      // xyz: center, w: radius
     float normal[4];      // xyz: the disc's unit normal, w: 1 sphere, 0 disc
     float axis[4];        // xyz: the cone's axis, w: 1 - cos(half-angle)

@@ -160,10 +160,9 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
     // The splat's noise depends on photons per pixel: on the error grid, N scaled by the pixel
     // ratio gives the timed map's statistics (kErrorScale^2 fewer photons for as many fewer pixels).
     const double pixel_ratio = double(error_grid.width) * error_grid.height / (double(grid.width) * grid.height);
-    // The GPU splat emits from points only: no splat rows for a light with a size. The GPU brute
-    // force intersects discs and spheres only: no splat rows for the other kinds.
-    const bool sized = std::any_of(s.scene.lights.begin(), s.scene.lights.end(), [](const Light& l) { return l.radius > 0.0; });
-    const bool splat_takes_it = !sized && s.kind != "polygon" && s.kind != "cylinder";
+    // The GPU brute force intersects discs and spheres only: no splat rows for the other kinds
+    // (lights with a size it takes: they emit from their sphere's surface).
+    const bool splat_takes_it = s.kind != "polygon" && s.kind != "cylinder";
     const long long max_n = !splat_takes_it ? 0 : o.quick ? 100'000 : 100'000'000;
     for (long long n = 1000; n <= max_n; n *= 10) {
         BenchRow r = row_of(s, "splat", grid);

@@ -27,13 +27,33 @@ GLuint groups_for(long long n) {
     return GLuint(std::clamp<long long>((n + kLocalSize - 1) / kLocalSize, 1, kMaxGroups));
 }
 
+// The pairs the pass draws: some light reaches the floor through the object (ref::reflection_reach,
+// the one decision every path follows), with power.
+bool splat_draws(const Light& light, const Object& o) {
+    return o.reflectance > 0.0 && light.intensity > 0.0 && ref::reflection_reach(light, o).reflects;
+}
+
 }  // namespace
+
+std::string splat_photon_source(bool sized_light) {
+    return compute_source(sized_light ? "splat/photons_sized_light.comp.glsl" : "splat/photons.comp.glsl");
+}
+
+std::vector<std::string> splat_photon_sources(const Scene& scene) {
+    bool point = false, sized = false;
+    for (const Light& light : scene.lights)
+        for (const Object& o : scene.objects)
+            if (splat_draws(light, o)) (light.radius > 0.0 ? sized : point) = true;
+    std::vector<std::string> out;
+    if (point) out.push_back(splat_photon_source(false));
+    if (sized) out.push_back(splat_photon_source(true));
+    return out;
+}
 
 SplatPass::SplatPass(const Scene& scene, const FloorGrid& grid, long long photons_per_pair, std::uint32_t seed)
     : grid_(grid), photons_(photons_per_pair) {
     if (photons_per_pair < 1 || photons_per_pair > 0xFFFFFFFFll)
         throw GlError("the splat takes 1 to 2^32 - 1 photons per pair");
-    photons_program_ = link_compute_program(compute_source("splat/photons.comp.glsl"));
     resolve_program_ = link_compute_program(compute_source("splat/resolve.comp.glsl"));
 
     // Relative to the map's center in double before the cast to float (as MapPass does).
@@ -42,22 +62,30 @@ SplatPass::SplatPass(const Scene& scene, const FloorGrid& grid, long long photon
     for (const Light& light : scene.lights)
         for (size_t k = 0; k < scene.objects.size(); ++k) {
             const Object& o = scene.objects[k];
-            if (!(o.reflectance > 0.0 && light.intensity > 0.0 && ref::reflection_reach(light, o).reflects)) continue;
-            // The cone around the object's (bounding) sphere, as ref::trace_photons: sin = r/D.
+            if (!splat_draws(light, o)) continue;
+            const bool sized_light = light.radius > 0.0;
+            if (sized_light && !sized_program_.get())
+                sized_program_ = link_compute_program(splat_photon_source(true));
+            if (!sized_light && !photons_program_.get())
+                photons_program_ = link_compute_program(splat_photon_source(false));
+            // The cone around the object's (bounding) sphere, as ref::trace_photons: sin = r/D. A
+            // light with a size: the sphere grown by its radius rho, sin = (r + rho)/D, which holds
+            // every ray from the light's surface that meets the object (photons_sized_light.comp.glsl).
             const glm::dvec3 V = o.center - light.position;
             const double D = glm::length(V);
             const glm::dvec3 axis = D > 0.0 ? V / D : glm::dvec3(0, -1, 0);
             const glm::dvec3 helper = std::abs(axis.x) < 0.5 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
             const glm::dvec3 e1 = glm::normalize(glm::cross(axis, helper)), e2 = glm::cross(axis, e1);
-            double one_minus_cos = 2.0;  // every direction: the light within r of a disc's center
-            if (D > o.radius) {
-                const double q = o.radius * o.radius / (D * D);
+            const double reach = o.radius + (sized_light ? light.radius : 0.0);
+            double one_minus_cos = 2.0;  // every direction: the light within that radius of the center
+            if (D > reach) {
+                const double q = reach * reach / (D * D);
                 one_minus_cos = q / (1.0 + std::sqrt(1.0 - q));  // 1 - sqrt(1 - q), no cancellation
             }
             SplatPairStd140 b{};
             auto put = [](float* out, glm::vec4 v) { std::memcpy(out, &v, sizeof v); };
             auto put_u = [](unsigned* out, glm::uvec4 v) { std::memcpy(out, &v, sizeof v); };
-            put(b.light, glm::vec4(glm::vec3(light.position - origin), 0.0f));
+            put(b.light, glm::vec4(glm::vec3(light.position - origin), sized_light ? float(light.radius) : 0.0f));
             put(b.object, glm::vec4(glm::vec3(o.center - origin), float(o.radius)));
             put(b.normal, glm::vec4(glm::vec3(o.normal), o.type == ObjectType::sphere ? 1.0f : 0.0f));
             put(b.axis, glm::vec4(glm::vec3(axis), float(one_minus_cos)));
@@ -72,7 +100,7 @@ SplatPass::SplatPass(const Scene& scene, const FloorGrid& grid, long long photon
             r.weight = float(o.reflectance * light.intensity * 2.0 * M_PI * one_minus_cos /
                              (double(photons_per_pair) * area));
             r.pixels = std::uint32_t(std::int64_t(grid.width) * grid.height);
-            Pair p{GlBuffer::create(), GlBuffer::create()};
+            Pair p{sized_light, GlBuffer::create(), GlBuffer::create()};
             glBindBuffer(GL_UNIFORM_BUFFER, p.ubo.get());
             glBufferData(GL_UNIFORM_BUFFER, sizeof b, &b, GL_STATIC_DRAW);
             glBindBuffer(GL_UNIFORM_BUFFER, p.resolve_ubo.get());
@@ -101,7 +129,7 @@ void SplatPass::draw() {
     const long long pixels = (long long)grid_.width * grid_.height;
     for (const Pair& p : pairs_) {
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-        glUseProgram(photons_program_.get());
+        glUseProgram(p.sized_light ? sized_program_.get() : photons_program_.get());
         glBindBufferBase(GL_UNIFORM_BUFFER, kBindingSplatPair, p.ubo.get());
         glDispatchCompute(groups_for(photons_), 1, 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);

@@ -2,7 +2,11 @@
 // N photons per light x object pair, from the light into the cone that subtends the object,
 // reflected by the law of reflection, counted in the floor pixel they land in, and the counts
 // turned into irradiance [W/m^2]. Two compute passes per pair (glsl/splat/): photons (atomic
-// integer counts) and resolve (count * weight added to a float map). Needs a current OpenGL 4.3+
+// integer counts) and resolve (count * weight added to a float map). A light with a size emits
+// from its sphere's surface (glsl/splat/photons_sized_light.comp.glsl: a direction uniform in the
+// cone that covers the object's sphere grown by the light's radius, an origin cosine-distributed
+// about it; every photon carries I Omega / N, as a point light's), in a program of its own that a
+// scene of point lights does not link. Needs a current OpenGL 4.3+
 // context (EglContext makes 4.5). The estimate of each pixel's mean is unbiased (box binning
 // into the pixel is the pixel mean's definition); its noise falls as N^-1/2.
 #pragma once
@@ -12,9 +16,17 @@
 
 #include <GL/gl.h>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace srefl {
+
+// The composed photon pass for a pair whose light is a point (splat/photons.comp.glsl) or has a
+// size (splat/photons_sized_light.comp.glsl).
+std::string splat_photon_source(bool sized_light);
+// The photon passes' texts that SplatPass links for a scene: one for its pairs of point lights,
+// one for its pairs of lights with a size, each only where the scene has such a pair.
+std::vector<std::string> splat_photon_sources(const Scene& scene);
 
 class SplatPass {
 public:
@@ -31,13 +43,14 @@ public:
 
 private:
     struct Pair {
+        bool sized_light;      // photons from the light's sphere (sized_program_)
         GlBuffer ubo;          // SreflSplatPair
         GlBuffer resolve_ubo;  // SreflSplatResolve: w = R I Omega / (N dx dz), the pixels
     };
     FloorGrid grid_;
     long long photons_;
     std::vector<Pair> pairs_;
-    GlProgram photons_program_, resolve_program_;
+    GlProgram photons_program_, sized_program_, resolve_program_;  // photons_program_: point lights
     GlBuffer counts_, map_;
 };
 

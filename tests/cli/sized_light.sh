@@ -2,8 +2,8 @@
 # Lights with a size at the command line (contract: "Lights with a size"): the scenes of
 # tests/scenes/sized/ give a finite --cpu floor map and points (a horizontal disc's penumbra); a
 # light sphere that meets an object or the floor is exit 2 naming light.radius / lights[k].radius;
-# the GPU passes take the radius: floor without --cpu and render are exit 0 (their maps against
-# the exact integral: tests/gl/test_floor_sized.cpp).
+# the GPU passes take the radius: floor without --cpu (exact and splat) and render are exit 0 (their
+# maps against the exact integral: tests/gl/test_floor_sized.cpp, tests/gl/test_splat_pixels.cpp).
 set -u
 SREFL="$1"
 SCENES="$2/scenes/sized"
@@ -16,7 +16,7 @@ for s in "$SCENES"/*.json; do
     expect 0 "" "$SREFL" points "$s"
     expect 0 "" "$SREFL" floor "$s" -o "$DIR/map.pfm" --extent -4 -4 4 4 --size 8 8
     expect 0 "" "$SREFL" render "$s" -o "$DIR/view.png" --size 8 8
-    expect 2 "light\.radius: .*splat" "$SREFL" floor "$s" -o "$DIR/map.pfm" --size 8 8 --method splat --samples 1000
+    expect 0 "" "$SREFL" floor "$s" -o "$DIR/map.pfm" --extent -4 -4 4 4 --size 8 8 --method splat --samples 1000
 done
 expect 0 "" "$SREFL" points "$SCENES/disc_below.json"
 grep -q '"penumbra"' "$DIR/out" || fail "points gave no penumbra for a horizontal disc"

@@ -236,6 +236,10 @@ TEST(ShaderInterface_GL, SplatBlocksMatchTheHeader) {
         return binding;
     };
     EXPECT_EQ(buffer_binding(photons, "SreflSplatCounts"), srefl::kBindingSplatCounts);
+    // The lights with a size: their own photon pass, the same block and buffer.
+    const srefl::GlProgram sized_program = srefl::link_compute_program(compose("splat/photons_sized_light.comp.glsl"));
+    expect_block(sized_program.get(), srefl::splat_pair_block_layout(), "photons_sized_light.comp.glsl");
+    EXPECT_EQ(buffer_binding(sized_program.get(), "SreflSplatCounts"), srefl::kBindingSplatCounts);
     const srefl::GlProgram resolve_program = srefl::link_compute_program(compose("splat/resolve.comp.glsl"));
     const GLuint resolve = resolve_program.get();
     expect_block(resolve, srefl::splat_resolve_block_layout(), "resolve.comp.glsl");

@@ -63,12 +63,6 @@ int floor_command(Args args) {
             if (scene.objects[i].type == ObjectType::polygon || scene.objects[i].type == ObjectType::cylinder)
                 throw SceneFileError(path + ": objects[" + std::to_string(i) + "]: --method splat takes " +
                                      to_string(scene.objects[i].type) + " objects with --cpu only in this build");
-        // The GPU's photon splat emits from points only (its CPU twin, --cpu, from the light sphere).
-        for (size_t k = 0; method == Method::splat && k < scene.lights.size(); ++k)
-            if (scene.lights[k].radius > 0.0)
-                throw SceneFileError(path + ": " +
-                                     (scene.lights.size() == 1 ? std::string("light") : "lights[" + std::to_string(k) + "]") +
-                                     ".radius: --method splat on the GPU emits from points only for now (--cpu traces the light sphere)");
         auto context = EglContext::create();
         // The GPU floor pass occludes (docs/physics.md "Occlusion"); the GPU photon splat does not
         // yet (its --cpu twin, the photon tracer, does): say so where it matters.
