@@ -112,7 +112,10 @@ INSTANTIATE_TEST_SUITE_P(
                        {-6, -5, 4, 5, 16, 16}, 1'000'000},
         SizedSplatCase{"sphere_below_rho01",
                        R"({"light": {"position": [0, 0.8, 0], "radius": 0.1}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
-                       {-2, -2, 2, 2, 8, 8}, 1'000'000}),
+                       {-2, -2, 2, 2, 8, 8}, 1'000'000},
+        SizedSplatCase{"sphere_beside_rho03",
+                       R"({"light": {"position": [0.5, 0.9, 0.2], "radius": 0.3}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+                       {-3, -2.5, 2, 2.5, 8, 8}, 1'000'000}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
