@@ -82,7 +82,7 @@ std::vector<Case> parse_catalog(const std::string& text, const std::string& file
         if (!c.is_object()) f.fail(at, "must be an object");
         for (const auto& item : c.items()) {
             bool known = false;
-            for (const char* k : {"name", "what", "scene", "extent", "size", "bound", "bound_why", "point_bound"}) known = known || item.key() == k;
+            for (const char* k : {"name", "what", "scene", "extent", "size", "bound", "bound_why", "point_bound", "filter"}) known = known || item.key() == k;
             if (!known) f.fail(at + "." + item.key(), "unknown key");
         }
         Case k;
@@ -109,6 +109,10 @@ std::vector<Case> parse_catalog(const std::string& text, const std::string& file
             if (!c["point_bound"].is_number() || !(c["point_bound"].get<double>() > 0.0 && c["point_bound"].get<double>() <= 1.0))
                 f.fail(at + ".point_bound", "must be a number in (0, 1]");
             k.point_bound = c["point_bound"].get<double>();
+        }
+        if (c.contains("filter")) {
+            if (!c["filter"].is_boolean()) f.fail(at + ".filter", "must be true or false");
+            k.filter = c["filter"].get<bool>();
         }
         try {
             k.scene = load(scene);

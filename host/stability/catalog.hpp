@@ -21,6 +21,11 @@ struct Case {
     // Optional ("point_bound"; 0: none): a scene whose lights have a size must give the map of the
     // same scene with point lights within this rel-L1 (the double exact maps; radius 1e-7, say).
     double point_bound = 0.0;
+    // Optional ("filter"; false: none): the case measures the real-time pass with filtered edges
+    // (MapPassOptions{subsamples = 1, filtered_edges}) against its double twin
+    // (stability/filtered_map.hpp), instead of the floor command's pixel means against
+    // ref::floor_map; vs point then compares the twin's maps.
+    bool filter = false;
 };
 
 // A case's map is at most this many pixels a side (the catalog runs at 128).

@@ -2,6 +2,7 @@
 
 #include "gl/map_pass.hpp"
 #include "reference/floor_map.hpp"
+#include "stability/filtered_map.hpp"
 
 #include <glm/geometric.hpp>
 #include <algorithm>
@@ -27,6 +28,17 @@ std::string num(double v) {
 
 }  // namespace
 
+Image reference_map(const Case& c, Method method) {
+    return c.filter ? filtered_map(c.scene, method, c.grid) : ref::floor_map(c.scene, method, c.grid);
+}
+
+Image gpu_map(const Case& c, Method method, bool cull) {
+    MapPassOptions options;
+    options.cull = cull;
+    if (c.filter) options.subsamples = 1, options.filtered_edges = true;
+    return MapPass(c.scene, method, c.grid, options).render();
+}
+
 bool CaseResult::pass() const {
     const bool no_nan = ref_finite && long_double.finite && gpu_exact.finite && gpu_paper.finite &&
                         gpu_unculled_finite;
@@ -45,14 +57,15 @@ CaseResult run_case(const Case& c, bool gpu) {
             case ObjectType::cylinder: r.cylinder = true; break;
         }
     r.sized = has_sized_light(c.scene);
+    r.filter = c.filter;
     r.point_bound = c.point_bound;
-    const Image exact = ref::floor_map(c.scene, Method::exact, c.grid);
+    const Image exact = reference_map(c, Method::exact);
     if (r.sized) {
-        Scene points = c.scene;
-        for (Light& l : points.lights) l.radius = 0.0;
-        r.vs_point = compare_maps(exact, ref::floor_map(points, Method::exact, c.grid)).rel_l1;
+        Case points = c;
+        for (Light& l : points.scene.lights) l.radius = 0.0;
+        r.vs_point = compare_maps(exact, reference_map(points, Method::exact)).rel_l1;
     }
-    const Image paper = ref::floor_map(c.scene, Method::paper, c.grid);
+    const Image paper = reference_map(c, Method::paper);
     r.ref_finite = finite(exact) && finite(paper);
     r.ref_max = *std::max_element(exact.pixels.begin(), exact.pixels.end());
     r.long_double = double_vs_long_double(c.scene, c.grid);
@@ -63,11 +76,9 @@ CaseResult run_case(const Case& c, bool gpu) {
             r.tangents = tangent_forms(c.scene.lights.front().position, o.center, o.radius);
     if (gpu) {
         r.gpu = true;
-        r.gpu_exact = compare_maps(MapPass(c.scene, Method::exact, c.grid).render(), exact);
-        r.gpu_paper = compare_maps(MapPass(c.scene, Method::paper, c.grid).render(), paper);
-        MapPassOptions all;
-        all.cull = false;
-        r.gpu_unculled_finite = finite(MapPass(c.scene, Method::exact, c.grid, all).render());
+        r.gpu_exact = compare_maps(gpu_map(c, Method::exact), exact);
+        r.gpu_paper = compare_maps(gpu_map(c, Method::paper), paper);
+        r.gpu_unculled_finite = finite(gpu_map(c, Method::exact, /*cull=*/false));
     }
     return r;
 }
@@ -85,6 +96,13 @@ std::string markdown(const std::vector<CaseResult>& results, const std::string& 
          "cylinders at the light's center), so ld is their rounding; **closed/exact** is the closed forms "
          "against the exact integral in double (the model's error, which the GPU's map carries too); "
          "**vs point** the sized exact map against the same scene with point lights.\n"
+      << "- **map**: `means` for the floor command's maps of pixel means (the default), `filtered` for a case "
+         "whose catalog entry sets `\"filter\": true`: the real-time pass, one evaluation at each pixel's center "
+         "with the flat mirrors' edges filtered over the grid cell (`MapPassOptions{subsamples 1, filtered_edges}`, "
+         "docs/physics.md \"Filtered edges\"), held against its double twin at the same centers "
+         "(`stability/filtered_map.hpp`: `ref::circle_irradiance_filtered`, `ref::polygon_irradiance_filtered`, "
+         "`ref::sphere_irradiance_paper_filtered`); GPU exact, GPU paper, CPU paper and vs point then compare "
+         "filtered maps (ld and fwd32 / inv32 stay the unfiltered checks at the pixel centers).\n"
       << "- **GPU exact**: the float32 floor pass (`--method exact`) against the double reference: rel-L1, "
          "rel-max, IoU of the lit masks; **bound** is the rel-L1 the case must meet (1e-3 unless float32 "
          "cannot hold the scene: then the measured bound and its cause, below the table).\n"
@@ -99,15 +117,15 @@ std::string markdown(const std::vector<CaseResult>& results, const std::string& 
          "form / the vector form, max error over r against long double; \"fails\" = no finite point.\n"
       << "- **NaN**: any NaN/Inf in any map (CPU exact and paper, GPU exact, paper, and exact with host "
          "culling off).\n\n"
-      << "| case | ld | closed/exact | vs point | GPU exact rel-L1 | rel-max | IoU | bound | GPU paper | CPU paper | "
+      << "| case | map | ld | closed/exact | vs point | GPU exact rel-L1 | rel-max | IoU | bound | GPU paper | CPU paper | "
          "fwd32 / inv32 | slopes: eq.8 / corrected / vector | NaN | ok |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     int passed = 0;
     double worst_l1 = 0.0;
     for (const CaseResult& r : results) {
         const bool nan = !(r.ref_finite && r.long_double.finite && r.gpu_exact.finite && r.gpu_paper.finite &&
                            r.gpu_unculled_finite);
-        o << "| `" << r.name << "` | " << num(r.long_double.rel_l1) << " | "
+        o << "| `" << r.name << "` | " << (r.filter ? "filtered" : "means") << " | " << num(r.long_double.rel_l1) << " | "
           << (r.long_double.closed_vs_exact >= 0.0 ? num(r.long_double.closed_vs_exact) : "-") << " | "
           << (r.vs_point >= 0.0 ? num(r.vs_point) : "-") << " | ";
         if (r.gpu)

@@ -2,6 +2,7 @@
 // stability`): per case the double reference against long double, the GPU's float32 maps
 // against the double reference, and the paper's literal forms against the stable ones.
 #pragma once
+#include "method.hpp"
 #include "reference/map_error.hpp"
 #include "stability/catalog.hpp"
 #include "stability/precise.hpp"
@@ -21,6 +22,7 @@ struct CaseResult {
     double bound = 1e-3;
     bool circle = false, sphere = false, polygon = false, cylinder = false;  // which kinds the scene holds
     bool sized = false;                   // some light has a size
+    bool filter = false;                  // Case::filter: the real-time pass with filtered edges
     double point_bound = 0.0;             // Case::point_bound (0: none)
     double vs_point = -1.0;               // sized: the exact map against the point lights' (rel-L1), else -1
     double ref_max = 0.0;                 // max of the double reference's exact map
@@ -38,6 +40,14 @@ struct CaseResult {
     // light's map within point_bound where one is given, and the GPU's exact map within the bound.
     bool pass() const;
 };
+
+// The case's double reference under `method`: the floor map of pixel means (ref::floor_map), or
+// for a filter case the real-time pass's twin (filtered_map).
+Image reference_map(const Case& c, Method method);
+// The GPU's float32 map of the case under `method` (needs a current OpenGL context): the floor
+// command's pass (MapPass, pixel means), or for a filter case the real-time pass with filtered
+// edges. cull = false: every object and light compiled in and drawn.
+Image gpu_map(const Case& c, Method method, bool cull = true);
 
 // The CPU parts always; the GPU parts if gpu (needs a current OpenGL context).
 CaseResult run_case(const Case& c, bool gpu);

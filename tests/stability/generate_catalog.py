@@ -25,13 +25,15 @@ def sphere(c, r, R=1.0):
     o = {"type": "sphere", "center": c, "radius": r}
     if R != 1.0: o["reflectance"] = R
     return o
-def add(name, what, sc, extent, size=(128, 128), bound=1e-3, why="float32 rounding only", point_bound=None):
+def add(name, what, sc, extent, size=(128, 128), bound=1e-3, why="float32 rounding only", point_bound=None,
+        filter=False):
     fn = name + ".json"
     with open(os.path.join(out, fn), "w") as f:
         json.dump(sc, f); f.write("\n")
     cases.append({"name": name, "what": what, "scene": fn, "extent": extent, "size": list(size),
                   "bound": bound, "bound_why": why})
     if point_bound is not None: cases[-1]["point_bound"] = point_bound
+    if filter: cases[-1]["filter"] = True
 def box(cx, cz, half):
     return [cx - half, cz - half, cx + half, cz + half]
 
@@ -262,6 +264,53 @@ add("occlusion_polygon_over_cylinder", "a plate under a horizontal can, its edge
     scene([0.2, 0.9, 0.0], [cylinder([0, 2, 0], [0, 0, 1], 0.4, 2.0),
                             polygon([[0.5, 1.1, -0.6], [1.5, 1.1, -0.6], [1.5, 1.1, 0.6], [0.5, 1.1, 0.6]])]),
     box(0, 0, 6.0))
+# 16. The real-time pass's filtered edges (issue 11 item 3; docs/physics.md "Filtered edges"):
+# "filter" cases run the map pass at one evaluation a pixel with the flat mirrors' edges filtered
+# over the grid cell, against its double twin at the pixel centers (host/stability/filtered_map.hpp).
+# The footprint on the mirror's plane is h ~ (1 - s) dx / sqrt(3), s = b/(a + b) (a, b: the light's
+# and the floor point's distances to the plane); under r/50 the rim is taken as straight.
+# A fine grid over the whole patch (r1 = 1.5): h / r ~ 6e-4, the half-plane path at every rim pixel.
+add("filter_fine_2048", "filtered edge, 2048^2 over the whole patch: footprint 6e-4 r on the disc (half-plane path)",
+    scene([0.3, 1.0, 0.2], [circle([0, d, 0], r)]), box(-0.6, -0.4, 1.6), size=(2048, 2048), filter=True,
+    why="float32 rounding only (measured 2.3e-7): the half-plane path takes the rim as straight, no lens, no acos")
+# The patch's rim at x = 0.9 seen through pixels of 1e-5 (h / r ~ 4e-6): the edge's offset r - |Q0 - P|
+# is a difference of near-equal lengths, its float32 rounding ~ eps |P - o| against h.
+add("filter_fine_edge_1e-5", "filtered edge zoomed to pixels of 1e-5 on the patch's rim (footprint 4e-6 r)",
+    scene([0.3, 1.0, 0.2], [circle([0, d, 0], r)]), box(0.9, -0.4, 64e-5), filter=True,
+    why=("float32 positions, not the filter: the rim's offset r - |Q0 - P| carries ~eps |P - o| ~ 1.3e-7 of "
+         "rounding (o the map's center, 2.2 from P), which the projection from L' moves to ~0.06 of a 1e-5 pixel on the "
+         "floor: ~1e-3 of the 64 lit columns at most (measured 3.6e-4, rel-max 1.7e-2 at the edge pixels)"))
+# A disc of radius 2e-3 at height 10: its patch (r1 = 4e-3) is a fraction of a pixel (0.031), the
+# footprint on the mirror's plane (h ~ 8e-3) four times the disc: the lens of two very unequal circles.
+add("filter_footprint_over_disc", "filtered edge of a disc (r = 2e-3, 10 up) smaller than the pixel's footprint (4 r)",
+    scene([0.3, 1.0, 0.2], [circle([0, 10.0, 0], 2e-3)]), box(-0.333, -0.222, 2.0), filter=True,
+    why=("float32 rounding of the few lit pixels' lens areas, each the whole disc inside a footprint 4 times its "
+         "radius (measured 1.6e-4)"))
+# The light 1e-4 off a 45-degree disc's plane (the scene of tilted_near_edge_on_1e-4): the rays graze
+# the disc and land in a strip ~4e-4 wide beside the plane's floor line x = -2, mapped through pixels
+# of 5.5e-6 by 0.028 (a footprint 5000:1); a = (L - P).n = 1e-4, s -> 1.
+u = 1 / math.sqrt(2)
+add("filter_tilted_near_edge_on_1e-4", "filtered edge, light 1e-4 off a 45-degree disc's plane: a strip 4e-4 wide",
+    scene([1.0 + 1e-4 * u, 3.0 - 1e-4 * u, 0.0], [circle([0, d, 0], r, n=[1.0, -1.0, 0.0])]),
+    [-2.0, -1.8, -1.9993, 1.8], filter=True, bound=5e-3,
+    why=("known limit of float32, not of the filter: b = (F - P).n rounds by ~eps |F - P| ~ 1.7e-7 against a = 1e-4, "
+         "so s = b/(a + b) moves by ~2e-4 and Q0 = F + s v by ~8e-4 along the plane (|v| ~ 4), 1.6e-3 of the disc: its "
+         "edge moves (measured 3.5e-3, rel-max 0.15; the floor command's pixel means on this extent: 3.4e-3)"))
+# A disc whose normal is 1e-3 from horizontal (nearly vertical), the light beside it above its lower
+# rim: the floor's pixel carried onto that plane is stretched along the normal (dF.n ~ dx).
+add("filter_disc_nearly_vertical", "filtered edge of a disc whose normal is 1e-3 from horizontal, light beside it",
+    scene([0.5, 2.2, 0.1], [circle([0, d, 0], r, n=[1.0, -1e-3, 0.0])]), [0.5, -2.0, 4.5, 2.0], filter=True,
+    why="float32 rounding only (measured 2.3e-7)")
+# A light of radius 1e-7 with the filter: its trace (1e-7) vanishes beside the footprint; must equal the
+# point light's filtered map (vs point), the rim included.
+add("filter_sized_radius_1e-7", "filtered edge with a light of radius 1e-7: must equal the point light's",
+    scene([0.3, 1.0, 0.2], [circle([0, d, 0], r)], radius=1e-7), box(-0.6, -0.4, 1.8), size=(64, 64),
+    point_bound=1e-6, filter=True,
+    why="float32 rounding only (measured 3.0e-7); vs point 0: the light's trace, 1e-7, is nothing beside the footprint's")
+for o, tag in ((1e4, "1e4"), (1e6, "1e6")):
+    add(f"filter_offset_{tag}", f"filtered edge, disc and light moved by ({tag}, 0, -{tag})",
+        scene([o + 0.3, 1.0, -o + 0.2], [circle([o, d, -o], r)]), box(o - 0.6, -o - 0.4, 1.8), filter=True,
+        why="float32 rounding only (measured 2.8e-7): positions relative to the map's center in double, as unfiltered")
 with open(os.path.join(out, "catalog.json"), "w") as f:
     json.dump({"cases": cases}, f, indent=1); f.write("\n")
 print(len(cases), "cases")

@@ -4,11 +4,16 @@
 // slopes against the vector form). The GPU's float32 maps: tests/gl/test_stability_GL.cpp.
 #include "../support/stability_cases.hpp"
 #include "stability/catalog.hpp"
+#include "stability/filtered_map.hpp"
 #include "stability/report.hpp"
+#include "reference/floor_map.hpp"
+#include "reference/map_error.hpp"
 
 #include <gtest/gtest.h>
 #include <cmath>
+#include <cstdio>
 #include <set>
+#include <utility>
 
 namespace {
 
@@ -44,8 +49,59 @@ TEST(StabilityCatalog, CatalogLoadsAndCoversTheIssue) {
                           "cylinder_axis_horizontal", "cylinder_axis_oblique", "cylinder_axis_almost_vertical",
                           "cylinder_light_touching_side", "cylinder_far_out", "cylinder_offset_1e6",
                           "occlusion_sphere_tangent", "occlusion_disc_edge", "occlusion_sphere_tangent_1e-9",
-                          "occlusion_sphere_shadow_edge", "occlusion_disc_blocker_rim"})
+                          "occlusion_sphere_shadow_edge", "occlusion_disc_blocker_rim",
+                          // The filtered edge's stiff spots (issue 11 item 3): "filter" cases.
+                          "filter_fine_2048", "filter_fine_edge_1e-5", "filter_footprint_over_disc",
+                          "filter_tilted_near_edge_on_1e-4", "filter_disc_nearly_vertical",
+                          "filter_sized_radius_1e-7", "filter_offset_1e4", "filter_offset_1e6"})
         EXPECT_TRUE(names.count(n)) << "missing case " << n;
+}
+
+// The catalog's "filter" field: a boolean, named in the message when it is not.
+TEST(StabilityCatalog, FilterFieldIsABoolean) {
+    const auto load = [](const std::string&) {
+        return srefl::parse_scene(
+            R"({"light": {"position": [0, 1, 0]}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 0.5}]})");
+    };
+    const std::string head = R"({"cases": [{"name": "a", "what": "w", "scene": "s.json", "extent": [-1, -1, 1, 1],
+                                  "size": [8, 8], "bound": 1e-3, "bound_why": "y")";
+    EXPECT_TRUE(srefl::stability::parse_catalog(head + R"(, "filter": true}]})", "c.json", load).at(0).filter);
+    EXPECT_FALSE(srefl::stability::parse_catalog(head + "}]}", "c.json", load).at(0).filter);
+    try {
+        srefl::stability::parse_catalog(head + R"(, "filter": 1}]})", "c.json", load);
+        FAIL() << "filter: 1 accepted";
+    } catch (const srefl::SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("c.json: cases[0].filter: must be true or false"), std::string::npos) << e.what();
+    }
+}
+
+// The filter cases' double twin (stability/filtered_map.hpp) is the real-time pass's filtered edge:
+// against the floor map's pixel means (exact coverage) its whole-map error is that of the filter's
+// chord profile at the edge pixels (tests/gl/test_filtered_edge.cpp: ~2 % of the edge pixels, 1e-4
+// of the map at 256^2), while point samples at the same centers (the unfiltered pass) are off by
+// ~50 % of the edge pixels, ~5e-3 of the map at 128^2. A twin without the footprint is the
+// latter; one with the footprint's size wrong by 2x misses the edge's mean by ~10 %.
+TEST(StabilityFilteredTwin, MatchesThePixelMeansAtTheEdge) {
+    const srefl::FloorGrid grid{-1.5, -1.7, 1.5, 1.3, 128, 128};
+    for (const auto& [json, method] : {std::pair<const char*, srefl::Method>{
+                                           R"({"light": {"position": [0.4, 1.2, 0.3]}, "objects": [{"type": "circle", "center": [0.2, 2, -0.1], "radius": 0.5}]})",
+                                           srefl::Method::exact},
+                                       {R"({"light": {"position": [0.3, 1.0, 0.2]}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+                                        srefl::Method::paper}}) {
+        const srefl::Scene scene = srefl::parse_scene(json);
+        const srefl::Image means = srefl::ref::floor_map(scene, method, grid);
+        const srefl::Image twin = srefl::stability::filtered_map(scene, method, grid);
+        srefl::Image points(grid.width, grid.height);
+        for (int j = 0; j < grid.height; ++j)
+            for (int i = 0; i < grid.width; ++i) {
+                const glm::dvec2 xz = grid.at(i + 0.5, j + 0.5);
+                points.at(i, j) = float(srefl::ref::floor_irradiance(scene, method, {xz.x, 0.0, xz.y}));
+            }
+        const double filtered = srefl::compare_maps(twin, means).rel_l1, unfiltered = srefl::compare_maps(points, means).rel_l1;
+        std::printf("filtered twin %.2e, point samples %.2e against the pixel means\n", filtered, unfiltered);
+        EXPECT_GT(unfiltered, 2e-3) << json;
+        EXPECT_LT(filtered, 0.15 * unfiltered) << json;
+    }
 }
 
 class Stability : public ::testing::TestWithParam<std::string> {};
