@@ -111,16 +111,25 @@ add("circle_collinear", "light, disc center and a floor sample on one vertical l
 # 9. Reflectance 0.
 add("reflectance_0", "a disc and a sphere of reflectance 0 (and a lit disc beside them)",
     scene([0.3, 1.0, 0.2], [circle([0, d, 0], r, R=0.0), sphere([3, d, 0], r, R=0.0), circle([-3, d, 0], r)]),
-    box(0, 0, 6.0))
+    [-12.0, -6.0, 6.0, 6.0])  # the lit disc's patch is about (-9.6, -0.4), r1 = 1.5 (box(0, 0, 6) missed it)
 # 10. A tilted disc seen edge-on by the light: exactly in its plane, and nearly.
 n = [1.0, -1.0, 0.0]  # plane y = x + 2 through (0, 2, 0); it meets the floor at x = -2
 add("tilted_edge_on", "light exactly in a 45-degree disc's plane",
     scene([1.0, 3.0, 0.0], [circle([0, d, 0], r, n=n)]), box(-2, 0, 1.0))
 for delta, tag in ((1e-2, "1e-2"), (1e-4, "1e-4")):
-    # Move the light off the plane by delta along the unit normal.
+    # Move the light off the plane by delta along the unit normal. At 1e-4 the rays graze the disc
+    # and land in a strip ~4e-4 wide beside the plane's floor line x = -2, which box(-2, 0, 1.0)'s
+    # lattice missed (its map was all 0): the extent is that strip.
     u = 1 / math.sqrt(2)
-    add(f"tilted_near_edge_on_{tag}", f"light {tag} off a 45-degree disc's plane",
-        scene([1.0 + delta * u, 3.0 - delta * u, 0.0], [circle([0, d, 0], r, n=n)]), box(-2, 0, 1.0))
+    extent, bound, why = box(-2, 0, 1.0), 1e-3, "float32 rounding only"
+    if delta == 1e-4:
+        extent, bound = [-2.0, -1.8, -1.9993, 1.8], 5e-3
+        why = ("known limit of float32: b = (F - P).n rounds by ~eps |F - P| ~ 1.7e-7 against a = (L - P).n = 1e-4, "
+               "so s = b/(a + b) moves by ~2e-4 and Q0 = F + s v by ~8e-4 along the plane (|v| ~ 4), 1.6e-3 of the "
+               "disc: its edge moves (measured 3.4e-3, rel-max 0.13)")
+    add(f"tilted_near_edge_on_{tag}", f"light {tag} off a 45-degree disc's plane" +
+        (": a strip 4e-4 wide" if delta == 1e-4 else ""),
+        scene([1.0 + delta * u, 3.0 - delta * u, 0.0], [circle([0, d, 0], r, n=n)]), extent, bound=bound, why=why)
 # 11. A blocker that grazes a path (docs/physics.md "Occlusion"): touching does not block, so the
 # map is the disc's alone (the GPU floor pass, which occludes too, must match it). The disc's
 # beam leaves its rim point (r, d, 0) along (1, -2, 0)/sqrt(5), from L' = (0, 3, 0).
@@ -293,9 +302,8 @@ u = 1 / math.sqrt(2)
 add("filter_tilted_near_edge_on_1e-4", "filtered edge, light 1e-4 off a 45-degree disc's plane: a strip 4e-4 wide",
     scene([1.0 + 1e-4 * u, 3.0 - 1e-4 * u, 0.0], [circle([0, d, 0], r, n=[1.0, -1.0, 0.0])]),
     [-2.0, -1.8, -1.9993, 1.8], filter=True, bound=5e-3,
-    why=("known limit of float32, not of the filter: b = (F - P).n rounds by ~eps |F - P| ~ 1.7e-7 against a = 1e-4, "
-         "so s = b/(a + b) moves by ~2e-4 and Q0 = F + s v by ~8e-4 along the plane (|v| ~ 4), 1.6e-3 of the disc: its "
-         "edge moves (measured 3.5e-3, rel-max 0.15; the floor command's pixel means on this extent: 3.4e-3)"))
+    why=("known limit of float32, not of the filter: as tilted_near_edge_on_1e-4 (the same scene and extent, pixel "
+         "means: 3.4e-3), Q0 moves by ~8e-4 along the plane (measured 3.5e-3, rel-max 0.15)"))
 # A disc whose normal is 1e-3 from horizontal (nearly vertical), the light beside it above its lower
 # rim: the floor's pixel carried onto that plane is stretched along the normal (dF.n ~ dx).
 add("filter_disc_nearly_vertical", "filtered edge of a disc whose normal is 1e-3 from horizontal, light beside it",
