@@ -11,7 +11,10 @@
 // mean of that chi^2 is 1 +- sqrt(2/M). A bias b (relative) in a pixel adds b^2 lambda to its
 // chi^2: at lambda ~ 1e3 (the photon counts below), a 3 % error of the weight, the cone or the
 // origin's density adds ~1 and fails; the reference's own error (1e-9 for the disc, 6e-4 at
-// rho/D = 0.1 for the sphere, and the pixel means' quadrature) adds < 0.01.
+// rho/D = 0.1 for the sphere, and the pixel means' quadrature) adds < 0.01. Checked by breaking the
+// origin's density (m = normalize(s + 0.3 d) for d + s): chi^2/M 1.6 and 3.8 on the discs; the
+// spheres' counts (a convex mirror blurs the light's disc) hardly see it at 8^2, but the total of
+// the sphere beside moves by 0.9 % and fails the check below.
 #include "../support/gl_fixture.hpp"
 #include "gl/splat_pass.hpp"
 #include "reference/floor_map.hpp"
