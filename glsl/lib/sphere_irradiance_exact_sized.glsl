@@ -1,0 +1,171 @@
+// srefl_sphere_irradiance_exact_sized: E at a receiver from a light with a size (a uniform sphere)
+// reflected by a mirror sphere, the exact integral (docs/physics.md, "Lights with a size").
+//   F  the receiver point, N its unit normal (the floor: (0, 1, 0))
+//   L  the light's center, I its intensity [W/sr], rho its radius [scene units] (0: the point light)
+//   C  the mirror sphere's center, r its radius [scene units], R its reflectance in [0, 1]
+// Returns E [W/m^2], >= 0, never NaN. Pass positions relative to an origin near C, as for
+// srefl_sphere_irradiance_exact_at. Precondition: the light sphere does not meet the mirror.
+//
+// Method. Integrate over the mirror's unit normals n (M = C + r n, omega = (M - F)/|M - F|, the
+// reflected direction d = omega - 2 (omega.n) n, radiance Le = I/(pi rho^2)):
+//   E = R Le Integral [n seen from F][N.(M - F) > 0][the half-line M + t d meets the light]
+//       (N.omega)(-n.omega) r^2/|M - F|^2 dn.
+// The set of n is about n0, the normal whose reflection passes the light's center (Alhazen's
+// problem, srefl_alhazen_reflection_normal); where F is in the shadow of that center, the
+// silhouette's normal on L's side instead (the set, if any, touches the silhouette there). The
+// map n -> p (L's offset from the reflected half-line) is linear near n0 with Jacobian J (the
+// chain rule through omega, d and t, exact), so the set is nearly the ellipse |J (n - n0)| < rho:
+// the azimuths are taken uniform in the image of J (the set's boundary is then nearly a circle,
+// and the trapezoid rule in them converges fast), each ray's edge from the linear model, then
+// SREFL_SPHERE_SIZED_SECANT_STEPS secant steps on |p|/rho - 1 (none below 3e-3 rad, where the
+// linear model is exact to float32 and a secant could not resolve p), clipped in closed form to
+// the cap seen from F (n.(F - C) >= r) and to the receiver's horizon. Along each ray
+// SREFL_SPHERE_SIZED_GAUSS Gauss-Legendre nodes. In these variables the rule divides by rho
+// nowhere: at rho = 0 it is R I h(n0)/|det J|, Coddington's point formula (to 4e-16 in double).
+// Options: SREFL_SPHERE_SIZED_AZIMUTHS (even, default 12), SREFL_SPHERE_SIZED_GAUSS (2, 3 or 4;
+// default 2), SREFL_SPHERE_SIZED_SECANT_STEPS (default 3).
+// Error (the double twin, srefl::ref::sphere_irradiance_exact_sized, against the light's surface
+// integral ref::sphere_irradiance_sized_surface at 48 x 96 nodes, rel-L1 over 40 floor points on a
+// line through the patch, D = |L - C| = 1, r = 0.5; SphereSizedExact.* in
+// tests/unit/test_sphere_sized_exact.cpp): below the sphere 1.6e-6 (rho/D 0.01), 6.9e-6 (0.1),
+// 3.9e-5 (0.3); beside it, across its shadow's edge, 4.8e-7, 1.2e-4, 7.4e-4. Beside, the error is
+// the trapezoid's at the kinks where the visible cap clips the rays (12 azimuths: 7.4e-4, 16:
+// 3.6e-4, 32: 1.3e-4 at rho/D 0.3). GPU floor maps: tests/gl/test_floor_sized.cpp.
+// Cost: one Alhazen solve, the Jacobian (~80 flops), then per azimuth ~3 + G mirror points (~40
+// flops each), two atan and two acos: ~12 x 300 flops at the defaults.
+// Twin: srefl::ref::sphere_irradiance_exact_sized (host/reference/sphere_sized_exact.hpp).
+#ifndef SREFL_SPHERE_IRRADIANCE_EXACT_SIZED
+#define SREFL_SPHERE_IRRADIANCE_EXACT_SIZED
+#ifndef SREFL_SPHERE_SIZED_AZIMUTHS
+#define SREFL_SPHERE_SIZED_AZIMUTHS 12
+#endif
+#ifndef SREFL_SPHERE_SIZED_GAUSS
+#define SREFL_SPHERE_SIZED_GAUSS 2
+#endif
+#ifndef SREFL_SPHERE_SIZED_SECANT_STEPS
+#define SREFL_SPHERE_SIZED_SECANT_STEPS 3
+#endif
+#include "lib/alhazen_reflection_normal.glsl"
+float srefl_sphere_irradiance_exact_sized(vec3 F, vec3 N, vec3 L, float I, float rho, vec3 C, float r, float R) {
+#if SREFL_SPHERE_SIZED_GAUSS == 4
+    const float gx[4] = float[4](-0.8611363, -0.3399810, 0.3399810, 0.8611363);
+    const float gw[4] = float[4](0.3478548, 0.6521452, 0.6521452, 0.3478548);
+#elif SREFL_SPHERE_SIZED_GAUSS == 3
+    const float gx[3] = float[3](-0.7745967, 0.0, 0.7745967);
+    const float gw[3] = float[3](0.5555556, 0.8888889, 0.5555556);
+#else
+    const float gx[2] = float[2](-0.5773503, 0.5773503);
+    const float gw[2] = float[2](1.0, 1.0);
+#endif
+    vec3 f = F - C, l = L - C;
+    float a = length(l), b = length(f);
+    vec3 ex = l / a;
+    float fx = dot(f, ex);
+    vec3 e = f - fx * ex;
+    float fy = length(e);
+    // fy = 0 (F on the axis): any plane through it
+    vec3 ey = fy > 1e-6 * b ? e / fy : normalize(cross(ex, abs(ex.x) < 0.5 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+    vec2 m = srefl_alhazen_reflection_normal(a, vec2(fx, fy), r);
+    bool centered = dot(m, m) > 0.0;
+    float rb = r / b;
+    // In the shadow of the center: u = F's direction turned back towards L by acos(r/b).
+    vec2 u = vec2(fx, fy) / b;
+    float qb = sqrt(max(1.0 - rb * rb, 0.0));
+    if (!centered) m = vec2(u.x * rb + u.y * qb, u.y * rb - u.x * qb);
+    vec3 n0 = m.x * ex + m.y * ey, e1 = -m.y * ex + m.x * ey, e2 = cross(ex, ey);
+    vec3 g = r * n0 - f;
+    float G = length(g);
+    vec3 om = g / G;
+    float c = dot(om, n0);
+    vec3 d = om - 2.0 * c * n0, q = l - r * n0;
+    float t = dot(q, d);
+    vec3 p0 = q - t * d;
+    // J's columns: dp along e1 and e2 at n0.
+    vec3 P1, P2;
+    for (int i = 0; i < 2; ++i) {
+        vec3 et = i == 0 ? e1 : e2;
+        vec3 dom = r * (et - om * dot(om, et)) / G;
+        float dc = dot(dom, n0) + dot(om, et);
+        vec3 dd = dom - 2.0 * (dc * n0 + c * et);
+        float dt = -r * dot(et, d) + dot(q, dd);
+        vec3 dp = -r * et - dt * d - t * dd;
+        if (i == 0) P1 = dp;
+        else P2 = dp;
+    }
+    // J upper triangular in (e1, e2) and (k1, k2), k1 along P1.
+    float j11 = length(P1);
+    vec3 k1 = P1 / max(j11, 1e-30);
+    float j12 = dot(P2, k1);
+    vec3 rest = P2 - j12 * k1;
+    float j22 = length(rest);
+    vec3 k2 = rest / max(j22, 1e-30);
+    float det = j11 * j22;
+    float irho = 1.0 / max(rho, 1e-30);
+    // The light's center's offset in the image plane in units of rho (0 where n0 reflects it).
+    vec2 pc = centered ? vec2(0.0) : vec2(dot(p0, k1), dot(p0, k2)) * irho;
+    float f0 = centered ? -1.0 : length(p0) * irho - 1.0;
+    bool lit = L.y > 0.0 && a > r && b > r && det > 0.0 && f0 < 0.0 && (centered || rho > 0.0);
+    float horizon = dot(N, f) / r;
+    float sum = 0.0;
+    for (int k = 0; k < SREFL_SPHERE_SIZED_AZIMUTHS; ++k) {
+        float phi = 6.2831853 * (float(k) + 0.5) / float(SREFL_SPHERE_SIZED_AZIMUTHS);
+        float cu = cos(phi), su = sin(phi);
+        // tv = J^-1 (cos phi, sin phi): the tangent direction whose image is that unit vector.
+        float t2 = su / j22, t1 = (cu - j12 * t2) / j11;
+        float tl = length(vec2(t1, t2));
+        vec3 v = (t1 * e1 + t2 * e2) / tl;
+        // The linear model's edge: |pc + sigma (cos phi, sin phi)| = 1, sigma = s/rho.
+        float bq = dot(pc, vec2(cu, su)), cq = dot(pc, pc) - 1.0;
+        float sigma = -bq + sqrt(max(bq * bq - cq, 0.0));
+        float scale = rho * tl;  // theta = scale sigma
+        if (scale * sigma > 3e-3) {
+            float s0 = 0.0, g0 = f0, s1 = sigma, s_max = 1.5707963 / scale;
+            for (int i = 0; i < SREFL_SPHERE_SIZED_SECANT_STEPS; ++i) {
+                float th = scale * s1;
+                vec3 nn = cos(th) * n0 + sin(th) * v;
+                vec3 oo = normalize(r * nn - f);
+                vec3 dn = oo - 2.0 * dot(oo, nn) * nn, qn = l - r * nn;
+                float tn = dot(qn, dn);
+                float g1 = length(tn > 0.0 ? qn - tn * dn : qn) * irho - 1.0;
+                float s2 = g1 != g0 ? s1 - g1 * (s1 - s0) / (g1 - g0) : s1;
+                s0 = s1;
+                g0 = g1;
+                s1 = clamp(s2, 0.0, s_max);
+            }
+            sigma = s1;
+        }
+        // Clip: A cos(theta) + B sin(theta) >= cc holds on [psi - alpha, psi + alpha] (psi =
+        // atan(B, A), alpha = acos(cc/|(A, B)|)), which holds theta = 0 when n0 is inside;
+        // cc <= -|(A, B)|: everywhere (the interval would wrap).
+        float lo = 0.0, hi = 1.5707963;
+        for (int j = 0; j < 2; ++j) {
+            vec3 axis = j == 0 ? f / b : N;
+            float cc = j == 0 ? rb : horizon;
+            float A = dot(n0, axis), B = dot(v, axis), len = length(vec2(A, B));
+            if (cc >= len) hi = -1.0;
+            else if (cc > -len) {
+                float psi = atan(B, A), alpha = acos(cc / len);
+                lo = max(lo, psi - alpha);
+                hi = min(hi, psi + alpha);
+            }
+        }
+        float s_lo = scale > 0.0 ? lo / scale : 0.0;
+        float s_hi = min(sigma, scale > 0.0 ? hi / scale : sigma);
+        if (!(s_hi > s_lo)) continue;
+        float ray = 0.0;
+        for (int j = 0; j < SREFL_SPHERE_SIZED_GAUSS; ++j) {
+            float s = 0.5 * (s_lo + s_hi) + 0.5 * (s_hi - s_lo) * gx[j];
+            float th = scale * s;
+            vec3 nn = cos(th) * n0 + sin(th) * v;
+            vec3 gn = r * nn - f;
+            float G2 = dot(gn, gn);
+            vec3 oo = gn * inversesqrt(G2);
+            float sinc = th > 1e-3 ? sin(th) / th : 1.0 - th * th / 6.0;
+            ray += gw[j] * max(dot(N, oo), 0.0) * -dot(oo, nn) * r * r / G2 * sinc * s;
+        }
+        sum += 0.5 * (s_hi - s_lo) * ray;
+    }
+    // R Le dn, Le = I/(pi rho^2), dn = rho^2 sinc(theta) sigma dsigma dphi/det J.
+    return lit ? R * I * 2.0 / float(SREFL_SPHERE_SIZED_AZIMUTHS) * sum / det : 0.0;
+}
+#endif

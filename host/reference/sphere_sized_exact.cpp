@@ -1,0 +1,165 @@
+#include "reference/sphere_sized_exact.hpp"
+
+#include "reference/quadrature.hpp"
+#include "reference/sphere.hpp"
+
+#include <glm/geometric.hpp>
+#include <algorithm>
+#include <cmath>
+
+namespace srefl::ref {
+namespace {
+
+// The mirror point of normal n (relative to C: f = F - C, l = L - C): the vector p from the light's
+// center to the nearest point of the reflected half-line, and the integrand h.
+struct NormalRay {
+    glm::dvec3 p;   // L's offset from the reflected half-line (t < 0: from M itself)
+    double t;       // where along d the nearest point lies
+    double h;       // max(N.omega, 0) (-n.omega) r^2/|M - F|^2
+};
+
+struct Mirror {
+    glm::dvec3 f, l, N;
+    double r;
+
+    NormalRay at(glm::dvec3 n) const {
+        const glm::dvec3 g = r * n - f;
+        const double G = glm::length(g);
+        const glm::dvec3 omega = g / G;
+        const double c = glm::dot(omega, n);
+        const glm::dvec3 d = omega - 2.0 * c * n;
+        const glm::dvec3 q = l - r * n;
+        const double t = glm::dot(q, d);
+        return {t > 0.0 ? q - t * d : q, t, std::max(glm::dot(N, omega), 0.0) * -c * r * r / (G * G)};
+    }
+    // dp along the unit tangent e at n (t > 0): the chain rule through omega, d and t.
+    glm::dvec3 dp(glm::dvec3 n, glm::dvec3 e) const {
+        const glm::dvec3 g = r * n - f;
+        const double G = glm::length(g);
+        const glm::dvec3 omega = g / G;
+        const double c = glm::dot(omega, n);
+        const glm::dvec3 d = omega - 2.0 * c * n;
+        const glm::dvec3 q = l - r * n;
+        const double t = glm::dot(q, d);
+        const glm::dvec3 domega = r * (e - omega * glm::dot(omega, e)) / G;
+        const double dc = glm::dot(domega, n) + glm::dot(omega, e);
+        const glm::dvec3 dd = domega - 2.0 * (dc * n + c * e);
+        const glm::dvec3 dq = -r * e;
+        const double dt = glm::dot(dq, d) + glm::dot(q, dd);
+        return dq - dt * d - t * dd;
+    }
+};
+
+// The interval of theta >= 0 on the great circle cos(theta) n0 + sin(theta) v where
+// n.u >= c, i.e. A cos(theta) + B sin(theta) >= c (A = n0.u, B = v.u): [psi - alpha, psi + alpha],
+// psi = atan2(B, A), alpha = acos(c/|(A, B)|), intersected into [lo, hi] (hi < lo: empty).
+void clip_to_cap(double A, double B, double c, double& lo, double& hi) {
+    const double len = std::hypot(A, B);
+    if (!(c < len)) {  // no point of the circle in the cap (len = 0: n0 and v both on its axis)
+        hi = lo - 1.0;
+        return;
+    }
+    if (c <= -len) return;  // the whole circle: alpha = pi, whose interval would wrap
+    // The center inside (or on the rim): |psi| <= alpha < pi, so this interval holds theta = 0.
+    const double psi = std::atan2(B, A), alpha = std::acos(c / len);
+    lo = std::max(lo, psi - alpha);
+    hi = std::min(hi, psi + alpha);
+}
+
+double sinc(double x) { return std::abs(x) > 1e-4 ? std::sin(x) / x : 1.0 - x * x / 6.0; }
+
+}  // namespace
+
+double sphere_irradiance_exact_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 C,
+                                     double r, double R, int azimuths, int gauss, int secant_steps) {
+    if (!(L.y > 0.0)) return 0.0;
+    const Mirror mirror{F - C, L - C, N, r};
+    const double a = glm::length(mirror.l), b = glm::length(mirror.f);
+    if (!(a > r) || !(b > r)) return 0.0;
+    // The plane of L, C, F (ex towards L) and the center of the polar rule: the normal of the
+    // light's center's reflection (n0), or, where F is in the shadow of that center, the
+    // silhouette's normal on L's side (the light's image, if any, touches the silhouette there).
+    const glm::dvec3 ex = mirror.l / a;
+    const double fx = glm::dot(mirror.f, ex);
+    glm::dvec3 e = mirror.f - fx * ex;
+    const double fy = glm::length(e);
+    glm::dvec3 ey;
+    if (fy > 1e-12 * b) ey = e / fy;
+    else {
+        const glm::dvec3 helper = std::abs(ex.x) < 0.5 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+        ey = glm::normalize(glm::cross(ex, helper));
+    }
+    glm::dvec2 m = alhazen_reflection_normal(a, {fx, fy}, r);
+    const bool center_lit = m.x != 0.0 || m.y != 0.0;
+    if (!center_lit) {
+        if (!(rho > 0.0)) return 0.0;
+        const glm::dvec2 u = glm::dvec2(fx, fy) / b;
+        const double rb = r / b, qb = std::sqrt(std::max(1.0 - rb * rb, 0.0));
+        m = {u.x * rb + u.y * qb, u.y * rb - u.x * qb};  // u turned back towards L by acos(r/b)
+    }
+    const glm::dvec3 n0 = m.x * ex + m.y * ey;
+    const glm::dvec3 e1 = -m.y * ex + m.x * ey, e2 = glm::cross(ex, ey);
+    const NormalRay c0 = mirror.at(n0);
+    // J: the tangent plane at n0 -> the plane across the reflected ray at L, upper triangular in
+    // the bases (e1, e2) and (k1, k2), k1 along dp/de1.
+    const glm::dvec3 P1 = mirror.dp(n0, e1), P2 = mirror.dp(n0, e2);
+    const double j11 = glm::length(P1);
+    const glm::dvec3 k1 = P1 / j11;
+    const double j12 = glm::dot(P2, k1);
+    const glm::dvec3 rest = P2 - j12 * k1;
+    const double j22 = glm::length(rest);
+    const glm::dvec3 k2 = rest / j22;
+    const double det = j11 * j22;
+    if (!(det > 0.0)) return 0.0;
+    // The light's center's offset in the image plane, in units of rho (0 where n0 reflects it).
+    const glm::dvec2 pc = center_lit ? glm::dvec2(0.0) : glm::dvec2(glm::dot(c0.p, k1), glm::dot(c0.p, k2)) / rho;
+    const double f0 = center_lit ? -1.0 : glm::length(c0.p) / rho - 1.0;
+    if (!(f0 < 0.0)) return 0.0;  // the silhouette's nearest ray misses the light
+    const GaussLegendre gl = gauss_legendre(gauss);
+    const double cap = r / b, horizon = glm::dot(N, mirror.f) / r, uF_n0 = glm::dot(n0, mirror.f) / b;
+    double sum = 0.0;
+    for (int k = 0; k < azimuths; ++k) {
+        const double phi = 2.0 * M_PI * (k + 0.5) / azimuths;
+        const double cu = std::cos(phi), su = std::sin(phi);
+        // t = J^-1 (cos phi, sin phi): the tangent direction whose image is that unit vector.
+        const double t2 = su / j22, t1 = (cu - j12 * t2) / j11;
+        const double tl = std::hypot(t1, t2);
+        const glm::dvec3 v = (t1 * e1 + t2 * e2) / tl;
+        // The linear model |pc + sigma u| = 1 (sigma = s/rho, s the image's radius).
+        const double bq = pc.x * cu + pc.y * su, cq = glm::dot(pc, pc) - 1.0;
+        const double sigma_g = -bq + std::sqrt(std::max(bq * bq - cq, 0.0));
+        double sigma = sigma_g;
+        const double scale = rho * tl;  // theta = scale sigma
+        if (scale * sigma_g > kSphereSizedLinearAngle) {
+            // Secant on f(sigma) = |p|/rho - 1 from f(0) = f0.
+            double s0 = 0.0, g0 = f0, s1 = sigma_g;
+            const double s_max = M_PI / 2.0 / scale;
+            for (int i = 0; i < secant_steps; ++i) {
+                const double th = scale * s1;
+                const NormalRay x = mirror.at(std::cos(th) * n0 + std::sin(th) * v);
+                const double g1 = glm::length(x.p) / rho - 1.0;
+                const double s2 = g1 != g0 ? s1 - g1 * (s1 - s0) / (g1 - g0) : s1;
+                s0 = s1, g0 = g1, s1 = std::clamp(s2, 0.0, s_max);
+            }
+            sigma = s1;
+        }
+        // Clip to the normals seen from F (n.(F - C) >= r) and above the receiver's plane.
+        double lo = 0.0, hi = M_PI / 2.0;
+        clip_to_cap(uF_n0, glm::dot(v, mirror.f) / b, cap, lo, hi);
+        clip_to_cap(glm::dot(n0, N), glm::dot(v, N), horizon, lo, hi);
+        const double s_lo = scale > 0.0 ? lo / scale : 0.0;
+        const double s_hi = std::min(sigma, scale > 0.0 ? hi / scale : sigma);
+        if (!(s_hi > s_lo)) continue;
+        double ray = 0.0;
+        for (int j = 0; j < gauss; ++j) {
+            const double s = 0.5 * (s_lo + s_hi) + 0.5 * (s_hi - s_lo) * gl.nodes[j];
+            const double th = scale * s;
+            ray += gl.weights[j] * mirror.at(std::cos(th) * n0 + std::sin(th) * v).h * sinc(th) * s;
+        }
+        sum += 0.5 * (s_hi - s_lo) * ray;
+    }
+    // R Le dn with Le = I/(pi rho^2), dn = sin(theta) dtheta dpsi = rho^2 sinc(theta) sigma dsigma dphi/det J.
+    return R * I / M_PI * (2.0 * M_PI / azimuths) * sum / det;
+}
+
+}  // namespace srefl::ref
