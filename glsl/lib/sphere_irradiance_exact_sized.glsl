@@ -17,13 +17,14 @@
 // chain rule through omega, d and t, exact), so the set is nearly the ellipse |J (n - n0)| < rho:
 // the azimuths are taken uniform in the image of J (the set's boundary is then nearly a circle,
 // and the trapezoid rule in them converges fast), each ray's edge from the linear model, then
-// SREFL_SPHERE_SIZED_SECANT_STEPS secant steps on |p|/rho - 1 (none below 3e-3 rad, where the
-// linear model is exact to float32 and a secant could not resolve p), clipped in closed form to
+// SREFL_SPHERE_SIZED_SECANT_STEPS secant steps on |p|/rho - 1 (none where the set is smaller than
+// SREFL_SPHERE_SIZED_LINEAR_ANGLE, 3e-3 rad: there float32 could not resolve |p| - rho, and the
+// linear model's error, 0.8 (rho/D)^2 relative, is below 1e-5), clipped in closed form to
 // the cap seen from F (n.(F - C) >= r) and to the receiver's horizon. Along each ray
 // SREFL_SPHERE_SIZED_GAUSS Gauss-Legendre nodes. In these variables the rule divides by rho
 // nowhere: at rho = 0 it is R I h(n0)/|det J|, Coddington's point formula (to 4e-16 in double).
 // Options: SREFL_SPHERE_SIZED_AZIMUTHS (even, default 12), SREFL_SPHERE_SIZED_GAUSS (2, 3 or 4;
-// default 2), SREFL_SPHERE_SIZED_SECANT_STEPS (default 3).
+// default 2), SREFL_SPHERE_SIZED_SECANT_STEPS (default 3), SREFL_SPHERE_SIZED_LINEAR_ANGLE [rad].
 // Error (the double twin, srefl::ref::sphere_irradiance_exact_sized, against the light's surface
 // integral ref::sphere_irradiance_sized_surface at 48 x 96 nodes, rel-L1 over 40 floor points on a
 // line through the patch, D = |L - C| = 1, r = 0.5; SphereSizedExact.* in
@@ -44,6 +45,9 @@
 #endif
 #ifndef SREFL_SPHERE_SIZED_SECANT_STEPS
 #define SREFL_SPHERE_SIZED_SECANT_STEPS 3
+#endif
+#ifndef SREFL_SPHERE_SIZED_LINEAR_ANGLE
+#define SREFL_SPHERE_SIZED_LINEAR_ANGLE 3e-3
 #endif
 #include "lib/alhazen_reflection_normal.glsl"
 float srefl_sphere_irradiance_exact_sized(vec3 F, vec3 N, vec3 L, float I, float rho, vec3 C, float r, float R) {
@@ -106,6 +110,10 @@ float srefl_sphere_irradiance_exact_sized(vec3 F, vec3 N, vec3 L, float I, float
     float f0 = centered ? -1.0 : length(p0) * irho - 1.0;
     bool lit = L.y > 0.0 && a > r && b > r && det > 0.0 && f0 < 0.0 && (centered || rho > 0.0);
     float horizon = dot(N, f) / r;
+    // The secant for every ray or for none (rays refined and rays not would break the cancellation
+    // of the linear model's first-order error between opposite rays); rho |J|_F/det bounds the
+    // largest ray's angle.
+    bool refine = rho * length(vec3(j11, j12, j22)) > SREFL_SPHERE_SIZED_LINEAR_ANGLE * det;
     float sum = 0.0;
     for (int k = 0; k < SREFL_SPHERE_SIZED_AZIMUTHS; ++k) {
         float phi = 6.2831853 * (float(k) + 0.5) / float(SREFL_SPHERE_SIZED_AZIMUTHS);
@@ -118,7 +126,7 @@ float srefl_sphere_irradiance_exact_sized(vec3 F, vec3 N, vec3 L, float I, float
         float bq = dot(pc, vec2(cu, su)), cq = dot(pc, pc) - 1.0;
         float sigma = -bq + sqrt(max(bq * bq - cq, 0.0));
         float scale = rho * tl;  // theta = scale sigma
-        if (scale * sigma > 3e-3) {
+        if (refine) {
             float s0 = 0.0, g0 = f0, s1 = sigma, s_max = 1.5707963 / scale;
             for (int i = 0; i < SREFL_SPHERE_SIZED_SECANT_STEPS; ++i) {
                 float th = scale * s1;

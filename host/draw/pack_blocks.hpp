@@ -33,8 +33,8 @@ struct BlockLimitError : std::length_error {
 std::vector<PackedBlock> pack_floor_blocks(const DrawList& drawn, glm::dvec3 origin, double sphere_cutoff = 0.0);
 
 // SreflLightSizes (the drawn lights' radii, one element at least): part of pack_floor_blocks
-// where discs or polygons read it; the probe pass adds it alone where only spheres do (their
-// paper model with a light of a size).
+// where discs, polygons or spheres read it; the view pass adds it alone where only its direct
+// shadows do.
 PackedBlock pack_light_sizes_block(const DrawList& drawn);
 
 // SreflGrid for a map of this grid, relative to `origin`.

@@ -32,13 +32,6 @@ ProbePass::ProbePass(const Scene& scene, Method method, const std::vector<Receiv
     program_ = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
                             compose_probe_shader(variant_, Target::gl330, kProbeReceiversUnit));
     SceneUniforms::bind_blocks(program_.get());
-    if (variant_.sized_lights && method == Method::paper && variant_.spheres > 0 && variant_.circles == 0 &&
-        variant_.polygons == 0) {
-        const PackedBlock sizes = pack_light_sizes_block(drawn);
-        light_sizes_ = GlBuffer::create();
-        glBindBuffer(GL_UNIFORM_BUFFER, light_sizes_.get());
-        glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(sizes.bytes.size()), sizes.bytes.data(), GL_STATIC_DRAW);
-    }
     glUseProgram(program_.get());
     glUniform1i(glGetUniformLocation(program_.get(), "srefl_probe_receivers"), kProbeReceiversUnit);
 
@@ -78,7 +71,6 @@ std::vector<float> ProbePass::render() {
     glViewport(0, 0, width_, height_);
     glUseProgram(program_.get());
     uniforms_->bind();
-    if (light_sizes_.get() != 0) glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(kBindingLightSizes), light_sizes_.get());
     glActiveTexture(GL_TEXTURE0 + kProbeReceiversUnit);
     glBindTexture(GL_TEXTURE_2D, receivers_.get());
     glBindVertexArray(vao_.get());

@@ -49,9 +49,6 @@ private:
     GlFramebuffer fbo_;
     GlTexture target_, receivers_;
     std::unique_ptr<SceneUniforms> uniforms_;
-    // SreflLightSizes where only the spheres' paper model reads it (the scene blocks hold it
-    // where discs or polygons do); empty otherwise.
-    GlBuffer light_sizes_;
 };
 
 }  // namespace srefl

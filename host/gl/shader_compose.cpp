@@ -356,9 +356,12 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     const bool filtered = v.filtered_edges && (view || v.subsamples <= 1);
     const char* rho = v.sized_lights ? "srefl_light_size[light].x" : "0.0";
     if (filtered) append_resolved("floor/pixel_footprint.glsl", seen, body);
-    // The lights' radii, read by the discs' and polygons' sized closed forms (spheres keep the
-    // point formula at the light's center, cylinders too).
-    if (v.sized_lights && (v.circles > 0 || v.polygons > 0)) append_resolved("floor/light_sizes.glsl", seen, body);
+    // The lights' radii, read by the discs' and polygons' sized closed forms and the exact
+    // sphere's integral (the paper's sphere and cylinders keep the point formula at the light's
+    // center; a tabulated sphere has its table's size built in).
+    const bool sized_exact_spheres = v.sized_lights && v.spheres > 0 && !paper && !(v.sphere_table > 0);
+    if (v.sized_lights && (v.circles > 0 || v.polygons > 0 || sized_exact_spheres))
+        append_resolved("floor/light_sizes.glsl", seen, body);
     defines << "#define SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy) "
             << (filtered ? "srefl_floor_reflected_filtered(F, Fx, Fy)" : "srefl_floor_reflected(F)") << "\n";
     if (view) defines << "#define SREFL_HOST_VIEW_SAMPLES " << std::max(1, v.view_samples) << "\n";
@@ -420,8 +423,15 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
                     << "#define SREFL_HOST_UNIT_SPHERE_TABLES " << kUnitSphereTables << "\n"
                     << "#define SREFL_HOST_SAMPLER_2D_ARRAY(u) " << sampler_declaration(target, "sampler2DArray") << "\n";
             append_resolved("floor/sphere_tables.glsl", seen, body);
+        } else if (sized_exact_spheres) {
+            // A light with a size: the exact integral over the mirror's normals (docs/physics.md
+            // "Lights with a size"); a light of radius 0 among them gets the point formula from it.
+            defines << "#define SREFL_HOST_SPHERE_TERM(F, L, I, light, k) srefl_sphere_irradiance_exact_sized(F, "
+                       "vec3(0.0, 1.0, 0.0), L, I, srefl_light_size[light].x, srefl_sphere_center[k].xyz, "
+                       "srefl_sphere_center[k].w, srefl_sphere_material[k].x)\n";
+            append_resolved("lib/sphere_irradiance_exact_sized.glsl", seen, body);
         } else {
-            // A light with a size: the point formula at its center (sized_light.hpp: the sphere's closed form).
+            // Paper, a light with a size: the point formula at its center.
             defines << sphere_term_define(paper);
             append_resolved(paper ? "lib/sphere_irradiance_paper.glsl" : "lib/sphere_irradiance_exact.glsl", seen, body);
         }
@@ -483,8 +493,8 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
     // of each block); the probe's give the receiver sums. Only the kinds present go in, and the
     // size code only where a light has a size (the reference's forms, host/reference/floor_map.cpp:
     // discs and polygons their sized closed forms under both methods; spheres under the paper's
-    // method their tangency disc's, under the exact one the point formula at the light's center,
-    // which needs no radius; cylinders that point formula too).
+    // method their tangency disc's, under the exact one the integral over the mirror's normals;
+    // cylinders the point formula at the light's center, which needs no radius).
     const bool paper = v.method == Method::paper, sized = v.sized_lights;
     std::ostringstream defines;
     defines << "#define SREFL_HOST_LIGHT_COUNT " << v.lights << "\n"
@@ -493,7 +503,7 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
     std::set<std::string> seen;
     std::string body, terms, inside;
     auto add = [](std::string& sum, const std::string& term, const char* op) { sum += (sum.empty() ? "" : op) + term; };
-    if (sized && (v.circles > 0 || v.polygons > 0 || (v.spheres > 0 && paper)))
+    if (sized && (v.circles > 0 || v.polygons > 0 || v.spheres > 0))
         append_resolved("floor/light_sizes.glsl", seen, body);
     // The floor's hooks (every kind's sum calls them as the floor's do).
     write_unblocked_hooks(v, defines);
@@ -517,16 +527,18 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
     if (v.spheres > 0) {
         if (v.sphere_steps > 0 && !paper) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
         const char* sphere = "srefl_sphere_center[k].xyz, srefl_sphere_center[k].w, srefl_sphere_material[k].x)";
-        const bool sized_paper = sized && paper;
+        const bool sized_paper = sized && paper, sized_exact = sized && !paper;
         defines << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n"
                 << "#define SREFL_HOST_PROBE_SPHERE_TERM(F, N, L, I, light, k) "
-                << (sized_paper ? "srefl_sphere_irradiance_paper_sized(F, N, L, I, srefl_light_size[light].x, "
-                    : paper     ? "srefl_sphere_irradiance_paper_at(F, N, L, I, "
-                                : "srefl_sphere_irradiance_exact_at(F, N, L, I, ")
+                << (sized_paper   ? "srefl_sphere_irradiance_paper_sized(F, N, L, I, srefl_light_size[light].x, "
+                    : sized_exact ? "srefl_sphere_irradiance_exact_sized(F, N, L, I, srefl_light_size[light].x, "
+                    : paper       ? "srefl_sphere_irradiance_paper_at(F, N, L, I, "
+                                  : "srefl_sphere_irradiance_exact_at(F, N, L, I, ")
                 << sphere << "\n";
-        append_resolved(sized_paper ? "lib/sphere_irradiance_paper_sized.glsl"
-                        : paper     ? "lib/sphere_irradiance_paper_at.glsl"
-                                    : "lib/sphere_irradiance_exact_at.glsl",
+        append_resolved(sized_paper   ? "lib/sphere_irradiance_paper_sized.glsl"
+                        : sized_exact ? "lib/sphere_irradiance_exact_sized.glsl"
+                        : paper       ? "lib/sphere_irradiance_paper_at.glsl"
+                                      : "lib/sphere_irradiance_exact_at.glsl",
                         seen, body);
         append_resolved("floor/sphere_blocks.glsl", seen, body);
         append_resolved("floor/probe_spheres.glsl", seen, body);

@@ -308,10 +308,10 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     variant.filtered_edges = settings.filtered_edges;
     variant.view_samples = std::max(1, settings.shading_samples);
     variant.direct_shadows = shadows;
-    // The lights' radii where only the shadows read them (the scene blocks hold them where discs
-    // or polygons do).
+    // The lights' radii where only the shadows read them (the scene blocks hold them where discs,
+    // polygons or spheres do).
     GlBuffer light_sizes;
-    if (shadows && variant.sized_lights && variant.circles == 0 && variant.polygons == 0) {
+    if (shadows && variant.sized_lights && variant.circles == 0 && variant.polygons == 0 && variant.spheres == 0) {
         const PackedBlock sizes = pack_light_sizes_block(drawn);
         light_sizes = GlBuffer::create();
         glBindBuffer(GL_UNIFORM_BUFFER, light_sizes.get());

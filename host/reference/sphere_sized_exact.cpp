@@ -71,7 +71,7 @@ double sinc(double x) { return std::abs(x) > 1e-4 ? std::sin(x) / x : 1.0 - x * 
 }  // namespace
 
 double sphere_irradiance_exact_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 C,
-                                     double r, double R, int azimuths, int gauss, int secant_steps) {
+                                     double r, double R, int azimuths, int gauss, int secant_steps, double linear_angle) {
     if (!(L.y > 0.0)) return 0.0;
     const Mirror mirror{F - C, L - C, N, r};
     const double a = glm::length(mirror.l), b = glm::length(mirror.f);
@@ -117,6 +117,10 @@ double sphere_irradiance_exact_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, d
     if (!(f0 < 0.0)) return 0.0;  // the silhouette's nearest ray misses the light
     const GaussLegendre gl = gauss_legendre(gauss);
     const double cap = r / b, horizon = glm::dot(N, mirror.f) / r, uF_n0 = glm::dot(n0, mirror.f) / b;
+    // The secant for every ray or for none: rays refined and rays not would break the cancellation
+    // of the linear model's first-order error between opposite rays. rho |J|_F/det bounds the
+    // rays' largest angle rho |J^-1 u| (the linear model's edge at sigma = 1 where n0 reflects L).
+    const bool refine = rho * std::sqrt(j11 * j11 + j12 * j12 + j22 * j22) / det > linear_angle;
     double sum = 0.0;
     for (int k = 0; k < azimuths; ++k) {
         const double phi = 2.0 * M_PI * (k + 0.5) / azimuths;
@@ -130,7 +134,7 @@ double sphere_irradiance_exact_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, d
         const double sigma_g = -bq + std::sqrt(std::max(bq * bq - cq, 0.0));
         double sigma = sigma_g;
         const double scale = rho * tl;  // theta = scale sigma
-        if (scale * sigma_g > kSphereSizedLinearAngle) {
+        if (refine) {
             // Secant on f(sigma) = |p|/rho - 1 from f(0) = f0.
             double s0 = 0.0, g0 = f0, s1 = sigma_g;
             const double s_max = M_PI / 2.0 / scale;

@@ -7,8 +7,9 @@
 
 namespace srefl::ref {
 
-// The GLSL defaults (SREFL_SPHERE_SIZED_AZIMUTHS, _GAUSS, _SECANT_STEPS), and the angle [rad]
-// below which a ray's edge is the linear model's (no secant: float32 could not resolve it).
+// The GLSL defaults (SREFL_SPHERE_SIZED_AZIMUTHS, _GAUSS, _SECANT_STEPS, _LINEAR_ANGLE): the
+// last is the angle [rad] of the set of normals below which its edge is the linear model's (no
+// secant: float32 could not resolve |p| - rho there).
 constexpr int kSphereSizedAzimuths = 12, kSphereSizedGauss = 2, kSphereSizedSecantSteps = 3;
 constexpr double kSphereSizedLinearAngle = 3e-3;
 
@@ -21,6 +22,7 @@ constexpr double kSphereSizedLinearAngle = 3e-3;
 // Method, error and cost: the GLSL file's header. azimuths even (the rule pairs opposite rays).
 double sphere_irradiance_exact_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 C,
                                      double r, double R, int azimuths = kSphereSizedAzimuths,
-                                     int gauss = kSphereSizedGauss, int secant_steps = kSphereSizedSecantSteps);
+                                     int gauss = kSphereSizedGauss, int secant_steps = kSphereSizedSecantSteps,
+                                     double linear_angle = kSphereSizedLinearAngle);
 
 }  // namespace srefl::ref

@@ -1,20 +1,19 @@
 // GPU floor maps of lights with a size (issue 11, phase 2) against the double EXACT integral
 // (ref::floor_map with Method::exact: the disc by the cone quadrature, the sphere by the integral
 // over the light's surface, sized_light_exact.hpp). The GPU evaluates the closed forms (discs:
-// srefl_circle_irradiance_sized, horizontal ones too; spheres: the point formula at the light's
-// center), so this measures the closed forms' error plus float32, on the same sub-sample points.
+// srefl_circle_irradiance_sized, horizontal ones too; spheres: srefl_sphere_irradiance_exact_sized,
+// the integral over the mirror's normals), so this measures their error plus float32, on the
+// same sub-sample points.
 // Bound: rel-L1 <= 2e-3 (issue 11's "done when") where the closed forms reach it. At rho/D = 0.3
 // the disc's closed form itself is off by more (its header's table: 2.5e-3 to 6.6e-3 along a
 // line; over these maps 5.7e-3 tilted, 7.6e-3 offset, on llvmpipe): bound 1e-2, the closed
-// form's error and not float32's (the small radii, same code, sit at 1.5e-4). The sphere's
-// closed form, the point formula at the light's center, misses the convolution's second-order
-// term (host/reference/sized_light.hpp: 5.5e-3 below, 3.4e-3 beside at rho/D = 0.1; 5.2e-2 and
-// 3.2e-2 at 0.3; here 3.6e-3 beside at 0.1 (6.1e-3 on an 8x8 map), 4.8e-2 below at 0.3): bounds
-// 1e-2 and 6e-2, the
-// issue's 2e-3 is not met there. (A 4-point rule over the light's disc measured worse: the rays
-// from the light's points reach different reflection points, so the disc's mean is not the
-// integral.) Maps are 24x24 (discs), 8x8 (spheres below) and 4x4 (beside, whose shadow edge's
-// pixels are refined 32x32): the exact CPU integral costs ~1.5 ms a disc sample point's pixel and
+// form's error and not float32's (the small radii, same code, sit at 1.5e-4). The spheres meet
+// 2e-3 at every radius (llvmpipe: below 3.2e-5, 4.6e-4, 1.4e-3 at rho/D 0.01, 0.1, 0.3; beside
+// 2.1e-5, 1.6e-4, 7.4e-4), where the point formula at the light's center was 4.8e-2 below and
+// 3.2e-2 beside at 0.3. Below at 0.3 most of the 1.4e-3 is the CPU side's: its surface rule at
+// floor_map's 12 x 24 nodes is off by 1.8e-3 there against 48 x 96 on a line through the patch,
+// where the GPU's function (its twin) is off by 3.9e-5. Maps are 24x24 (discs), 8x8 (spheres
+// below) and 4x4 (beside, whose shadow edge's pixels are refined 32x32): the exact CPU integral costs ~1.5 ms a disc sample point's pixel and
 // ~25 ms a sphere's; the error is a mean over the patch and its penumbra, which the edge pixels'
 // 32x32 refinement resolves on both sides alike.
 // Also: a point-light scene compiles none of the size code (tests/unit/test_shader_compose.cpp
@@ -82,15 +81,21 @@ INSTANTIATE_TEST_SUITE_P(
         SizedCase{"sphere_below_rho001",
                   R"({"light": {"position": [0, 1, 0], "radius": 0.01}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
                   -4, -4, 4, 4, 8},
+        SizedCase{"sphere_below_rho01",
+                  R"({"light": {"position": [0, 1, 0], "radius": 0.1}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+                  -4, -4, 4, 4, 8},
         SizedCase{"sphere_below_rho03",
                   R"({"light": {"position": [0, 1, 0], "radius": 0.3}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
-                  -4, -4, 4, 4, 8, 6e-2},
+                  -4, -4, 4, 4, 8},
         SizedCase{"sphere_beside_rho001",
                   R"({"light": {"position": [0.8, 2.6, 0], "radius": 0.01}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
                   -6, -3, 2, 3, 4},
         SizedCase{"sphere_beside_rho01",
                   R"({"light": {"position": [0.8, 2.6, 0], "radius": 0.1}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
-                  -6, -3, 2, 3, 4, 1e-2}),
+                  -6, -3, 2, 3, 4},
+        SizedCase{"sphere_beside_rho03",
+                  R"({"light": {"position": [0.8, 2.6, 0], "radius": 0.3}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+                  -6, -3, 2, 3, 4}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // Radius 1e-7 (the stability catalog's case): the sized closed form's map equals the point

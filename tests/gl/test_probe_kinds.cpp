@@ -19,6 +19,7 @@
 #include "reference/polygon.hpp"
 #include "reference/sized_light.hpp"
 #include "reference/sphere.hpp"
+#include "reference/sphere_sized_exact.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
@@ -53,7 +54,7 @@ double closed_form_term(const srefl::Object& o, const srefl::Light& l, Method me
         case srefl::ObjectType::sphere:
             return method == Method::paper
                        ? ref::sphere_irradiance_paper_sized(F, N, L, I, rho, o.center, o.radius, o.reflectance)
-                       : ref::sphere_irradiance_exact_at(F, N, L, I, o.center, o.radius, o.reflectance);
+                       : ref::sphere_irradiance_exact_sized(F, N, L, I, rho, o.center, o.radius, o.reflectance);
     }
     return 0.0;
 }
@@ -168,6 +169,9 @@ Agreement agree(const std::string& what, const std::vector<float>& gpu, const st
 
 // A one-object scene's lit receivers with their normals flipped: light now arrives from behind
 // (N.(L' - F) < 0, or N.(S - F) < 0 for a curved mirror), so E is 0 on both sides exactly.
+// Not so for the exact sphere under a light with a size: its integral over the mirror's normals
+// takes the cosine per direction, so a receiver whose horizon cuts the set of directions is lit
+// on both sides (physically); there the flipped receivers must match the double twin instead.
 void expect_dark_when_facing_away(const std::string& what, const Scene& scene, Method method,
                                   const std::vector<Receiver>& receivers, const std::vector<float>& gpu,
                                   const Irradiance& want) {
@@ -178,6 +182,10 @@ void expect_dark_when_facing_away(const std::string& what, const Scene& scene, M
             away.push_back({receivers[i].point, -receivers[i].normal});
     ASSERT_GT(away.size(), 5u) << what;
     const std::vector<float> dark = srefl::ProbePass(scene, method, away).render();
+    if (method == Method::exact && scene.objects[0].type == srefl::ObjectType::sphere && scene.lights[0].radius > 0.0) {
+        agree(what + " facing away", dark, away, want, 5e-4);  // as the lit side's (float32's |p| - rho)
+        return;
+    }
     int lit = 0;
     for (size_t i = 0; i < away.size(); ++i) {
         EXPECT_EQ(want(away[i].point, away[i].normal), 0.0) << what << " reference, receiver " << i;
@@ -224,8 +232,9 @@ struct SizedCase {
     // integral): the closed forms' error, measured here (llvmpipe) and rounded up about 1.5x. Their
     // headers' tables (along a floor line across the patch) give 2.8e-4 (disc below) and 6.4e-4
     // (triangle tilted) at rho/D = 0.1; here receivers near the mirror and grazing normals (whose
-    // horizon cuts the cone: a neglected term) raise it to 2.1e-3 and 4.1e-3. Sphere (the point
-    // formula at the center): 5.5e-3 below at 0.1 on the floor, 3.6e-3 here.
+    // horizon cuts the cone: a neglected term) raise it to 2.1e-3 and 4.1e-3. Sphere (the integral
+    // over the mirror's normals): 2.2e-4 below at 0.1, 1.3e-5 beside (the point formula at the
+    // center it replaced: 3.6e-3 below); bounds 6e-4 and 1e-4.
     double exact_bound;
 };
 
@@ -244,10 +253,10 @@ const SizedCase kSizedCases[] = {
      6e-3},
     {"sphere below rho 0.1",
      R"({"light": {"position": [0, 1, 0], "radius": 0.1}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
-     6e-3},
+     6e-4},
     {"sphere beside rho 0.0127",
      R"({"light": {"position": [1.2, 1.6, 0], "radius": 0.0127}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
-     1e-3},
+     1e-4},
     {"cylinder rho 0.05",
      R"({"light": {"position": [0.3, 1.0, 0.2], "radius": 0.05}, "objects": [{"type": "cylinder", "center": [0, 2, 0], "axis": [1, 0, 0.3], "radius": 0.3, "height": 1.5}]})",
      1e-5},
@@ -277,7 +286,13 @@ TEST(ProbeKinds_GL, SizedLightsMatchTheClosedFormsAndTheExactIntegral) {
             auto scale = [&](dvec3 F, dvec3 N) { return unclipped_point_formula(scene, method, F, N); };
             // The paper's sphere model lights a small patch only.
             const int seen = method == Method::paper && std::string(c.name).rfind("sphere", 0) == 0 ? 5 : 50;
-            EXPECT_GT(agree(what + " vs closed forms", gpu, receivers, closed, 1e-5, scale).lit, seen) << what;
+            // The exact sphere's integral finds its edge from |p| - rho, p (the light's offset from
+            // a reflected ray) the difference of O(|L - M|) vectors: float32 resolves it to
+            // ~1.5e-7 |L - M|/rho of the edge a ray, ~1e-5 of E at rho = 0.0127 (rel-L1 1.3e-5;
+            // single receivers near the mirror to 2.4e-4): 5e-4 for it, 1e-5 for the others.
+            const bool sized_sphere = method == Method::exact && std::string(c.name).rfind("sphere", 0) == 0;
+            EXPECT_GT(agree(what + " vs closed forms", gpu, receivers, closed, sized_sphere ? 5e-4 : 1e-5, scale).lit, seen)
+                << what;
             if (method == Method::paper) {
                 agree(what + " vs --cpu", gpu, receivers, cpu, 1e-5, scale);  // --cpu's paper forms are the closed forms
             } else {
@@ -364,8 +379,9 @@ TEST(ProbeKinds, ComposedTextHoldsOnlyWhatTheSceneUses) {
         const std::string ss = lower(srefl::compose_probe_shader(s, srefl::Target::gl330, 0));
         EXPECT_EQ(ss.find("polygon"), std::string::npos);
         EXPECT_EQ(ss.find("cylinder"), std::string::npos);
-        EXPECT_EQ(ss.find("srefl_light_size[") != std::string::npos, m == Method::paper);
+        EXPECT_NE(ss.find("srefl_light_size["), std::string::npos);  // both methods' sphere forms read it
         EXPECT_EQ(ss.find("float srefl_sphere_irradiance_paper_sized(") != std::string::npos, m == Method::paper);
+        EXPECT_EQ(ss.find("float srefl_sphere_irradiance_exact_sized(") != std::string::npos, m == Method::exact);
     }
 }
 

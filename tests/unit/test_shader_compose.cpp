@@ -71,11 +71,33 @@ TEST(ShaderCompose, PointLightsHoldNoSizeCode) {
                 EXPECT_EQ(z.find("float srefl_circle_irradiance_exact("), std::string::npos);
                 EXPECT_NE(z.find("#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT 0"), std::string::npos);
             }
-    // Spheres alone: the point formula at the light's center (their closed form), no size code
-    // even with a radius.
+    // Spheres alone: exact, the integral over the mirror's normals with the radii; the paper's
+    // method, the point formula at the light's center (no size code); a sphere table, one fetch
+    // (its fill holds the size); point lights, none of it.
     FloorVariant spheres{Method::exact, 1, 0, 2, 0};
-    spheres.sized_lights = true;
-    EXPECT_EQ(lower(compose_floor_shader(spheres, FloorStage::map_fragment, Target::gl330)).find("sized"), std::string::npos);
+    for (FloorStage st : {FloorStage::map_fragment, FloorStage::view_fragment}) {
+        spheres.sized_lights = false;
+        const std::string point = lower(compose_floor_shader(spheres, st, Target::gl330));
+        EXPECT_EQ(point.find("sized"), std::string::npos);
+        EXPECT_EQ(point.find("light_size"), std::string::npos);
+        spheres.sized_lights = true;
+        const std::string z = compose_floor_shader(spheres, st, Target::gl330);
+        EXPECT_NE(z.find("float srefl_sphere_irradiance_exact_sized("), std::string::npos);
+        EXPECT_NE(z.find("srefl_light_size[SREFL_HOST_LIGHT_COUNT]"), std::string::npos);
+        EXPECT_EQ(z.find("float srefl_sphere_irradiance_exact("), std::string::npos) << "the point form is not called";
+        FloorVariant paper = spheres;
+        paper.method = Method::paper;
+        EXPECT_EQ(lower(compose_floor_shader(paper, st, Target::gl330)).find("sized"), std::string::npos);
+        FloorVariant table = spheres;
+        table.sphere_table = 64;
+        EXPECT_EQ(lower(compose_floor_shader(table, st, Target::gl330)).find("sized"), std::string::npos);
+    }
+    // The probe: exact, the same integral at its receivers; point lights, none of it.
+    FloorVariant probe{Method::exact, 1, 0, 2, 0};
+    EXPECT_EQ(lower(compose_probe_shader(probe, Target::gl330, 0)).find("sized"), std::string::npos);
+    probe.sized_lights = true;
+    const std::string zp = compose_probe_shader(probe, Target::gl330, 0);
+    EXPECT_NE(zp.find("srefl_sphere_irradiance_exact_sized(F, N, L, I, srefl_light_size[light].x"), std::string::npos);
 }
 
 TEST(ShaderCompose, MethodNotUsedIsLeftOut) {
