@@ -241,6 +241,43 @@ void edge_scene(const BenchScene& s, const BenchOptions& o, const Timing& timing
     }
 }
 
+// A light with a size on the exact sphere: the real-time pass (one evaluation a pixel) with the
+// point formula at the light's center (the scene with radius 0, what the exact sphere drew before
+// its integral over the mirror's normals) and with that integral, timed interleaved with the
+// empty floor; error: the floor command's pixel means of each against the CPU's exact integral
+// over the light's surface (ref::floor_map), on a 32x18 grid (that reference costs ~25 ms a
+// sample point).
+void sized_sphere_rows(const BenchScene& s, const BenchOptions& o, const Timing& timing, std::vector<BenchRow>& rows) {
+    const FloorGrid grid = grid_of(s, o.width, o.height), error_grid = grid_of(s, 32, 18);
+    Scene point = s.scene, empty = s.scene;
+    for (Light& l : point.lights) l.radius = 0.0;
+    empty.objects.clear();
+    MapPass base_pass(empty, Method::exact, grid, real_time());
+    MapPass center_pass(point, Method::exact, grid, real_time()), sized_pass(s.scene, Method::exact, grid, real_time());
+    const std::vector<FrameTime> times = time_interleaved(
+        {[&] { base_pass.draw(); }, [&] { center_pass.draw(); }, [&] { sized_pass.draw(); }}, timing.warmup,
+        timing.min_reps, timing.max_reps, 3.0 * timing.budget_s);
+    const Image reference = ref::floor_map(s.scene, Method::exact, error_grid);
+    const struct {
+        const char* variant;
+        const Scene& scene;
+        const MapPass& pass;
+    } variants[] = {{"sized_point_at_center", point, center_pass}, {"sized_integral", s.scene, sized_pass}};
+    for (int k = 0; k < 2; ++k) {
+        BenchRow r = row_of(s, "exact", grid);
+        r.variant = variants[k].variant;
+        r.shader = variants[k].pass.variant();
+        r.drawn_circles = r.shader->circles, r.drawn_spheres = r.shader->spheres;
+        r.time = times[1 + k];
+        r.error = compare_maps(MapPass(variants[k].scene, Method::exact, error_grid).render(), reference);
+        r.has_error = true;
+        r.error_width = error_grid.width, r.error_height = error_grid.height;
+        r.baseline_ms = times[0].median_ms;
+        rows.push_back(r);
+        print(r);
+    }
+}
+
 // A copy of the scene with a zero-reflectance object of each missing kind, so the pass has
 // both kinds compiled in (with culling off, it draws them): "everything compiled in".
 Scene with_every_kind(Scene scene) {
@@ -351,7 +388,11 @@ BenchResult run_bench(const BenchOptions& o) {
     const Timing timing = o.quick ? Timing{1, 5, 5, 0.0} : Timing{1, 5, 30, 0.5};
     BenchResult result;
     for (const BenchScene& s : accuracy_suite(o.quick)) accuracy_scene(s, o, timing, result.rows);
-    for (const BenchScene& s : edge_suite()) edge_scene(s, o, timing, result.rows);
+    for (const BenchScene& s : edge_suite()) {
+        edge_scene(s, o, timing, result.rows);
+        const bool sized = std::any_of(s.scene.lights.begin(), s.scene.lights.end(), [](const Light& l) { return l.radius > 0.0; });
+        if (sized && s.scene.objects.at(0).type == ObjectType::sphere) sized_sphere_rows(s, o, timing, result.rows);
+    }
     for (const BenchScene& s : composition_suite(o.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16}))
         composition_scene(s, o, timing, result.rows);
     for (const BenchScene& s : occlusion_suite()) occlusion_scene(s, o, timing, result.rows);

@@ -584,9 +584,19 @@ std::string compose_sphere_table_fill_shader(const FloorVariant& v) {
             << "#define SREFL_HOST_SPHERE_TABLE_SIZE " << v.sphere_table << "\n"
             << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec2(0.0)\n";
     if (v.sphere_steps > 0) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
+    // A light with a size: the table holds the integral over the mirror's normals, so the floor's
+    // fetch pays for none of it.
+    const char* sphere = "srefl_sphere_center[k].xyz, srefl_sphere_center[k].w, srefl_sphere_material[k].x)";
+    defines << "#define SREFL_HOST_SPHERE_TABLE_TERM(F, light, k) "
+            << (v.sized_lights ? "srefl_sphere_irradiance_exact_sized(F, vec3(0.0, 1.0, 0.0), srefl_light[light].xyz, "
+                                 "srefl_light[light].w, srefl_light_size[light].x, "
+                               : "srefl_sphere_irradiance_exact(F, srefl_light[light].xyz, srefl_light[light].w, ")
+            << sphere << "\n";
     std::set<std::string> seen;
     std::string body;
-    append_resolved("lib/sphere_irradiance_exact.glsl", seen, body);
+    if (v.sized_lights) append_resolved("floor/light_sizes.glsl", seen, body);
+    append_resolved(v.sized_lights ? "lib/sphere_irradiance_exact_sized.glsl" : "lib/sphere_irradiance_exact.glsl", seen,
+                    body);
     append_resolved("floor/reflected.glsl", seen, body);
     append_resolved("floor/sphere_table_fill.frag.glsl", seen, body);
     const std::string text = defines.str() + body;

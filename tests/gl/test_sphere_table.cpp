@@ -46,6 +46,13 @@ const TableCase kCases[] = {
      -53.0, -30.0, 53.0, 30.0},
     {"touching the floor", R"({"light": {"position": [1.2, 0.3, 0]}, "objects": [{"type": "sphere", "center": [0, 1, 0], "radius": 1}]})",
      -4.0, -3.0, 6.0, 3.0, 128},
+    // Lights with a size: the table holds the integral over the mirror's normals, whose field is
+    // smoother than the point light's (its shadow's edge a penumbra).
+    {"fig4b offset, rho 0.1", R"({"light": {"position": [0.3, 1.0, 0], "radius": 0.1}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+     -3.8, -1.8, 2.6, 1.8},
+    // (its penumbra in view: 1.2e-3 at 64, 3.0e-4 at 128, 7.1e-5 at 256 on llvmpipe)
+    {"beside, rho 0.3", R"({"light": {"position": [0.8, 2.6, 0], "radius": 0.3}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+     -6.0, -3.0, 2.0, 3.0, 128},
     {"far off, 2 lights x 2 spheres",
      R"({"lights": [{"position": [1000.2, 0.9, -2000]}, {"position": [998.5, 1.2, -2000.4], "intensity": 2}],
          "objects": [{"type": "sphere", "center": [1000, 2, -2000], "radius": 0.5},

@@ -92,6 +92,14 @@ TEST(ShaderCompose, PointLightsHoldNoSizeCode) {
         table.sphere_table = 64;
         EXPECT_EQ(lower(compose_floor_shader(table, st, Target::gl330)).find("sized"), std::string::npos);
     }
+    // The table's fill: the integral where a light has a size, the point solve where none has.
+    FloorVariant fill{Method::exact, 1, 0, 2, 0};
+    fill.sphere_table = 64;
+    EXPECT_EQ(lower(compose_sphere_table_fill_shader(fill)).find("sized"), std::string::npos);
+    fill.sized_lights = true;
+    const std::string zf = compose_sphere_table_fill_shader(fill);
+    EXPECT_NE(zf.find("float srefl_sphere_irradiance_exact_sized("), std::string::npos);
+    EXPECT_NE(zf.find("srefl_light_size[SREFL_HOST_LIGHT_COUNT]"), std::string::npos);
     // The probe: exact, the same integral at its receivers; point lights, none of it.
     FloorVariant probe{Method::exact, 1, 0, 2, 0};
     EXPECT_EQ(lower(compose_probe_shader(probe, Target::gl330, 0)).find("sized"), std::string::npos);
