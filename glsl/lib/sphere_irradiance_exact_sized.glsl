@@ -20,20 +20,29 @@
 // SREFL_SPHERE_SIZED_SECANT_STEPS secant steps on |p|/rho - 1 (none where the set is smaller than
 // SREFL_SPHERE_SIZED_LINEAR_ANGLE, 3e-3 rad: there float32 could not resolve |p| - rho, and the
 // linear model's error, 0.8 (rho/D)^2 relative, is below 1e-5), clipped in closed form to
-// the cap seen from F (n.(F - C) >= r) and to the receiver's horizon. Along each ray
-// SREFL_SPHERE_SIZED_GAUSS Gauss-Legendre nodes. In these variables the rule divides by rho
-// nowhere: at rho = 0 it is R I h(n0)/|det J|, Coddington's point formula (to 4e-16 in double).
+// the cap seen from F (n.(F - C) >= r) and to the receiver's horizon. A ray's normals are
+// normalize(n0 + tau v) (the gnomonic map, dn = tau dtau dpsi/(1 + tau^2)^(3/2)): no sine or
+// cosine per point, and the cap's clip is the tangent of its arc's end, read off the end's
+// (cos, sin) up to a factor. Along each ray SREFL_SPHERE_SIZED_GAUSS Gauss-Legendre nodes. In
+// these variables the rule divides by rho nowhere: at rho = 0 it is R I h(n0)/|det J|,
+// Coddington's point formula (to 4e-16 in double).
 // Options: SREFL_SPHERE_SIZED_AZIMUTHS (even, default 12), SREFL_SPHERE_SIZED_GAUSS (2, 3 or 4;
-// default 2), SREFL_SPHERE_SIZED_SECANT_STEPS (default 3), SREFL_SPHERE_SIZED_LINEAR_ANGLE [rad].
+// default 3: in tau the weight 1/(1 + tau^2)^(3/2) takes one node more than sin(theta) in
+// theta), SREFL_SPHERE_SIZED_SECANT_STEPS (default 3; 5 change nothing),
+// SREFL_SPHERE_SIZED_LINEAR_ANGLE [rad].
 // Error (the double twin, srefl::ref::sphere_irradiance_exact_sized, against the light's surface
 // integral ref::sphere_irradiance_sized_surface at 48 x 96 nodes, rel-L1 over 40 floor points on a
 // line through the patch, D = |L - C| = 1, r = 0.5; SphereSizedExact.* in
-// tests/unit/test_sphere_sized_exact.cpp): below the sphere 1.6e-6 (rho/D 0.01), 6.9e-6 (0.1),
-// 3.9e-5 (0.3); beside it, across its shadow's edge, 4.8e-7, 1.2e-4, 7.4e-4. Beside, the error is
-// the trapezoid's at the kinks where the visible cap clips the rays (12 azimuths: 7.4e-4, 16:
-// 3.6e-4, 32: 1.3e-4 at rho/D 0.3). GPU floor maps: tests/gl/test_floor_sized.cpp.
-// Cost: one Alhazen solve, the Jacobian (~80 flops), then per azimuth ~3 + G mirror points (~40
-// flops each), two atan and two acos: ~12 x 300 flops at the defaults.
+// tests/unit/test_sphere_sized_exact.cpp): below the sphere 1.6e-6 (rho/D 0.01), 7.5e-6 (0.1),
+// 2.3e-5 (0.3); beside it, across its shadow's edge, 4.8e-7, 1.0e-4, 7.0e-4. Beside, the error is
+// the trapezoid's at the kinks where the visible cap clips the rays (12 azimuths: 7.0e-4, 16:
+// 3.1e-4, 32: 9.3e-5 at rho/D 0.3). Float32 adds 2e-7 to 6e-6 rel-L1 (SphereSizedGlsl_GL in
+// tests/gl/test_sphere_sized_glsl.cpp; per point up to ~2e-4 near the mirror: |p| - rho from
+// O(|L - M|) vectors). GPU floor maps: tests/gl/test_floor_sized.cpp.
+// Cost: one Alhazen solve, the Jacobian (~80 flops), then per azimuth 3 + G mirror points (~35
+// flops and two inversesqrt each) and the clips (one sqrt, two divisions; the horizon's atan and
+// acos only where it can cut, never on the floor): ~12 x 350 flops at the defaults; the floor
+// pass takes ~25x the point formula's time on llvmpipe (srefl bench, rows edge_sphere_sized).
 // Twin: srefl::ref::sphere_irradiance_exact_sized (host/reference/sphere_sized_exact.hpp).
 #ifndef SREFL_SPHERE_IRRADIANCE_EXACT_SIZED
 #define SREFL_SPHERE_IRRADIANCE_EXACT_SIZED
@@ -41,7 +50,7 @@
 #define SREFL_SPHERE_SIZED_AZIMUTHS 12
 #endif
 #ifndef SREFL_SPHERE_SIZED_GAUSS
-#define SREFL_SPHERE_SIZED_GAUSS 2
+#define SREFL_SPHERE_SIZED_GAUSS 3
 #endif
 #ifndef SREFL_SPHERE_SIZED_SECANT_STEPS
 #define SREFL_SPHERE_SIZED_SECANT_STEPS 3
@@ -115,22 +124,24 @@ float srefl_sphere_irradiance_exact_sized(vec3 F, vec3 N, vec3 L, float I, float
     // largest ray's angle.
     bool refine = rho * length(vec3(j11, j12, j22)) > SREFL_SPHERE_SIZED_LINEAR_ANGLE * det;
     float sum = 0.0;
-    for (int k = 0; k < SREFL_SPHERE_SIZED_AZIMUTHS; ++k) {
-        float phi = 6.2831853 * (float(k) + 0.5) / float(SREFL_SPHERE_SIZED_AZIMUTHS);
-        float cu = cos(phi), su = sin(phi);
-        // tv = J^-1 (cos phi, sin phi): the tangent direction whose image is that unit vector.
-        float t2 = su / j22, t1 = (cu - j12 * t2) / j11;
+    // The azimuths (k + 1/2) 2 pi/K by rotation (float32 drifts by ~K ulps).
+    float dphi = 6.2831853 / float(SREFL_SPHERE_SIZED_AZIMUTHS);
+    vec2 turn = vec2(cos(dphi), sin(dphi)), u_k = vec2(cos(0.5 * dphi), sin(0.5 * dphi));
+    for (int k = 0; k < SREFL_SPHERE_SIZED_AZIMUTHS; ++k, u_k = vec2(u_k.x * turn.x - u_k.y * turn.y, u_k.x * turn.y + u_k.y * turn.x)) {
+        // t = J^-1 u_k: the tangent direction whose image is that unit vector.
+        float t2 = u_k.y / j22, t1 = (u_k.x - j12 * t2) / j11;
         float tl = length(vec2(t1, t2));
         vec3 v = (t1 * e1 + t2 * e2) / tl;
-        // The linear model's edge: |pc + sigma (cos phi, sin phi)| = 1, sigma = s/rho.
-        float bq = dot(pc, vec2(cu, su)), cq = dot(pc, pc) - 1.0;
+        // The ray's normals: normalize(n0 + tau v) (the gnomonic map: no trigonometry), tau = scale sigma.
+        float scale = rho * tl;
+        // The linear model's edge: |pc + sigma u_k| = 1, sigma = s/rho.
+        float bq = dot(pc, u_k), cq = dot(pc, pc) - 1.0;
         float sigma = -bq + sqrt(max(bq * bq - cq, 0.0));
-        float scale = rho * tl;  // theta = scale sigma
         if (refine) {
-            float s0 = 0.0, g0 = f0, s1 = sigma, s_max = 1.5707963 / scale;
+            // tau kept below 10 (84 degrees)
+            float s0 = 0.0, g0 = f0, s1 = sigma, s_max = 10.0 / scale;
             for (int i = 0; i < SREFL_SPHERE_SIZED_SECANT_STEPS; ++i) {
-                float th = scale * s1;
-                vec3 nn = cos(th) * n0 + sin(th) * v;
+                vec3 nn = normalize(n0 + scale * s1 * v);
                 vec3 oo = normalize(r * nn - f);
                 vec3 dn = oo - 2.0 * dot(oo, nn) * nn, qn = l - r * nn;
                 float tn = dot(qn, dn);
@@ -142,38 +153,43 @@ float srefl_sphere_irradiance_exact_sized(vec3 F, vec3 N, vec3 L, float I, float
             }
             sigma = s1;
         }
-        // Clip: A cos(theta) + B sin(theta) >= cc holds on [psi - alpha, psi + alpha] (psi =
-        // atan(B, A), alpha = acos(cc/|(A, B)|)), which holds theta = 0 when n0 is inside;
-        // cc <= -|(A, B)|: everywhere (the interval would wrap).
-        float lo = 0.0, hi = 1.5707963;
-        for (int j = 0; j < 2; ++j) {
-            vec3 axis = j == 0 ? f / b : N;
-            float cc = j == 0 ? rb : horizon;
-            float A = dot(n0, axis), B = dot(v, axis), len = length(vec2(A, B));
-            if (cc >= len) hi = -1.0;
-            else if (cc > -len) {
-                float psi = atan(B, A), alpha = acos(cc / len);
-                lo = max(lo, psi - alpha);
-                hi = min(hi, psi + alpha);
-            }
+        // Clip to the cap seen from F, n.(F - C)/b >= r/b: along the ray A cos(theta) + B
+        // sin(theta) >= c, held on the arc psi +- alpha (alpha < pi/2 as c > 0) whose ends are
+        // (cos, sin) ~ (A c -+ B S, B c +- A S), S = sqrt(A^2 + B^2 - c^2): their signs place them,
+        // their ratios are tan(theta) = tau, no trigonometry.
+        float lo = 0.0, hi = scale * sigma;
+        float A = dot(n0, f) / b, B = dot(v, f) / b, S2 = A * A + B * B - rb * rb, S = sqrt(max(S2, 0.0));
+        float ex_ = A * rb - B * S, ey_ = B * rb + A * S, px = A * rb + B * S, py = B * rb - A * S;
+        if (!(S2 > 0.0) || ey_ < 0.0 || (py >= 0.0 && px <= 0.0)) hi = -1.0;
+        if (ex_ > 0.0) hi = min(hi, ey_ / ex_);
+        if (py >= 0.0 && px > 0.0) lo = py / px;
+        // The receiver's horizon, N.(M - F) > 0 (none on the floor under a sphere above it):
+        // A cos(theta) + B sin(theta) >= cc on [psi - alpha, psi + alpha], psi = atan(B, A), alpha =
+        // acos(cc/|(A, B)|); cc <= -|(A, B)|: everywhere (the interval would wrap).
+        float Ah = dot(n0, N), Bh = dot(v, N), len = length(vec2(Ah, Bh));
+        if (horizon >= len) hi = -1.0;
+        else if (horizon > -len) {
+            float psi = atan(Bh, Ah), alpha = acos(horizon / len);
+            if (psi - alpha > 0.0) lo = max(lo, psi - alpha < 1.5707963 ? tan(psi - alpha) : 1e30);
+            if (psi + alpha < 1.5707963) hi = min(hi, psi + alpha > 0.0 ? tan(psi + alpha) : -1.0);
         }
         float s_lo = scale > 0.0 ? lo / scale : 0.0;
-        float s_hi = min(sigma, scale > 0.0 ? hi / scale : sigma);
+        float s_hi = scale > 0.0 ? hi / scale : sigma;
         if (!(s_hi > s_lo)) continue;
         float ray = 0.0;
         for (int j = 0; j < SREFL_SPHERE_SIZED_GAUSS; ++j) {
             float s = 0.5 * (s_lo + s_hi) + 0.5 * (s_hi - s_lo) * gx[j];
-            float th = scale * s;
-            vec3 nn = cos(th) * n0 + sin(th) * v;
+            float tau = scale * s, w2 = 1.0 / (1.0 + tau * tau);
+            vec3 nn = (n0 + tau * v) * sqrt(w2);
             vec3 gn = r * nn - f;
             float G2 = dot(gn, gn);
             vec3 oo = gn * inversesqrt(G2);
-            float sinc = th > 1e-3 ? sin(th) / th : 1.0 - th * th / 6.0;
-            ray += gw[j] * max(dot(N, oo), 0.0) * -dot(oo, nn) * r * r / G2 * sinc * s;
+            ray += gw[j] * max(dot(N, oo), 0.0) * -dot(oo, nn) * r * r / G2 * s * w2 * sqrt(w2);
         }
         sum += 0.5 * (s_hi - s_lo) * ray;
     }
-    // R Le dn, Le = I/(pi rho^2), dn = rho^2 sinc(theta) sigma dsigma dphi/det J.
+    // R Le dn, Le = I/(pi rho^2); in the gnomonic polar coordinates dn = tau dtau dpsi/(1 +
+    // tau^2)^(3/2), and tau dtau dpsi = rho^2 sigma dsigma dphi/det J.
     return lit ? R * I * 2.0 / float(SREFL_SPHERE_SIZED_AZIMUTHS) * sum / det : 0.0;
 }
 #endif

@@ -67,6 +67,8 @@ std::vector<CostCase> cost_cases() {
         {"sphere_exact", "sphere, exact: 2 Halley steps (the default)", floor_with(0, 0, 1)},
         {"sphere_exact_halley_1", "sphere, exact: 1 Halley step", floor_with(0, 0, 1, Method::exact, 1)},
         {"sphere_exact_halley_3", "sphere, exact: 3 Halley steps", floor_with(0, 0, 1, Method::exact, 3)},
+        {"sphere_exact_sized", "sphere, exact, a light with a size: the integral over the mirror's normals (12 azimuths)",
+         floor_with(0, 0, 1, Method::exact, 0, true)},
         {"sphere_exact_cut_off", "sphere, exact, a fragment past the cutoff (its cheapest path)", floor_with(0, 0, 1),
          CostPath::shortest},
         {"sphere_table", "sphere, exact, read from its table: one bilinear fetch (any table size)",

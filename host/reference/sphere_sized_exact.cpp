@@ -66,7 +66,25 @@ void clip_to_cap(double A, double B, double c, double& lo, double& hi) {
     hi = std::min(hi, psi + alpha);
 }
 
-double sinc(double x) { return std::abs(x) > 1e-4 ? std::sin(x) / x : 1.0 - x * x / 6.0; }
+// The same for a cap with c > 0 (the normals seen from F) in tau = tan(theta), by the signs of the
+// arc's ends, (cos, sin)(psi +- alpha) ~ (A c -+ B S, B c +- A S) with S = sqrt(A^2 + B^2 - c^2)
+// (alpha < pi/2): no trigonometry. The exit's tangent where it lies in [0, pi/2), none past it,
+// empty before 0; the entry's where it lies in (0, pi/2), 0 before, empty past.
+void clip_to_visible_cap(double A, double B, double c, double& lo, double& hi) {
+    const double S2 = A * A + B * B - c * c;
+    if (!(S2 > 0.0)) {
+        hi = lo - 1.0;
+        return;
+    }
+    const double S = std::sqrt(S2);
+    const double ex = A * c - B * S, ey = B * c + A * S, px = A * c + B * S, py = B * c - A * S;
+    if (ey < 0.0) hi = lo - 1.0;
+    else if (ex > 0.0) hi = std::min(hi, ey / ex);
+    if (py >= 0.0) {
+        if (px > 0.0) lo = std::max(lo, py / px);
+        else hi = lo - 1.0;
+    }
+}
 
 }  // namespace
 
@@ -116,7 +134,7 @@ double sphere_irradiance_exact_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, d
     const double f0 = center_lit ? -1.0 : glm::length(c0.p) / rho - 1.0;
     if (!(f0 < 0.0)) return 0.0;  // the silhouette's nearest ray misses the light
     const GaussLegendre gl = gauss_legendre(gauss);
-    const double cap = r / b, horizon = glm::dot(N, mirror.f) / r, uF_n0 = glm::dot(n0, mirror.f) / b;
+    const double cap = r / b, horizon = glm::dot(N, mirror.f) / r;
     // The secant for every ray or for none: rays refined and rays not would break the cancellation
     // of the linear model's first-order error between opposite rays. rho |J|_F/det bounds the
     // rays' largest angle rho |J^-1 u| (the linear model's edge at sigma = 1 where n0 reflects L).
@@ -129,40 +147,48 @@ double sphere_irradiance_exact_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, d
         const double t2 = su / j22, t1 = (cu - j12 * t2) / j11;
         const double tl = std::hypot(t1, t2);
         const glm::dvec3 v = (t1 * e1 + t2 * e2) / tl;
+        // The ray's normals n(tau) = (n0 + tau v)/sqrt(1 + tau^2) (the gnomonic map: no
+        // trigonometry), tau = scale sigma.
+        const double scale = rho * tl;
+        auto normal = [&](double sigma) {
+            const double tau = scale * sigma;
+            return (n0 + tau * v) / std::sqrt(1.0 + tau * tau);
+        };
         // The linear model |pc + sigma u| = 1 (sigma = s/rho, s the image's radius).
         const double bq = pc.x * cu + pc.y * su, cq = glm::dot(pc, pc) - 1.0;
         const double sigma_g = -bq + std::sqrt(std::max(bq * bq - cq, 0.0));
         double sigma = sigma_g;
-        const double scale = rho * tl;  // theta = scale sigma
         if (refine) {
-            // Secant on f(sigma) = |p|/rho - 1 from f(0) = f0.
+            // Secant on f(sigma) = |p|/rho - 1 from f(0) = f0; tau kept below 10 (84 degrees).
             double s0 = 0.0, g0 = f0, s1 = sigma_g;
-            const double s_max = M_PI / 2.0 / scale;
+            const double s_max = 10.0 / scale;
             for (int i = 0; i < secant_steps; ++i) {
-                const double th = scale * s1;
-                const NormalRay x = mirror.at(std::cos(th) * n0 + std::sin(th) * v);
-                const double g1 = glm::length(x.p) / rho - 1.0;
+                const double g1 = glm::length(mirror.at(normal(s1)).p) / rho - 1.0;
                 const double s2 = g1 != g0 ? s1 - g1 * (s1 - s0) / (g1 - g0) : s1;
                 s0 = s1, g0 = g1, s1 = std::clamp(s2, 0.0, s_max);
             }
             sigma = s1;
         }
         // Clip to the normals seen from F (n.(F - C) >= r) and above the receiver's plane.
-        double lo = 0.0, hi = M_PI / 2.0;
-        clip_to_cap(uF_n0, glm::dot(v, mirror.f) / b, cap, lo, hi);
-        clip_to_cap(glm::dot(n0, N), glm::dot(v, N), horizon, lo, hi);
+        double lo = 0.0, hi = sigma * scale;
+        clip_to_visible_cap(glm::dot(n0, mirror.f) / b, glm::dot(v, mirror.f) / b, cap, lo, hi);
+        double th_lo = 0.0, th_hi = M_PI / 2.0;
+        clip_to_cap(glm::dot(n0, N), glm::dot(v, N), horizon, th_lo, th_hi);
+        if (th_lo > 0.0) lo = std::max(lo, th_lo < M_PI / 2.0 ? std::tan(th_lo) : 1e300);
+        if (th_hi < M_PI / 2.0) hi = std::min(hi, th_hi > 0.0 ? std::tan(th_hi) : -1.0);
         const double s_lo = scale > 0.0 ? lo / scale : 0.0;
-        const double s_hi = std::min(sigma, scale > 0.0 ? hi / scale : sigma);
+        const double s_hi = scale > 0.0 ? hi / scale : sigma;
         if (!(s_hi > s_lo)) continue;
         double ray = 0.0;
         for (int j = 0; j < gauss; ++j) {
-            const double s = 0.5 * (s_lo + s_hi) + 0.5 * (s_hi - s_lo) * gl.nodes[j];
-            const double th = scale * s;
-            ray += gl.weights[j] * mirror.at(std::cos(th) * n0 + std::sin(th) * v).h * sinc(th) * s;
+            const double sj = 0.5 * (s_lo + s_hi) + 0.5 * (s_hi - s_lo) * gl.nodes[j];
+            const double tau2 = scale * scale * sj * sj;
+            ray += gl.weights[j] * mirror.at(normal(sj)).h * sj / ((1.0 + tau2) * std::sqrt(1.0 + tau2));
         }
         sum += 0.5 * (s_hi - s_lo) * ray;
     }
-    // R Le dn with Le = I/(pi rho^2), dn = sin(theta) dtheta dpsi = rho^2 sinc(theta) sigma dsigma dphi/det J.
+    // R Le dn with Le = I/(pi rho^2); in the gnomonic polar coordinates (tau, psi) dn =
+    // tau dtau dpsi/(1 + tau^2)^(3/2), and tau dtau dpsi = rho^2 sigma dsigma dphi/det J.
     return R * I / M_PI * (2.0 * M_PI / azimuths) * sum / det;
 }
 

@@ -10,7 +10,7 @@ namespace srefl::ref {
 // The GLSL defaults (SREFL_SPHERE_SIZED_AZIMUTHS, _GAUSS, _SECANT_STEPS, _LINEAR_ANGLE): the
 // last is the angle [rad] of the set of normals below which its edge is the linear model's (no
 // secant: float32 could not resolve |p| - rho there).
-constexpr int kSphereSizedAzimuths = 12, kSphereSizedGauss = 2, kSphereSizedSecantSteps = 3;
+constexpr int kSphereSizedAzimuths = 12, kSphereSizedGauss = 3, kSphereSizedSecantSteps = 3;
 constexpr double kSphereSizedLinearAngle = 3e-3;
 
 // E [W/m^2] at the receiver F (unit normal N) from a uniform light sphere (center L, radius rho,

@@ -39,7 +39,8 @@ const Scene kScenes[] = {{"below", {0, 1, 0}, {0, 2, 0}, 0.5, 4.0},
                          {"far", {1000.3, 2.5, 999.8}, {1000, 3, 1000}, 0.2, 6.0}};
 
 // Float32 against double over 48x48 floor points: rel-L1 (measured on llvmpipe, printed: 2e-7 to
-// 4.5e-6, the most at rho/D = 0.01 where the rays' edges are near the secant's 3e-3 rad switch).
+// 6e-6, the most at rho/D = 0.01 where the rays' edges are found by the secant from |p| - rho
+// at its smallest relative to |L - M|).
 // Bound 1e-4: float32's Alhazen solve is 2.5e-7; 1e-4 still fails a wrong Gauss node or weight.
 TEST(SphereSizedGlsl_GL, Float32MatchesTheDoubleTwin) {
     SREFL_REQUIRE_CONTEXT();

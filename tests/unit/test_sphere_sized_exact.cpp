@@ -34,8 +34,8 @@ const Line kLines[] = {
     {"grazing", {1.0, 2.0, 0.0}, {-7.0, 0.0, 0.1}, {0.0, 0.0, 0.4}},
 };
 
-// rel-L1 of the twin against route (b) (48 x 96 nodes a half: its own error is ~5e-6 at rho/D =
-// 0.3, measured by halving) over 40 points of the line.
+// rel-L1 of the twin against route (b) (48 x 96 nodes a half: its own error is ~6e-6 at rho/D =
+// 0.3, measured against 96 x 192) over 40 points of the line.
 double line_error(const Line& c, double rho, int azimuths, double* sum_ref = nullptr) {
     double diff = 0.0, sum = 0.0;
     for (int i = 0; i < 40; ++i) {
@@ -51,9 +51,9 @@ double line_error(const Line& c, double rho, int azimuths, double* sum_ref = nul
 }
 
 // Bounds: the measured figures (printed) x ~1.5. Below, the set of normals is a smooth ellipse
-// and the rule converges spectrally (3.9e-5 at 0.3: the 2-node Gauss rule along the rays); beside
+// and the rule converges spectrally (2.3e-5 at 0.3: the 3-node Gauss rule along the rays); beside
 // and grazing, the visible cap clips the rays near the shadow's edge, and the trapezoid's error
-// at those kinks dominates (7.4e-4 beside at 0.3 with 12 azimuths).
+// at those kinks dominates (7.0e-4 beside at 0.3 with 12 azimuths).
 TEST(SphereSizedExact, MatchesTheSurfaceIntegral) {
     struct Bound {
         double rho, below, beside, grazing;
