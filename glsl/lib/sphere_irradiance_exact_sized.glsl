@@ -26,7 +26,7 @@
 // (cos, sin) up to a factor. Along each ray SREFL_SPHERE_SIZED_GAUSS Gauss-Legendre nodes. In
 // these variables the rule divides by rho nowhere: at rho = 0 it is R I h(n0)/|det J|,
 // Coddington's point formula (to 4e-16 in double).
-// Options: SREFL_SPHERE_SIZED_AZIMUTHS (even, default 12), SREFL_SPHERE_SIZED_GAUSS (2, 3 or 4;
+// Options: SREFL_SPHERE_SIZED_AZIMUTHS (8, 12 or 16, default 12), SREFL_SPHERE_SIZED_GAUSS (2, 3 or 4;
 // default 3: in tau the weight 1/(1 + tau^2)^(3/2) takes one node more than sin(theta) in
 // theta), SREFL_SPHERE_SIZED_SECANT_STEPS (default 3; 5 change nothing),
 // SREFL_SPHERE_SIZED_LINEAR_ANGLE [rad].
@@ -43,33 +43,22 @@
 // flops and two inversesqrt each) and the clips (one sqrt, two divisions; the horizon's atan and
 // acos only where it can cut, never on the floor): ~12 x 350 flops at the defaults; the floor
 // pass takes ~25x the point formula's time on llvmpipe (srefl bench, rows edge_sphere_sized).
-// Twin: srefl::ref::sphere_irradiance_exact_sized (host/reference/sphere_sized_exact.hpp).
+// Twin: srefl::ref::sphere_irradiance_exact_sized (host/reference/sphere_sized_exact.hpp; it takes
+// any even number of azimuths as a parameter). Each ray: srefl_sphere_sized_ray.
 #ifndef SREFL_SPHERE_IRRADIANCE_EXACT_SIZED
 #define SREFL_SPHERE_IRRADIANCE_EXACT_SIZED
 #ifndef SREFL_SPHERE_SIZED_AZIMUTHS
 #define SREFL_SPHERE_SIZED_AZIMUTHS 12
 #endif
-#ifndef SREFL_SPHERE_SIZED_GAUSS
-#define SREFL_SPHERE_SIZED_GAUSS 3
-#endif
-#ifndef SREFL_SPHERE_SIZED_SECANT_STEPS
-#define SREFL_SPHERE_SIZED_SECANT_STEPS 3
+#if SREFL_SPHERE_SIZED_AZIMUTHS != 8 && SREFL_SPHERE_SIZED_AZIMUTHS != 12 && SREFL_SPHERE_SIZED_AZIMUTHS != 16
+#error SREFL_SPHERE_SIZED_AZIMUTHS must be 8, 12 or 16
 #endif
 #ifndef SREFL_SPHERE_SIZED_LINEAR_ANGLE
 #define SREFL_SPHERE_SIZED_LINEAR_ANGLE 3e-3
 #endif
 #include "lib/alhazen_reflection_normal.glsl"
+#include "lib/sphere_sized_ray.glsl"
 float srefl_sphere_irradiance_exact_sized(vec3 F, vec3 N, vec3 L, float I, float rho, vec3 C, float r, float R) {
-#if SREFL_SPHERE_SIZED_GAUSS == 4
-    const float gx[4] = float[4](-0.8611363, -0.3399810, 0.3399810, 0.8611363);
-    const float gw[4] = float[4](0.3478548, 0.6521452, 0.6521452, 0.3478548);
-#elif SREFL_SPHERE_SIZED_GAUSS == 3
-    const float gx[3] = float[3](-0.7745967, 0.0, 0.7745967);
-    const float gw[3] = float[3](0.5555556, 0.8888889, 0.5555556);
-#else
-    const float gx[2] = float[2](-0.5773503, 0.5773503);
-    const float gw[2] = float[2](1.0, 1.0);
-#endif
     vec3 f = F - C, l = L - C;
     float a = length(l), b = length(f);
     vec3 ex = l / a;
@@ -123,71 +112,21 @@ float srefl_sphere_irradiance_exact_sized(vec3 F, vec3 N, vec3 L, float I, float
     // of the linear model's first-order error between opposite rays); rho |J|_F/det bounds the
     // largest ray's angle.
     bool refine = rho * length(vec3(j11, j12, j22)) > SREFL_SPHERE_SIZED_LINEAR_ANGLE * det;
-    float sum = 0.0;
-    // The azimuths (k + 1/2) 2 pi/K by rotation (float32 drifts by ~K ulps).
-    float dphi = 6.2831853 / float(SREFL_SPHERE_SIZED_AZIMUTHS);
-    vec2 turn = vec2(cos(dphi), sin(dphi)), u_k = vec2(cos(0.5 * dphi), sin(0.5 * dphi));
-    for (int k = 0; k < SREFL_SPHERE_SIZED_AZIMUTHS; ++k, u_k = vec2(u_k.x * turn.x - u_k.y * turn.y, u_k.x * turn.y + u_k.y * turn.x)) {
-        // t = J^-1 u_k: the tangent direction whose image is that unit vector.
-        float t2 = u_k.y / j22, t1 = (u_k.x - j12 * t2) / j11;
-        float tl = length(vec2(t1, t2));
-        vec3 v = (t1 * e1 + t2 * e2) / tl;
-        // The ray's normals: normalize(n0 + tau v) (the gnomonic map: no trigonometry), tau = scale sigma.
-        float scale = rho * tl;
-        // The linear model's edge: |pc + sigma u_k| = 1, sigma = s/rho.
-        float bq = dot(pc, u_k), cq = dot(pc, pc) - 1.0;
-        float sigma = -bq + sqrt(max(bq * bq - cq, 0.0));
-        if (refine) {
-            // tau kept below 10 (84 degrees)
-            float s0 = 0.0, g0 = f0, s1 = sigma, s_max = 10.0 / scale;
-            for (int i = 0; i < SREFL_SPHERE_SIZED_SECANT_STEPS; ++i) {
-                vec3 nn = normalize(n0 + scale * s1 * v);
-                vec3 oo = normalize(r * nn - f);
-                vec3 dn = oo - 2.0 * dot(oo, nn) * nn, qn = l - r * nn;
-                float tn = dot(qn, dn);
-                float g1 = length(tn > 0.0 ? qn - tn * dn : qn) * irho - 1.0;
-                float s2 = g1 != g0 ? s1 - g1 * (s1 - s0) / (g1 - g0) : s1;
-                s0 = s1;
-                g0 = g1;
-                s1 = clamp(s2, 0.0, s_max);
-            }
-            sigma = s1;
-        }
-        // Clip to the cap seen from F, n.(F - C)/b >= r/b: along the ray A cos(theta) + B
-        // sin(theta) >= c, held on the arc psi +- alpha (alpha < pi/2 as c > 0) whose ends are
-        // (cos, sin) ~ (A c -+ B S, B c +- A S), S = sqrt(A^2 + B^2 - c^2): their signs place them,
-        // their ratios are tan(theta) = tau, no trigonometry.
-        float lo = 0.0, hi = scale * sigma;
-        float A = dot(n0, f) / b, B = dot(v, f) / b, S2 = A * A + B * B - rb * rb, S = sqrt(max(S2, 0.0));
-        float ex_ = A * rb - B * S, ey_ = B * rb + A * S, px = A * rb + B * S, py = B * rb - A * S;
-        if (!(S2 > 0.0) || ey_ < 0.0 || (py >= 0.0 && px <= 0.0)) hi = -1.0;
-        if (ex_ > 0.0) hi = min(hi, ey_ / ex_);
-        if (py >= 0.0 && px > 0.0) lo = py / px;
-        // The receiver's horizon, N.(M - F) > 0 (none on the floor under a sphere above it):
-        // A cos(theta) + B sin(theta) >= cc on [psi - alpha, psi + alpha], psi = atan(B, A), alpha =
-        // acos(cc/|(A, B)|); cc <= -|(A, B)|: everywhere (the interval would wrap).
-        float Ah = dot(n0, N), Bh = dot(v, N), len = length(vec2(Ah, Bh));
-        if (horizon >= len) hi = -1.0;
-        else if (horizon > -len) {
-            float psi = atan(Bh, Ah), alpha = acos(horizon / len);
-            if (psi - alpha > 0.0) lo = max(lo, psi - alpha < 1.5707963 ? tan(psi - alpha) : 1e30);
-            if (psi + alpha < 1.5707963) hi = min(hi, psi + alpha > 0.0 ? tan(psi + alpha) : -1.0);
-        }
-        float s_lo = scale > 0.0 ? lo / scale : 0.0;
-        float s_hi = scale > 0.0 ? hi / scale : sigma;
-        if (!(s_hi > s_lo)) continue;
-        float ray = 0.0;
-        for (int j = 0; j < SREFL_SPHERE_SIZED_GAUSS; ++j) {
-            float s = 0.5 * (s_lo + s_hi) + 0.5 * (s_hi - s_lo) * gx[j];
-            float tau = scale * s, w2 = 1.0 / (1.0 + tau * tau);
-            vec3 nn = (n0 + tau * v) * sqrt(w2);
-            vec3 gn = r * nn - f;
-            float G2 = dot(gn, gn);
-            vec3 oo = gn * inversesqrt(G2);
-            ray += gw[j] * max(dot(N, oo), 0.0) * -dot(oo, nn) * r * r / G2 * s * w2 * sqrt(w2);
-        }
-        sum += 0.5 * (s_hi - s_lo) * ray;
-    }
+    // The K rays written out, no loop: llvmpipe caps the iterations of all loops nested in one
+    // outermost loop at 65535, and the floor map's 32 x 32 sub-samples of an edge pixel are one
+    // such loop (a loop over the azimuths there dropped terms at 2 lights x 2 spheres).
+    const float dphi = 6.2831853 / float(SREFL_SPHERE_SIZED_AZIMUTHS);
+#define SREFL_SPHERE_SIZED_RAY(i) srefl_sphere_sized_ray(vec2(cos((float(i) + 0.5) * dphi), sin((float(i) + 0.5) * dphi)), \
+        n0, e1, e2, f, l, N, r, b, rb, horizon, rho, irho, vec3(j11, j12, j22), pc, f0, refine)
+    float sum = SREFL_SPHERE_SIZED_RAY(0) + SREFL_SPHERE_SIZED_RAY(1) + SREFL_SPHERE_SIZED_RAY(2) + SREFL_SPHERE_SIZED_RAY(3) +
+                SREFL_SPHERE_SIZED_RAY(4) + SREFL_SPHERE_SIZED_RAY(5) + SREFL_SPHERE_SIZED_RAY(6) + SREFL_SPHERE_SIZED_RAY(7);
+#if SREFL_SPHERE_SIZED_AZIMUTHS >= 12
+    sum += SREFL_SPHERE_SIZED_RAY(8) + SREFL_SPHERE_SIZED_RAY(9) + SREFL_SPHERE_SIZED_RAY(10) + SREFL_SPHERE_SIZED_RAY(11);
+#endif
+#if SREFL_SPHERE_SIZED_AZIMUTHS >= 16
+    sum += SREFL_SPHERE_SIZED_RAY(12) + SREFL_SPHERE_SIZED_RAY(13) + SREFL_SPHERE_SIZED_RAY(14) + SREFL_SPHERE_SIZED_RAY(15);
+#endif
+#undef SREFL_SPHERE_SIZED_RAY
     // R Le dn, Le = I/(pi rho^2); in the gnomonic polar coordinates dn = tau dtau dpsi/(1 +
     // tau^2)^(3/2), and tau dtau dpsi = rho^2 sigma dsigma dphi/det J.
     return lit ? R * I * 2.0 / float(SREFL_SPHERE_SIZED_AZIMUTHS) * sum / det : 0.0;

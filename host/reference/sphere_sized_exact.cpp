@@ -88,6 +88,58 @@ void clip_to_visible_cap(double A, double B, double c, double& lo, double& hi) {
 
 }  // namespace
 
+double sphere_sized_ray(glm::dvec2 u, glm::dvec3 n0, glm::dvec3 e1, glm::dvec3 e2, glm::dvec3 f, glm::dvec3 l, glm::dvec3 N,
+                        double r, double b, double rb, double horizon, double rho, double irho, glm::dvec3 j, glm::dvec2 pc,
+                        double f0, bool refine, int gauss, int secant_steps) {
+    const Mirror mirror{f, l, N, r};
+    const double cap = rb;
+    const GaussLegendre gl = gauss_legendre(gauss);
+    // t = J^-1 (cos phi, sin phi): the tangent direction whose image is that unit vector.
+    const double cu = u.x, su = u.y, j11 = j.x, j12 = j.y, j22 = j.z;
+    const double t2 = su / j22, t1 = (cu - j12 * t2) / j11;
+    const double tl = std::hypot(t1, t2);
+    const glm::dvec3 v = (t1 * e1 + t2 * e2) / tl;
+    // The ray's normals n(tau) = (n0 + tau v)/sqrt(1 + tau^2) (the gnomonic map: no
+    // trigonometry), tau = scale sigma.
+    const double scale = rho * tl;
+    auto normal = [&](double sigma) {
+        const double tau = scale * sigma;
+        return (n0 + tau * v) / std::sqrt(1.0 + tau * tau);
+    };
+    // The linear model |pc + sigma u| = 1 (sigma = s/rho, s the image's radius).
+    const double bq = pc.x * cu + pc.y * su, cq = glm::dot(pc, pc) - 1.0;
+    const double sigma_g = -bq + std::sqrt(std::max(bq * bq - cq, 0.0));
+    double sigma = sigma_g;
+    if (refine) {
+        // Secant on f(sigma) = |p|/rho - 1 from f(0) = f0; tau kept below 10 (84 degrees).
+        double s0 = 0.0, g0 = f0, s1 = sigma_g;
+        const double s_max = 10.0 / scale;
+        for (int i = 0; i < secant_steps; ++i) {
+            const double g1 = glm::length(mirror.at(normal(s1)).p) * irho - 1.0;
+            const double s2 = g1 != g0 ? s1 - g1 * (s1 - s0) / (g1 - g0) : s1;
+            s0 = s1, g0 = g1, s1 = std::clamp(s2, 0.0, s_max);
+        }
+        sigma = s1;
+    }
+    // Clip to the normals seen from F (n.(F - C) >= r) and above the receiver's plane.
+    double lo = 0.0, hi = sigma * scale;
+    clip_to_visible_cap(glm::dot(n0, f) / b, glm::dot(v, f) / b, cap, lo, hi);
+    double th_lo = 0.0, th_hi = M_PI / 2.0;
+    clip_to_cap(glm::dot(n0, N), glm::dot(v, N), horizon, th_lo, th_hi);
+    if (th_lo > 0.0) lo = std::max(lo, th_lo < M_PI / 2.0 ? std::tan(th_lo) : 1e300);
+    if (th_hi < M_PI / 2.0) hi = std::min(hi, th_hi > 0.0 ? std::tan(th_hi) : -1.0);
+    const double s_lo = scale > 0.0 ? lo / scale : 0.0;
+    const double s_hi = scale > 0.0 ? hi / scale : sigma;
+    if (!(s_hi > s_lo)) return 0.0;
+    double ray = 0.0;
+    for (int node = 0; node < gauss; ++node) {
+        const double sj = 0.5 * (s_lo + s_hi) + 0.5 * (s_hi - s_lo) * gl.nodes[node];
+        const double tau2 = scale * scale * sj * sj;
+        ray += gl.weights[node] * mirror.at(normal(sj)).h * sj / ((1.0 + tau2) * std::sqrt(1.0 + tau2));
+    }
+    return 0.5 * (s_hi - s_lo) * ray;
+}
+
 double sphere_irradiance_exact_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 C,
                                      double r, double R, int azimuths, int gauss, int secant_steps, double linear_angle) {
     if (!(L.y > 0.0)) return 0.0;
@@ -133,7 +185,6 @@ double sphere_irradiance_exact_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, d
     const glm::dvec2 pc = center_lit ? glm::dvec2(0.0) : glm::dvec2(glm::dot(c0.p, k1), glm::dot(c0.p, k2)) / rho;
     const double f0 = center_lit ? -1.0 : glm::length(c0.p) / rho - 1.0;
     if (!(f0 < 0.0)) return 0.0;  // the silhouette's nearest ray misses the light
-    const GaussLegendre gl = gauss_legendre(gauss);
     const double cap = r / b, horizon = glm::dot(N, mirror.f) / r;
     // The secant for every ray or for none: rays refined and rays not would break the cancellation
     // of the linear model's first-order error between opposite rays. rho |J|_F/det bounds the
@@ -142,50 +193,8 @@ double sphere_irradiance_exact_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, d
     double sum = 0.0;
     for (int k = 0; k < azimuths; ++k) {
         const double phi = 2.0 * M_PI * (k + 0.5) / azimuths;
-        const double cu = std::cos(phi), su = std::sin(phi);
-        // t = J^-1 (cos phi, sin phi): the tangent direction whose image is that unit vector.
-        const double t2 = su / j22, t1 = (cu - j12 * t2) / j11;
-        const double tl = std::hypot(t1, t2);
-        const glm::dvec3 v = (t1 * e1 + t2 * e2) / tl;
-        // The ray's normals n(tau) = (n0 + tau v)/sqrt(1 + tau^2) (the gnomonic map: no
-        // trigonometry), tau = scale sigma.
-        const double scale = rho * tl;
-        auto normal = [&](double sigma) {
-            const double tau = scale * sigma;
-            return (n0 + tau * v) / std::sqrt(1.0 + tau * tau);
-        };
-        // The linear model |pc + sigma u| = 1 (sigma = s/rho, s the image's radius).
-        const double bq = pc.x * cu + pc.y * su, cq = glm::dot(pc, pc) - 1.0;
-        const double sigma_g = -bq + std::sqrt(std::max(bq * bq - cq, 0.0));
-        double sigma = sigma_g;
-        if (refine) {
-            // Secant on f(sigma) = |p|/rho - 1 from f(0) = f0; tau kept below 10 (84 degrees).
-            double s0 = 0.0, g0 = f0, s1 = sigma_g;
-            const double s_max = 10.0 / scale;
-            for (int i = 0; i < secant_steps; ++i) {
-                const double g1 = glm::length(mirror.at(normal(s1)).p) / rho - 1.0;
-                const double s2 = g1 != g0 ? s1 - g1 * (s1 - s0) / (g1 - g0) : s1;
-                s0 = s1, g0 = g1, s1 = std::clamp(s2, 0.0, s_max);
-            }
-            sigma = s1;
-        }
-        // Clip to the normals seen from F (n.(F - C) >= r) and above the receiver's plane.
-        double lo = 0.0, hi = sigma * scale;
-        clip_to_visible_cap(glm::dot(n0, mirror.f) / b, glm::dot(v, mirror.f) / b, cap, lo, hi);
-        double th_lo = 0.0, th_hi = M_PI / 2.0;
-        clip_to_cap(glm::dot(n0, N), glm::dot(v, N), horizon, th_lo, th_hi);
-        if (th_lo > 0.0) lo = std::max(lo, th_lo < M_PI / 2.0 ? std::tan(th_lo) : 1e300);
-        if (th_hi < M_PI / 2.0) hi = std::min(hi, th_hi > 0.0 ? std::tan(th_hi) : -1.0);
-        const double s_lo = scale > 0.0 ? lo / scale : 0.0;
-        const double s_hi = scale > 0.0 ? hi / scale : sigma;
-        if (!(s_hi > s_lo)) continue;
-        double ray = 0.0;
-        for (int j = 0; j < gauss; ++j) {
-            const double sj = 0.5 * (s_lo + s_hi) + 0.5 * (s_hi - s_lo) * gl.nodes[j];
-            const double tau2 = scale * scale * sj * sj;
-            ray += gl.weights[j] * mirror.at(normal(sj)).h * sj / ((1.0 + tau2) * std::sqrt(1.0 + tau2));
-        }
-        sum += 0.5 * (s_hi - s_lo) * ray;
+        sum += sphere_sized_ray({std::cos(phi), std::sin(phi)}, n0, e1, e2, mirror.f, mirror.l, N, r, b, cap, horizon, rho,
+                                1.0 / rho, {j11, j12, j22}, pc, f0, refine, gauss, secant_steps);
     }
     // R Le dn with Le = I/(pi rho^2); in the gnomonic polar coordinates (tau, psi) dn =
     // tau dtau dpsi/(1 + tau^2)^(3/2), and tau dtau dpsi = rho^2 sigma dsigma dphi/det J.

@@ -5,10 +5,15 @@
 // tests/unit/test_sphere_sized_exact.cpp's.
 #include "../support/gl_fixture.hpp"
 #include "../support/glsl_eval.hpp"
+#include "gl/map_pass.hpp"
+#include "reference/floor_map.hpp"
+#include "reference/map_error.hpp"
 #include "reference/sphere.hpp"
 #include "reference/sphere_sized_exact.hpp"
+#include "scene.hpp"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -91,6 +96,58 @@ TEST(SphereSizedGlsl_GL, TinyRadiusIsThePointLight) {
             EXPECT_GT(sum, 0.0);
             EXPECT_LE(diff / sum, 1e-5) << s.name << " rho " << rho;
         }
+}
+
+// The stability cases on the floor map (the composed shader, pixel means with edge refinement):
+// radius 1e-7 gives the point light's map (a penumbra 1e-7 wide moves no sub-sample); two
+// spheres that occlude each other and two lights, one of them a point among the sized (its
+// radius 0 takes the integral's rho = 0 form, Coddington's). This scene caught the azimuths as a
+// loop: llvmpipe ends the loops nested in one outermost loop after 65535 iterations in all, and
+// an edge pixel's 32 x 32 sub-samples are one (5.7e-3 rel-L1, 20 % of E lost along the occlusion
+// shadow's edge pixels; the rays are now written out).
+TEST(SphereSizedMap_GL, TinyRadiusIsThePointLight) {
+    SREFL_REQUIRE_CONTEXT();
+    const char* point = R"({"lights": [{"position": [0.3, 1, 0.2]}, {"position": [-0.4, 0.9, 0]}], "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}, {"type": "sphere", "center": [1.2, 2.4, 0.3], "radius": 0.3}]})";
+    const char* tiny = R"({"lights": [{"position": [0.3, 1, 0.2], "radius": 1e-7}, {"position": [-0.4, 0.9, 0]}], "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}, {"type": "sphere", "center": [1.2, 2.4, 0.3], "radius": 0.3}]})";
+    const srefl::FloorGrid grid{-5, -5, 5, 5, 64, 64};
+    const srefl::Image a = srefl::MapPass(srefl::parse_scene(point), srefl::Method::exact, grid).render();
+    srefl::MapPass sized(srefl::parse_scene(tiny), srefl::Method::exact, grid);
+    ASSERT_TRUE(sized.variant().sized_lights);
+    const srefl::MapError e = srefl::compare_maps(sized.render(), a);
+    std::printf("spheres, radius 1e-7 vs point: rel-L1 %.2e  max %.2e  IoU %.6f\n", e.rel_l1, e.rel_max, e.iou);
+    ASSERT_TRUE(e.finite);
+    EXPECT_LE(e.rel_l1, 1e-5);  // float32: the two forms' rounding (measured: printed)
+    EXPECT_GE(e.iou, 0.999);
+}
+
+// Extremes: the light sphere 1e-3 from the mirror (rho/gap = 500, rho/D = 0.5: the set of normals
+// spans ~60 degrees) and a huge light far off (rho = 10 at D = 40). No NaN, no negative, and the
+// integral within its measured error of the CPU's surface integral (llvmpipe: 4.2e-3 and 1.9e-3,
+// most of it the CPU rule's, its 12 x 24 nodes on a set of light points this wide; bounds ~1.5x).
+TEST(SphereSizedMap_GL, ExtremesFiniteAndBounded) {
+    SREFL_REQUIRE_CONTEXT();
+    struct Extreme {
+        const char* name;
+        const char* json;
+        double half, bound;
+    } cases[] = {
+        {"1e-3 from the mirror", R"({"light": {"position": [0, 1, 0], "radius": 0.499}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+         4.0, 6e-3},
+        {"huge and far", R"({"light": {"position": [30, 28, 0], "radius": 10}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+         6.0, 3e-3},
+    };
+    for (const Extreme& c : cases) {
+        const srefl::Scene scene = srefl::parse_scene(c.json);
+        const srefl::FloorGrid grid{-c.half, -c.half, c.half, c.half, 8, 8};
+        const srefl::Image gpu = srefl::MapPass(scene, srefl::Method::exact, grid).render();
+        const srefl::Image cpu = srefl::ref::floor_map(scene, srefl::Method::exact, grid);
+        const srefl::MapError e = srefl::compare_maps(gpu, cpu);
+        std::printf("%-22s rel-L1 %.2e  max %.2e\n", c.name, e.rel_l1, e.rel_max);
+        ASSERT_TRUE(e.finite) << c.name;
+        EXPECT_GE(*std::min_element(gpu.pixels.begin(), gpu.pixels.end()), 0.0f) << c.name;
+        EXPECT_GT(*std::max_element(cpu.pixels.begin(), cpu.pixels.end()), 0.0f) << c.name;
+        EXPECT_LE(e.rel_l1, c.bound) << c.name;
+    }
 }
 
 }  // namespace
