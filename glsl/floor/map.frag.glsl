@@ -11,9 +11,10 @@
 // Host inputs:
 //   SREFL_HOST_BASE_SUBSAMPLES    lattice intervals per pixel side; 1: the real-time pass
 //   SREFL_HOST_EDGE_SUBSAMPLES    the edge pixels' midpoint grid side
-//   SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy)  E of the pixel centered on F whose floor steps along
-//                                 the screen's x and y are Fx, Fy (srefl_floor_reflected(F), or
-//                                 the variant whose edges are blurred over that area)
+//   SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy, g)  E of the pixel centered on F whose floor steps along
+//                                 the screen's x and y are Fx, Fy, g the relative change of
+//                                 1/depth per step, 0 here (srefl_floor_reflected(F), or the
+//                                 variant whose edges are blurred over that area)
 //   SREFL_HOST_BINDING_GRID       SreflGrid's binding (host/shader_interface.hpp)
 
 SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_GRID) SreflGrid {
@@ -56,7 +57,7 @@ void main() {
     vec2 pixel = floor(gl_FragCoord.xy);
 #if SREFL_HOST_BASE_SUBSAMPLES == 1
     float E = SREFL_HOST_FLOOR_REFLECTED(srefl_floor_point(pixel + 0.5), vec3(srefl_grid.z, 0.0, 0.0),
-                                         vec3(0.0, 0.0, srefl_grid.w));
+                                         vec3(0.0, 0.0, srefl_grid.w), vec2(0.0));
 #else
     vec3 m = srefl_lattice_mean(pixel, SREFL_HOST_BASE_SUBSAMPLES);
     float E = m.y != m.z ? srefl_grid_mean(pixel, SREFL_HOST_EDGE_SUBSAMPLES) : m.x;

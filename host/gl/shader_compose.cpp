@@ -359,8 +359,8 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     // The lights' radii, read by the discs' and polygons' sized closed forms (spheres keep the
     // point formula at the light's center, cylinders too).
     if (v.sized_lights && (v.circles > 0 || v.polygons > 0)) append_resolved("floor/light_sizes.glsl", seen, body);
-    defines << "#define SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy) "
-            << (filtered ? "srefl_floor_reflected_filtered(F, Fx, Fy)" : "srefl_floor_reflected(F)") << "\n";
+    defines << "#define SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy, g) "
+            << (filtered ? "srefl_floor_reflected_filtered(F, Fx, Fy, g)" : "srefl_floor_reflected(F)") << "\n";
     if (view) defines << "#define SREFL_HOST_VIEW_SAMPLES " << std::max(1, v.view_samples) << "\n";
     write_unblocked_hooks(v, defines);
     append_occlusion_head(v, seen, body);

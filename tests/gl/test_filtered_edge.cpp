@@ -53,17 +53,23 @@
 // The camera view's edge bound: the map's 2 % plus the 8-bit output's rounding, ~0.5 % of E at
 // the patch's edge values (the test reads back sRGB bytes, not floats).
 constexpr double kViewEdgeBound = 0.025;
-// At 3 degrees (a footprint ~25 times longer than wide) and at the tilted disc seen at 6 degrees
-// the filtered edge misses the 2 % target: measured 4.0e-2 and 2.9e-2 on llvmpipe. The filter
-// takes the point formula at the pixel's center; over a footprint 0.3 m long the field itself
-// changes by ~10 %, and an edge pixel's covered part sits off the center (a first-order term
-// the filter does not model; exact analytic footprints instead of dFdx/dFdy, tried, gain 0.15 %).
-// 16 samples a pixel (render --samples 16) reach 3.1e-2 and 2.9e-2. Bounds: the measured
-// figures with ~20 % to spare.
-constexpr double kGrazingBound = 0.05, kTiltedGrazingBound = 0.035;
-// 16 samples a pixel, each filtered over its share: measured 2.2e-2 to 3.1e-2 (the shares of the
+// The grazing views (10 degrees down to 1, the tilted disc at 6): the target, 2 %. A footprint
+// longer than 3 times its width is split into strips of the screen placed by the view's
+// homography (glsl/floor/pixel_footprint.glsl). Measured on llvmpipe, filtered, edge pixels:
+//   view            split + homography   one evaluation (before)   unfiltered
+//   above_45deg     2.00e-2 (not split)  2.01e-2                   5.0e-1
+//   grazing_10deg   1.15e-2              2.08e-2                   5.8e-1
+//   grazing_3deg    1.04e-2              3.84e-2                   6.1e-1
+//   grazing_2deg    8.9e-3               4.81e-2                   5.5e-1
+//   grazing_1deg    9.4e-3               1.10e-1                   5.9e-1
+//   tilted_grazing  8.8e-3               2.82e-2                   5.8e-1
+// The split alone (strips spaced evenly on the floor along dFdy, the coarse derivatives) reached
+// only 2.1 % at 3 degrees and 1.9 % tilted: there the step grows by ~10 % from one pixel to the
+// next, and a chord for the step misplaces the far strips by more than the filter gains.
+constexpr double kGrazingBound = 0.02;
+// 16 samples a pixel, each filtered over its share: measured 2.2e-2 to 2.6e-2 (the shares of the
 // golden-ratio points do not tile the pixel, so they gain little on one filtered sample).
-constexpr double kSamplesBound = 0.035;
+constexpr double kSamplesBound = 0.03;
 
 namespace {
 
@@ -305,13 +311,19 @@ INSTANTIATE_TEST_SUITE_P(
                      "camera": {"position": [0, 3.2, 3.5], "target": [-0.3, 0, -1.1], "fov_deg": 30}})"},
         ViewCase{"grazing_10deg",
                  R"({"light": {"position": [0.4, 1.2, 0.3]}, "objects": [{"type": "circle", "center": [0.2, 2, -0.1], "radius": 0.5}],
-                     "camera": {"position": [0, 0.9, 4], "target": [-0.3, 0, -1.1], "fov_deg": 30}})"},
+                     "camera": {"position": [0, 0.9, 4], "target": [-0.3, 0, -1.1], "fov_deg": 30}})", kGrazingBound},
         ViewCase{"grazing_3deg",
                  R"({"light": {"position": [0.4, 1.2, 0.3]}, "objects": [{"type": "circle", "center": [0.2, 2, -0.1], "radius": 0.5}],
                      "camera": {"position": [0, 0.27, 4], "target": [-0.3, 0, -1.1], "fov_deg": 30}})", kGrazingBound},
+        ViewCase{"grazing_2deg",
+                 R"({"light": {"position": [0.4, 1.2, 0.3]}, "objects": [{"type": "circle", "center": [0.2, 2, -0.1], "radius": 0.5}],
+                     "camera": {"position": [0, 0.18, 4], "target": [-0.3, 0, -1.1], "fov_deg": 30}})", kGrazingBound},
+        ViewCase{"grazing_1deg",
+                 R"({"light": {"position": [0.4, 1.2, 0.3]}, "objects": [{"type": "circle", "center": [0.2, 2, -0.1], "radius": 0.5}],
+                     "camera": {"position": [0, 0.09, 4], "target": [-0.3, 0, -1.1], "fov_deg": 30}})", kGrazingBound},
         ViewCase{"tilted_grazing",
                  R"({"light": {"position": [0.3, 1.05, 0]}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1, "normal": [0.3, -1, 0.2]}],
-                     "camera": {"position": [3, 0.6, 6], "target": [-1, 0, 0], "fov_deg": 40}})", kTiltedGrazingBound}),
+                     "camera": {"position": [3, 0.6, 6], "target": [-1, 0, 0], "fov_deg": 40}})", kGrazingBound}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

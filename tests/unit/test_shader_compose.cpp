@@ -196,7 +196,7 @@ TEST(ShaderCompose, FilteredEdgesOnlyWhereAskedAndOneSampleAPixel) {
             v.filtered_edges = true;
             v.sized_lights = true;
             const std::string view = compose_floor_shader(v, FloorStage::view_fragment, t);
-            EXPECT_NE(view.find("srefl_floor_reflected_filtered(F, Fx, Fy)"), std::string::npos);
+            EXPECT_NE(view.find("srefl_floor_reflected_filtered(F, Fx, Fy, g)"), std::string::npos);
             EXPECT_NE(view.find("srefl_light_size[light].x"), std::string::npos) << "a sized light's trace joins the pixel's";
         }
 }
