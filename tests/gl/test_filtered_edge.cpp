@@ -438,3 +438,119 @@ TEST(FilteredEdgeSized_GL, PenumbraMatchesTheExactIntegral) {
 }
 
 }  // namespace
+
+namespace {
+
+// glsl/floor/pixel_footprint.glsl's split of a long footprint, with a stand-in for the pass's
+// srefl_floor_reflected: in0.w = 0, a smooth field f(F) (the mean of the strips against the pixel's
+// mean through the homography, a 256 x 256 midpoint grid of the screen in double); in0.w = 1, the
+// strip's footprint area |Jx x Jy| (K times the strips' mean against the exact area of the
+// pixel's image, the quadrilateral of its corners' images: a homography keeps lines straight).
+// Random pixels: F in [-3, 3]^2, the shorter step 1 mm to 5 cm, the longer up to 60 times longer
+// (a 1-degree view's) at any angle to it; g as a view's: along the longer step up to 0.01 of the
+// aspect (a camera's pixel of ~0.5 mrad... 10 mrad: g ~ the pixel's angle / tan(elevation)), along
+// the shorter 0.002 (no roll: a screen row is at one depth).
+constexpr const char* kFootprintStandIn =
+    "float srefl_floor_reflected(vec3 F) {\n"
+    "    return in0.w < 0.5 ? 1.0 + 0.3 * sin(3.0 * F.x) + 0.2 * F.z * F.z\n"
+    "                       : length(cross(srefl_pixel_footprint_x, srefl_pixel_footprint_y));\n"
+    "}\n";
+
+double stand_in_field(glm::dvec3 F) { return 1.0 + 0.3 * std::sin(3.0 * F.x) + 0.2 * F.z * F.z; }
+
+glm::dvec3 homography(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec2 g, double sx, double sy) {
+    return F + (sx * Fx + sy * Fy) / (1.0 + sx * g.x + sy * g.y);
+}
+
+TEST(PixelFootprint_GL, StripsTileThePixelsImage) {
+    SREFL_REQUIRE_CONTEXT();
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0), angle(0.0, 6.283185307179586);
+    std::vector<srefl::test::GlslInput> in;
+    struct Pixel {
+        glm::dvec3 F, Fx, Fy;
+        glm::dvec2 g;
+    };
+    std::vector<Pixel> px;
+    for (int k = 0; k < 400; ++k) {
+        const double wx = std::exp(std::log(1e-3) + (unit(rng) + 1.0) * 0.5 * std::log(50.0));
+        const double aspect = std::exp((unit(rng) + 1.0) * 0.5 * std::log(60.0));
+        const double a = angle(rng), b = a + 0.3 + 2.5 * (unit(rng) + 1.0) * 0.5;  // skewed up to ~nearly parallel
+        Pixel p{glm::dvec3(3 * unit(rng), 0, 3 * unit(rng)), wx * glm::dvec3(std::cos(a), 0, std::sin(a)),
+                std::min(0.5, wx * aspect) * glm::dvec3(std::cos(b), 0, std::sin(b)),
+                glm::dvec2(0.002 * unit(rng), 0.01 * aspect * unit(rng))};
+        if (k % 2) std::swap(p.Fx, p.Fy), std::swap(p.g.x, p.g.y);  // the longer step along either axis
+        px.push_back(p);
+        for (float mode : {0.0f, 1.0f})
+            in.push_back({glm::vec4(glm::vec3(p.F), mode), glm::vec4(glm::vec3(p.Fx), float(p.g.x)),
+                          glm::vec4(glm::vec3(p.Fy), float(p.g.y)), glm::vec4(0.0f)});
+    }
+    const auto out = srefl::test::eval_glsl_at_points("srefl_floor_reflected_filtered(in0.xyz, in1.xyz, in2.xyz, vec2(in1.w, in2.w))",
+                                                      {"floor/pixel_footprint.glsl"}, in, "", kFootprintStandIn);
+    double worst_field = 0.0, worst_area = 0.0, split_sum = 0.0, center_sum = 0.0;
+    int split = 0;
+    for (size_t k = 0; k < px.size(); ++k) {
+        const Pixel& p = px[k];
+        const int n = 256;
+        double mean = 0.0;
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i)
+                mean += stand_in_field(homography(p.F, p.Fx, p.Fy, p.g, (i + 0.5) / n - 0.5, (j + 0.5) / n - 0.5));
+        mean /= double(n) * n;
+        // The strips' count, as the file's rule: ceil(aspect / 3), at most 8.
+        const double longer2 = std::max(glm::dot(p.Fx, p.Fx), glm::dot(p.Fy, p.Fy));
+        const double taps = std::clamp(std::ceil(longer2 / glm::length(glm::cross(p.Fx, p.Fy)) / 3.0), 1.0, 8.0);
+        glm::dvec3 c[4];
+        for (int q = 0; q < 4; ++q) c[q] = homography(p.F, p.Fx, p.Fy, p.g, (q == 1 || q == 2) ? 0.5 : -0.5, q >= 2 ? 0.5 : -0.5);
+        const double area = 0.5 * std::abs(glm::cross(c[2] - c[0], c[3] - c[1]).y);
+        const double field = out[2 * k].x, strips_area = out[2 * k + 1].x * taps;
+        worst_field = std::max(worst_field, std::abs(field - mean) / mean);
+        worst_area = std::max(worst_area, std::abs(strips_area - area) / area);
+        if (taps >= 4) split_sum += std::abs(field - mean), center_sum += std::abs(stand_in_field(p.F) - mean), ++split;
+    }
+    std::printf("strips against the pixel's mean: max rel %.1e (field), %.1e (area); at %d pixels of 4+ strips "
+                "mean |error| %.1e, one evaluation at the center %.1e\n",
+                worst_field, worst_area, split, split_sum / split, center_sum / split);
+    // Measured 9.8e-4 and 6.0e-3: the midpoint rule's error over 8 strips of the screen, ~(1/8)^2/24
+    // of the second derivative along the strips of f(F(s)) and of the area's density det J / D^3
+    // (~12 g^2: 2.8e-3 at g = 0.6). Bounds 2e-3 and 1e-2; the split must gain 10x on one
+    // evaluation where it takes 4 strips or more (measured 40x).
+    EXPECT_GT(split, 50);
+    EXPECT_LE(worst_field, 2e-3);
+    EXPECT_LE(worst_area, 1e-2);
+    EXPECT_LT(split_sum, 0.1 * center_sum);
+}
+
+// Footprints no camera should give, yet a pixel at the horizon or a degenerate derivative can:
+// zero steps, parallel steps (the strips' width 0), a pixel across the horizon (D < 0 at its far
+// strips: held at 1/8), huge steps. The result stays finite; with zero steps it is f(F).
+TEST(PixelFootprint_GL, DegenerateFootprintsStayFinite) {
+    SREFL_REQUIRE_CONTEXT();
+    const glm::vec3 F(0.4f, 0.0f, -1.3f), zero(0.0f), a(0.02f, 0.0f, 0.01f);
+    struct Case {
+        glm::vec3 Fx, Fy;
+        glm::vec2 g;
+    };
+    const Case cases[] = {{zero, zero, glm::vec2(0.0f)},
+                          {zero, zero, glm::vec2(0.0f, 5.0f)},
+                          {a, 3.0f * a, glm::vec2(0.0f)},
+                          {a, -40.0f * a, glm::vec2(0.0f, 0.3f)},
+                          {zero, 40.0f * a, glm::vec2(0.0f, 4.0f)},
+                          {a, glm::vec3(0.0f, 0.0f, 2.0f), glm::vec2(0.0f, 3.0f)},
+                          {a, glm::vec3(0.0f, 0.0f, 2.0f), glm::vec2(0.0f, -3.0f)},
+                          {glm::vec3(1e4f, 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, 1e4f), glm::vec2(0.0f)},
+                          {glm::vec3(0.01f, 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, 1e5f), glm::vec2(0.0f, 1.9f)}};
+    std::vector<srefl::test::GlslInput> in;
+    for (const Case& c : cases)
+        for (float mode : {0.0f, 1.0f})
+            in.push_back({glm::vec4(F, mode), glm::vec4(c.Fx, c.g.x), glm::vec4(c.Fy, c.g.y), glm::vec4(0.0f)});
+    const auto out = srefl::test::eval_glsl_at_points("srefl_floor_reflected_filtered(in0.xyz, in1.xyz, in2.xyz, vec2(in1.w, in2.w))",
+                                                      {"floor/pixel_footprint.glsl"}, in, "", kFootprintStandIn);
+    for (size_t k = 0; k < out.size(); ++k) EXPECT_TRUE(std::isfinite(out[k].x)) << "case " << k / 2 << " mode " << k % 2;
+    const double f = stand_in_field(glm::dvec3(F));
+    EXPECT_NEAR(out[0].x, f, 1e-6 * f);
+    EXPECT_NEAR(out[2].x, f, 1e-6 * f);
+    EXPECT_EQ(out[1].x, 0.0f);
+}
+
+}  // namespace

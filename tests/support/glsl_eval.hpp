@@ -1,7 +1,7 @@
 // Runs GLSL itself at chosen points, on the GPU: a test compares the shader's own float32 result
 // with the double reference, so it cannot drift from the shader (no hand port to keep in step).
 //
-//   std::vector<glm::vec4> eval_glsl_at_points(call, includes, points, defines = "")
+//   std::vector<glm::vec4> eval_glsl_at_points(call, includes, points, defines = "", definitions = "")
 //
 // `call`: a GLSL expression of the per-point inputs in0, in1, in2, in3 (vec4 each), of type
 // float, vec2, vec3 or vec4 (widened to vec4 with zeros), e.g.
@@ -9,6 +9,8 @@
 // `includes`: files of glsl/ (e.g. "lib/sphere_irradiance_exact.glsl"), resolved by the host's
 // include resolver, after `defines` (e.g. "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS 1\n").
 // `points`: the inputs, one GlslInput (4 vec4) a point. Returns one vec4 a point, same order.
+// `definitions`: GLSL after the includes and the inputs' declarations, before main: the bodies of
+// functions that an included file declares and leaves to its pass (they may read in0 .. in3).
 //
 // How: GLSL 3.30 core; each point is one GL_POINTS vertex whose inputs are vertex attributes
 // passed to the fragment stage as flat varyings (bit-exact), drawn at its own pixel of an
@@ -32,7 +34,8 @@ using GlslInput = std::array<glm::vec4, 4>;  // in0 .. in3
 
 inline std::vector<glm::vec4> eval_glsl_at_points(const std::string& call, const std::vector<std::string>& includes,
                                                   const std::vector<GlslInput>& points,
-                                                  const std::string& defines = "") {
+                                                  const std::string& defines = "",
+                                                  const std::string& definitions = "") {
     constexpr int kWidth = 1024;
     if (points.empty()) return {};
     const int height = int((points.size() + kWidth - 1) / kWidth);
@@ -53,7 +56,8 @@ inline std::vector<glm::vec4> eval_glsl_at_points(const std::string& call, const
     fragment +=
         "#line 1 0\n"
         "flat in vec4 in0, in1, in2, in3;\n"
-        "layout(location = 0) out vec4 srefl_eval_out;\n"
+        "layout(location = 0) out vec4 srefl_eval_out;\n" +
+        definitions +
         "vec4 srefl_eval_vec4(float x) { return vec4(x, 0.0, 0.0, 0.0); }\n"
         "vec4 srefl_eval_vec4(vec2 x) { return vec4(x, 0.0, 0.0); }\n"
         "vec4 srefl_eval_vec4(vec3 x) { return vec4(x, 0.0); }\n"
