@@ -352,6 +352,8 @@ BenchResult run_bench(const BenchOptions& o) {
     BenchResult result;
     for (const BenchScene& s : accuracy_suite(o.quick)) accuracy_scene(s, o, timing, result.rows);
     for (const BenchScene& s : edge_suite()) edge_scene(s, o, timing, result.rows);
+    result.view_edges = view_edge_rows(o.width, o.height, o.quick, timing.warmup, timing.min_reps, timing.max_reps,
+                                       3 * timing.budget_s);
     for (const BenchScene& s : composition_suite(o.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16}))
         composition_scene(s, o, timing, result.rows);
     for (const BenchScene& s : occlusion_suite()) occlusion_scene(s, o, timing, result.rows);

@@ -6,6 +6,7 @@
 #include "bench/cost_suite.hpp"
 #include "bench/equal_error.hpp"
 #include "bench/footprint_rows.hpp"
+#include "bench/view_edge_rows.hpp"
 
 #include <vector>
 
@@ -24,6 +25,7 @@ struct BenchResult {
     std::vector<BenchRow> rows;
     std::vector<EqualError> equal;
     std::vector<FootprintRow> footprints;  // the bounded-draw rows (footprint_rows.hpp)
+    std::vector<ViewEdgeRow> view_edges;   // the filtered edges in grazing views (view_edge_rows.hpp)
     double seconds = 0.0;  // the whole run
     // The device-independent cost table (cost_suite.hpp); empty with costs_missing saying why
     // (glslangValidator or spirv-opt not installed, or failed).

@@ -177,6 +177,21 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
         out << "| " << r.scene << " | " << r.method << " | " << r.variant.substr(5) << " | " << fmt("%.2f", r.time.median_ms)
             << " | " << fmt("%.2f", r.ratio()) << " | " << sci(r.error.rel_l1) << " | " << sci(r.error.rel_max) << " |\n";
     }
+    out << "\nThe camera view (the reflected term alone, one disc; view_edge_rows.hpp) at camera elevations down "
+           "to 1 degree, where the pixel's footprint on the floor grows to ~60 times longer than wide and the "
+           "filter splits it into strips (at most 8, docs/physics.md \"Filtered edges\"). Times: the view "
+           "without the mirror (baseline), with the staircase and with the filtered edge, interleaved. Error: "
+           "rel-L1 over the partly lit pixels of a " << (result.view_edges.empty() ? 0 : result.view_edges[0].error_width)
+        << "x" << (result.view_edges.empty() ? 0 : result.view_edges[0].error_height)
+        << " view (8-bit output inverted) against 32x32 rays a pixel in double.\n\n"
+        << "| view | elevation | split compiled | strips a floor pixel | split pixels | baseline ms | unfiltered x | filtered x | "
+           "edge rel-L1 unfiltered | filtered |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const ViewEdgeRow& r : result.view_edges)
+        out << "| " << r.scene << " | " << fmt("%.1f", r.elevation_deg) << " | " << (r.view_splits ? "yes" : "no") << " | "
+            << fmt("%.2f", r.strips_mean) << " | "
+            << fmt("%.1f %%", 100.0 * r.split_share) << " | " << fmt("%.2f", r.baseline.median_ms) << " | "
+            << fmt("%.3f", r.unfiltered_ratio()) << " | " << fmt("%.3f", r.filtered_ratio()) << " | "
+            << sci(r.edge_unfiltered) << " | " << sci(r.edge_filtered) << " |\n";
 
     out << "\n## The brute force at equal error\n\n"
         << "The splat's N and frame time at each closed form's rel-L1, and the ratio of the times "

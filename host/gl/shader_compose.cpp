@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iomanip>
 #include <iterator>
 #include <set>
 #include <sstream>
@@ -174,11 +175,11 @@ std::string compose_compute_shader(const std::string& glsl_file, int local_size,
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
     return std::tie(method, lights, circles, horizontal_circles, spheres, polygons, polygon_patches, cylinders,
-                    subsamples, direct_light, sphere_steps, sized_lights, sphere_table, filtered_edges, view_samples,
-                    direct_shadows, occlusion_mirrors, blockers, tested) <
+                    subsamples, direct_light, sphere_steps, sized_lights, sphere_table, filtered_edges, footprint_strips,
+                    view_samples, direct_shadows, occlusion_mirrors, blockers, tested) <
            std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.polygons, o.polygon_patches,
                     o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights, o.sphere_table,
-                    o.filtered_edges, o.view_samples, o.direct_shadows, o.occlusion_mirrors, o.blockers, o.tested);
+                    o.filtered_edges, o.footprint_strips, o.view_samples, o.direct_shadows, o.occlusion_mirrors, o.blockers, o.tested);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -355,7 +356,13 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     const bool view = stage == FloorStage::view_fragment;
     const bool filtered = v.filtered_edges && (view || v.subsamples <= 1);
     const char* rho = v.sized_lights ? "srefl_light_size[light].x" : "0.0";
-    if (filtered) append_resolved("floor/pixel_footprint.glsl", seen, body);
+    if (filtered) {
+        const bool strips = view && v.footprint_strips;
+        defines << "#define SREFL_HOST_FOOTPRINT_MAX_STRIPS " << (strips ? kFootprintMaxStrips : 1) << "\n";
+        if (strips) defines << "#define SREFL_HOST_FOOTPRINT_STRIP_ASPECT " << std::fixed << std::setprecision(3)
+                            << kFootprintStripAspect << std::defaultfloat << "\n";
+        append_resolved("floor/pixel_footprint.glsl", seen, body);
+    }
     // The lights' radii, read by the discs' and polygons' sized closed forms (spheres keep the
     // point formula at the light's center, cylinders too).
     if (v.sized_lights && (v.circles > 0 || v.polygons > 0)) append_resolved("floor/light_sizes.glsl", seen, body);

@@ -14,6 +14,13 @@ enum class Target { gl330, es300, vk450 };
 std::optional<Target> parse_target(const std::string& s);
 const char* to_string(Target t);
 
+// The split of a long pixel footprint (FloorVariant::footprint_strips, docs/physics.md "Filtered
+// edges"): strips where the footprint is longer than kFootprintStripAspect times its width, at
+// most kFootprintMaxStrips. Chosen on the camera view's grazing cases (tests/gl/test_filtered_edge.cpp):
+// aspect 3 and 8 strips reach at 3 degrees what aspect 1 and 16 do (1.0 % at the edge).
+constexpr double kFootprintStripAspect = 3.0;
+constexpr int kFootprintMaxStrips = 8;
+
 // What a floor shader is compiled for: the key of its cache.
 struct FloorVariant {
     Method method = Method::exact;  // paper or exact (splat has its own passes)
@@ -62,6 +69,12 @@ struct FloorVariant {
     // the floor command's refined means need none. false: none of its code. Every disc then takes
     // srefl_circle_irradiance_filtered (horizontal ones too: their closed form has no edge to blur).
     bool filtered_edges = false;
+    // With filtered_edges, in the camera view: a pixel's footprint longer than
+    // kFootprintStripAspect times its width is split into strips (at most kFootprintMaxStrips),
+    // each filtered (glsl/floor/pixel_footprint.glsl). Set by the view pass where some pixel of
+    // the visible floor has such a footprint (view_footprint_aspect); false: one evaluation a
+    // pixel, none of the split's code (a map's square cells, a view from above).
+    bool footprint_strips = false;
     // The camera view's shading samples per pixel (srefl render --samples N): the reflected term at
     // N points of the pixel's parallelogram on the floor, each filtered over its share when
     // filtered_edges. >= 1; the map pass ignores it.

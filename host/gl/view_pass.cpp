@@ -12,6 +12,9 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <optional>
 #include <string>
 
 namespace srefl {
@@ -85,6 +88,51 @@ std::optional<FloorGrid> visible_floor(const glm::dmat4& clip, double half) {
     if (inside < 16) return std::nullopt;
     // 1024 x 1024 "pixels": cull's margin is one pixel, a 1/1024 of the box.
     return FloorGrid{x0 - step, z0 - step, x1 + step, z1 + step, 1024, 1024};
+}
+
+double view_floor_half(const Scene& scene, glm::dvec3 origin) {
+    double extent = 0.0;  // the floor quad: kFloorMargin beyond every object and light
+    for (const Object& o : scene.objects) extent = std::max(extent, glm::length(o.center - origin) + o.radius);
+    for (const Light& l : scene.lights) extent = std::max(extent, glm::length(l.position - origin));
+    return extent + kFloorMargin;
+}
+
+bool view_splits_footprints(const Scene& scene, int width, int height) {
+    const glm::dvec3 origin = view_origin(scene);
+    const glm::dmat4 clip(glm::mat4(view_clip_matrix(scene.camera, origin, width, height)));
+    return view_footprint_aspect(clip, double(float(view_floor_half(scene, origin))), width, height) >
+           kFootprintStripAspect / 1.25;
+}
+
+double view_footprint_aspect(const glm::dmat4& clip, double half, int width, int height) {
+    const glm::dmat4 unclip = glm::inverse(clip);
+    // The floor point the ray through window point (x, y) meets; nullopt where it meets none.
+    auto hit = [&](double x, double y) -> std::optional<glm::dvec3> {
+        const double cx = 2.0 * x / width - 1.0, cy = 2.0 * y / height - 1.0;
+        const glm::dvec4 n = unclip * glm::dvec4(cx, cy, -1.0, 1.0), f = unclip * glm::dvec4(cx, cy, 1.0, 1.0);
+        const glm::dvec3 p0 = glm::dvec3(n) / n.w, p1 = glm::dvec3(f) / f.w;
+        if (!(p0.y > 0.0 && p1.y < 0.0)) return std::nullopt;
+        return p0 + (p1 - p0) * (p0.y / (p0.y - p1.y));
+    };
+    constexpr int kGrid = 65;
+    constexpr double e = 1e-3;
+    double worst = 0.0;
+    for (int j = 0; j < kGrid; ++j)
+        for (int i = 0; i < kGrid; ++i) {
+            const double x = double(width) * i / (kGrid - 1), y = double(height) * j / (kGrid - 1);
+            const auto c = hit(x, y);
+            if (!c || std::abs(c->x) > half || std::abs(c->z) > half) continue;
+            const auto xm = hit(x - e, y), xp = hit(x + e, y), ym = hit(x, y - e), yp = hit(x, y + e);
+            if (!xm || !xp || !ym || !yp) {
+                worst = INFINITY;  // a pixel across the horizon
+                continue;
+            }
+            const glm::dvec3 Fx = (*xp - *xm) / (2.0 * e), Fy = (*yp - *ym) / (2.0 * e);
+            const double longer2 = std::max(glm::dot(Fx, Fx), glm::dot(Fy, Fy));
+            const double area = glm::length(glm::cross(Fx, Fy));
+            worst = std::max(worst, area > 0.0 ? longer2 / area : INFINITY);
+        }
+    return worst;
 }
 
 ViewPass::ViewPass(int width, int height, int samples) : width_(width), height_(height) {
@@ -284,10 +332,7 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
 
     // The reflection: only the objects whose reflection reaches the floor where the camera sees
     // it (the floor pass's culling, with the visible floor as extent); the direct light: every light.
-    double extent = 0.0;  // the floor quad: kFloorMargin beyond every object and light
-    for (const Object& o : scene.objects) extent = std::max(extent, glm::length(o.center - origin) + o.radius);
-    for (const Light& l : scene.lights) extent = std::max(extent, glm::length(l.position - origin));
-    const float half = float(extent + kFloorMargin);
+    const float half = float(view_floor_half(scene, origin));
     std::optional<FloorGrid> seen = visible_floor(glm::dmat4(clip), half);
     if (seen) seen->x0 += origin.x, seen->x1 += origin.x, seen->z0 += origin.z, seen->z1 += origin.z;
     // The direct light's shadows: compiled in where some object may stand between a light and
@@ -306,6 +351,7 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     const SceneUniforms uniforms(drawn, origin, settings.sphere_cutoff);
     FloorVariant variant = variant_of(drawn, settings.method, 1);
     variant.filtered_edges = settings.filtered_edges;
+    variant.footprint_strips = settings.filtered_edges && view_splits_footprints(scene, width_, height_);
     variant.view_samples = std::max(1, settings.shading_samples);
     variant.direct_shadows = shadows;
     // The lights' radii where only the shadows read them (the scene blocks hold them where discs

@@ -69,6 +69,24 @@ glm::dmat4 view_clip_matrix(const Camera& camera, glm::dvec3 origin, int width, 
 // than 16 grid points are inside (a grazing view: too little to tell; cull nothing by view).
 std::optional<FloorGrid> visible_floor(const glm::dmat4& clip, double half);
 
+// The longest pixel footprint, length over width (|longer step|^2 / |Fx x Fy|, the steps of the
+// floor point between neighbouring pixels), over the floor square [-half, half]^2 (relative to the
+// view's origin) as a width x height view sees it: sampled at 65 x 65 window points, borders
+// included, with exact steps (central differences of the rays' hits, 1e-3 pixel). 0 where the
+// view sees no floor, infinity where a sample's pixel reaches past the horizon. The view splits
+// footprints where it exceeds kFootprintStripAspect / 1.25 (view_splits_footprints; the margin
+// is for the footprints between the samples).
+double view_footprint_aspect(const glm::dmat4& clip, double half, int width, int height);
+
+// The view's floor quad, [-half, half]^2 about the view's origin: half = 50 beyond every object
+// and light.
+double view_floor_half(const Scene& scene, glm::dvec3 origin);
+
+// Whether the view of `scene` at width x height splits its pixels' footprints
+// (FloorVariant::footprint_strips): view_footprint_aspect of its floor quad over
+// kFootprintStripAspect / 1.25.
+bool view_splits_footprints(const Scene& scene, int width, int height);
+
 // The origin the view's floor shader works relative to: the objects' centroid on y = 0 (the
 // lights' when there are no objects).
 glm::dvec3 view_origin(const Scene& scene);

@@ -295,6 +295,12 @@ TEST_P(FilteredEdgeView_GL, EdgePixelsMatchTheRaysMean) {
                 "%.1e), %d edge px; interior %d px, max change %.0f/255\n",
                 vc.name, W, H, err[1] / sum, err[0] / sum, err[2] / sum, quantized / sum, edge, interior,
                 interior_change);
+    const glm::dvec3 o0 = srefl::view_origin(scene);
+    const double aspect = srefl::view_footprint_aspect(glm::dmat4(glm::mat4(srefl::view_clip_matrix(scene.camera, o0, W, H))),
+                                                       srefl::view_floor_half(scene, o0), W, H);
+    std::printf("%-18s longest footprint %.1f times its width: %s\n", vc.name, aspect,
+                srefl::view_splits_footprints(scene, W, H) ? "split" : "one evaluation");
+    if (vc.bound == kGrazingBound) EXPECT_TRUE(srefl::view_splits_footprints(scene, W, H)) << "a grazing view splits";
     ASSERT_GT(edge, 50);
     ASSERT_GT(interior, 50);
     EXPECT_GT(err[0] / sum, 0.3);
@@ -456,6 +462,10 @@ constexpr const char* kFootprintStandIn =
     "                       : length(cross(srefl_pixel_footprint_x, srefl_pixel_footprint_y));\n"
     "}\n";
 
+// The view's split, as the view pass composes it where it grazes.
+const std::string kFootprintStrips = "#define SREFL_HOST_FOOTPRINT_MAX_STRIPS " + std::to_string(srefl::kFootprintMaxStrips) +
+                                     "\n#define SREFL_HOST_FOOTPRINT_STRIP_ASPECT " + std::to_string(srefl::kFootprintStripAspect) + "\n";
+
 double stand_in_field(glm::dvec3 F) { return 1.0 + 0.3 * std::sin(3.0 * F.x) + 0.2 * F.z * F.z; }
 
 glm::dvec3 homography(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec2 g, double sx, double sy) {
@@ -486,7 +496,7 @@ TEST(PixelFootprint_GL, StripsTileThePixelsImage) {
                           glm::vec4(glm::vec3(p.Fy), float(p.g.y)), glm::vec4(0.0f)});
     }
     const auto out = srefl::test::eval_glsl_at_points("srefl_floor_reflected_filtered(in0.xyz, in1.xyz, in2.xyz, vec2(in1.w, in2.w))",
-                                                      {"floor/pixel_footprint.glsl"}, in, "", kFootprintStandIn);
+                                                      {"floor/pixel_footprint.glsl"}, in, kFootprintStrips, kFootprintStandIn);
     double worst_field = 0.0, worst_area = 0.0, split_sum = 0.0, center_sum = 0.0;
     int split = 0;
     for (size_t k = 0; k < px.size(); ++k) {
@@ -499,7 +509,8 @@ TEST(PixelFootprint_GL, StripsTileThePixelsImage) {
         mean /= double(n) * n;
         // The strips' count, as the file's rule: ceil(aspect / 3), at most 8.
         const double longer2 = std::max(glm::dot(p.Fx, p.Fx), glm::dot(p.Fy, p.Fy));
-        const double taps = std::clamp(std::ceil(longer2 / glm::length(glm::cross(p.Fx, p.Fy)) / 3.0), 1.0, 8.0);
+        const double taps = std::clamp(std::ceil(longer2 / glm::length(glm::cross(p.Fx, p.Fy)) / srefl::kFootprintStripAspect),
+                                       1.0, double(srefl::kFootprintMaxStrips));
         glm::dvec3 c[4];
         for (int q = 0; q < 4; ++q) c[q] = homography(p.F, p.Fx, p.Fy, p.g, (q == 1 || q == 2) ? 0.5 : -0.5, q >= 2 ? 0.5 : -0.5);
         const double area = 0.5 * std::abs(glm::cross(c[2] - c[0], c[3] - c[1]).y);
@@ -545,12 +556,31 @@ TEST(PixelFootprint_GL, DegenerateFootprintsStayFinite) {
         for (float mode : {0.0f, 1.0f})
             in.push_back({glm::vec4(F, mode), glm::vec4(c.Fx, c.g.x), glm::vec4(c.Fy, c.g.y), glm::vec4(0.0f)});
     const auto out = srefl::test::eval_glsl_at_points("srefl_floor_reflected_filtered(in0.xyz, in1.xyz, in2.xyz, vec2(in1.w, in2.w))",
-                                                      {"floor/pixel_footprint.glsl"}, in, "", kFootprintStandIn);
+                                                      {"floor/pixel_footprint.glsl"}, in, kFootprintStrips, kFootprintStandIn);
     for (size_t k = 0; k < out.size(); ++k) EXPECT_TRUE(std::isfinite(out[k].x)) << "case " << k / 2 << " mode " << k % 2;
     const double f = stand_in_field(glm::dvec3(F));
     EXPECT_NEAR(out[0].x, f, 1e-6 * f);
     EXPECT_NEAR(out[2].x, f, 1e-6 * f);
     EXPECT_EQ(out[1].x, 0.0f);
+}
+
+}  // namespace
+
+namespace {
+
+// Which views compile the split (view_splits_footprints): not one from above nor the bench's 45
+// degrees (the top row's rays at 30 degrees: footprints 2 times longer than wide), every one
+// whose floor reaches grazing rays.
+TEST(PixelFootprint, ViewsSplitWhereFootprintsAreLong) {
+    auto view = [](const char* camera) {
+        return srefl::parse_scene(std::string(R"({"light": {"position": [0.4, 1.2, 0.3]}, "objects": [{"type": "circle", )"
+                                              R"("center": [0.2, 2, -0.1], "radius": 0.5}], "camera": )") + camera + "}");
+    };
+    EXPECT_FALSE(srefl::view_splits_footprints(view(R"({"position": [0, 6, 0.01], "target": [0, 0, 0], "fov_deg": 40})"), 640, 360));
+    EXPECT_FALSE(srefl::view_splits_footprints(view(R"({"position": [0, 5.11, 4], "target": [-0.3, 0, -1.1], "fov_deg": 30})"), 1920, 1080));
+    EXPECT_TRUE(srefl::view_splits_footprints(view(R"({"position": [0, 0.27, 4], "target": [-0.3, 0, -1.1], "fov_deg": 30})"), 1920, 1080));
+    EXPECT_TRUE(srefl::view_splits_footprints(view(R"({"position": [0, 4, 8], "target": [0, 0, 0], "fov_deg": 45})"), 640, 360))
+        << "the default camera sees the floor up to the quad's far edge, 50 beyond the scene";
 }
 
 }  // namespace

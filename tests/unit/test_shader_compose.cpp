@@ -197,6 +197,17 @@ TEST(ShaderCompose, FilteredEdgesOnlyWhereAskedAndOneSampleAPixel) {
             v.sized_lights = true;
             const std::string view = compose_floor_shader(v, FloorStage::view_fragment, t);
             EXPECT_NE(view.find("srefl_floor_reflected_filtered(F, Fx, Fy, g)"), std::string::npos);
+            // The split of long footprints only where the view asks for it (a view that grazes).
+            EXPECT_NE(view.find("#define SREFL_HOST_FOOTPRINT_MAX_STRIPS 1\n"), std::string::npos);
+            EXPECT_EQ(view.find("#define SREFL_HOST_FOOTPRINT_STRIP_ASPECT"), std::string::npos);
+            v.footprint_strips = true;
+            const std::string grazing = compose_floor_shader(v, FloorStage::view_fragment, t);
+            EXPECT_NE(grazing.find("#define SREFL_HOST_FOOTPRINT_MAX_STRIPS " + std::to_string(kFootprintMaxStrips) + "\n"),
+                      std::string::npos);
+            EXPECT_NE(grazing.find("#define SREFL_HOST_FOOTPRINT_STRIP_ASPECT 3.000\n"), std::string::npos);
+            EXPECT_NE(compose_floor_shader(v, FloorStage::map_fragment, t).find("SREFL_HOST_FOOTPRINT_MAX_STRIPS 1\n"),
+                      std::string::npos) << "a map's square cells are never split";
+            v.footprint_strips = false;
             EXPECT_NE(view.find("srefl_light_size[light].x"), std::string::npos) << "a sized light's trace joins the pixel's";
         }
 }
