@@ -151,9 +151,10 @@ std::vector<ViewEdgeRow> view_edge_rows(int width, int height, bool quick, int w
         if (r.view_splits) count_strips(scene, width, height, r.strips_mean, r.split_share);
         edge_errors(scene, 320, 180, r);
         std::fprintf(stderr,
-                     "[bench] view edge %-16s %4.1f deg: %.2f strips a floor pixel (%.1f %% split); baseline %.2f ms, "
+                     "[bench] view edge %-16s %4.1f deg: %s, %.2f strips a floor pixel (%.1f %% split); baseline %.2f ms, "
                      "unfiltered x%.3f, filtered x%.3f; edge rel-L1 %.2e (unfiltered %.2e) over %d px\n",
-                     r.scene.c_str(), r.elevation_deg, r.strips_mean, 100.0 * r.split_share, r.baseline.median_ms,
+                     r.scene.c_str(), r.elevation_deg, r.view_splits ? "split compiled" : "one evaluation", r.strips_mean,
+                     100.0 * r.split_share, r.baseline.median_ms,
                      r.unfiltered_ratio(), r.filtered_ratio(), r.edge_filtered, r.edge_unfiltered, r.edge_pixels);
         rows.push_back(r);
     }

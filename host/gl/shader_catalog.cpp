@@ -60,6 +60,14 @@ std::vector<CatalogShader> shader_catalog(Target target) {
             FloorVariant shadowed = v;  // the camera view's shadows of the direct light
             shadowed.direct_shadows = true;
             out.push_back({"floor_view_shadows." + name, "frag", compose_floor_shader(shadowed, FloorStage::view_fragment, target)});
+            if (m.circles > 0 || m.polygons > 0) {  // the filtered edges: the map's one evaluation, the grazing view's strips
+                FloorVariant filtered = v;
+                filtered.filtered_edges = true;
+                out.push_back({"floor_map_filtered." + name, "frag", compose_floor_shader(filtered, FloorStage::map_fragment, target)});
+                filtered.footprint_strips = true;
+                out.push_back({"floor_view_filtered_strips." + name, "frag",
+                               compose_floor_shader(filtered, FloorStage::view_fragment, target)});
+            }
         }
     // The tabulated spheres (gl/sphere_tables.hpp): their floor parts on every target, their fill
     // on GL's (the host's pass).
