@@ -1,8 +1,8 @@
 // The camera view's floor, per fragment: a Lambertian floor's radiance albedo/pi * E, with E the
 // direct irradiance of every light (I cos(theta)/d^2, docs/physics.md "Setting") plus the reflected
 // irradiance of the same composed functions the floor map evaluates (srefl_floor_reflected), at
-// SREFL_HOST_VIEW_SAMPLES points of the pixel's footprint on the floor (1: its center), each
-// through SREFL_HOST_FLOOR_REFLECTED with its share of the footprint. Where the host defines
+// SREFL_HOST_VIEW_SAMPLES points of the pixel's image on the floor (1: its center), each
+// through SREFL_HOST_FLOOR_REFLECTED with its share of that image. Where the host defines
 // SREFL_HOST_DIRECT_VISIBILITY(F, L, light), each light's direct term is multiplied by it: the
 // fraction of the light that the objects leave visible from F (its shadows; glsl/view/shadow_*.glsl).
 // Exposed, tone-mapped, sRGB-encoded.
@@ -23,7 +23,7 @@ SREFL_HOST_OUT(0) vec4 srefl_frag_color;
 
 void main() {
     vec3 F = vec3(srefl_view_position.x, 0.0, srefl_view_position.z);
-    // The pixel's footprint on the floor, taken here in uniform control flow (derivatives are
+    // The pixel's image on the floor, taken here in uniform control flow (derivatives are
     // undefined inside the terms' branches). The screen maps to the floor by a homography: q, the
     // reciprocal of the clip w (1/depth), and F q are affine in window coordinates, so their
     // differences between neighbouring pixels are exact, where dFdx(F) is a chord of a curve (the
