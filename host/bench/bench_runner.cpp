@@ -392,6 +392,8 @@ BenchResult run_bench(const BenchOptions& o) {
         const bool sized = std::any_of(s.scene.lights.begin(), s.scene.lights.end(), [](const Light& l) { return l.radius > 0.0; });
         if (sized && s.scene.objects.at(0).type == ObjectType::sphere) sized_sphere_rows(s, o, timing, result.rows);
     }
+    result.view_edges = view_edge_rows(o.width, o.height, o.quick, timing.warmup, timing.min_reps, timing.max_reps,
+                                       3 * timing.budget_s);
     for (const BenchScene& s : composition_suite(o.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16}))
         composition_scene(s, o, timing, result.rows);
     for (const BenchScene& s : occlusion_suite()) occlusion_scene(s, o, timing, result.rows);

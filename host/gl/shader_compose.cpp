@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iomanip>
 #include <iterator>
 #include <set>
 #include <sstream>
@@ -174,11 +175,11 @@ std::string compose_compute_shader(const std::string& glsl_file, int local_size,
 
 bool FloorVariant::operator<(const FloorVariant& o) const {
     return std::tie(method, lights, circles, horizontal_circles, spheres, polygons, polygon_patches, cylinders,
-                    subsamples, direct_light, sphere_steps, sized_lights, sphere_table, filtered_edges, view_samples,
-                    direct_shadows, occlusion_mirrors, blockers, tested) <
+                    subsamples, direct_light, sphere_steps, sized_lights, sphere_table, filtered_edges, footprint_strips,
+                    view_samples, direct_shadows, occlusion_mirrors, blockers, tested) <
            std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.polygons, o.polygon_patches,
                     o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights, o.sphere_table,
-                    o.filtered_edges, o.view_samples, o.direct_shadows, o.occlusion_mirrors, o.blockers, o.tested);
+                    o.filtered_edges, o.footprint_strips, o.view_samples, o.direct_shadows, o.occlusion_mirrors, o.blockers, o.tested);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -355,15 +356,21 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     const bool view = stage == FloorStage::view_fragment;
     const bool filtered = v.filtered_edges && (view || v.subsamples <= 1);
     const char* rho = v.sized_lights ? "srefl_light_size[light].x" : "0.0";
-    if (filtered) append_resolved("floor/pixel_footprint.glsl", seen, body);
+    if (filtered) {
+        const bool strips = view && v.footprint_strips;
+        defines << "#define SREFL_HOST_FOOTPRINT_MAX_STRIPS " << (strips ? kFootprintMaxStrips : 1) << "\n";
+        if (strips) defines << "#define SREFL_HOST_FOOTPRINT_STRIP_ASPECT " << std::fixed << std::setprecision(3)
+                            << kFootprintStripAspect << std::defaultfloat << "\n";
+        append_resolved("floor/pixel_footprint.glsl", seen, body);
+    }
     // The lights' radii, read by the discs' and polygons' sized closed forms and the exact
     // sphere's integral (the paper's sphere and cylinders keep the point formula at the light's
     // center; a tabulated sphere has its table's size built in).
     const bool sized_exact_spheres = v.sized_lights && v.spheres > 0 && !paper && !(v.sphere_table > 0);
     if (v.sized_lights && (v.circles > 0 || v.polygons > 0 || sized_exact_spheres))
         append_resolved("floor/light_sizes.glsl", seen, body);
-    defines << "#define SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy) "
-            << (filtered ? "srefl_floor_reflected_filtered(F, Fx, Fy)" : "srefl_floor_reflected(F)") << "\n";
+    defines << "#define SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy, g) "
+            << (filtered ? "srefl_floor_reflected_filtered(F, Fx, Fy, g)" : "srefl_floor_reflected(F)") << "\n";
     if (view) defines << "#define SREFL_HOST_VIEW_SAMPLES " << std::max(1, v.view_samples) << "\n";
     write_unblocked_hooks(v, defines);
     append_occlusion_head(v, seen, body);
