@@ -7,8 +7,8 @@
 //   P       the disc's center, n its unit normal, r its radius, R its reflectance in [0, 1]
 // Returns [W/m^2] the point formula at L' times the fraction of a disc about Q0 (where F -> L'
 // crosses the plane) that lies in the mirror disc (srefl_disc_overlap_fraction): its radius
-// h = sqrt(h_light^2 + h_pixel^2), the light's trace (srefl_circle_irradiance_sized's support
-// radius towards the rim; 0 for a point) and the pixel's footprint carried onto the plane
+// h = sqrt(h_light^2 + h_pixel^2), the light's trace (the ellipse's support radius towards the
+// rim about Q0: the model srefl_circle_irradiance_sized had before its gnomonic chart; 0 for a point) and the pixel's footprint carried onto the plane
 // (srefl_mirror_footprint_width towards the rim), in quadrature. A point light gets an edge one
 // pixel wide holding the covered fraction, a large light its penumbra widened by the pixel.
 // Anisotropy (grazing views, the light's elliptic trace): the blur along the rim, of radius h_t,

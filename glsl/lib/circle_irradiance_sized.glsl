@@ -3,48 +3,77 @@
 //   F  the receiver point, N its unit normal (the floor: (0, 1, 0))
 //   L  the light's center, I its intensity [W/sr], rho its radius (> 0; 0 is a point test)
 //   P  the disc's center, n its unit normal, r its radius, R its reflectance in [0, 1]
-// Returns [W/m^2] the point formula at L' times the fraction of the cone to the virtual sphere
-// that passes the aperture: the cone's trace on the mirror's plane (nearly an ellipse about Q0,
-// where F -> L' crosses the plane) as the circle of the ellipse's support radius towards the rim,
-// overlapped with the disc by srefl_disc_overlap_fraction. No loops; no trigonometry unless the
-// trace straddles the rim. Pass positions relative to an origin near P.
-// Ignored: the cosine's variation over the cone, the trace's O(beta^2) shift from Q0, N's horizon
-// cutting the cone. Twin: srefl::ref::circle_irradiance_sized (host/reference/sized_light.hpp).
+// Returns [W/m^2] the point formula at L' times the share of the cone to the virtual light that
+// passes the aperture, weighted by N.omega (exact when it all passes: a uniform ball wholly above
+// N's horizon gives the point formula at its center). Fast paths, exact: the cone's trace on the
+// plane (srefl_cone_trace_ellipse) lies within its semi-major axis A of its center C, so
+// |C - P| + A <= r gives the point formula and |C - P| - A >= r gives 0. Across the rim, in the
+// cone's gnomonic chart (srefl_disc_rim_gnomonic at the rim point nearest C): there the cone is
+// the circle of radius tan(beta) about the origin exactly, N.omega d omega is (N.w)(1 + N.xi/(N.w))
+// (1 + |xi|^2)^-2 d xi, and the rim's image is taken as its osculating circle; srefl_disc_rim_fraction
+// integrates the weight (1 + slope x)(1 - 2 |xi|^2) over the lens. No loops; no trigonometry unless
+// the cap straddles the rim. Pass positions relative to an origin near P.
+// Ignored: the osculating circle's departure from the rim's image across the cap, the weight's
+// cubic terms, N's horizon cutting the cone (grazing receivers).
+// Twin: srefl::ref::circle_irradiance_sized (host/reference/sized_light.hpp).
 // Measured (tests/unit/test_sized_light_closed.cpp, SizedLightClosed.DiscErrorTable: rel-L1 along
-// a line across the patch against circle_irradiance_sized_cone / max |error| over the peak):
+// a line across the patch against circle_irradiance_sized_cone / max |error| over the peak; the
+// twin in double, the cone quadrature to ~1e-9):
 //   rho/|L - P|               1e-3            1e-2            0.03            0.1             0.3
-//   horizontal, light below   2.8e-8/2.0e-5   2.8e-6/2.0e-4   2.5e-5/6.3e-4   2.8e-4/2.3e-3   2.5e-3/8.2e-3
-//   horizontal, light offset  3.6e-8/5.4e-6   3.8e-6/5.6e-5   3.6e-5/1.8e-4   5.0e-4/1.3e-3   6.6e-3/1.3e-2
-//   tilted 17 deg             3.6e-8/5.7e-5   3.6e-6/5.6e-4   3.2e-5/1.7e-3   3.5e-4/5.6e-3   3.2e-3/1.8e-2
-//   tilted 30 deg             4.2e-8/6.4e-5   4.1e-6/6.4e-4   3.8e-5/1.9e-3   4.2e-4/6.7e-3   4.1e-3/2.2e-2
-// The rel-L1 grows as (rho/|L - P|)^2 (a penumbra O(rho) wide, wrong by O(rho) in it), the max as
-// rho/|L - P| (~0.07 rho/|L - P|). Past 1e-3 (rel-L1 from rho/|L - P| ~ 0.15; the max from ~0.015
-// on tilted discs, ~0.05 on horizontal ones) the neglected
-// terms grow as beta: the cosine N.omega varies by ~beta across the cone, and the trace's true
-// center lies O(beta^2) from Q0 along the tilt (an ellipse of a cone is not centered on the
-// axis' crossing), which moves a tilted disc's penumbra.
+//   horizontal, light below   1.0e-15/3.0e-12 5.5e-12/3.7e-10 4.2e-10/1.0e-08 5.1e-08/4.0e-07 3.9e-06/1.2e-05
+//   horizontal, light offset  4.6e-15/1.4e-11 1.2e-11/4.8e-10 2.0e-09/3.6e-08 6.0e-07/3.6e-06 1.6e-04/3.7e-04
+//   tilted 17 deg             1.7e-15/3.9e-12 2.4e-11/1.6e-08 1.1e-09/4.0e-08 1.3e-07/1.6e-06 1.1e-05/5.3e-05
+//   tilted 30 deg             4.3e-13/6.7e-10 4.3e-10/6.7e-08 1.1e-08/6.2e-07 3.9e-07/6.9e-06 9.5e-06/5.8e-05
+// The rel-L1 grows as (rho/|L - P|)^4 or faster (the dropped terms are third order in beta, in a
+// penumbra O(beta) wide). In float32 (llvmpipe) the GPU map's error is float's instead (1.5e-4 over
+// tests/gl/test_floor_sized.cpp's maps at rho/D = 0.01, the same at 0.3).
 #ifndef SREFL_CIRCLE_IRRADIANCE_SIZED
 #define SREFL_CIRCLE_IRRADIANCE_SIZED
+#include "lib/cone_trace_ellipse.glsl"
 #include "lib/disc_overlap_fraction.glsl"
+#include "lib/disc_rim_fraction.glsl"
+#include "lib/disc_rim_gnomonic.glsl"
 #include "lib/mirror_virtual_light.glsl"
 float srefl_circle_irradiance_sized(vec3 F, vec3 N, vec3 L, float I, float rho, vec3 P, vec3 n, float r, float R) {
     float a = dot(L - P, n);
     float b = dot(F - P, n);
-    vec3 v = srefl_mirror_virtual_light(L, P, n) - F;
+    vec3 Lv = srefl_mirror_virtual_light(L, P, n);
+    vec3 v = Lv - F;
     float d2 = dot(v, v);
     float c = dot(N, v);
     if (a * b <= 0.0 || L.y <= 0.0 || c <= 0.0) return 0.0;
     float s = b / (a + b);
     vec3 q = (F - P) + s * v;  // Q0 - P, in the plane
-    float q2 = dot(q, q);
     if (q.y + P.y < 0.0) return 0.0;
-    float vn = dot(v, n);
-    vec3 vt = v - vn * n;
-    float k = s * rho * inversesqrt(max(1e-30, 1.0 - rho * rho / d2));
-    float qvt = dot(q, vt);
-    float uvt2 = q2 > 0.0 ? qvt * qvt / q2 : 0.0;
-    float h = k * sqrt(1.0 + uvt2 / (vn * vn));
-    float fraction = h > 0.0 ? srefl_disc_overlap_fraction(sqrt(q2), h, r) : (q2 <= r * r ? 1.0 : 0.0);
-    return R * I * c / (d2 * sqrt(d2)) * fraction;
+    float E = R * I * c / (d2 * sqrt(d2));
+    if (!(rho > 0.0)) return dot(q, q) <= r * r ? E : 0.0;
+    mat3 e = srefl_cone_trace_ellipse(F, Lv, rho, P, n);
+    vec3 m = P - e[0];
+    float dc = length(m);
+    float A = length(e[1]);
+    if (dc + A <= r) return E;
+    if (dc - A >= r) return 0.0;
+    float dv = sqrt(d2);
+    vec3 w = v / dv;
+    float tau = rho * inversesqrt((dv - rho) * (dv + rho));  // tan(beta): the cone in the chart
+    vec3 u = dc > 0.0 ? m / dc : normalize(e[2]);
+    mat3 g = srefl_disc_rim_gnomonic(F, w, P, n, r, u);
+    vec3 xi = g[0], nu = g[1];
+    // A rim point behind the chart, or the disc inside the trace's inscribed circle (a light far
+    // larger than the disc): the lens of the trace's support circle, in the mirror's plane.
+    if (!(g[2].y > 0.0) || dc + r <= length(e[2]))
+        return E * srefl_disc_overlap_fraction(dc, length(vec2(dot(u, e[1]), dot(u, e[2]))), r);
+    // The origin's distance t inside the rim's tangent and l along it; the osculating circle's
+    // center xi + nu rc, its distance from the origin rc - t_eff without cancellation.
+    float t = -dot(nu, xi);
+    float l = length(xi + t * nu);
+    float rc = g[2].x > 1e-6 / tau ? 1.0 / g[2].x : 1e6 * tau;  // past 1e6 tau: straight
+    float base = max(rc - t, 0.5 * rc);
+    float xx = l * l / (base * base);
+    float t_eff = t - base * xx / (sqrt(1.0 + xx) + 1.0);
+    vec3 z = normalize(nu + xi / rc);
+    float slope = clamp(dot(N, z) / dot(N, w), -1.0 / tau, 1.0 / tau);
+    float curv = min(2.0, 0.5 / (tau * tau));
+    return E * srefl_disc_rim_fraction(t_eff, tau, rc, slope, curv);
 }
 #endif

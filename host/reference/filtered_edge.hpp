@@ -19,14 +19,16 @@ namespace srefl::ref {
 double mirror_footprint_width(glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 v, glm::dvec3 n, double a, double b,
                               glm::dvec3 u);
 
-// circle_irradiance_sized (sized_light.hpp) with the trace's radius towards the rim
-// h = sqrt(h_light^2 + mirror_footprint_width^2): the light's trace (0 for rho = 0) and the
+// The support-circle model (the light's trace as the circle of the ellipse's support radius
+// towards the rim about Q0, uniform weight; circle_irradiance_sized used it before its gnomonic
+// chart, docs/physics.md "Lights with a size", and the chart is not applied here yet) with the
+// trace's radius towards the rim h = sqrt(h_light^2 + mirror_footprint_width^2): the light's trace (0 for rho = 0) and the
 // pixel's footprint in quadrature. The blur along the rim (radius h_t, the same sum along
 // t = n x u) moves the disc's distance by (h_t^2 - h^2)/(8 r): the rim's bend x^2/(2 r) averaged over
 // the blur's variance along it, beyond what the lens of radius h counts. Under h = r/50 the rim is taken as straight
 // (halfplane_disc_fraction of r - |Q0 - P|, off by under h/(3 pi r) of the pixel): in float the
 // lens's segment of the mirror disc is a difference of near-equal terms. Fx = Fy = 0, rho > 0 is
-// circle_irradiance_sized up to that branch.
+// that model's sized form (off the exact integral by up to 6.6e-3 rel-L1 at rho/|L - P| = 0.3).
 double circle_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double I,
                                   double rho, glm::dvec3 P, glm::dvec3 n, double r, double R);
 

@@ -28,31 +28,47 @@ double disc_overlap_chord_offset(double d, double ri, double rj);
 // the stable Heron form; no cosine near 1 is formed). r1 = 0: a point test (1 if d <= r2).
 double disc_overlap_fraction(double d, double r1, double r2);
 
+// The weighted fraction of a circle (radius h > 0, its center at the origin) that lies in a disc
+// of radius rc whose rim passes at signed distance t from the origin (t > 0: the origin inside),
+// the disc's center along +x: Integral over the lens of (1 + slope x - curv |xi|^2) over the same
+// over the circle, clamped to [0, 1]. The lens is two circular segments on the common chord (its
+// offset from t, (h^2 - t (2 rc - t))/(2 d), d = rc - t: no d - rc is formed, so a small circle on
+// a huge disc keeps its digits); its first moment is d A2 (A2: the disc's segment), its polar
+// moment h^2 A1/2 + y^3 x1/3 + (rc^2/2 + d^2) A2 + y^3 x2/3 - 4 d y^3/3 (y the half-chord; past rc =
+// 30 h the disc's sliver as A2 (x1^2 + y^2/5)). Fast paths, exact: t >= h gives 1, t <= -h gives 0.
+// slope = curv = 0 is the lens's area fraction (disc_overlap_fraction at d = rc - t).
+double disc_rim_fraction(double t, double h, double rc, double slope, double curv);
+
+// A mirror disc's rim seen from F in the chart of the cone's tangent plane (the gnomonic chart
+// about the unit axis w: a direction omega ~ w + xi, xi perpendicular to w): where the rim point
+// P - r u lands (xi), the unit inward normal nu of the rim's image there and its curvature kappa
+// (>= 0; the image of a line is a line, so kappa is the rim's own bend seen through the
+// projection), and k = w.(P - r u - F) (> 0 where the chart holds the point). u: a unit vector in
+// the disc's plane (unit normal n, center P, radius r). From the chart's first and second
+// derivatives along the rim; no trigonometry. GLSL returns mat3(xi, nu, vec3(kappa, k, 0)).
+struct DiscRimGnomonic {
+    glm::dvec3 xi, nu;
+    double kappa, k;
+};
+DiscRimGnomonic disc_rim_gnomonic(glm::dvec3 F, glm::dvec3 w, glm::dvec3 P, glm::dvec3 n, double r, glm::dvec3 u);
+
 // E(F) at the receiver (F, N) from a light of radius rho by the disc (center P, unit normal n,
-// radius r, reflectance R): the point formula at L' times the fraction of the cone to the
-// virtual sphere that passes the aperture. The cone's trace on the mirror's plane is nearly an
-// ellipse centered at Q0 (where F -> L' crosses the plane), semi-axes k and k/cos(gamma),
-// k = s rho/sqrt(1 - rho^2/|L' - F|^2), s = |Q0 - F|/|L' - F|, gamma the axis' incidence. It is
-// replaced by the circle whose radius is the ellipse's support in the direction from P to Q0,
-// h = k sqrt(1 + (u.v_t)^2/(v.n)^2) (v = L' - F, v_t its in-plane part, u = (Q0 - P)/|Q0 - P|):
-// near the rim an ellipse and that circle cover the same fraction of any half-plane, and the
-// lens area adds the rim's curvature. No loops; no trigonometry unless the trace straddles the
-// rim. rho = 0 is circle_irradiance_exact_at (up to the aperture test's rounding at the rim).
-// Ignored: the cosine's variation over the cone, the trace's O(beta^2) shift from Q0, and the
-// horizon of N cutting the cone (grazing receivers).
-// Measured (tests/unit/test_sized_light_closed.cpp, SizedLightClosed.DiscErrorTable: rel-L1 along
-// a line across the patch against circle_irradiance_sized_cone / max |error| over the peak):
-//   rho/|L - P|               1e-3            1e-2            0.03            0.1             0.3
-//   horizontal, light below   2.8e-8/2.0e-5   2.8e-6/2.0e-4   2.5e-5/6.3e-4   2.8e-4/2.3e-3   2.5e-3/8.2e-3
-//   horizontal, light offset  3.6e-8/5.4e-6   3.8e-6/5.6e-5   3.6e-5/1.8e-4   5.0e-4/1.3e-3   6.6e-3/1.3e-2
-//   tilted 17 deg             3.6e-8/5.7e-5   3.6e-6/5.6e-4   3.2e-5/1.7e-3   3.5e-4/5.6e-3   3.2e-3/1.8e-2
-//   tilted 30 deg             4.2e-8/6.4e-5   4.1e-6/6.4e-4   3.8e-5/1.9e-3   4.2e-4/6.7e-3   4.1e-3/2.2e-2
-// The rel-L1 grows as (rho/|L - P|)^2 (a penumbra O(rho) wide, wrong by O(rho) in it), the max as
-// rho/|L - P| (~0.07 rho/|L - P|). Past 1e-3 (rel-L1 from rho/|L - P| ~ 0.15; the max from ~0.015
-// on tilted discs, ~0.05 on horizontal ones) the neglected
-// terms grow as beta: the cosine N.omega varies by ~beta across the cone, and the trace's true
-// center lies O(beta^2) from Q0 along the tilt (an ellipse of a cone is not centered on the
-// axis' crossing), which moves a tilted disc's penumbra.
+// radius r, reflectance R): the point formula at L' times the share of the light's cone that
+// passes the aperture, Integral over cone and aperture of N.omega d omega over the same over the
+// cone (exact: the cone wholly above N's horizon gives the point formula at L'). Fast paths, exact:
+// the cone's trace on the plane (cone_trace_ellipse) lies within its semi-major axis A of its
+// center C, so |C - P| + A <= r gives the point formula, |C - P| - A >= r gives 0. Else, in the
+// cone's gnomonic chart (disc_rim_gnomonic, taken at the rim point nearest C) the cone is the
+// circle of radius tan(beta) about the origin, exactly, and the integrand N.omega d omega is
+// (N.w)(1 + N.xi/(N.w))(1 + |xi|^2)^-2 d xi: linear but for a radial term 2 |xi|^2 <= 2 tan^2(beta);
+// the rim's image is taken as its osculating circle there; disc_rim_fraction integrates the
+// weight (1 + slope x)(1 - 2 |xi|^2) over the lens. A rim point behind the chart (k <= 0) or a disc
+// wholly inside the trace's inscribed circle (|C - P| + r <= B: a light far larger than the disc)
+// falls back to the lens of the trace's support circle in the mirror's plane (the stability
+// catalog's sized_huge_under, rho/D = 1). rho = 0 is
+// circle_irradiance_exact_at (up to the aperture test's rounding at the rim).
+// Ignored: the osculating circle's departure from the rim's image over the cap (third order),
+// the weight's cubic terms, N's horizon cutting the cone (grazing receivers).
 double circle_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
                                glm::dvec3 P, glm::dvec3 n, double r, double R);
 

@@ -212,15 +212,76 @@ TraceLD trace(const FlatLD& f, V3 F, V3 n, LD rho) {
     t.k = s * rho / std::sqrt(std::max<LD>(1e-300L, 1 - rho * rho / d2));
     return t;
 }
+// The disc's closed form (ref::circle_irradiance_sized: the trace's exact fast paths, then the
+// cone's gnomonic chart at the rim point nearest the trace's center, the rim's osculating circle
+// and the weight (1 + slope x)(1 - 2 |xi|^2) over the lens), the segments by atan2.
+LD circular_segment_ld(LD s, LD c) { return std::atan2(s, c) - s * c; }
+LD disc_rim_fraction(LD t, LD h, LD rc, LD slope, LD curv) {
+    if (t >= h) return 1;
+    if (t <= -h) return 0;
+    const LD d = rc - t;
+    LD area, moment, polar;
+    if (2 * rc - t <= h) {
+        area = kPi * rc * rc, moment = d * area, polar = area * (rc * rc / 2 + d * d);
+    } else {
+        const LD x1 = std::clamp<LD>((h * h - t * (2 * rc - t)) / (2 * d), -h, h), x2 = d - x1;
+        const LD y = std::sqrt(std::max<LD>(0, (h - x1) * (h + x1))), y3 = y * y * y;
+        const LD A1 = h * h * circular_segment_ld(std::min<LD>(y / h, 1), x1 / h);
+        const LD A2 = rc * rc * circular_segment_ld(std::min<LD>(y / rc, 1), std::clamp<LD>(x2 / rc, -1, 1));
+        area = A1 + A2, moment = d * A2;
+        const LD polar2 = rc <= 30 * h ? (rc * rc / 2 + d * d) * A2 + y3 * x2 / 3 - 4 * d * y3 / 3 : A2 * (x1 * x1 + y * y / 5);
+        polar = h * h * A1 / 2 + y3 * x1 / 3 + polar2;
+    }
+    return std::clamp<LD>((area + slope * moment - curv * polar) / (kPi * h * h * (1 - curv * h * h / 2)), 0, 1);
+}
 TermLD circle_sized_E(V3 F, V3 L, LD I, LD rho, V3 P, V3 n, LD r, LD R) {
     const FlatLD f = flat(F, L, P, n);
     if (!f.same_side || f.q.y + P.y < 0 || !(f.Lv.y - F.y > 0)) return {};
-    const TraceLD tr = trace(f, F, n, rho);
+    const LD E = point_E(F, f.Lv, R * I);
     const LD q2 = dot(f.q, f.q);
-    const LD h = q2 > 0 ? tr.support((1 / std::sqrt(q2)) * f.q) : tr.k;
-    const LD fraction = h > 0 ? disc_overlap_fraction(std::sqrt(q2), h, r) : (q2 <= r * r ? 1 : 0);
+    if (!(rho > 0)) return q2 <= r * r ? TermLD{E, P + f.q} : TermLD{};
+    // The trace (ref::cone_trace_ellipse): center Q0 + s rho^2 v_t/(v_n^2 - rho^2), axes B, A.
+    const V3 v = f.Lv - F;
+    const LD vn = dot(v, n), s = f.b / (f.a + f.b), d2 = dot(v, v);
+    const V3 vt = v - vn * n;
+    const LD m2 = (std::abs(vn) - rho) * (std::abs(vn) + rho);
+    const LD B = std::abs(f.b) * rho / std::sqrt(m2), A = B * std::sqrt((dot(vt, vt) + m2) / m2);
+    const V3 C = f.q + (s * rho * rho / m2) * vt;  // relative to P
+    const LD dc = len(C);
+    if (dc + A <= r) return {E, P + f.q};
+    if (dc - A >= r) return {};
+    const LD dv = std::sqrt(d2);
+    const V3 w = (1 / dv) * v;
+    const LD tau = rho / std::sqrt((dv - rho) * (dv + rho));
+    const V3 e1 = dot(vt, vt) > LD(1e-24) * vn * vn ? unit(vt)
+                                                   : unit(cross(n, std::abs(n.x) < LD(0.9) ? V3{1, 0, 0} : V3{0, 1, 0}));
+    const V3 u = dc > 0 ? (-1 / dc) * C : cross(n, e1);  // towards P; at P any (the minor axis, as the library)
+    // The rim point P - r u in the chart xi = Y/k - w (ref::disc_rim_gnomonic).
+    const V3 t0 = cross(n, u);
+    const V3 Y = P - r * u - F, Y1 = r * t0, Y2 = r * u;
+    const LD k = dot(w, Y), k1 = dot(w, Y1), k2 = dot(w, Y2);
+    const V3 xi = (1 / k) * (Y - k * w);
+    const V3 xi1 = (1 / k) * (Y1 - k1 * (xi + w));
+    const V3 xi2 = (1 / k) * (Y2 - 2 * k1 * xi1 - k2 * (xi + w));
+    const LD sp2 = dot(xi1, xi1);
+    const V3 in = (1 / k) * (u - dot(w, u) * (xi + w));
+    const V3 nu = unit(in - (dot(in, xi1) / sp2) * xi1);
+    const LD kappa = std::max<LD>(0, dot(xi2, nu) / sp2);
+    if (!(k > 0) || dc + r <= B) {
+        const LD h = std::sqrt(B * B + (A * A - B * B) * (dot(vt, vt) > 0 ? dot(u, vt) * dot(u, vt) / dot(vt, vt) : 0));
+        const LD fr = disc_overlap_fraction(dc, h, r);
+        return fr > 0 ? TermLD{E * fr, P + f.q} : TermLD{};
+    }
+    const LD t = -dot(nu, xi), l = len(xi + t * nu);
+    const LD rc = kappa > 1e-6L / tau ? 1 / kappa : 1e6L * tau;
+    const LD base = std::max<LD>(rc - t, rc / 2), xx = l * l / (base * base);
+    const LD t_eff = t - base * xx / (std::sqrt(1 + xx) + 1);
+    const V3 z = unit(nu + (1 / rc) * xi);
+    const LD slope = std::clamp<LD>(z.y / w.y, -1 / tau, 1 / tau);  // N = (0, 1, 0)
+    const LD curv = std::min<LD>(2, LD(0.5) / (tau * tau));
+    const LD fraction = disc_rim_fraction(t_eff, tau, rc, slope, curv);
     if (!(fraction > 0)) return {};
-    return {point_E(F, f.Lv, R * I) * fraction, P + f.q};
+    return {E * fraction, P + f.q};
 }
 TermLD polygon_sized_E(V3 F, V3 L, LD I, LD rho, V3 P, V3 n, const PolygonLD& poly, LD R) {
     const FlatLD f = flat(F, L, P, n);

@@ -3,10 +3,11 @@
 // over the light's surface, sized_light_exact.hpp). The GPU evaluates the closed forms (discs:
 // srefl_circle_irradiance_sized, horizontal ones too; spheres: the point formula at the light's
 // center), so this measures the closed forms' error plus float32, on the same sub-sample points.
-// Bound: rel-L1 <= 2e-3 (issue 11's "done when") where the closed forms reach it. At rho/D = 0.3
-// the disc's closed form itself is off by more (its header's table: 2.5e-3 to 6.6e-3 along a
-// line; over these maps 5.7e-3 tilted, 7.6e-3 offset, on llvmpipe): bound 1e-2, the closed
-// form's error and not float32's (the small radii, same code, sit at 1.5e-4). The sphere's
+// Bound: rel-L1 <= 2e-3 (issue 11's "done when") where the closed forms reach it. The discs reach
+// it at every radius: measured on llvmpipe 1.3e-7 (below, 0.01), 1.6e-7 (below, 0.1), 9.4e-6
+// (below, 0.3), 2.8e-4 (offset, 0.3), 2.0e-7 (tilted, 0.03), 1.7e-5 (tilted, 0.3); the closed
+// form's header table gives <= 1.6e-4 along a line at 0.3, so 2e-3 is the issue's bound with room
+// for other GPUs' float32, not a bound fitted to these figures. The sphere's
 // closed form, the point formula at the light's center, misses the convolution's second-order
 // term (host/reference/sized_light.hpp: 5.5e-3 below, 3.4e-3 beside at rho/D = 0.1; 5.2e-2 and
 // 3.2e-2 at 0.3; here 3.6e-3 beside at 0.1 (6.1e-3 on an 8x8 map), 4.8e-2 below at 0.3): bounds
@@ -70,15 +71,18 @@ INSTANTIATE_TEST_SUITE_P(
         SizedCase{"disc_below_rho01",
                   R"({"light": {"position": [0, 1, 0], "radius": 0.1}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1}]})",
                   -3.8, -3.8, 3.8, 3.8},
+        SizedCase{"disc_below_rho03",
+                  R"({"light": {"position": [0, 1, 0], "radius": 0.3}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1}]})",
+                  -4.5, -4.5, 4.5, 4.5},
         SizedCase{"disc_offset_rho03",
                   R"({"light": {"position": [0.6, 1.2, 0], "radius": 0.3}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1}]})",
-                  -8.5, -6, 3.5, 6, 24, 1e-2},
+                  -8.5, -6, 3.5, 6},
         SizedCase{"disc_tilted_rho003",
                   R"({"light": {"position": [0.3, 1.05, 0], "radius": 0.03}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1, "normal": [0.3, -1, 0.2]}]})",
                   -6, -5, 4, 5},
         SizedCase{"disc_tilted_rho03",
                   R"({"light": {"position": [0.3, 1.05, 0], "radius": 0.3}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1, "normal": [0.3, -1, 0.2]}]})",
-                  -7, -6, 5, 6, 24, 1e-2},
+                  -7, -6, 5, 6},
         SizedCase{"sphere_below_rho001",
                   R"({"light": {"position": [0, 1, 0], "radius": 0.01}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
                   -4, -4, 4, 4, 8},

@@ -77,10 +77,11 @@ TEST(SizedLightClosed, DiscErrorTable) {
                 // take the cone route's exact fast paths, so the dense line is cheap).
                 std::max(200, int(12.0 / std::min(0.06, rho / 5.0))));
             std::printf(" %4.1e/%4.1e", row.rel_l1, row.rim_max);
-            // The bounds the header states: rel-L1 1e-3 up to rho/|L-P| = 0.1 on horizontal discs; a
-            // tilted disc's trace is an ellipse whose center moves O(beta^2), so 5e-3 there; all 3e-2.
-            const bool tilted = std::abs(c.n.y) < 0.999;
-            const double bound = frac <= 0.1 ? (tilted ? 5e-3 : 1e-3) : 3e-2;
+            // Bounds ~3x over the header's table (its worst row a column: 1.1e-8 at 0.03, 6.0e-7 at
+            // 0.1, 1.6e-4 at 0.3), so dropping the chart's slope, its radial term or the osculating
+            // circle fails (each costs >= 1e-3 at 0.3, 1e-5 at 0.1). Below 0.03 the closed form is
+            // at the cone quadrature's own tolerance (1e-9 of the cone): 1e-8.
+            const double bound = frac <= 0.01 ? 1e-8 : frac <= 0.03 ? 5e-8 : frac <= 0.1 ? 2e-6 : 5e-4;
             EXPECT_LT(row.rel_l1, bound) << c.name << " " << frac;
         }
         std::printf("\n");
