@@ -1,6 +1,7 @@
 #include "reference/filtered_edge.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/cone_trace_ellipse.hpp"
 #include "reference/sized_light.hpp"
 #include "reference/sphere.hpp"
 #include "reference/polygon.hpp"
@@ -24,30 +25,64 @@ double circle_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, glm
                                   double rho, glm::dvec3 P, glm::dvec3 n, double r, double R) {
     const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
     if (a * b <= 0.0 || L.y <= 0.0) return 0.0;
-    const glm::dvec3 v = mirror_virtual_light(L, P, n) - F;
+    const glm::dvec3 Lv = mirror_virtual_light(L, P, n);
+    const glm::dvec3 v = Lv - F;
     const double d2 = glm::dot(v, v), c = glm::dot(N, v);
     if (!(c > 0.0)) return 0.0;
     const double s = b / (a + b);
     const glm::dvec3 q = (F - P) + s * v;  // Q0 - P, in the plane
-    const double q2 = glm::dot(q, q);
     if (q.y + P.y < 0.0) return 0.0;
-    // Across the rim: radially; at the center any in-plane direction gives the same overlap.
-    const glm::dvec3 u = q2 > 0.0 ? q / std::sqrt(q2)
-                                  : glm::normalize(glm::cross(n, std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
-    const glm::dvec3 t = glm::cross(n, u);  // along the rim
-    const double vn = glm::dot(v, n);
-    const double uvt = glm::dot(u, v - vn * n), tvt = glm::dot(t, v - vn * n);
-    const double k = s * rho / std::sqrt(std::max(1e-300, 1.0 - rho * rho / d2));
-    const double wu = mirror_footprint_width(Fx, Fy, v, n, a, b, u), wt = mirror_footprint_width(Fx, Fy, v, n, a, b, t);
-    const double h2 = k * k * (1.0 + uvt * uvt / (vn * vn)) + wu * wu;
-    const double ht2 = k * k * (1.0 + tvt * tvt / (vn * vn)) + wt * wt;
-    const double h = std::sqrt(h2), d = std::sqrt(q2);
-    // The rim's bend over the blur along it (ht2/(8 r)), beyond the lens's own disc's (h2/(8 r));
-    // under r/50 the rim as straight (the lens's tiny segment is unstable in float).
-    const double fraction = h > 0.02 * r ? disc_overlap_fraction(d + (ht2 - h2) / (8.0 * r), h, r)
-                          : h > 0.0      ? halfplane_disc_fraction(r - d - ht2 / (8.0 * r), h)
-                                         : (q2 <= r * r ? 1.0 : 0.0);
-    return fraction > 0.0 ? R * I * c / (d2 * std::sqrt(d2)) * fraction : 0.0;
+    const double E = R * I * c / (d2 * std::sqrt(d2));
+    // The light's trace (rho = 0: the point Q0) and the pixel's footprint about its center C.
+    const ConeTraceEllipse e = cone_trace_ellipse(F, Lv, std::max(rho, 0.0), P, n);
+    const glm::dvec3 m = P - e.center;
+    const double dc = glm::length(m), A = glm::length(e.major), B = glm::length(e.minor);
+    // Across the rim: towards P; at P any in-plane direction gives the same overlap.
+    const glm::dvec3 u = dc > 0.0 ? m / dc
+                         : B > 0.0 ? e.minor / B
+                                   : glm::normalize(glm::cross(n, std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+    const glm::dvec3 tr = glm::cross(n, u);  // along the rim
+    const double wu = mirror_footprint_width(Fx, Fy, v, n, a, b, u), wt = mirror_footprint_width(Fx, Fy, v, n, a, b, tr);
+    const double reach = A + std::hypot(wu, wt);
+    if (dc + reach <= r) return E;
+    if (dc - reach >= r) return 0.0;
+    const double dv = std::sqrt(d2);
+    const glm::dvec3 w = v / dv;
+    const double tau = rho > 0.0 ? rho / std::sqrt((dv - rho) * (dv + rho)) : 0.0;
+    const DiscRimGnomonic g = disc_rim_gnomonic(F, w, P, n, r, u);
+    if (!(g.k > 0.0) || (B > 0.0 && dc + r <= B)) {
+        // As circle_irradiance_sized's fallback: the lens of the trace's support circle, the
+        // pixel's width added in quadrature, the rim's bend over the blur along it ((ht2 - h2)/(8 r)).
+        const double h2 = std::pow(glm::dot(u, e.major), 2) + std::pow(glm::dot(u, e.minor), 2) + wu * wu;
+        const double ht2 = std::pow(glm::dot(tr, e.major), 2) + std::pow(glm::dot(tr, e.minor), 2) + wt * wt;
+        const double h = std::sqrt(h2);
+        const double fraction = h > 0.0 ? disc_overlap_fraction(dc + (ht2 - h2) / (8.0 * r), h, r) : (dc <= r ? 1.0 : 0.0);
+        return fraction > 0.0 ? E * fraction : 0.0;
+    }
+    // circle_irradiance_sized's chart (the cap of radius tau, the rim's osculating circle), the
+    // pixel's footprint carried into the chart along nu and along the rim: a step dX of the plane
+    // moves the chart by ((dX.nu) + t (dX.w))/k along nu, so mirror_footprint_width towards
+    // (nu + t w)/k (its length scales the width) is the pixel's width there.
+    const double t = -glm::dot(g.nu, g.xi);
+    const glm::dvec3 T = glm::cross(w, g.nu);
+    const double l = glm::dot(T, g.xi);
+    const double pn = mirror_footprint_width(Fx, Fy, v, n, a, b, (g.nu + t * w) / g.k);
+    const double pt = mirror_footprint_width(Fx, Fy, v, n, a, b, (T - l * w) / g.k);
+    const double h2 = tau * tau + pn * pn, ht2 = tau * tau + pt * pt, h = std::sqrt(h2);
+    if (!(h > 0.0)) return t >= 0.0 ? E : 0.0;
+    const double rc = g.kappa > 1e-6 / h ? 1.0 / g.kappa : 1e6 * h;
+    const double base = std::max(rc - t, 0.5 * rc), xx = l * l / (base * base);
+    const double t_eff = t - base * xx / (std::sqrt(1.0 + xx) + 1.0);
+    const glm::dvec3 z = glm::normalize(g.nu + g.xi / rc);
+    // The light's weight, diluted by the blur: its slope keeps the mean shift (slope tau^2/4 = slope'
+    // h^2/4), its radial term its share of the spread.
+    const double share = tau * tau / h2;
+    const double slope = tau > 0.0 ? share * std::clamp(glm::dot(N, z) / glm::dot(N, w), -1.0 / tau, 1.0 / tau) : 0.0;
+    const double curv = tau > 0.0 ? share * share * std::min(2.0, 0.5 / (tau * tau)) : 0.0;
+    // The rim bends away by x^2/(2 rc) along it: a blur wider along the rim (ht2) than across (h2)
+    // meets it as if (ht2 - h2)/(8 rc) further off.
+    const double fraction = disc_rim_fraction(t_eff - (ht2 - h2) / (8.0 * rc), h, rc, slope, curv);
+    return fraction > 0.0 ? E * fraction : 0.0;
 }
 
 double polygon_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double I,

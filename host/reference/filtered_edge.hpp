@@ -19,16 +19,17 @@ namespace srefl::ref {
 double mirror_footprint_width(glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 v, glm::dvec3 n, double a, double b,
                               glm::dvec3 u);
 
-// The support-circle model (the light's trace as the circle of the ellipse's support radius
-// towards the rim about Q0, uniform weight; circle_irradiance_sized used it before its gnomonic
-// chart, docs/physics.md "Lights with a size", and the chart is not applied here yet) with the
-// trace's radius towards the rim h = sqrt(h_light^2 + mirror_footprint_width^2): the light's trace (0 for rho = 0) and the
-// pixel's footprint in quadrature. The blur along the rim (radius h_t, the same sum along
-// t = n x u) moves the disc's distance by (h_t^2 - h^2)/(8 r): the rim's bend x^2/(2 r) averaged over
-// the blur's variance along it, beyond what the lens of radius h counts. Under h = r/50 the rim is taken as straight
-// (halfplane_disc_fraction of r - |Q0 - P|, off by under h/(3 pi r) of the pixel): in float the
-// lens's segment of the mirror disc is a difference of near-equal terms. Fx = Fy = 0, rho > 0 is
-// that model's sized form (off the exact integral by up to 6.6e-3 rel-L1 at rho/|L - P| = 0.3).
+// circle_irradiance_sized (sized_light.hpp) with the pixel's blur: in the cone's gnomonic chart
+// the light's cap (radius tan(beta); 0 for a point) and the pixel's footprint carried into the
+// chart across the rim (mirror_footprint_width towards (nu + t w)/k, disc_rim_gnomonic's nu, k and
+// t = -nu.xi) add in quadrature, h^2 = tan^2(beta) + p_n^2; the light's weight is diluted by the
+// blur (its slope times tan^2(beta)/h^2, which keeps the mean shift; its radial term times the
+// square of that share). The blur along the rim (h_t^2 = tan^2(beta) + p_t^2) moves the rim by
+// (h_t^2 - h^2)/(8 rc): the rim's bend x^2/(2 rc) averaged over the blur's variance along it,
+// beyond what the lens of radius h counts. Fast paths on the trace's semi-major axis plus the
+// pixel's widths in quadrature. The fallback of circle_irradiance_sized (a disc inside the trace's
+// inscribed circle, a rim point behind the chart) with the pixel's width in quadrature and the
+// same bend term. Fx = Fy = 0, rho > 0 is circle_irradiance_sized but for its fast paths' radius.
 double circle_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double I,
                                   double rho, glm::dvec3 P, glm::dvec3 n, double r, double R);
 
