@@ -11,7 +11,8 @@
 // (rc^2/2 + d^2) A2 + y^3 x2/3 - 4 d y^3/3 (y the half-chord, x1 and x2 = d - x1 the chord's offsets;
 // a difference of terms ~ rc y^3, so past rc = 30 h the disc's thin sliver as A2 (x1^2 + y^2/5)).
 // Fast paths, exact: t >= h gives 1, t <= -h gives 0. slope = curv = 0: the lens's area fraction.
-// Twin: srefl::ref::disc_rim_fraction (host/reference/sized_light.hpp).
+// Float32: <= 9.1e-7 absolute against the twin over 3e4 lenses, h/rc from 1e-4 to 3 (llvmpipe,
+// tests/gl/test_disc_rim.cpp). Twin: srefl::ref::disc_rim_fraction (host/reference/sized_light.hpp).
 #ifndef SREFL_DISC_RIM_FRACTION
 #define SREFL_DISC_RIM_FRACTION
 #include "lib/circular_segment.glsl"

@@ -9,7 +9,8 @@
 // the chart holds the point). The chart is the projection from F, xi = Y/k - w for Y = X - F, so a
 // line stays a line and kappa is the rim's own bend seen through it: from the first and second
 // derivatives of xi along the rim X(phi) = P - r (u cos(phi) - (n x u) sin(phi)). No trigonometry.
-// Pass positions relative to an origin near P.
+// Pass positions relative to an origin near P. Float32 against the twin (tests/gl/test_disc_rim.cpp,
+// llvmpipe): xi and nu 6.4e-7, kappa 2.2e-6 relative.
 // Twin: srefl::ref::disc_rim_gnomonic (host/reference/sized_light.hpp).
 #ifndef SREFL_DISC_RIM_GNOMONIC
 #define SREFL_DISC_RIM_GNOMONIC
