@@ -62,7 +62,7 @@ float srefl_circle_irradiance_filtered(vec3 F, vec3 N, vec3 Fx, vec3 Fy, vec3 L,
     vec3 w = v / dv;
     float tau = rho > 0.0 ? rho * inversesqrt((dv - rho) * (dv + rho)) : 0.0;
     mat3 g = srefl_disc_rim_gnomonic(F, w, P, n, r, u);
-    if (!(g[2].y > 0.0) || (B > 0.0 && dc + r <= B)) {
+    if (!(g[2].y > 0.0) || (B > 0.0 && dc + r <= B) || g[2].x * tau > 1.75) {
         float ue1 = dot(u, e[1]), ue2 = dot(u, e[2]), te1 = dot(tr, e[1]), te2 = dot(tr, e[2]);
         float h2 = ue1 * ue1 + ue2 * ue2 + wu * wu;
         float ht2 = te1 * te1 + te2 * te2 + wt * wt;

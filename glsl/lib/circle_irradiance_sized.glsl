@@ -59,9 +59,10 @@ float srefl_circle_irradiance_sized(vec3 F, vec3 N, vec3 L, float I, float rho, 
     vec3 u = dc > 0.0 ? m / dc : normalize(e[2]);
     mat3 g = srefl_disc_rim_gnomonic(F, w, P, n, r, u);
     vec3 xi = g[0], nu = g[1];
-    // A rim point behind the chart, or the disc inside the trace's inscribed circle (a light far
-    // larger than the disc): the lens of the trace's support circle, in the mirror's plane.
-    if (!(g[2].y > 0.0) || dc + r <= length(e[2]))
+    // A rim point behind the chart, or a light far larger than the disc (the disc inside the trace's
+    // inscribed circle, or the cap wider than 1.75 osculating radii): the lens of the trace's
+    // support circle, in the mirror's plane.
+    if (!(g[2].y > 0.0) || dc + r <= length(e[2]) || g[2].x * tau > 1.75)
         return E * srefl_disc_overlap_fraction(dc, length(vec2(dot(u, e[1]), dot(u, e[2]))), r);
     // The origin's distance t inside the rim's tangent and l along it; the osculating circle's
     // center xi + nu rc, its distance from the origin rc - t_eff without cancellation.

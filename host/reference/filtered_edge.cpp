@@ -50,7 +50,7 @@ double circle_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, glm
     const glm::dvec3 w = v / dv;
     const double tau = rho > 0.0 ? rho / std::sqrt((dv - rho) * (dv + rho)) : 0.0;
     const DiscRimGnomonic g = disc_rim_gnomonic(F, w, P, n, r, u);
-    if (!(g.k > 0.0) || (B > 0.0 && dc + r <= B)) {
+    if (!(g.k > 0.0) || (B > 0.0 && dc + r <= B) || g.kappa * tau > 1.75) {
         // As circle_irradiance_sized's fallback: the lens of the trace's support circle, the
         // pixel's width added in quadrature, the rim's bend over the blur along it ((ht2 - h2)/(8 r)).
         const double h2 = std::pow(glm::dot(u, e.major), 2) + std::pow(glm::dot(u, e.minor), 2) + wu * wu;

@@ -111,10 +111,12 @@ double circle_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double 
     const double tau = rho / std::sqrt((dv - rho) * (dv + rho));  // the cap's radius in the chart, tan(beta)
     const glm::dvec3 u = dc > 0.0 ? m / dc : e.minor / glm::length(e.minor);
     const DiscRimGnomonic g = disc_rim_gnomonic(F, w, P, n, r, u);
-    // A rim point behind the chart, or the disc wholly inside the trace's inscribed circle (a light
-    // far larger than the disc: the disc's whole image lies in the cap, no one circle fits its
-    // rim): the lens of the trace's support circle about its center, in the mirror's plane.
-    if (!(g.k > 0.0) || dc + r <= glm::length(e.minor))
+    // A rim point behind the chart, or a light far larger than the disc (the disc wholly inside the
+    // trace's inscribed circle, or the cap wider than 1.75 osculating radii: the disc's image lies
+    // in the cap and no one circle fits its rim): the lens of the trace's support circle about its
+    // center, in the mirror's plane. (1.75: the stability catalog's sized_touching_plane takes the
+    // chart up to ~1.5, sized_huge_under is 0.16 off by the lens from ~2, 0.19 by the chart.)
+    if (!(g.k > 0.0) || dc + r <= glm::length(e.minor) || g.kappa * tau > 1.75)
         return disc_overlap_fraction(dc, std::hypot(glm::dot(u, e.major), glm::dot(u, e.minor)), r) * E;
     // In the chart the cap is the circle of radius tau about the origin and the rim's image, near
     // the cap, the circle of curvature kappa through xi with inward normal nu: t the origin's

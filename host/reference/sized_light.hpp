@@ -62,9 +62,9 @@ DiscRimGnomonic disc_rim_gnomonic(glm::dvec3 F, glm::dvec3 w, glm::dvec3 P, glm:
 // circle of radius tan(beta) about the origin, exactly, and the integrand N.omega d omega is
 // (N.w)(1 + N.xi/(N.w))(1 + |xi|^2)^-2 d xi: linear but for a radial term 2 |xi|^2 <= 2 tan^2(beta);
 // the rim's image is taken as its osculating circle there; disc_rim_fraction integrates the
-// weight (1 + slope x)(1 - 2 |xi|^2) over the lens. A rim point behind the chart (k <= 0) or a disc
-// wholly inside the trace's inscribed circle (|C - P| + r <= B: a light far larger than the disc)
-// falls back to the lens of the trace's support circle in the mirror's plane (the stability
+// weight (1 + slope x)(1 - 2 |xi|^2) over the lens. A rim point behind the chart (k <= 0) or a light far
+// larger than the disc (|C - P| + r <= B, the disc inside the trace's inscribed circle, or a cap
+// wider than 1.75 osculating radii, kappa tan(beta) > 1.75) falls back to the lens of the trace's support circle in the mirror's plane (the stability
 // catalog's sized_huge_under, rho/D = 1). rho = 0 is
 // circle_irradiance_exact_at (up to the aperture test's rounding at the rim).
 // Ignored: the osculating circle's departure from the rim's image over the cap (third order),

@@ -267,7 +267,7 @@ TermLD circle_sized_E(V3 F, V3 L, LD I, LD rho, V3 P, V3 n, LD r, LD R) {
     const V3 in = (1 / k) * (u - dot(w, u) * (xi + w));
     const V3 nu = unit(in - (dot(in, xi1) / sp2) * xi1);
     const LD kappa = std::max<LD>(0, dot(xi2, nu) / sp2);
-    if (!(k > 0) || dc + r <= B) {
+    if (!(k > 0) || dc + r <= B || kappa * tau > LD(1.75)) {
         const LD h = std::sqrt(B * B + (A * A - B * B) * (dot(vt, vt) > 0 ? dot(u, vt) * dot(u, vt) / dot(vt, vt) : 0));
         const LD fr = disc_overlap_fraction(dc, h, r);
         return fr > 0 ? TermLD{E * fr, P + f.q} : TermLD{};

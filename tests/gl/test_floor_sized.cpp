@@ -30,10 +30,10 @@
 #include <cstdio>
 #include <string>
 
-// FloorSizedExtremes_GL's bounds: measured rel-L1 8.8e-2 (touching) and 5.5e-2 (huge) on
-// llvmpipe, the sized closed form's neglected terms at rho/D ~ 1 (the cosine's variation over a
-// cone of half-angle ~90 degrees); the bounds leave 1.7x for other GPUs' rounding.
-constexpr double kBoundTouching = 0.15, kBoundHuge = 0.1;
+// FloorSizedExtremes_GL's bounds: measured rel-L1 6.7e-3 (touching) and 6.8e-4 (huge) on
+// llvmpipe (8.8e-2 and 5.5e-2 before the gnomonic chart), the closed form's dropped terms at
+// rho/D ~ 1 (a cap of tan(beta) ~ 0.2 to 0.35: the weight's cubic terms); the bounds leave ~1.5x.
+constexpr double kBoundTouching = 1e-2, kBoundHuge = 1e-3;
 
 namespace {
 
