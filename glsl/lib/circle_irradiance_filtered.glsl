@@ -15,9 +15,11 @@
 // rim, h_t^2 = tan^2(beta) + p_t^2, meets a rim that bends away by x^2/(2 rc): to first order the
 // disc is then (h_t^2 - h^2)/(8 rc) further off. A point light gets an edge one pixel wide holding
 // the covered fraction, a large light its penumbra widened by the pixel. Fast paths: the trace's
-// semi-major axis plus the pixel's widths in quadrature from the trace's center. A disc wholly in
-// the trace's inscribed circle, or a rim point behind the chart: as srefl_circle_irradiance_sized,
-// the lens of the trace's support circle in the mirror's plane with the pixel in quadrature.
+// semi-major axis plus the pixel's widths in quadrature from the trace's center. A point light
+// (the pixel alone: a light 1e-4 off the mirror's plane costs the chart float32's digits), a disc
+// wholly in the trace's inscribed circle, a rim point behind the chart: the lens of the trace's
+// support circle in the mirror's plane with the pixel in quadrature, the rim taken as straight
+// under h = r/50 (srefl_halfplane_disc_fraction; the rim's bulge is off by under h/(3 pi r)).
 // Interior pixels are the point formula unchanged. No loops; trigonometry only where the disc
 // straddles the rim. Pass positions relative to an origin near P.
 // Measured against the floor map's pixel means (32 x 32 refined edges), tests/gl/test_filtered_edge.cpp.
@@ -28,6 +30,7 @@
 #include "lib/disc_overlap_fraction.glsl"
 #include "lib/disc_rim_fraction.glsl"
 #include "lib/disc_rim_gnomonic.glsl"
+#include "lib/halfplane_disc_fraction.glsl"
 #include "lib/mirror_footprint_width.glsl"
 #include "lib/mirror_virtual_light.glsl"
 float srefl_circle_irradiance_filtered(vec3 F, vec3 N, vec3 Fx, vec3 Fy, vec3 L, float I, float rho, vec3 P, vec3 n,
@@ -61,13 +64,18 @@ float srefl_circle_irradiance_filtered(vec3 F, vec3 N, vec3 Fx, vec3 Fy, vec3 L,
     float dv = sqrt(d2);
     vec3 w = v / dv;
     float tau = rho > 0.0 ? rho * inversesqrt((dv - rho) * (dv + rho)) : 0.0;
-    mat3 g = srefl_disc_rim_gnomonic(F, w, P, n, r, u);
-    if (!(g[2].y > 0.0) || (B > 0.0 && dc + r <= B) || g[2].x * tau > 1.75) {
+    // A point light (the pixel alone; a light near the mirror's plane would cost the chart its
+    // digits), a rim point behind the chart, or a light far larger than the disc: the lens in the
+    // mirror's plane, the rim's bend over the blur; under h = r/50 the rim as straight.
+    mat3 g = tau > 0.0 ? srefl_disc_rim_gnomonic(F, w, P, n, r, u) : mat3(0.0);
+    if (!(tau > 0.0) || !(g[2].y > 0.0) || (B > 0.0 && dc + r <= B) || g[2].x * tau > 1.75) {
         float ue1 = dot(u, e[1]), ue2 = dot(u, e[2]), te1 = dot(tr, e[1]), te2 = dot(tr, e[2]);
         float h2 = ue1 * ue1 + ue2 * ue2 + wu * wu;
         float ht2 = te1 * te1 + te2 * te2 + wt * wt;
         float h = sqrt(h2);
-        float fraction = h > 0.0 ? srefl_disc_overlap_fraction(dc + (ht2 - h2) / (8.0 * r), h, r) : (dc <= r ? 1.0 : 0.0);
+        float fraction = h > 0.02 * r ? srefl_disc_overlap_fraction(dc + (ht2 - h2) / (8.0 * r), h, r)
+                       : h > 0.0      ? srefl_halfplane_disc_fraction(r - dc - ht2 / (8.0 * r), h)
+                                      : (dc <= r ? 1.0 : 0.0);
         return E * fraction;
     }
     vec3 xi = g[0], nu = g[1];

@@ -49,14 +49,19 @@ double circle_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, glm
     const double dv = std::sqrt(d2);
     const glm::dvec3 w = v / dv;
     const double tau = rho > 0.0 ? rho / std::sqrt((dv - rho) * (dv + rho)) : 0.0;
-    const DiscRimGnomonic g = disc_rim_gnomonic(F, w, P, n, r, u);
-    if (!(g.k > 0.0) || (B > 0.0 && dc + r <= B) || g.kappa * tau > 1.75) {
-        // As circle_irradiance_sized's fallback: the lens of the trace's support circle, the
-        // pixel's width added in quadrature, the rim's bend over the blur along it ((ht2 - h2)/(8 r)).
+    // A point light (the pixel alone: the chart buys nothing, and a light near the mirror's plane
+    // would cost it float32's digits), a rim point behind the chart or a light far larger than the
+    // disc (as circle_irradiance_sized): the lens of the trace's support circle and the pixel in
+    // quadrature, in the mirror's plane, the rim's bend over the blur along it ((ht2 - h2)/(8 r));
+    // under h = r/50 the rim as straight.
+    const DiscRimGnomonic g = tau > 0.0 ? disc_rim_gnomonic(F, w, P, n, r, u) : DiscRimGnomonic{};
+    if (!(tau > 0.0) || !(g.k > 0.0) || (B > 0.0 && dc + r <= B) || g.kappa * tau > 1.75) {
         const double h2 = std::pow(glm::dot(u, e.major), 2) + std::pow(glm::dot(u, e.minor), 2) + wu * wu;
         const double ht2 = std::pow(glm::dot(tr, e.major), 2) + std::pow(glm::dot(tr, e.minor), 2) + wt * wt;
         const double h = std::sqrt(h2);
-        const double fraction = h > 0.0 ? disc_overlap_fraction(dc + (ht2 - h2) / (8.0 * r), h, r) : (dc <= r ? 1.0 : 0.0);
+        const double fraction = h > 0.02 * r ? disc_overlap_fraction(dc + (ht2 - h2) / (8.0 * r), h, r)
+                              : h > 0.0      ? halfplane_disc_fraction(r - dc - ht2 / (8.0 * r), h)
+                                             : (dc <= r ? 1.0 : 0.0);
         return fraction > 0.0 ? E * fraction : 0.0;
     }
     // circle_irradiance_sized's chart (the cap of radius tau, the rim's osculating circle), the
