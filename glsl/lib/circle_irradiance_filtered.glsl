@@ -16,7 +16,7 @@
 // disc is then (h_t^2 - h^2)/(8 rc) further off. A point light gets an edge one pixel wide holding
 // the covered fraction, a large light its penumbra widened by the pixel. Fast paths: the trace's
 // semi-major axis plus the pixel's widths in quadrature from the trace's center. A point light
-// (the pixel alone: a light 1e-4 off the mirror's plane costs the chart float32's digits), a disc
+// or a trace narrower than the pixel across the rim (the pixel dominates: a light 1e-4 off the mirror's plane costs the chart float32's digits), a disc
 // wholly in the trace's inscribed circle, a rim point behind the chart: the lens of the trace's
 // support circle in the mirror's plane with the pixel in quadrature, the rim taken as straight
 // under h = r/50 (srefl_halfplane_disc_fraction; the rim's bulge is off by under h/(3 pi r)).
@@ -64,12 +64,14 @@ float srefl_circle_irradiance_filtered(vec3 F, vec3 N, vec3 Fx, vec3 Fy, vec3 L,
     float dv = sqrt(d2);
     vec3 w = v / dv;
     float tau = rho > 0.0 ? rho * inversesqrt((dv - rho) * (dv + rho)) : 0.0;
-    // A point light (the pixel alone; a light near the mirror's plane would cost the chart its
+    // A point light or a trace narrower than the pixel (the pixel alone; a light near the mirror's plane would cost the chart its
     // digits), a rim point behind the chart, or a light far larger than the disc: the lens in the
     // mirror's plane, the rim's bend over the blur; under h = r/50 the rim as straight.
-    mat3 g = tau > 0.0 ? srefl_disc_rim_gnomonic(F, w, P, n, r, u) : mat3(0.0);
-    if (!(tau > 0.0) || !(g[2].y > 0.0) || (B > 0.0 && dc + r <= B) || g[2].x * tau > 1.75) {
-        float ue1 = dot(u, e[1]), ue2 = dot(u, e[2]), te1 = dot(tr, e[1]), te2 = dot(tr, e[2]);
+    float ue1 = dot(u, e[1]), ue2 = dot(u, e[2]);
+    bool light = tau > 0.0 && ue1 * ue1 + ue2 * ue2 >= wu * wu;  // the light's trace outweighs the pixel
+    mat3 g = light ? srefl_disc_rim_gnomonic(F, w, P, n, r, u) : mat3(0.0);
+    if (!light || !(g[2].y > 0.0) || (B > 0.0 && dc + r <= B) || g[2].x * tau > 1.75) {
+        float te1 = dot(tr, e[1]), te2 = dot(tr, e[2]);
         float h2 = ue1 * ue1 + ue2 * ue2 + wu * wu;
         float ht2 = te1 * te1 + te2 * te2 + wt * wt;
         float h = sqrt(h2);

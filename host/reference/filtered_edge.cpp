@@ -49,13 +49,15 @@ double circle_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, glm
     const double dv = std::sqrt(d2);
     const glm::dvec3 w = v / dv;
     const double tau = rho > 0.0 ? rho / std::sqrt((dv - rho) * (dv + rho)) : 0.0;
-    // A point light (the pixel alone: the chart buys nothing, and a light near the mirror's plane
+    // A point light or one whose trace is narrower than the pixel (the pixel dominates: the chart buys nothing, and a light near the mirror's plane
     // would cost it float32's digits), a rim point behind the chart or a light far larger than the
     // disc (as circle_irradiance_sized): the lens of the trace's support circle and the pixel in
     // quadrature, in the mirror's plane, the rim's bend over the blur along it ((ht2 - h2)/(8 r));
     // under h = r/50 the rim as straight.
-    const DiscRimGnomonic g = tau > 0.0 ? disc_rim_gnomonic(F, w, P, n, r, u) : DiscRimGnomonic{};
-    if (!(tau > 0.0) || !(g.k > 0.0) || (B > 0.0 && dc + r <= B) || g.kappa * tau > 1.75) {
+    const double hl2 = std::pow(glm::dot(u, e.major), 2) + std::pow(glm::dot(u, e.minor), 2);  // the light's
+    const bool light = tau > 0.0 && hl2 >= wu * wu;  // the chart where the light's trace outweighs the pixel
+    const DiscRimGnomonic g = light ? disc_rim_gnomonic(F, w, P, n, r, u) : DiscRimGnomonic{};
+    if (!light || !(g.k > 0.0) || (B > 0.0 && dc + r <= B) || g.kappa * tau > 1.75) {
         const double h2 = std::pow(glm::dot(u, e.major), 2) + std::pow(glm::dot(u, e.minor), 2) + wu * wu;
         const double ht2 = std::pow(glm::dot(tr, e.major), 2) + std::pow(glm::dot(tr, e.minor), 2) + wt * wt;
         const double h = std::sqrt(h2);

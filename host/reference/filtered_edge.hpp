@@ -27,7 +27,8 @@ double mirror_footprint_width(glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 v, glm::d
 // square of that share). The blur along the rim (h_t^2 = tan^2(beta) + p_t^2) moves the rim by
 // (h_t^2 - h^2)/(8 rc): the rim's bend x^2/(2 rc) averaged over the blur's variance along it,
 // beyond what the lens of radius h counts. Fast paths on the trace's semi-major axis plus the
-// pixel's widths in quadrature. A point light (the pixel alone), and the fallbacks of
+// pixel's widths in quadrature. A point light or a trace narrower than the pixel (the pixel
+// dominates; radius 1e-7 then draws the point light's map), and the fallbacks of
 // circle_irradiance_sized (a light far larger than the disc, a rim point behind the chart): the
 // lens of the trace's support circle in the mirror's plane with the pixel's width in quadrature,
 // the same bend term with r, and under h = r/50 the rim as straight (halfplane_disc_fraction). Fx = Fy = 0, rho > 0 is circle_irradiance_sized but for its fast paths' radius.
