@@ -4,13 +4,13 @@
 // srefl_circle_irradiance_sized, horizontal ones too; spheres: srefl_sphere_irradiance_exact_sized,
 // the integral over the mirror's normals), so this measures their error plus float32, on the
 // same sub-sample points.
-// Bound: rel-L1 <= 2e-3 (issue 11's "done when") where the closed forms reach it. At rho/D = 0.3
-// the disc's closed form itself is off by more (its header's table: 2.5e-3 to 6.6e-3 along a
-// line; over these maps 5.7e-3 tilted, 7.6e-3 offset, on llvmpipe): bound 1e-2, the closed
-// form's error and not float32's (the small radii, same code, sit at 1.5e-4). The spheres meet
-// 2e-3 at every radius (llvmpipe: below 3.2e-5, 4.6e-4, 1.4e-3 at rho/D 0.01, 0.1, 0.3; beside
-// 2.1e-5, 1.6e-4, 7.4e-4), where the point formula at the light's center was 4.8e-2 below and
-// 3.2e-2 beside at 0.3. Below at 0.3 most of the 1.4e-3 is the CPU side's: its surface rule at
+// Bound: rel-L1 <= 2e-3 (issue 11's "done when") in every case. The discs, measured on llvmpipe:
+// 1.3e-7 (below, 0.01), 1.6e-7 (below, 0.1), 9.4e-6 (below, 0.3), 2.8e-4 (offset, 0.3), 2.0e-7
+// (tilted, 0.03), 1.7e-5 (tilted, 0.3); the closed form's header table gives <= 1.6e-4 along a
+// line at 0.3, so 2e-3 is the issue's bound with room for other GPUs' float32, not a bound fitted
+// to these figures. The spheres (llvmpipe: below 3.2e-5, 4.6e-4, 1.4e-3 at rho/D 0.01, 0.1, 0.3;
+// beside 2.1e-5, 1.6e-4, 7.4e-4), where the point formula at the light's center was 4.8e-2 below
+// and 3.2e-2 beside at 0.3. Below at 0.3 most of the 1.4e-3 is the CPU side's: its surface rule at
 // floor_map's 12 x 24 nodes is off by 1.8e-3 there against 48 x 96 on a line through the patch,
 // where the GPU's function (its twin) is off by 3.9e-5. Maps are 24x24 (discs), 8x8 (spheres
 // below) and 4x4 (beside, whose shadow edge's pixels are refined 32x32): the exact CPU integral costs ~1.5 ms a disc sample point's pixel and
@@ -28,10 +28,10 @@
 #include <cstdio>
 #include <string>
 
-// FloorSizedExtremes_GL's bounds: measured rel-L1 8.8e-2 (touching) and 5.5e-2 (huge) on
-// llvmpipe, the sized closed form's neglected terms at rho/D ~ 1 (the cosine's variation over a
-// cone of half-angle ~90 degrees); the bounds leave 1.7x for other GPUs' rounding.
-constexpr double kBoundTouching = 0.15, kBoundHuge = 0.1;
+// FloorSizedExtremes_GL's bounds: measured rel-L1 6.7e-3 (touching) and 6.8e-4 (huge) on
+// llvmpipe (8.8e-2 and 5.5e-2 before the gnomonic chart), the closed form's dropped terms at
+// rho/D ~ 1 (a cap of tan(beta) ~ 0.2 to 0.35: the weight's cubic terms); the bounds leave ~1.5x.
+constexpr double kBoundTouching = 1e-2, kBoundHuge = 1e-3;
 
 namespace {
 
@@ -69,15 +69,18 @@ INSTANTIATE_TEST_SUITE_P(
         SizedCase{"disc_below_rho01",
                   R"({"light": {"position": [0, 1, 0], "radius": 0.1}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1}]})",
                   -3.8, -3.8, 3.8, 3.8},
+        SizedCase{"disc_below_rho03",
+                  R"({"light": {"position": [0, 1, 0], "radius": 0.3}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1}]})",
+                  -4.5, -4.5, 4.5, 4.5},
         SizedCase{"disc_offset_rho03",
                   R"({"light": {"position": [0.6, 1.2, 0], "radius": 0.3}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1}]})",
-                  -8.5, -6, 3.5, 6, 24, 1e-2},
+                  -8.5, -6, 3.5, 6},
         SizedCase{"disc_tilted_rho003",
                   R"({"light": {"position": [0.3, 1.05, 0], "radius": 0.03}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1, "normal": [0.3, -1, 0.2]}]})",
                   -6, -5, 4, 5},
         SizedCase{"disc_tilted_rho03",
                   R"({"light": {"position": [0.3, 1.05, 0], "radius": 0.3}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1, "normal": [0.3, -1, 0.2]}]})",
-                  -7, -6, 5, 6, 24, 1e-2},
+                  -7, -6, 5, 6},
         SizedCase{"sphere_below_rho001",
                   R"({"light": {"position": [0, 1, 0], "radius": 0.01}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
                   -4, -4, 4, 4, 8},
