@@ -194,24 +194,6 @@ LD halfplane_disc_fraction(LD t, LD h) {
     const LD x = t / h;
     return LD(0.5) + (x * std::sqrt(1 - x * x) + std::asin(x)) / kPi;
 }
-// The trace of the cone on the plane (sized_light.hpp): k, and the support towards direction u.
-struct TraceLD {
-    LD k = 0, vn = 0;
-    V3 vt{0, 0, 0};
-    LD support(V3 u) const {
-        const LD uvt = dot(u, vt);
-        return k * std::sqrt(1 + uvt * uvt / (vn * vn));
-    }
-};
-TraceLD trace(const FlatLD& f, V3 F, V3 n, LD rho) {
-    TraceLD t;
-    const V3 v = f.Lv - F;
-    const LD d2 = dot(v, v), s = f.b / (f.a + f.b);
-    t.vn = dot(v, n);
-    t.vt = v - t.vn * n;
-    t.k = s * rho / std::sqrt(std::max<LD>(1e-300L, 1 - rho * rho / d2));
-    return t;
-}
 // The disc's closed form (ref::circle_irradiance_sized: the trace's exact fast paths, then the
 // cone's gnomonic chart at the rim point nearest the trace's center, the rim's osculating circle
 // and the weight (1 + slope x)(1 - 2 |xi|^2) over the lens), the segments by atan2.

@@ -302,7 +302,7 @@ TEST_P(FilteredEdgeView_GL, EdgePixelsMatchTheRaysMean) {
                                                        srefl::view_floor_half(scene, o0), W, H);
     std::printf("%-18s longest footprint %.1f times its width: %s\n", vc.name, aspect,
                 srefl::view_splits_footprints(scene, W, H) ? "split" : "one evaluation");
-    if (vc.bound == kGrazingBound) EXPECT_TRUE(srefl::view_splits_footprints(scene, W, H)) << "a grazing view splits";
+    if (vc.bound == kGrazingBound) { EXPECT_TRUE(srefl::view_splits_footprints(scene, W, H)) << "a grazing view splits"; }
     ASSERT_GT(edge, 50);
     ASSERT_GT(interior, 50);
     EXPECT_GT(err[0] / sum, 0.3);

@@ -39,7 +39,7 @@ TEST_P(FloorPixels_GL, GpuMatchesReference) {
                     e.rel_max, e.iou);
         ASSERT_TRUE(e.finite);
         EXPECT_LE(e.rel_l1, sphere ? 2e-3 : 1e-3) << c.scene << " " << srefl::to_string(method);
-        if (!sphere) EXPECT_GE(e.iou, 0.995) << c.scene << " " << srefl::to_string(method);
+        if (!sphere) { EXPECT_GE(e.iou, 0.995) << c.scene << " " << srefl::to_string(method); }
         const float cpu_max = *std::max_element(cpu.pixels.begin(), cpu.pixels.end());
         const float gpu_max = *std::max_element(gpu.pixels.begin(), gpu.pixels.end());
         if (!c.lit) {

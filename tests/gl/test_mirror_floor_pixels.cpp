@@ -39,7 +39,7 @@ TEST_P(MirrorFloorPixels_GL, GpuMatchesReference) {
                     e.rel_max, e.iou);
         ASSERT_TRUE(e.finite);
         EXPECT_LE(e.rel_l1, 1e-4) << c.scene << " " << srefl::to_string(method);
-        if (c.bounded) EXPECT_GE(e.iou, 0.999) << c.scene << " " << srefl::to_string(method);
+        if (c.bounded) { EXPECT_GE(e.iou, 0.999) << c.scene << " " << srefl::to_string(method); }
         const float cpu_max = *std::max_element(cpu.pixels.begin(), cpu.pixels.end());
         EXPECT_GT(cpu_max, 0.0f) << "the patch must be inside the extent: " << c.scene;
     }

@@ -134,7 +134,7 @@ TEST(ProbePass_GL, FloorProbesAreTheOneSampleMap) {
                               << probe[k];
             }
             EXPECT_LT(rim, 10) << name;
-            if (std::string(name) != "circle/light_above.json") EXPECT_GT(lit, 20) << name;
+            if (std::string(name) != "circle/light_above.json") { EXPECT_GT(lit, 20) << name; }
         }
     }
 }

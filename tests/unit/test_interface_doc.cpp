@@ -31,15 +31,6 @@ std::vector<std::string> cells(const std::string& row) {
     return out;
 }
 
-srefl::BlockCounts counts_of(int lights, int circles, int horizontal_circles, int spheres) {
-    srefl::BlockCounts c;
-    c.lights = lights;
-    c.circles = circles;
-    c.horizontal_circles = horizontal_circles;
-    c.spheres = spheres;
-    return c;
-}
-
 // The size formula of the doc ("16 N_L", "32 N_L N_H", "96") evaluated at the counts.
 // A sum of such terms: "16 N_T + 16 N_B".
 size_t size_formula(const std::string& f, const srefl::BlockCounts& c) {

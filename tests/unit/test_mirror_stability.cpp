@@ -65,7 +65,7 @@ void expect_sane(const Image& m, bool lit) {
         ASSERT_GE(v, 0.0f);
         sum += v;
     }
-    if (lit) EXPECT_GT(sum, 0.0);
+    if (lit) { EXPECT_GT(sum, 0.0); }
 }
 
 const FloorGrid kGrid{-4, -4, 4, 4, 32, 32};

@@ -116,7 +116,7 @@ TEST_P(Stability, ReferenceIsFiniteAndAgreesWithLongDouble) {
     // point's angle is conditioned ~1/sqrt(D - r)); 1e-11 leaves room and still fails any real bug.
     EXPECT_LE(r.long_double.rel_l1, 1e-11) << c.name;
     // A light of radius 1e-7 is the point light (Case::point_bound), and pass() holds every check.
-    if (c.point_bound > 0.0) EXPECT_LE(r.vs_point, c.point_bound) << c.name;
+    if (c.point_bound > 0.0) { EXPECT_LE(r.vs_point, c.point_bound) << c.name; }
     // Not where a light has a size (paper: the closed form; exact: the cone's integral) or where
     // objects may block each other (the paper's model is additive).
     const bool may_block = c.scene.occlusion && c.scene.objects.size() > 1;
