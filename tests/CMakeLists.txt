@@ -28,17 +28,14 @@ foreach(script ${SREFL_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   # The packaging check builds a consumer project against the library: the Release run's check,
   # which sanitizers add nothing to (it only slows CI by the consumer's build).
-  if(SREFL_SANITIZE AND name STREQUAL "cmake_consumer")
+  # The quick bench, too: its parts have unit tests in both trees (CostSuite, the error and plot
+  # code), and under the sanitizers its minute is llvmpipe's frames, which are not this project's code.
+  if(SREFL_SANITIZE AND (name STREQUAL "cmake_consumer" OR name STREQUAL "bench_quick"))
     continue()
   endif()
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:srefl> ${CMAKE_CURRENT_SOURCE_DIR})
-  # The sanitized tree times the quick bench at a small frame (SREFL_BENCH_SIZE): the rows, files
-  # and errors are what it checks there; llvmpipe's fill time at 1080p is not instrumented code.
-  set(env "ASAN_OPTIONS=detect_leaks=0")
-  if(SREFL_SANITIZE AND name STREQUAL "bench_quick")
-    list(APPEND env "SREFL_BENCH_SIZE=480 270")
-  endif()
-  set_tests_properties(cli_${name} PROPERTIES LABELS cli SKIP_RETURN_CODE 77 ENVIRONMENT "${env}")
+  set_tests_properties(cli_${name} PROPERTIES LABELS cli SKIP_RETURN_CODE 77
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endforeach()
 
 # Every composed shader through glslang (tests/glsl/validate.sh), all three targets.

@@ -10,9 +10,7 @@ DIR="$(mktemp -d)"
 trap 'rm -rf "$DIR"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-# The default 1920x1080, as CI runs it; SREFL_BENCH_SIZE="W H" (the sanitized tree) a smaller frame.
-# shellcheck disable=SC2086
-"$SREFL" bench --quick ${SREFL_BENCH_SIZE:+--size $SREFL_BENCH_SIZE} --out "$DIR" 2>"$DIR/stderr"
+"$SREFL" bench --quick --out "$DIR" 2>"$DIR/stderr"  # the default 1920x1080, as CI runs it
 rc=$?
 if [ $rc -eq 3 ]; then cat "$DIR/stderr"; exit 77; fi
 [ $rc -eq 0 ] || { cat "$DIR/stderr"; fail "bench exited $rc"; }
