@@ -22,25 +22,28 @@ struct Mirror {
     glm::dvec3 f, l, N;
     double r;
 
-    NormalRay at(glm::dvec3 n) const {
+    // The ray F -> M = C + r n and its reflection: omega its unit direction (G = |M - F|), c = omega.n,
+    // d the reflected direction, q = L - M, t = q.d (the light's foot along d).
+    struct Reflection {
+        glm::dvec3 omega, d, q;
+        double G, c, t;
+    };
+    Reflection reflect(glm::dvec3 n) const {
         const glm::dvec3 g = r * n - f;
         const double G = glm::length(g);
         const glm::dvec3 omega = g / G;
         const double c = glm::dot(omega, n);
         const glm::dvec3 d = omega - 2.0 * c * n;
         const glm::dvec3 q = l - r * n;
-        const double t = glm::dot(q, d);
+        return {omega, d, q, G, c, glm::dot(q, d)};
+    }
+    NormalRay at(glm::dvec3 n) const {
+        const auto [omega, d, q, G, c, t] = reflect(n);
         return {t > 0.0 ? q - t * d : q, t, std::max(glm::dot(N, omega), 0.0) * -c * r * r / (G * G)};
     }
     // dp along the unit tangent e at n (t > 0): the chain rule through omega, d and t.
     glm::dvec3 dp(glm::dvec3 n, glm::dvec3 e) const {
-        const glm::dvec3 g = r * n - f;
-        const double G = glm::length(g);
-        const glm::dvec3 omega = g / G;
-        const double c = glm::dot(omega, n);
-        const glm::dvec3 d = omega - 2.0 * c * n;
-        const glm::dvec3 q = l - r * n;
-        const double t = glm::dot(q, d);
+        const auto [omega, d, q, G, c, t] = reflect(n);
         const glm::dvec3 domega = r * (e - omega * glm::dot(omega, e)) / G;
         const double dc = glm::dot(domega, n) + glm::dot(omega, e);
         const glm::dvec3 dd = domega - 2.0 * (dc * n + c * e);
