@@ -121,25 +121,35 @@ TEST(FloorSizedTiny_GL, TinyRadiusIsThePointLight) {
 // long): a light sphere 5e-4 from the disc's plane (rho/D ~ 1: the cone's trace reaches to the
 // horizon) and a huge light (radius 99.9) 0.1 under a disc of radius 100. No NaN, no negative,
 // and the closed form's error at rho/D ~ 1, measured on llvmpipe (printed), within its bound.
+// The exact sphere's: the light sphere 1e-3 from the mirror (rho/gap = 500, rho/D = 0.5: the set
+// of normals spans ~60 degrees) and a huge light far off (rho = 10 at D = 40), the integral within
+// its measured error of the CPU's surface integral (llvmpipe: 4.2e-3 and 1.9e-3, most of it the CPU
+// rule's, its 12 x 24 nodes on a set of light points this wide; bounds ~1.5x), on 8x8 maps.
 TEST(FloorSizedExtremes_GL, FiniteAndBoundedAtRhoOverDNearOne) {
     SREFL_REQUIRE_CONTEXT();
     struct Extreme {
         const char* name;
         const char* json;
-        double half, bound;
+        double half;
+        int size;
+        double bound;
     } cases[] = {
         {"touching the plane", R"({"light": {"position": [0, 1.5, 0], "radius": 0.4995}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 0.5}]})",
-         7.0, kBoundTouching},
+         7.0, 16, kBoundTouching},
         {"huge under the disc", R"({"light": {"position": [0, 100, 0], "radius": 99.9}, "objects": [{"type": "circle", "center": [0, 200, 0], "radius": 100}]})",
-         700.0, kBoundHuge},
+         700.0, 16, kBoundHuge},
+        {"1e-3 from the mirror", R"({"light": {"position": [0, 1, 0], "radius": 0.499}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+         4.0, 8, 6e-3},
+        {"huge and far", R"({"light": {"position": [30, 28, 0], "radius": 10}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
+         6.0, 8, 3e-3},
     };
     for (const Extreme& c : cases) {
         const srefl::Scene scene = srefl::parse_scene(c.json);
-        const srefl::FloorGrid grid{-c.half, -c.half, c.half, c.half, 16, 16};
+        const srefl::FloorGrid grid{-c.half, -c.half, c.half, c.half, c.size, c.size};
         const srefl::Image gpu = srefl::MapPass(scene, srefl::Method::exact, grid).render();
         const srefl::Image cpu = srefl::ref::floor_map(scene, srefl::Method::exact, grid);
         const srefl::MapError e = srefl::compare_maps(gpu, cpu);
-        std::printf("%-20s rel-L1 %.2e  max %.2e\n", c.name, e.rel_l1, e.rel_max);
+        std::printf("%-22s rel-L1 %.2e  max %.2e\n", c.name, e.rel_l1, e.rel_max);
         ASSERT_TRUE(e.finite) << c.name;
         EXPECT_GE(*std::min_element(gpu.pixels.begin(), gpu.pixels.end()), 0.0f) << c.name;
         EXPECT_GT(*std::max_element(cpu.pixels.begin(), cpu.pixels.end()), 0.0f) << c.name;

@@ -120,34 +120,7 @@ TEST(SphereSizedMap_GL, TinyRadiusIsThePointLight) {
     EXPECT_GE(e.iou, 0.999);
 }
 
-// Extremes: the light sphere 1e-3 from the mirror (rho/gap = 500, rho/D = 0.5: the set of normals
-// spans ~60 degrees) and a huge light far off (rho = 10 at D = 40). No NaN, no negative, and the
-// integral within its measured error of the CPU's surface integral (llvmpipe: 4.2e-3 and 1.9e-3,
-// most of it the CPU rule's, its 12 x 24 nodes on a set of light points this wide; bounds ~1.5x).
-TEST(SphereSizedMap_GL, ExtremesFiniteAndBounded) {
-    SREFL_REQUIRE_CONTEXT();
-    struct Extreme {
-        const char* name;
-        const char* json;
-        double half, bound;
-    } cases[] = {
-        {"1e-3 from the mirror", R"({"light": {"position": [0, 1, 0], "radius": 0.499}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
-         4.0, 6e-3},
-        {"huge and far", R"({"light": {"position": [30, 28, 0], "radius": 10}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]})",
-         6.0, 3e-3},
-    };
-    for (const Extreme& c : cases) {
-        const srefl::Scene scene = srefl::parse_scene(c.json);
-        const srefl::FloorGrid grid{-c.half, -c.half, c.half, c.half, 8, 8};
-        const srefl::Image gpu = srefl::MapPass(scene, srefl::Method::exact, grid).render();
-        const srefl::Image cpu = srefl::ref::floor_map(scene, srefl::Method::exact, grid);
-        const srefl::MapError e = srefl::compare_maps(gpu, cpu);
-        std::printf("%-22s rel-L1 %.2e  max %.2e\n", c.name, e.rel_l1, e.rel_max);
-        ASSERT_TRUE(e.finite) << c.name;
-        EXPECT_GE(*std::min_element(gpu.pixels.begin(), gpu.pixels.end()), 0.0f) << c.name;
-        EXPECT_GT(*std::max_element(cpu.pixels.begin(), cpu.pixels.end()), 0.0f) << c.name;
-        EXPECT_LE(e.rel_l1, c.bound) << c.name;
-    }
-}
+// The exact sphere's extremes (a light 1e-3 from the mirror, a huge light far off) are cases of
+// FloorSizedExtremes_GL (tests/gl/test_floor_sized.cpp).
 
 }  // namespace
