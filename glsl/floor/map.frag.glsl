@@ -15,17 +15,13 @@
 //                                 the screen's x and y are Fx, Fy, g the relative change of
 //                                 1/depth per step, 0 here (srefl_floor_reflected(F), or the
 //                                 variant whose edges are blurred over that area)
-//   SREFL_HOST_BINDING_GRID       SreflGrid's binding (host/shader_interface.hpp)
+//   SREFL_HOST_BINDING_GRID       SreflGrid's binding (host/shader_interface.hpp, floor/map_grid.glsl)
+// On a driver that caps a fragment's loop iterations (llvmpipe), the host draws the same sums in
+// runs instead (floor/map_chunk.frag.glsl).
 
-SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_GRID) SreflGrid {
-    vec4 srefl_grid;  // x0, z0 relative to the origin; dx, dz
-};
+#include "floor/map_grid.glsl"
 
 layout(location = 0) out vec4 srefl_frag_irradiance;
-
-vec3 srefl_floor_point(vec2 uv) {
-    return vec3(srefl_grid.x + uv.x * srefl_grid.z, 0.0, srefl_grid.y + uv.y * srefl_grid.w);
-}
 
 // The midpoint mean of E over a k x k grid of the pixel.
 float srefl_grid_mean(vec2 pixel, int k) {

@@ -1,6 +1,9 @@
 #include "gl/map_pass.hpp"
 
 #include "gl/gl_program.hpp"
+#include "gl/loop_budget.hpp"
+#include "reference/floor_map.hpp"
+#include "shader_interface.hpp"
 #include "gl/scene_uniforms.hpp"
 #include "draw/footprint_terms.hpp"
 #include "draw/pack_blocks.hpp"
@@ -8,6 +11,7 @@
 #include <glm/vec4.hpp>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace srefl {
@@ -37,13 +41,32 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
     if (options.footprints && footprints_apply(variant_for(drawn))) drawn = setup_footprints(drawn, method, origin, options);
     uniforms_ = std::make_unique<SceneUniforms>(drawn, origin, options.sphere_cutoff);
     variant_ = variant_for(drawn);
-    program_ = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
-                            compose_floor_shader(variant_, FloorStage::map_fragment, Target::gl330));
-    SceneUniforms::bind_blocks(program_.get());
-    bind_uniform_block(program_.get(), kBlockGrid, kBindingGrid);
+    const auto link = [&](FloorStage stage) {
+        GlProgram p = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
+                                   compose_floor_shader(variant_, stage, Target::gl330));
+        SceneUniforms::bind_blocks(p.get());
+        bind_uniform_block(p.get(), kBlockGrid, kBindingGrid);
+        if (variant_.sphere_table > 0) SphereTables::bind_sampler(p.get());
+        return p;
+    };
+    // The pixel means first as runs (loop_budget.hpp): where the census finds no cap on the
+    // driver's loops, map.frag.glsl's single draw instead.
+    std::optional<int> passes;
+    if (variant_.subsamples > 1) {
+        program_ = link(FloorStage::map_chunk_fragment);
+        uniforms_->bind();
+        passes = measure_loop_passes(program_.get(), grid, origin);
+        if (passes) {
+            per_draw_ = srefl::samples_per_draw(*passes);
+            if (per_draw_ == 0) throw LoopBudgetError(loop_budget_message(*passes));
+        } else {
+            program_ = link(FloorStage::map_fragment);
+        }
+    } else {
+        program_ = link(FloorStage::map_fragment);
+    }
     if (variant_.sphere_table > 0) {
         sphere_tables_ = std::make_unique<SphereTables>(variant_);
-        SphereTables::bind_sampler(program_.get());
         sphere_tables_->fill(*uniforms_);
     }
 
@@ -62,6 +85,20 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw GlError("the float framebuffer (GL_R32F " + std::to_string(grid.width) + "x" +
                       std::to_string(grid.height) + ") is not complete");
+    if (per_draw_ > 0) {
+        for (RunState& r : run_states_) {
+            r.texture = GlTexture::create();
+            glBindTexture(GL_TEXTURE_2D, r.texture.get());
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, grid.width, grid.height, 0, GL_RGBA, GL_FLOAT, nullptr);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // no mipmaps: complete, so fetched
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            r.fbo = GlFramebuffer::create();
+            glBindFramebuffer(GL_FRAMEBUFFER, r.fbo.get());
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, r.texture.get(), 0);
+            if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+                throw GlError("the map's run state (GL_RGBA32F) is not complete");
+        }
+    }
     check_gl("map pass set-up");
 }
 
@@ -162,8 +199,34 @@ void MapPass::draw() {
     glBindVertexArray(vao_.get());
     glUseProgram(program_.get());
     uniforms_->bind();
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (per_draw_ > 0) {
+        draw_runs();
+    } else {
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
     if (!footprints_.empty()) draw_footprints();
+}
+
+void MapPass::draw_runs() {
+    // The lattice's min and max start where map.frag.glsl's do; the sums at 0.
+    const int k = variant_.subsamples, m = ref::kEdgeSubsamples;
+    const std::vector<MapRun> runs = plan_map_runs((k + 1) * (k + 1), m * m, per_draw_);
+    const GLfloat start[4] = {0.0f, 1e30f, -1e30f, 0.0f};
+    glBindFramebuffer(GL_FRAMEBUFFER, run_states_[0].fbo.get());
+    glClearBufferfv(GL_COLOR, 0, start);
+    for (size_t i = 0; i < runs.size(); ++i) {
+        const bool last = i + 1 == runs.size();
+        glBindFramebuffer(GL_FRAMEBUFFER, last ? fbo_.get() : run_states_[(i + 1) % 2].fbo.get());
+        glActiveTexture(GL_TEXTURE0 + kUnitMapState);
+        glBindTexture(GL_TEXTURE_2D, run_states_[i % 2].texture.get());
+        glActiveTexture(GL_TEXTURE0);
+        set_map_run(program_.get(), runs[i], last);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    glActiveTexture(GL_TEXTURE0 + kUnitMapState);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
 }
 
 void MapPass::fill_sphere_tables() {
@@ -176,6 +239,16 @@ Image MapPass::read() {
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, grid_.width, grid_.height, GL_RED, GL_FLOAT, image.pixels.data());
     check_gl("map pass read-back");
+    // A run that ran out of the driver's loop budget wrote -1 (map_chunk.frag.glsl): the census
+    // missed a costlier path. Shorter runs, down to one sample a draw, before giving up.
+    if (per_draw_ > 0 && *std::min_element(image.pixels.begin(), image.pixels.end()) < 0.0f) {
+        if (per_draw_ == 1)
+            throw LoopBudgetError("objects: a single sample of this scene's terms ran out of the OpenGL driver's " +
+                                  std::to_string(kLoopCap) + " loop passes (Mesa's llvmpipe)");
+        per_draw_ = std::max(1, per_draw_ / 2);
+        draw();
+        return read();
+    }
     return image;  // framebuffer row y is the map's row j = y (map.frag.glsl)
 }
 

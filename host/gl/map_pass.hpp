@@ -58,6 +58,9 @@ public:
     // The terms drawn over their footprints, and the share of the map's pixels they cover
     // together (each footprint's area clipped to the map, summed, over the map's).
     int footprint_terms() const { return int(footprints_.size()); }
+    // Where the driver caps a fragment's loops, the samples each of the pixel means' draws takes
+    // (loop_budget.hpp); 0 where the means are one draw.
+    int samples_per_draw() const { return per_draw_; }
     double footprint_share() const { return footprint_share_; }
 
 private:
@@ -83,6 +86,15 @@ private:
     GlVertexArray vao_;
     GlTexture texture_;
     GlFramebuffer fbo_;
+    // Where the driver caps a fragment's loops (loop_budget.hpp): the samples a run draws (0: the
+    // single draw of map.frag.glsl), and the two states the runs pass between them.
+    int per_draw_ = 0;
+    struct RunState {
+        GlTexture texture;
+        GlFramebuffer fbo;
+    };
+    RunState run_states_[2];
+    void draw_runs();
     std::map<FloorVariant, GlProgram> footprint_programs_;
     std::vector<FootprintDraw> footprints_;
     double footprint_share_ = 0.0;

@@ -489,6 +489,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     if (view && v.direct_shadows) append_direct_shadows(v, defines, seen, body);
     append_resolved(view                                             ? "view/floor.frag.glsl"
                     : stage == FloorStage::view_irradiance_fragment ? "view/floor_irradiance.frag.glsl"
+                    : stage == FloorStage::map_chunk_fragment       ? "floor/map_chunk.frag.glsl"
                                                                     : "floor/map.frag.glsl",
                     seen, body);
     const std::string text = defines.str() + body;

@@ -97,7 +97,13 @@ struct FloorVariant {
 // footprint compiles it.
 // view_irradiance_fragment: the camera view's floor irradiance, linear, into a float target the
 // footprint draws add to (glsl/view/floor_irradiance.frag.glsl).
-enum class FloorStage { map_fragment, fullscreen_vertex, view_fragment, view_vertex, footprint_vertex, view_irradiance_fragment };
+// map_chunk_fragment: the map pass's form for a driver that caps a fragment's loop iterations
+// (host/gl/loop_budget.hpp): the same sums drawn in runs, and the census of what one evaluation
+// of the terms spends.
+enum class FloorStage {
+    map_fragment, fullscreen_vertex, view_fragment, view_vertex, footprint_vertex, view_irradiance_fragment,
+    map_chunk_fragment
+};
 
 // The complete shader source for the target, #version line first.
 std::string compose_floor_shader(const FloorVariant& variant, FloorStage stage, Target target);

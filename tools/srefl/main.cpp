@@ -2,6 +2,7 @@
 // Exit codes (contract): 0 success, 2 bad input or usage, 3 no OpenGL context; 1 anything else.
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
+#include "gl/loop_budget.hpp"
 #include "io/atomic_file.hpp"
 #include "io/printable.hpp"
 
@@ -75,6 +76,9 @@ int main(int argc, char** argv) {
         return 2;
     } catch (const SceneFileError& e) {
         report(e.what());
+        return 2;
+    } catch (const srefl::LoopBudgetError& e) {  // a scene the driver's loop cap cannot draw: bad input here
+        report((argc >= 3 ? std::string(argv[2]) + ": " : std::string()) + e.what());
         return 2;
     } catch (const srefl::ContextError& e) {
         report(e.what());
