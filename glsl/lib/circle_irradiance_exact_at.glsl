@@ -5,8 +5,9 @@
 //   P  the disc's center, n its unit normal, r its radius, R its reflectance in [0, 1]
 // Returns R I max(N.(L' - F), 0)/|L' - F|^3 [W/m^2] inside the aperture (srefl_disc_coverage:
 // F on the light's side of the disc's plane, F -> L' crossing it within r, at or above the
-// floor), else 0. Any disc orientation, any receiver. Pass positions relative to an origin near P.
+// floor), else 0. Any disc orientation, any receiver.
 // Twin: srefl::ref::circle_irradiance_exact_at.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_IRRADIANCE_EXACT_AT
 #define SREFL_CIRCLE_IRRADIANCE_EXACT_AT
 #include "lib/disc_coverage.glsl"

@@ -21,9 +21,10 @@
 // support circle in the mirror's plane with the pixel in quadrature, the rim taken as straight
 // under h = r/50 (srefl_halfplane_disc_fraction; the rim's bulge is off by under h/(3 pi r)).
 // Interior pixels are the point formula unchanged. No loops; trigonometry only where the disc
-// straddles the rim. Pass positions relative to an origin near P.
+// straddles the rim.
 // Measured against the floor map's pixel means (32 x 32 refined edges), tests/gl/test_filtered_edge.cpp.
 // Twin: srefl::ref::circle_irradiance_filtered (host/reference/filtered_edge.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_IRRADIANCE_FILTERED
 #define SREFL_CIRCLE_IRRADIANCE_FILTERED
 #include "lib/cone_trace_ellipse.glsl"

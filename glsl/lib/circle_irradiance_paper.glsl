@@ -11,6 +11,7 @@
 // L and P are the same for many fragments, compute them once and call
 // srefl_circle_irradiance_patch (the project's floor shader does). The floor's form of
 // srefl_circle_irradiance_paper_at (F.y = 0, N = (0, 1, 0)).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_IRRADIANCE_PAPER
 #define SREFL_CIRCLE_IRRADIANCE_PAPER
 #include "lib/circle_irradiance_paper_at.glsl"

@@ -14,6 +14,7 @@
 // mirrored (heights measured downwards from F.y) for F above the disc. Returns R I max(N.(L' - F), 0)/|L' - F|^3 [W/m^2]
 // inside the circle, else 0. On the floor (F.y = 0) its arithmetic is the floor form's.
 // Twin: srefl::ref::circle_irradiance_paper_at.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_IRRADIANCE_PAPER_AT
 #define SREFL_CIRCLE_IRRADIANCE_PAPER_AT
 #include "lib/mirror_virtual_light.glsl"

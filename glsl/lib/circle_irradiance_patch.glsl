@@ -7,6 +7,7 @@
 //   RI    R I, reflectance times the light's intensity [W/sr]
 // Returns R I cos(theta)/|F - L'|^2 [W/m^2] inside the patch circle, else 0 (also for the
 // sentinel r1 < 0: no reflection reaches the floor).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_IRRADIANCE_PATCH
 #define SREFL_CIRCLE_IRRADIANCE_PATCH
 #include "lib/point_irradiance.glsl"

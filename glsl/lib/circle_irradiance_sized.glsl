@@ -12,7 +12,7 @@
 // the circle of radius tan(beta) about the origin exactly, N.omega d omega is (N.w)(1 + N.xi/(N.w))
 // (1 + |xi|^2)^-2 d xi, and the rim's image is taken as its osculating circle; srefl_disc_rim_fraction
 // integrates the weight (1 + slope x)(1 - 2 |xi|^2) over the lens. No loops; no trigonometry unless
-// the cap straddles the rim. Pass positions relative to an origin near P.
+// the cap straddles the rim.
 // Ignored: the osculating circle's departure from the rim's image across the cap, the weight's
 // cubic terms, N's horizon cutting the cone (grazing receivers).
 // Twin: srefl::ref::circle_irradiance_sized (host/reference/sized_light.hpp).
@@ -27,6 +27,7 @@
 // The rel-L1 grows as (rho/|L - P|)^4 or faster (the dropped terms are third order in beta, in a
 // penumbra O(beta) wide). In float32 (llvmpipe) the GPU map's error is float's instead (1.5e-4 over
 // tests/gl/test_floor_sized.cpp's maps at rho/D = 0.01, the same at 0.3).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_IRRADIANCE_SIZED
 #define SREFL_CIRCLE_IRRADIANCE_SIZED
 #include "lib/cone_trace_ellipse.glsl"

@@ -6,6 +6,7 @@
 // r1 = r (2d - yl)/h; r1 = -1.0 (the sentinel) when no reflection reaches the floor.
 // Caution: it divides by h, so center and radius lose all float32 precision as h -> 0+;
 // srefl_disc_coverage is the stable per-fragment form.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_PATCH_PAPER
 #define SREFL_CIRCLE_PATCH_PAPER
 vec3 srefl_circle_patch_paper(vec3 L, vec3 P, float r) {

@@ -14,10 +14,11 @@
 // in-plane unit direction u is h = sqrt((u.major)^2 + (u.minor)^2), reached at the point
 // center + ((u.major) major + (u.minor) minor)/h. No trigonometry; v_n^2 - rho^2 is formed as
 // (|v_n| - rho)(|v_n| + rho) and |v|^2 - rho^2 as |v_t|^2 + that, so a light near the plane or a
-// nearly vertical axis keeps its digits. Pass positions relative to an origin near P.
+// nearly vertical axis keeps its digits.
 // Float32 against the twin (tests/gl/test_cone_trace_ellipse.cpp, llvmpipe): center 2.2e-7 of
 // |F - P| + |S - P|, the support and its point <= 9e-6 of A.
 // Twin: srefl::ref::cone_trace_ellipse (host/reference/cone_trace_ellipse.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CONE_TRACE_ELLIPSE
 #define SREFL_CONE_TRACE_ELLIPSE
 mat3 srefl_cone_trace_ellipse(vec3 F, vec3 S, float rho, vec3 P, vec3 n) {

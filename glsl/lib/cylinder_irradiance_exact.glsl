@@ -5,8 +5,7 @@
 //         either side of C) [scene units]; R the reflectance in [0, 1]
 // Returns E [W/m^2]; 0 (never NaN) where there is no reflection: no point of the
 // cross-section seen from both L_perp and F_perp, the reflection point off the finite surface
-// (|S_a| > h/2), the light at or under the floor, or S not above F. Pass positions relative to
-// an origin near C (y stays the height over the floor).
+// (|S_a| > h/2), the light at or under the floor, or S not above F.
 //
 // Method. The normal at S has no axial part, so the parts perpendicular to the axis obey the 2-D
 // law of reflection on the cross-section of radius r: srefl_alhazen_reflection_normal (the sphere's
@@ -23,6 +22,7 @@
 // 2 steps, the default, reach the float32 floor.
 // The floor's form of srefl_cylinder_irradiance_exact_at (N = (0, 1, 0)).
 // C++ twin: srefl::ref::cylinder_irradiance_exact (host/reference/cylinder.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CYLINDER_IRRADIANCE_EXACT
 #define SREFL_CYLINDER_IRRADIANCE_EXACT
 #include "lib/cylinder_irradiance_exact_at.glsl"

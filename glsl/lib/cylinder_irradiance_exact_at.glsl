@@ -6,8 +6,7 @@
 //         either side of C) [scene units]; R the reflectance in [0, 1]
 // Returns E [W/m^2]; 0 (never NaN) where there is no reflection: no point of the
 // cross-section seen from both L_perp and F_perp, the reflection point off the finite surface
-// (|S_a| > h/2), the light at or under the floor, or S behind the receiver (N.(S - F) <= 0). Pass positions relative to
-// an origin near C (y stays the height over the floor).
+// (|S_a| > h/2), the light at or under the floor, or S behind the receiver (N.(S - F) <= 0).
 //
 // Method. The normal at S has no axial part, so the parts perpendicular to the axis obey the 2-D
 // law of reflection on the cross-section of radius r: srefl_alhazen_reflection_normal (the sphere's
@@ -18,6 +17,7 @@
 // The formula matches a finite-difference Jacobian of the traced ray map to <= 1e-6 over 3000
 // random configurations (tests/unit/test_cylinder_reference.cpp). Float32 error: phase 2's check.
 // C++ twin: srefl::ref::cylinder_irradiance_exact_at (host/reference/cylinder.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CYLINDER_IRRADIANCE_EXACT_AT
 #define SREFL_CYLINDER_IRRADIANCE_EXACT_AT
 #include "lib/alhazen_reflection_normal.glsl"

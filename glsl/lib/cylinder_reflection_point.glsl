@@ -6,8 +6,9 @@
 //   F     the receiver point; L the light
 //   C     the center of the axis, axis its unit direction, r the radius, h the height [scene units]
 // Returns (S, 1); (0, 0) where there is none: no point of the cross-section seen from both
-// L_perp and F_perp, or |S_a| > h/2. Pass positions relative to an origin near C.
+// L_perp and F_perp, or |S_a| > h/2.
 // Twin: ref::cylinder_reflection_point (reference/cylinder.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CYLINDER_REFLECTION_POINT
 #define SREFL_CYLINDER_REFLECTION_POINT
 #include "lib/alhazen_reflection_normal.glsl"

@@ -4,10 +4,11 @@
 //   L  the light's position
 //   P  the disc's center, n its unit normal (either orientation), r its radius
 // Returns 1.0 when F and L are on the same side of the disc's plane and the segment F -> L'
-// crosses the plane at Q with |Q - P| <= r, else 0.0. Pass positions relative to an origin near P.
+// crosses the plane at Q with |Q - P| <= r, else 0.0.
 // Stability: Q = F + s (L' - F) with s = b/(a + b), a = (L - P).n and b = (F - P).n of the same
 // sign: a sum, never a difference, so it stays accurate as the light nears the plane (a -> 0),
 // where the paper's forward form divides by h = a.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_DISC_COVERAGE
 #define SREFL_DISC_COVERAGE
 #include "lib/mirror_virtual_light.glsl"

@@ -17,6 +17,7 @@
 //   horizontal    3.0e-5/6.4e-4   1.9e-4/2.0e-3   9.6e-4/6.9e-3   6.6e-3/2.3e-2
 //   tilted 22 deg 4.1e-5/8.5e-4   4.1e-4/5.7e-3   3.3e-3/2.1e-2   1.9e-2/7.5e-2
 // (the tilted trace's shift from Q0, O(beta^2), moves the penumbra).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_DISC_LIGHT_VISIBILITY
 #define SREFL_DISC_LIGHT_VISIBILITY
 #include "lib/disc_overlap_fraction.glsl"

@@ -9,9 +9,10 @@
 // the chart holds the point). The chart is the projection from F, xi = Y/k - w for Y = X - F, so a
 // line stays a line and kappa is the rim's own bend seen through it: from the first and second
 // derivatives of xi along the rim X(phi) = P - r (u cos(phi) - (n x u) sin(phi)). No trigonometry.
-// Pass positions relative to an origin near P. Float32 against the twin (tests/gl/test_disc_rim.cpp,
+// Float32 against the twin (tests/gl/test_disc_rim.cpp,
 // llvmpipe): xi and nu 6.4e-7, kappa 2.2e-6 relative.
 // Twin: srefl::ref::disc_rim_gnomonic (host/reference/sized_light.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_DISC_RIM_GNOMONIC
 #define SREFL_DISC_RIM_GNOMONIC
 mat3 srefl_disc_rim_gnomonic(vec3 F, vec3 w, vec3 P, vec3 n, float r, vec3 u) {

@@ -3,7 +3,8 @@
 //   P  a point of the mirror's plane (the disc's center)
 //   n  the plane's unit normal (either orientation)
 // Returns L' = L - 2((L - P).n) n. A planar mirror's reflection is the light of a point source at
-// L' seen through the mirror as an aperture. Pass L and P relative to an origin near P.
+// L' seen through the mirror as an aperture.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_MIRROR_VIRTUAL_LIGHT
 #define SREFL_MIRROR_VIRTUAL_LIGHT
 vec3 srefl_mirror_virtual_light(vec3 L, vec3 P, vec3 n) {

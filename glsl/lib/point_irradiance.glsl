@@ -5,6 +5,7 @@
 // Returns I cos(theta)/|F - Lv|^2 [W/m^2], cos(theta) = (Lv.y - F.y)/|Lv - F|; 0 where the source
 // is at or below the floor point. The floor's form of srefl_point_irradiance_at (N = (0, 1, 0):
 // dot(N, v) is v.y exactly, so the values are those of the receiver form bit for bit).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POINT_IRRADIANCE
 #define SREFL_POINT_IRRADIANCE
 #include "lib/point_irradiance_at.glsl"

@@ -5,6 +5,7 @@
 //   I   its radiant intensity [W/sr]
 // Returns I max(N.(Lv - F), 0)/|Lv - F|^3 [W/m^2]: 0 where the source is behind the receiver.
 // inversesqrt (2 ULP) instead of length and a division. Twin: srefl::ref::point_irradiance_at.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POINT_IRRADIANCE_AT
 #define SREFL_POINT_IRRADIANCE_AT
 float srefl_point_irradiance_at(vec3 F, vec3 N, vec3 Lv, float I) {

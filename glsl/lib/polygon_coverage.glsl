@@ -9,8 +9,9 @@
 // Returns 1.0 where F and L are on the same side of the plane and the segment F -> L' crosses the
 // plane at Q inside the polygon (every edge function dot((V[j] - V[i]) x (Q - V[i]), n) of one
 // sign), else 0.0. Q = F + s (L' - F), s = b/(a + b) with a = (L - P).n, b = (F - P).n of one sign:
-// a sum, never a difference, so it stays accurate as the light nears the plane. Pass positions
-// relative to an origin near P. C++ twin: srefl::ref::polygon_coverage (host/reference/polygon.hpp).
+// a sum, never a difference, so it stays accurate as the light nears the plane.
+// C++ twin: srefl::ref::polygon_coverage (host/reference/polygon.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_COVERAGE
 #define SREFL_POLYGON_COVERAGE
 #include "lib/mirror_virtual_light.glsl"

@@ -16,8 +16,9 @@
 // (srefl_disc_polygon_overlap), where the per-edge losses summed had counted the corner's overlap
 // twice. The light's linear weight pulls on the moment through the blur by A^-1 S_light g (the
 // light's share of an offset, as for Gaussians): Fx = Fy = 0 is the sized form.
-// Pass positions relative to P. Twin: srefl::ref::polygon_irradiance_filtered
+// Twin: srefl::ref::polygon_irradiance_filtered
 // (host/reference/filtered_edge.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_IRRADIANCE_FILTERED
 #define SREFL_POLYGON_IRRADIANCE_FILTERED
 #include "lib/cone_trace_ellipse.glsl"

@@ -13,6 +13,7 @@
 // LightVisibility.PolygonErrorTable. Twin: srefl::ref::polygon_light_visibility.
 // Measured (LightVisibility.PolygonErrorTable, a square of side 0.6 halfway, along a line through
 // an edge's middle): rho/|L - F| 1e-2: 2.9e-5/6.0e-4, 3e-2: 2.1e-4/1.9e-3, 0.1: 1.1e-3/7.1e-3.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_LIGHT_VISIBILITY
 #define SREFL_POLYGON_LIGHT_VISIBILITY
 #include "lib/halfplane_disc_fraction.glsl"

@@ -5,6 +5,7 @@
 //   P  a point of the plane, n its unit normal (either sign)
 //   V  the vertices V[0..count) in order, either winding (.xyz), 3 <= count <= 16
 // Twin: srefl::ref::polygon_orientation.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_ORIENTATION
 #define SREFL_POLYGON_ORIENTATION
 float srefl_polygon_orientation(vec3 P, vec3 n, vec4 V[16], int count) {

@@ -5,6 +5,7 @@
 //   C, axis  the center and unit axis
 //   r, h     the radius and height
 // Twin: ref::segment_meets_cylinder (reference/occlusion.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SEGMENT_MEETS_CYLINDER
 #define SREFL_SEGMENT_MEETS_CYLINDER
 bool srefl_segment_meets_cylinder(vec3 a, vec3 b, vec3 C, vec3 axis, float r, float h) {

@@ -5,6 +5,7 @@
 //   P, n  the disc's center and unit normal
 //   r     its radius
 // Twin: ref::segment_meets_disc (reference/occlusion.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SEGMENT_MEETS_DISC
 #define SREFL_SEGMENT_MEETS_DISC
 bool srefl_segment_meets_disc(vec3 a, vec3 b, vec3 P, vec3 n, float r) {

@@ -3,6 +3,7 @@
 //   a, b  the segment's ends
 //   C, r  the sphere's center and radius
 // Touching (distance r) does not block. Twin: ref::segment_meets_sphere (reference/occlusion.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SEGMENT_MEETS_SPHERE
 #define SREFL_SEGMENT_MEETS_SPHERE
 bool srefl_segment_meets_sphere(vec3 a, vec3 b, vec3 C, float r) {

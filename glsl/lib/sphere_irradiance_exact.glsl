@@ -3,9 +3,9 @@
 // (N = (0, 1, 0)), where the method, its error and its preconditions are described.
 //   F  the floor point; L the light, I its intensity [W/sr]
 //   C  the sphere's center, r its radius [scene units], R its reflectance in [0, 1]
-// Returns E [W/m^2]; 0 (never NaN) where there is no reflection or S is not above F. Pass
-// positions relative to an origin (ox, 0, oz) near C (y stays the height over the floor).
+// Returns E [W/m^2]; 0 (never NaN) where there is no reflection or S is not above F.
 // Option: SREFL_SPHERE_IRRADIANCE_EXACT_STEPS, the Halley steps (default 2).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_IRRADIANCE_EXACT
 #define SREFL_SPHERE_IRRADIANCE_EXACT
 #include "lib/sphere_irradiance_exact_at.glsl"

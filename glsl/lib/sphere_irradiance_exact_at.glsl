@@ -8,8 +8,8 @@
 // shadow (phi >= acos(r/a) + acos(r/b)), F or L inside the sphere, the light at or under the
 // floor, or the reflection point S behind the receiver (N.(S - F) <= 0; on the floor: S not above
 // F). Nothing in the solver assumes F on the floor: the plane of L, C, F, the visibility half-angles
-// and the shadow test are the receiver's; the floor enters only through L.y > 0. Pass positions relative to an origin (ox, 0, oz)
-// near C (y stays the height over the floor); |F - C| = 1e3 r works (E ~ 1/rho^3 there).
+// and the shadow test are the receiver's; the floor enters only through L.y > 0.
+// |F - C| = 1e3 r works (E ~ 1/rho^3 there).
 //
 // Method. In the plane of L, C, F: C at the origin, L = (a, 0), F = b (cos phi, sin phi),
 // S = r m, m = (cos alpha, sin alpha). The law of reflection as equal tangents of the angles to
@@ -30,6 +30,7 @@
 // double reference to 7.3e-8 rel-L1. Cost: each step ~40 flops, one division, one inversesqrt.
 // Twin: srefl::ref::sphere_irradiance_exact_at. SREFL_SPHERE_IRRADIANCE_EXACT_STEPS keeps the floor
 // form's name: one option for both.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_IRRADIANCE_EXACT_AT
 #define SREFL_SPHERE_IRRADIANCE_EXACT_AT
 #ifndef SREFL_SPHERE_IRRADIANCE_EXACT_STEPS

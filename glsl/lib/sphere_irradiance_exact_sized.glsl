@@ -3,8 +3,7 @@
 //   F  the receiver point, N its unit normal (the floor: (0, 1, 0))
 //   L  the light's center, I its intensity [W/sr], rho its radius [scene units] (0: the point light)
 //   C  the mirror sphere's center, r its radius [scene units], R its reflectance in [0, 1]
-// Returns E [W/m^2], >= 0, never NaN. Pass positions relative to an origin near C, as for
-// srefl_sphere_irradiance_exact_at. Precondition: the light sphere does not meet the mirror.
+// Returns E [W/m^2], >= 0, never NaN. Precondition: the light sphere does not meet the mirror.
 //
 // Method. Integrate over the mirror's unit normals n (M = C + r n, omega = (M - F)/|M - F|, the
 // reflected direction d = omega - 2 (omega.n) n, radiance Le = I/(pi rho^2)):
@@ -45,6 +44,7 @@
 // pass takes ~25x the point formula's time on llvmpipe (srefl bench, rows edge_sphere_sized).
 // Twin: srefl::ref::sphere_irradiance_exact_sized (host/reference/sphere_sized_exact.hpp; it takes
 // any even number of azimuths as a parameter). Each ray: srefl_sphere_sized_ray.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_IRRADIANCE_EXACT_SIZED
 #define SREFL_SPHERE_IRRADIANCE_EXACT_SIZED
 #ifndef SREFL_SPHERE_SIZED_AZIMUTHS

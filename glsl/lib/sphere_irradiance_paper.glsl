@@ -4,7 +4,7 @@
 //   F  the floor point; L the light, outside the sphere, I its intensity [W/sr]
 //   C  the sphere's center, r its radius, R its reflectance in [0, 1]
 // Returns R I cos(theta)/|F - L'|^2 [W/m^2] where F is lit through the tangency disc, else 0.
-// Pass positions relative to an origin (ox, 0, oz) near C.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_IRRADIANCE_PAPER
 #define SREFL_SPHERE_IRRADIANCE_PAPER
 #include "lib/sphere_irradiance_paper_at.glsl"

@@ -6,12 +6,13 @@
 // Returns R I max(N.(L' - F), 0)/|L' - F|^3 [W/m^2] where F is lit through the tangency disc (center Ct,
 // unit normal V/D, radius rt; L' = L mirrored in its plane), else 0. An approximation of
 // srefl_sphere_irradiance_exact: a bounded patch where the exact reflection has none, at the
-// brightness of a flat mirror. Pass positions relative to an origin (ox, 0, oz) near C.
+// brightness of a flat mirror.
 // Off the floor the model is the same flat mirror (the tangency disc) seen from any receiver: its
 // aperture test holds anywhere, and only the cosine is the receiver's (docs/physics.md, "Any
 // receiver"). It does not test F inside the sphere (the tangency disc lies inside it): a caller
 // that can put receivers there tests that first (srefl probe does). Twin:
 // srefl::ref::sphere_irradiance_paper_at.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_IRRADIANCE_PAPER_AT
 #define SREFL_SPHERE_IRRADIANCE_PAPER_AT
 #include "lib/sphere_tangency.glsl"

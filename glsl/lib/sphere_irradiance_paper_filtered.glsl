@@ -6,8 +6,9 @@
 //   L       the light's center, outside the sphere, I its intensity [W/sr], rho its radius (0: a point)
 //   C       the sphere's center, r its radius, R its reflectance in [0, 1]
 // Returns [W/m^2] srefl_circle_irradiance_filtered for the tangency disc (center Ct, unit normal
-// (L - C)/|L - C|, radius rt). Pass positions relative to an origin (ox, 0, oz) near C.
+// (L - C)/|L - C|, radius rt).
 // Twin: srefl::ref::sphere_irradiance_paper_filtered (host/reference/filtered_edge.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_IRRADIANCE_PAPER_FILTERED
 #define SREFL_SPHERE_IRRADIANCE_PAPER_FILTERED
 #include "lib/sphere_tangency.glsl"

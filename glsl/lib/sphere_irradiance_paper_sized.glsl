@@ -7,8 +7,9 @@
 //   C  the sphere's center, r its radius, R its reflectance in [0, 1]
 // Returns E [W/m^2]. Its error is the paper model's (srefl_sphere_irradiance_paper_at) plus the
 // disc closed form's on the tangency disc (its header's table). It does not test F inside the
-// sphere (a caller that can put receivers there tests that first). Pass positions relative to an
-// origin near C. Twin: srefl::ref::sphere_irradiance_paper_sized (host/reference/sized_light.hpp).
+// sphere (a caller that can put receivers there tests that first).
+// Twin: srefl::ref::sphere_irradiance_paper_sized (host/reference/sized_light.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_IRRADIANCE_PAPER_SIZED
 #define SREFL_SPHERE_IRRADIANCE_PAPER_SIZED
 #include "lib/sphere_tangency.glsl"

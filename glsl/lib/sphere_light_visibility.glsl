@@ -22,6 +22,7 @@
 //   r = 3 rho     8.2e-5/6.5e-4   7.1e-4/4.9e-3   6.5e-3/2.1e-2
 // The error grows as (angle)^2: the orthographic view's foreshortening of the blocker's cap and
 // the cosine across the light. Float32 against this twin: <= 3.1e-6 (DirectShadows_GL).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_LIGHT_VISIBILITY
 #define SREFL_SPHERE_LIGHT_VISIBILITY
 #include "lib/disc_overlap_fraction.glsl"

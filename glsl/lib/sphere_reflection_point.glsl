@@ -4,9 +4,10 @@
 // of L, C and F, with the same frame as srefl_sphere_irradiance_exact_at.
 //   F  the receiver point; L the light
 //   C  the sphere's center, r its radius [scene units]
-// Returns (S, 1); (0, 0) where there is none (F in the shadow, F or L inside the sphere). Pass
-// positions relative to an origin near C. Steps: SREFL_SPHERE_IRRADIANCE_EXACT_STEPS, as the
+// Returns (S, 1); (0, 0) where there is none (F in the shadow, F or L inside the sphere).
+// Steps: SREFL_SPHERE_IRRADIANCE_EXACT_STEPS, as the
 // irradiance (one option for both). Twin: ref::sphere_reflection_point (reference/sphere.hpp).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_REFLECTION_POINT
 #define SREFL_SPHERE_REFLECTION_POINT
 #include "lib/alhazen_reflection_normal.glsl"

@@ -4,7 +4,7 @@
 //   C  the sphere's center, r its radius [scene units]
 // Returns (center, radius) of the tangency disc: center C + (r^2/D^2) V, radius
 // r sqrt(D^2 - r^2)/D, with V = L - C, D = |V|. Its plane's unit normal is V/D.
-// Pass L and C relative to an origin near C.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_TANGENCY
 #define SREFL_SPHERE_TANGENCY
 vec4 srefl_sphere_tangency(vec3 L, vec3 C, float r) {

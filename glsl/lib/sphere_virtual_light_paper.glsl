@@ -2,8 +2,8 @@
 // plane of the tangency disc (docs/physics.md, "The paper's model").
 //   L  the light's position, outside the sphere
 //   C  the sphere's center, r its radius
-// Returns L'_paper = C - (1 - 2 r^2/D^2) V, V = L - C, D = |V|. Pass L and C relative to an
-// origin near C.
+// Returns L'_paper = C - (1 - 2 r^2/D^2) V, V = L - C, D = |V|.
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_VIRTUAL_LIGHT_PAPER
 #define SREFL_SPHERE_VIRTUAL_LIGHT_PAPER
 vec3 srefl_sphere_virtual_light_paper(vec3 L, vec3 C, float r) {
