@@ -42,10 +42,12 @@ bool segment_meets_disc(glm::dvec3 a, glm::dvec3 b, glm::dvec3 P, glm::dvec3 n, 
 bool segment_meets_polygon(glm::dvec3 a, glm::dvec3 b, glm::dvec3 P, glm::dvec3 n, const PolygonVertices& V, int count) {
     glm::dvec3 q;
     if (!plane_crossing(a, b, P, n, q)) return false;
-    // Convex, counter-clockwise about the normal: inside where no edge has q on its right.
+    // Convex: inside where no edge has q on its right about m, the normal the vertices turn
+    // counter-clockwise about (n itself, exactly, when they already do).
+    const glm::dvec3 m = polygon_orientation(P, n, V, count) * n;
     for (int i = 0; i < count; ++i) {
         const glm::dvec3& v0 = V[i];
-        if (glm::dot(glm::cross(V[(i + 1) % count] - v0, q - v0), n) < 0.0) return false;
+        if (glm::dot(glm::cross(V[(i + 1) % count] - v0, q - v0), m) < 0.0) return false;
     }
     return true;
 }

@@ -19,9 +19,9 @@ bool segment_meets_sphere(glm::dvec3 a, glm::dvec3 b, glm::dvec3 C, double r);
 // of its plane, the crossing strictly inside the rim.
 bool segment_meets_disc(glm::dvec3 a, glm::dvec3 b, glm::dvec3 P, glm::dvec3 n, double r);
 
-// Whether the segment a-b crosses the convex polygon (its plane through P with the unit normal n
-// its count vertices V turn counter-clockwise about): opposite sides strictly, the crossing
-// inside the outline (on an edge counts as inside, as the tracer's and the coverage test's).
+// Whether the segment a-b crosses the convex polygon (its plane through P with the unit normal n,
+// either side; its count vertices V in order, either winding): opposite sides strictly, the
+// crossing inside the outline (on an edge counts as inside, as the tracer's and the coverage test's).
 bool segment_meets_polygon(glm::dvec3 a, glm::dvec3 b, glm::dvec3 P, glm::dvec3 n, const PolygonVertices& V, int count);
 
 // Whether the segment a-b meets the cylinder's side surface (axis through C, unit axis, radius

@@ -124,6 +124,46 @@ TEST(OcclusionTwins_GL, SegmentTestsFloat32) {
     }
 }
 
+// The polygon's test takes either side's normal, as every other polygon function: with -n the
+// side tests turn with the winding (srefl_polygon_orientation), so GPU and twin give the very same
+// answers as with n. Before, the normal had to be the one the vertices turn counter-clockwise
+// about, and with the other nothing was ever blocked.
+TEST(OcclusionTwins_GL, SegmentMeetsPolygonEitherNormal) {
+    SREFL_REQUIRE_CONTEXT();
+    std::mt19937_64 g(23);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const dvec3 C = as_float({0.1, 1.0, -0.1}), axis = as_float(glm::normalize(dvec3(0.3, -1, 0.2)));
+    const dvec3 e1 = glm::normalize(glm::cross(axis, dvec3(1, 0, 0))), e2 = glm::cross(axis, e1);
+    Params p{}, flipped{};
+    srefl::ref::PolygonVertices V{};
+    const int count = 5;
+    for (int k = 0; k < count; ++k) {  // counter-clockwise about axis
+        const double t = 2 * M_PI * k / count + 0.4;
+        V[k] = as_float(C + 0.6 * (std::cos(t) * e1 + std::sin(t) * e2));
+        p.V[k] = flipped.V[k] = v4(V[k]);
+    }
+    p.C = flipped.C = v4(C);
+    p.axis = v4(axis), flipped.axis = v4(-axis);
+    p.counts = flipped.counts = glm::ivec4(count, 0, 0, 0);
+    std::vector<glm::vec4> ab;
+    int met = 0, ref_differ = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const dvec3 a = as_float({u(g), 1.0 + u(g), u(g)}), b = as_float({u(g), 1.0 + u(g), u(g)});
+        ab.push_back(v4(a)), ab.push_back(v4(b));
+        const bool m = srefl::ref::segment_meets_polygon(a, b, C, axis, V, count);
+        met += m;
+        ref_differ += m != srefl::ref::segment_meets_polygon(a, b, C, -axis, V, count);
+    }
+    const std::vector<int> gpu = run(2, p, ab), gpu_flipped = run(2, flipped, ab);
+    int gpu_differ = 0;
+    for (size_t i = 0; i < gpu.size(); ++i) gpu_differ += gpu[i] != gpu_flipped[i];
+    std::printf("    20000 segments: %d met; n against -n: %d differ in the twin, %d on the GPU\n", met, ref_differ,
+                gpu_differ);
+    EXPECT_GT(met, 1000);
+    EXPECT_EQ(ref_differ, 0);
+    EXPECT_EQ(gpu_differ, 0);
+}
+
 const char* kPointMain = R"(
 layout(local_size_x = 64) in;
 layout(std430, binding = 0) readonly buffer Points { vec4 fl[]; };
