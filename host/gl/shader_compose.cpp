@@ -273,20 +273,17 @@ std::string unblocked_hook(const FloorVariant& v, int kind, const char* name, co
 void write_unblocked_hooks(const FloorVariant& v, std::ostringstream& defines) {
     if (v.circles > 0) {
         defines << unblocked_hook(v, 0, "CIRCLE",
-                                  "srefl_mirror_reflection_point(F, srefl_mirror_virtual_light(L, srefl_circle_center[k].xyz, "
-                                  "srefl_circle_normal[k].xyz), srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz)");
+                                  "srefl_mirror_reflection_point(F, L, srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz)");
         // Horizontal discs by their characteristic points: the plane is the one L and L' mirror
         // each other in (its block is declared after them).
-        defines << unblocked_hook(v, 0, "CIRCLE_PATCH", "srefl_mirror_reflection_point(F, Lv, 0.5 * (L + Lv), L - Lv)",
-                                  "(F, L, Lv, light, k, e)");
+        defines << unblocked_hook(v, 0, "CIRCLE_PATCH", "srefl_floor_patch_reflection_point(F, L, Lv)", "(F, L, Lv, light, k, e)");
     }
     if (v.spheres > 0)
         defines << unblocked_hook(v, 1, "SPHERE",
                                   "srefl_sphere_reflection_point(F, L, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w)");
     if (v.polygons > 0)
         defines << unblocked_hook(v, 2, "POLYGON",
-                                  "srefl_mirror_reflection_point(F, srefl_mirror_virtual_light(L, srefl_polygon_plane[k].xyz, "
-                                  "srefl_polygon_normal[k].xyz), srefl_polygon_plane[k].xyz, srefl_polygon_normal[k].xyz)");
+                                  "srefl_mirror_reflection_point(F, L, srefl_polygon_plane[k].xyz, srefl_polygon_normal[k].xyz)");
     if (v.cylinders > 0)
         defines << unblocked_hook(v, 3, "CYLINDER",
                                   "srefl_cylinder_reflection_point(F, L, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz, "
@@ -297,10 +294,8 @@ void write_unblocked_hooks(const FloorVariant& v, std::ostringstream& defines) {
 void append_occlusion_head(const FloorVariant& v, std::set<std::string>& seen, std::string& body) {
     if (!occludes(v)) return;
     append_resolved("floor/occlusion_hook.glsl", seen, body);
-    if (v.tested[0] || v.tested[2]) {
-        append_resolved("lib/mirror_virtual_light.glsl", seen, body);
-        append_resolved("lib/mirror_reflection_point.glsl", seen, body);
-    }
+    if (v.tested[0] || v.tested[2]) append_resolved("lib/mirror_reflection_point.glsl", seen, body);
+    if (v.tested[0]) append_resolved("floor/patch_reflection_point.glsl", seen, body);
     if (v.tested[1]) append_resolved("lib/sphere_reflection_point.glsl", seen, body);
     if (v.tested[3]) append_resolved("lib/cylinder_reflection_point.glsl", seen, body);
 }

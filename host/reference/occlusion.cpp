@@ -92,14 +92,14 @@ ReflectionPoint object_reflection_point(glm::dvec3 F, glm::dvec3 L, const Object
         const CylinderReflection c = cylinder_reflection_point(F, L, o.center, o.axis, o.radius, o.height);
         return {c.found, c.S};
     }
-    return mirror_reflection_point(F, mirror_virtual_light(L, o.center, o.normal), o.center, o.normal);
+    return mirror_reflection_point(F, L, o.center, o.normal);
 }
 
-ReflectionPoint mirror_reflection_point(glm::dvec3 F, glm::dvec3 Lv, glm::dvec3 P, glm::dvec3 n) {
+ReflectionPoint mirror_reflection_point(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, glm::dvec3 n) {
     // F -> L' crosses the plane where the reflected ray left it. F and L' lie on opposite sides
     // wherever the term is lit; elsewhere there is no S.
     glm::dvec3 q;
-    if (!plane_crossing(F, Lv, P, n, q)) return {false, {}};
+    if (!plane_crossing(F, mirror_virtual_light(L, P, n), P, n, q)) return {false, {}};
     return {true, q};
 }
 

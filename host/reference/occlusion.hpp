@@ -43,10 +43,10 @@ struct ReflectionPoint {
     glm::dvec3 S;
 };
 
-// A flat mirror's S: where the segment F -> Lv (Lv the virtual light) crosses the plane through P
-// with normal n (any length). found is false where F and Lv are not strictly on opposite sides.
-// Twin of glsl/lib/mirror_reflection_point.glsl.
-ReflectionPoint mirror_reflection_point(glm::dvec3 F, glm::dvec3 Lv, glm::dvec3 P, glm::dvec3 n);
+// A flat mirror's S: where the segment F -> L' (L' = mirror_virtual_light(L, P, n)) crosses the
+// plane through P with the unit normal n (either side). found is false where F and L' are not
+// strictly on opposite sides. Twin of glsl/lib/mirror_reflection_point.glsl.
+ReflectionPoint mirror_reflection_point(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, glm::dvec3 n);
 ReflectionPoint object_reflection_point(glm::dvec3 F, glm::dvec3 L, const Object& o);
 
 // Whether the term of light L and mirror scene.objects[mirror] at floor point F is blocked:

@@ -175,7 +175,7 @@ void main() {
     if (2u * i + 1u >= uint(fl.length())) return;
     vec3 F = fl[2u * i].xyz, L = fl[2u * i + 1u].xyz;
     if (u_kind == 0) S[i] = srefl_sphere_reflection_point(F, L, C.xyz, C.w);
-    else if (u_kind == 1) S[i] = srefl_mirror_reflection_point(F, srefl_mirror_virtual_light(L, C.xyz, axis.xyz), C.xyz, axis.xyz);
+    else if (u_kind == 1) S[i] = srefl_mirror_reflection_point(F, L, C.xyz, axis.xyz);
     else S[i] = srefl_cylinder_reflection_point(F, L, C.xyz, axis.xyz, C.w, axis.w);
 }
 )";
@@ -184,8 +184,8 @@ std::vector<glm::vec4> run_points(int kind, const Params& params, const std::vec
     static GLuint program = 0;
     if (!program) {
         std::string src = "#version 430 core\n";
-        for (const char* f : {"lib/sphere_reflection_point.glsl", "lib/mirror_virtual_light.glsl",
-                              "lib/mirror_reflection_point.glsl", "lib/cylinder_reflection_point.glsl"})
+        for (const char* f : {"lib/sphere_reflection_point.glsl", "lib/mirror_reflection_point.glsl",
+                              "lib/cylinder_reflection_point.glsl"})
             src += srefl::resolve_includes(f);
         program = srefl::link_compute_program(src + kPointMain).release();
     }
@@ -236,7 +236,7 @@ TEST(OcclusionTwins_GL, ReflectionPointsFloat32) {
                 const srefl::ref::SphereReflection s = srefl::ref::sphere_reflection_point(F, L, C, r);
                 ref.push_back({s.found, s.S});
             } else if (kind == 1) {
-                ref.push_back(srefl::ref::mirror_reflection_point(F, srefl::ref::mirror_virtual_light(L, C, axis), C, axis));
+                ref.push_back(srefl::ref::mirror_reflection_point(F, L, C, axis));
             } else {
                 const srefl::ref::CylinderReflection c = srefl::ref::cylinder_reflection_point(F, L, C, axis, r, h);
                 ref.push_back({c.found, c.S});
