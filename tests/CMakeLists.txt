@@ -63,6 +63,10 @@ add_dependencies(srefl_cli_tests srefl)
 gtest_discover_tests(srefl_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
+# The README's table of the GLSL library is what its headers say (tools/function_table.py).
+add_test(NAME readme_function_table COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/function_table.py --check)
+set_tests_properties(readme_function_table PROPERTIES LABELS docs)
+
 # The other clients, by pixels (issue 14): WebGL 2 in headless Chromium, Vulkan on lavapipe.
 add_subdirectory(web)
 add_subdirectory(vk)

@@ -9,6 +9,9 @@
 // (tests/gl/test_sphere_table.cpp measures it).
 //   e  the floor offset over the warp scale (c > 0: the sphere center's height, the width of its
 //      light's peak) [1]; uv the table coordinate [1]
+// srefl_sphere_table_uv: the table coordinate uv of the floor offset e.
+// srefl_sphere_table_offset: the floor offset e of the table coordinate uv (the inverse).
+// srefl_sphere_table_weight_inverse: 1/w at the floor offset e, which takes the stored E w back to E.
 // Twins: srefl::ref::sphere_table_uv, sphere_table_offset, sphere_table_weight_inverse.
 #ifndef SREFL_SPHERE_TABLE_WARP
 #define SREFL_SPHERE_TABLE_WARP
