@@ -1,4 +1,4 @@
-// The footprint of one light x object term (issue 15): the convex polygon on the floor outside
+// The footprint of one light x object term: the convex polygon on the floor outside
 // which the term is zero (the host's ref::patch_footprint), drawn as a triangle fan of its
 // corners with additive blending, so only the fragments that may be lit run the term. A
 // drop-in vertex function: include it in a vertex shader, fill SreflFootprint, and draw

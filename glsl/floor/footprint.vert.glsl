@@ -1,4 +1,4 @@
-// The footprint pass's vertex shader (issue 15): one term's footprint polygon as a triangle fan
+// The footprint pass's vertex shader: one term's footprint polygon as a triangle fan
 // (floor/footprint.glsl), its floor position handed on as the camera view's floor vertex
 // shader hands it (view/floor.vert.glsl); the map pass's fragment shader ignores it.
 // Host inputs: those of floor/footprint.glsl, SREFL_HOST_VERTEX_ID, SREFL_HOST_OUT(location).

@@ -17,7 +17,7 @@
 // srefl_disc_polygon_overlap gives the share and its first moment exactly. The weight per unit
 // area of the plane, (N.D)|n.D|/|D|^4 (D = X - F), is taken linear about X_c, w_c (1 + g.(X - X_c)),
 // g = N/(N.D) - 4 D/|D|^2: the whole trace weighs w_c times its area (its moment about X_c is 0:
-// the point formula), the part inside adds g's pull on the moment. Pass positions relative to P.
+// the point formula), the part inside adds g's pull on the moment.
 // Twin: srefl::ref::polygon_irradiance_sized (host/reference/sized_light.hpp). Error against the
 // exact cone integral (tests/unit/test_sized_light_closed.cpp, SizedLightClosed.PolygonErrorTable:
 // rel-L1 along a line across the patch, and along one from its center out through a vertex's
@@ -35,7 +35,8 @@
 // curvature over the trace, growing as (rho/|L - P|)^3. Over a whole floor map
 // (tests/gl/test_floor_sized_polygons.cpp, rel-L1): square 1.7e-7 at rho/D = 0.01, 1.5e-5 at 0.1,
 // 7.8e-4 at 0.3; triangle tilted 1.0e-5 at 0.1; hexagon tilted 1.9e-7 at 0.03, 8.4e-6 at 0.1,
-// 7.0e-4 at 0.3 (issue 11's 2e-3 to rho/D = 0.3).
+// 7.0e-4 at 0.3 (the aim: 2e-3 to rho/D = 0.3).
+// Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_IRRADIANCE_SIZED
 #define SREFL_POLYGON_IRRADIANCE_SIZED
 #include "lib/cone_trace_ellipse.glsl"

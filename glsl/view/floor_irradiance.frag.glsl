@@ -1,4 +1,4 @@
-// The camera view's floor irradiance, per fragment, linear (issue 15): E [W/m^2] of the terms
+// The camera view's floor irradiance, per fragment, linear: E [W/m^2] of the terms
 // compiled in (srefl_floor_reflected), plus the lights' direct irradiance where
 // srefl_view_shading.z > 0. Written to a float target that the floor's full-screen draw and each
 // bounded term's footprint draw add to (additive blending); view/floor_shade.frag.glsl then

@@ -1,4 +1,4 @@
-// The camera view's floor from its irradiance target (issue 15, view/floor_irradiance.frag.glsl):
+// The camera view's floor from its irradiance target (view/floor_irradiance.frag.glsl):
 // radiance albedo/pi * E at the fragment's pixel, exposed, tone-mapped, sRGB-encoded, as
 // view/floor.frag.glsl shades it. GL 3.3 (the view pass's target): the sampler's unit is set by
 // the host.

@@ -78,7 +78,7 @@ bool write_cost_csv(const std::string& path, const BenchResult& result) {
 
 // The bounded-draw rows (footprint_rows.hpp): the lit-floor ratio full-screen and over the footprint.
 static void write_footprint_table(std::ostream& out, const std::vector<FootprintRow>& rows) {
-    out << "\n## Draw only where there is light (issue 15)\n\n"
+    out << "\n## Draw only where there is light\n\n"
         << "The real-time floor (1 sample, the light's direct irradiance) with one bounded term, drawn full-screen "
            "and over its footprint (a conservative polygon around the patch, additive blending), timed interleaved "
            "with the floor without the term. Ratio: ms with the term / ms of the floor alone. Patch: the share of "
@@ -165,7 +165,7 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
     }
 
     write_sphere_table_section(out, result.rows);
-    out << "\n## Filtered edges (issue 11)\n\n"
+    out << "\n## Filtered edges\n\n"
         << "The real-time pass (one evaluation a pixel) with the flat mirrors' patch edge filtered over the "
            "pixel's footprint, in quadrature with the light's trace (docs/physics.md \"Filtered edges\"), and "
            "without (the staircase); rel-L1 against the floor command's map of the same method on the GPU "
@@ -208,7 +208,7 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
             << (e.how == "measured" ? "<= " : "") << sci(e.splat_ms) << " | " << (e.how == "measured" ? "<= " : "")
             << sci(e.ratio) << " | " << e.how << " |\n";
 
-    out << "\n## Composition and culling (issue 6)\n\n"
+    out << "\n## Composition and culling\n\n"
         << "Exact method, real-time pass. composed: culled, only the kinds the scene uses compiled in (the "
            "default); no_cull: every object compiled in and drawn; everything: no culling and both kinds "
            "compiled in (a zero-reflectance object of a missing kind added and drawn).\n\n"
@@ -219,7 +219,7 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
             << (r.method == "baseline" ? "" : std::to_string(r.drawn_circles) + ", " + std::to_string(r.drawn_spheres))
             << " | " << fmt("%.2f", r.time.median_ms) << " | " << fmt("%.2f", r.ratio()) << " |\n";
     }
-    out << "\n## Objects that block each other (issue 13)\n\n"
+    out << "\n## Objects that block each other\n\n"
         << "Exact method, real-time pass (1 sample), the whole floor map timed. occlusion_pairs: the segment tests of "
            "the (term, blocker) pairs the host decides may block (the default); occlusion_every: every pair's test "
            "compiled in; occlusion_off: today's additive map. rel-L1 against the exact double reference with "
@@ -233,7 +233,7 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
             << " |\n";
     }
     write_footprint_table(out, result.footprints);
-    out << "\n## Device-independent cost: instructions of the optimized SPIR-V (issue 15)\n\n";
+    out << "\n## Device-independent cost: instructions of the optimized SPIR-V\n\n";
     if (result.costs.empty()) {
         out << "Not measured: " << result.costs_missing << ".\n";
     } else {

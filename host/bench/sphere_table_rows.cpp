@@ -75,7 +75,7 @@ void append_sphere_table_rows(const BenchScene& s, const FloorGrid& grid, const 
 }
 
 void write_sphere_table_section(std::ostream& out, const std::vector<BenchRow>& rows) {
-    out << "\n## The exact sphere in one fetch (issue 15)\n\n"
+    out << "\n## The exact sphere in one fetch\n\n"
         << "The exact sphere's field tabulated per light x sphere over the warped floor uv = 1/2 + e/(2 (1 + |e|)), e = d/c "
            "(docs/physics.md, \"The sphere in one fetch\"), filled by the exact solver on the GPU, read with one "
            "bilinear fetch a fragment. Lit floor: the real-time pass with the lights' direct irradiance and no "
