@@ -3,7 +3,8 @@
 //   L  the light; d the photon's unit direction
 //   P  the disc's center, n its unit normal, r its radius
 // Returns (x, z, 1) on the floor, or (0, 0, 0) if the photon misses the disc, meets it under the
-// floor, or leaves it going up. Positions relative to an origin near P.
+// floor, or leaves it going up. Positions relative to an origin (ox, 0, oz) on the floor near P
+// (y the height over the floor).
 #ifndef SREFL_PHOTON_FLOOR_DISC
 #define SREFL_PHOTON_FLOOR_DISC
 vec3 srefl_photon_floor_disc(vec3 L, vec3 d, vec3 P, vec3 n, float r) {

@@ -3,7 +3,8 @@
 //   L  the light; d the photon's unit direction
 //   C  the sphere's center, r its radius (L outside the sphere)
 // Returns (x, z, 1) on the floor, or (0, 0, 0) if the photon misses the sphere, meets it under
-// the floor, or leaves it going up. Positions relative to an origin near C.
+// the floor, or leaves it going up. Positions relative to an origin (ox, 0, oz) on the floor near C
+// (y the height over the floor).
 // Intersection as Ray Tracing Gems ch. 7: the discriminant as r^2 - |oc - b d|^2 (no b^2 - c
 // cancellation), the near root as c/q (no -b - sqrt cancellation).
 #ifndef SREFL_PHOTON_FLOOR_SPHERE
