@@ -36,7 +36,7 @@ def first_clause(text):
     for i, c in enumerate(text):
         depth += (c == "(") - (c == ")")
         if depth == 0 and c in ".:;?" and (i + 1 == len(text) or text[i + 1] == " "):
-            return text[: i + (c == "?") ]
+            return text[: i + (c == "?")]  # a question keeps its mark
     return text
 
 
@@ -51,25 +51,29 @@ def purpose(lines, name):
         if re.match(r"\s{2,}\S", line) or not line.strip():
             break
         text += " " + line.strip()
-    text = first_clause(" ".join(text.split()))
+    parts = top_level_parts(first_clause(" ".join(text.split())))
     # Parentheses that say where the physics is (docs/...), or that end the clause (a remark), are
     # not the purpose.
-    kept, depth, group = "", 0, ""
-    for c in text:
-        if depth:
-            group += c
-        depth += (c == "(") - (c == ")")
-        if depth == 1 and c == "(":
-            group = c
-        elif depth == 0 and group:
-            if "docs/" not in group:
-                kept += group
-            group = ""
-        elif depth == 0:
-            kept += c
-    if kept.endswith(")"):
-        kept = kept[: kept.rindex(" (")] if " (" in kept else kept
+    if parts and parts[-1].startswith("("):
+        parts.pop()
+    kept = "".join(s for s in parts if not (s.startswith("(") and "docs/" in s))
     return " ".join(kept.split()).replace(" ,", ",").rstrip(",")
+
+
+def top_level_parts(text):
+    """text cut into its top-level parenthesized groups and the runs between them."""
+    parts, depth, run = [], 0, ""
+    for c in text:
+        if c == "(" and depth == 0:
+            parts.append(run)
+            run = ""
+        run += c
+        depth += (c == "(") - (c == ")")
+        if c == ")" and depth == 0:
+            parts.append(run)
+            run = ""
+    parts.append(run)
+    return [s for s in parts if s.strip()]
 
 
 def rows():
