@@ -42,10 +42,12 @@ bool segment_meets_disc(glm::dvec3 a, glm::dvec3 b, glm::dvec3 P, glm::dvec3 n, 
 bool segment_meets_polygon(glm::dvec3 a, glm::dvec3 b, glm::dvec3 P, glm::dvec3 n, const PolygonVertices& V, int count) {
     glm::dvec3 q;
     if (!plane_crossing(a, b, P, n, q)) return false;
-    // Convex, counter-clockwise about the normal: inside where no edge has q on its right.
+    // Convex: inside where no edge has q on its right about m, the normal the vertices turn
+    // counter-clockwise about (n itself, exactly, when they already do).
+    const glm::dvec3 m = polygon_orientation(P, n, V, count) * n;
     for (int i = 0; i < count; ++i) {
         const glm::dvec3& v0 = V[i];
-        if (glm::dot(glm::cross(V[(i + 1) % count] - v0, q - v0), n) < 0.0) return false;
+        if (glm::dot(glm::cross(V[(i + 1) % count] - v0, q - v0), m) < 0.0) return false;
     }
     return true;
 }
@@ -90,14 +92,14 @@ ReflectionPoint object_reflection_point(glm::dvec3 F, glm::dvec3 L, const Object
         const CylinderReflection c = cylinder_reflection_point(F, L, o.center, o.axis, o.radius, o.height);
         return {c.found, c.S};
     }
-    return mirror_reflection_point(F, mirror_virtual_light(L, o.center, o.normal), o.center, o.normal);
+    return mirror_reflection_point(F, L, o.center, o.normal);
 }
 
-ReflectionPoint mirror_reflection_point(glm::dvec3 F, glm::dvec3 Lv, glm::dvec3 P, glm::dvec3 n) {
+ReflectionPoint mirror_reflection_point(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P, glm::dvec3 n) {
     // F -> L' crosses the plane where the reflected ray left it. F and L' lie on opposite sides
     // wherever the term is lit; elsewhere there is no S.
     glm::dvec3 q;
-    if (!plane_crossing(F, Lv, P, n, q)) return {false, {}};
+    if (!plane_crossing(F, mirror_virtual_light(L, P, n), P, n, q)) return {false, {}};
     return {true, q};
 }
 
