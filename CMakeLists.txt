@@ -92,6 +92,14 @@ if(Vulkan_FOUND)
   target_include_directories(srefl_vk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/host>)
   target_link_libraries(srefl_vk PUBLIC Vulkan::Vulkan)
 endif()
+# ACO's statistics (issue 25, host/vk/aco_stats): GL-free and linked to no Vulkan library (a child
+# process opens the loader), so part of srefl_gl beside the bench; with the Vulkan headers where
+# they are, else it says RADV is not available.
+target_sources(srefl_gl PRIVATE host/vk/aco_stats.cpp host/vk/spirv_interface.cpp host/vk/glslang_spirv.cpp)
+if(Vulkan_INCLUDE_DIR)
+  target_include_directories(srefl_gl PRIVATE ${Vulkan_INCLUDE_DIR})
+endif()
+target_link_libraries(srefl_gl PRIVATE ${CMAKE_DL_LIBS})
 
 if(SREFL_TESTS)
   enable_testing()

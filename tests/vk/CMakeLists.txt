@@ -2,7 +2,7 @@
 # Skipped (77) without a device or glslangValidator, unless SREFL_REQUIRE_GL=1; built without the
 # Vulkan headers, the test says so and is skipped the same way.
 if(TARGET srefl_vk)
-  add_executable(srefl_vulkan_test vulkan_test.cpp glslang_spirv.cpp ../support/client_maps.cpp)
+  add_executable(srefl_vulkan_test vulkan_test.cpp ../support/client_maps.cpp)
   target_link_libraries(srefl_vulkan_test PRIVATE srefl_host srefl_vk)
   add_dependencies(srefl_vulkan_test srefl)
   add_test(NAME vulkan_pixels COMMAND srefl_vulkan_test $<TARGET_FILE:srefl> ${PROJECT_SOURCE_DIR})

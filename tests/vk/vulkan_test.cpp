@@ -10,7 +10,7 @@
 // Usage: srefl_vulkan_test SREFL SOURCE_DIR
 #include "../support/client_maps.hpp"
 #include "../support/client_skip.hpp"
-#include "glslang_spirv.hpp"
+#include "vk/glslang_spirv.hpp"
 #include "gl/shader_compose.hpp"
 #include "reference/map_error.hpp"
 #include "vk/offscreen_renderer.hpp"
@@ -40,7 +40,7 @@ bool interface_case(srefl::vk::OffscreenRenderer& vk, const std::vector<uint32_t
         "void main() { color = vec4(gl_FragCoord.xy, first.x + second[1].y, first.w * second[0].z); }\n";
     const std::vector<float> first{1.25f, 0.0f, 0.0f, 3.0f}, second{0.0f, 0.0f, 0.5f, 0.0f, 0.0f, 100.0f, 0.0f, 0.0f};
     const int w = 7, h = 5;
-    const std::vector<float> t = vk.draw(vertex, srefl::test::compile_spirv(fragment, "frag"),
+    const std::vector<float> t = vk.draw(vertex, srefl::vk::compile_spirv(fragment, "frag"),
                                          {{0, bytes_of(first)}, {3, bytes_of(second)}}, w, h);
     int wrong = 0;
     for (int j = 0; j < h; ++j)
@@ -60,7 +60,7 @@ bool map_case(srefl::vk::OffscreenRenderer& vk, const srefl::test::ClientMap& m)
     std::vector<srefl::vk::UniformBytes> blocks;
     for (const srefl::PackedBlock& b : m.blocks) blocks.push_back({b.binding, b.bytes});
     const std::vector<float> texels =
-        vk.draw(srefl::test::compile_spirv(m.vertex, "vert"), srefl::test::compile_spirv(m.fragment, "frag"), blocks,
+        vk.draw(srefl::vk::compile_spirv(m.vertex, "vert"), srefl::vk::compile_spirv(m.fragment, "frag"), blocks,
                 m.grid.width, m.grid.height);
     const srefl::Image map = srefl::test::red_channel(texels, m.grid.width, m.grid.height);
     const srefl::MapError e = srefl::compare_maps(map, m.reference);
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     try {
         srefl::vk::OffscreenRenderer vk;
         std::printf("Vulkan device: %s\n", vk.device_name().c_str());
-        const std::vector<uint32_t> vertex = srefl::test::compile_spirv(
+        const std::vector<uint32_t> vertex = srefl::vk::compile_spirv(
             srefl::compose_floor_shader({}, srefl::FloorStage::fullscreen_vertex, srefl::Target::vk450), "vert");
         bool ok = interface_case(vk, vertex);
         for (const srefl::test::ClientMap& m : srefl::test::client_maps(argv[1], argv[2], srefl::Target::vk450))
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
         return ok ? 0 : 1;
     } catch (const srefl::vk::NoVulkanDevice& e) {
         return srefl::test::cannot_start(e.what());
-    } catch (const srefl::test::NoGlslang& e) {
+    } catch (const srefl::vk::NoGlslang& e) {
         return srefl::test::cannot_start(e.what());
     } catch (const std::exception& e) {
         std::printf("FAIL: %s\n", e.what());

@@ -1,4 +1,4 @@
-#include "glslang_spirv.hpp"
+#include "vk/glslang_spirv.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -8,7 +8,7 @@
 #include <memory>
 #include <sys/wait.h>
 
-namespace srefl::test {
+namespace srefl::vk {
 
 std::vector<uint32_t> compile_spirv(const std::string& glsl, const char* stage) {
     namespace fs = std::filesystem;
@@ -39,4 +39,4 @@ std::vector<uint32_t> compile_spirv(const std::string& glsl, const char* stage) 
     return words;
 }
 
-}  // namespace srefl::test
+}  // namespace srefl::vk

@@ -1,0 +1,41 @@
+// A real GPU compiler's cost of a fragment shader (issue 25): Mesa's AMD Vulkan driver RADV,
+// with no AMD GPU present, makes a "null hardware" device of a named family (RADV_FORCE_FAMILY)
+// that cannot draw but compiles pipelines through ACO, its shader compiler; with
+// VK_KHR_pipeline_executable_properties it reports the fragment shader's statistics.
+// These are the compiler's static estimates for that GPU, not measured times.
+//
+// The compile runs in a child process (fork): RADV's family and the loader's driver
+// (VK_ICD_FILENAMES) are read from the environment, which the child sets before it opens the
+// Vulkan loader (dlopen), so the calling process's own Vulkan or OpenGL state is never touched
+// and srefl needs no Vulkan library to start. GL-free.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace srefl::vk {
+
+struct AcoStats {
+    std::string why_not;  // "" when compiled; else "RADV not available: ..." or the failure
+    std::string device;   // e.g. "RADV NAVI21"
+    int instructions = 0, sgprs = 0, vgprs = 0, spilled_sgprs = 0, spilled_vgprs = 0;
+    int code_size = 0;           // bytes
+    int subgroups_per_simd = 0;  // occupancy: waves a SIMD can hold at these register counts
+    int latency = 0;             // ACO's estimate of one wave's cycles, alone on its SIMD
+    int inverse_throughput = 0;  // ACO's estimate of cycles per wave with the SIMD full (its cost in a busy frame)
+    bool ok() const { return why_not.empty(); }
+};
+
+// The families the bench reports: RDNA2, RDNA3, GCN5.
+const std::vector<std::string>& aco_families();
+
+// "" where RADV can be tried (its ICD file and the Vulkan loader are installed), else
+// "RADV not available: <why>". A "" does not promise the compile works: aco_stats says.
+std::string radv_missing();
+
+// Compiles the two Vulkan GLSL 450 shaders (a full #version 450 text each) into one graphics
+// pipeline for `family` (a RADV_FORCE_FAMILY name: "navi21", "gfx1100", "vega10", ...) and returns
+// the fragment shader's statistics. Descriptor layout and colour formats follow the shaders'
+// declarations. Never throws: every failure is in why_not.
+AcoStats aco_stats(const std::string& vertex_glsl, const std::string& fragment_glsl, const std::string& family);
+
+}  // namespace srefl::vk
