@@ -326,9 +326,9 @@ void ViewPass::update_sphere_tables(const FloorVariant& variant, const DrawList&
     sphere_tables_variant_ = variant, sphere_tables_inputs_ = std::move(inputs);
 }
 
-void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
+ViewFloor view_floor(const Scene& scene, const ViewSettings& settings, int width, int height) {
     const glm::dvec3 origin = view_origin(scene);
-    const glm::mat4 clip(view_clip_matrix(scene.camera, origin, width_, height_));
+    const glm::mat4 clip(view_clip_matrix(scene.camera, origin, width, height));
 
     // The reflection: only the objects whose reflection reaches the floor where the camera sees
     // it (the floor pass's culling, with the visible floor as extent); the direct light: every light.
@@ -347,13 +347,26 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     options.extent = seen ? &*seen : nullptr;
     options.every_light = true;
     options.cull = !shadows;
-    const DrawList drawn = make_draw_list(scene, options);
-    const SceneUniforms uniforms(drawn, origin, settings.sphere_cutoff);
-    FloorVariant variant = variant_of(drawn, settings.method, 1);
+    ViewFloor f{make_draw_list(scene, options), {}};
+    FloorVariant& variant = f.variant;
+    variant = variant_of(f.drawn, settings.method, 1);
     variant.filtered_edges = settings.filtered_edges;
-    variant.footprint_strips = settings.filtered_edges && view_splits_footprints(scene, width_, height_);
+    variant.footprint_strips = settings.filtered_edges && view_splits_footprints(scene, width, height);
     variant.view_samples = std::max(1, settings.shading_samples);
     variant.direct_shadows = shadows;
+    if (settings.method != Method::paper && variant.spheres > 0) variant.sphere_table = settings.sphere_table;
+    return f;
+}
+
+void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
+    const glm::dvec3 origin = view_origin(scene);
+    const glm::mat4 clip(view_clip_matrix(scene.camera, origin, width_, height_));
+    const float half = float(view_floor_half(scene, origin));
+    const ViewFloor seen_floor = view_floor(scene, settings, width_, height_);
+    const DrawList& drawn = seen_floor.drawn;
+    const FloorVariant& variant = seen_floor.variant;
+    const bool shadows = variant.direct_shadows;
+    const SceneUniforms uniforms(drawn, origin, settings.sphere_cutoff);
     // The lights' radii where only the shadows read them (the scene blocks hold them where discs,
     // polygons or spheres do).
     GlBuffer light_sizes;
@@ -363,7 +376,6 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
         glBindBuffer(GL_UNIFORM_BUFFER, light_sizes.get());
         glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(sizes.bytes.size()), sizes.bytes.data(), GL_STREAM_DRAW);
     }
-    if (settings.method != Method::paper && variant.spheres > 0) variant.sphere_table = settings.sphere_table;
     update_sphere_tables(variant, drawn, origin, uniforms);
     const double exposure = settings.exposure > 0.0 ? settings.exposure : auto_exposure(scene);
     ViewStd140 block{};

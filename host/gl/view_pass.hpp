@@ -91,6 +91,17 @@ bool view_splits_footprints(const Scene& scene, int width, int height);
 // lights' when there are no objects).
 glm::dvec3 view_origin(const Scene& scene);
 
+// The camera view's floor as ViewPass::draw compiles it at width x height, without OpenGL: the
+// objects drawn (culled by the visible floor, or all where shadows are compiled in) and the
+// variant of its one-pass floor shader (FloorStage::view_fragment, one evaluation a fragment;
+// `srefl shader --realtime` prints it). Where footprints apply, draw splits the same terms into
+// the irradiance pass and its footprint draws instead.
+struct ViewFloor {
+    DrawList drawn;
+    FloorVariant variant;
+};
+ViewFloor view_floor(const Scene& scene, const ViewSettings& settings, int width, int height);
+
 class ViewPass {
 public:
     ViewPass(int width, int height, int samples = 4);  // samples clamped to GL_MAX_SAMPLES

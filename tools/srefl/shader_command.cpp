@@ -1,9 +1,12 @@
 // `srefl shader`: the floor fragment shader composed for a scene, as the target needs it: the
 // variant `srefl floor` compiles for the same scene, --extent and --size (the same draw list,
-// map_draw_list, so the same culling).
+// map_draw_list, so the same culling). --realtime: the camera view's one-pass floor that `render`
+// and `view` compile by default instead (view_floor: the same culling and variant; --size W H the
+// view's, default theirs, 960 540). --vertex: either's vertex shader.
 #include "cli.hpp"
 #include "gl/map_pass.hpp"
 #include "gl/shader_compose.hpp"
+#include "gl/view_pass.hpp"
 
 #include <iostream>
 
@@ -17,6 +20,17 @@ int shader_command(Args args) {
         target = *parsed;
     }
     auto vertex = args.flag("--vertex");
+    if (args.flag("--realtime")) {
+        int width = 960, height = 540;
+        if (auto s = args.integers("--size", 2, 1, 8192)) width = (*s)[0], height = (*s)[1];
+        ViewSettings settings;
+        settings.method = method_arg(args);
+        const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+        args.expect_empty();
+        const FloorVariant v = view_floor(scene, settings, width, height).variant;
+        std::cout << compose_floor_shader(v, vertex ? FloorStage::view_vertex : FloorStage::view_fragment, target);
+        return 0;
+    }
     const FloorGrid grid = grid_args(args);
     const Method method = method_arg(args);
     const std::string path = args.positional("SCENE.json");
