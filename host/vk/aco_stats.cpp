@@ -86,9 +86,20 @@ VkFormat float_format(int components) {
     }
 }
 
-// The child's work: the pipeline compiled, the fragment executable's statistics as "name\tvalue"
-// lines. Nothing is destroyed: the child exits right after, and the process's end frees it all.
-std::string compile_in_child(const std::vector<uint32_t>& vertex, const std::vector<uint32_t>& fragment) {
+// The child's Vulkan: the null device and the entry points a compile needs. Nothing is destroyed:
+// the child exits right after its compiles, and the process's end frees it all.
+struct Device {
+    VkDevice device = VK_NULL_HANDLE;
+    std::string name;
+    PFN_vkCreateShaderModule vkCreateShaderModule = nullptr;
+    PFN_vkCreateDescriptorSetLayout vkCreateDescriptorSetLayout = nullptr;
+    PFN_vkCreatePipelineLayout vkCreatePipelineLayout = nullptr;
+    PFN_vkCreateGraphicsPipelines vkCreateGraphicsPipelines = nullptr;
+    PFN_vkGetPipelineExecutablePropertiesKHR vkGetPipelineExecutablePropertiesKHR = nullptr;
+    PFN_vkGetPipelineExecutableStatisticsKHR vkGetPipelineExecutableStatisticsKHR = nullptr;
+};
+
+Device open_device() {
     void* loader = dlopen(kLoader, RTLD_NOW | RTLD_LOCAL);
     if (!loader) throw ChildError(std::string("RADV not available: no Vulkan loader (") + kLoader + ")");
     auto gipa = reinterpret_cast<PFN_vkGetInstanceProcAddr>(dlsym(loader, "vkGetInstanceProcAddr"));
@@ -117,7 +128,8 @@ std::string compile_in_child(const std::vector<uint32_t>& vertex, const std::vec
     vkEnumeratePhysicalDevices(instance, &count, devices.data());
     VkPhysicalDeviceProperties props;
     vkGetPhysicalDeviceProperties(devices[0], &props);
-    std::string out = std::string("device\t") + props.deviceName + "\n";
+    Device d;
+    d.name = props.deviceName;
     if (props.apiVersion < VK_API_VERSION_1_3)
         throw ChildError(std::string("RADV not available: ") + props.deviceName + " has no Vulkan 1.3");
 
@@ -141,15 +153,22 @@ std::string compile_in_child(const std::vector<uint32_t>& vertex, const std::vec
     device_info.pQueueCreateInfos = &queue;
     device_info.enabledExtensionCount = 1;
     device_info.ppEnabledExtensionNames = &extension;
-    VkDevice device;
-    SREFL_VK(vkCreateDevice(devices[0], &device_info, nullptr, &device));
-#define SREFL_LOAD_DEVICE(name) auto name = reinterpret_cast<PFN_##name>(vkGetDeviceProcAddr(device, #name))
+    SREFL_VK(vkCreateDevice(devices[0], &device_info, nullptr, &d.device));
+#define SREFL_LOAD_DEVICE(name) d.name = reinterpret_cast<PFN_##name>(vkGetDeviceProcAddr(d.device, #name))
     SREFL_LOAD_DEVICE(vkCreateShaderModule);
     SREFL_LOAD_DEVICE(vkCreateDescriptorSetLayout);
     SREFL_LOAD_DEVICE(vkCreatePipelineLayout);
     SREFL_LOAD_DEVICE(vkCreateGraphicsPipelines);
     SREFL_LOAD_DEVICE(vkGetPipelineExecutablePropertiesKHR);
     SREFL_LOAD_DEVICE(vkGetPipelineExecutableStatisticsKHR);
+    return d;
+}
+
+// One pipeline of the two shaders on the device: its fragment executable's statistics as
+// "name\tvalue" lines.
+std::string pipeline_stats(const Device& d, const std::vector<uint32_t>& vertex, const std::vector<uint32_t>& fragment) {
+    const VkDevice device = d.device;
+    std::string out;
 
     auto module = [&](const std::vector<uint32_t>& spirv) {
         VkShaderModuleCreateInfo info{};
@@ -157,7 +176,7 @@ std::string compile_in_child(const std::vector<uint32_t>& vertex, const std::vec
         info.codeSize = spirv.size() * sizeof(uint32_t);
         info.pCode = spirv.data();
         VkShaderModule m;
-        SREFL_VK(vkCreateShaderModule(device, &info, nullptr, &m));
+        SREFL_VK(d.vkCreateShaderModule(device, &info, nullptr, &m));
         return m;
     };
 
@@ -176,14 +195,14 @@ std::string compile_in_child(const std::vector<uint32_t>& vertex, const std::vec
         info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
         info.bindingCount = uint32_t(sets[s].size());
         info.pBindings = sets[s].data();
-        SREFL_VK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layouts[s]));
+        SREFL_VK(d.vkCreateDescriptorSetLayout(device, &info, nullptr, &layouts[s]));
     }
     VkPipelineLayoutCreateInfo layout_info{};
     layout_info.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
     layout_info.setLayoutCount = uint32_t(layouts.size());
     layout_info.pSetLayouts = layouts.data();
     VkPipelineLayout layout;
-    SREFL_VK(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout));
+    SREFL_VK(d.vkCreatePipelineLayout(device, &layout_info, nullptr, &layout));
 
     // A float attachment of the output's width at each location the fragment shader writes.
     std::vector<VkFormat> formats;
@@ -241,16 +260,16 @@ std::string compile_in_child(const std::vector<uint32_t>& vertex, const std::vec
     info.pColorBlendState = &blend;
     info.layout = layout;
     VkPipeline pipeline;
-    SREFL_VK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    SREFL_VK(d.vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
 
     VkPipelineInfoKHR pipeline_info{};
     pipeline_info.sType = VK_STRUCTURE_TYPE_PIPELINE_INFO_KHR;
     pipeline_info.pipeline = pipeline;
     uint32_t executables = 0;
-    SREFL_VK(vkGetPipelineExecutablePropertiesKHR(device, &pipeline_info, &executables, nullptr));
+    SREFL_VK(d.vkGetPipelineExecutablePropertiesKHR(device, &pipeline_info, &executables, nullptr));
     std::vector<VkPipelineExecutablePropertiesKHR> properties(executables);
     for (auto& p : properties) p.sType = VK_STRUCTURE_TYPE_PIPELINE_EXECUTABLE_PROPERTIES_KHR;
-    SREFL_VK(vkGetPipelineExecutablePropertiesKHR(device, &pipeline_info, &executables, properties.data()));
+    SREFL_VK(d.vkGetPipelineExecutablePropertiesKHR(device, &pipeline_info, &executables, properties.data()));
     for (uint32_t e = 0; e < executables; ++e) {
         if (!(properties[e].stages & VK_SHADER_STAGE_FRAGMENT_BIT)) continue;
         VkPipelineExecutableInfoKHR which{};
@@ -258,10 +277,10 @@ std::string compile_in_child(const std::vector<uint32_t>& vertex, const std::vec
         which.pipeline = pipeline;
         which.executableIndex = e;
         uint32_t n = 0;
-        SREFL_VK(vkGetPipelineExecutableStatisticsKHR(device, &which, &n, nullptr));
+        SREFL_VK(d.vkGetPipelineExecutableStatisticsKHR(device, &which, &n, nullptr));
         std::vector<VkPipelineExecutableStatisticKHR> stats(n);
         for (auto& s : stats) s.sType = VK_STRUCTURE_TYPE_PIPELINE_EXECUTABLE_STATISTIC_KHR;
-        SREFL_VK(vkGetPipelineExecutableStatisticsKHR(device, &which, &n, stats.data()));
+        SREFL_VK(d.vkGetPipelineExecutableStatisticsKHR(device, &which, &n, stats.data()));
         for (const auto& s : stats) {
             long long v = 0;
             switch (s.format) {
@@ -321,23 +340,17 @@ std::string radv_missing() {
 #endif
 }
 
-AcoStats aco_stats(const std::string& vertex_glsl, const std::string& fragment_glsl, const std::string& family) {
-    AcoStats result;
-    if (std::string why = radv_missing(); !why.empty()) return result.why_not = why, result;
+namespace {
+
 #ifdef SREFL_HAS_VULKAN_HEADERS
-    std::vector<uint32_t> vertex, fragment;
-    try {
-        vertex = compile_spirv(vertex_glsl, "vert");
-        fragment = compile_spirv(fragment_glsl, "frag");
-    } catch (const std::exception& e) {
-        return result.why_not = e.what(), result;
-    }
-    const std::string icd = radv_icd();
-    const RuntimeDir runtime;
+// Runs one family's compiles in a forked child: "shader\tI" opens shader I's lines, then
+// "device\tNAME", the statistics or "error\tWHY". Returns the text and the child's wait status.
+std::string run_family(const std::vector<std::pair<std::vector<uint32_t>, std::vector<uint32_t>>>& spirv,
+                       const std::string& family, const std::string& icd, const RuntimeDir& runtime, int& status) {
     int fds[2];
-    if (pipe(fds) != 0) return result.why_not = "cannot make a pipe", result;
+    if (pipe(fds) != 0) return "error\tcannot make a pipe\n";
     const pid_t pid = fork();
-    if (pid < 0) return close(fds[0]), close(fds[1]), result.why_not = "cannot fork", result;
+    if (pid < 0) return close(fds[0]), close(fds[1]), "error\tcannot fork\n";
     if (pid == 0) {
         // The child: its environment picks RADV and the family before the loader is opened.
         close(fds[0]);
@@ -352,17 +365,27 @@ AcoStats aco_stats(const std::string& vertex_glsl, const std::string& fragment_g
             const int null = open("/dev/null", O_WRONLY);
             if (null >= 0) dup2(null, 2);
         }
-        std::string text;
+        auto send = [&](const std::string& text) {
+            for (size_t done = 0; done < text.size();) {
+                const ssize_t n = write(fds[1], text.data() + done, text.size() - done);
+                if (n <= 0) return;
+                done += size_t(n);
+            }
+        };
         int code = 0;
         try {
-            text = compile_in_child(vertex, fragment);
+            const Device d = open_device();
+            for (size_t i = 0; i < spirv.size(); ++i) {
+                std::string text = "shader\t" + std::to_string(i) + "\ndevice\t" + d.name + "\n";
+                try {
+                    text += pipeline_stats(d, spirv[i].first, spirv[i].second);
+                } catch (const std::exception& e) {
+                    text += std::string("error\t") + e.what() + "\n", code = 1;
+                }
+                send(text);  // shader by shader: a crash later leaves these
+            }
         } catch (const std::exception& e) {
-            text = std::string("error\t") + e.what() + "\n", code = 1;
-        }
-        for (size_t done = 0; done < text.size();) {
-            const ssize_t n = write(fds[1], text.data() + done, text.size() - done);
-            if (n <= 0) break;
-            done += size_t(n);
+            send(std::string("error\t") + e.what() + "\n"), code = 1;
         }
         _exit(code);  // not exit(): the parent's atexit handlers and static destructors are not the child's
     }
@@ -371,31 +394,75 @@ AcoStats aco_stats(const std::string& vertex_glsl, const std::string& fragment_g
     char buffer[4096];
     for (ssize_t n; (n = read(fds[0], buffer, sizeof buffer)) > 0;) text.append(buffer, size_t(n));
     close(fds[0]);
-    int status = 0;
     waitpid(pid, &status, 0);
-
-    std::istringstream lines(text);
-    std::string line;
-    while (std::getline(lines, line)) {
-        const size_t tab = line.find('\t');
-        if (tab == std::string::npos) continue;
-        const std::string name = line.substr(0, tab), value = line.substr(tab + 1);
-        if (name == "error") result.why_not = value;
-        else if (name == "device") result.device = value;
-        else
-            for (const Field& f : kFields)
-                if (name == f.name) result.*f.member = std::atoi(value.c_str());
-    }
-    if (result.why_not.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
-        result.why_not = WIFSIGNALED(status) ? "the compile crashed (signal " + std::to_string(WTERMSIG(status)) + ")"
-                                             : "the compile failed (exit " + std::to_string(WEXITSTATUS(status)) + ")";
-    if (result.why_not.empty() && result.device.find("RADV") == std::string::npos)
-        result.why_not = "RADV not available: the device made is \"" + result.device + "\", not RADV's";
-    return result;
-#else
-    (void)vertex_glsl, (void)fragment_glsl, (void)family;
-    return result;
+    return text;
+}
 #endif
+
+}  // namespace
+
+std::vector<std::vector<AcoStats>> aco_stats(const std::vector<AcoShaderText>& shaders,
+                                             const std::vector<std::string>& families) {
+    std::vector<std::vector<AcoStats>> result(shaders.size(), std::vector<AcoStats>(families.size()));
+    auto fail_all = [&](const std::string& why, size_t f) {
+        for (auto& row : result)
+            if (row[f].why_not.empty() && row[f].device.empty()) row[f].why_not = why;
+    };
+    if (std::string why = radv_missing(); !why.empty()) {
+        for (size_t f = 0; f < families.size(); ++f) fail_all(why, f);
+        return result;
+    }
+#ifdef SREFL_HAS_VULKAN_HEADERS
+    // SPIR-V once a shader, for every family; a shader glslang rejects is left out of the children.
+    std::vector<std::pair<std::vector<uint32_t>, std::vector<uint32_t>>> spirv;
+    std::vector<size_t> index;  // spirv[k] is shaders[index[k]]
+    for (size_t i = 0; i < shaders.size(); ++i) {
+        try {
+            spirv.emplace_back(compile_spirv(shaders[i].vertex, "vert"), compile_spirv(shaders[i].fragment, "frag"));
+            index.push_back(i);
+        } catch (const std::exception& e) {
+            for (AcoStats& s : result[i]) s.why_not = e.what();
+        }
+    }
+    if (spirv.empty()) return result;
+    const std::string icd = radv_icd();
+    const RuntimeDir runtime;
+    for (size_t f = 0; f < families.size(); ++f) {
+        int status = 0;
+        std::istringstream lines(run_family(spirv, families[f], icd, runtime, status));
+        std::string line, first_error;
+        AcoStats* current = nullptr;
+        while (std::getline(lines, line)) {
+            const size_t tab = line.find('\t');
+            if (tab == std::string::npos) continue;
+            const std::string name = line.substr(0, tab), value = line.substr(tab + 1);
+            if (name == "shader") {
+                const size_t k = size_t(std::atoi(value.c_str()));
+                current = k < index.size() ? &result[index[k]][f] : nullptr;
+            } else if (name == "error" && !current) {
+                first_error = value;  // before any shader: the device could not be made
+            } else if (current) {
+                if (name == "error") current->why_not = value;
+                else if (name == "device") current->device = value;
+                else
+                    for (const Field& field : kFields)
+                        if (name == field.name) current->*field.member = std::atoi(value.c_str());
+            }
+        }
+        if (first_error.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) <= 1))
+            first_error = WIFSIGNALED(status) ? "the compile crashed (signal " + std::to_string(WTERMSIG(status)) + ")"
+                                              : "the compile failed (exit " + std::to_string(WEXITSTATUS(status)) + ")";
+        fail_all(first_error.empty() ? "no statistics came back" : first_error, f);
+        for (auto& row : result)
+            if (row[f].ok() && row[f].device.find("RADV") == std::string::npos)
+                row[f].why_not = "RADV not available: the device made is \"" + row[f].device + "\", not RADV's";
+    }
+#endif
+    return result;
+}
+
+AcoStats aco_stats(const std::string& vertex_glsl, const std::string& fragment_glsl, const std::string& family) {
+    return aco_stats({{vertex_glsl, fragment_glsl}}, {family}).at(0).at(0);
 }
 
 }  // namespace srefl::vk

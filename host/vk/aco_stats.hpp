@@ -32,10 +32,19 @@ const std::vector<std::string>& aco_families();
 // "RADV not available: <why>". A "" does not promise the compile works: aco_stats says.
 std::string radv_missing();
 
-// Compiles the two Vulkan GLSL 450 shaders (a full #version 450 text each) into one graphics
-// pipeline for `family` (a RADV_FORCE_FAMILY name: "navi21", "gfx1100", "vega10", ...) and returns
-// the fragment shader's statistics. Descriptor layout and colour formats follow the shaders'
-// declarations. Never throws: every failure is in why_not.
+// A pipeline's two stages, Vulkan GLSL 450 (a full #version 450 text each).
+struct AcoShaderText {
+    std::string vertex, fragment;
+};
+
+// Compiles each pair into one graphics pipeline for each family (a RADV_FORCE_FAMILY name:
+// "navi21", "gfx1100", "vega10", ...) and returns the fragment shader's statistics:
+// result[shader][family]. Descriptor layout and colour formats follow the shaders' declarations.
+// One child process a family compiles every shader. Never throws: every failure is in why_not.
+std::vector<std::vector<AcoStats>> aco_stats(const std::vector<AcoShaderText>& shaders,
+                                             const std::vector<std::string>& families);
+
+// One pair on one family.
 AcoStats aco_stats(const std::string& vertex_glsl, const std::string& fragment_glsl, const std::string& family);
 
 }  // namespace srefl::vk

@@ -28,8 +28,13 @@ TEST(AcoStats, EveryFamilyGivesEveryFigure) {
         srefl::compose_floor_shader({}, srefl::FloorStage::fullscreen_vertex, srefl::Target::vk450);
     const std::string fragment =
         srefl::compose_floor_shader(sphere_floor(), srefl::FloorStage::map_fragment, srefl::Target::vk450);
-    for (const std::string& family : srefl::vk::aco_families()) {
-        const AcoStats s = srefl::vk::aco_stats(vertex, fragment, family);
+    const auto& families = srefl::vk::aco_families();
+    const std::vector<std::vector<AcoStats>> stats = srefl::vk::aco_stats({{vertex, fragment}}, families);
+    ASSERT_EQ(stats.size(), 1u);
+    ASSERT_EQ(stats[0].size(), families.size());
+    for (std::size_t f = 0; f < families.size(); ++f) {
+        const std::string& family = families[f];
+        const AcoStats& s = stats[0][f];
         if (s.why_not.find("glslangValidator") != std::string::npos) GTEST_SKIP() << s.why_not;
         ASSERT_TRUE(s.ok()) << family << ": " << s.why_not;
         EXPECT_NE(s.device.find("RADV"), std::string::npos) << s.device;
