@@ -92,6 +92,18 @@ if(Vulkan_FOUND)
   target_include_directories(srefl_vk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/host>)
   target_link_libraries(srefl_vk PUBLIC Vulkan::Vulkan)
 endif()
+# The bench's own shaders (host/bench/*.glsl: the PBR floor baseline), embedded the same way.
+file(GLOB SREFL_BENCH_GLSL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/bench/*.glsl)
+set(SREFL_EMBEDDED_BENCH_GLSL ${CMAKE_CURRENT_BINARY_DIR}/generated/bench_glsl.cpp)
+add_custom_command(
+  OUTPUT ${SREFL_EMBEDDED_BENCH_GLSL}
+  COMMAND ${CMAKE_COMMAND} -DGLSL_DIR=${CMAKE_CURRENT_SOURCE_DIR}/host/bench -DOUT=${SREFL_EMBEDDED_BENCH_GLSL}
+          -DFUNCTION=bench_glsl_sources -DHEADER=bench/bench_glsl.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/embed_glsl.cmake
+  DEPENDS ${SREFL_BENCH_GLSL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/tools/embed_glsl.cmake
+  COMMENT "Embedding the bench's shaders")
+target_sources(srefl_gl PRIVATE ${SREFL_EMBEDDED_BENCH_GLSL})
+
 # ACO's statistics (issue 25, host/vk/aco_stats): GL-free and linked to no Vulkan library (a child
 # process opens the loader), so part of srefl_gl beside the bench; with the Vulkan headers where
 # they are, else it says RADV is not available.

@@ -2,6 +2,7 @@
 // real-time size and compared with the double-precision reference, plus the composition and
 // culling scenes. Needs a current OpenGL 4.3+ context. Progress goes to stderr.
 #pragma once
+#include "bench/aco_suite.hpp"
 #include "bench/bench_row.hpp"
 #include "bench/cost_suite.hpp"
 #include "bench/equal_error.hpp"
@@ -31,6 +32,8 @@ struct BenchResult {
     // (glslangValidator or spirv-opt not installed, or failed).
     std::vector<CostRow> costs;
     std::string costs_missing;
+    // ACO's statistics (aco_suite.hpp); empty with aco.why_not saying why (RADV not installed).
+    AcoTable aco;
 };
 
 BenchResult run_bench(const BenchOptions& options);

@@ -1,5 +1,6 @@
 #include "bench/report_files.hpp"
 
+#include "bench/aco_report.hpp"
 #include "bench/sphere_table_rows.hpp"
 
 #include "io/atomic_file.hpp"
@@ -259,8 +260,10 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
                 << r.cost.loops_left << " | " << r.source.what << " |\n";
         }
     }
+    write_aco_section(out, result.aco);
     out << "\nFiles: results.csv (every row, all columns), error_vs_time.png (log-log rel-L1 against ms per "
-           "frame; one panel per object type), shader_cost.csv (the instruction counts above).\n";
+           "frame; one panel per object type), shader_cost.csv (the instruction counts above)"
+        << (result.aco.rows.empty() ? "" : ", aco_cost.csv (ACO's statistics, every family)") << ".\n";
     write_file_atomic(path, out.str());
 }
 

@@ -74,6 +74,9 @@ for sc in circle_fig3a_sized edge_circle_point edge_circle_sized edge_sphere_poi
     grep -q "^$sc," "$DIR/results.csv" || fail "no $sc rows in --quick"
 done
 grep -q "Filtered edges" "$DIR/report.md" || fail "report.md: no filtered edges table"
+grep -q "ACO's statistics" "$DIR/report.md" || fail "report.md: no ACO section"
+grep -q "| pbr_floor |" "$DIR/report.md" || grep -q "Not measured: RADV not available" "$DIR/report.md" ||
+    fail "report.md: neither ACO's figures nor why they are missing"
 grep -q "^,*multi_4" <(cut -d, -f1 "$DIR/results.csv") || fail "no composition scene"
 grep -q "Renderer: " "$DIR/report.md" || fail "report.md: no renderer"
 grep -q "Date: " "$DIR/report.md" || fail "report.md: no date"

@@ -1,6 +1,8 @@
 // `srefl bench [--out DIR] [--quick] [--size W H]`: the error-versus-run-time report (issue 4):
 // DIR/results.csv, DIR/report.md, DIR/error_vs_time.png, and DIR/shader_cost.csv (issue 15: the
-// shaders' instruction counts, where glslangValidator and spirv-opt are installed). Progress on stderr.
+// shaders' instruction counts, where glslangValidator and spirv-opt are installed), DIR/aco_cost.csv
+// (issue 25: ACO's statistics, where RADV is installed). Progress on stderr.
+#include "bench/aco_report.hpp"
 #include "bench/bench_runner.hpp"
 #include "bench/error_time_plot.hpp"
 #include "bench/report_files.hpp"
@@ -22,7 +24,7 @@ int bench_command(Args args) {
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
     if (ec || !std::filesystem::is_directory(out)) throw UsageError("--out: cannot create the folder " + out);
-    for (const char* name : {"/results.csv", "/report.md", "/error_vs_time.png", "/shader_cost.csv"})
+    for (const char* name : {"/results.csv", "/report.md", "/error_vs_time.png", "/shader_cost.csv", "/aco_cost.csv"})
         output_arg("--out", out + name);
 
     auto context = EglContext::create();
@@ -38,8 +40,9 @@ int bench_command(Args args) {
     bench::write_report(out + "/report.md", result, options, report);
     bench::write_error_time_plot(out + "/error_vs_time.png", result.rows);
     const bool costs = bench::write_cost_csv(out + "/shader_cost.csv", result);
-    std::fprintf(stderr, "[bench] wrote %s/results.csv, report.md, error_vs_time.png%s (%.1f s)\n", out.c_str(),
-                 costs ? ", shader_cost.csv" : "", result.seconds);
+    const bool aco = bench::write_aco_csv(out + "/aco_cost.csv", result.aco);
+    std::fprintf(stderr, "[bench] wrote %s/results.csv, report.md, error_vs_time.png%s%s (%.1f s)\n", out.c_str(),
+                 costs ? ", shader_cost.csv" : "", aco ? ", aco_cost.csv" : "", result.seconds);
     return 0;
 }
 

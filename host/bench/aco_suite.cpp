@@ -1,0 +1,112 @@
+#include "bench/aco_suite.hpp"
+
+#include "bench/aco_paths.hpp"
+#include "bench/bench_glsl.hpp"
+#include "bench/cost_suite.hpp"
+#include "bench/suite.hpp"
+#include "gl/view_pass.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <set>
+
+namespace srefl::bench {
+namespace {
+
+// --quick compiles these cases only (of cost_cases()): the empty floor, a filtered disc, the
+// exact sphere, a polygon; with the baseline and the real-time defaults, a few seconds.
+const std::set<std::string> kQuickCases{"floor", "disc_filtered", "sphere_exact", "polygon_exact"};
+
+// The size `render` and `view` draw at by default (render_command.cpp, the viewer's window).
+constexpr int kViewWidth = 960, kViewHeight = 540;
+
+}  // namespace
+
+double AcoTable::fraction(const AcoRow& r, std::size_t f) const {
+    if (rows.empty() || !r.stats.at(f).ok() || !rows[0].stats.at(f).ok() || rows[0].stats[f].inverse_throughput <= 0)
+        return 0.0;
+    return double(r.stats[f].inverse_throughput) / rows[0].stats[f].inverse_throughput;
+}
+
+double AcoTable::term_fraction(const AcoRow& r, std::size_t f) const {
+    if (!r.term || rows.size() < 2 || !rows[1].stats.at(f).ok()) return 0.0;
+    const double whole = fraction(r, f), empty = fraction(rows[1], f);
+    return whole > 0.0 && empty > 0.0 ? whole - empty : 0.0;
+}
+
+std::vector<AcoShader> aco_shaders(bool quick, const std::vector<BenchRow>& timed) {
+    const std::string fullscreen = compose_floor_shader({}, FloorStage::fullscreen_vertex, Target::vk450);
+    std::vector<AcoShader> out;
+    out.push_back({"pbr_floor",
+                   "the baseline: a PBR floor (Lambert + GGX, one light, albedo/normal/ORM textures, 3x3 PCF shadow)",
+                   fullscreen, bench_glsl_sources().at("pbr_floor.frag.glsl"), false});
+    for (const CostCase& c : cost_cases()) {
+        // The cheapest-path cases are the same shader as their case of every path.
+        if (c.path != CostPath::all || (quick && !kQuickCases.count(c.name))) continue;
+        out.push_back({c.name, c.what, fullscreen, compose_floor_shader(c.variant, FloorStage::map_fragment, Target::vk450),
+                       c.name != "floor"});
+    }
+    for (AcoShader& p : sphere_path_shaders()) out.push_back(std::move(p));
+    std::set<FloorVariant> seen;
+    for (const BenchScene& s : accuracy_suite(quick)) {
+        const FloorVariant v = view_floor(s.scene, ViewSettings{}, kViewWidth, kViewHeight).variant;
+        if (!seen.insert(v).second) continue;
+        out.push_back({"view_default." + s.name,
+                       "the one-pass floor `render` and `view` compile for " + s.name + " by default (960x540)",
+                       compose_floor_shader(v, FloorStage::view_vertex, Target::vk450),
+                       compose_floor_shader(v, FloorStage::view_fragment, Target::vk450), false});
+    }
+    if (quick) return out;
+    std::set<FloorVariant> timed_seen;
+    for (const BenchRow& r : timed) {
+        if (!r.shader || !timed_seen.insert(*r.shader).second) continue;
+        out.push_back({"timed." + r.scene + "." + r.method + "." + r.variant,
+                       "the map pass timed for " + r.scene + " (" + r.method + ", " + r.variant + ")", fullscreen,
+                       compose_floor_shader(*r.shader, FloorStage::map_fragment, Target::vk450), false});
+    }
+    return out;
+}
+
+AcoTable bench_aco_table(const std::vector<AcoShader>& shaders) {
+    AcoTable table;
+    table.why_not = vk::radv_missing();
+    const std::vector<std::string>& families = vk::aco_families();
+    const auto t0 = std::chrono::steady_clock::now();
+    if (table.why_not.empty()) {
+        std::vector<vk::AcoShaderText> texts;
+        for (const AcoShader& s : shaders) texts.push_back({s.vertex, s.fragment});
+        std::vector<std::vector<vk::AcoStats>> stats = vk::aco_stats(texts, families);
+        for (std::size_t i = 0; i < shaders.size(); ++i)
+            table.rows.push_back({shaders[i].name, shaders[i].what, shaders[i].term, std::move(stats[i])});
+        // Without the baseline on the first family there is nothing to compare with.
+        if (table.rows.empty() || !table.rows[0].stats[0].ok())
+            table.why_not = table.rows.empty() ? "no shader" : table.rows[0].stats[0].why_not;
+    }
+    if (!table.why_not.empty()) {
+        table.rows.clear();
+        std::fprintf(stderr, "[bench] no ACO statistics: %s\n", table.why_not.c_str());
+        return table;
+    }
+    for (const AcoRow& r : table.rows) {
+        std::string line;
+        for (std::size_t f = 0; f < families.size(); ++f) {
+            const vk::AcoStats& s = r.stats[f];
+            char cell[160];
+            if (s.ok())
+                std::snprintf(cell, sizeof cell, "  %s: %4d instr %3d VGPR %2d waves %6d lat %6d inv.thr (%.2fx PBR)",
+                              families[f].c_str(), s.instructions, s.vgprs, s.subgroups_per_simd, s.latency,
+                              s.inverse_throughput, table.fraction(r, f));
+            else
+                std::snprintf(cell, sizeof cell, "  %s: failed (%.100s)", families[f].c_str(), s.why_not.c_str());
+            line += cell;
+        }
+        std::fprintf(stderr, "[bench] aco %-28s%s\n", r.name.c_str(), line.c_str());
+    }
+    table.path_weighted = path_weighted_section(table, sphere_skip_share());
+    std::fprintf(stderr, "[bench] aco: %zu shaders x %zu families compiled in %.1f s\n", table.rows.size(),
+                 families.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return table;
+}
+
+}  // namespace srefl::bench
