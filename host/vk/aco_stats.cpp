@@ -101,7 +101,7 @@ struct Device {
 
 Device open_device() {
     void* loader = dlopen(kLoader, RTLD_NOW | RTLD_LOCAL);
-    if (!loader) throw ChildError(std::string("RADV not available: no Vulkan loader (") + kLoader + ")");
+    if (!loader) throw ChildError(std::string("RADV not available: no Vulkan loader (") + kLoader + "; Debian: libvulkan1)");
     auto gipa = reinterpret_cast<PFN_vkGetInstanceProcAddr>(dlsym(loader, "vkGetInstanceProcAddr"));
     if (!gipa) throw ChildError("RADV not available: the Vulkan loader has no vkGetInstanceProcAddr");
 #define SREFL_LOAD(instance, name) auto name = reinterpret_cast<PFN_##name>(gipa(instance, #name))
@@ -332,10 +332,8 @@ std::string radv_missing() {
     if (icd.empty() || !fs::is_regular_file(icd, ec))
         return "RADV not available: no RADV driver manifest (" + (icd.empty() ? "radeon_icd.*.json" : icd) +
                "; Debian: mesa-vulkan-drivers)";
-    void* loader = dlopen(kLoader, RTLD_LAZY | RTLD_LOCAL | RTLD_NOLOAD);
-    if (!loader) loader = dlopen(kLoader, RTLD_LAZY | RTLD_LOCAL);  // loading runs no Vulkan call
-    if (!loader) return std::string("RADV not available: no Vulkan loader (") + kLoader + "; Debian: libvulkan1)";
-    dlclose(loader);
+    // The loader itself is opened in the child only (its missing is the child's answer): loaded
+    // here, it would be this process's, set up before the child picks its driver.
     return "";
 #endif
 }

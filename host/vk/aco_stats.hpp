@@ -7,7 +7,8 @@
 // The compile runs in a child process (fork): RADV's family and the loader's driver
 // (VK_ICD_FILENAMES) are read from the environment, which the child sets before it opens the
 // Vulkan loader (dlopen), so the calling process's own Vulkan or OpenGL state is never touched
-// and srefl needs no Vulkan library to start. GL-free.
+// and srefl needs no Vulkan library to start. GL-free. The child's stderr (RADV's warning that the
+// null device is not conformant) is dropped unless SREFL_ACO_VERBOSE is set.
 #pragma once
 #include <string>
 #include <vector>
@@ -28,8 +29,9 @@ struct AcoStats {
 // The families the bench reports: RDNA2, RDNA3, GCN5.
 const std::vector<std::string>& aco_families();
 
-// "" where RADV can be tried (its ICD file and the Vulkan loader are installed), else
-// "RADV not available: <why>". A "" does not promise the compile works: aco_stats says.
+// "" where RADV can be tried (its driver manifest, radeon_icd.*.json, is installed), else
+// "RADV not available: <why>". A "" does not promise the compile works (the loader, the family):
+// aco_stats says.
 std::string radv_missing();
 
 // A pipeline's two stages, Vulkan GLSL 450 (a full #version 450 text each).
