@@ -35,7 +35,9 @@ TEST(AcoStats, EveryFamilyGivesEveryFigure) {
     for (std::size_t f = 0; f < families.size(); ++f) {
         const std::string& family = families[f];
         const AcoStats& s = stats[0][f];
-        if (s.why_not.find("glslangValidator") != std::string::npos) GTEST_SKIP() << s.why_not;
+        // No glslang, or RADV's manifest without a loader: not installed, skipped.
+        if (s.why_not.find("glslangValidator") != std::string::npos || s.why_not.rfind("RADV not available", 0) == 0)
+            GTEST_SKIP() << s.why_not;
         ASSERT_TRUE(s.ok()) << family << ": " << s.why_not;
         EXPECT_NE(s.device.find("RADV"), std::string::npos) << s.device;
         EXPECT_GT(s.instructions, 0) << family;
