@@ -21,7 +21,19 @@ std::string forced(std::string text, const std::string& with) {
     return text.replace(at, kBranch.size(), with);
 }
 
-constexpr int kWaveSide = 8;  // wave64 as 8 x 8 fragments
+// The share of the grid's w x h tiles (a wave's fragments) wholly past, past(i, j) per fragment.
+template <class Past>
+double tiles_past(int width, int height, int w, int h, Past past) {
+    long long whole = 0, all = 0;
+    for (int j0 = 0; j0 < height; j0 += h)
+        for (int i0 = 0; i0 < width; i0 += w) {
+            bool all_past = true;
+            for (int j = j0; j < std::min(height, j0 + h) && all_past; ++j)
+                for (int i = i0; i < std::min(width, i0 + w) && all_past; ++i) all_past = past(i, j);
+            whole += all_past, ++all;
+        }
+    return double(whole) / double(all);
+}
 
 }  // namespace
 
@@ -50,19 +62,11 @@ PathShare sphere_skip_share(int width, int height) {
             const double dx = F.x - o.center.x, dz = F.y - o.center.z;
             return dx * dx + dz * dz > rho * rho;
         };
-        long long pixels = 0, waves = 0, all_waves = 0;
-        for (int j0 = 0; j0 < height; j0 += kWaveSide)
-            for (int i0 = 0; i0 < width; i0 += kWaveSide) {
-                bool whole = true;
-                for (int j = j0; j < std::min(height, j0 + kWaveSide); ++j)
-                    for (int i = i0; i < std::min(width, i0 + kWaveSide); ++i) {
-                        const bool p = past(i, j);
-                        pixels += p;
-                        whole = whole && p;
-                    }
-                waves += whole, ++all_waves;
-            }
-        return {s.name, double(pixels) / (double(width) * height), double(waves) / double(all_waves)};
+        long long pixels = 0;
+        for (int j = 0; j < height; ++j)
+            for (int i = 0; i < width; ++i) pixels += past(i, j);
+        return {s.name, double(pixels) / (double(width) * height), tiles_past(width, height, 8, 8, past),
+                tiles_past(width, height, 8, 4, past)};
     }
     return {};
 }
@@ -79,19 +83,22 @@ std::string path_weighted_section(const AcoTable& table, const PathShare& share)
     char line[1024];
     std::snprintf(line, sizeof line,
                   "\nPath-weighted (the exact sphere's early-out on %s's 1920x1080 map, rho_c at epsilon 1e-3): "
-                  "%.1f %% of the fragments and %.1f %% of the 8x8 waves lie wholly past rho_c and run the skip path; "
-                  "the other waves pay the solve. Weighted inverse throughput = waves share x skip + (1 - share) x "
-                  "solve:\n\n| family | both sides (as compiled) | skip path | solve path | path-weighted | x PBR |\n"
-                  "|---|---|---|---|---|---|\n",
-                  share.scene.c_str(), 100.0 * share.pixels_skip, 100.0 * share.waves_skip);
+                  "%.1f %% of the fragments, %.1f %% of the 8x8 waves (wave64) and %.1f %% of the 8x4 (wave32) lie "
+                  "wholly past rho_c and run the skip path; the other waves pay the solve. Weighted inverse "
+                  "throughput = share x skip + (1 - share) x solve, the share of the family's wave size:\n\n"
+                  "| family | wave | both sides (as compiled) | skip path | solve path | path-weighted | x PBR |\n"
+                  "|---|---|---|---|---|---|---|\n",
+                  share.scene.c_str(), 100.0 * share.pixels_skip, 100.0 * share.waves_skip_64,
+                  100.0 * share.waves_skip_32);
     out << line;
     const auto& families = vk::aco_families();
     for (size_t f = 0; f < families.size(); ++f) {
         if (!skip->stats[f].ok() || !solve->stats[f].ok() || !both->stats[f].ok() || !table.rows[0].stats[f].ok())
             continue;
-        const double w = share.waves_skip * skip->stats[f].inverse_throughput +
-                         (1.0 - share.waves_skip) * solve->stats[f].inverse_throughput;
-        std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %.0f | %.2f |\n", families[f].c_str(),
+        const int wave = solve->stats[f].subgroup_size;
+        const double p = wave == 32 ? share.waves_skip_32 : share.waves_skip_64;
+        const double w = p * skip->stats[f].inverse_throughput + (1.0 - p) * solve->stats[f].inverse_throughput;
+        std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %d | %.0f | %.2f |\n", families[f].c_str(), wave,
                       both->stats[f].inverse_throughput, skip->stats[f].inverse_throughput,
                       solve->stats[f].inverse_throughput, w, w / table.rows[0].stats[f].inverse_throughput);
         out << line;

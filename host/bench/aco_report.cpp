@@ -64,14 +64,14 @@ bool write_aco_csv(const std::string& path, const AcoTable& table) {
     if (table.rows.empty()) return false;
     std::ostringstream out;  // written whole, atomically
     out << "shader,family,device,instructions,vgprs,sgprs,spilled_vgprs,spilled_sgprs,code_size,subgroups_per_simd,"
-           "latency,inverse_throughput,fraction_of_pbr,term_fraction_of_pbr,error\n";
+           "latency,inverse_throughput,subgroup_size,fraction_of_pbr,term_fraction_of_pbr,error\n";
     const auto& families = vk::aco_families();
     for (const AcoRow& r : table.rows)
         for (std::size_t f = 0; f < families.size(); ++f) {
             const vk::AcoStats& s = r.stats[f];
             out << r.name << ',' << families[f] << ",\"" << s.device << "\"," << s.instructions << ',' << s.vgprs << ','
                 << s.sgprs << ',' << s.spilled_vgprs << ',' << s.spilled_sgprs << ',' << s.code_size << ','
-                << s.subgroups_per_simd << ',' << s.latency << ',' << s.inverse_throughput << ','
+                << s.subgroups_per_simd << ',' << s.latency << ',' << s.inverse_throughput << ',' << s.subgroup_size << ','
                 << fraction_cell(table.fraction(r, f)) << ',' << fraction_cell(table.term_fraction(r, f)) << ",\""
                 << s.why_not << "\"\n";
         }

@@ -52,6 +52,7 @@ const Field kFields[] = {
     {"Spilled VGPRs", &AcoStats::spilled_vgprs},   {"Code size", &AcoStats::code_size},
     {"Subgroups per SIMD", &AcoStats::subgroups_per_simd}, {"Latency", &AcoStats::latency},
     {"Inverse Throughput", &AcoStats::inverse_throughput},
+    {"subgroup size", &AcoStats::subgroup_size},  // the executable's property, not a statistic: sent as one
 };
 
 #ifdef SREFL_HAS_VULKAN_HEADERS
@@ -272,6 +273,7 @@ std::string pipeline_stats(const Device& d, const std::vector<uint32_t>& vertex,
     SREFL_VK(d.vkGetPipelineExecutablePropertiesKHR(device, &pipeline_info, &executables, properties.data()));
     for (uint32_t e = 0; e < executables; ++e) {
         if (!(properties[e].stages & VK_SHADER_STAGE_FRAGMENT_BIT)) continue;
+        out += "subgroup size\t" + std::to_string(properties[e].subgroupSize) + "\n";
         VkPipelineExecutableInfoKHR which{};
         which.sType = VK_STRUCTURE_TYPE_PIPELINE_EXECUTABLE_INFO_KHR;
         which.pipeline = pipeline;

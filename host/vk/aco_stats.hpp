@@ -23,6 +23,7 @@ struct AcoStats {
     int subgroups_per_simd = 0;  // occupancy: waves a SIMD can hold at these register counts
     int latency = 0;             // ACO's estimate of one wave's cycles, alone on its SIMD
     int inverse_throughput = 0;  // ACO's estimate of cycles per wave with the SIMD full (its cost in a busy frame)
+    int subgroup_size = 0;       // the fragment shader's wave: 32 or 64 fragments
     bool ok() const { return why_not.empty(); }
 };
 

@@ -45,6 +45,7 @@ TEST(AcoStats, EveryFamilyGivesEveryFigure) {
         EXPECT_GT(s.subgroups_per_simd, 0) << family;
         EXPECT_GT(s.latency, 0) << family;
         EXPECT_GT(s.inverse_throughput, 0) << family;
+        EXPECT_TRUE(s.subgroup_size == 32 || s.subgroup_size == 64) << family << ": " << s.subgroup_size;
     }
 }
 
