@@ -196,10 +196,12 @@ Object parse_cylinder(const json& j, const std::string& field) {
     Object o;
     o.type = ObjectType::cylinder;
     o.center = vec3(required(j, "center", field), field + ".center");
+    // Normalized as a circle's normal is: scaled by its largest component first, so a tiny axis
+    // (1e-300, or a denormal) neither underflows to a zero length nor a huge one overflows.
     const glm::dvec3 axis = vec3(required(j, "axis", field), field + ".axis");
-    const double len = glm::length(axis);
-    if (!(len > 0.0) || !std::isfinite(len)) fail(field + ".axis", "must not be zero");
-    o.axis = axis / len;
+    const double big = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
+    if (!(big > 0.0)) fail(field + ".axis", "must not be zero");
+    o.axis = glm::normalize(axis / big);
     o.normal = o.axis;  // unused by cylinders; kept a unit vector
     o.radius = number(required(j, "radius", field), field + ".radius");
     if (!(o.radius > 0.0)) fail(field + ".radius", "must be > 0, is " + fmt(o.radius));
@@ -425,8 +427,10 @@ Scene parse_scene(const std::string& json_text) {
         const Light& light = scene.lights[k];
         if (!(light.radius > 0.0)) continue;
         const std::string field = (j.contains("light") ? std::string("light") : "lights[" + std::to_string(k) + "]") + ".radius";
-        if (!(light.position.y >= light.radius))
-            fail(field, "the light sphere meets the floor (radius " + fmt(light.radius) + " > height " + fmt(light.position.y) + ")");
+        // Only a sphere that reaches across the floor meets it; one wholly under it lights nothing.
+        if (!(std::abs(light.position.y) >= light.radius))
+            fail(field, "the light sphere meets the floor (radius " + fmt(light.radius) + " > |height| " +
+                            fmt(std::abs(light.position.y)) + ")");
         for (size_t i = 0; i < scene.objects.size(); ++i) {
             const double gap = light_object_distance(light.position, scene.objects[i]);
             if (!(gap >= light.radius))

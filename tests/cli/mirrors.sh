@@ -22,6 +22,11 @@ for name in off_plane non_convex repeated collinear two; do
 done
 printf '{"light": {"position": [0, 1, 0]}, "objects": [{"type": "cylinder", "center": [0, 2, 0], "axis": [0, 0, 0], "radius": 0.5, "height": 1}]}\n' >"$DIR/zero_axis.json"
 expect 2 "^srefl: $DIR/zero_axis.json: objects\[0\]\.axis: " "$SREFL" points "$DIR/zero_axis.json"
+# An axis of any non-zero size is normalized, as a circle's normal is (1e-300 and a denormal).
+for axis in '[1e-300, 0, 0]' '[1e-300, 1e-300, 0]' '[5e-324, 0, 0]'; do
+    printf '{"light": {"position": [0, 1, 0]}, "objects": [{"type": "cylinder", "center": [0, 2, 0], "axis": %s, "radius": 0.5, "height": 1}]}\n' "$axis" >"$DIR/tiny_axis.json"
+    expect 0 "" "$SREFL" points "$DIR/tiny_axis.json"
+done
 printf '{"light": {"position": [0, 2.1, 0.2]}, "objects": [{"type": "cylinder", "center": [0, 2, 0], "axis": [0, 0, 1], "radius": 0.5, "height": 1}]}\n' >"$DIR/inside.json"
 expect 2 "^srefl: $DIR/inside.json: objects\[0\]: light\.position is inside the cylinder" "$SREFL" points "$DIR/inside.json"
 

@@ -28,5 +28,22 @@ expect 2 "^srefl: $DIR/meets_sphere.json: lights\[1\]\.radius: .*meets objects\[
 printf '{"light": {"position": [3, 0.4, 0], "radius": 0.5}, "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.5}]}' >"$DIR/meets_floor.json"
 expect 2 "^srefl: $DIR/meets_floor.json: light\.radius: .*floor" "$SREFL" points "$DIR/meets_floor.json"
 
+# A light sphere wholly under the floor does not meet it: a valid scene that lights nothing, in
+# every pass (no NaN), and points says why.
+printf '{"light": {"position": [0, -1, 0], "radius": 0.5}, "objects": [{"type": "circle", "center": [0, 2, 0], "radius": 1}, {"type": "polygon", "vertices": [[1, 2, 1], [2, 2, 1], [2, 2, 2]]}, {"type": "sphere", "center": [-2, 2, 0], "radius": 0.5}]}' >"$DIR/under.json"
+expect 0 "" "$SREFL" points "$DIR/under.json"
+grep -q '"reflects": true' "$DIR/out" && fail "a light under the floor reflects"
+grep -q '"reason"' "$DIR/out" || fail "points does not say why a light under the floor lights nothing"
+printf '0 0 0 0 1 0\n0 3 0 0 -1 0\n1 1 0 -1 0 0\n' >"$DIR/under.txt"
+for cpu in --cpu ""; do
+    for method in exact paper; do
+        expect 0 "" "$SREFL" floor "$DIR/under.json" -o "$DIR/under.pfm" --extent -4 -4 4 4 --size 8 8 --method $method $cpu
+        python3 -c "import sys; d = open(sys.argv[1], 'rb').read(); sys.exit(0 if d.endswith(bytes(256)) else 1)" "$DIR/under.pfm" ||
+            fail "floor $method $cpu: the light under the floor lights something (or NaN)"
+        expect 0 "" "$SREFL" probe "$DIR/under.json" --points "$DIR/under.txt" --method $method $cpu
+        [ "$(tr '\n' ' ' <"$DIR/out")" = "0 0 0 " ] || fail "probe $method $cpu under the floor: $(tr '\n' ' ' <"$DIR/out")"
+    done
+done
+expect 0 "" "$SREFL" render "$DIR/under.json" -o "$DIR/under.png" --size 8 8
 [ "$failures" -eq 0 ] && echo "sized_light: all passed"
 exit $((failures > 0))
