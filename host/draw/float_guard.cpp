@@ -53,6 +53,19 @@ FloatPolygon float_polygon(glm::dvec3 P, glm::dvec3 n, const std::vector<glm::dv
     return f;
 }
 
+bool float_outline_holds(glm::vec3 center, const std::vector<glm::vec3>& vertices, glm::dvec3 n) {
+    const size_t count = vertices.size();
+    int left = 0, right = 0;
+    for (size_t i = 0; i < count; ++i) {
+        const glm::dvec3 a = glm::dvec3(vertices[i]) - glm::dvec3(center);
+        const glm::dvec3 b = glm::dvec3(vertices[(i + 1) % count]) - glm::dvec3(center);
+        const glm::dvec3 c = glm::dvec3(vertices[(i + 2) % count]) - glm::dvec3(center);
+        const double turn = glm::dot(glm::cross(b - a, c - b), n);
+        left += turn > 0.0, right += turn < 0.0;
+    }
+    return left == int(count) || right == int(count);
+}
+
 float float_cylinder_radius(glm::dvec3 C, glm::dvec3 axis, double r, const std::vector<glm::dvec3>& lights) {
     float rf = float(r);
     const glm::vec3 Cf(C), af(axis);

@@ -35,6 +35,14 @@ struct FloatPolygon {
 FloatPolygon float_polygon(glm::dvec3 P, glm::dvec3 n, const std::vector<glm::dvec3>& vertices,
                            const std::vector<glm::dvec3>& lights);
 
+// Whether float32 holds the polygon's outline: the float vertices, relative to the float center as
+// the shader takes them, turn strictly one way about n at every vertex. A plate far smaller than
+// the rounding of its position (1e-9 wide at 1 from the pass's origin) rounds to one point or a
+// segment; every edge test of the shader is then 0 and every point counts as inside it, a mirror
+// without end. Such a polygon is packed with a zero normal, so every side test fails and it draws
+// nothing (no reflection, no shadow, no occlusion): its patch is below float32's resolution there.
+bool float_outline_holds(glm::vec3 center, const std::vector<glm::vec3>& vertices, glm::dvec3 n);
+
 // The cylinder's float radius: float(r), shrunk where needed so that every light the double
 // scene has outside the side surface's circle (distance from the axis > r) keeps a float distance
 // from the float axis a few ULP over it, as the shader's in-plane solver computes that distance.

@@ -59,11 +59,14 @@ void pack_occlusion_block(const DrawList& d, glm::dvec3 origin, std::vector<unsi
         put(o.center - origin, o.radius), put(o.normal, 0.0);
     for (const Object& o : d.occlusion.blockers[int(OcclusionKind::sphere)]) put(o.center - origin, o.radius);
     for (const Object& o : d.occlusion.blockers[int(OcclusionKind::polygon)]) {
+        std::vector<glm::vec3> f;
+        for (const glm::dvec3& v : o.vertices) f.push_back(glm::vec3(v - origin));
         for (size_t i = 0; i < size_t(ref::kPolygonMaxVertices); ++i)
             if (i < o.vertices.size()) put(o.vertices[i] - origin, 0.0);
             else blockers.push_back({{0.0f, 0.0f, 0.0f, 0.0f}});
         put(o.center - origin, double(o.vertices.size()));
-        put(o.normal, 0.0);
+        // An outline float32 cannot hold would block every segment through its plane: none.
+        put(float_outline_holds(glm::vec3(o.center - origin), f, o.normal) ? o.normal : glm::dvec3(0.0), 0.0);
     }
     for (const Object& o : d.occlusion.blockers[int(OcclusionKind::cylinder)])
         put(o.center - origin, o.radius), put(o.axis, o.height);
@@ -244,7 +247,8 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
             p.count = float(o.vertices.size());
             planes.push_back(p);
             PolygonNormalStd140 n{};
-            put3(n.normal, glm::vec3(o.normal));
+            const bool holds = float_outline_holds(f.center, f.vertices, o.normal);
+            put3(n.normal, holds ? glm::vec3(o.normal) : glm::vec3(0.0f));  // not held: draws nothing
             n.reflectance = float(o.reflectance);
             normals.push_back(n);
         }
@@ -270,10 +274,15 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
                     if (patch.bounded && i < patch.count) put3(c.position, glm::vec3(patch.points[size_t(i)]));
                     corners.push_back(c);
                 }
+                // Where float32 cannot hold the plate, its patch is no better: the inverse test,
+                // which its zero normal turns off (float_outline_holds).
+                std::vector<glm::vec3> f;
+                for (const glm::dvec3& v : rel) f.push_back(glm::vec3(v));
+                const bool holds = float_outline_holds(glm::vec3(o.center - origin), f, o.normal);
                 PolygonPatchStd140 p{};
                 put3(p.virtual_light, glm::vec3(ref::mirror_virtual_light(l.position - origin, o.center - origin, o.normal)));
                 p.power = float(o.reflectance * l.intensity);
-                p.count = patch.bounded ? float(patch.count) : 0.0f;
+                p.count = patch.bounded && holds ? float(patch.count) : 0.0f;
                 patches.push_back(p);
             }
         if (d.lights.empty()) {  // no light: one light's pairs, never lit

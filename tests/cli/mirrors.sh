@@ -54,6 +54,32 @@ expect 0 "" "$SREFL" shader "$SRC/scenes/cylinder/horizontal_light_below.json"
 grep -q "srefl_cylinder_irradiance_exact" "$DIR/out" || fail "srefl shader: no cylinder term"
 expect 2 "objects\[0\]: --method splat takes polygon objects with --cpu only in this build$" \
     "$SREFL" floor "$SRC/scenes/polygon/square_horizontal.json" -o "$DIR/g.pfm" --size 8 8 --method splat
+# A plate far below float32's resolution where it sits relative to the map's centre (0, -1) (1e-9
+# and 1e-20 wide, 1e-8 at (1, 2, 1)) is not a mirror without end on the GPU: beside a disc, the
+# map is the disc's (as --cpu), and probes away from its patch read 0 (they read 0.11 when its
+# outline rounded to one point).
+plate() {  # plate NAME HALF-WIDTH X Z
+    python3 - "$DIR/$1.json" "$2" "$3" "$4" <<'PY'
+import json, sys
+w, x, z = (float(a) for a in sys.argv[2:])
+square = [[x - w, 2, z - w], [x + w, 2, z - w], [x + w, 2, z + w], [x - w, 2, z + w]]
+disc = {"type": "circle", "center": [-1, 2, -1], "radius": 0.5}
+json.dump({"light": {"position": [0.1, 1, 0]}, "objects": [{"type": "polygon", "vertices": square}, disc]}, open(sys.argv[1], "w"))
+PY
+}
+plate plate_1e-9 5e-10 1 1
+plate plate_1e-20 5e-21 0 0
+plate plate_1e-8 5e-9 1 1
+for p in plate_1e-9 plate_1e-20 plate_1e-8; do
+    expect 0 "" "$SREFL" floor "$DIR/$p.json" -o "$DIR/$p.cpu.pfm" --extent -4 -4 4 2 --size 32 32 --cpu
+    expect 0 "" "$SREFL" floor "$DIR/$p.json" -o "$DIR/$p.gpu.pfm" --extent -4 -4 4 2 --size 32 32
+    read -r _ l1 _ _ _ _ _ < <("$SREFL" compare "$DIR/$p.gpu.pfm" "$DIR/$p.cpu.pfm")
+    python3 -c "import sys; sys.exit(0 if $l1 < 1e-4 else 1)" || fail "$p: the GPU map is not the disc's alone: rel_l1 $l1"
+done
+printf '1 0 1 0 1 0\n3 0 3 0 1 0\n-1 0 2 0 1 0\n0 0 0 0 1 0\n' >"$DIR/plate_points.txt"
+expect 0 "" "$SREFL" probe "$DIR/plate_1e-8.json" --points "$DIR/plate_points.txt"
+[ "$(tr '\n' ' ' <"$DIR/out")" = "0 0 0 0 " ] || fail "probes away from a 1e-8 plate's patch: $(tr '\n' ' ' <"$DIR/out")"
+
 # render draws them as mirrors (a polygon as a triangle fan, a cylinder as an open tube).
 expect 0 "" "$SREFL" render "$SRC/scenes/cylinder/can_and_plate.json" -o "$DIR/g.png" --size 64 48
 
