@@ -5,6 +5,8 @@
 #include "shader_interface.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace srefl {
@@ -16,70 +18,98 @@ DrawList probe_draw_list(const Scene& scene, Method method) {
     return make_draw_list(scene, d);
 }
 
-glm::dvec3 probe_origin(const std::vector<Receiver>& receivers) {
-    double x = 0.0, z = 0.0;
-    for (const Receiver& r : receivers) x += r.point.x, z += r.point.z;
-    const double n = double(std::max<std::size_t>(receivers.size(), 1));
-    return {x / n, 0.0, z / n};
+std::vector<glm::dvec3> probe_origins(const Scene& scene) {
+    std::vector<glm::dvec3> origins;
+    for (const Light& l : scene.lights) origins.push_back({l.position.x, 0.0, l.position.z});
+    for (const Object& o : scene.objects) origins.push_back({o.center.x, 0.0, o.center.z});
+    const auto less = [](const glm::dvec3& a, const glm::dvec3& b) { return a.x < b.x || (a.x == b.x && a.z < b.z); };
+    std::sort(origins.begin(), origins.end(), less);
+    origins.erase(std::unique(origins.begin(), origins.end()), origins.end());
+    return origins;
+}
+
+glm::dvec3 probe_origin(const std::vector<glm::dvec3>& origins, glm::dvec3 point) {
+    glm::dvec3 best = origins.front();
+    double best_d = INFINITY;
+    for (const glm::dvec3& o : origins) {
+        const double dx = point.x - o.x, dz = point.z - o.z, d = dx * dx + dz * dz;
+        if (d < best_d) best_d = d, best = o;
+    }
+    return best;
 }
 
 ProbePass::ProbePass(const Scene& scene, Method method, const std::vector<Receiver>& receivers)
-    : count_(receivers.size()) {
-    const DrawList drawn = probe_draw_list(scene, method);
-    const glm::dvec3 origin = probe_origin(receivers);
-    uniforms_ = std::make_unique<SceneUniforms>(drawn, origin);
-    variant_ = variant_of(drawn, method, 1);
+    : receivers_(receivers), drawn_(probe_draw_list(scene, method)) {
+    const std::vector<glm::dvec3> origins = probe_origins(scene);
+    std::vector<std::size_t> group_of(origins.size(), SIZE_MAX);
+    for (std::size_t i = 0; i < receivers_.size(); ++i) {
+        const glm::dvec3 o = probe_origin(origins, receivers_[i].point);
+        const std::size_t k = std::size_t(std::find(origins.begin(), origins.end(), o) - origins.begin());
+        if (group_of[k] == SIZE_MAX) group_of[k] = groups_.size(), groups_.push_back({o, {}});
+        groups_[group_of[k]].members.push_back(i);
+    }
+    variant_ = variant_of(drawn_, method, 1);
     program_ = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
                             compose_probe_shader(variant_, Target::gl330, kProbeReceiversUnit));
     SceneUniforms::bind_blocks(program_.get());
     glUseProgram(program_.get());
     glUniform1i(glGetUniformLocation(program_.get(), "srefl_probe_receivers"), kProbeReceiversUnit);
-
-    width_ = int(std::clamp<std::size_t>(count_, 1, kProbeRowReceivers));
-    height_ = int(std::max<std::size_t>(1, (count_ + kProbeRowReceivers - 1) / kProbeRowReceivers));
-    // Texel (2 x, y): F - origin, (2 x + 1, y): N; differences in double, then float.
-    std::vector<float> texels(std::size_t(width_) * height_ * 8, 0.0f);
-    for (std::size_t i = 0; i < count_; ++i) {
-        const glm::dvec3 F = receivers[i].point - origin, N = receivers[i].normal;
-        float* t = &texels[i * 8];
-        t[0] = float(F.x), t[1] = float(F.y), t[2] = float(F.z), t[3] = 1.0f;
-        t[4] = float(N.x), t[5] = float(N.y), t[6] = float(N.z), t[7] = 0.0f;
-    }
-    receivers_ = GlTexture::create();
-    glActiveTexture(GL_TEXTURE0 + kProbeReceiversUnit);
-    glBindTexture(GL_TEXTURE_2D, receivers_.get());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 2 * width_, height_, 0, GL_RGBA, GL_FLOAT, texels.data());
-
     vao_ = GlVertexArray::create();
-    target_ = GlTexture::create();
-    glBindTexture(GL_TEXTURE_2D, target_.get());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, width_, height_, 0, GL_RED, GL_FLOAT, nullptr);
-    fbo_ = GlFramebuffer::create();
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target_.get(), 0);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw GlError("the probe's float framebuffer (GL_R32F " + std::to_string(width_) + "x" +
-                      std::to_string(height_) + ") is not complete");
     check_gl("probe pass set-up");
 }
 
 std::vector<float> ProbePass::render() {
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
-    glViewport(0, 0, width_, height_);
-    glUseProgram(program_.get());
-    uniforms_->bind();
+    std::vector<float> E(receivers_.size(), 0.0f);
+    for (const Group& g : groups_) {
+        const std::vector<float> e = render(g);
+        for (std::size_t k = 0; k < g.members.size(); ++k) E[g.members[k]] = e[k];
+    }
+    return E;
+}
+
+std::vector<float> ProbePass::render(const Group& group) {
+    const std::size_t count = group.members.size();
+    const SceneUniforms uniforms(drawn_, group.origin);
+    const int width = int(std::clamp<std::size_t>(count, 1, kProbeRowReceivers));
+    const int height = int(std::max<std::size_t>(1, (count + kProbeRowReceivers - 1) / kProbeRowReceivers));
+    // Texel (2 x, y): F - origin, (2 x + 1, y): N; differences in double, then float.
+    std::vector<float> texels(std::size_t(width) * height * 8, 0.0f);
+    for (std::size_t i = 0; i < count; ++i) {
+        const Receiver& r = receivers_[group.members[i]];
+        const glm::dvec3 F = r.point - group.origin, N = r.normal;
+        float* t = &texels[i * 8];
+        t[0] = float(F.x), t[1] = float(F.y), t[2] = float(F.z), t[3] = 1.0f;
+        t[4] = float(N.x), t[5] = float(N.y), t[6] = float(N.z), t[7] = 0.0f;
+    }
+    const GlTexture receivers = GlTexture::create();
     glActiveTexture(GL_TEXTURE0 + kProbeReceiversUnit);
-    glBindTexture(GL_TEXTURE_2D, receivers_.get());
+    glBindTexture(GL_TEXTURE_2D, receivers.get());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 2 * width, height, 0, GL_RGBA, GL_FLOAT, texels.data());
+
+    const GlTexture target = GlTexture::create();
+    glBindTexture(GL_TEXTURE_2D, target.get());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, width, height, 0, GL_RED, GL_FLOAT, nullptr);
+    const GlFramebuffer fbo = GlFramebuffer::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.get(), 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw GlError("the probe's float framebuffer (GL_R32F " + std::to_string(width) + "x" +
+                      std::to_string(height) + ") is not complete");
+    glViewport(0, 0, width, height);
+    glUseProgram(program_.get());
+    uniforms.bind();
+    glActiveTexture(GL_TEXTURE0 + kProbeReceiversUnit);
+    glBindTexture(GL_TEXTURE_2D, receivers.get());
     glBindVertexArray(vao_.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    std::vector<float> all(std::size_t(width_) * height_);
+    std::vector<float> all(std::size_t(width) * height);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, width_, height_, GL_RED, GL_FLOAT, all.data());
+    glReadPixels(0, 0, width, height, GL_RED, GL_FLOAT, all.data());
     check_gl("probe pass read-back");
-    all.resize(count_);  // receiver i is pixel i of the row-major target
+    all.resize(count);  // member i is pixel i of the row-major target
     return all;
 }
 

@@ -27,9 +27,13 @@ constexpr int kProbeRowReceivers = 2048;
 // nothing of a wall's or a ceiling's receivers).
 DrawList probe_draw_list(const Scene& scene, Method method);
 
-// The origin the receivers and the scene are taken relative to (y = 0, as the map pass's): the
-// receivers' mean x and z, so float32 keeps their detail wherever they sit.
-glm::dvec3 probe_origin(const std::vector<Receiver>& receivers);
+// The origins the receivers and the scene are taken relative to (y = 0, as the map pass's): the
+// x, z of the scene's lights and objects, each once. A receiver takes the one nearest to it
+// (probe_origin), a choice of its own and the scene's only: its value does not depend on the
+// other receivers (a far one does not move the origin of the near ones), and float32 keeps the
+// detail between the receiver and the scene near it wherever they sit.
+std::vector<glm::dvec3> probe_origins(const Scene& scene);
+glm::dvec3 probe_origin(const std::vector<glm::dvec3>& origins, glm::dvec3 point);
 
 class ProbePass {
 public:
@@ -37,18 +41,23 @@ public:
     ProbePass(const ProbePass&) = delete;
     ProbePass& operator=(const ProbePass&) = delete;
 
-    std::vector<float> render();  // one draw, read back: E per receiver, in the receivers' order
+    // One draw per origin that some receiver takes, read back: E per receiver, in their order.
+    std::vector<float> render();
     const FloorVariant& variant() const { return variant_; }
 
 private:
-    std::size_t count_ = 0;
-    int width_ = 1, height_ = 1;  // the target's size in receivers
+    struct Group {  // the receivers that take one origin
+        glm::dvec3 origin;
+        std::vector<std::size_t> members;  // indices into receivers_
+    };
+    std::vector<float> render(const Group& group);
+
+    std::vector<Receiver> receivers_;
+    DrawList drawn_;
+    std::vector<Group> groups_;
     FloorVariant variant_;
     GlProgram program_;
     GlVertexArray vao_;
-    GlFramebuffer fbo_;
-    GlTexture target_, receivers_;
-    std::unique_ptr<SceneUniforms> uniforms_;
 };
 
 }  // namespace srefl

@@ -1,5 +1,7 @@
 #include "io/receiver_file.hpp"
 
+#include "scene.hpp"
+
 #include <glm/geometric.hpp>
 #include <algorithm>
 #include <cerrno>
@@ -27,6 +29,27 @@ std::string excerpt(const std::string& token) {
     return token.size() > 32 ? out + "..." : out;
 }
 
+// std::getline with a bound: reads up to the next '\n' but stops once the line passes max bytes
+// (a file without newlines, /dev/zero, must not be read into memory whole). False at the end.
+bool read_line(std::istream& in, std::string& line, std::size_t max, bool& too_long) {
+    line.clear();
+    too_long = false;
+    std::streambuf* buf = in.rdbuf();
+    for (;;) {
+        const int c = buf->sbumpc();
+        if (c == std::char_traits<char>::eof()) {
+            in.setstate(std::ios::eofbit);
+            return !line.empty();
+        }
+        if (c == '\n') return true;
+        if (line.size() == max) {
+            too_long = true;
+            return true;
+        }
+        line += static_cast<char>(c);
+    }
+}
+
 }  // namespace
 
 std::vector<Receiver> parse_receivers(std::istream& in, const std::string& name) {
@@ -36,8 +59,10 @@ std::vector<Receiver> parse_receivers(std::istream& in, const std::string& name)
     auto fail = [&](const std::string& what) {
         throw ReceiverFileError(name + ": line " + std::to_string(number) + ": " + what);
     };
-    while (std::getline(in, line)) {
+    bool too_long = false;
+    while (read_line(in, line, kMaxReceiverLineBytes, too_long)) {
         ++number;
+        if (too_long) fail("longer than " + std::to_string(kMaxReceiverLineBytes) + " bytes");
         bytes += line.size() + 1;
         if (bytes > kMaxReceiverFileBytes)
             throw ReceiverFileError(name + ": larger than " + std::to_string(kMaxReceiverFileBytes >> 20) + " MiB");
@@ -52,6 +77,12 @@ std::vector<Receiver> parse_receivers(std::istream& in, const std::string& name)
         double v[6];
         for (int k = 0; k < 6; ++k)
             if (!parse_number(tokens[size_t(k)], v[k])) fail("not a finite number: \"" + excerpt(tokens[size_t(k)]) + "\"");
+        // The scene's bound on coordinates (docs/usage.md, "Limits"): squares and fourth powers of
+        // the distances to the scene stay inside float32 on the GPU (1e30 would overflow them).
+        for (int k = 0; k < 3; ++k)
+            if (!(std::abs(v[k]) <= kSceneMaxLength))
+                fail("the point's coordinates must be in [-1e+07, 1e+07], " + std::string("xyz").substr(size_t(k), 1) +
+                     " is " + excerpt(tokens[size_t(k)]));
         const glm::dvec3 n{v[3], v[4], v[5]};
         // The largest component first, so a tiny or huge normal neither underflows nor overflows.
         const double scale = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});

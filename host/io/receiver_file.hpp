@@ -15,6 +15,9 @@ namespace srefl {
 // file) fails at once, and the GPU's receiver texture stays within GL's guaranteed sizes.
 constexpr std::size_t kMaxReceiverFileBytes = 64u << 20;  // 64 MiB
 constexpr std::size_t kMaxReceivers = 1'000'000;
+// A line (without its newline): six numbers and a comment fit many times over; a file without
+// newlines (/dev/zero) is refused after this many bytes, not read until memory runs out.
+constexpr std::size_t kMaxReceiverLineBytes = 4096;
 
 // A malformed line, a zero or non-finite normal, a non-finite coordinate, past the limits, or an
 // unreadable file: the message is "PATH: line K: what is wrong" (or "PATH: what is wrong").

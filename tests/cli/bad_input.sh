@@ -96,6 +96,12 @@ s corner '{"light": {"position": [1e7, 1e-7, -1e7], "intensity": 1e12}, "objects
 
 # 4. Every reader has a limit.
 row 2 "srefl: /dev/zero: the file is larger than the limit of 16777216 bytes" "$SREFL" points /dev/zero
+# A points file without newlines is refused at its first over-long line (it used to be read until
+# memory ran out): from a device, through a pipe, on the GPU path and --cpu alike.
+row 2 "srefl: /dev/zero: line 1: longer than 4096 bytes" "$SREFL" probe "$D/valid.json" --points /dev/zero --cpu
+row 2 "srefl: /dev/full: line 1: longer than 4096 bytes" "$SREFL" probe "$D/valid.json" --points /dev/full
+{ printf '0 0 0 0 1 0\n'; head -c 5000 /dev/zero | tr '\0' 1; } >"$D/long_line.txt"
+row 2 "srefl: /dev/stdin: line 2: longer than 4096 bytes" bash -c "cat '$D/long_line.txt' | exec '$SREFL' probe '$D/valid.json' --points /dev/stdin --cpu"
 printf 'Pf\n65536 65536\n-1\n' >"$D/huge.pfm"
 row 2 "srefl: compare $D/huge.pfm: 65536x65536 is past the limit of 268435456 pixels" "$SREFL" compare "$D/huge.pfm" "$D/a.pfm"
 { printf 'Pf\n16384 16384\n-1.0\n'; head -c 40 /dev/zero; } >"$D/short.pfm"

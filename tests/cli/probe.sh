@@ -56,6 +56,33 @@ expect 2 "word.txt: line 1: not a finite number: \"z\"" "$SREFL" probe "$SCENE" 
 expect 2 "missing.txt: cannot be opened" "$SREFL" probe "$SCENE" --points "$DIR/missing.txt" --cpu
 expect 2 "needs --points" "$SREFL" probe "$SCENE" --cpu
 expect 2 "probe --method: paper or exact" "$SREFL" probe "$SCENE" --points "$DIR/wall.txt" --method splat --cpu
+# A receiver's value does not depend on the others: near receivers print the same bits with far
+# ones (10^7 away, inside the disc's reflected cone) in the file as without them (they moved them
+# by 0.3 % when the pass's origin was the receivers' mean), and GPU and --cpu agree at every one.
+# Past 1e7, the scene's coordinate bound: exit 2 naming the line (1e30 overflowed float32).
+printf -- '-1 0 0.2 0 1 0\n0.3 0 -0.4 0 1 0\n-2 0.2 0 1 0 0\n' >"$DIR/near.txt"
+{ cat "$DIR/near.txt"; printf -- '-5e6 -1e7 0 0 1 0\n-4e6 -1e7 1e6 0 1 0\n'; } >"$DIR/far.txt"
+printf '1e30 0 1e30 0 1 0\n' >"$DIR/farther.txt"
+expect 2 "farther.txt: line 1: the point's coordinates must be in \[-1e\+07, 1e\+07\], x is 1e30$" "$SREFL" probe "$SCENE" --points "$DIR/farther.txt" --cpu
+"$SREFL" probe "$SCENE" --points "$DIR/near.txt" >"$DIR/near.gpu" 2>"$DIR/err"
+rc=$?
+if [ $rc -eq 0 ]; then
+    expect 2 "farther.txt: line 1: " "$SREFL" probe "$SCENE" --points "$DIR/farther.txt"
+    expect 0 "" "$SREFL" probe "$SCENE" --points "$DIR/far.txt"
+    [ "$(head -3 "$DIR/out")" = "$(cat "$DIR/near.gpu")" ] ||
+        fail "a far receiver moved the near ones: $(tr '\n' ' ' <"$DIR/near.gpu") against $(head -3 "$DIR/out" | tr '\n' ' ')"
+    cp "$DIR/out" "$DIR/far.gpu"
+    expect 0 "" "$SREFL" probe "$SCENE" --points "$DIR/far.txt" --cpu
+    python3 - "$DIR/far.gpu" "$DIR/out" <<'PY' || fail "GPU and --cpu differ at the far receivers"
+import sys
+g = [float(x) for x in open(sys.argv[1])]
+c = [float(x) for x in open(sys.argv[2])]
+assert len(g) == len(c) == 5 and c[3] > 0 and c[4] > 0, (g, c)
+assert all(abs(a - b) <= 1e-5 * abs(b) for a, b in zip(g, c)), (g, c)
+PY
+elif [ $rc -ne 3 ]; then
+    fail "GPU probe exit $rc: $(cat "$DIR/err")"
+fi
 : >"$DIR/empty.txt"
 expect 0 "" "$SREFL" probe "$SCENE" --points "$DIR/empty.txt"
 [ -s "$DIR/out" ] && fail "no receivers, some output"
