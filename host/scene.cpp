@@ -39,7 +39,7 @@ void allow_only(const json& j, const std::string& field, std::initializer_list<c
     for (const auto& item : j.items()) {
         bool known = false;
         for (const char* k : keys) known = known || item.key() == k;
-        if (!known) fail(field.empty() ? item.key() : field + "." + item.key(), "unknown key");
+        if (!known) fail(field.empty() ? shortened(item.key()) : field + "." + shortened(item.key()), "unknown key");
     }
 }
 
@@ -108,7 +108,7 @@ Object parse_object(const json& j, const std::string& field) {
         if (j.contains("normal")) fail(field + ".normal", "only circles have a normal");
         allow_only(j, field, {"type", "center", "radius", "reflectance"});
     } else {
-        fail(field + ".type", "must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\", not \"" + type.get<std::string>() + "\"");
+        fail(field + ".type", "must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\", not \"" + shortened(type.get<std::string>()) + "\"");
     }
     o.center = vec3(required(j, "center", field), field + ".center");
     o.radius = number(required(j, "radius", field), field + ".radius");
@@ -288,7 +288,7 @@ json parse_json(const std::string& text) {
     try {
         return json::parse(mark_overflowing_numbers(text));
     } catch (const json::exception& e) {
-        throw SceneError(printable(std::string("not valid JSON: ") + e.what()));
+        throw SceneError(printable(std::string("not valid JSON: ") + shortened_json_error(e.what())));
     }
 }
 

@@ -51,4 +51,22 @@ std::string printable(std::string_view text) {
     return out;
 }
 
+std::string shortened(std::string_view text, size_t max) {
+    if (text.size() <= max) return std::string(text);
+    size_t n = max;
+    while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;  // a continuation byte
+    return std::string(text.substr(0, n)) + "...";
+}
+
+std::string shortened_json_error(const std::string& what) {
+    // nlohmann: "...; last read: 'TOKEN'" and perhaps "; expected ...".
+    const std::string mark = "last read: '";
+    const size_t at = what.find(mark);
+    if (at == std::string::npos) return shortened(what, 512);
+    const size_t from = at + mark.size();
+    size_t to = what.rfind("'; expected");
+    if (to == std::string::npos || to < from) to = what.size() > from && what.back() == '\'' ? what.size() - 1 : what.size();
+    return what.substr(0, from) + shortened(what.substr(from, to - from)) + shortened(what.substr(to), 512);
+}
+
 }  // namespace srefl

@@ -69,11 +69,11 @@ std::vector<Case> parse_catalog(const std::string& text, const std::string& file
     try {
         j = json::parse(text);
     } catch (const json::exception& e) {
-        throw SceneError(printable(file + ": not valid JSON: " + e.what()));
+        throw SceneError(printable(file + ": not valid JSON: " + shortened_json_error(e.what())));
     }
     if (!j.is_object()) f.fail("cases", "the catalog must be an object {\"cases\": [...]}");
     for (const auto& item : j.items())
-        if (item.key() != "cases") f.fail(item.key(), "unknown key");
+        if (item.key() != "cases") f.fail(shortened(item.key()), "unknown key");
     if (!j.contains("cases") || !j["cases"].is_array()) f.fail("cases", "must be an array");
     std::vector<Case> cases;
     for (size_t i = 0; i < j["cases"].size(); ++i) {
@@ -83,7 +83,7 @@ std::vector<Case> parse_catalog(const std::string& text, const std::string& file
         for (const auto& item : c.items()) {
             bool known = false;
             for (const char* k : {"name", "what", "scene", "extent", "size", "bound", "bound_why", "point_bound", "filter"}) known = known || item.key() == k;
-            if (!known) f.fail(at + "." + item.key(), "unknown key");
+            if (!known) f.fail(at + "." + shortened(item.key()), "unknown key");
         }
         Case k;
         k.name = f.text(c, "name", at);
@@ -137,7 +137,7 @@ std::vector<Case> load_catalog(const std::string& dir) {
         try {
             return load_scene(path);
         } catch (const SceneError& e) {
-            throw SceneError(path + ": " + e.what());
+            throw SceneError(dir + "/" + shortened(scene) + ": " + e.what());
         }
     });
 }

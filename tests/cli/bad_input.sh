@@ -50,6 +50,11 @@ row 1 "srefl: stdout: cannot write: No space left on device" sh -c "'$SREFL' com
 printf 'old' >"$D/old.pfm"
 row 1 "srefl: $D/old.pfm: cannot write: File too large" bash -c "trap '' XFSZ; ulimit -f 4; exec '$SREFL' floor '$D/valid.json' -o '$D/old.pfm' --size 64 64 --cpu"
 [ "$(cat "$D/old.pfm")" = old ] || fail "a failed write destroyed the old file"
+# Without the caller's trap: srefl ignores SIGXFSZ itself, so the write fails (EFBIG), the
+# temporary file is removed and the exit says why (it used to be killed, leaving .old.pfm.srefl-*).
+row 1 "srefl: $D/old.pfm: cannot write: File too large" bash -c "ulimit -f 4; exec '$SREFL' floor '$D/valid.json' -o '$D/old.pfm' --size 64 64 --cpu"
+[ "$(cat "$D/old.pfm")" = old ] || fail "a write past the file size limit destroyed the old file"
+ls -A "$D" | grep -q 'srefl-' && fail "a write past the file size limit left a temporary file: $(ls -A "$D" | grep 'srefl-')"
 
 # 2. Fail before the work: the output is checked before rendering (a 16384^2 --cpu map would take
 # minutes; the timeout of row() catches a check made after it).
@@ -145,6 +150,18 @@ s newline '{"light": {"position": [0, 1, 0]}, "objects": [], "a\nb\u0000c\u001b[
 row 2 "srefl: $D/newline.json: a\\nb\\0c\\x1B[2J\\xC2\\x85: unknown key" "$SREFL" points "$D/newline.json"
 s type '{"light": {"position": [0, 1, 0]}, "objects": [{"type": "cu\nbe"}]}'
 row 2 "srefl: $D/type.json: objects[0].type: must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\", not \"cu\\nbe\"" "$SREFL" points "$D/type.json"
+# A name of 1 MB is quoted by its first 64 bytes and "...", not as a 1 MB line.
+long=$(head -c 1000000 /dev/zero | tr '\0' k)
+k64=$(head -c 64 /dev/zero | tr '\0' k)
+s long_key "{\"light\": {\"position\": [0, 1, 0]}, \"objects\": [], \"$long\": 1}"
+row 2 "srefl: $D/long_key.json: $k64...: unknown key" "$SREFL" points "$D/long_key.json"
+s long_type "{\"light\": {\"position\": [0, 1, 0]}, \"objects\": [{\"type\": \"$long\"}]}"
+row 2 "srefl: $D/long_type.json: objects[0].type: must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\", not \"$k64...\"" "$SREFL" points "$D/long_type.json"
+s long_token "{\"light\": {\"position\": [0, 1, 0]}, \"objects\": [], \"$long"
+row 2 "srefl: $D/long_token.json: not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 1000052: syntax error while parsing object key - invalid string: missing closing quote; last read: '\"$(head -c 63 /dev/zero | tr '\0' k)...'; expected string literal" "$SREFL" points "$D/long_token.json"
+mkdir -p "$D/longcat"
+printf '{"cases": [], "%s": 1}' "$long" >"$D/longcat/catalog.json"
+row 2 "srefl: $D/longcat/catalog.json: $k64...: unknown key" "$SREFL" stability --cpu --catalog "$D/longcat"
 printf '{"light": {"position": [0, 1, 0]}, "objects": [], "\xff\xfe": 1}' >"$D/utf8.json"
 row 2 "srefl: $D/utf8.json: not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 52: syntax error while parsing object key - invalid string: ill-formed UTF-8 byte; last read: '\"\\xFF'; expected string literal" "$SREFL" points "$D/utf8.json"
 row 2 "srefl: usage: srefl COMMAND ... (commands: bench, compare, floor, points, probe, render, shader, stability, view; srefl --help for each one's options)" "$SREFL"
@@ -160,6 +177,7 @@ for blocks in 1 4 16 64; do
     printf 'old' >"$D/kept.pfm"
     { bash -c "ulimit -f $blocks; exec '$SREFL' floor '$D/valid.json' -o '$D/kept.pfm' --extent -2 -2 2 2 --size 256 256 --cpu"; } 2>/dev/null
     cmp -s "$D/kept.pfm" "$D/old" || fail "killed after $blocks KiB of the write: the old file is gone"
+    ls -A "$D" | grep -q 'kept.pfm.srefl-' && fail "stopped after $blocks KiB of the write: a temporary file is left"
 done
 printf 'old' >"$D/killed.pfm"
 for delay in 0.05 0.1 0.15 0.2 0.25 0.3 0.4 0.5 0.7 1.0; do

@@ -28,6 +28,11 @@ for target in gl330 es300 vk450; do
         done
     done
 done
+# The splat has no floor shader: a usage error (exit 2, one line), not a shader of the exact method.
+"$srefl" shader "$tests/scenes/circle/offset_x.json" --method splat >"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ $rc -eq 2 ] || fail "shader --method splat exited $rc"
+[ "$(cat "$tmp/err")" = "srefl: shader --method: paper or exact (splat has no floor shader)" ] || fail "shader --method splat: $(cat "$tmp/err")"
 # Light above the only disc: nothing reaches the floor, so no object code at all.
 "$srefl" shader "$tests/scenes/circle/light_above.json" > "$tmp/none.frag" || fail "light_above"
 grep -qi -e circle -e sphere "$tmp/none.frag" && fail "a scene whose object cannot reach the floor still compiles it in"

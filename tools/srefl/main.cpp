@@ -5,6 +5,7 @@
 #include "io/atomic_file.hpp"
 #include "io/printable.hpp"
 
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -38,6 +39,9 @@ int main(int argc, char** argv) {
     // seen by the final flush with its reason (errno) rather than lost in an early one.
     // (glibc ignores setvbuf's size without a buffer of the caller's; a static array outlives
     // the stdio cleanup at exit, which a destructed object would not.)
+    // A file size limit (ulimit -f) would kill the process on SIGXFSZ mid-write, leaving the
+    // atomic writer's temporary file; ignored, the write fails with EFBIG and the writer cleans up.
+    std::signal(SIGXFSZ, SIG_IGN);
     static char stdout_buffer[1 << 20];
     if (!isatty(STDOUT_FILENO)) std::setvbuf(stdout, stdout_buffer, _IOFBF, sizeof stdout_buffer);
     const std::map<std::string, int (*)(Args)> commands = {

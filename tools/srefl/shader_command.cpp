@@ -19,6 +19,8 @@ int shader_command(Args args) {
     auto vertex = args.flag("--vertex");
     const FloorGrid grid = grid_args(args);
     const Method method = method_arg(args);
+    // The splat has no floor fragment shader of its own (its photons are a separate pass).
+    if (method == Method::splat) throw UsageError("--method: paper or exact (splat has no floor shader)");
     const std::string path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(path);
     args.expect_empty();
