@@ -19,9 +19,17 @@ DrawList probe_draw_list(const Scene& scene, Method method) {
 }
 
 std::vector<glm::dvec3> probe_origins(const Scene& scene) {
+    // Rounded to multiples of a power of two Q of 4 to 8 times the largest object (its radius, a
+    // cylinder's half height too), so that a compact scene has one origin (one draw) and
+    // coordinates that float32 holds exactly (0.5, 1.25) stay exact relative to it.
+    double size = 0.0;
+    for (const Object& o : scene.objects)
+        size = std::max({size, o.radius, o.type == ObjectType::cylinder ? 0.5 * o.height : 0.0});
+    const double Q = std::ldexp(1.0, std::ilogb(size > 0.0 ? size : 1.0) + 3);
     std::vector<glm::dvec3> origins;
-    for (const Light& l : scene.lights) origins.push_back({l.position.x, 0.0, l.position.z});
-    for (const Object& o : scene.objects) origins.push_back({o.center.x, 0.0, o.center.z});
+    const auto add = [&](glm::dvec3 p) { origins.push_back({Q * std::round(p.x / Q), 0.0, Q * std::round(p.z / Q)}); };
+    for (const Light& l : scene.lights) add(l.position);
+    for (const Object& o : scene.objects) add(o.center);
     const auto less = [](const glm::dvec3& a, const glm::dvec3& b) { return a.x < b.x || (a.x == b.x && a.z < b.z); };
     std::sort(origins.begin(), origins.end(), less);
     origins.erase(std::unique(origins.begin(), origins.end()), origins.end());

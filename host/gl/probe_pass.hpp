@@ -28,7 +28,8 @@ constexpr int kProbeRowReceivers = 2048;
 DrawList probe_draw_list(const Scene& scene, Method method);
 
 // The origins the receivers and the scene are taken relative to (y = 0, as the map pass's): the
-// x, z of the scene's lights and objects, each once. A receiver takes the one nearest to it
+// x, z of the scene's lights and objects rounded to a power of two on the objects' scale, each
+// once. A receiver takes the one nearest to it
 // (probe_origin), a choice of its own and the scene's only: its value does not depend on the
 // other receivers (a far one does not move the origin of the near ones), and float32 keeps the
 // detail between the receiver and the scene near it wherever they sit.

@@ -169,14 +169,17 @@ bool near_an_edge(const Scene& scene, const srefl::Receiver& r) {
 // objects with random normals; unlit ones, with occlusion on and off, kept with probability
 // 1/10), GPU against --cpu within 1e-5 relative (+1e-7 of the scene's peak for E -> 0); 3e-5
 // where a cylinder mirrors (its float32 solver's worst receiver in 1000 is 2.2e-5 without any
-// blocking, tests/gl/test_probe_kinds.cpp).
+// blocking, tests/gl/test_probe_kinds.cpp) or two spheres face each other (the float32 sphere
+// solve's worst receiver in 1000 is 2.8e-5 with the probe's origin at (0, 0); 8e-6 with the
+// receivers' mean x, z, which the probe no longer takes: a receiver's value must not depend on
+// the others).
 TEST(FloorOcclusion_GL, ProbeMatchesTheReference) {
     SREFL_REQUIRE_CONTEXT();
     std::mt19937 rng(1313);
     for (const Case& c : cases()) {
         const bool cylinder = std::any_of(c.scene.objects.begin(), c.scene.objects.end(),
                                           [](const Object& o) { return o.type == ObjectType::cylinder; });
-        const double tolerance = cylinder ? 3e-5 : 1e-5;
+        const double tolerance = cylinder || c.name.rfind("two_spheres", 0) == 0 ? 3e-5 : 1e-5;
         std::uniform_real_distribution<double> xz(-3.0, 3.0), y(0.0, 2.5), keep(0.0, 1.0);
         std::normal_distribution<double> g;
         std::vector<srefl::Receiver> receivers;

@@ -99,8 +99,9 @@ TEST(ProbePass_GL, GpuMatchesTheReferenceOnRandomReceivers) {
 }
 
 // A probe at y = 0 facing up is the floor map's one-sample pass (MapPassOptions::subsamples = 1:
-// E at the pixel's centre), pixel by pixel, within float32 rounding (1e-6 relative: the two
-// passes take positions relative to origins that may differ in their last bit), but for pixels
+// E at the pixel's centre), pixel by pixel, within float32 rounding (2e-6 relative: the two
+// passes take positions relative to different origins, the map's centre and the probe's (0, 0)
+// here; measured 1.1e-6 on sphere/zl, whose coordinates float32 does not hold), but for pixels
 // on a horizontal disc's rim, where the map takes the characteristic points and the probe the
 // inverse test (the same circle; float32 may put a rim point on either side).
 TEST(ProbePass_GL, FloorProbesAreTheOneSampleMap) {
@@ -122,7 +123,7 @@ TEST(ProbePass_GL, FloorProbesAreTheOneSampleMap) {
             int rim = 0, lit = 0;
             for (size_t k = 0; k < probe.size(); ++k) {
                 const float m = map.pixels[k];
-                if (std::abs(probe[k] - m) <= 1e-6f * std::max(std::abs(m), 1e-30f)) {
+                if (std::abs(probe[k] - m) <= 2e-6f * std::max(std::abs(m), 1e-30f)) {
                     lit += m > 0.0f;
                     continue;
                 }
