@@ -12,20 +12,21 @@
 //   SREFL_HOST_BINDING_CIRCLE_PAIRS      SreflCirclePairs' binding (host/shader_interface.hpp)
 //   SREFL_HOST_UNIFORM_BLOCK(b)          the target's std140 block declaration
 
+#include "floor/floor_term.glsl"
 SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CIRCLE_PAIRS) SreflCirclePairs {
     // [2 p]: (xs, zs, r1, unused); [2 p + 1]: (L'.xyz, R I); p = light x SREFL_HOST_HORIZONTAL_CIRCLE_COUNT + circle
     vec4 srefl_circle_pair[2 * SREFL_HOST_LIGHT_COUNT * SREFL_HOST_HORIZONTAL_CIRCLE_COUNT];
 };
 
 // (E, how many of the horizontal discs light F) for the light L of index `light`.
-vec2 srefl_floor_circle_patches(vec3 F, vec3 L, int light) {
-    vec2 E = vec2(0.0);
+vec3 srefl_floor_circle_patches(vec3 F, vec3 L, int light) {
+    vec3 E = vec3(0.0);
     for (int k = 0; k < SREFL_HOST_HORIZONTAL_CIRCLE_COUNT; ++k) {
         int p = 2 * (light * SREFL_HOST_HORIZONTAL_CIRCLE_COUNT + k);
         float e = srefl_circle_irradiance_patch(F, srefl_circle_pair[p].xyz, srefl_circle_pair[p + 1].xyz,
                                                 srefl_circle_pair[p + 1].w);
         e = SREFL_HOST_CIRCLE_PATCH_UNBLOCKED(F, L, srefl_circle_pair[p + 1].xyz, light, k, e);
-        E += vec2(e, e > 0.0 ? 1.0 : 0.0);
+        E += srefl_floor_term(e, light, k);
     }
     return E;
 }

@@ -13,20 +13,21 @@
 //                                        or 0 where another object stands in its path
 //   SREFL_HOST_BINDING_CIRCLES           SreflCircles' binding (host/shader_interface.hpp)
 
+#include "floor/floor_term.glsl"
 SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CIRCLES) SreflCircles {
     vec4 srefl_circle_center[SREFL_HOST_CIRCLE_COUNT];  // xyz: P, w: r
     vec4 srefl_circle_normal[SREFL_HOST_CIRCLE_COUNT];  // xyz: unit n, w: R
 };
 
-// (E, how many discs light F): the count lets the map pass see one patch's edge inside another.
+// (E, how many discs light F, which: floor/floor_term.glsl): they let the map pass see one patch's edge inside another.
 // light: the light's index, for the per-pair data of the paper's method.
-vec2 srefl_floor_circles(vec3 F, vec3 L, float I, int light) {
-    vec2 E = SREFL_HOST_CIRCLE_PATCH_TERMS(F, L, light);
+vec3 srefl_floor_circles(vec3 F, vec3 L, float I, int light) {
+    vec3 E = SREFL_HOST_CIRCLE_PATCH_TERMS(F, L, light);
 #if SREFL_HOST_HORIZONTAL_CIRCLE_COUNT < SREFL_HOST_CIRCLE_COUNT
     for (int k = SREFL_HOST_HORIZONTAL_CIRCLE_COUNT; k < SREFL_HOST_CIRCLE_COUNT; ++k) {
         float e = SREFL_HOST_CIRCLE_TERM(F, L, I, light, k);
         e = SREFL_HOST_CIRCLE_UNBLOCKED(F, L, light, k, e);
-        E += vec2(e, e > 0.0 ? 1.0 : 0.0);
+        E += srefl_floor_term(e, light, k);
     }
 #endif
     return E;

@@ -8,21 +8,22 @@
 //                                  e itself, or 0 where another object stands in its path
 //   SREFL_HOST_BINDING_CYLINDERS   SreflCylinders' binding (host/shader_interface.hpp)
 
+#include "floor/floor_term.glsl"
 SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CYLINDERS) SreflCylinders {
     vec4 srefl_cylinder_center[SREFL_HOST_CYLINDER_COUNT];    // xyz: C, w: r
     vec4 srefl_cylinder_axis[SREFL_HOST_CYLINDER_COUNT];      // xyz: unit axis, w: height h
     vec4 srefl_cylinder_material[SREFL_HOST_CYLINDER_COUNT];  // x: R
 };
 
-// (E, how many cylinders light F): the count lets the map pass see one patch's edge inside another.
-vec2 srefl_floor_cylinders(vec3 F, vec3 L, float I, int light) {
-    vec2 E = vec2(0.0);
+// (E, how many cylinders light F, which: floor/floor_term.glsl): they let the map pass see one patch's edge inside another.
+vec3 srefl_floor_cylinders(vec3 F, vec3 L, float I, int light) {
+    vec3 E = vec3(0.0);
     for (int k = 0; k < SREFL_HOST_CYLINDER_COUNT; ++k) {
         float e = srefl_cylinder_irradiance_exact(F, L, I, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz,
                                                   srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w,
                                                   srefl_cylinder_material[k].x);
         e = SREFL_HOST_CYLINDER_UNBLOCKED(F, L, light, k, e);
-        E += vec2(e, e > 0.0 ? 1.0 : 0.0);
+        E += srefl_floor_term(e, light, 1536 + k);
     }
     return E;
 }

@@ -6,13 +6,14 @@
 //   SREFL_HOST_POLYGON_UNBLOCKED(F, L, light, k, e)  the term e of polygon k as it reaches F: e
 //                                              itself, or 0 where another object stands in its path
 
-// (E, how many polygons light F): the count lets the map pass see one patch's edge inside another.
-vec2 srefl_floor_polygons(vec3 F, vec3 L, float I, int light) {
-    vec2 E = vec2(0.0);
+// (E, how many polygons light F, which: floor/floor_term.glsl): they let the map pass see one patch's edge inside another.
+#include "floor/floor_term.glsl"
+vec3 srefl_floor_polygons(vec3 F, vec3 L, float I, int light) {
+    vec3 E = vec3(0.0);
     for (int k = 0; k < SREFL_HOST_POLYGON_COUNT; ++k) {
         float e = SREFL_HOST_POLYGON_TERM(F, L, I, light, k);
         e = SREFL_HOST_POLYGON_UNBLOCKED(F, L, light, k, e);
-        E += vec2(e, e > 0.0 ? 1.0 : 0.0);
+        E += srefl_floor_term(e, light, 1024 + k);
     }
     return E;
 }

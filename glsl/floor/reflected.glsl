@@ -11,11 +11,12 @@ SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_LIGHTS) SreflLights {
     vec4 srefl_light[SREFL_HOST_LIGHT_COUNT];  // xyz: position relative to the origin, w: I [W/sr]
 };
 
-// (E(F) [W/m^2], how many light x object terms are nonzero) at floor point F (relative to the
-// origin). The map pass refines a pixel where that count varies over it: an edge of any term,
-// even one inside another object's lit area.
-vec2 srefl_floor_reflected_terms(vec3 F) {
-    vec2 E = vec2(0.0);
+// (E(F) [W/m^2], how many light x object terms are nonzero, which: floor/floor_term.glsl) at
+// floor point F (relative to the origin). The map pass refines a pixel where the count or which
+// varies over it: an edge of any term, even one inside another object's lit area or one that
+// meets another term's edge.
+vec3 srefl_floor_reflected_terms(vec3 F) {
+    vec3 E = vec3(0.0);
     for (int k = 0; k < SREFL_HOST_LIGHT_COUNT; ++k) {
         E += SREFL_HOST_OBJECT_TERMS(F, srefl_light[k].xyz, srefl_light[k].w, k);
 #ifdef SREFL_HOST_DIRECT_LIGHT

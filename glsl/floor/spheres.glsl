@@ -11,11 +11,12 @@
 //                                 itself, or 0 where another object stands in its path
 //   SREFL_HOST_BINDING_SPHERES, SREFL_HOST_BINDING_SPHERE_PAIRS   the blocks' bindings
 
+#include "floor/floor_term.glsl"
 #include "floor/sphere_blocks.glsl"
 
-// (E, how many spheres light F): the count lets the map pass see one patch's edge inside another.
-vec2 srefl_floor_spheres(vec3 F, vec3 L, float I, int light) {
-    vec2 E = vec2(0.0);
+// (E, how many spheres light F, which: floor/floor_term.glsl): they let the map pass see one patch's edge inside another.
+vec3 srefl_floor_spheres(vec3 F, vec3 L, float I, int light) {
+    vec3 E = vec3(0.0);
     for (int k = 0; k < SREFL_HOST_SPHERE_COUNT; ++k) {
         vec4 cut = srefl_sphere_cutoff[light * SREFL_HOST_SPHERE_COUNT + k];
         vec2 d = F.xz - cut.xy;
@@ -25,7 +26,7 @@ vec2 srefl_floor_spheres(vec3 F, vec3 L, float I, int light) {
         if (dot(d, d) > cut.z) continue;
         float e = SREFL_HOST_SPHERE_TERM(F, L, I, light, k);
         e = SREFL_HOST_SPHERE_UNBLOCKED(F, L, light, k, e);
-        E += vec2(e, e > 0.0 ? 1.0 : 0.0);
+        E += srefl_floor_term(e, light, 512 + k);
     }
     return E;
 }

@@ -388,7 +388,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         defines << "#define SREFL_HOST_CIRCLE_COUNT " << v.circles << "\n"
                 << "#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT " << horizontal << "\n"
                 << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, L, light) "
-                << (horizontal > 0 ? "srefl_floor_circle_patches(F, L, light)" : "vec2(0.0)") << "\n";
+                << (horizontal > 0 ? "srefl_floor_circle_patches(F, L, light)" : "vec3(0.0)") << "\n";
         if (horizontal > 0) {
             append_resolved("lib/circle_irradiance_patch.glsl", seen, body);
             append_resolved("floor/circle_patches.glsl", seen, body);
@@ -479,7 +479,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         append_resolved("floor/cylinders.glsl", seen, body);
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_cylinders(F, L, I, light)";
     }
-    defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) (" << (terms.empty() ? "vec2(0.0)" : terms) << ")\n";
+    defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) (" << (terms.empty() ? "vec3(0.0)" : terms) << ")\n";
     append_occlusion_tail(v, defines, seen, body);
     if (v.direct_light) {
         defines << "#define SREFL_HOST_DIRECT_LIGHT 1\n";
@@ -520,7 +520,7 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
                            "srefl_circle_normal[k].w)";
         defines << "#define SREFL_HOST_CIRCLE_COUNT " << v.circles << "\n"
                 << "#define SREFL_HOST_HORIZONTAL_CIRCLE_COUNT 0\n"
-                << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, L, light) vec2(0.0)\n"
+                << "#define SREFL_HOST_CIRCLE_PATCH_TERMS(F, L, light) vec3(0.0)\n"
                 << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) 0.0\n"
                 << "#define SREFL_HOST_PROBE_CIRCLE_TERM(F, N, L, I, light, k) "
                 << (sized ? "srefl_circle_irradiance_sized(F, N, L, I, srefl_light_size[light].x, "
@@ -574,7 +574,7 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
         add(terms, "srefl_probe_cylinders(F, N, L, I, light)", " + ");
         add(inside, "srefl_probe_inside_cylinders(F)", " || ");
     }
-    defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec2(0.0)\n"
+    defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec3(0.0)\n"
             << "#define SREFL_HOST_PROBE_TERMS(F, N, L, I, light) (" << (terms.empty() ? "0.0" : terms) << ")\n"
             << "#define SREFL_HOST_PROBE_INSIDE(F) (" << (inside.empty() ? "false" : inside) << ")\n";
     append_occlusion_tail(v, defines, seen, body);
@@ -589,7 +589,7 @@ std::string compose_sphere_table_fill_shader(const FloorVariant& v) {
     defines << "#define SREFL_HOST_LIGHT_COUNT " << v.lights << "\n"
             << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n"
             << "#define SREFL_HOST_SPHERE_TABLE_SIZE " << v.sphere_table << "\n"
-            << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec2(0.0)\n";
+            << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec3(0.0)\n";
     if (v.sphere_steps > 0) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
     // A light with a size: the table holds the integral over the mirror's normals, so the floor's
     // fetch pays for none of it.

@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <thread>
 #include <vector>
 
@@ -87,20 +88,33 @@ bool inside_object(const Object& o, glm::dvec3 F) {
     return false;
 }
 
-// E at F and how many light x object terms are nonzero there (the twin of
-// srefl_floor_reflected_terms): the count's variation over a pixel marks an edge of any term.
+// E at F, how many light x object terms are nonzero there (the twin of
+// srefl_floor_reflected_terms) and which: a change of either over a pixel marks an edge of some
+// term. The count alone misses a pixel where one term's patch ends as another's begins (a point
+// light's and a sized light's over one plate): the count stays 1 across the two edges, and the
+// lattice's trapezoid took a step for a smooth field (9 % off at such a pixel,
+// tests/unit/test_floor_map.cpp).
 struct Terms {
     double E = 0.0;
     int lit = 0;
+    std::uint64_t which = 0;  // the sum over the lit terms of a hash of each one's index
 };
+
+std::uint64_t term_hash(std::uint64_t index) {  // splitmix64's finalizer: distinct sums for distinct sets
+    std::uint64_t z = index + 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
 
 Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3 N, bool floor_only) {
     Terms t;
     // docs/physics.md "Occlusion": the exact method drops a blocked term (a sized light is tested
     // from its center); the paper's additive model never does.
     const bool occlusion = scene.occlusion && method != Method::paper && scene.objects.size() > 1;
+    std::uint64_t term = 0;
     for (const Light& light : scene.lights)
-        for (size_t k = 0; k < scene.objects.size(); ++k) {
+        for (size_t k = 0; k < scene.objects.size(); ++k, ++term) {
             const Object& o = scene.objects[k];
             // The host's one decision (reference/reach.hpp) is the floor's: a disc lit from above
             // lights no floor, but it does light a ceiling.
@@ -109,6 +123,7 @@ Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3
             if (occlusion && e > 0.0 && term_blocked(scene, k, light.position, F)) e = 0.0;
             t.E += e;
             t.lit += e > 0.0;
+            if (e > 0.0) t.which += term_hash(term);
         }
     return t;
 }
@@ -130,8 +145,8 @@ double grid_mean(const Scene& scene, Method method, const FloorGrid& grid, int i
     return sum / (k * k);
 }
 
-// The trapezoidal mean over the (k+1)^2 lattice u, v = a/k, b/k, and whether the lit-term count
-// varies over it.
+// The trapezoidal mean over the (k+1)^2 lattice u, v = a/k, b/k, and whether the lit terms (their
+// count or which they are) vary over it.
 struct LatticeMean {
     double mean;
     bool edge;
@@ -140,14 +155,18 @@ struct LatticeMean {
 LatticeMean lattice_mean(const Scene& scene, Method method, const FloorGrid& grid, int i, int j, int k) {
     double sum = 0.0;
     int lo = 1 << 30, hi = -1;
+    bool changes = false;
+    std::uint64_t first = 0;
     for (int b = 0; b <= k; ++b)
         for (int a = 0; a <= k; ++a) {
             const Terms t = floor_terms(scene, method, floor_point(grid, i + double(a) / k, j + double(b) / k));
             const double w = (a == 0 || a == k ? 0.5 : 1.0) * (b == 0 || b == k ? 0.5 : 1.0);
             sum += w * t.E;
             lo = std::min(lo, t.lit), hi = std::max(hi, t.lit);
+            if (a == 0 && b == 0) first = t.which;
+            changes = changes || t.which != first;
         }
-    return {sum / (k * k), lo != hi};
+    return {sum / (k * k), lo != hi || changes};
 }
 
 }  // namespace

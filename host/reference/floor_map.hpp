@@ -10,10 +10,11 @@ namespace srefl::ref {
 // Pixel means (contract: "A pixel holds the mean over its area"): E on a (kBaseSubsamples+1)^2
 // lattice spanning the pixel, corners and borders included, averaged by the trapezoidal rule
 // (second order, like the midpoint rule, for smooth E). Where the number of nonzero light x
-// object terms varies over the lattice the pixel holds an edge (of any term: a disc's edge inside
+// object terms, or which terms they are, varies over the lattice the pixel holds an edge (of any term: a disc's edge inside
 // a sphere's light too), and the mean of a kEdgeSubsamples^2 midpoint grid replaces it. The lattice reaches the pixel's border, so an edge that only clips a corner is
 // still seen (a midpoint grid misses those: 1e-3 of error at 32x32 pixels, measured). Same rule,
-// same points as glsl/floor/map.frag.glsl, so GPU and CPU maps differ only by float32 rounding.
+// same points as glsl/floor/map.frag.glsl, so GPU and CPU maps of point lights differ only by
+// float32 rounding (lights with a size: the GPU's closed forms against the exact integral).
 // Measured against 64x64 brute-force point samples (tests/unit/test_floor_map.cpp): see there.
 constexpr int kBaseSubsamples = 4;
 constexpr int kEdgeSubsamples = 32;

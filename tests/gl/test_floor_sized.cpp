@@ -116,6 +116,49 @@ TEST(FloorSizedTiny_GL, TinyRadiusIsThePointLight) {
     EXPECT_GE(e.iou, 0.999);
 }
 
+// Two lights over one plate whose patches meet: light A's patch ends where light B's begins, so
+// at every lattice point of a pixel across that edge one term is lit, A's or B's. The count of lit
+// terms stays 1 there; the map refines the pixel because which term is lit changes
+// (glsl/floor/floor_term.glsl; its twin in host/reference/floor_map.cpp).
+// (1) A and B point lights, B 3x as bright (A at (0.75, 1, 0), B at (-0.75, 1, 0): patches
+// x in [-3, 0] and [0, 3]): the GPU's pixel across x = 0 against 256 x 256 samples, within the
+// 32 x 32 grid's 1.5 % (the edge at 0.26 of the pixel, the grid's at 9/32); it was 8.6 % off with
+// the count alone (the 5 x 5 trapezoid), as the CPU map was (tests/unit/test_floor_map.cpp).
+// (2) A a point light, B a light of radius 0.05 whose penumbra begins where A's patch ends
+// (x = -0.10196, found by bisection on the exact integral): the GPU map against --cpu within the
+// closed forms' 2e-3 of this file (measured 3.4e-6), and each light alone the same. With the count
+// alone both maps took the edge pixel's trapezoid alike, 4.5 % under its refined mean (srefl floor
+// of that build against this one): (1) is the check that fails there, (2) that the rule is one.
+TEST(FloorTermsMeet_GL, AnEdgeWhereOneTermEndsAsAnotherBeginsIsRefined) {
+    SREFL_REQUIRE_CONTEXT();
+    const std::string plate = R"("objects": [{"type": "polygon", "vertices": [[-0.5, 2, -0.5], [0.5, 2, -0.5], [0.5, 2, 0.5], [-0.5, 2, 0.5]]}]})";
+    const srefl::Scene points = srefl::parse_scene(
+        R"({"lights": [{"position": [0.75, 1, 0]}, {"position": [-0.75, 1, 0], "intensity": 3}], )" + plate);
+    const srefl::FloorGrid grid{-0.326, -0.05, 0.274, 0.05, 6, 1};  // pixel 3: x in [-0.026, 0.074]
+    const srefl::Image map = srefl::MapPass(points, srefl::Method::exact, grid).render();
+    for (int j = 0; j < grid.height; ++j) {
+        double truth = 0.0;
+        for (int b = 0; b < 256; ++b)
+            for (int a = 0; a < 256; ++a) {
+                const glm::dvec2 xz = grid.at(3 + (a + 0.5) / 256, j + (b + 0.5) / 256);
+                truth += srefl::ref::floor_irradiance(points, srefl::Method::exact, {xz.x, 0.0, xz.y}) / (256.0 * 256.0);
+            }
+        std::printf("two point lights, row %d: GPU %.6g, 256x256 mean %.6g\n", j, map.at(3, j), truth);
+        EXPECT_NEAR(map.at(3, j), truth, 1.5e-2 * truth) << "row " << j;
+    }
+    const char* lights[] = {R"({"position": [0.80098, 1, 0]})", R"({"position": [-0.75, 1, 0], "radius": 0.05, "intensity": 3})"};
+    const srefl::FloorGrid near{-0.428, -0.05, 0.172, 0.05, 6, 1};  // the edge at 0.26 of pixel 3
+    for (const std::string& l : {std::string(lights[0]) + ", " + lights[1], std::string(lights[0]), std::string(lights[1])}) {
+        const srefl::Scene scene = srefl::parse_scene(R"({"lights": [)" + l + "], " + plate);
+        const srefl::Image gpu = srefl::MapPass(scene, srefl::Method::exact, near).render();
+        const srefl::Image cpu = srefl::ref::floor_map(scene, srefl::Method::exact, near);
+        const srefl::MapError e = srefl::compare_maps(gpu, cpu);
+        std::printf("%-100s rel-L1 %.2e  max %.2e\n", l.c_str(), e.rel_l1, e.rel_max);
+        EXPECT_LE(e.rel_l1, 2e-3) << l;
+        EXPECT_LE(e.rel_max, 2e-3) << l;
+    }
+}
+
 // Extremes (issue 11's stability cases; not in tests/stability/catalog.json, whose long-double
 // twin has no light with a size and whose 128x128 maps the exact cone integral makes minutes
 // long): a light sphere 5e-4 from the disc's plane (rho/D ~ 1: the cone's trace reaches to the

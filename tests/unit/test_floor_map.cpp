@@ -5,12 +5,14 @@
 // do far better, and be within the 1e-3 the acceptance checks allow, at small and large grids.
 #include "../support/pixel_mean.hpp"
 #include "reference/floor_map.hpp"
+#include "scene.hpp"
 #include "reference/map_error.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace {
 
@@ -46,6 +48,29 @@ TEST(FloorMap, PixelMeansMatchBruteForce) {
         std::printf("%dx%d: rel-L1 %.2e, IoU %.5f\n", size, size, e.rel_l1, e.iou);
         EXPECT_LT(e.rel_l1, 2.5e-4) << size;
         EXPECT_GT(e.iou, 0.99) << size;
+    }
+}
+
+// Two lights over one plate whose patches abut: light A's ends at x = 0 where light B's begins
+// (A at (0.75, 1, 0) and B at (-0.75, 1, 0) under the square [-0.5, 0.5]^2 at y = 2: patches
+// x in [-3, 0] and [0, 3]), B three times as bright, so E steps at x = 0. Every lattice point of a
+// pixel across x = 0 sees one lit term, A's or B's: the count stays 1 and only which term is lit
+// changes. The pixel must be refined as any edge pixel is (before, the 5 x 5 trapezoid took it:
+// 0.375 of the pixel for A's side where 0.26 is, 9.2 % off). Truth: 256 x 256 midpoint samples.
+// Bound 1.5 %: the 32 x 32 grid puts the edge at 9/32 = 0.281 for 0.26, 1.5 % of the pixel's mean.
+TEST(FloorMap, AnEdgeWhereOneTermEndsAsAnotherBeginsIsRefined) {
+    const std::string plate = R"("objects": [{"type": "polygon", "vertices": [[-0.5, 2, -0.5], [0.5, 2, -0.5], [0.5, 2, 0.5], [-0.5, 2, 0.5]]}])";
+    const srefl::Scene scene = srefl::parse_scene(
+        R"({"lights": [{"position": [0.75, 1, 0]}, {"position": [-0.75, 1, 0], "intensity": 3}], )" + plate + "}");
+    // Pixel (3, 3) covers x in [-0.026, 0.074] (the step at 0.26 of it; no lattice point at 0).
+    const srefl::FloorGrid grid{-0.326, -0.3, 0.274, 0.3, 6, 6};
+    const srefl::Image map = srefl::ref::floor_map(scene, srefl::Method::exact, grid);
+    for (int j = 0; j < 6; ++j) {
+        const double truth = srefl::test::pixel_mean(grid, 3, j, 256, [&](dvec3 F) {
+            return srefl::ref::floor_irradiance(scene, srefl::Method::exact, F);
+        });
+        std::printf("row %d: map %.6g, 256x256 mean %.6g\n", j, map.at(3, j), truth);
+        EXPECT_NEAR(map.at(3, j), truth, 1.5e-2 * truth) << "row " << j;
     }
 }
 

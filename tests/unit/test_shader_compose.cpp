@@ -142,7 +142,7 @@ TEST(ShaderCompose, NothingToDrawHoldsNoObjectCode) {
     const std::string s = lower(compose_floor_shader({Method::exact, 1, 0, 0}, FloorStage::map_fragment, Target::gl330));
     EXPECT_EQ(s.find("circle"), std::string::npos);
     EXPECT_EQ(s.find("sphere"), std::string::npos);
-    EXPECT_NE(s.find("srefl_host_object_terms(f, l, i, light) (vec2(0.0))"), std::string::npos);
+    EXPECT_NE(s.find("srefl_host_object_terms(f, l, i, light) (vec3(0.0))"), std::string::npos);
 }
 
 // Polygons and cylinders (issue 12): a scene without them compiles none of their code, and a
