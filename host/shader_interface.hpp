@@ -46,7 +46,8 @@ enum Binding : int {
 // The tabulated spheres' texture array (glsl/floor/sphere_tables.glsl): its GL texture unit and
 // its Vulkan binding (one number, clear of the blocks' bindings).
 constexpr int kUnitSphereTables = 14;
-// The map pass's state between its runs (glsl/floor/map_chunk.frag.glsl), the host's GL pass only.
+// The map pass's state between its runs (glsl/floor/map_chunk.frag.glsl), the host's GL pass
+// only: its two textures on this unit and the next.
 constexpr int kUnitMapState = 15;
 
 constexpr const char* kBlockLights = "SreflLights";

@@ -15,6 +15,8 @@
 //   srefl_map_state   the previous draw's state (RGBA32F, on the host's kUnitMapState): x the
 //                     lattice's weighted sum, y and z the lit-term count's min and max, w the edge
 //                     grid's sum
+//   srefl_map_which   its second texel (RG32F, on kUnitMapState + 1): the min and max of which
+//                     terms are lit (floor/floor_term.glsl)
 
 #include "floor/map_grid.glsl"
 
@@ -23,21 +25,25 @@ uniform int srefl_map_last;
 uniform int srefl_map_two;
 uniform int srefl_map_census;
 uniform sampler2D srefl_map_state;
+uniform sampler2D srefl_map_which;
 
 layout(location = 0) out vec4 srefl_frag_state;
+layout(location = 1) out vec4 srefl_frag_which;
 
 void main() {
     vec2 pixel = floor(gl_FragCoord.xy);
     vec4 state = texelFetch(srefl_map_state, ivec2(pixel), 0);
+    vec2 which = texelFetch(srefl_map_which, ivec2(pixel), 0).xy;
     const int k = SREFL_HOST_BASE_SUBSAMPLES, m = SREFL_HOST_EDGE_SUBSAMPLES;
     for (int i = srefl_map_runs.x; i < srefl_map_runs.y; ++i) {
         int a = i % (k + 1), b = i / (k + 1);
-        vec2 E = srefl_floor_reflected_terms(srefl_floor_point(pixel + vec2(a, b) / float(k)));
+        vec3 E = srefl_floor_reflected_terms(srefl_floor_point(pixel + vec2(a, b) / float(k)));
         float w = (a == 0 || a == k ? 0.5 : 1.0) * (b == 0 || b == k ? 0.5 : 1.0);
         state.x += w * E.x;
         state.yz = vec2(min(state.y, E.y), max(state.z, E.y));
+        which = vec2(min(which.x, E.z), max(which.y, E.z));
     }
-    bool edge = state.y != state.z;
+    bool edge = state.y != state.z || which.x != which.y;
     if (edge) {
         for (int i = srefl_map_runs.z; i < srefl_map_runs.w; ++i) {
             int a = i % m, b = i / m;
@@ -53,4 +59,5 @@ void main() {
     srefl_frag_state = srefl_map_census > 0 ? vec4(float(left), state.x, 0.0, 1.0)
                      : srefl_map_last == 1  ? vec4(E, 0.0, 0.0, 1.0)
                                             : state;
+    srefl_frag_which = vec4(which, 0.0, 1.0);
 }

@@ -36,6 +36,7 @@ void set_map_run(GLuint chunk_program, const MapRun& run, bool last, int census_
     glUniform1i(glGetUniformLocation(chunk_program, "srefl_map_two"), 2);
     glUniform1i(glGetUniformLocation(chunk_program, "srefl_map_census"), census_trips);
     glUniform1i(glGetUniformLocation(chunk_program, "srefl_map_state"), kUnitMapState);
+    glUniform1i(glGetUniformLocation(chunk_program, "srefl_map_which"), kUnitMapState + 1);
 }
 
 std::optional<int> measure_loop_passes(GLuint chunk_program, const FloorGrid& grid, glm::dvec3 origin) {

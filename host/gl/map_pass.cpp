@@ -52,7 +52,7 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
     // The pixel means first as runs (loop_budget.hpp): where the census finds no cap on the
     // driver's loops, map.frag.glsl's single draw instead.
     std::optional<int> passes;
-    if (variant_.subsamples > 1) {
+    if (variant_.subsamples > 1 && options.loop_runs) {
         program_ = link(FloorStage::map_chunk_fragment);
         uniforms_->bind();
         passes = measure_loop_passes(program_.get(), grid, origin);
@@ -86,17 +86,26 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
         throw GlError("the float framebuffer (GL_R32F " + std::to_string(grid.width) + "x" +
                       std::to_string(grid.height) + ") is not complete");
     if (per_draw_ > 0) {
-        for (RunState& r : run_states_) {
-            r.texture = GlTexture::create();
-            glBindTexture(GL_TEXTURE_2D, r.texture.get());
-            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, grid.width, grid.height, 0, GL_RGBA, GL_FLOAT, nullptr);
+        const auto state_texture = [&](GLenum format) {
+            GlTexture t = GlTexture::create();
+            glBindTexture(GL_TEXTURE_2D, t.get());
+            glTexImage2D(GL_TEXTURE_2D, 0, format, grid.width, grid.height, 0, format == GL_RG32F ? GL_RG : GL_RGBA,
+                         GL_FLOAT, nullptr);
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // no mipmaps: complete, so fetched
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            return t;
+        };
+        for (RunState& r : run_states_) {
+            r.state = state_texture(GL_RGBA32F);
+            r.which = state_texture(GL_RG32F);
             r.fbo = GlFramebuffer::create();
             glBindFramebuffer(GL_FRAMEBUFFER, r.fbo.get());
-            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, r.texture.get(), 0);
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, r.state.get(), 0);
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, r.which.get(), 0);
+            const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+            glDrawBuffers(2, buffers);
             if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-                throw GlError("the map's run state (GL_RGBA32F) is not complete");
+                throw GlError("the map's run state (GL_RGBA32F + GL_RG32F) is not complete");
         }
     }
     check_gl("map pass set-up");
@@ -211,21 +220,25 @@ void MapPass::draw_runs() {
     // The lattice's min and max start where map.frag.glsl's do; the sums at 0.
     const int k = variant_.subsamples, m = ref::kEdgeSubsamples;
     const std::vector<MapRun> runs = plan_map_runs((k + 1) * (k + 1), m * m, per_draw_);
-    const GLfloat start[4] = {0.0f, 1e30f, -1e30f, 0.0f};
+    const GLfloat start[4] = {0.0f, 1e30f, -1e30f, 0.0f}, which[4] = {1e30f, -1e30f, 0.0f, 0.0f};
     glBindFramebuffer(GL_FRAMEBUFFER, run_states_[0].fbo.get());
     glClearBufferfv(GL_COLOR, 0, start);
-    for (size_t i = 0; i < runs.size(); ++i) {
-        const bool last = i + 1 == runs.size();
-        glBindFramebuffer(GL_FRAMEBUFFER, last ? fbo_.get() : run_states_[(i + 1) % 2].fbo.get());
+    glClearBufferfv(GL_COLOR, 1, which);
+    const auto bind_state = [](const RunState* r) {
         glActiveTexture(GL_TEXTURE0 + kUnitMapState);
-        glBindTexture(GL_TEXTURE_2D, run_states_[i % 2].texture.get());
+        glBindTexture(GL_TEXTURE_2D, r ? r->state.get() : 0);
+        glActiveTexture(GL_TEXTURE0 + kUnitMapState + 1);
+        glBindTexture(GL_TEXTURE_2D, r ? r->which.get() : 0);
         glActiveTexture(GL_TEXTURE0);
+    };
+    for (size_t i = 0; i < runs.size(); ++i) {
+        const bool last = i + 1 == runs.size();  // into the map itself, whose one target takes E
+        glBindFramebuffer(GL_FRAMEBUFFER, last ? fbo_.get() : run_states_[(i + 1) % 2].fbo.get());
+        bind_state(&run_states_[i % 2]);
         set_map_run(program_.get(), runs[i], last);
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
-    glActiveTexture(GL_TEXTURE0 + kUnitMapState);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glActiveTexture(GL_TEXTURE0);
+    bind_state(nullptr);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
 }
 

@@ -37,6 +37,10 @@ struct MapPassOptions {
     bool footprints = false;
     // The footprints' margin beyond the lit region, in pixels (the map's larger pixel side each).
     double footprint_margin_pixels = 1.0;
+    // Where the driver caps a fragment's loops, draw the pixel means in runs that fit
+    // (loop_budget.hpp); false: map.frag.glsl's single draw whatever the cap (the test that the
+    // runs equal it where it fits).
+    bool loop_runs = true;
 };
 
 // The draw list a map pass of this grid draws (what `srefl shader` prints the variant of).
@@ -90,7 +94,7 @@ private:
     // single draw of map.frag.glsl), and the two states the runs pass between them.
     int per_draw_ = 0;
     struct RunState {
-        GlTexture texture;
+        GlTexture state, which;  // map_chunk.frag.glsl's two outputs
         GlFramebuffer fbo;
     };
     RunState run_states_[2];

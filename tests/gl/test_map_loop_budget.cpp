@@ -83,6 +83,24 @@ TEST(MapLoopBudget_GL, GpuEqualsCpuFrom1To96Mirrors) {
     }
 }
 
+// Where map.frag.glsl's single draw fits the cap, the runs give its map to the bit (same sums,
+// same order): a scene of each kind and feature (every scene of scenes/ and tests/scenes, 43,
+// was checked so once; their shaders' compiles take a minute).
+TEST(MapLoopBudget_GL, RunsEqualTheSingleDrawBitForBit) {
+    SREFL_REQUIRE_CONTEXT();
+    const srefl::FloorGrid grid{-4, -4, 4, 4, 24, 20};
+    for (const char* name : {"circle/tilted", "sphere/below", "polygon/triangle_tilted", "cylinder/can_and_plate",
+                             "occlusion/polygon_over_cylinder", "occlusion/two_spheres_lit_from_between",
+                             "sized/disc_below", "sized/sphere_beside"}) {
+        const srefl::Scene scene = srefl::load_scene(std::string(SREFL_TEST_SCENES) + "/" + name + ".json");
+        srefl::MapPassOptions single;
+        single.loop_runs = false;
+        const srefl::Image a = srefl::MapPass(scene, srefl::Method::exact, grid).render();
+        const srefl::Image b = srefl::MapPass(scene, srefl::Method::exact, grid, single).render();
+        EXPECT_EQ(a.pixels, b.pixels) << name;
+    }
+}
+
 TEST(MapLoopBudget, RunsCoverEverySampleOnceInOrder) {
     for (int per : {1, 7, 25, 26, 1049, 5000}) {
         const std::vector<srefl::MapRun> runs = srefl::plan_map_runs(25, 1024, per);
