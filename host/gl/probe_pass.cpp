@@ -2,6 +2,7 @@
 
 #include "draw/pack_blocks.hpp"
 #include "gl/gl_program.hpp"
+#include "gl/loop_budget.hpp"
 #include "shader_interface.hpp"
 
 #include <algorithm>
@@ -87,7 +88,7 @@ std::vector<float> ProbePass::render(const Group& group) {
         const glm::dvec3 F = r.point - group.origin, N = r.normal;
         float* t = &texels[i * 8];
         t[0] = float(F.x), t[1] = float(F.y), t[2] = float(F.z), t[3] = 1.0f;
-        t[4] = float(N.x), t[5] = float(N.y), t[6] = float(N.z), t[7] = 0.0f;
+        t[4] = float(N.x), t[5] = float(N.y), t[6] = float(N.z), t[7] = 2.0f;  // the witness's trips (probe.frag.glsl)
     }
     const GlTexture receivers = GlTexture::create();
     glActiveTexture(GL_TEXTURE0 + kProbeReceiversUnit);
@@ -118,6 +119,10 @@ std::vector<float> ProbePass::render(const Group& group) {
     glReadPixels(0, 0, width, height, GL_RED, GL_FLOAT, all.data());
     check_gl("probe pass read-back");
     all.resize(count);  // member i is pixel i of the row-major target
+    for (float e : all)
+        if (e < 0.0f)
+            throw LoopBudgetError("objects: a receiver's terms ran out of the OpenGL driver's " + std::to_string(kLoopCap) +
+                                  " loop passes (Mesa's llvmpipe): fewer lights x objects, or \"occlusion\": false");
     return all;
 }
 
