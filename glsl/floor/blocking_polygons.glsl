@@ -4,8 +4,8 @@
 // Host inputs: SREFL_HOST_BLOCKING_POLYGON_COUNT (1 to 32), SREFL_HOST_BLOCKING_POLYGON_AT.
 #include "lib/segment_meets_polygon.glsl"
 
-// Whether L-S or S-F crosses one of the polygons whose bits `mask` sets.
-bool srefl_blocked_by_polygons(vec3 L, vec3 S, vec3 F, uint mask) {
+// Whether L-Sa or Sb-F crosses one of the polygons whose bits `mask` sets.
+bool srefl_blocked_by_polygons(vec3 L, vec3 Sa, vec3 Sb, vec3 F, uint mask) {
     for (int b = 0; b < SREFL_HOST_BLOCKING_POLYGON_COUNT; ++b) {
         if ((mask & (1u << uint(b))) == 0u) continue;
         int at = SREFL_HOST_BLOCKING_POLYGON_AT + 18 * b;
@@ -14,7 +14,7 @@ bool srefl_blocked_by_polygons(vec3 L, vec3 S, vec3 F, uint mask) {
         vec4 P = srefl_blocker[at + 16];
         vec3 n = srefl_blocker[at + 17].xyz;
         int count = int(P.w);
-        if (srefl_segment_meets_polygon(L, S, P.xyz, n, V, count) || srefl_segment_meets_polygon(S, F, P.xyz, n, V, count))
+        if (srefl_segment_meets_polygon(L, Sa, P.xyz, n, V, count) || srefl_segment_meets_polygon(Sb, F, P.xyz, n, V, count))
             return true;
     }
     return false;

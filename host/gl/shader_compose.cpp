@@ -307,8 +307,8 @@ void append_occlusion_tail(const FloorVariant& v, std::ostringstream& defines, s
     const char* kinds[4] = {"CIRCLE", "SPHERE", "POLYGON", "CYLINDER"};
     const char* files[4] = {"floor/blocking_circles.glsl", "floor/blocking_spheres.glsl", "floor/blocking_polygons.glsl",
                             "floor/blocking_cylinders.glsl"};
-    const char* tests[4] = {"srefl_blocked_by_circles(L, S, F, m.x)", "srefl_blocked_by_spheres(L, S, F, m.y)",
-                            "srefl_blocked_by_polygons(L, S, F, m.z)", "srefl_blocked_by_cylinders(L, S, F, m.w)"};
+    const char* tests[4] = {"srefl_blocked_by_circles(L, Sa, Sb, F, m.x)", "srefl_blocked_by_spheres(L, Sa, Sb, F, m.y)",
+                            "srefl_blocked_by_polygons(L, Sa, Sb, F, m.z)", "srefl_blocked_by_cylinders(L, Sa, Sb, F, m.w)"};
     const int vec4s[4] = {2, 1, 18, 2};  // a blocker's vec4s in srefl_blocker
     int at = 0;
     std::string any;
@@ -322,7 +322,7 @@ void append_occlusion_tail(const FloorVariant& v, std::ostringstream& defines, s
     }
     defines << "#define SREFL_HOST_OCCLUSION_TERMS " << v.lights * v.occlusion_mirrors << "\n"
             << "#define SREFL_HOST_BLOCKER_VEC4S " << std::max(at, 1) << "\n"
-            << "#define SREFL_HOST_BLOCKER_TESTS(L, S, F, m) (" << (any.empty() ? "false" : any) << ")\n";
+            << "#define SREFL_HOST_BLOCKER_TESTS(L, Sa, Sb, F, m) (" << (any.empty() ? "false" : any) << ")\n";
     append_resolved("floor/occlusion_block.glsl", seen, body);
     for (int kind = 0; kind < 4; ++kind)
         if (v.blockers[size_t(kind)] > 0) append_resolved(files[kind], seen, body);

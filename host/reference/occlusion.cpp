@@ -107,10 +107,11 @@ bool term_blocked(const Scene& scene, size_t mirror, glm::dvec3 L, glm::dvec3 F)
     if (scene.objects.size() < 2) return false;
     const ReflectionPoint s = object_reflection_point(F, L, scene.objects[mirror]);
     if (!s.found) return false;
+    const glm::dvec3 Sa = glm::mix(s.S, L, kOcclusionEndTrim), Sb = glm::mix(s.S, F, kOcclusionEndTrim);
     for (size_t k = 0; k < scene.objects.size(); ++k) {
         if (k == mirror) continue;
         const Object& blocker = scene.objects[k];
-        if (segment_meets_object(L, s.S, blocker) || segment_meets_object(s.S, F, blocker)) return true;
+        if (segment_meets_object(L, Sa, blocker) || segment_meets_object(Sb, F, blocker)) return true;
     }
     return false;
 }

@@ -55,4 +55,9 @@ ReflectionPoint object_reflection_point(glm::dvec3 F, glm::dvec3 L, const Object
 // tested from its center (the caller passes its position).
 bool term_blocked(const Scene& scene, size_t mirror, glm::dvec3 L, glm::dvec3 F);
 
+// The legs L-S and S-F are tested short of S by this share of their length, so that a blocker
+// meeting the path only at S (the mirror listed twice, an object touching the mirror there) does
+// not block by rounding (glsl/floor/occlusion.glsl's SREFL_OCCLUSION_END_TRIM).
+constexpr double kOcclusionEndTrim = 1e-4;
+
 }  // namespace srefl::ref

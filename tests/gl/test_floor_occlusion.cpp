@@ -245,3 +245,36 @@ TEST(FloorOcclusion_GL, ViewShaderLinks) {
 }
 
 }  // namespace
+
+namespace {
+
+// A mirror listed twice lights the floor twice, with occlusion on: each copy meets the other's
+// path only at S, where rounding used to decide (the same sphere twice: GPU 1.42x, --cpu 1.14x of
+// one sphere, 0.24 rel-L1 apart); the legs now stop 1e-4 of their length short of S
+// (SREFL_OCCLUSION_END_TRIM, ref::kOcclusionEndTrim). Bound 2e-6: float32 rounding.
+TEST(FloorOcclusion_GL, AMirrorListedTwiceLightsTwice) {
+    SREFL_REQUIRE_CONTEXT();
+    const srefl::FloorGrid grid{-4, -4, 4, 4, 24, 24};
+    for (const char* object :
+         {R"({"type": "sphere", "center": [0.3, 2, 0], "radius": 0.5})",
+          R"({"type": "circle", "center": [0.3, 2, 0.2], "radius": 0.5, "normal": [0.2, -1, 0.1]})",
+          R"({"type": "polygon", "vertices": [[-0.3, 2, -0.3], [0.4, 2.1, -0.3], [0.4, 2.1, 0.4], [-0.3, 2, 0.4]]})",
+          R"({"type": "cylinder", "center": [0.5, 1.5, 0], "axis": [0, 0, 1], "radius": 0.3, "height": 1.5})"}) {
+        const std::string light = R"({"light": {"position": [0, 0.8, 0]}, "occlusion": true, "objects": [)";
+        const srefl::Scene once = srefl::parse_scene(light + object + "]}");
+        const srefl::Scene twice = srefl::parse_scene(light + object + ", " + object + "]}");
+        for (bool cpu : {false, true}) {
+            const auto map = [&](const srefl::Scene& s) {
+                return cpu ? srefl::ref::floor_map(s, srefl::Method::exact, grid)
+                           : srefl::MapPass(s, srefl::Method::exact, grid).render();
+            };
+            srefl::Image doubled = map(once);
+            for (float& p : doubled.pixels) p *= 2.0f;
+            const srefl::MapError e = srefl::compare_maps(map(twice), doubled);
+            std::printf("%s twice (%s): rel-L1 %.2e against twice its light\n", object, cpu ? "--cpu" : "GPU", e.rel_l1);
+            EXPECT_LE(e.rel_l1, 2e-6) << object << (cpu ? " --cpu" : " GPU");
+        }
+    }
+}
+
+}  // namespace
