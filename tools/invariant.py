@@ -8,7 +8,9 @@ Usage:
   tools/invariant.py compare DIR_A DIR_B
       lists every file that differs byte for byte (or is in one folder only); for floor maps
       and probe values it also prints how far apart they are (differing values, max ulp in
-      float32, rel-L1), so a change in the last bits can be sized. Exit 1 if any file differs.
+      float32, rel-L1), so a change in the last bits can be sized; for a shader text, whether
+      the program differs once preprocessed (glslangValidator -E, float literals as float32).
+      Exit 1 if any file differs.
 
 What is written, per scene (NAME = the scene's path, '/' as '__'):
   points/NAME.json          `points`
@@ -24,6 +26,8 @@ exit code and stderr go beside its output (*.rc), so a scene that is refused is 
 import json
 import math
 import os
+import re
+import shutil
 import struct
 import subprocess
 import sys
@@ -204,6 +208,29 @@ def how_far(a, b):
         len(diff), len(va), ulp, l1, "" if len(finite) == len(diff) else ", some not finite")
 
 
+FLOAT = re.compile(r"(?<![\w.])((\d+\.\d*|\.\d+)([eE][-+]?\d+)?|\d+[eE][-+]?\d+)(?![\w.])")
+
+
+def program_of(path):
+    """A shader as glslang's preprocessor sees it, without #line directives, blank lines and
+    comments, each float literal as its float32 value: what the compiler is given."""
+    stage = "vert" if path.endswith(".vert.glsl") else "frag"
+    with open(path, "rb") as f:
+        p = subprocess.run(["glslangValidator", "-E", "--stdin", "-S", stage], input=f.read(),
+                           stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+    lines = [l.strip() for l in p.stdout.decode().splitlines()]
+    text = "\n".join(l for l in lines if l and not l.startswith("#line"))
+    return FLOAT.sub(lambda m: struct.pack("<f", float(m.group(0))).hex(), text)
+
+
+def how_far_shader(a, b):
+    """For a shader text that differs: whether the program it gives the compiler differs too."""
+    if shutil.which("glslangValidator") is None:
+        return ""
+    return (" (the same program: equal once preprocessed, float literals as float32)" if program_of(a) == program_of(b)
+            else " (the preprocessed programs differ too)")
+
+
 def compare(a, b):
     def files(top):
         return {os.path.relpath(os.path.join(d, f), top) for d, _, fs in os.walk(top) for f in fs}
@@ -217,7 +244,7 @@ def compare(a, b):
         pa, pb = os.path.join(a, rel), os.path.join(b, rel)
         with open(pa, "rb") as x, open(pb, "rb") as y:
             if x.read() != y.read():
-                print("differs: %s%s" % (rel, how_far(pa, pb)))
+                print("differs: %s%s" % (rel, how_far_shader(pa, pb) if rel.endswith(".glsl") else how_far(pa, pb)))
                 bad += 1
     print("invariant: %d files compared, %d differ" % (len(fa | fb), bad))
     return 1 if bad else 0
