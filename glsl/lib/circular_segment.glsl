@@ -13,6 +13,7 @@
 // Twin: srefl::ref::circular_segment (host/reference/sized_light.hpp).
 #ifndef SREFL_CIRCULAR_SEGMENT
 #define SREFL_CIRCULAR_SEGMENT
+#include "lib/constants.glsl"
 float srefl_circular_segment(float s, float c) {
     if (c > 0.0 && s <= 0.3) {
         float s2 = s * s;
@@ -22,7 +23,7 @@ float srefl_circular_segment(float s, float c) {
     for (int i = 0; i < 3; ++i) x = x / (1.0 + sqrt(1.0 + x * x));
     float x2 = x * x;
     float atan_x = 8.0 * x * (1.0 - x2 * (1.0 / 3.0 - x2 * (0.2 - x2 * (1.0 / 7.0 - x2 * (1.0 / 9.0)))));
-    float theta = 2.0 * (c >= 0.0 ? atan_x : 1.57079633 - atan_x);
+    float theta = 2.0 * (c >= 0.0 ? atan_x : SREFL_HALF_PI - atan_x);
     return theta - s * c;
 }
 #endif

@@ -15,6 +15,7 @@
 #define SREFL_DISC_OVERLAP_FRACTION
 #include "lib/circular_segment.glsl"
 #include "lib/disc_overlap_chord_offset.glsl"
+#include "lib/constants.glsl"
 float srefl_disc_overlap_fraction(float d, float r1, float r2) {
     if (d + r1 <= r2) return 1.0;
     if (d >= r1 + r2) return 0.0;
@@ -26,6 +27,6 @@ float srefl_disc_overlap_fraction(float d, float r1, float r2) {
     float x1 = srefl_disc_overlap_chord_offset(d, r1, r2), x2 = srefl_disc_overlap_chord_offset(d, r2, r1);
     float area = r1 * r1 * srefl_circular_segment(min(y / r1, 1.0), clamp(x1 / r1, -1.0, 1.0))
                + r2 * r2 * srefl_circular_segment(min(y / r2, 1.0), clamp(x2 / r2, -1.0, 1.0));
-    return clamp(area / (3.14159265 * r1 * r1), 0.0, 1.0);
+    return clamp(area / (SREFL_PI * r1 * r1), 0.0, 1.0);
 }
 #endif

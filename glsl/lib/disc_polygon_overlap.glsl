@@ -23,6 +23,7 @@
 #define SREFL_DISC_POLYGON_OVERLAP
 #include "lib/circular_segment.glsl"
 #include "lib/halfplane_disc_fraction.glsl"
+#include "lib/constants.glsl"
 vec3 srefl_disc_polygon_overlap(vec2 W[16], int count) {
     float twice_area = 0.0;
     for (int i = 0; i < 16; ++i) {
@@ -51,7 +52,7 @@ vec3 srefl_disc_polygon_overlap(vec2 W[16], int count) {
     if (straddling == 0) return vec3(1.0, 0.0, 0.0);
     if (straddling == 1) {
         float w2 = max(0.0, (1.0 - lone_d) * (1.0 + lone_d));
-        return vec3(srefl_halfplane_disc_fraction(lone_d, 1.0), lone_inward * (0.21220659 * w2 * sqrt(w2)));
+        return vec3(srefl_halfplane_disc_fraction(lone_d, 1.0), lone_inward * (SREFL_TWO_THIRDS_INV_PI * w2 * sqrt(w2)));
     }
     float area = 0.0;
     vec2 moment = vec2(0.0);
@@ -98,6 +99,6 @@ vec3 srefl_disc_polygon_overlap(vec2 W[16], int count) {
             moment += sigma / 3.0 * vec2(sb.y - sa.y, sa.x - sb.x);
         }
     }
-    return vec3(clamp(area / 3.14159265, 0.0, 1.0), moment / 3.14159265);
+    return vec3(clamp(area / SREFL_PI, 0.0, 1.0), moment / SREFL_PI);
 }
 #endif

@@ -16,13 +16,14 @@
 #ifndef SREFL_DISC_RIM_FRACTION
 #define SREFL_DISC_RIM_FRACTION
 #include "lib/circular_segment.glsl"
+#include "lib/constants.glsl"
 float srefl_disc_rim_fraction(float t, float h, float rc, float slope, float curv) {
     if (t >= h) return 1.0;
     if (t <= -h) return 0.0;
     float d = rc - t;
     float area, moment, polar;
     if (2.0 * rc - t <= h) {  // the disc wholly inside the circle
-        area = 3.14159265 * rc * rc;
+        area = SREFL_PI * rc * rc;
         moment = d * area;
         polar = area * (0.5 * rc * rc + d * d);
     } else {
@@ -38,7 +39,7 @@ float srefl_disc_rim_fraction(float t, float h, float rc, float slope, float cur
                                       : A2 * (x1 * x1 + 0.2 * y * y);
         polar = 0.5 * h * h * A1 + y3 * x1 / 3.0 + polar2;
     }
-    float whole = 3.14159265 * h * h * (1.0 - 0.5 * curv * h * h);
+    float whole = SREFL_PI * h * h * (1.0 - 0.5 * curv * h * h);
     return clamp((area + slope * moment - curv * polar) / whole, 0.0, 1.0);
 }
 #endif

@@ -9,11 +9,12 @@
 #ifndef SREFL_HALFPLANE_DISC_FRACTION
 #define SREFL_HALFPLANE_DISC_FRACTION
 #include "lib/circular_segment.glsl"
+#include "lib/constants.glsl"
 float srefl_halfplane_disc_fraction(float t, float h) {
     if (t >= h) return 1.0;
     if (t <= -h) return 0.0;
     float x = abs(t / h);
-    float beyond = srefl_circular_segment(sqrt((1.0 - x) * (1.0 + x)), x) / 3.14159265;
+    float beyond = srefl_circular_segment(sqrt((1.0 - x) * (1.0 + x)), x) / SREFL_PI;
     return t > 0.0 ? 1.0 - beyond : beyond;
 }
 #endif

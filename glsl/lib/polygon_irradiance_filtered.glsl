@@ -26,6 +26,7 @@
 #include "lib/polygon_orientation.glsl"
 #include "lib/mirror_footprint_width.glsl"
 #include "lib/mirror_virtual_light.glsl"
+#include "lib/constants.glsl"
 float srefl_polygon_irradiance_filtered(vec3 F, vec3 N, vec3 Fx, vec3 Fy, vec3 L, float I, float rho, vec3 P, vec3 n,
                                         vec4 V[16], int count, float R) {
     float a = dot(L - P, n);
@@ -95,7 +96,7 @@ float srefl_polygon_irradiance_filtered(vec3 F, vec3 N, vec3 Fx, vec3 Fy, vec3 L
             vec2 uz = vec2(l11 * u1 + l21 * u2, l22 * u2) / lone_h;
             float x = lone_t / lone_h;
             float w2 = max(0.0, (1.0 - x) * (1.0 + x));
-            fraction = 1.0 - lost + dot(gz, uz) * 0.21220659 * w2 * sqrt(w2);
+            fraction = 1.0 - lost + dot(gz, uz) * SREFL_TWO_THIRDS_INV_PI * w2 * sqrt(w2);
         } else {
             vec2 W[16];
             for (int i = 0; i < 16; ++i) {

@@ -43,6 +43,7 @@
 #include "lib/halfplane_disc_fraction.glsl"
 #include "lib/polygon_orientation.glsl"
 #include "lib/mirror_virtual_light.glsl"
+#include "lib/constants.glsl"
 float srefl_polygon_irradiance_sized(vec3 F, vec3 N, vec3 L, float I, float rho, vec3 P, vec3 n, vec4 V[16], int count, float R) {
     float a = dot(L - P, n);
     float b = dot(F - P, n);
@@ -96,7 +97,7 @@ float srefl_polygon_irradiance_sized(vec3 F, vec3 N, vec3 L, float I, float rho,
             float x = lone_t / lone_h;
             float w2 = max(0.0, (1.0 - x) * (1.0 + x));
             vec2 uz = vec2(dot(lone_u, major), dot(lone_u, minor)) / lone_h;
-            fraction = 1.0 - lost + dot(gz, uz) * 0.21220659 * w2 * sqrt(w2);
+            fraction = 1.0 - lost + dot(gz, uz) * SREFL_TWO_THIRDS_INV_PI * w2 * sqrt(w2);
         } else {
             // Two edges or more: the trace to the unit disc (lines stay lines, the outline convex).
             float major2 = dot(major, major), minor2 = dot(minor, minor);

@@ -58,6 +58,7 @@
 #endif
 #include "lib/alhazen_reflection_normal.glsl"
 #include "lib/sphere_sized_ray.glsl"
+#include "lib/constants.glsl"
 float srefl_sphere_irradiance_exact_sized(vec3 F, vec3 N, vec3 L, float I, float rho, vec3 C, float r, float R) {
     vec3 f = F - C, l = L - C;
     float a = length(l), b = length(f);
@@ -116,7 +117,7 @@ float srefl_sphere_irradiance_exact_sized(vec3 F, vec3 N, vec3 L, float I, float
     // outermost loop at 65535, and the floor map's 32 x 32 sub-samples of an edge pixel are one
     // such loop (a loop over the azimuths there dropped terms at 2 lights x 2 spheres). (One line:
     // GLSL 3.30 has no line continuation.)
-    const float dphi = 6.2831853 / float(SREFL_SPHERE_SIZED_AZIMUTHS);
+    const float dphi = SREFL_TWO_PI / float(SREFL_SPHERE_SIZED_AZIMUTHS);
 #define SREFL_SPHERE_SIZED_RAY(i) srefl_sphere_sized_ray(vec2(cos((float(i) + 0.5) * dphi), sin((float(i) + 0.5) * dphi)), n0, e1, e2, f, l, N, r, b, rb, horizon, rho, irho, vec3(j11, j12, j22), pc, f0, refine)
     float sum = SREFL_SPHERE_SIZED_RAY(0) + SREFL_SPHERE_SIZED_RAY(1) + SREFL_SPHERE_SIZED_RAY(2) + SREFL_SPHERE_SIZED_RAY(3) +
                 SREFL_SPHERE_SIZED_RAY(4) + SREFL_SPHERE_SIZED_RAY(5) + SREFL_SPHERE_SIZED_RAY(6) + SREFL_SPHERE_SIZED_RAY(7);

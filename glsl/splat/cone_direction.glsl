@@ -7,10 +7,11 @@
 // sqrt(u (2 - u)), which keeps its digits for the narrow cones of small, far objects.
 #ifndef SREFL_CONE_DIRECTION
 #define SREFL_CONE_DIRECTION
+#include "lib/constants.glsl"
 vec3 srefl_cone_direction(vec2 xi, vec3 axis, vec3 e1, vec3 e2, float one_minus_cos) {
     float u = xi.x * one_minus_cos;
     float sin_t = sqrt(max(u * (2.0 - u), 0.0));
-    float phi = 6.28318530718 * xi.y;
+    float phi = SREFL_TWO_PI * xi.y;
     return (1.0 - u) * axis + sin_t * (cos(phi) * e1 + sin(phi) * e2);
 }
 #endif

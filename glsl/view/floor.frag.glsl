@@ -17,6 +17,7 @@
 #include "view/view_block.glsl"
 #include "view/reinhard.glsl"
 #include "view/srgb_encode.glsl"
+#include "lib/constants.glsl"
 
 SREFL_HOST_IN(0) vec3 srefl_view_position;
 SREFL_HOST_OUT(0) vec4 srefl_frag_color;
@@ -57,6 +58,6 @@ void main() {
 #endif
         }
     }
-    float radiance = srefl_view_shading.x * 0.31830988618 * E;  // albedo/pi * E
+    float radiance = srefl_view_shading.x * SREFL_INV_PI * E;  // albedo/pi * E
     srefl_frag_color = vec4(srefl_srgb_encode(srefl_reinhard(vec3(radiance * srefl_view_shading.y))), 1.0);
 }

@@ -20,11 +20,12 @@
 
 #include "view/view_block.glsl"
 #include "view/mirror_block.glsl"
+#include "lib/constants.glsl"
 
 SREFL_HOST_OUT(0) vec3 v_position;
 SREFL_HOST_OUT(1) vec3 v_normal;
 
-const float kTau = 6.28318530718;
+const float kTau = SREFL_TWO_PI;
 
 void main() {
     int i = SREFL_HOST_VERTEX_ID;

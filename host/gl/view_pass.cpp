@@ -20,7 +20,6 @@
 namespace srefl {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // The floor quad reaches this far beyond the objects and lights: at 50 units the direct term of
 // a light 1 unit up has fallen to 1/125000 of its peak, below one 8-bit step after tone mapping.
 constexpr double kFloorMargin = 50.0;
@@ -43,7 +42,7 @@ double auto_exposure(const Scene& scene) {
     double peak = 0.0;  // brightest direct irradiance on the floor: I / y^2, straight under a light
     for (const Light& l : scene.lights)
         if (l.position.y > 0.0) peak = std::max(peak, l.intensity / (l.position.y * l.position.y));
-    const double radiance = scene.floor_albedo / kPi * peak;
+    const double radiance = scene.floor_albedo / M_PI * peak;
     return radiance > 0.0 ? 2.0 / radiance : 1.0;
 }
 

@@ -1,0 +1,13 @@
+// srefl's constants: pi and its kin, written once for the library and the host's shaders.
+// Each is the float32 nearest to the constant, as the literals it replaces were (3.14159265 and
+// 3.14159265358979 are the same float), so no shader's result changes by a bit.
+// Not SREFL_HALF_PI: sphere_sized_ray.glsl's 1.5707963, the float just below pi/2 (the nearest,
+// SREFL_HALF_PI, lies above pi/2, where tan turns negative): its guards keep tan finite and positive.
+#ifndef SREFL_CONSTANTS
+#define SREFL_CONSTANTS
+#define SREFL_PI 3.14159265358979
+#define SREFL_HALF_PI 1.57079632679490
+#define SREFL_TWO_PI 6.28318530717959
+#define SREFL_INV_PI 0.318309886183791
+#define SREFL_TWO_THIRDS_INV_PI 0.212206590789194  // 2/(3 pi): a half-disc segment's moment
+#endif
