@@ -108,21 +108,15 @@ double polygon_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, gl
     const double vn = std::abs(glm::dot(v, n));
     const ConeTraceEllipse e = cone_trace_ellipse(F - P, Lv - P, vn - rho > 1e-6 * vn ? rho : 0.0, glm::dvec3(0.0), n);
     const glm::dvec3 X = e.center;
-    const double orientation = polygon_orientation(P, n, V, count);
-    double lost = 0.0, lone_t = 0.0, lone_h = 0.0;
-    glm::dvec3 lone_u(0.0);
-    int straddling = 0;
-    for (int i = 0; i < count; ++i) {
-        const glm::dvec3 m = orientation * glm::cross(n, V[(i + 1) % count] - V[i]);  // inward
+    const PolygonEdgeCover cover = polygon_edge_cover(n, V, count, polygon_orientation(P, n, V, count),
+                                                      [&](glm::dvec3 m, glm::dvec3 Vi) {
         const glm::dvec3 u = m / glm::length(m);
-        const double t = glm::dot(u, X - (V[i] - P));
         const double um = glm::dot(u, e.major), uv = glm::dot(u, e.minor);
-        const double w = mirror_footprint_width(Fx, Fy, v, n, a, b, u);
-        const double h = std::sqrt(um * um + uv * uv + w * w);
-        if (t <= -h) return 0.0;
-        if (std::abs(t) < h) ++straddling, lone_t = t, lone_h = h, lone_u = u;
-        lost += 1.0 - halfplane_disc_fraction(t, h);
-    }
+        const double w = mirror_footprint_width(Fx, Fy, v, n, a, b, u);  // the pixel's, in quadrature
+        return PolygonEdgeMeasure{glm::dot(u, X - (Vi - P)), std::sqrt(um * um + uv * uv + w * w), u};
+    });
+    const auto [outside, lost, straddling, lone_t, lone_h, lone_u] = cover;
+    if (outside) return 0.0;
     double fraction = 1.0;
     if (straddling > 0) {
         // The blur as the ellipse whose squared support towards every u is h^2 above: the form

@@ -55,16 +55,15 @@ double polygon_light_visibility(glm::dvec3 F, glm::dvec3 L, double rho, glm::dve
     const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
     if (a * b >= 0.0) return 1.0;
     const Trace t = cone_trace(F, L, rho, P, n, a, b);
-    const double orientation = polygon_orientation(P, n, V, count);
-    double lost = 0.0;
-    for (int i = 0; i < count; ++i) {
-        const glm::dvec3 m = orientation * glm::cross(n, V[(i + 1) % count] - V[i]);  // inward, |edge| long
+    const PolygonEdgeCover cover = polygon_edge_cover(n, V, count, polygon_orientation(P, n, V, count),
+                                                      [&](glm::dvec3 m, glm::dvec3 Vi) {
         const double len = glm::length(m);
-        const double d = glm::dot(m, t.q - (V[i] - P)) / len;
         const double mvt = glm::dot(m, t.vt) / len;
-        lost += 1.0 - halfplane_disc_fraction(d, t.k * std::sqrt(1.0 + mvt * mvt / (t.vn * t.vn)));
-    }
-    return 1.0 - std::max(0.0, 1.0 - lost);
+        return PolygonEdgeMeasure{glm::dot(m, t.q - (Vi - P)) / len, t.k * std::sqrt(1.0 + mvt * mvt / (t.vn * t.vn)),
+                                  glm::dvec3(0.0)};
+    });
+    // Outside an edge that edge alone loses 1 (the others >= 0): 1 - max(0, 1 - lost) is 1.
+    return cover.outside ? 1.0 : 1.0 - std::max(0.0, 1.0 - cover.lost);
 }
 
 }  // namespace srefl::ref

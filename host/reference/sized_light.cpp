@@ -159,21 +159,14 @@ double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double
     const double vn = std::abs(glm::dot(v, n));
     const ConeTraceEllipse e = cone_trace_ellipse(F - P, Lv - P, vn - rho > 1e-6 * vn ? rho : 0.0, glm::dvec3(0.0), n);
     const glm::dvec3 X = e.center;  // relative to P
-    const double orientation = polygon_orientation(P, n, V, count);
-    double lost = 0.0, lone_h = 0.0, lone_t = 0.0;
-    glm::dvec3 lone_u(0.0);
-    int straddling = 0;
-    for (int i = 0; i < count; ++i) {
-        const glm::dvec3 vi = V[i] - P, edge = V[(i + 1) % count] - V[i];
-        const glm::dvec3 m = orientation * glm::cross(n, edge);  // inward, |edge| long
+    const PolygonEdgeCover cover = polygon_edge_cover(n, V, count, polygon_orientation(P, n, V, count),
+                                                      [&](glm::dvec3 m, glm::dvec3 Vi) {
         const glm::dvec3 u = m / glm::length(m);
-        const double t = glm::dot(u, X - vi);  // the trace's center's distance inside the edge
         const double um = glm::dot(u, e.major), uv = glm::dot(u, e.minor);
-        const double h = std::sqrt(um * um + uv * uv);  // the trace's support towards the edge
-        if (t <= -h) return 0.0;                       // h = 0: a step
-        if (std::abs(t) < h) ++straddling, lone_h = h, lone_t = t, lone_u = u;
-        lost += 1.0 - halfplane_disc_fraction(t, h);
-    }
+        return PolygonEdgeMeasure{glm::dot(u, X - (Vi - P)), std::sqrt(um * um + uv * uv), u};  // the trace's support
+    });
+    const auto [outside, lost, straddling, lone_t, lone_h, lone_u] = cover;
+    if (outside) return 0.0;
     double fraction = 1.0;
     if (straddling > 0) {
         // The weight over the trace, per unit area of the plane: (N.D) |n.D|/|D|^4, D = X - F, |n.D|
