@@ -22,6 +22,8 @@ What is written, per scene (NAME = the scene's path, '/' as '__'):
 and stability/CASE.md: `stability --only CASE` for a subset of the catalog (STABILITY_CASES: one
 case of each kind; the whole catalog takes minutes). Its report holds no timings. Every command's
 exit code and stderr go beside its output (*.rc), so a scene that is refused is compared too.
+No output holds a timing: two runs of one build compare equal (1697 files). A run takes 2 to 10
+minutes on two cores with llvmpipe (the spheres under a sized light's --cpu maps are the most).
 """
 import json
 import math
