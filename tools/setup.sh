@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what srefl needs from Debian's packages, only what is missing.
-# Idempotent: when everything is present it only runs dpkg-query (well under a second).
+# Installs what srefl needs from Debian's packages, only what is missing; then three.js for
+# web/three (pinned by web/three/package-lock.json) if web/three/node_modules lacks it.
+# Idempotent: when everything is present it only runs dpkg-query and a file test (well under a second).
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config          # compiler and build
@@ -16,15 +17,22 @@ packages=(
   python3                                   # the screenshot checks of the CLI tests (standard library only)
 )
 missing=()
+# npm, for three.js below: Debian's unless one is there already (a nodejs of its own bundles it).
+command -v npm >/dev/null || packages+=(npm)
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "srefl setup: installing ${missing[*]}" >&2
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
-echo "srefl setup: installing ${missing[*]}" >&2
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+# The only download: the pages load three from this folder, nothing at build or run time.
+three="$(cd "$(dirname "$0")/.." && pwd)/web/three"
+if [ ! -f "$three/node_modules/three/package.json" ]; then
+  echo "srefl setup: installing three.js into web/three/node_modules" >&2
+  npm ci --prefix "$three" --no-audit --no-fund --silent
+fi
