@@ -40,12 +40,12 @@ std::optional<std::string> find_chromium() {
     return std::nullopt;
 }
 
-std::string dump_dom(const std::string& chromium, const std::string& url, int timeout_s) {
+std::string dump_dom(const std::string& chromium, const std::string& url, int timeout_s, const std::string& extra_flags) {
     // A profile of its own: no state from a user's browser, none left behind.
     char profile[] = "/tmp/srefl-chromium-XXXXXX";
     if (!::mkdtemp(profile)) throw std::runtime_error("cannot make a Chromium profile directory");
-    const std::string command = "timeout " + std::to_string(timeout_s) + " " + quoted(chromium) + " " + kHeadlessFlags +
-                                " --user-data-dir=" + profile + " --dump-dom " + quoted(url) + " 2>/dev/null";
+    const std::string command = "timeout " + std::to_string(timeout_s) + " " + quoted(chromium) + " " + kHeadlessFlags + " " +
+                                extra_flags + " --user-data-dir=" + profile + " --dump-dom " + quoted(url) + " 2>/dev/null";
     std::unique_ptr<FILE, int (*)(FILE*)> pipe(::popen(command.c_str(), "r"), ::pclose);
     if (!pipe) throw std::runtime_error("cannot run " + chromium);
     std::string out;

@@ -13,7 +13,9 @@ std::optional<std::string> find_chromium();
 extern const char* const kHeadlessFlags;
 
 // The page's DOM after its load event (its scripts ran); throws std::runtime_error with the
-// browser's exit status when it fails or runs past timeout_s.
-std::string dump_dom(const std::string& chromium, const std::string& url, int timeout_s = 120);
+// browser's exit status when it fails or runs past timeout_s. extra_flags: more of Chromium's
+// flags (e.g. --allow-file-access-from-files, which ES modules from file:// need).
+std::string dump_dom(const std::string& chromium, const std::string& url, int timeout_s = 120,
+                     const std::string& extra_flags = "");
 
 }  // namespace srefl::test
