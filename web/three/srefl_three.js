@@ -1,7 +1,7 @@
 // srefl in three.js: a MeshStandardMaterial floor gets the light that mirror discs and spheres
 // throw on it from one point light (glsl/lib's exact irradiance), added through onBeforeCompile as
-// a second light would be: E albedo/pi into the direct diffuse term, so three's shadows, tone
-// mapping and color space treat it like the PointLight's own.
+// a second light would be: E albedo/pi into the direct diffuse term, so three's tone mapping and
+// color space treat it like the PointLight's own (its shadow maps do not: they act per light).
 //
 // Needs, as classic scripts before this module: ../glsl_library.js (window.SREFL_GLSL, glsl/lib
 // embedded by web/embed.py) and ../glsl_include.js (sreflResolveIncludes).
