@@ -34,5 +34,8 @@ fi
 three="$(cd "$(dirname "$0")/.." && pwd)/web/three"
 if [ ! -f "$three/node_modules/three/package.json" ]; then
   echo "srefl setup: installing three.js into web/three/node_modules" >&2
-  npm ci --prefix "$three" --no-audit --no-fund --silent
+  # Not fatal here: without it the build and every other test still run, and web_three_floor
+  # says what is missing.
+  npm ci --prefix "$three" --no-audit --no-fund --silent ||
+    echo "srefl setup: npm could not install three.js into web/three (web_three_floor will fail)" >&2
 fi
