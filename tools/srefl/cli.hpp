@@ -44,6 +44,10 @@ Method method_arg(Args& args);  // --method paper|exact|splat, default exact
 // check_output_path): UsageError "OPTION: PATH: reason" if it cannot be written.
 std::string output_arg(const char* option, const std::string& path);
 FloorGrid grid_args(Args& args);  // --extent X0 Z0 X1 Z1, --size W H (floor_command.cpp)
+// The floor shader's limits of a scene that loaded (draw/gpu_limits.hpp), before any GPU work:
+// SceneFileError "FILE: objects: ..." past one. With an OpenGL context current, the pair blocks
+// against its GL_MAX_UNIFORM_BLOCK_SIZE too (floor_command.cpp).
+void check_gpu_limits(const std::string& path, const Scene& scene, Method method, bool context_current = true);
 
 int floor_command(Args args);
 int points_command(Args args);

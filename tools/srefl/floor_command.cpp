@@ -1,7 +1,9 @@
 // `srefl floor`: the floor's reflected irradiance seen straight from above (contract).
+#include "draw/gpu_limits.hpp"
 #include "draw/occlusion_pairs.hpp"
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
+#include "gl/gl_program.hpp"
 #include "gl/map_pass.hpp"
 #include "gl/splat_pass.hpp"
 #include "io/image_io.hpp"
@@ -23,6 +25,13 @@ FloorGrid grid_args(Args& args) {
     if (!(grid.dx() > 0.0) || !(grid.dz() > 0.0) || !std::isfinite(grid.dx()) || !std::isfinite(grid.dz()))
         throw UsageError("--extent: too small or too large for the --size");
     return grid;
+}
+
+void check_gpu_limits(const std::string& path, const Scene& scene, Method method, bool context_current) {
+    GLint max_block = 0;  // no context: 0, the pair blocks are left to the pass
+    if (context_current) glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &max_block);
+    const std::string error = gpu_limit_error(scene, method, std::size_t(std::max(max_block, 0)));
+    if (!error.empty()) throw SceneFileError(path + ": " + error);
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -64,6 +73,7 @@ int floor_command(Args args) {
                 throw SceneFileError(path + ": objects[" + std::to_string(i) + "]: --method splat takes " +
                                      to_string(scene.objects[i].type) + " objects with --cpu only in this build");
         auto context = EglContext::create();
+        check_gpu_limits(path, scene, method);
         // The GPU floor pass occludes (docs/physics.md "Occlusion"); the GPU photon splat does not
         // yet (its --cpu twin, the photon tracer, does): say so where it matters.
         if (method == Method::splat && scene_may_occlude(scene, grid.x0, grid.z0, grid.x1, grid.z1))

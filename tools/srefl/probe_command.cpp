@@ -36,6 +36,7 @@ int probe_command(Args args) {
             E[i] = ref::receiver_irradiance(scene, method, receivers[i].point, receivers[i].normal);
     } else if (!receivers.empty()) {
         auto context = EglContext::create();
+        check_gpu_limits(scene_path, scene, method);
         const std::vector<float> e = ProbePass(scene, method, receivers).render();
         for (std::size_t i = 0; i < e.size(); ++i) E[i] = e[i];
     }

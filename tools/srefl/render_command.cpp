@@ -50,6 +50,8 @@ int render_command(Args args) {
                    "(its converged limit); --samples is not used\n", stderr);
 
     auto context = EglContext::create();
+    // The camera view draws splat's floor with the exact method.
+    check_gpu_limits(path, scene, settings.method == Method::splat ? Method::exact : settings.method);
     ViewPass pass(width, height);
     pass.draw(scene, settings);
     write_png_rgb(*out, width, height, pass.read_rgb());
