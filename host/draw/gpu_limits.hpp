@@ -18,5 +18,8 @@ namespace srefl {
 // what a pass draws after culling, so a scene that fits here fits every pass. max_block_bytes: the
 // context's GL_MAX_UNIFORM_BLOCK_SIZE; 0 leaves the pair blocks unchecked (no context yet).
 std::string gpu_limit_error(const Scene& scene, Method method, std::size_t max_block_bytes);
+// Its two parts: the occlusion masks and block (every pair of objects counted), the pair blocks.
+std::string occlusion_limit_error(const Scene& scene, Method method);
+std::string pair_limit_error(const Scene& scene, Method method, std::size_t max_block_bytes);
 
 }  // namespace srefl

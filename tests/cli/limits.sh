@@ -3,7 +3,8 @@
 # with one line naming `objects`, in under 2 s (refused before any work: these scenes used to
 # end in exit 1 after the work, 341 cylinders x 1024 lights after 211-278 s), and the scene at
 # it is drawn (exit 0; probed at one receiver, the cheapest GPU pass). --cpu, the paper method
-# and "occlusion": false are not held to the occlusion limits.
+# and "occlusion": false are not held to the occlusion limits; the floor map counts the objects
+# that may block over its extent (floor_command.cpp).
 #   limits.sh SREFL [TESTS_DIR]
 set -u
 SREFL="$1"
@@ -54,7 +55,7 @@ scene at_limit 1 32 0 0 0 1
 # 1. With occlusion, at most kMaxBlockersPerKind (32) objects of a kind: the masks' bits.
 masks=": the floor shader's occlusion masks hold one bit a blocker"
 scene spheres33 1 33 0 0 0 1
-for cmd in "floor -o $D/m.pfm --size 8 8" "probe --points $D/p.txt" "render -o $D/r.png --size 16 16"; do
+for cmd in "probe --points $D/p.txt" "render -o $D/r.png --size 16 16"; do
     set -- $cmd
     past 2 "srefl: $D/spheres33.json: objects: with occlusion, at most 32 spheres (has 33)$masks" \
         "$SREFL" "$1" "$D/spheres33.json" "${@:2}"
@@ -64,6 +65,23 @@ grep -q "no window support" "$D/err" ||
     past 2 "srefl: $D/spheres33.json: objects: with occlusion, at most 32 spheres (has 33)$masks" \
         "$SREFL" view "$D/spheres33.json" --frames 1
 at "$SREFL" probe "$D/at_limit.json" --points "$D/p.txt"
+# The floor map decides its pairs over its extent: these 33 spheres, side by side, block each
+# other nowhere over it and are drawn; 40 in a column do, and the map's own table refuses them.
+at "$SREFL" floor "$D/spheres33.json" -o "$D/m.pfm" --size 8 8
+# column NAME LIGHTS SPHERES DISCS: a column of spheres over a disc, all over a grid of lights.
+column() {
+    python3 - "$D/$1.json" "${@:2}" <<'PY'
+import json, sys
+out, L, S, C = sys.argv[1], *map(int, sys.argv[2:5])
+objs = [{"type": "sphere", "center": [0.02 * (i % 2), 2 + 0.25 * i, 0], "radius": 0.1} for i in range(S)]
+objs += [{"type": "circle", "center": [0, 1.5, 0], "radius": 0.1}] * C
+lights = [{"position": [0.01 * (i % 8) - 0.04, 0.5, 0.01 * (i // 8) - 0.02]} for i in range(L)]
+json.dump({"lights": lights, "objects": objs}, open(out, "w"))
+PY
+}
+column column40 1 40 0
+past 2 "srefl: $D/column40.json: objects: the floor shader's occlusion takes at most 32 objects of a kind that block another's light" \
+    "$SREFL" floor "$D/column40.json" -o "$D/m.pfm" --size 8 8
 at "$SREFL" probe "$D/spheres33.json" --points "$D/p.txt" --cpu
 at "$SREFL" probe "$D/spheres33.json" --points "$D/p.txt" --method paper
 scene spheres33_off 1 33 0 0 0 0
@@ -81,11 +99,15 @@ done
 # 31 lights x 32 objects + 31 spheres' 1 vec4 + a disc's 2 = 1025; 31 x 32 + 32 spheres = 1024.
 scene terms_past 31 31 1 0 0 1
 past 2 "srefl: $D/terms_past.json: objects: with occlusion, at most 1024 light x object terms and blockers' vec4s (has 31 x 32 + 33): the floor shader's 16 KiB occlusion block" \
-    "$SREFL" floor "$D/terms_past.json" -o "$D/m.pfm" --size 8 8
+    "$SREFL" probe "$D/terms_past.json" --points "$D/p.txt"
+column terms_column 31 32 1
+past 2 "srefl: $D/terms_column.json: objects: the floor shader's occlusion takes at most 1024 light x object terms and blockers' vec4s together" \
+    "$SREFL" floor "$D/terms_column.json" -o "$D/m.pfm" --size 8 8
 scene terms_at 31 32 0 0 0 1
 at "$SREFL" probe "$D/terms_at.json" --points "$D/p.txt"
 
-# 3. The slow one: 341 cylinders x 1024 lights with occlusion (loading it takes about a second).
+# 3. The slow one: 341 cylinders x 1024 lights with occlusion (loading it takes about a second);
+# too many for the floor map to decide its pairs up front (lights x objects^2 > 1e6): the counts.
 scene slow 1024 0 0 341 0 1
 past 5 "srefl: $D/slow.json: objects: with occlusion, at most 32 cylinders (has 341)$masks" \
     "$SREFL" floor "$D/slow.json" -o "$D/m.pfm" --size 8 8

@@ -1,6 +1,7 @@
 // `srefl floor`: the floor's reflected irradiance seen straight from above (contract).
 #include "draw/gpu_limits.hpp"
 #include "draw/occlusion_pairs.hpp"
+#include "draw/pack_blocks.hpp"
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
 #include "gl/gl_program.hpp"
@@ -32,6 +33,29 @@ void check_gpu_limits(const std::string& path, const Scene& scene, Method method
     if (context_current) glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &max_block);
     const std::string error = gpu_limit_error(scene, method, std::size_t(std::max(max_block, 0)));
     if (!error.empty()) throw SceneFileError(path + ": " + error);
+}
+
+// The floor map's occlusion pairs are decided over its extent (draw/draw_list.cpp): fewer objects
+// may block than the scene holds. Where the scene's counts pass the occlusion limits and the map's
+// table is cheap to make (lights x objects^2 tests at most), the map's own draw list decides, by
+// the packer's check; past that budget (341 cylinders x 1024 lights: minutes) the counts do.
+constexpr double kDecidedPairsBudget = 1e6;
+
+void check_floor_gpu_limits(const std::string& path, const Scene& scene, Method method, const FloorGrid& grid) {
+    const double n = double(scene.objects.size());
+    if (!occlusion_limit_error(scene, method).empty() && double(scene.lights.size()) * n * n <= kDecidedPairsBudget) {
+        try {
+            pack_floor_blocks(map_draw_list(scene, method, grid), glm::dvec3(0.0));
+        } catch (const BlockLimitError& e) {
+            throw SceneFileError(path + ": objects: " + e.what());
+        }
+        GLint max_block = 0;
+        glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &max_block);
+        const std::string error = pair_limit_error(scene, method, std::size_t(std::max(max_block, 0)));
+        if (!error.empty()) throw SceneFileError(path + ": " + error);
+        return;
+    }
+    check_gpu_limits(path, scene, method);
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -73,7 +97,7 @@ int floor_command(Args args) {
                 throw SceneFileError(path + ": objects[" + std::to_string(i) + "]: --method splat takes " +
                                      to_string(scene.objects[i].type) + " objects with --cpu only in this build");
         auto context = EglContext::create();
-        check_gpu_limits(path, scene, method);
+        check_floor_gpu_limits(path, scene, method, grid);
         // The GPU floor pass occludes (docs/physics.md "Occlusion"); the GPU photon splat does not
         // yet (its --cpu twin, the photon tracer, does): say so where it matters.
         if (method == Method::splat && scene_may_occlude(scene, grid.x0, grid.z0, grid.x1, grid.z1))
