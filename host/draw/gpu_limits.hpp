@@ -14,8 +14,9 @@
 namespace srefl {
 
 // "FIELD: what is wrong" for the first of these limits the scene passes when its floor shader
-// draws with `method` (splat: the GPU splat, which has no floor shader: none), or "" where none. Counted over all the scene's lights and objects: an upper bound of
-// what a pass draws after culling, so a scene that fits here fits every pass. max_block_bytes: the
+// draws with `method` (splat: the GPU splat, which has no floor shader: none), or "" where none.
+// Counted over all the scene's lights and objects: an upper bound of what a pass draws after
+// culling, so a scene that fits here fits every pass. max_block_bytes: the
 // context's GL_MAX_UNIFORM_BLOCK_SIZE; 0 leaves the pair blocks unchecked (no context yet).
 std::string gpu_limit_error(const Scene& scene, Method method, std::size_t max_block_bytes);
 // Its two parts: the occlusion masks and block (every pair of objects counted), the pair blocks.

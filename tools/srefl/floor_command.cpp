@@ -28,10 +28,15 @@ FloorGrid grid_args(Args& args) {
     return grid;
 }
 
-void check_gpu_limits(const std::string& path, const Scene& scene, Method method, bool context_current) {
-    GLint max_block = 0;  // no context: 0, the pair blocks are left to the pass
-    if (context_current) glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &max_block);
-    const std::string error = gpu_limit_error(scene, method, std::size_t(std::max(max_block, 0)));
+namespace {
+
+std::size_t max_uniform_block_bytes() {  // of the current context
+    GLint bytes = 0;
+    glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &bytes);
+    return std::size_t(std::max(bytes, 0));
+}
+
+void refuse(const std::string& path, const std::string& error) {
     if (!error.empty()) throw SceneFileError(path + ": " + error);
 }
 
@@ -43,19 +48,20 @@ constexpr double kDecidedPairsBudget = 1e6;
 
 void check_floor_gpu_limits(const std::string& path, const Scene& scene, Method method, const FloorGrid& grid) {
     const double n = double(scene.objects.size());
-    if (!occlusion_limit_error(scene, method).empty() && double(scene.lights.size()) * n * n <= kDecidedPairsBudget) {
-        try {
-            pack_floor_blocks(map_draw_list(scene, method, grid), glm::dvec3(0.0));
-        } catch (const BlockLimitError& e) {
-            throw SceneFileError(path + ": objects: " + e.what());
-        }
-        GLint max_block = 0;
-        glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &max_block);
-        const std::string error = pair_limit_error(scene, method, std::size_t(std::max(max_block, 0)));
-        if (!error.empty()) throw SceneFileError(path + ": " + error);
-        return;
+    if (occlusion_limit_error(scene, method).empty() || double(scene.lights.size()) * n * n > kDecidedPairsBudget)
+        return check_gpu_limits(path, scene, method);
+    try {
+        pack_floor_blocks(map_draw_list(scene, method, grid), glm::dvec3(0.0));
+    } catch (const BlockLimitError& e) {
+        throw SceneFileError(path + ": objects: " + e.what());
     }
-    check_gpu_limits(path, scene, method);
+    refuse(path, pair_limit_error(scene, method, max_uniform_block_bytes()));
+}
+
+}  // namespace
+
+void check_gpu_limits(const std::string& path, const Scene& scene, Method method, bool context_current) {
+    refuse(path, gpu_limit_error(scene, method, context_current ? max_uniform_block_bytes() : 0));
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
