@@ -1,7 +1,10 @@
 // `srefl floor`: the floor's reflected irradiance seen straight from above (contract).
+#include "draw/gpu_limits.hpp"
 #include "draw/occlusion_pairs.hpp"
+#include "draw/pack_blocks.hpp"
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
+#include "gl/gl_program.hpp"
 #include "gl/map_pass.hpp"
 #include "gl/splat_pass.hpp"
 #include "io/image_io.hpp"
@@ -23,6 +26,42 @@ FloorGrid grid_args(Args& args) {
     if (!(grid.dx() > 0.0) || !(grid.dz() > 0.0) || !std::isfinite(grid.dx()) || !std::isfinite(grid.dz()))
         throw UsageError("--extent: too small or too large for the --size");
     return grid;
+}
+
+namespace {
+
+std::size_t max_uniform_block_bytes() {  // of the current context
+    GLint bytes = 0;
+    glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &bytes);
+    return std::size_t(std::max(bytes, 0));
+}
+
+void refuse(const std::string& path, const std::string& error) {
+    if (!error.empty()) throw SceneFileError(path + ": " + error);
+}
+
+// The floor map's occlusion pairs are decided over its extent (draw/draw_list.cpp): fewer objects
+// may block than the scene holds. Where the scene's counts pass the occlusion limits and the map's
+// table is cheap to make (lights x objects^2 tests at most), the map's own draw list decides, by
+// the packer's check; past that budget (341 cylinders x 1024 lights: minutes) the counts do.
+constexpr double kDecidedPairsBudget = 1e6;
+
+void check_floor_gpu_limits(const std::string& path, const Scene& scene, Method method, const FloorGrid& grid) {
+    const double n = double(scene.objects.size());
+    if (occlusion_limit_error(scene, method).empty() || double(scene.lights.size()) * n * n > kDecidedPairsBudget)
+        return check_gpu_limits(path, scene, method);
+    try {
+        pack_floor_blocks(map_draw_list(scene, method, grid), glm::dvec3(0.0));
+    } catch (const BlockLimitError& e) {
+        throw SceneFileError(path + ": objects: " + e.what());
+    }
+    refuse(path, pair_limit_error(scene, method, max_uniform_block_bytes()));
+}
+
+}  // namespace
+
+void check_gpu_limits(const std::string& path, const Scene& scene, Method method, bool context_current) {
+    refuse(path, gpu_limit_error(scene, method, context_current ? max_uniform_block_bytes() : 0));
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -64,6 +103,7 @@ int floor_command(Args args) {
                 throw SceneFileError(path + ": objects[" + std::to_string(i) + "]: --method splat takes " +
                                      to_string(scene.objects[i].type) + " objects with --cpu only in this build");
         auto context = EglContext::create();
+        check_floor_gpu_limits(path, scene, method, grid);
         // The GPU floor pass occludes (docs/physics.md "Occlusion"); the GPU photon splat does not
         // yet (its --cpu twin, the photon tracer, does): say so where it matters.
         if (method == Method::splat && scene_may_occlude(scene, grid.x0, grid.z0, grid.x1, grid.z1))
