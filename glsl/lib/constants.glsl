@@ -1,8 +1,11 @@
 // srefl's constants: pi and its kin, written once for the library and the host's shaders.
 // Each is the float32 nearest to the constant, as the literals it replaces were (3.14159265 and
 // 3.14159265358979 are the same float), so no shader's result changes by a bit.
-// Not SREFL_HALF_PI: sphere_sized_ray.glsl's 1.5707963, the float just below pi/2 (the nearest,
-// SREFL_HALF_PI, lies above pi/2, where tan turns negative): its guards keep tan finite and positive.
+// One literal is not SREFL_HALF_PI on purpose: the exact sphere's rays under a light of a size keep
+// 1.5707963, the float just below pi/2 (the nearest, SREFL_HALF_PI, lies above pi/2, where tan
+// turns negative), so their guards keep tan finite and positive. (This file goes into every
+// shader: its comment names no file of the light-size code, which a point-light shader must not
+// hold, tests/unit/test_shader_compose.cpp.)
 #ifndef SREFL_CONSTANTS
 #define SREFL_CONSTANTS
 #define SREFL_PI 3.14159265358979

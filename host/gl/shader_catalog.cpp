@@ -30,6 +30,9 @@ std::vector<CatalogShader> shader_catalog(Target target) {
                                          std::to_string(v.spheres) + "l" + std::to_string(v.lights) + ".k" +
                                          std::to_string(subsamples);
                 out.push_back({"floor_map." + name, "frag", compose_floor_shader(v, FloorStage::map_fragment, target)});
+                if (subsamples > 1 && target == Target::gl330)  // the host's runs under a loop cap (GL 3.3 only)
+                    out.push_back({"floor_map_runs." + name, "frag",
+                                   compose_floor_shader(v, FloorStage::map_chunk_fragment, target)});
                 if (subsamples == 1) {  // the camera view and the probe draw one sample a fragment
                     out.push_back({"floor_view." + name, "frag", compose_floor_shader(v, FloorStage::view_fragment, target)});
                     out.push_back({"probe." + name, "frag", compose_probe_shader(v, target, 0)});

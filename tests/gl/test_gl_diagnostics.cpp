@@ -10,9 +10,9 @@
 
 namespace {
 
-// lib/point_irradiance_at.glsl's line 12 is its only line with `inversesqrt(`; defined away, that
+// lib/point_irradiance_at.glsl's line 13 is its only line with `inversesqrt(`; defined away, that
 // line (and only it) no longer parses.
-const char* kBrokenLine = "glsl/lib/point_irradiance_at.glsl:12";
+const char* kBrokenLine = "glsl/lib/point_irradiance_at.glsl:13";
 
 std::string broken_fragment() {
     return srefl::compose_shader("#define inversesqrt )\n", "lib/point_irradiance_at.glsl", srefl::Target::gl330) +
@@ -40,11 +40,11 @@ TEST(GlDiagnostics_GL, ACompileLogNamesTheFileAndLine) {
 TEST(GlDiagnostics, NamesEachCompilersLocations) {
     const int k = srefl::glsl_file_number("lib/point_irradiance_at.glsl");
     const std::string K = std::to_string(k);
-    EXPECT_EQ(srefl::name_glsl_lines(K + ":12(23): error: syntax error"),
+    EXPECT_EQ(srefl::name_glsl_lines(K + ":13(23): error: syntax error"),
               std::string(kBrokenLine) + "(23): error: syntax error\n");                        // Mesa
-    EXPECT_EQ(srefl::name_glsl_lines("ERROR: " + K + ":12: '' : syntax error"),
+    EXPECT_EQ(srefl::name_glsl_lines("ERROR: " + K + ":13: '' : syntax error"),
               std::string("ERROR: ") + kBrokenLine + ": '' : syntax error\n");                 // glslang
-    EXPECT_EQ(srefl::name_glsl_lines(K + "(12) : error C0000"), std::string(kBrokenLine) + " : error C0000\n");  // NVIDIA
+    EXPECT_EQ(srefl::name_glsl_lines(K + "(13) : error C0000"), std::string(kBrokenLine) + " : error C0000\n");  // NVIDIA
     EXPECT_EQ(srefl::name_glsl_lines("0:3(1): error: x"), "0:3(1): error: x\n");  // 0: the host's text stays
     EXPECT_EQ(srefl::glsl_file_of_number(k), std::optional<std::string>("lib/point_irradiance_at.glsl"));
     EXPECT_FALSE(srefl::glsl_file_of_number(0));

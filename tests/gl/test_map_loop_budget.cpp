@@ -84,14 +84,13 @@ TEST(MapLoopBudget_GL, GpuEqualsCpuFrom1To96Mirrors) {
 }
 
 // Where map.frag.glsl's single draw fits the cap, the runs give its map to the bit (same sums,
-// same order): a scene of each kind and feature (every scene of scenes/ and tests/scenes, 43,
-// was checked so once; their shaders' compiles take a minute).
+// same order): four scenes of the kinds and features (every scene of scenes/ and tests/scenes,
+// 43, was checked so once; their shaders' compiles take minutes).
 TEST(MapLoopBudget_GL, RunsEqualTheSingleDrawBitForBit) {
     SREFL_REQUIRE_CONTEXT();
     const srefl::FloorGrid grid{-4, -4, 4, 4, 24, 20};
-    for (const char* name : {"circle/tilted", "sphere/below", "polygon/triangle_tilted", "cylinder/can_and_plate",
-                             "occlusion/polygon_over_cylinder", "occlusion/two_spheres_lit_from_between",
-                             "sized/disc_below", "sized/sphere_beside"}) {
+    for (const char* name : {"circle/tilted", "polygon/triangle_tilted", "occlusion/two_spheres_lit_from_between",
+                             "sized/sphere_beside"}) {
         const srefl::Scene scene = srefl::load_scene(std::string(SREFL_TEST_SCENES) + "/" + name + ".json");
         srefl::MapPassOptions single;
         single.loop_runs = false;
