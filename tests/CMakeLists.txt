@@ -17,7 +17,12 @@ if(SREFL_GL_TESTS)
   target_link_libraries(srefl_gl_tests PRIVATE srefl_host GTest::gtest_main)
   target_compile_definitions(srefl_gl_tests PRIVATE
     SREFL_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
-  gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60
+  # Under the sanitizers, not the GPU-against-GPU bit comparison of the map's runs: its minute is
+  # llvmpipe compiling, which no sanitizer sees (MapPass's host code runs in the other GL tests).
+  if(SREFL_SANITIZE)
+    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit")
+  endif()
+  gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60 ${SREFL_GL_TEST_FILTER}
     PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
                ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
