@@ -80,4 +80,23 @@ void check_gl(const char* where) {
     if (e != GL_NO_ERROR) throw GlError(std::string(where) + ": OpenGL error " + std::to_string(e));
 }
 
+GlTexture make_float_texture(GLenum internal_format, int width, int height, const float* texels) {
+    const GLenum format = internal_format == GL_R32F ? GL_RED : internal_format == GL_RG32F ? GL_RG : GL_RGBA;
+    GlTexture t = GlTexture::create();
+    glBindTexture(GL_TEXTURE_2D, t.get());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal_format), width, height, 0, format, GL_FLOAT, texels);
+    return t;
+}
+
+GlFramebuffer make_float_framebuffer(const GlTexture& texture, const std::string& what) {
+    GlFramebuffer fbo = GlFramebuffer::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture.get(), 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GlError(what + " is not complete");
+    return fbo;
+}
+
 }  // namespace srefl

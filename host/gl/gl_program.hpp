@@ -30,4 +30,12 @@ void bind_uniform_block(GLuint program, const char* name, GLuint binding);
 // Throws GlError naming `where` if glGetError reports anything.
 void check_gl(const char* where);
 
+// A float texture (GL_R32F, GL_RG32F or GL_RGBA32F; nearest filtering, so that it is complete
+// without mipmaps and texelFetch reads it) of width x height.
+GlTexture make_float_texture(GLenum internal_format, int width, int height, const float* texels = nullptr);
+
+// A framebuffer drawing into `texture` (colour attachment 0, the pass's target), or GlError
+// naming `what` where the driver cannot draw into it.
+GlFramebuffer make_float_framebuffer(const GlTexture& texture, const std::string& what);
+
 }  // namespace srefl

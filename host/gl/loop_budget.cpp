@@ -50,12 +50,8 @@ std::optional<int> measure_loop_passes(GLuint chunk_program, const FloorGrid& gr
     glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.bytes.size()), block.bytes.data(), GL_STATIC_DRAW);
     glBindBufferBase(GL_UNIFORM_BUFFER, kBindingGrid, grid_ubo.get());
 
-    const GlTexture target = GlTexture::create();
-    glBindTexture(GL_TEXTURE_2D, target.get());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kWidth, kHeight, 0, GL_RGBA, GL_FLOAT, nullptr);
-    const GlFramebuffer fbo = GlFramebuffer::create();
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.get(), 0);
+    const GlTexture target = make_float_texture(GL_RGBA32F, kWidth, kHeight);
+    const GlFramebuffer fbo = make_float_framebuffer(target, "the loop census's target (GL_RGBA32F)");
     glViewport(0, 0, kWidth, kHeight);
     const GlVertexArray vao = GlVertexArray::create();  // core GL draws nothing without one
     glBindVertexArray(vao.get());

@@ -76,31 +76,14 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
     glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(grid_block.bytes.size()), grid_block.bytes.data(), GL_STATIC_DRAW);
 
     vao_ = GlVertexArray::create();
-    texture_ = GlTexture::create();
-    glBindTexture(GL_TEXTURE_2D, texture_.get());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, grid.width, grid.height, 0, GL_RED, GL_FLOAT, nullptr);
-    fbo_ = GlFramebuffer::create();
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_.get(), 0);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw GlError("the float framebuffer (GL_R32F " + std::to_string(grid.width) + "x" +
-                      std::to_string(grid.height) + ") is not complete");
+    const std::string size = std::to_string(grid.width) + "x" + std::to_string(grid.height);
+    texture_ = make_float_texture(GL_R32F, grid.width, grid.height);
+    fbo_ = make_float_framebuffer(texture_, "the float framebuffer (GL_R32F " + size + ")");
     if (per_draw_ > 0) {
-        const auto state_texture = [&](GLenum format) {
-            GlTexture t = GlTexture::create();
-            glBindTexture(GL_TEXTURE_2D, t.get());
-            glTexImage2D(GL_TEXTURE_2D, 0, format, grid.width, grid.height, 0, format == GL_RG32F ? GL_RG : GL_RGBA,
-                         GL_FLOAT, nullptr);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // no mipmaps: complete, so fetched
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-            return t;
-        };
         for (RunState& r : run_states_) {
-            r.state = state_texture(GL_RGBA32F);
-            r.which = state_texture(GL_RG32F);
-            r.fbo = GlFramebuffer::create();
-            glBindFramebuffer(GL_FRAMEBUFFER, r.fbo.get());
-            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, r.state.get(), 0);
+            r.state = make_float_texture(GL_RGBA32F, grid.width, grid.height);
+            r.which = make_float_texture(GL_RG32F, grid.width, grid.height);
+            r.fbo = make_float_framebuffer(r.state, "the map's run state (GL_RGBA32F " + size + ")");
             glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, r.which.get(), 0);
             const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
             glDrawBuffers(2, buffers);

@@ -98,15 +98,9 @@ std::vector<float> ProbePass::render(const Group& group) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 2 * width, height, 0, GL_RGBA, GL_FLOAT, texels.data());
 
-    const GlTexture target = GlTexture::create();
-    glBindTexture(GL_TEXTURE_2D, target.get());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, width, height, 0, GL_RED, GL_FLOAT, nullptr);
-    const GlFramebuffer fbo = GlFramebuffer::create();
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.get(), 0);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw GlError("the probe's float framebuffer (GL_R32F " + std::to_string(width) + "x" +
-                      std::to_string(height) + ") is not complete");
+    const GlTexture target = make_float_texture(GL_R32F, width, height);
+    const GlFramebuffer fbo = make_float_framebuffer(
+        target, "the probe's float framebuffer (GL_R32F " + std::to_string(width) + "x" + std::to_string(height) + ")");
     glViewport(0, 0, width, height);
     glUseProgram(program_.get());
     uniforms.bind();
