@@ -18,7 +18,7 @@ std::string fraction_cell(double f) {
 }  // namespace
 
 void write_aco_section(std::ostream& out, const AcoTable& table) {
-    out << "\n## GPU cost from a real GPU compiler: ACO's statistics (issue 25)\n\n";
+    out << "\n## GPU cost from a real GPU compiler: ACO's statistics\n\n";
     if (table.rows.empty()) {
         out << "Not measured: " << table.why_not << ".\n";
         return;
