@@ -38,6 +38,22 @@ double cylinder_irradiance_receiver(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, do
 double cylinder_irradiance_exact_at(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C, glm::dvec3 axis,
                                     double r, double h, double R);
 
+// E at the receiver (F, N) from a light of radius rho (docs/physics.md "Cylinder", "Lights with a
+// size"); the twin of srefl_cylinder_irradiance_sized. The light seen from the mirror is a disc of
+// radius rho about L, facing the reflection point S0 of its center on the infinite cylinder.
+// Two parts, each where its edge is:
+//   the field: the infinite cylinder's point formula (smooth; it falls to 0 continuously at the
+//     silhouette, where incidence grazes) by the disc's 7-point rule of degree 5 (the center
+//     weight 1/4, six points at sqrt(2/3) rho weight 1/8 each, intensity I at each);
+//   the rims: the axial coordinate S_a of the reflection point, fitted linearly over the disc from
+//     the same 7 points (least squares), cuts it at S_a = +-h/2 by two lines, so the share of the
+//     disc on the surface is the strip's, max(f(top) + f(bottom) - 1, 0) with f =
+//     halfplane_disc_fraction (exact for a linear S_a; the sharp edge is never sampled).
+// E = field x share. rho = 0 gives cylinder_irradiance_exact_at. Its error against the exact
+// integral: tests/unit/test_cylinder_sized.cpp (the table in docs/physics.md).
+double cylinder_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 C,
+                                 glm::dvec3 axis, double r, double h, double R);
+
 // E(F) on the floor (N = (0, 1, 0)): the twin of srefl_cylinder_irradiance_exact; 0 also where the
 // light is at or under the floor (L.y <= 0). cylinder_irradiance_exact_at with N = (0, 1, 0).
 double cylinder_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 C, glm::dvec3 axis, double r,

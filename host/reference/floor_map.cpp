@@ -23,6 +23,9 @@ namespace {
 // quadrature, the sphere by its surface integral (kSphereSurfaceNodes). Paper: the disc's closed
 // form; the paper's sphere model is its tangency disc, so the same closed form on that disc.
 constexpr int kSpherePolarNodes = 12, kSphereAzimuthNodes = 24;
+// The cylinder's surface integral: its rims cut the light, so the error falls as 1/n there
+// (measured on whole maps in tests/unit/test_cylinder_sized.cpp).
+constexpr int kCylinderPolarNodes = 16, kCylinderAzimuthNodes = 32;
 
 double sized_object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F, glm::dvec3 N) {
     const glm::dvec3 L = light.position;
@@ -36,10 +39,13 @@ double sized_object_irradiance(const Object& o, const Light& light, Method metho
         return method == Method::paper ? polygon_irradiance_sized(F, N, L, I, rho, o.center, o.normal, V, count, o.reflectance)
                                        : polygon_irradiance_sized_cone(F, N, L, I, rho, o.center, o.normal, V, count, o.reflectance);
     }
-    // The cylinder has no surface integral yet: the point formula at the light's center (the
-    // sphere's closed form; a convex mirror's image of the light is small), not the exact integral.
+    // The cylinder: the surface integral under the exact method; the GPU's form (the field's
+    // 7-point rule times the rims' strip, cylinder.hpp) under the paper's, as the disc's closed form.
     if (o.type == ObjectType::cylinder)
-        return cylinder_irradiance_exact_at(F, N, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
+        return method == Method::paper
+                   ? cylinder_irradiance_sized(F, N, L, I, rho, o.center, o.axis, o.radius, o.height, o.reflectance)
+                   : cylinder_irradiance_sized_surface(F, N, L, I, rho, o.center, o.axis, o.radius, o.height,
+                                                       o.reflectance, kCylinderPolarNodes, kCylinderAzimuthNodes);
     if (method == Method::paper) return sphere_irradiance_paper_sized(F, N, L, I, rho, o.center, o.radius, o.reflectance);
     return sphere_irradiance_sized_surface(F, N, L, I, rho, o.center, o.radius, o.reflectance, kSpherePolarNodes,
                                            kSphereAzimuthNodes);

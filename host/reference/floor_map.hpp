@@ -22,8 +22,10 @@ constexpr int kEdgeSubsamples = 32;
 // E(F) [W/m^2] reflected onto floor point F = (x, 0, z) by every object, from every light.
 // A light with a size (radius > 0; sized_light_exact.hpp): exact, the disc by the cone route
 // (to 1e-9), the sphere by the surface integral at 12 x 24 nodes a half (to 2.3e-3 at
-// rho/D = 0.3, 6e-4 at 0.1, measured in test_sized_light_exact.cpp); paper, the disc's closed
-// form (sized_light.hpp), the sphere's tangency disc through the same. Radius 0: unchanged.
+// rho/D = 0.3, 6e-4 at 0.1, measured in test_sized_light_exact.cpp), the cylinder by the surface
+// integral at 16 x 32 (its rims cut the light: see test_cylinder_sized.cpp); paper, the disc's closed
+// form (sized_light.hpp), the sphere's tangency disc through the same, the cylinder the GPU's form
+// (cylinder_irradiance_sized). Radius 0: unchanged.
 // Method::splat has no per-point form; it is evaluated as Method::exact here. Polygons:
 // Method::paper is the patch polygon of the vertices' images (exact for a flat mirror) where it is
 // bounded, the exact test where not. Cylinders: every method is exact (the paper has none).

@@ -1,6 +1,7 @@
 #include "reference/sized_light_exact.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/cylinder.hpp"
 #include "reference/quadrature.hpp"
 #include "reference/sphere.hpp"
 
@@ -244,6 +245,21 @@ double sphere_irradiance_sized_surface(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L,
         S = res.S;
         return res.found ? sphere_irradiance_exact_at(F, N, x, 1.0, C, r, R) : 0.0;
     });
+}
+
+double cylinder_irradiance_sized_surface(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
+                                         glm::dvec3 C, glm::dvec3 axis, double r, double h, double R, int n_polar,
+                                         int n_azimuth) {
+    if (!(rho > 0.0)) return cylinder_irradiance_exact_at(F, N, L, I, C, axis, r, h, R);
+    // The infinite cylinder's reflection point (s_perp > 0 where the cross-section has one): the
+    // rule's axis only, so one off the finite surface (in the rims' penumbra) serves as well.
+    const CylinderReflection s0 = cylinder_reflection_point(F, L, C, axis, r, HUGE_VAL);
+    return surface_integral(L, I, rho, s0.s_perp > 0.0 ? s0.S : C, n_polar, n_azimuth,
+                            [&](glm::dvec3 x, glm::dvec3& S) {
+                                const CylinderReflection res = cylinder_reflection_point(F, x, C, axis, r, h);
+                                S = res.S;
+                                return res.found ? cylinder_irradiance_exact_at(F, N, x, 1.0, C, axis, r, h, R) : 0.0;
+                            });
 }
 
 }  // namespace srefl::ref

@@ -9,6 +9,7 @@
 // rho = 0 gives the point formulas (circle_irradiance_exact_at, sphere_irradiance_exact_at) exactly.
 #pragma once
 #include "reference/circle.hpp"
+#include "reference/cylinder.hpp"
 #include "reference/sphere.hpp"
 
 #include <glm/vec3.hpp>
@@ -73,5 +74,13 @@ double circle_irradiance_sized_surface(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L,
                                        int n_azimuth);
 double sphere_irradiance_sized_surface(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
                                        glm::dvec3 C, double r, double R, int n_polar, int n_azimuth);
+// The cylinder (cylinder.hpp: center C, unit axis, radius r, height h), its point formula
+// cylinder_irradiance_exact_at, the axis towards the reflection point of the light's center on
+// the infinite cylinder (the axis' center C where there is none). The rims cut the set of light
+// points that reach F (|S_a| <= h/2), so in the rims' penumbra the error falls only as 1/n, as
+// the disc's aperture does; its convergence on whole maps: tests/unit/test_cylinder_sized.cpp.
+double cylinder_irradiance_sized_surface(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
+                                         glm::dvec3 C, glm::dvec3 axis, double r, double h, double R, int n_polar,
+                                         int n_azimuth);
 
 }  // namespace srefl::ref

@@ -1,0 +1,98 @@
+// Cylinders under a light with a size (issue 21): the real-time form (cylinder_irradiance_sized,
+// the twin of glsl/lib/cylinder_irradiance_sized.glsl) and the exact integral over the light's
+// surface (cylinder_irradiance_sized_surface, ref::floor_map's exact method), over rho/D = 0.01 to
+// 0.3 (D: light to axis center): vertical and horizontal cylinders, the light below and beside.
+// The rims make the exact integrand discontinuous, so its rule converges only as 1/n there
+// (measured below). rho = 0 gives the point formula exactly. Whole GPU maps:
+// tests/gl/test_floor_sized_cylinders.cpp. ~40 s (the exact rule, 1.2 us a point formula).
+#include "reference/cylinder.hpp"
+#include "reference/sized_light_exact.hpp"
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+using glm::dvec3;
+
+struct Config {
+    const char* name;
+    dvec3 L, C, axis;
+    double r, h;
+};
+
+const Config kConfigs[] = {
+    {"vertical, beside", {1.5, 2.0, 0.0}, {0.0, 2.0, 0.0}, {0.0, 1.0, 0.0}, 0.5, 2.0},
+    {"vertical, below", {1.0, 1.6, 0.3}, {0.0, 2.0, 0.0}, {0.0, 1.0, 0.0}, 0.5, 1.5},
+    {"horizontal, below", {0.0, 1.0, 0.0}, {0.0, 2.0, 0.0}, {0.0, 0.0, 1.0}, 0.5, 2.0},
+    {"horizontal, beside", {1.5, 2.2, 0.3}, {0.0, 2.0, 0.0}, {0.0, 0.0, 1.0}, 0.5, 2.0},
+};
+
+// rel-L1 over a 21 x 21 lattice of floor points (step 0.6, covering the patches and their
+// penumbrae) of f against the exact rule at n_polar x 2 n_polar nodes.
+template <class Form>
+double lattice_error(const Config& c, double rho, int n_polar, Form f) {
+    double num = 0.0, den = 0.0;
+    for (int j = -10; j <= 10; ++j)
+        for (int i = -10; i <= 10; ++i) {
+            const dvec3 F{0.6 * i, 0.0, 0.6 * j};
+            const double exact = srefl::ref::cylinder_irradiance_sized_surface(F, {0, 1, 0}, c.L, 1.0, rho, c.C, c.axis,
+                                                                               c.r, c.h, 1.0, n_polar, 2 * n_polar);
+            num += std::abs(f(F) - exact), den += exact;
+        }
+    EXPECT_GT(den, 0.0);
+    return num / den;
+}
+
+// The real-time form (the twin) and the point formula at the light's center against the exact
+// integral (24 x 48 nodes a half), over rho/D = 0.01 to 0.3. Bounds: issue 11's 2e-3 up to
+// rho/D = 0.03, where the form reaches it; above, the measured figure x ~1.5 (the form's error
+// grows as (rho/D)^2: docs/physics.md), and the form must beat the point formula in every row.
+TEST(CylinderSized, RealTimeFormAgainstTheExactIntegral) {
+    const double ratios[] = {0.01, 0.03, 0.1, 0.3}, bounds[] = {2e-3, 2e-3, 2.5e-2, 0.2};
+    std::printf("lattice rel-L1 vs the exact integral: real-time form (point formula at the center)\n");
+    for (const Config& c : kConfigs) {
+        std::printf("%-20s", c.name);
+        for (int k = 0; k < 4; ++k) {
+            const double rho = ratios[k] * glm::length(c.L - c.C);
+            const double form = lattice_error(c, rho, 24, [&](dvec3 F) {
+                return srefl::ref::cylinder_irradiance_sized(F, {0, 1, 0}, c.L, 1.0, rho, c.C, c.axis, c.r, c.h, 1.0);
+            });
+            const double point = lattice_error(c, rho, 24, [&](dvec3 F) {
+                return srefl::ref::cylinder_irradiance_exact_at(F, {0, 1, 0}, c.L, 1.0, c.C, c.axis, c.r, c.h, 1.0);
+            });
+            std::printf("  %.2f: %.1e (%.1e)", ratios[k], form, point);
+            EXPECT_LE(form, bounds[k]) << c.name << " rho/D " << ratios[k];
+            EXPECT_LT(form, point) << c.name << " rho/D " << ratios[k];
+        }
+        std::printf("\n");
+    }
+}
+
+// floor_map's rule (16 x 32) against 48 x 96 at rho/D = 0.3: measured 1.4e-3 (vertical beside),
+// 4.6e-3 (vertical below: its patch is mostly the bottom rim's penumbra), 6.1e-4, 1.4e-3; held to 1e-2.
+TEST(CylinderSized, ExactRuleConverges) {
+    for (const Config& c : kConfigs) {
+        const double rho = 0.3 * glm::length(c.L - c.C);
+        const double e = lattice_error(c, rho, 48, [&](dvec3 F) {
+            return srefl::ref::cylinder_irradiance_sized_surface(F, {0, 1, 0}, c.L, 1.0, rho, c.C, c.axis, c.r, c.h, 1.0,
+                                                                 16, 32);
+        });
+        std::printf("%-20s exact rule 16x32 vs 48x96 at rho/D 0.3: rel-L1 %.1e\n", c.name, e);
+        EXPECT_LE(e, 1e-2) << c.name;
+    }
+}
+
+TEST(CylinderSized, RadiusZeroIsThePointFormula) {
+    for (const Config& c : kConfigs)
+        for (double x = -4.0; x <= 4.0; x += 0.25) {
+            const dvec3 F{x, 0.0, 0.37 * x};
+            EXPECT_EQ(srefl::ref::cylinder_irradiance_sized_surface(F, {0, 1, 0}, c.L, 1.0, 0.0, c.C, c.axis, c.r, c.h,
+                                                                    1.0, 16, 32),
+                      srefl::ref::cylinder_irradiance_exact_at(F, {0, 1, 0}, c.L, 1.0, c.C, c.axis, c.r, c.h, 1.0));
+        }
+}
+
+}  // namespace
