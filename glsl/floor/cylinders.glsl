@@ -7,6 +7,8 @@
 //   SREFL_HOST_CYLINDER_UNBLOCKED(F, L, light, k, e)  the term e of cylinder k as it reaches F:
 //                                  e itself, or 0 where another object stands in its path
 //   SREFL_HOST_BINDING_CYLINDERS   SreflCylinders' binding (host/shader_interface.hpp)
+//   SREFL_HOST_CYLINDER_TERM(F, N, L, I, light, k)  defined where a light has a size: cylinder k's
+//                                  form for it (else the exact point form)
 
 #include "floor/floor_term.glsl"
 SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CYLINDERS) SreflCylinders {
@@ -19,9 +21,13 @@ SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CYLINDERS) SreflCylinders {
 vec3 srefl_floor_cylinders(vec3 F, vec3 L, float I, int light) {
     vec3 E = vec3(0.0);
     for (int k = 0; k < SREFL_HOST_CYLINDER_COUNT; ++k) {
+#ifdef SREFL_HOST_CYLINDER_TERM
+        float e = SREFL_HOST_CYLINDER_TERM(F, vec3(0.0, 1.0, 0.0), L, I, light, k);
+#else
         float e = srefl_cylinder_irradiance_exact(F, L, I, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz,
                                                   srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w,
                                                   srefl_cylinder_material[k].x);
+#endif
         e = SREFL_HOST_CYLINDER_UNBLOCKED(F, L, light, k, e);
         E += srefl_floor_term(e, light, 1536 + k);
     }

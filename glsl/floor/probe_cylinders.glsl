@@ -1,17 +1,22 @@
 // The probe pass's part for mirror cylinders (their outer side surface): their sum at a receiver
 // (F, N) of any orientation, and whether F is inside one (docs/physics.md, "Cylinder" and "Any
 // receiver"). The block is floor/cylinders.glsl's, which the host puts before this file. The exact
-// form under both methods; a light of a size: the point formula at its center (the reference's
-// form too, host/reference/floor_map.cpp). Interface: docs/interface.md.
+// form under both methods; a light of a size: the host's SREFL_HOST_CYLINDER_RECEIVER_TERM(F, N,
+// L, I, light, k), the form for it (the reference's paper form, host/reference/floor_map.cpp).
+// Interface: docs/interface.md.
 // Host inputs: SREFL_HOST_CYLINDER_COUNT (>= 1) and SREFL_HOST_CYLINDER_UNBLOCKED, as floor/cylinders.glsl.
 
 // light: the light's index (the term's, for SREFL_HOST_CYLINDER_UNBLOCKED).
 float srefl_probe_cylinders(vec3 F, vec3 N, vec3 L, float I, int light) {
     float E = 0.0;
     for (int k = 0; k < SREFL_HOST_CYLINDER_COUNT; ++k) {
+#ifdef SREFL_HOST_CYLINDER_RECEIVER_TERM
+        float e = SREFL_HOST_CYLINDER_RECEIVER_TERM(F, N, L, I, light, k);
+#else
         float e = srefl_cylinder_irradiance_exact_at(F, N, L, I, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz,
                                                      srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w,
                                                      srefl_cylinder_material[k].x);
+#endif
         E += SREFL_HOST_CYLINDER_UNBLOCKED(F, L, light, k, e);
     }
     return E;

@@ -224,9 +224,9 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
         if (d.lights.empty()) cutoffs.resize(d.spheres.size());  // no light: one light's pairs, never lit
         append(block(kBindingSpherePairs, kBlockSpherePairs), cutoffs);
     }
-    // The lights' radii, where a disc, a polygon or a sphere reads them (the exact sphere's integral
-    // and the probe's paper sphere; cylinders take the point formula at the center).
-    if (has_sized_light(d) && (!d.circles.empty() || !d.polygons.empty() || !d.spheres.empty()))
+    // The lights' radii, where a disc, a polygon, a sphere or a cylinder reads them (the exact
+    // sphere's integral and the probe's paper sphere; every cylinder's sized form).
+    if (has_sized_light(d) && (!d.circles.empty() || !d.polygons.empty() || !d.spheres.empty() || !d.cylinders.empty()))
         out.push_back(pack_light_sizes_block(d));
     if (!d.polygons.empty()) {
         std::vector<PolygonVertexStd140> vertices;

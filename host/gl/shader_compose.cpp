@@ -104,6 +104,14 @@ std::string sphere_term_define(bool paper) {
            "(F, L, I, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w, srefl_sphere_material[k].x)\n";
 }
 
+// SREFL_HOST_<name>(F, N, L, I, light, k): cylinder k's sized form at the receiver (F, normal N);
+// defined only where a light has a size, so a point light's source keeps its exact form's call.
+std::string cylinder_sized_term_define(const char* name, const char* normal) {
+    return std::string("#define SREFL_HOST_") + name + "(F, N, L, I, light, k) srefl_cylinder_irradiance_sized(F, " +
+           normal + ", L, I, srefl_light_size[light].x, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz, "
+                    "srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w, srefl_cylinder_material[k].x)\n";
+}
+
 }  // namespace
 
 int glsl_file_number(const std::string& file) {
@@ -358,11 +366,11 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
                             << kFootprintStripAspect << std::defaultfloat << "\n";
         append_resolved("floor/pixel_footprint.glsl", seen, body);
     }
-    // The lights' radii, read by the discs' and polygons' sized closed forms and the exact
-    // sphere's integral (the paper's sphere and cylinders keep the point formula at the light's
-    // center; a tabulated sphere has its table's size built in).
+    // The lights' radii, read by the discs', polygons' and cylinders' sized forms and the exact
+    // sphere's integral (the paper's sphere keeps the point formula at the light's center; a
+    // tabulated sphere has its table's size built in).
     const bool sized_exact_spheres = v.sized_lights && v.spheres > 0 && !paper && !(v.sphere_table > 0);
-    if (v.sized_lights && (v.circles > 0 || v.polygons > 0 || sized_exact_spheres))
+    if (v.sized_lights && (v.circles > 0 || v.polygons > 0 || v.cylinders > 0 || sized_exact_spheres))
         append_resolved("floor/light_sizes.glsl", seen, body);
     defines << "#define SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy, g) "
             << (filtered ? "srefl_floor_reflected_filtered(F, Fx, Fy, g)" : "srefl_floor_reflected(F)") << "\n";
@@ -468,9 +476,15 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_polygons(F, L, I, light)";
     }
     if (v.cylinders > 0) {
-        // The paper has no construction for a cylinder: the exact form under both methods.
+        // The paper has no construction for a cylinder: the exact form under both methods. A
+        // light with a size: the sized form (the field's 7-point rule times the rims' strip),
+        // under both methods too; a point light's source is the one it was.
         defines << "#define SREFL_HOST_CYLINDER_COUNT " << v.cylinders << "\n";
         append_resolved("lib/cylinder_irradiance_exact.glsl", seen, body);
+        if (v.sized_lights) {
+            defines << cylinder_sized_term_define("CYLINDER_TERM", "vec3(0.0, 1.0, 0.0)");
+            append_resolved("lib/cylinder_irradiance_sized.glsl", seen, body);
+        }
         append_resolved("floor/cylinders.glsl", seen, body);
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_cylinders(F, L, I, light)";
     }
@@ -497,7 +511,7 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
     // size code only where a light has a size (the reference's forms, host/reference/floor_map.cpp:
     // discs and polygons their sized closed forms under both methods; spheres under the paper's
     // method their tangency disc's, under the exact one the integral over the mirror's normals;
-    // cylinders the point formula at the light's center, which needs no radius).
+    // cylinders their sized form under both methods).
     const bool paper = v.method == Method::paper, sized = v.sized_lights;
     std::ostringstream defines;
     defines << "#define SREFL_HOST_LIGHT_COUNT " << v.lights << "\n"
@@ -506,7 +520,7 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
     std::set<std::string> seen;
     std::string body, terms, inside;
     auto add = [](std::string& sum, const std::string& term, const char* op) { sum += (sum.empty() ? "" : op) + term; };
-    if (sized && (v.circles > 0 || v.polygons > 0 || v.spheres > 0))
+    if (sized && (v.circles > 0 || v.polygons > 0 || v.spheres > 0 || v.cylinders > 0))
         append_resolved("floor/light_sizes.glsl", seen, body);
     // The floor's hooks (every kind's sum calls them as the floor's do).
     write_unblocked_hooks(v, defines);
@@ -565,6 +579,10 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
     if (v.cylinders > 0) {
         defines << "#define SREFL_HOST_CYLINDER_COUNT " << v.cylinders << "\n";
         append_resolved("lib/cylinder_irradiance_exact.glsl", seen, body);
+        if (sized) {
+            defines << cylinder_sized_term_define("CYLINDER_RECEIVER_TERM", "N");
+            append_resolved("lib/cylinder_irradiance_sized.glsl", seen, body);
+        }
         append_resolved("floor/cylinders.glsl", seen, body);
         append_resolved("floor/probe_cylinders.glsl", seen, body);
         add(terms, "srefl_probe_cylinders(F, N, L, I, light)", " + ");

@@ -368,9 +368,10 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     const bool shadows = variant.direct_shadows;
     const SceneUniforms uniforms(drawn, origin, settings.sphere_cutoff);
     // The lights' radii where only the shadows read them (the scene blocks hold them where discs,
-    // polygons or spheres do).
+    // polygons, spheres or cylinders do).
     GlBuffer light_sizes;
-    if (shadows && variant.sized_lights && variant.circles == 0 && variant.polygons == 0 && variant.spheres == 0) {
+    if (shadows && variant.sized_lights && variant.circles == 0 && variant.polygons == 0 && variant.spheres == 0 &&
+        variant.cylinders == 0) {
         const PackedBlock sizes = pack_light_sizes_block(drawn);
         light_sizes = GlBuffer::create();
         glBindBuffer(GL_UNIFORM_BUFFER, light_sizes.get());

@@ -4,7 +4,7 @@
 //    relative (as tests/gl/test_probe_pass.cpp for discs and spheres);
 //  - lights with a size: the GPU evaluates the closed forms (discs, polygons: their sized closed
 //    forms under both methods; spheres: the point formula at the light's center (exact) or the
-//    tangency disc's sized form (paper); cylinders: the point formula at the center). Under the
+//    tangency disc's sized form (paper); cylinders: their sized form). Under the
 //    paper's method the reference (--cpu) takes the same closed forms: 1e-5 relative. Under the
 //    exact one --cpu takes the exact integral (the cone quadrature, the sphere's surface
 //    integral), so the GPU is checked twice: against the closed forms' double twins (1e-5) and
@@ -50,7 +50,7 @@ double closed_form_term(const srefl::Object& o, const srefl::Light& l, Method me
             return ref::polygon_irradiance_sized(F, N, L, I, rho, o.center, o.normal, ref::polygon_vertices(o.vertices),
                                                  int(o.vertices.size()), o.reflectance);
         case srefl::ObjectType::cylinder:
-            return ref::cylinder_irradiance_exact_at(F, N, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
+            return ref::cylinder_irradiance_sized(F, N, L, I, rho, o.center, o.axis, o.radius, o.height, o.reflectance);
         case srefl::ObjectType::sphere:
             return method == Method::paper
                        ? ref::sphere_irradiance_paper_sized(F, N, L, I, rho, o.center, o.radius, o.reflectance)
@@ -182,7 +182,10 @@ void expect_dark_when_facing_away(const std::string& what, const Scene& scene, M
             away.push_back({receivers[i].point, -receivers[i].normal});
     ASSERT_GT(away.size(), 5u) << what;
     const std::vector<float> dark = srefl::ProbePass(scene, method, away).render();
-    if (method == Method::exact && scene.objects[0].type == srefl::ObjectType::sphere && scene.lights[0].radius > 0.0) {
+    // The cylinder's sized form takes each of its 7 light points' own cosine, under both methods.
+    const srefl::ObjectType kind = scene.objects[0].type;
+    if (scene.lights[0].radius > 0.0 && ((method == Method::exact && kind == srefl::ObjectType::sphere) ||
+                                         kind == srefl::ObjectType::cylinder)) {
         agree(what + " facing away", dark, away, want, 5e-4);  // as the lit side's (float32's |p| - rho)
         return;
     }
@@ -234,7 +237,8 @@ struct SizedCase {
     // (triangle tilted) at rho/D = 0.1; here receivers near the mirror and grazing normals (whose
     // horizon cuts the cone: a neglected term) raise it to 2.1e-3 and 4.1e-3. Sphere (the integral
     // over the mirror's normals): 2.2e-4 below at 0.1, 1.3e-5 beside (the point formula at the
-    // center it replaced: 3.6e-3 below); bounds 6e-4 and 1e-4.
+    // center it replaced: 3.6e-3 below); bounds 6e-4 and 1e-4. Cylinder (its sized form, rho/D ~
+    // 0.05): 1.45e-3; bound 2.5e-3.
     double exact_bound;
 };
 
@@ -259,14 +263,14 @@ const SizedCase kSizedCases[] = {
      1e-4},
     {"cylinder rho 0.05",
      R"({"light": {"position": [0.3, 1.0, 0.2], "radius": 0.05}, "objects": [{"type": "cylinder", "center": [0, 2, 0], "axis": [1, 0, 0.3], "radius": 0.3, "height": 1.5}]})",
-     1e-5},
+     2.5e-3},
     {"mixed, one point light, one sized",
      R"({"lights": [{"position": [0.3, 1.0, 0.2], "radius": 0.08}, {"position": [-0.5, 0.9, 0.3]}],
          "objects": [{"type": "cylinder", "center": [-0.6, 2.0, 0.0], "axis": [0, 0, 1], "radius": 0.3, "height": 1.2},
                      {"type": "polygon", "vertices": [[0.5, 2.0, -0.3], [1.1, 2.0, -0.3], [1.1, 2.0, 0.3], [0.5, 2.0, 0.3]]},
                      {"type": "circle", "center": [0.0, 2.5, 1.0], "normal": [0, -1, 0], "radius": 0.3},
                      {"type": "sphere", "center": [0.4, 2.6, -1.2], "radius": 0.4}]})",
-     5e-4},
+     1e-3},  // 6.2e-4 since --cpu takes the cylinder's exact integral (issue 21)
 };
 
 TEST(ProbeKinds_GL, SizedLightsMatchTheClosedFormsAndTheExactIntegral) {
