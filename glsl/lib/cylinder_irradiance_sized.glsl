@@ -20,12 +20,14 @@
 // E = field x share. Where the center has no reflection point (past the silhouette; the field
 // is ~0 there) the 7 points take the finite cylinder, the rims sampled.
 // Cost: 13 in-plane solves (srefl_alhazen_reflection_normal) against the point form's 1.
-// Model error: the flat disc through the light's center leaves out the sphere's depth (its near
-// side is closer to the mirror, where a convex mirror's field changes fast), so the error grows
-// as (rho/D)^2: measured on whole floor maps against the exact integral, see the table in
-// docs/physics.md ("Lights with a size", cylinder; tests/unit/test_cylinder_sized.cpp): issue
-// 11's 2e-3 holds to rho/D = 0.03 only. Float32 error: the GPU's maps against the twin's
-// (tests/gl/test_floor_sized_cylinders.cpp), <= 1e-6 measured on llvmpipe.
+// Model error: the flat disc through the light's center leaves out the sphere's depth and each
+// point's own reflection point, a second-order term, so it grows as (rho/D)^2 (D = |L - C|).
+// Whole GPU floor maps against the exact integral (FloorSizedCylinders_GL,
+// tests/gl/test_floor_sized_cylinders.cpp, llvmpipe): rel-L1 4.7e-4 at rho/D = 0.03, 4.9e-2 at 0.3
+// (vertical, beside; horizontal, below 4.5e-2). Over four configurations (vertical and horizontal,
+// the light below and beside; CylinderSized.RealTimeFormAgainstTheExactIntegral, a floor lattice):
+// worst 1.3e-3 up to 0.03, 1.4e-2 at 0.1, 1.3e-1 at 0.3 (vertical, below). Issue 11's 2e-3 holds to
+// rho/D = 0.03 only. Float32 error: the GPU's maps against the twin's, <= 5.2e-7 (the same test).
 // Not modelled: a light that reaches under the floor (the center's L.y > 0 decides).
 // C++ twin: srefl::ref::cylinder_irradiance_sized (host/reference/cylinder.hpp).
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
