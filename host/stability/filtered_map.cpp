@@ -27,8 +27,10 @@ double filtered_term(const Object& o, const Light& light, Method method, glm::dv
             return method == Method::paper
                        ? ref::sphere_irradiance_paper_filtered(F, Fx, Fy, L, I, 0.0, o.center, o.radius, o.reflectance)
                        : ref::sphere_irradiance_exact(F, L, I, o.center, o.radius, o.reflectance);
-        case ObjectType::cylinder:
-            return ref::cylinder_irradiance_exact(F, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
+        case ObjectType::cylinder:  // a light with a size: the shader's sized form, as the floor shader
+            return rho > 0.0 ? ref::cylinder_irradiance_sized(F, N, L, I, rho, o.center, o.axis, o.radius, o.height,
+                                                              o.reflectance)
+                             : ref::cylinder_irradiance_exact(F, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
     }
     return 0.0;
 }
