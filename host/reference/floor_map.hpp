@@ -28,7 +28,8 @@ constexpr int kEdgeSubsamples = 32;
 // (cylinder_irradiance_sized). Radius 0: unchanged.
 // Method::splat has no per-point form; it is evaluated as Method::exact here. Polygons:
 // Method::paper is the patch polygon of the vertices' images (exact for a flat mirror) where it is
-// bounded, the exact test where not. Cylinders: every method is exact (the paper has none).
+// bounded, the exact test where not. Cylinders: every method is exact for a point light (the paper
+// has none); a light with a size: see above.
 // floor_irradiance is receiver_irradiance's floor form, y = 0 and N = (0, 1, 0), without the
 // inside test: the floor map (GPU and CPU alike) does not look for objects that dip into the
 // floor (a sphere whose center is lower than its radius); elsewhere the two are the same.
