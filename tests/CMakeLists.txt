@@ -7,7 +7,14 @@ add_executable(srefl_unit_tests ${SREFL_UNIT_TESTS})
 target_link_libraries(srefl_unit_tests PRIVATE srefl_host GTest::gtest_main)
 target_compile_definitions(srefl_unit_tests PRIVATE
   SREFL_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
-gtest_discover_tests(srefl_unit_tests DISCOVERY_TIMEOUT 60)
+# Under the sanitizers, not the sized cylinder's error tables: their half minute is the double
+# quadrature over the light (sized_light_exact's surface integral), whose code the other tests
+# run there too; RadiusZeroIsThePointFormula keeps the cylinder's path under them.
+if(SREFL_SANITIZE)
+  set(SREFL_UNIT_TEST_FILTER TEST_FILTER
+      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges")
+endif()
+gtest_discover_tests(srefl_unit_tests DISCOVERY_TIMEOUT 60 ${SREFL_UNIT_TEST_FILTER})
 
 # Need an OpenGL context (EGL, Mesa llvmpipe here): tests/gl/*.cpp, names end in _GL.
 # They are skipped (not passed) when no context can be made, unless SREFL_REQUIRE_GL=1.

@@ -26,8 +26,8 @@
 // tests/gl/test_floor_sized_cylinders.cpp, llvmpipe): rel-L1 4.7e-4 at rho/D = 0.03, 4.9e-2 at 0.3
 // (vertical, beside; horizontal, below 4.5e-2). Over four configurations (vertical and horizontal,
 // the light below and beside; CylinderSized.RealTimeFormAgainstTheExactIntegral, a floor lattice):
-// worst 1.3e-3 up to 0.03, 1.4e-2 at 0.1, 1.3e-1 at 0.3 (vertical, below). Issue 11's 2e-3 holds to
-// rho/D = 0.03 only. Float32 error: the GPU's maps against the twin's, <= 5.2e-7 (the same test).
+// worst 1.3e-3 up to 0.03, 1.4e-2 at 0.1, 1.3e-1 at 0.3 (vertical, below). The 2e-3 of the other
+// kinds holds to rho/D = 0.03 only. Float32 error: the GPU's maps against the twin's, <= 5.2e-7 (the same test).
 // Not modelled: a light that reaches under the floor (the center's L.y > 0 decides).
 // C++ twin: srefl::ref::cylinder_irradiance_sized (host/reference/cylinder.hpp).
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.

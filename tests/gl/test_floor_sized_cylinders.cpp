@@ -9,6 +9,7 @@
 // tests/unit/test_cylinder_sized.cpp's configurations (D = |L - C| = 1.5 and 1), on 4x4 maps (the
 // exact integral costs ~1.2 ms a sub-sample point, and an edge pixel has 1024: ~15 s in all).
 #include "../support/gl_fixture.hpp"
+#include "../support/glsl_eval.hpp"
 #include "gl/map_pass.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/floor_map.hpp"
@@ -16,6 +17,8 @@
 
 #include <gtest/gtest.h>
 #include <algorithm>
+#include <cmath>
+#include <vector>
 #include <cstdio>
 #include <string>
 
@@ -75,5 +78,41 @@ INSTANTIATE_TEST_SUITE_P(Scenes, FloorSizedCylinders_GL,
                                            CylinderCase{"vertical_beside_rho03", vertical_beside("0.45"), 7.5e-2},
                                            CylinderCase{"horizontal_below_rho03", horizontal_below("0.3"), 7e-2}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+
+namespace {
+
+// srefl_cylinder_irradiance_sized itself against its twin ref::cylinder_irradiance_sized, point
+// by point (float32 inputs on both sides): a vertical cylinder beside a light of radius 0.15 (its
+// rims' penumbrae in the lattice), floor receivers. Bound: 1e-5 of the lattice's peak, float32's
+// rounding through 13 in-plane solves (measured in the output).
+TEST(FloorSizedCylinders_GL, FunctionMatchesItsTwin) {
+    SREFL_REQUIRE_CONTEXT();
+    const glm::dvec3 L{1.5, 2.0, 0.0}, C{0.0, 2.0, 0.0}, axis{0.0, 1.0, 0.0};
+    const double rho = 0.15, r = 0.5, h = 2.0;
+    std::vector<srefl::test::GlslInput> in;
+    std::vector<double> twin;
+    for (int j = -20; j <= 20; ++j)
+        for (int i = -20; i <= 20; ++i) {
+            const glm::dvec3 F{0.15 * i - 1.0, 0.0, 0.15 * j};
+            in.push_back({glm::vec4(glm::vec3(F), 0.0f), glm::vec4(glm::vec3(L), float(rho)), glm::vec4(glm::vec3(C), float(r)),
+                          glm::vec4(glm::vec3(axis), float(h))});
+            twin.push_back(srefl::ref::cylinder_irradiance_sized(F, {0, 1, 0}, L, 1.0, rho, C, axis, r, h, 1.0));
+        }
+    const std::vector<glm::vec4> gpu = srefl::test::eval_glsl_at_points(
+        "srefl_cylinder_irradiance_sized(in0.xyz, vec3(0.0, 1.0, 0.0), in1.xyz, 1.0, in1.w, in2.xyz, in3.xyz, in2.w, in3.w, 1.0)",
+        {"lib/cylinder_irradiance_sized.glsl"}, in);
+    double peak = 0.0, worst = 0.0;
+    int lit = 0;
+    for (size_t k = 0; k < twin.size(); ++k) {
+        peak = std::max(peak, twin[k]);
+        worst = std::max(worst, std::abs(double(gpu[k].x) - twin[k]));
+        lit += twin[k] > 0.0;
+    }
+    std::printf("%d of %zu points lit: worst |E_gpu - E_twin| %.2e of the peak %.3g\n", lit, twin.size(), worst / peak, peak);
+    EXPECT_GT(lit, 50);
+    EXPECT_LE(worst, 1e-5 * peak);
+}
 
 }  // namespace

@@ -376,8 +376,10 @@ TEST(ProbeKinds, ComposedTextHoldsOnlyWhatTheSceneUses) {
         // (the cylinder's solver is the sphere's, whose name its comments give)
         for (const char* word : {"circle", "polygon", "sized", "light_size"}) EXPECT_EQ(cy.find(word), std::string::npos) << word;
         EXPECT_NE(cy.find("srefl_probe_inside_cylinders(f)"), std::string::npos);
-        y.sized_lights = true;  // the cylinder's form under a size is the point formula: no size code
-        EXPECT_EQ(lower(srefl::compose_probe_shader(y, srefl::Target::gl330, 0)).find("light_size"), std::string::npos);
+        y.sized_lights = true;  // under a size the cylinder takes its sized form and the radii
+        const std::string cys = srefl::compose_probe_shader(y, srefl::Target::gl330, 0);
+        EXPECT_NE(cys.find("float srefl_cylinder_irradiance_sized("), std::string::npos);
+        EXPECT_NE(cys.find("srefl_light_size[SREFL_HOST_LIGHT_COUNT]"), std::string::npos);
         FloorVariant s{m, 1, 0, 2};
         s.sized_lights = true;
         const std::string ss = lower(srefl::compose_probe_shader(s, srefl::Target::gl330, 0));
