@@ -1,4 +1,5 @@
 #include "points.hpp"
+#include "constants.hpp"
 
 #include "reference/circle.hpp"
 #include "reference/polygon.hpp"
@@ -37,7 +38,7 @@ json circle_penumbra(const Light& light, const Object& o) {
     const double alpha = std::atan2(r, h), beta = std::asin(std::min(1.0, light.radius / std::hypot(r, h)));
     json p;
     p["inner"] = std::max(0.0, r + d * std::tan(alpha - beta));
-    p["outer"] = alpha + beta < M_PI / 2 ? json(r + d * std::tan(alpha + beta)) : json(nullptr);
+    p["outer"] = alpha + beta < kPi / 2 ? json(r + d * std::tan(alpha + beta)) : json(nullptr);
     return p;
 }
 

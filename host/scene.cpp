@@ -1,5 +1,7 @@
 #include "scene.hpp"
+#include "constants.hpp"
 
+#include "polygon_pack.hpp"
 #include "shader_interface.hpp"
 #include "io/printable.hpp"
 #include "reference/reach.hpp"
@@ -151,8 +153,8 @@ Object parse_polygon(const json& j, const std::string& field) {
     o.type = ObjectType::polygon;
     for (size_t i = 0; i < list.size(); ++i) o.vertices.push_back(vec3(list[i], vfield + "[" + std::to_string(i) + "]"));
     const size_t n = o.vertices.size();
-    glm::dvec3 c(0.0);
-    for (const glm::dvec3& v : o.vertices) c += v / double(n);
+    const PolygonPlane plane = polygon_plane(o.vertices);
+    const glm::dvec3 c = plane.centroid;
     double size = 0.0;
     for (const glm::dvec3& v : o.vertices) size = std::max(size, glm::length(v - c));
     if (!(size > 0.0) || !std::isfinite(size)) fail(vfield, "the vertices are all the same point");
@@ -162,8 +164,7 @@ Object parse_polygon(const json& j, const std::string& field) {
             if (glm::length(o.vertices[i] - o.vertices[k]) <= tol)
                 fail(vfield, "vertices " + std::to_string(i) + " and " + std::to_string(k) + " are repeated");
     // Newell's normal: twice the area vector, exact for a planar outline, robust for a near one.
-    glm::dvec3 area(0.0);
-    for (size_t i = 0; i < n; ++i) area += glm::cross(o.vertices[i] - c, o.vertices[(i + 1) % n] - c);
+    const glm::dvec3 area = plane.area;
     const double area_len = glm::length(area);
     if (!(area_len > tol * size)) fail(vfield, "the vertices are collinear");
     const glm::dvec3 normal = area / area_len;
@@ -182,7 +183,7 @@ Object parse_polygon(const json& j, const std::string& field) {
         if (turn < 0.0) fail(vfield, "the outline is not convex (it turns back at vertex " + std::to_string(i) + ")");
         turning += std::atan2(turn, glm::dot(e0, e1));
     }
-    if (turning > 3.0 * M_PI) fail(vfield, "the outline is not convex (it winds more than once)");
+    if (turning > 3.0 * kPi) fail(vfield, "the outline is not convex (it winds more than once)");
     o.center = c;
     o.normal = normal;
     o.radius = size;

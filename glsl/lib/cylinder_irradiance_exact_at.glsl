@@ -20,30 +20,25 @@
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CYLINDER_IRRADIANCE_EXACT_AT
 #define SREFL_CYLINDER_IRRADIANCE_EXACT_AT
-#include "lib/alhazen_reflection_normal.glsl"
+#include "lib/cylinder_reflection_point.glsl"
 float srefl_cylinder_irradiance_exact_at(vec3 F, vec3 N, vec3 L, float I, vec3 C, vec3 axis, float r, float h, float R) {
     vec3 V = L - C, w = F - C;
+    // S relative to C (a center at the origin adds no rounding), then its in-plane distances.
+    vec4 S = srefl_cylinder_reflection_point(w, V, vec3(0.0), axis, r, h);  // (0, 0): none
     float La = dot(V, axis), Fa = dot(w, axis);
     vec3 Vp = V - La * axis, wp = w - Fa * axis;
-    float a = length(Vp);
-    vec3 ex = Vp / max(a, 1e-30);  // a = 0: the light on the axis, not seen (a <= r)
-    float fx = dot(wp, ex);
-    vec3 e = wp - fx * ex;
-    float fy = length(e);
-    vec3 ey = e * inversesqrt(max(fy * fy, 1e-30));  // fy = 0: alpha = 0, ey unused
-    vec2 m = srefl_alhazen_reflection_normal(a, vec2(fx, fy), r);  // (0, 0): no reflection
-    float sp = length(vec2(a - r * m.x, -r * m.y));                // s_perp
-    float tp = length(vec2(fx - r * m.x, fy - r * m.y));           // t_perp
-    float c = (a * m.x - r) / max(sp, 1e-30);                      // m.(L_perp - S_perp)/s_perp
+    vec3 Sp = S.xyz - dot(S.xyz, axis) * axis;  // r m, m the surface's normal
+    float sp = length(Vp - Sp);                 // s_perp
+    float tp = length(wp - Sp);                 // t_perp
+    float c = dot(Sp, Vp - Sp) / max(r * sp, 1e-30);  // m.(L_perp - S_perp)/s_perp
     float st = max(sp + tp, 1e-30);
-    float Sa = La + (Fa - La) * sp / st;
-    vec3 dF = r * (m.x * ex + m.y * ey) + Sa * axis - w;  // S - F
+    vec3 dF = S.xyz - w;  // S - F
     float t = length(dF);
     float kappa = (Fa - La) / st;
     float rc = r * c;
     float facing = dot(N, dF);  // N.(S - F); the floor's dF.y exactly for N = (0, 1, 0)
     float E = R * I * rc / ((1.0 + kappa * kappa) * st * (rc * st + 2.0 * sp * tp)) * facing / max(t, 1e-30);
-    bool lit = L.y > 0.0 && dot(m, m) > 0.0 && abs(Sa) <= 0.5 * h && c > 0.0 && facing > 0.0;
+    bool lit = L.y > 0.0 && S.w > 0.0 && c > 0.0 && facing > 0.0;
     return lit ? E : 0.0;
 }
 #endif

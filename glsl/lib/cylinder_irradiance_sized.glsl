@@ -35,6 +35,7 @@
 #define SREFL_CYLINDER_IRRADIANCE_SIZED
 #include "lib/cylinder_irradiance_exact_at.glsl"
 #include "lib/cylinder_reflection_point.glsl"
+#include "lib/constants.glsl"
 #include "lib/halfplane_disc_fraction.glsl"
 float srefl_cylinder_irradiance_sized(vec3 F, vec3 N, vec3 L, float I, float rho, vec3 C, vec3 axis, float r, float h,
                                       float R) {
@@ -50,7 +51,7 @@ float srefl_cylinder_irradiance_sized(vec3 F, vec3 N, vec3 L, float I, float rho
     float field = 0.25 * srefl_cylinder_irradiance_exact_at(F, N, L, I, C, axis, r, hs, R);
     vec2 g = vec2(0.0);  // the gradient of S_a over the unit disc: sum of S_a p over sum of p p^T (= 2)
     for (int k = 0; k < 6; ++k) {
-        vec2 p = 0.81649658 * vec2(cos(1.04719755 * float(k)), sin(1.04719755 * float(k)));  // sqrt(2/3), pi/3
+        vec2 p = 0.81649658 * vec2(cos(SREFL_THIRD_PI * float(k)), sin(SREFL_THIRD_PI * float(k)));  // sqrt(2/3)
         vec3 x = L + rho * (p.x * e1 + p.y * e2);
         field += 0.125 * srefl_cylinder_irradiance_exact_at(F, N, x, I, C, axis, r, hs, R);
         vec4 sk = srefl_cylinder_reflection_point(F, x, C, axis, r, kInfinite);

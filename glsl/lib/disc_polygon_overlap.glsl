@@ -32,15 +32,19 @@ vec3 srefl_disc_polygon_overlap(vec2 W[16], int count) {
         twice_area += a.x * b.y - a.y * b.x;
     }
     float sigma = twice_area > 0.0 ? 1.0 : -1.0;  // +1: counter-clockwise, inside on the left
+    // One pass over the edges: the fast paths' classification and the signed sum together.
     int straddling = 0;
     float lone_d = 0.0;
     vec2 lone_inward = vec2(0.0);
+    float area = 0.0;
+    vec2 moment = vec2(0.0);
     for (int i = 0; i < 16; ++i) {
         if (i >= count) break;
         vec2 a = W[i], b = W[i + 1 == count ? 0 : i + 1];
         float len = length(b - a);
         if (!(len > 0.0)) continue;  // a repeated vertex: no edge
-        vec2 inward = sigma * vec2(a.y - b.y, b.x - a.x) / len;
+        vec2 tau = (b - a) / len;
+        vec2 inward = sigma * vec2(-tau.y, tau.x);
         float d = -dot(inward, dot(a, a) < dot(b, b) ? a : b);  // rounded as the nearer end
         if (d <= -1.0) return vec3(0.0);
         if (d < 1.0) {
@@ -48,22 +52,6 @@ vec3 srefl_disc_polygon_overlap(vec2 W[16], int count) {
             lone_d = d;
             lone_inward = inward;
         }
-    }
-    if (straddling == 0) return vec3(1.0, 0.0, 0.0);
-    if (straddling == 1) {
-        float w2 = max(0.0, (1.0 - lone_d) * (1.0 + lone_d));
-        return vec3(srefl_halfplane_disc_fraction(lone_d, 1.0), lone_inward * (SREFL_TWO_THIRDS_INV_PI * w2 * sqrt(w2)));
-    }
-    float area = 0.0;
-    vec2 moment = vec2(0.0);
-    for (int i = 0; i < 16; ++i) {
-        if (i >= count) break;
-        vec2 a = W[i], b = W[i + 1 == count ? 0 : i + 1];
-        float len = length(b - a);
-        if (!(len > 0.0)) continue;
-        vec2 tau = (b - a) / len;
-        vec2 inward = sigma * vec2(-tau.y, tau.x);
-        float d = -dot(inward, dot(a, a) < dot(b, b) ? a : b);
         float sign_d = sign(d);
         float xa = dot(tau, a), xb = dot(tau, b);
         float w = abs(d) < 1.0 ? sqrt((1.0 - d) * (1.0 + d)) : 0.0;
@@ -98,6 +86,11 @@ vec3 srefl_disc_polygon_overlap(vec2 W[16], int count) {
             area += sign_d * (srefl_circular_segment(s, c) + s * c);
             moment += sigma / 3.0 * vec2(sb.y - sa.y, sa.x - sb.x);
         }
+    }
+    if (straddling == 0) return vec3(1.0, 0.0, 0.0);
+    if (straddling == 1) {
+        float w2 = max(0.0, (1.0 - lone_d) * (1.0 + lone_d));
+        return vec3(srefl_halfplane_disc_fraction(lone_d, 1.0), lone_inward * (SREFL_TWO_THIRDS_INV_PI * w2 * sqrt(w2)));
     }
     return vec3(clamp(area / SREFL_PI, 0.0, 1.0), moment / SREFL_PI);
 }

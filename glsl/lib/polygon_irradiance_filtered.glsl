@@ -21,51 +21,24 @@
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_IRRADIANCE_FILTERED
 #define SREFL_POLYGON_IRRADIANCE_FILTERED
-#include "lib/cone_trace_ellipse.glsl"
-#include "lib/disc_polygon_overlap.glsl"
-#include "lib/halfplane_disc_fraction.glsl"
-#include "lib/polygon_orientation.glsl"
-#include "lib/mirror_footprint_width.glsl"
-#include "lib/mirror_virtual_light.glsl"
+#include "lib/polygon_edge_cover.glsl"
 #include "lib/constants.glsl"
 float srefl_polygon_irradiance_filtered(vec3 F, vec3 N, vec3 Fx, vec3 Fy, vec3 L, float I, float rho, vec3 P, vec3 n,
                                         vec4 V[16], int count, float R) {
-    float a = dot(L - P, n);
-    float b = dot(F - P, n);
-    vec3 Lv = srefl_mirror_virtual_light(L, P, n);
-    vec3 v = Lv - F;
-    float d2 = dot(v, v);
-    float c = dot(N, v);
-    if (a * b <= 0.0 || L.y <= 0.0 || c <= 0.0) return 0.0;
+    vec3 v;
+    float a, b;
+    mat3 e;  // the light's trace as srefl_polygon_irradiance_sized takes it (relative to P)
+    if (!srefl_polygon_mirror_lit(F, N, L, rho, P, n, v, a, b, e)) return 0.0;
+    // The pixel's footprint carried onto the plane (srefl_mirror_footprint_width's dQ: its width
+    // towards u is |(u.dQx, u.dQy)|/sqrt(3)).
     float s = b / (a + b);
-    vec3 q = (F - P) + s * v;  // Q0 - P, in the plane
-    if (q.y + P.y < 0.0) return 0.0;
-    // The light's trace as srefl_polygon_irradiance_sized takes it (relative to P).
-    float vn = abs(dot(v, n));
-    mat3 e = srefl_cone_trace_ellipse(F - P, Lv - P, vn - rho > 1e-6 * vn ? rho : 0.0, vec3(0.0), n);
+    float g_q = a / ((a + b) * (a + b));
+    vec3 dQx = (1.0 - s) * Fx + g_q * dot(Fx, n) * v, dQy = (1.0 - s) * Fy + g_q * dot(Fy, n) * v;
+    float lost, lone_t, lone_h;
+    int straddling;
+    vec3 lone_u;
+    if (!srefl_polygon_edge_cover(e, dQx, dQy, P, n, V, count, lost, straddling, lone_t, lone_h, lone_u)) return 0.0;
     vec3 X = e[0], major = e[1], minor = e[2];
-    float orientation = srefl_polygon_orientation(P, n, V, count);
-    float lost = 0.0, lone_t = 0.0, lone_h = 0.0;
-    vec3 lone_u = vec3(0.0);
-    int straddling = 0;
-    for (int i = 0; i < 16; ++i) {
-        if (i >= count) break;
-        int j = i + 1 == count ? 0 : i + 1;
-        vec3 m = orientation * cross(n, V[j].xyz - V[i].xyz);  // inward, |edge| long
-        vec3 u = m * inversesqrt(dot(m, m));
-        float t = dot(u, X - (V[i].xyz - P));
-        float um = dot(u, major), uv = dot(u, minor);
-        float w = srefl_mirror_footprint_width(Fx, Fy, v, n, a, b, u);
-        float h = sqrt(um * um + uv * uv + w * w);
-        if (t <= -h) return 0.0;
-        if (abs(t) < h) {
-            ++straddling;
-            lone_t = t;
-            lone_h = h;
-            lone_u = u;
-        }
-        lost += 1.0 - srefl_halfplane_disc_fraction(t, h);
-    }
     float fraction = 1.0;
     if (straddling > 0) {
         // The blur as the ellipse whose squared support towards every u is h^2 above: the form
@@ -73,8 +46,6 @@ float srefl_polygon_irradiance_filtered(vec3 F, vec3 N, vec3 Fx, vec3 Fy, vec3 L
         // (Cholesky in e1, e2), A^-1 takes it to the unit disc.
         vec3 e1 = normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
         vec3 e2 = cross(n, e1);
-        float g_q = a / ((a + b) * (a + b));
-        vec3 dQx = (1.0 - s) * Fx + g_q * dot(Fx, n) * v, dQy = (1.0 - s) * Fy + g_q * dot(Fy, n) * v;
         float M1 = dot(major, e1), M2 = dot(major, e2), m1 = dot(minor, e1), m2 = dot(minor, e2);
         float x1 = dot(dQx, e1), x2 = dot(dQx, e2), y1 = dot(dQy, e1), y2 = dot(dQy, e2);
         float S11 = M1 * M1 + m1 * m1 + (x1 * x1 + y1 * y1) / 3.0;
@@ -111,6 +82,7 @@ float srefl_polygon_irradiance_filtered(vec3 F, vec3 N, vec3 Fx, vec3 Fy, vec3 L
         }
         fraction = fraction < 1e-6 ? 0.0 : min(fraction, 1.0);  // as srefl_polygon_irradiance_sized
     }
-    return fraction > 0.0 ? R * I * c / (d2 * sqrt(d2)) * fraction : 0.0;
+    float d2 = dot(v, v);
+    return fraction > 0.0 ? R * I * dot(N, v) / (d2 * sqrt(d2)) * fraction : 0.0;
 }
 #endif

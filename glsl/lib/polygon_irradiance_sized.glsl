@@ -39,81 +39,29 @@
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_IRRADIANCE_SIZED
 #define SREFL_POLYGON_IRRADIANCE_SIZED
-#include "lib/cone_trace_ellipse.glsl"
-#include "lib/disc_polygon_overlap.glsl"
-#include "lib/halfplane_disc_fraction.glsl"
-#include "lib/polygon_orientation.glsl"
-#include "lib/mirror_virtual_light.glsl"
-#include "lib/constants.glsl"
+#include "lib/polygon_edge_cover.glsl"
 float srefl_polygon_irradiance_sized(vec3 F, vec3 N, vec3 L, float I, float rho, vec3 P, vec3 n, vec4 V[16], int count, float R) {
-    float a = dot(L - P, n);
-    float b = dot(F - P, n);
-    vec3 Lv = srefl_mirror_virtual_light(L, P, n);
-    vec3 v = Lv - F;
-    float d2 = dot(v, v);
-    float c = dot(N, v);
-    if (a * b <= 0.0 || L.y <= 0.0 || c <= 0.0) return 0.0;
-    float s = b / (a + b);
-    vec3 q = (F - P) + s * v;  // Q0 - P, in the plane
-    if (q.y + P.y < 0.0) return 0.0;
-    // The cone's trace, exactly: an ellipse about a center moved from Q0 along the tilt. A cone
-    // that reaches the plane's direction (the light across the plane, F near it) has no bounded
-    // trace: the light as a point there.
-    float vn = abs(dot(v, n));
-    mat3 e = srefl_cone_trace_ellipse(F - P, Lv - P, vn - rho > 1e-6 * vn ? rho : 0.0, vec3(0.0), n);
-    vec3 X = e[0], major = e[1], minor = e[2];  // the center relative to P, the semi-axes
-    float orientation = srefl_polygon_orientation(P, n, V, count);
-    float lost = 0.0, lone_h = 0.0, lone_t = 0.0;
-    vec3 lone_u = vec3(0.0);
-    int straddling = 0;
-    for (int i = 0; i < 16; ++i) {
-        if (i >= count) break;
-        int j = i + 1 == count ? 0 : i + 1;
-        vec3 m = orientation * cross(n, V[j].xyz - V[i].xyz);  // inward, |edge| long
-        vec3 u = m * inversesqrt(dot(m, m));
-        float t = dot(u, X - (V[i].xyz - P));  // the trace's center's distance inside the edge
-        float um = dot(u, major), uv = dot(u, minor);
-        float h = sqrt(um * um + uv * uv);  // the trace's support towards the edge
-        if (t <= -h) return 0.0;            // h = 0: a step
-        if (abs(t) < h) {
-            ++straddling;
-            lone_h = h;
-            lone_t = t;
-            lone_u = u;
-        }
-        lost += 1.0 - srefl_halfplane_disc_fraction(t, h);
-    }
+    vec3 v;
+    float a, b;
+    mat3 e;  // the cone's trace: its center relative to P, the semi-axes
+    if (!srefl_polygon_mirror_lit(F, N, L, rho, P, n, v, a, b, e)) return 0.0;
+    float lost, lone_t, lone_h;
+    int straddling;
+    vec3 lone_u;
+    if (!srefl_polygon_edge_cover(e, vec3(0.0), vec3(0.0), P, n, V, count, lost, straddling, lone_t, lone_h, lone_u))
+        return 0.0;
     float fraction = 1.0;
     if (straddling > 0) {
         // The weight per unit area of the plane, (N.D) |n.D|/|D|^4 (D = X - F, |n.D| = |b|), taken
         // linear about the center: w_c (1 + g.(X - X_c)), g = N/(N.D) - 4 D/|D|^2; its mean over the
-        // trace is w_c, so the fraction is the share f plus g's pull on the first moment, in the
-        // unit disc's frame (X - X_c = major z1 + minor z2) f + (g.major, g.minor).m.
-        vec3 D = X - (F - P);
+        // trace is w_c, so the fraction is the weighted share inside.
+        vec3 D = e[0] - (F - P);
         vec3 g = N / dot(N, D) - (4.0 / dot(D, D)) * D;
-        vec2 gz = vec2(dot(g, major), dot(g, minor));
-        if (straddling == 1) {
-            // One edge: its half-plane (trig-free), the moment (2/3)(1 - x^2)^(3/2)/pi along the
-            // edge's normal in the disc's frame, (u.major, u.minor)/h, x = t/h.
-            float x = lone_t / lone_h;
-            float w2 = max(0.0, (1.0 - x) * (1.0 + x));
-            vec2 uz = vec2(dot(lone_u, major), dot(lone_u, minor)) / lone_h;
-            fraction = 1.0 - lost + dot(gz, uz) * SREFL_TWO_THIRDS_INV_PI * w2 * sqrt(w2);
-        } else {
-            // Two edges or more: the trace to the unit disc (lines stay lines, the outline convex).
-            float major2 = dot(major, major), minor2 = dot(minor, minor);
-            vec2 W[16];
-            for (int i = 0; i < 16; ++i) {
-                if (i >= count) break;
-                vec3 x = (V[i].xyz - P) - X;
-                W[i] = vec2(dot(x, major) / major2, dot(x, minor) / minor2);
-            }
-            vec3 o = srefl_disc_polygon_overlap(W, count);
-            fraction = o.x + dot(gz, o.yz);
-        }
+        fraction = srefl_polygon_trace_share(e, g, lost, straddling, lone_t, lone_h, lone_u, P, V, count);
         // Under 1e-6 (a trace grazing the outline, float rounding ~1e-7): 0, as the exact integral.
         fraction = fraction < 1e-6 ? 0.0 : min(fraction, 1.0);
     }
-    return fraction > 0.0 ? R * I * c / (d2 * sqrt(d2)) * fraction : 0.0;
+    float d2 = dot(v, v);
+    return fraction > 0.0 ? R * I * dot(N, v) / (d2 * sqrt(d2)) * fraction : 0.0;
 }
 #endif

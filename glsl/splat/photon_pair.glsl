@@ -1,5 +1,5 @@
-// The photon passes' shared part (splat/photons.comp.glsl and the pass for lights that are not
-// points): one light x object pair's block, the counts buffer, and srefl_photon_bin, which follows one
+// The photon pass's pair part (splat/photons.comp.glsl, for point lights and lights with a size
+// alike): one light x object pair's block, the counts buffer, and srefl_photon_bin, which follows one
 // photon from its origin on the light to the floor and counts it in its pixel. Counting in
 // integers (atomicAdd on a uint SSBO) is exact and independent of the order the GPU runs photons
 // in; every photon of a pair carries the same power, the one weight of the resolve pass.

@@ -1,5 +1,5 @@
 // srefl_sized_light_origin: where a photon of direction d leaves a light with a size (the brute
-// force, splat/photons_sized_light.comp.glsl): a point of the light's sphere whose outward normal
+// force, splat/photons.comp.glsl, its origin from the host): a point of the light's sphere whose outward normal
 // m is cosine-distributed about d, so that m's projection across d is uniform over the unit disc
 // (the sphere's power in direction d comes from its disc seen along d, Le pi rho^2).
 //   xi   two uniforms in [0, 1)

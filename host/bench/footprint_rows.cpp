@@ -1,4 +1,5 @@
 #include "bench/footprint_rows.hpp"
+#include "constants.hpp"
 
 #include "floor_grid.hpp"
 #include "gl/map_pass.hpp"
@@ -32,7 +33,7 @@ std::vector<FootprintScene> footprint_scenes() {
     p.vertices = {{0.5, 2, 0}, {0, 2, -0.5}, {-0.5, 2, 0}, {0, 2, 0.5}};
     p.center = {0, 2, 0}, p.normal = {0, 1, 0}, p.radius = 0.5;
     plate.objects = {p};
-    return {{"disc", "Fig. 3a disc (patch r 1.5)", disc, M_PI * 1.5 * 1.5},
+    return {{"disc", "Fig. 3a disc (patch r 1.5)", disc, kPi * 1.5 * 1.5},
             {"plate", "square plate (diagonal 1) at height 2, light (0.2, 1, 0.1)", plate, 2.0 * 1.5 * 1.5}};
 }
 

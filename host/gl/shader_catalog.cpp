@@ -133,6 +133,9 @@ std::vector<CatalogShader> compute_shader_catalog(ComputeTarget target) {
         std::string name = file.substr(0, file.size() - suffix.size());
         std::replace(name.begin(), name.end(), '/', '.');  // splat/photons -> splat.photons
         out.push_back({name, "comp", compose_compute_shader(file, 64, target)});
+        // The photon pass of a light with a size: the same kernel, its origin on the light's surface.
+        if (name == "splat.photons")
+            out.push_back({name + "_sized_light", "comp", compose_compute_shader(file, 64, target, true)});
     }
     return out;
 }

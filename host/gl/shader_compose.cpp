@@ -175,9 +175,17 @@ const char* to_string(Target t) { return t == Target::gl330 ? "gl330" : t == Tar
 
 const char* to_string(ComputeTarget t) { return t == ComputeTarget::gl430 ? "gl430" : "vk450"; }
 
-std::string compose_compute_shader(const std::string& glsl_file, int local_size, ComputeTarget target) {
+std::string compose_compute_shader(const std::string& glsl_file, int local_size, ComputeTarget target, bool sized_light) {
+    // Where a photon leaves from (splat/photons.comp.glsl): a point light's center; a light with a
+    // size, a point of its surface from two more uniforms, the hash of the photon's hash h
+    // (independent of the direction's bits), by splat/sized_light_origin.glsl.
+    const std::string origin =
+        sized_light ? resolve_includes("splat/sized_light_origin.glsl") +
+                          "#define SREFL_HOST_PHOTON_ORIGIN(h, d) srefl_sized_light_origin(vec2(srefl_pcg3d(h).xy >> 8u) * "
+                          "(1.0 / 16777216.0), srefl_splat_light.xyz, srefl_splat_light.w, d)\n"
+                    : std::string("#define SREFL_HOST_PHOTON_ORIGIN(h, d) srefl_splat_light.xyz\n");
     return std::string(target == ComputeTarget::gl430 ? "#version 430 core\n" : "#version 450\n") +
-           "#define SREFL_SPLAT_LOCAL_SIZE " + std::to_string(local_size) + "\n" + splat_binding_defines() +
+           "#define SREFL_SPLAT_LOCAL_SIZE " + std::to_string(local_size) + "\n" + splat_binding_defines() + origin +
            resolve_includes(glsl_file);
 }
 

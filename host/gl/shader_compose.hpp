@@ -127,8 +127,11 @@ std::string compose_shader(const std::string& defines, const std::string& glsl_f
 // compute shaders, and GLSL 3.30 neither.
 enum class ComputeTarget { gl430, vk450 };
 const char* to_string(ComputeTarget t);
-// The complete compute shader: #version, the local size, the splat bindings, the file resolved.
-std::string compose_compute_shader(const std::string& glsl_file, int local_size, ComputeTarget target);
+// The complete compute shader: #version, the local size, the splat bindings, the photon's origin
+// (SREFL_HOST_PHOTON_ORIGIN: the light's center, or with sized_light a point of its surface), the
+// file resolved.
+std::string compose_compute_shader(const std::string& glsl_file, int local_size, ComputeTarget target,
+                                   bool sized_light = false);
 
 // The text of a file of glsl/ with its `#include "x.glsl"` lines replaced by the files (each
 // file once: the library's include guards would drop the repeats anyway). Each file's text

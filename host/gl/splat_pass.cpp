@@ -1,4 +1,5 @@
 #include "gl/splat_pass.hpp"
+#include "constants.hpp"
 
 #include "gl/gl_program.hpp"
 #include "gl/shader_compose.hpp"
@@ -18,9 +19,9 @@ constexpr int kLocalSize = 64;
 constexpr GLuint kMaxGroups = 65535;  // the least GL_MAX_COMPUTE_WORK_GROUP_COUNT any GL 4.3 has
 
 
-std::string compute_source(const char* file) {
+std::string compute_source(const char* file, bool sized_light = false) {
     // Compute shaders need GLSL 4.30; the floor's gl330 prologue is not for them.
-    return compose_compute_shader(file, kLocalSize, ComputeTarget::gl430);
+    return compose_compute_shader(file, kLocalSize, ComputeTarget::gl430, sized_light);
 }
 
 GLuint groups_for(long long n) {
@@ -36,7 +37,7 @@ bool splat_draws(const Light& light, const Object& o) {
 }  // namespace
 
 std::string splat_photon_source(bool sized_light) {
-    return compute_source(sized_light ? "splat/photons_sized_light.comp.glsl" : "splat/photons.comp.glsl");
+    return compute_source("splat/photons.comp.glsl", sized_light);
 }
 
 std::vector<std::string> splat_photon_sources(const Scene& scene) {
@@ -70,7 +71,7 @@ SplatPass::SplatPass(const Scene& scene, const FloorGrid& grid, long long photon
                 photons_program_ = link_compute_program(splat_photon_source(false));
             // The cone around the object's (bounding) sphere, as ref::trace_photons: sin = r/D. A
             // light with a size: the sphere grown by its radius rho, sin = (r + rho)/D, which holds
-            // every ray from the light's surface that meets the object (photons_sized_light.comp.glsl).
+            // every ray from the light's surface that meets the object (splat_pass.hpp).
             const glm::dvec3 V = o.center - light.position;
             const double D = glm::length(V);
             const glm::dvec3 axis = D > 0.0 ? V / D : glm::dvec3(0, -1, 0);
@@ -97,7 +98,7 @@ SplatPass::SplatPass(const Scene& scene, const FloorGrid& grid, long long photon
                                      std::uint32_t(grid.width)));
             put_u(b.info2, glm::uvec4(std::uint32_t(grid.height), 0u, 0u, 0u));
             SplatResolveStd140 r{};
-            r.weight = float(o.reflectance * light.intensity * 2.0 * M_PI * one_minus_cos /
+            r.weight = float(o.reflectance * light.intensity * 2.0 * kPi * one_minus_cos /
                              (double(photons_per_pair) * area));
             r.pixels = std::uint32_t(std::int64_t(grid.width) * grid.height);
             Pair p{sized_light, GlBuffer::create(), GlBuffer::create()};

@@ -3,7 +3,7 @@
 // reflected by the law of reflection, counted in the floor pixel they land in, and the counts
 // turned into irradiance [W/m^2]. Two compute passes per pair (glsl/splat/): photons (atomic
 // integer counts) and resolve (count * weight added to a float map). A light with a size emits
-// from its sphere's surface (glsl/splat/photons_sized_light.comp.glsl: a direction uniform in the
+// from its sphere's surface (glsl/splat/photons.comp.glsl with splat/sized_light_origin.glsl: a direction uniform in the
 // cone that covers the object's sphere grown by the light's radius, an origin cosine-distributed
 // about it; every photon carries I Omega / N, as a point light's), in a program of its own that a
 // scene of point lights does not link. Needs a current OpenGL 4.3+
@@ -21,8 +21,8 @@
 
 namespace srefl {
 
-// The composed photon pass for a pair whose light is a point (splat/photons.comp.glsl) or has a
-// size (splat/photons_sized_light.comp.glsl).
+// The composed photon pass (splat/photons.comp.glsl) for a pair whose light is a point or has a
+// size (its origin on the light's surface, splat/sized_light_origin.glsl).
 std::string splat_photon_source(bool sized_light);
 // The photon passes' texts that SplatPass links for a scene: one for its pairs of point lights,
 // one for its pairs of lights with a size, each only where the scene has such a pair.

@@ -1,4 +1,5 @@
 #include "gl/view_pass.hpp"
+#include "constants.hpp"
 
 #include "draw/draw_list.hpp"
 #include "draw/shadow_pairs.hpp"
@@ -42,7 +43,7 @@ double auto_exposure(const Scene& scene) {
     double peak = 0.0;  // brightest direct irradiance on the floor: I / y^2, straight under a light
     for (const Light& l : scene.lights)
         if (l.position.y > 0.0) peak = std::max(peak, l.intensity / (l.position.y * l.position.y));
-    const double radiance = scene.floor_albedo / M_PI * peak;
+    const double radiance = scene.floor_albedo / kPi * peak;
     return radiance > 0.0 ? 2.0 / radiance : 1.0;
 }
 

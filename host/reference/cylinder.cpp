@@ -1,4 +1,5 @@
 #include "reference/cylinder.hpp"
+#include "constants.hpp"
 
 #include "reference/sized_light.hpp"
 #include "reference/sphere.hpp"
@@ -70,7 +71,7 @@ double cylinder_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, doubl
     double field = 0.25 * cylinder_irradiance_exact_at(F, N, L, I, C, axis, r, hs, R);
     double g1 = 0.0, g2 = 0.0;  // the gradient of S_a over the unit disc: sum of S_a p / sum of p p^T (= 2)
     for (int k = 0; k < 6; ++k) {
-        const double c = std::cos(k * M_PI / 3.0), s = std::sin(k * M_PI / 3.0);
+        const double c = std::cos(k * kPi / 3.0), s = std::sin(k * kPi / 3.0);
         const glm::dvec3 x = L + rho * ring * (c * e1 + s * e2);
         field += 0.125 * cylinder_irradiance_exact_at(F, N, x, I, C, axis, r, hs, R);
         const CylinderReflection sk = cylinder_reflection_point(F, x, C, axis, r, kInfinite);

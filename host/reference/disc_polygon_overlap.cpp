@@ -1,4 +1,5 @@
 #include "reference/disc_polygon_overlap.hpp"
+#include "constants.hpp"
 
 #include "reference/sized_light.hpp"
 
@@ -16,28 +17,11 @@ glm::dvec3 disc_polygon_overlap(const std::array<glm::dvec2, 16>& V, int count) 
     double twice_area = 0.0;
     for (int i = 0; i < count; ++i) twice_area += cross2(V[i], V[(i + 1) % count]);
     const double sigma = twice_area > 0.0 ? 1.0 : -1.0;  // +1: counter-clockwise, inside on the left
-    // First pass: the origin's distance inside each edge's line; the fast paths.
-    std::array<double, 16> d{};
-    int straddling = 0, lone = 0;
-    for (int i = 0; i < count; ++i) {
-        const glm::dvec2 a = V[i], b = V[(i + 1) % count], e = b - a;
-        const double len = glm::length(e);
-        if (!(len > 0.0)) {
-            d[i] = 2.0;  // a repeated vertex: no edge, no term
-            continue;
-        }
-        const glm::dvec2 inward = sigma * glm::dvec2(-e.y, e.x) / len;
-        d[i] = -glm::dot(inward, glm::dot(a, a) < glm::dot(b, b) ? a : b);  // rounded as the nearer end
-        if (d[i] <= -1.0) return glm::dvec3(0.0);
-        if (d[i] < 1.0) ++straddling, lone = i;
-    }
-    if (straddling == 0) return glm::dvec3(1.0, 0.0, 0.0);
-    if (straddling == 1) {
-        const glm::dvec2 e = V[(lone + 1) % count] - V[lone];
-        const glm::dvec2 inward = sigma * glm::dvec2(-e.y, e.x) / glm::length(e);
-        const double w2 = std::max(0.0, (1.0 - d[lone]) * (1.0 + d[lone]));
-        return glm::dvec3(halfplane_disc_fraction(d[lone], 1.0), inward * (2.0 / 3.0 * w2 * std::sqrt(w2) / M_PI));
-    }
+    // One pass over the edges: the origin's distance inside each edge's line for the fast paths,
+    // and the signed sum of the disc's overlaps with the triangles (origin, V_i, V_i+1).
+    int straddling = 0;
+    double lone_d = 0.0;
+    glm::dvec2 lone_inward(0.0);
     double area = 0.0;
     glm::dvec2 moment(0.0);
     auto sector = [&](glm::dvec2 a, glm::dvec2 b, double sign) {  // a, b unit; the edge's sign
@@ -46,10 +30,15 @@ glm::dvec3 disc_polygon_overlap(const std::array<glm::dvec2, 16>& V, int count) 
         moment += (sigma / 3.0) * glm::dvec2(b.y - a.y, a.x - b.x);
     };
     for (int i = 0; i < count; ++i) {
-        const glm::dvec2 a = V[i], b = V[(i + 1) % count];
-        if (!(glm::length(b - a) > 0.0)) continue;
-        const glm::dvec2 tau = glm::normalize(b - a), inward = sigma * glm::dvec2(-tau.y, tau.x);
-        const double di = d[i], sign = di > 0.0 ? 1.0 : di < 0.0 ? -1.0 : 0.0;
+        const glm::dvec2 a = V[i], b = V[(i + 1) % count], e = b - a;
+        const double len = glm::length(e);
+        if (!(len > 0.0)) continue;  // a repeated vertex: no edge, no term
+        const glm::dvec2 normal = sigma * glm::dvec2(-e.y, e.x) / len;
+        const double di = -glm::dot(normal, glm::dot(a, a) < glm::dot(b, b) ? a : b);  // rounded as the nearer end
+        if (di <= -1.0) return glm::dvec3(0.0);
+        if (di < 1.0) ++straddling, lone_d = di, lone_inward = normal;
+        const glm::dvec2 tau = glm::normalize(e), inward = sigma * glm::dvec2(-tau.y, tau.x);
+        const double sign = di > 0.0 ? 1.0 : di < 0.0 ? -1.0 : 0.0;
         const double xa = glm::dot(tau, a), xb = glm::dot(tau, b);
         const double w = std::abs(di) < 1.0 ? std::sqrt((1.0 - di) * (1.0 + di)) : 0.0;
         if (!(std::abs(di) < 1.0) || xb <= -w || xa >= w) {
@@ -64,7 +53,12 @@ glm::dvec3 disc_polygon_overlap(const std::array<glm::dvec2, 16>& V, int count) 
         if (xa < -w) sector(glm::normalize(a), p0, sign);
         if (xb > w) sector(p1, glm::normalize(b), sign);
     }
-    return glm::dvec3(std::clamp(area / M_PI, 0.0, 1.0), moment / M_PI);
+    if (straddling == 0) return glm::dvec3(1.0, 0.0, 0.0);
+    if (straddling == 1) {
+        const double w2 = std::max(0.0, (1.0 - lone_d) * (1.0 + lone_d));
+        return glm::dvec3(halfplane_disc_fraction(lone_d, 1.0), lone_inward * (2.0 / 3.0 * w2 * std::sqrt(w2) / kPi));
+    }
+    return glm::dvec3(std::clamp(area / kPi, 0.0, 1.0), moment / kPi);
 }
 
 }  // namespace srefl::ref

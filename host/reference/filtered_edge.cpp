@@ -1,4 +1,5 @@
 #include "reference/filtered_edge.hpp"
+#include "constants.hpp"
 
 #include "reference/circle.hpp"
 #include "reference/cone_trace_ellipse.hpp"
@@ -6,6 +7,7 @@
 #include "reference/sized_light.hpp"
 #include "reference/sphere.hpp"
 #include "reference/polygon.hpp"
+#include "reference/polygon_edge_cover.hpp"
 
 #include <glm/geometric.hpp>
 #include <algorithm>
@@ -96,26 +98,16 @@ double circle_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, glm
 double polygon_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double I,
                                    double rho, glm::dvec3 P, glm::dvec3 n, const std::array<glm::dvec3, 16>& V,
                                    int count, double R) {
-    const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
-    if (a * b <= 0.0 || L.y <= 0.0) return 0.0;
-    const glm::dvec3 Lv = mirror_virtual_light(L, P, n), v = Lv - F;
-    const double d2 = glm::dot(v, v), c = glm::dot(N, v);
-    if (!(c > 0.0)) return 0.0;
-    const double s = b / (a + b);
-    const glm::dvec3 q = (F - P) + s * v;  // Q0 - P, in the plane
-    if (q.y + P.y < 0.0) return 0.0;
-    // The light's trace as polygon_irradiance_sized takes it (cone_trace_ellipse, relative to P).
-    const double vn = std::abs(glm::dot(v, n));
-    const ConeTraceEllipse e = cone_trace_ellipse(F - P, Lv - P, vn - rho > 1e-6 * vn ? rho : 0.0, glm::dvec3(0.0), n);
-    const glm::dvec3 X = e.center;
-    const PolygonEdgeCover cover = polygon_edge_cover(n, V, count, polygon_orientation(P, n, V, count),
-                                                      [&](glm::dvec3 m, glm::dvec3 Vi) {
-        const glm::dvec3 u = m / glm::length(m);
-        const double um = glm::dot(u, e.major), uv = glm::dot(u, e.minor);
-        const double w = mirror_footprint_width(Fx, Fy, v, n, a, b, u);  // the pixel's, in quadrature
-        return PolygonEdgeMeasure{glm::dot(u, X - (Vi - P)), std::sqrt(um * um + uv * uv + w * w), u};
-    });
-    const auto [outside, lost, straddling, lone_t, lone_h, lone_u] = cover;
+    const PolygonMirrorLit lit = polygon_mirror_lit(F, N, L, rho, P, n);
+    if (!lit.lit) return 0.0;
+    const ConeTraceEllipse& e = lit.e;  // the light's trace as polygon_irradiance_sized takes it (relative to P)
+    const glm::dvec3 X = e.center, v = lit.v;
+    const double a = lit.a, b = lit.b, s = b / (a + b);
+    // The pixel's footprint carried onto the plane (mirror_footprint_width's dQ: its width towards u
+    // is |(u.dQx, u.dQy)|/sqrt(3)).
+    const double g_q = a / ((a + b) * (a + b));
+    const glm::dvec3 dQx = (1.0 - s) * Fx + g_q * glm::dot(Fx, n) * v, dQy = (1.0 - s) * Fy + g_q * glm::dot(Fy, n) * v;
+    const auto [outside, lost, straddling, lone_t, lone_h, lone_u] = polygon_edge_cover(e, dQx, dQy, P, n, V, count);
     if (outside) return 0.0;
     double fraction = 1.0;
     if (straddling > 0) {
@@ -125,8 +117,6 @@ double polygon_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, gl
         // A^-1 takes the ellipse to the unit disc.
         const glm::dvec3 e1 = glm::normalize(glm::cross(n, std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
         const glm::dvec3 e2 = glm::cross(n, e1);
-        const double g_q = a / ((a + b) * (a + b));
-        const glm::dvec3 dQx = (1.0 - s) * Fx + g_q * glm::dot(Fx, n) * v, dQy = (1.0 - s) * Fy + g_q * glm::dot(Fy, n) * v;
         const double M1 = glm::dot(e.major, e1), M2 = glm::dot(e.major, e2), m1 = glm::dot(e.minor, e1), m2 = glm::dot(e.minor, e2);
         const double x1 = glm::dot(dQx, e1), x2 = glm::dot(dQx, e2), y1 = glm::dot(dQy, e1), y2 = glm::dot(dQy, e2);
         const double S11 = M1 * M1 + m1 * m1 + (x1 * x1 + y1 * y1) / 3.0;
@@ -148,7 +138,7 @@ double polygon_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, gl
             const double u1 = glm::dot(lone_u, e1), u2 = glm::dot(lone_u, e2);
             const glm::dvec2 uz = glm::dvec2(l11 * u1 + l21 * u2, l22 * u2) / lone_h;
             const double x = lone_t / lone_h, w2 = std::max(0.0, (1.0 - x) * (1.0 + x));
-            fraction = 1.0 - lost + glm::dot(gz, uz) * (2.0 / 3.0) * w2 * std::sqrt(w2) / M_PI;
+            fraction = 1.0 - lost + glm::dot(gz, uz) * (2.0 / 3.0) * w2 * std::sqrt(w2) / kPi;
         } else {
             std::array<glm::dvec2, 16> W{};
             for (int i = 0; i < count; ++i) {
@@ -161,7 +151,8 @@ double polygon_irradiance_filtered(glm::dvec3 F, glm::dvec3 N, glm::dvec3 Fx, gl
         }
         fraction = fraction < 1e-6 ? 0.0 : std::min(fraction, 1.0);  // as polygon_irradiance_sized
     }
-    return fraction > 0.0 ? R * I * c / (d2 * std::sqrt(d2)) * fraction : 0.0;
+    const double d2 = glm::dot(v, v);
+    return fraction > 0.0 ? R * I * glm::dot(N, v) / (d2 * std::sqrt(d2)) * fraction : 0.0;
 }
 
 double sphere_irradiance_paper_filtered(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double I, double rho,

@@ -2,6 +2,7 @@
 
 #include "reference/sized_light.hpp"
 #include "reference/polygon.hpp"
+#include "reference/polygon_edge_cover.hpp"
 
 #include <glm/geometric.hpp>
 #include <algorithm>
@@ -54,16 +55,13 @@ double polygon_light_visibility(glm::dvec3 F, glm::dvec3 L, double rho, glm::dve
                                 const std::array<glm::dvec3, 16>& V, int count) {
     const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
     if (a * b >= 0.0) return 1.0;
-    const Trace t = cone_trace(F, L, rho, P, n, a, b);
-    const PolygonEdgeCover cover = polygon_edge_cover(n, V, count, polygon_orientation(P, n, V, count),
-                                                      [&](glm::dvec3 m, glm::dvec3 Vi) {
-        const double len = glm::length(m);
-        const double mvt = glm::dot(m, t.vt) / len;
-        return PolygonEdgeMeasure{glm::dot(m, t.q - (Vi - P)) / len, t.k * std::sqrt(1.0 + mvt * mvt / (t.vn * t.vn)),
-                                  glm::dvec3(0.0)};
-    });
-    // Outside an edge that edge alone loses 1 (the others >= 0): 1 - max(0, 1 - lost) is 1.
-    return cover.outside ? 1.0 : 1.0 - std::max(0.0, 1.0 - cover.lost);
+    const ConeTraceEllipse e = polygon_cone_trace(F, L, rho, P, n);
+    const PolygonEdgeCover c = polygon_edge_cover(e, glm::dvec3(0.0), glm::dvec3(0.0), P, n, V, count);
+    if (c.outside) return 1.0;
+    // The light's directions weigh by their solid angle, |n.D|/|D|^3 per unit area of the plane
+    // (D = X - F, n.D fixed), taken linear about the trace's center: gradient -3 D/|D|^2.
+    const glm::dvec3 D = e.center - (F - P);
+    return std::clamp(1.0 - polygon_trace_share(e, (-3.0 / glm::dot(D, D)) * D, c, P, V, count), 0.0, 1.0);
 }
 
 }  // namespace srefl::ref

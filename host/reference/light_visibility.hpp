@@ -37,11 +37,17 @@ double sphere_light_visibility(glm::dvec3 F, glm::dvec3 L, double rho, glm::dvec
 // (the tilted trace's shift from Q0, O(beta^2), moves the penumbra).
 double disc_light_visibility(glm::dvec3 F, glm::dvec3 L, double rho, glm::dvec3 P, glm::dvec3 n, double r);
 
-// A blocking convex polygon (vertices V[0..count) on the plane through P with unit normal n):
-// the same trace covered per edge as polygon_irradiance_sized (half-plane losses summed, clamped);
-// 1 - that coverage. Near a corner the losses overlap: the shadow's corner comes out too light.
+// A blocking convex polygon (vertices V[0..count) on the plane through P with unit normal n): the
+// cone's trace on the plane (polygon_cone_trace, exact) clipped as polygon_irradiance_sized clips
+// it (polygon_edge_cover, polygon_trace_share: a corner within the trace exactly), the light's
+// directions weighted by their solid angle per unit area, |n.D|/|D|^3, linear about the trace's
+// center; 1 - the covered share.
 // Measured (LightVisibility.PolygonErrorTable, a square of side 0.6 halfway, along a line through
-// an edge's middle): rho/|L - F| 1e-2: 2.9e-5/6.0e-4, 3e-2: 2.1e-4/1.9e-3, 0.1: 1.1e-3/7.1e-3.
+// an edge's middle; along the diagonal through a corner's shadow): rho/|L - F| 1e-2:
+// 3.8e-6/7.9e-5; 7.2e-5/6.7e-4, 3e-2: 1.4e-4/1.8e-3; 3.1e-4/1.8e-3, 0.1: 1.1e-3/6.1e-3;
+// 1.0e-3/5.0e-3. Before (the support circle about Q0, the per-edge losses summed): the edge
+// 2.9e-5/6.0e-4, 2.1e-4/1.9e-3, 1.1e-3/7.1e-3; the corner 3.0e-2/0.26 at each (a quarter of the
+// light lost at the corner).
 double polygon_light_visibility(glm::dvec3 F, glm::dvec3 L, double rho, glm::dvec3 P, glm::dvec3 n,
                                 const std::array<glm::dvec3, 16>& V, int count);
 

@@ -103,11 +103,42 @@ ReflectionPoint mirror_reflection_point(glm::dvec3 F, glm::dvec3 L, glm::dvec3 P
     return {true, q};
 }
 
+PathLegs path_legs(glm::dvec3 L, glm::dvec4 S, glm::dvec3 F) {
+    const glm::dvec3 s(S);
+    return {glm::mix(s, L, kOcclusionEndTrim), glm::mix(s, F, kOcclusionEndTrim)};
+}
+
+bool path_blocked_by_sphere(glm::dvec3 L, glm::dvec4 S, glm::dvec3 F, glm::dvec3 C, double r) {
+    if (S.w == 0.0) return false;
+    const PathLegs l = path_legs(L, S, F);
+    return segment_meets_sphere(L, l.Sa, C, r) || segment_meets_sphere(l.Sb, F, C, r);
+}
+
+bool path_blocked_by_disc(glm::dvec3 L, glm::dvec4 S, glm::dvec3 F, glm::dvec3 P, glm::dvec3 n, double r) {
+    if (S.w == 0.0) return false;
+    const PathLegs l = path_legs(L, S, F);
+    return segment_meets_disc(L, l.Sa, P, n, r) || segment_meets_disc(l.Sb, F, P, n, r);
+}
+
+bool path_blocked_by_polygon(glm::dvec3 L, glm::dvec4 S, glm::dvec3 F, glm::dvec3 P, glm::dvec3 n,
+                             const PolygonVertices& V, int count) {
+    if (S.w == 0.0) return false;
+    const PathLegs l = path_legs(L, S, F);
+    return segment_meets_polygon(L, l.Sa, P, n, V, count) || segment_meets_polygon(l.Sb, F, P, n, V, count);
+}
+
+bool path_blocked_by_cylinder(glm::dvec3 L, glm::dvec4 S, glm::dvec3 F, glm::dvec3 C, glm::dvec3 axis, double r,
+                              double h) {
+    if (S.w == 0.0) return false;
+    const PathLegs l = path_legs(L, S, F);
+    return segment_meets_cylinder(L, l.Sa, C, axis, r, h) || segment_meets_cylinder(l.Sb, F, C, axis, r, h);
+}
+
 bool term_blocked(const Scene& scene, size_t mirror, glm::dvec3 L, glm::dvec3 F) {
     if (scene.objects.size() < 2) return false;
     const ReflectionPoint s = object_reflection_point(F, L, scene.objects[mirror]);
     if (!s.found) return false;
-    const glm::dvec3 Sa = glm::mix(s.S, L, kOcclusionEndTrim), Sb = glm::mix(s.S, F, kOcclusionEndTrim);
+    const auto [Sa, Sb] = path_legs(L, glm::dvec4(s.S, 1.0), F);
     for (size_t k = 0; k < scene.objects.size(); ++k) {
         if (k == mirror) continue;
         const Object& blocker = scene.objects[k];

@@ -8,6 +8,7 @@
 #include "scene.hpp"
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace srefl::ref {
 
@@ -57,7 +58,23 @@ bool term_blocked(const Scene& scene, size_t mirror, glm::dvec3 L, glm::dvec3 F)
 
 // The legs L-S and S-F are tested short of S by this share of their length, so that a blocker
 // meeting the path only at S (the mirror listed twice, an object touching the mirror there) does
-// not block by rounding (glsl/floor/occlusion.glsl's SREFL_OCCLUSION_END_TRIM).
+// not block by rounding (glsl/lib/path_legs.glsl's SREFL_OCCLUSION_END_TRIM).
 constexpr double kOcclusionEndTrim = 1e-4;
+
+// The legs L-Sa and Sb-F of the reflected path L -> S -> F, S given as the GLSL reflection points
+// return it, (S, 1) (w = 0: none), each stopped short of S by kOcclusionEndTrim of its length.
+struct PathLegs {
+    glm::dvec3 Sa, Sb;
+};
+PathLegs path_legs(glm::dvec3 L, glm::dvec4 S, glm::dvec3 F);
+
+// Whether a blocker of each kind meets one of the legs (its segment_meets_ test); S.w = 0, no
+// reflection point, is not blocked. Twins of glsl/lib/path_blocked_by_*.glsl.
+bool path_blocked_by_sphere(glm::dvec3 L, glm::dvec4 S, glm::dvec3 F, glm::dvec3 C, double r);
+bool path_blocked_by_disc(glm::dvec3 L, glm::dvec4 S, glm::dvec3 F, glm::dvec3 P, glm::dvec3 n, double r);
+bool path_blocked_by_polygon(glm::dvec3 L, glm::dvec4 S, glm::dvec3 F, glm::dvec3 P, glm::dvec3 n,
+                             const PolygonVertices& V, int count);
+bool path_blocked_by_cylinder(glm::dvec3 L, glm::dvec4 S, glm::dvec3 F, glm::dvec3 C, glm::dvec3 axis, double r,
+                              double h);
 
 }  // namespace srefl::ref

@@ -1,4 +1,5 @@
 #include "reference/photon_tracer.hpp"
+#include "constants.hpp"
 
 #include "reference/reach.hpp"
 
@@ -231,7 +232,7 @@ void trace_range(const Pair& p, long long first, long long last, double power, R
             d = cone_direction(c.axis, c.e1, c.e2, c.one_minus_cos, rng);
             const double cos_e = glm::dot(m, d);
             if (!(cos_e > 0.0)) continue;
-            w *= 2.0 * M_PI * c.one_minus_cos * cos_e;
+            w *= 2.0 * kPi * c.one_minus_cos * cos_e;
         } else {
             d = cone_direction(p.axis, p.e1, p.e2, p.one_minus_cos, rng);
         }
@@ -278,7 +279,7 @@ Image trace_photons(const Scene& scene, const FloorGrid& grid, long long photons
             const std::uint64_t mix = splitmix64(x) ^ (k * 0xD1B54A32D192ED03ull) ^ stream;
             Rng rng(mix);
             const Pair& p = pairs[k];
-            const double omega = 2.0 * M_PI * p.one_minus_cos;  // the cone's solid angle
+            const double omega = 2.0 * kPi * p.one_minus_cos;  // the cone's solid angle
             const double power = (p.light.radius > 0.0 ? 4.0 * p.light.intensity : p.light.intensity * omega) /
                                  static_cast<double>(photons_per_pair);
             const long long first = photons_per_pair * stream / kStreams;

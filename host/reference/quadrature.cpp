@@ -1,4 +1,5 @@
 #include "reference/quadrature.hpp"
+#include "constants.hpp"
 
 #include <cmath>
 
@@ -9,7 +10,7 @@ GaussLegendre gauss_legendre(int n) {
     g.nodes.resize(n);
     g.weights.resize(n);
     for (int i = 0; i < n; ++i) {
-        double x = std::cos(M_PI * (i + 0.75) / (n + 0.5));
+        double x = std::cos(kPi * (i + 0.75) / (n + 0.5));
         double dp = 0.0;
         for (int it = 0; it < 100; ++it) {
             double p0 = 1.0, p1 = x;  // P_0, P_1, then the three-term recurrence up to P_n

@@ -1,4 +1,5 @@
 #include "reference/reach.hpp"
+#include "constants.hpp"
 
 #include "reference/circle.hpp"
 #include "reference/polygon.hpp"
@@ -82,9 +83,9 @@ namespace {
 bool disc_patch_points(glm::dvec3 Lv, glm::dvec3 P, glm::dvec3 n, double r, std::vector<glm::dvec2>& points) {
     const glm::dvec3 helper = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
     const glm::dvec3 e1 = glm::normalize(glm::cross(n, helper)), e2 = glm::cross(n, e1);
-    const double corner_radius = r / std::cos(M_PI / 64);
+    const double corner_radius = r / std::cos(kPi / 64);
     for (int k = 0; k < 64; ++k) {
-        const double t = 2.0 * M_PI * k / 64;
+        const double t = 2.0 * kPi * k / 64;
         const glm::dvec3 Q = P + corner_radius * (std::cos(t) * e1 + std::sin(t) * e2);
         const glm::dvec3 d = Q - Lv;
         if (!(d.y < 0.0) || Q.y < 0.0) return false;

@@ -1,11 +1,12 @@
 #include "reference/sized_light.hpp"
+#include "constants.hpp"
 
 #include "reference/circle.hpp"
 #include "reference/cone_trace_ellipse.hpp"
 #include "reference/disc_polygon_overlap.hpp"
 #include "reference/sphere.hpp"
 #include "reference/polygon.hpp"
-#include "reference/cone_trace_ellipse.hpp"
+#include "reference/polygon_edge_cover.hpp"
 
 #include <glm/geometric.hpp>
 #include <algorithm>
@@ -43,7 +44,7 @@ double disc_overlap_fraction(double d, double r1, double r2) {
     const double x1 = disc_overlap_chord_offset(d, r1, r2), x2 = disc_overlap_chord_offset(d, r2, r1);
     const double area = r1 * r1 * circular_segment(std::min(y / r1, 1.0), std::clamp(x1 / r1, -1.0, 1.0)) +
                         r2 * r2 * circular_segment(std::min(y / r2, 1.0), std::clamp(x2 / r2, -1.0, 1.0));
-    return std::clamp(area / (M_PI * r1 * r1), 0.0, 1.0);
+    return std::clamp(area / (kPi * r1 * r1), 0.0, 1.0);
 }
 
 double disc_rim_fraction(double t, double h, double rc, double slope, double curv) {
@@ -52,7 +53,7 @@ double disc_rim_fraction(double t, double h, double rc, double slope, double cur
     const double d = rc - t;  // the disc's center from the circle's
     double area, moment, polar;  // the lens's integrals of 1, x and |xi|^2 about the circle's center
     if (2.0 * rc - t <= h) {     // the disc wholly inside the circle
-        area = M_PI * rc * rc, moment = d * area, polar = area * (0.5 * rc * rc + d * d);
+        area = kPi * rc * rc, moment = d * area, polar = area * (0.5 * rc * rc + d * d);
     } else {
         // The chord's signed offsets x1 (from the circle's center, towards the disc's) and x2 = d -
         // x1 (from the disc's center, back), from t: (d^2 + h^2 - rc^2)/(2 d) = (h^2 - t (2 rc - t))/(2 d).
@@ -69,7 +70,7 @@ double disc_rim_fraction(double t, double h, double rc, double slope, double cur
                                              : A2 * (x1 * x1 + 0.2 * y * y);
         polar = 0.5 * h * h * A1 + y3 * x1 / 3.0 + polar2;
     }
-    const double whole = M_PI * h * h * (1.0 - 0.5 * curv * h * h);
+    const double whole = kPi * h * h * (1.0 - 0.5 * curv * h * h);
     return std::clamp((area + slope * moment - curv * polar) / whole, 0.0, 1.0);
 }
 
@@ -139,66 +140,33 @@ double halfplane_disc_fraction(double t, double h) {
     if (t >= h) return 1.0;
     if (t <= -h) return 0.0;
     const double x = std::abs(t / h);
-    const double beyond = circular_segment(std::sqrt((1.0 - x) * (1.0 + x)), x) / M_PI;
+    const double beyond = circular_segment(std::sqrt((1.0 - x) * (1.0 + x)), x) / kPi;
     return t > 0.0 ? 1.0 - beyond : beyond;
 }
 
 double polygon_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 P,
                                 glm::dvec3 n, const std::array<glm::dvec3, 16>& V, int count, double R) {
-    const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
-    if (a * b <= 0.0 || L.y <= 0.0) return 0.0;
-    const glm::dvec3 Lv = mirror_virtual_light(L, P, n), v = Lv - F;
-    const double d2 = glm::dot(v, v), c = glm::dot(N, v);
-    if (!(c > 0.0)) return 0.0;
-    const double s = b / (a + b);
-    const glm::dvec3 q = (F - P) + s * v;  // Q0 - P, in the plane
-    if (q.y + P.y < 0.0) return 0.0;
-    // The cone's trace, exactly: an ellipse about a center moved from Q0 along the tilt. A cone
-    // that reaches the plane's direction (the light across the plane, F near it) has no bounded
-    // trace: the light as a point there.
-    const double vn = std::abs(glm::dot(v, n));
-    const ConeTraceEllipse e = cone_trace_ellipse(F - P, Lv - P, vn - rho > 1e-6 * vn ? rho : 0.0, glm::dvec3(0.0), n);
-    const glm::dvec3 X = e.center;  // relative to P
-    const PolygonEdgeCover cover = polygon_edge_cover(n, V, count, polygon_orientation(P, n, V, count),
-                                                      [&](glm::dvec3 m, glm::dvec3 Vi) {
-        const glm::dvec3 u = m / glm::length(m);
-        const double um = glm::dot(u, e.major), uv = glm::dot(u, e.minor);
-        return PolygonEdgeMeasure{glm::dot(u, X - (Vi - P)), std::sqrt(um * um + uv * uv), u};  // the trace's support
-    });
-    const auto [outside, lost, straddling, lone_t, lone_h, lone_u] = cover;
-    if (outside) return 0.0;
+    const PolygonMirrorLit lit = polygon_mirror_lit(F, N, L, rho, P, n);
+    if (!lit.lit) return 0.0;
+    const ConeTraceEllipse& e = lit.e;  // the cone's trace, exactly, relative to P
+    const glm::dvec3 X = e.center;
+    const PolygonEdgeCover c = polygon_edge_cover(e, glm::dvec3(0.0), glm::dvec3(0.0), P, n, V, count);
+    if (c.outside) return 0.0;
     double fraction = 1.0;
-    if (straddling > 0) {
+    if (c.straddling > 0) {
         // The weight over the trace, per unit area of the plane: (N.D) |n.D|/|D|^4, D = X - F, |n.D|
         // = |b| fixed; linear about the center, w_c (1 + g.(X - X_c)), g = N/(N.D) - 4 D/|D|^2. Its
         // mean over the trace is w_c (the ellipse's moment about its center is 0), so the fraction
-        // is f + g.M/area, M the first moment of trace and outline about X_c: in the unit disc's
-        // frame (X - X_c = major z1 + minor z2) f + (g.major, g.minor).m.
+        // is the weighted share inside (polygon_trace_share).
         const glm::dvec3 D = X - (F - P);
         const glm::dvec3 g = N / glm::dot(N, D) - (4.0 / glm::dot(D, D)) * D;
-        const glm::dvec2 gz(glm::dot(g, e.major), glm::dot(g, e.minor));
-        if (straddling == 1) {
-            // One edge: its half-plane, exact and trig-free; the moment (2/3)(1 - x^2)^(3/2)/pi along
-            // the edge's inward normal in the unit disc's frame, (u.major, u.minor)/h, x = t/h.
-            const double x = lone_t / lone_h, w2 = std::max(0.0, (1.0 - x) * (1.0 + x));
-            const glm::dvec2 uz = glm::dvec2(glm::dot(lone_u, e.major), glm::dot(lone_u, e.minor)) / lone_h;
-            fraction = 1.0 - lost + glm::dot(gz, uz) * (2.0 / 3.0) * w2 * std::sqrt(w2) / M_PI;
-        } else {
-            // Two edges or more: the trace to the unit disc (lines stay lines, the outline convex).
-            const double major2 = glm::dot(e.major, e.major), minor2 = glm::dot(e.minor, e.minor);
-            std::array<glm::dvec2, 16> W{};
-            for (int i = 0; i < count; ++i) {
-                const glm::dvec3 x = (V[i] - P) - X;
-                W[i] = glm::dvec2(glm::dot(x, e.major) / major2, glm::dot(x, e.minor) / minor2);
-            }
-            const glm::dvec3 o = disc_polygon_overlap(W, count);
-            fraction = o.x + glm::dot(gz, glm::dvec2(o.y, o.z));
-        }
         // Under 1e-6 (a trace that grazes the outline): 0, as the exact integral's; the GLSL twin's
         // float rounding is ~1e-7 there, and the maps' edge refinement tests E > 0.
+        fraction = polygon_trace_share(e, g, c, P, V, count);
         fraction = fraction < 1e-6 ? 0.0 : std::min(fraction, 1.0);
     }
-    return fraction > 0.0 ? R * I * c / (d2 * std::sqrt(d2)) * fraction : 0.0;
+    const double d2 = glm::dot(lit.v, lit.v);
+    return fraction > 0.0 ? R * I * glm::dot(N, lit.v) / (d2 * std::sqrt(d2)) * fraction : 0.0;
 }
 
 double sphere_irradiance_paper_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho, glm::dvec3 C,

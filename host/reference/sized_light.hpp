@@ -80,40 +80,6 @@ double circle_irradiance_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double 
 // pi, from 1 where x > 0. 1 or 0 without trigonometry when |t| >= h. h = 0: a step.
 double halfplane_disc_fraction(double t, double h);
 
-// The per-edge clipping the polygon's closed forms share (polygon_irradiance_sized,
-// polygon_irradiance_filtered, polygon_light_visibility), written once: for each edge its inward
-// normal m = orientation * cross(n, V[i+1] - V[i]) (|edge| long; polygon_orientation), then
-// measure(m, V[i]), which gives the trace's center's distance t inside the edge, the blur's
-// support h towards it and the unit normal u (each caller rounds them its own way), and the
-// half-plane losses 1 - halfplane_disc_fraction(t, h) summed. Stops at the first edge with the
-// whole trace beyond it (t <= -h: outside), where each caller's answer needs no more edges.
-struct PolygonEdgeMeasure {
-    double t, h;
-    glm::dvec3 u;
-};
-struct PolygonEdgeCover {
-    bool outside = false;
-    double lost = 0.0;
-    int straddling = 0;                 // edges with |t| < h
-    double lone_t = 0.0, lone_h = 0.0;  // the last of them
-    glm::dvec3 lone_u{0.0};
-};
-template <class Measure>
-PolygonEdgeCover polygon_edge_cover(glm::dvec3 n, const std::array<glm::dvec3, 16>& V, int count, double orientation,
-                                    Measure measure) {
-    PolygonEdgeCover c;
-    for (int i = 0; i < count; ++i) {
-        const PolygonEdgeMeasure e = measure(orientation * glm::cross(n, V[(i + 1) % count] - V[i]), V[i]);
-        if (e.t <= -e.h) {  // h = 0: a step
-            c.outside = true;
-            return c;
-        }
-        if (std::abs(e.t) < e.h) ++c.straddling, c.lone_t = e.t, c.lone_h = e.h, c.lone_u = e.u;
-        c.lost += 1.0 - halfplane_disc_fraction(e.t, e.h);
-    }
-    return c;
-}
-
 // E(F) at the receiver (F, N) from a light of radius rho by a flat convex polygon (vertices
 // V[0..count) in order, either winding, on the plane through P with unit normal n; the
 // polygon's PolygonVertices): the point formula at L' times the weighted share of the cone's

@@ -1,4 +1,5 @@
 #include "reference/sized_light_exact.hpp"
+#include "constants.hpp"
 
 #include "reference/circle.hpp"
 #include "reference/cylinder.hpp"
@@ -44,8 +45,8 @@ double fan_integral(double A, double B, double lo, double hi) {
     if (flo <= 0.0 && fhi <= 0.0) return 0.0;
     if (flo < 0.0 || fhi < 0.0) {
         double z = std::atan(-A / B);  // A cos z + B sin z = 0, moved into [lo, hi]
-        while (z < lo) z += M_PI;
-        while (z > hi) z -= M_PI;
+        while (z < lo) z += kPi;
+        while (z > hi) z -= kPi;
         z = std::clamp(z, lo, hi);
         if (flo < 0.0) lo = z;
         else hi = z;
@@ -85,7 +86,7 @@ double surface_integral(glm::dvec3 L, double I, double rho, glm::dvec3 S0, int n
             const double sin_t = std::sqrt(std::max(0.0, 1.0 - u * u));
             double ring = 0.0;
             for (int k = 0; k < n_azimuth; ++k) {
-                const double phi = 2.0 * M_PI * (k + 0.5) / n_azimuth;
+                const double phi = 2.0 * kPi * (k + 0.5) / n_azimuth;
                 const glm::dvec3 m = u * axis + sin_t * (std::cos(phi) * e1 + std::sin(phi) * e2);
                 const glm::dvec3 x = L + rho * m;
                 glm::dvec3 S;
@@ -95,11 +96,11 @@ double surface_integral(glm::dvec3 L, double I, double rho, glm::dvec3 S0, int n
                 const double cos_e = glm::dot(m, out) / glm::length(out);
                 if (cos_e > 0.0) ring += cos_e * e;
             }
-            sum += 0.5 * (hi - lo) * g.weights[i] * ring * (2.0 * M_PI / n_azimuth);
+            sum += 0.5 * (hi - lo) * g.weights[i] * ring * (2.0 * kPi / n_azimuth);
         }
     }
     // Le dA = I/(pi rho^2) rho^2 du dphi.
-    return I / M_PI * sum;
+    return I / kPi * sum;
 }
 
 }  // namespace
@@ -200,9 +201,9 @@ double sized_cone(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho
         const double lo = std::max(std::min(d0, d1), 0.0), hi = std::min(std::max(d0, d1), beta);
         return hi > lo ? fan_integral(A, glm::dot(N, e), lo, hi) : 0.0;
     };
-    const double full = M_PI * sin_b * sin_b;
-    const double integral = adaptive_simpson(azimuth, 0.0, 2.0 * M_PI, tol * full);
-    return R * I / (M_PI * rho * rho) * integral;
+    const double full = kPi * sin_b * sin_b;
+    const double integral = adaptive_simpson(azimuth, 0.0, 2.0 * kPi, tol * full);
+    return R * I / (kPi * rho * rho) * integral;
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "reference/sphere.hpp"
+#include "constants.hpp"
 
 #include "reference/circle.hpp"
 
@@ -151,7 +152,7 @@ SpherePatchPaper sphere_patch_paper(glm::dvec3 L, glm::dvec3 C, double r, int n_
     patch.center = hits(tc.center) ? project(tc.center) : glm::dvec3(tc.center.x, 0.0, tc.center.z);
     const glm::dvec3 u = any_perpendicular(tc.normal), v = glm::cross(tc.normal, u);
     for (int k = 0; k < n_points; ++k) {
-        const double th = 2.0 * M_PI * k / n_points;
+        const double th = 2.0 * kPi * k / n_points;
         const glm::dvec3 P = tc.center + tc.radius * (std::cos(th) * u + std::sin(th) * v);
         if (hits(P)) patch.boundary.push_back(project(P));
     }

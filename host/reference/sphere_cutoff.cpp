@@ -1,4 +1,5 @@
 #include "reference/sphere_cutoff.hpp"
+#include "constants.hpp"
 
 #include "reference/sphere.hpp"
 
@@ -16,7 +17,7 @@ double sphere_cutoff_radius(glm::dvec3 L, double I, glm::dvec3 C, double r, doub
     constexpr int kDirections = 32;
     constexpr double kStep = 1.1, kMax = 1e4;
     auto E_at = [&](double rho, int k) {
-        const double a = 2.0 * M_PI * k / kDirections;
+        const double a = 2.0 * kPi * k / kDirections;
         return sphere_irradiance_exact({C.x + rho * std::cos(a), 0.0, C.z + rho * std::sin(a)}, L, I, C, r, R);
     };
     double peak = sphere_irradiance_exact({C.x, 0.0, C.z}, L, I, C, r, R);

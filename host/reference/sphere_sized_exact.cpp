@@ -1,4 +1,5 @@
 #include "reference/sphere_sized_exact.hpp"
+#include "constants.hpp"
 
 #include "reference/quadrature.hpp"
 #include "reference/sphere.hpp"
@@ -127,10 +128,10 @@ double sphere_sized_ray(glm::dvec2 u, glm::dvec3 n0, glm::dvec3 e1, glm::dvec3 e
     // Clip to the normals seen from F (n.(F - C) >= r) and above the receiver's plane.
     double lo = 0.0, hi = sigma * scale;
     clip_to_visible_cap(glm::dot(n0, f) / b, glm::dot(v, f) / b, cap, lo, hi);
-    double th_lo = 0.0, th_hi = M_PI / 2.0;
+    double th_lo = 0.0, th_hi = kPi / 2.0;
     clip_to_cap(glm::dot(n0, N), glm::dot(v, N), horizon, th_lo, th_hi);
-    if (th_lo > 0.0) lo = std::max(lo, th_lo < M_PI / 2.0 ? std::tan(th_lo) : 1e300);
-    if (th_hi < M_PI / 2.0) hi = std::min(hi, th_hi > 0.0 ? std::tan(th_hi) : -1.0);
+    if (th_lo > 0.0) lo = std::max(lo, th_lo < kPi / 2.0 ? std::tan(th_lo) : 1e300);
+    if (th_hi < kPi / 2.0) hi = std::min(hi, th_hi > 0.0 ? std::tan(th_hi) : -1.0);
     const double s_lo = scale > 0.0 ? lo / scale : 0.0;
     const double s_hi = scale > 0.0 ? hi / scale : sigma;
     if (!(s_hi > s_lo)) return 0.0;
@@ -195,13 +196,13 @@ double sphere_irradiance_exact_sized(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, d
     const bool refine = rho * std::sqrt(j11 * j11 + j12 * j12 + j22 * j22) / det > linear_angle;
     double sum = 0.0;
     for (int k = 0; k < azimuths; ++k) {
-        const double phi = 2.0 * M_PI * (k + 0.5) / azimuths;
+        const double phi = 2.0 * kPi * (k + 0.5) / azimuths;
         sum += sphere_sized_ray({std::cos(phi), std::sin(phi)}, n0, e1, e2, mirror.f, mirror.l, N, r, b, cap, horizon, rho,
                                 1.0 / rho, {j11, j12, j22}, pc, f0, refine, gauss, secant_steps);
     }
     // R Le dn with Le = I/(pi rho^2); in the gnomonic polar coordinates (tau, psi) dn =
     // tau dtau dpsi/(1 + tau^2)^(3/2), and tau dtau dpsi = rho^2 sigma dsigma dphi/det J.
-    return R * I / M_PI * (2.0 * M_PI / azimuths) * sum / det;
+    return R * I / kPi * (2.0 * kPi / azimuths) * sum / det;
 }
 
 }  // namespace srefl::ref

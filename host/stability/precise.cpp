@@ -1,5 +1,6 @@
 #include "stability/precise.hpp"
 
+#include "constants.hpp"
 #include "reference/circle.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/floor_map.hpp"
@@ -19,7 +20,7 @@ namespace srefl::stability {
 namespace {
 
 using LD = long double;
-constexpr LD kPi = 3.141592653589793238462643383279502884L;
+constexpr LD kPi = kPiLong;
 
 struct V3 {
     LD x, y, z;

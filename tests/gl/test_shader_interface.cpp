@@ -220,9 +220,8 @@ TEST(ShaderInterface_GL, SplatBlocksMatchTheHeader) {
     glGetIntegerv(GL_MAJOR_VERSION, &major);
     glGetIntegerv(GL_MINOR_VERSION, &minor);
     if (major * 10 + minor < 43) GTEST_SKIP() << "compute shaders need GL 4.3; this context is " << major << "." << minor;
-    auto compose = [](const char* file) {
-        return "#version 430 core\n#define SREFL_SPLAT_LOCAL_SIZE 64\n" + srefl::splat_binding_defines() +
-               srefl::resolve_includes(file);
+    auto compose = [](const char* file, bool sized_light = false) {
+        return srefl::compose_compute_shader(file, 64, srefl::ComputeTarget::gl430, sized_light);
     };
     const srefl::GlProgram photons_program = srefl::link_compute_program(compose("splat/photons.comp.glsl"));
     const GLuint photons = photons_program.get();
@@ -236,9 +235,9 @@ TEST(ShaderInterface_GL, SplatBlocksMatchTheHeader) {
         return binding;
     };
     EXPECT_EQ(buffer_binding(photons, "SreflSplatCounts"), srefl::kBindingSplatCounts);
-    // The lights with a size: their own photon pass, the same block and buffer.
-    const srefl::GlProgram sized_program = srefl::link_compute_program(compose("splat/photons_sized_light.comp.glsl"));
-    expect_block(sized_program.get(), srefl::splat_pair_block_layout(), "photons_sized_light.comp.glsl");
+    // The lights with a size: the same kernel from the light's surface, the same block and buffer.
+    const srefl::GlProgram sized_program = srefl::link_compute_program(compose("splat/photons.comp.glsl", true));
+    expect_block(sized_program.get(), srefl::splat_pair_block_layout(), "photons.comp.glsl, a light with a size");
     EXPECT_EQ(buffer_binding(sized_program.get(), "SreflSplatCounts"), srefl::kBindingSplatCounts);
     const srefl::GlProgram resolve_program = srefl::link_compute_program(compose("splat/resolve.comp.glsl"));
     const GLuint resolve = resolve_program.get();

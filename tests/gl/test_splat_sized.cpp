@@ -1,5 +1,5 @@
 // The GPU photon splat of lights with a size (host/gl/splat_pass.hpp,
-// glsl/splat/photons_sized_light.comp.glsl) against the double exact integral (ref::floor_map,
+// glsl/splat/photons.comp.glsl from the light's surface) against the double exact integral (ref::floor_map,
 // Method::exact: the disc by the cone quadrature, the sphere by the integral over the light's
 // surface, sized_light_exact.hpp), at the photons' own noise.
 //

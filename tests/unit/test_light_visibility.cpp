@@ -123,27 +123,49 @@ TEST(LightVisibility, DiscErrorTable) {
     }
 }
 
+// 11 floor points from a to b (half compare's, for time).
+Stat compare_along(const std::function<double(dvec3)>& model, const std::function<double(dvec3)>& quad, dvec3 a, dvec3 b) {
+    Stat s;
+    for (int i = 0; i <= 10; ++i) {
+        const dvec3 F = a + (b - a) * (i / 10.0);
+        const double e = std::abs(model(F) - quad(F));
+        s.mean += e / 11.0, s.max = std::max(s.max, e);
+    }
+    return s;
+}
+
+// A square of side 0.6 halfway: along a line through an edge's middle, and along the diagonal
+// through a corner's shadow, where the trace meets two edges (the exact corner clip,
+// polygon_trace_overlap; the per-edge losses summed had counted the corner's overlap twice:
+// before, 3.0e-2/0.26 along the diagonal at every rho/D from 1e-2 to 0.1, a quarter of the light
+// at the corner itself).
 TEST(LightVisibility, PolygonErrorTable) {
-    std::printf("square blocker (side 0.6): mean |error| / max |error| along a line through an edge's middle\n ");
+    std::printf("square blocker (side 0.6): mean |error| / max |error|\n");
     const std::vector<dvec3> square{{-0.3, 1.0, -0.3}, {0.3, 1.0, -0.3}, {0.3, 1.0, 0.3}, {-0.3, 1.0, 0.3}};
     const srefl::ref::PolygonVertices V = srefl::ref::polygon_vertices(square);
-    for (double q : {1e-2, 3e-2, 0.1}) {
-        const dvec3 L(0.0, 2.0, 0.0), P(0.0, 1.0, 0.0), n(0.0, 1.0, 0.0);
-        const double rho = q * 2.0;
-        auto model = [&](dvec3 F) { return srefl::ref::polygon_light_visibility(F, L, rho, P, n, V, 4); };
-        auto quad = [&](dvec3 F) {
-            return quadrature_visibility(F, L, rho, [&](dvec3 Q, dvec3 d) {
-                const double t = ray_disc(Q, d, P, n, 1.0);
-                const dvec3 x = Q + t * d;
-                return std::isfinite(t) && std::abs(x.x) < 0.3 && std::abs(x.z) < 0.3 ? t : INFINITY;
-            });
-        };
-        const Stat s = compare(model, quad, 0.0, 2.0 * (0.3 + rho) * 1.3);
-        std::printf("  rho/D %.0e: %.1e/%.1e", q, s.mean, s.max);
-        EXPECT_LE(s.max, q <= 0.03 ? 3e-3 : 1.1e-2) << q;
-        // At the receiver under the corner's shadow the two edges' losses overlap: measured apart.
+    for (bool corner : {false, true}) {
+        std::printf(corner ? "  through a corner  " : "  through an edge   ");
+        for (double q : {1e-2, 3e-2, 0.1}) {
+            const dvec3 L(0.0, 2.0, 0.0), P(0.0, 1.0, 0.0), n(0.0, 1.0, 0.0);
+            const double rho = q * 2.0;
+            auto model = [&](dvec3 F) { return srefl::ref::polygon_light_visibility(F, L, rho, P, n, V, 4); };
+            auto quad = [&](dvec3 F) {
+                return quadrature_visibility(F, L, rho, [&](dvec3 Q, dvec3 d) {
+                    const double t = ray_disc(Q, d, P, n, 1.0);
+                    const dvec3 x = Q + t * d;
+                    return std::isfinite(t) && std::abs(x.x) < 0.3 && std::abs(x.z) < 0.3 ? t : INFINITY;
+                });
+            };
+            // The corner's shadow at (0.6, 0, 0.6): the diagonal across its penumbra.
+            const double w = 2.0 * rho * 1.3;
+            const Stat s = corner ? compare_along(model, quad, dvec3(0.6 - w, 0.0, 0.6 - w), dvec3(0.6 + w, 0.0, 0.6 + w))
+                                  : compare(model, quad, 0.0, 2.0 * (0.3 + rho) * 1.3);
+            std::printf("  rho/D %.0e: %.1e/%.1e", q, s.mean, s.max);
+            // Measured: edge 7.9e-5, 1.8e-3, 6.1e-3; corner 6.7e-4, 1.8e-3, 5.0e-3 (the max at 1e-2 the grid's).
+            EXPECT_LE(s.max, q <= 0.01 ? 1.5e-3 : q <= 0.03 ? 3.5e-3 : 1.1e-2) << q << (corner ? " corner" : " edge");
+        }
+        std::printf("\n");
     }
-    std::printf("\n");
 }
 
 }  // namespace

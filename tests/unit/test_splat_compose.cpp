@@ -37,7 +37,8 @@ TEST(SplatCompose, SizedLightsLinkTheSurfacePass) {
     const std::vector<std::string> sources = srefl::splat_photon_sources(sized);
     ASSERT_EQ(sources.size(), 1u);
     EXPECT_NE(sources[0].find("vec3 srefl_sized_light_origin("), std::string::npos);
-    EXPECT_NE(sources[0].find("srefl_photon_bin(srefl_sized_light_origin("), std::string::npos);
+    EXPECT_NE(sources[0].find("#define SREFL_HOST_PHOTON_ORIGIN(h, d) srefl_sized_light_origin("), std::string::npos);
+    EXPECT_NE(sources[0].find("srefl_photon_bin(SREFL_HOST_PHOTON_ORIGIN(h, d), d)"), std::string::npos);
 
     const srefl::Scene both = srefl::parse_scene(
         R"({"lights": [{"position": [0, 1, 0], "radius": 0.1}, {"position": [0.5, 1, 0]}],
