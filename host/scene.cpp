@@ -353,7 +353,7 @@ void check_peak_irradiance(const Scene& scene, bool single_light) {
 
 Scene parse_scene(const std::string& json_text) {
     const json j = parse_json(json_text);
-    allow_only(j, "", {"light", "lights", "objects", "floor", "camera", "occlusion"});
+    allow_only(j, "", {"light", "lights", "objects", "floor", "camera", "occlusion", "environment"});
     Scene scene;
     if (j.contains("light") && j.contains("lights")) fail("lights", "give either \"light\" or \"lights\", not both");
     if (j.contains("light")) {
@@ -404,6 +404,17 @@ Scene parse_scene(const std::string& json_text) {
         }
     }
     if (j.contains("camera")) scene.camera = parse_camera(j["camera"]);
+    if (j.contains("environment")) {
+        // The radiance a camera ray meets where it hits nothing (docs/physics.md "The camera's view").
+        const json& e = j["environment"];
+        if (!e.is_array() || e.size() != 3) fail("environment", "must be [r, g, b], three numbers >= 0");
+        for (int c = 0; c < 3; ++c) {
+            const std::string field = "environment[" + std::to_string(c) + "]";
+            scene.environment[c] = number(e[size_t(c)], field);
+            if (!(scene.environment[c] >= 0.0)) fail(field, "must be >= 0");
+            if (scene.environment[c] > kSceneMaxIntensity) fail(field, "must be <= 1e12");
+        }
+    }
     if (j.contains("occlusion")) {
         if (!j["occlusion"].is_boolean()) fail("occlusion", "must be true or false");
         scene.occlusion = j["occlusion"].get<bool>();

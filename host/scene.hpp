@@ -47,6 +47,9 @@ struct Scene {
     // Objects block each other's reflected light in the exact method (docs/physics.md
     // "Occlusion"); false: every term is added as if the others were not there.
     bool occlusion = true;
+    // The radiance [W/(sr m^2)] per channel a camera ray meets where it hits nothing, and at a
+    // third mirror (docs/physics.md "The camera's view"); `render` and `view` only.
+    glm::dvec3 environment{0.0, 0.0, 0.0};
 };
 
 // Bad scene input. what() is "FIELD: what is wrong", e.g. "objects[1].radius: must be > 0".

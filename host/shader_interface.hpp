@@ -34,7 +34,7 @@ enum Binding : int {
     kBindingView = 4,          // SreflView: the camera view
     kBindingCirclePairs = 5,   // SreflCirclePairs: light x horizontal circle
     kBindingSpherePairs = 6,   // SreflSpherePairs: light x sphere
-    kBindingMirror = 7,        // SreflMirror: the camera view's objects (glsl/view/mirror.*)
+    kBindingTrace = 7,         // SreflTrace: the camera view's rays (glsl/view/trace.frag.glsl)
     kBindingLightSizes = 8,    // SreflLightSizes: only when some drawn light has a radius
     kBindingPolygons = 9,      // SreflPolygons
     kBindingPolygonPairs = 10, // SreflPolygonPairs: light x polygon (--method paper only)
@@ -57,13 +57,13 @@ constexpr const char* kBlockGrid = "SreflGrid";
 constexpr const char* kBlockView = "SreflView";
 constexpr const char* kBlockCirclePairs = "SreflCirclePairs";
 constexpr const char* kBlockSpherePairs = "SreflSpherePairs";
-constexpr const char* kBlockMirror = "SreflMirror";
 constexpr const char* kBlockLightSizes = "SreflLightSizes";
 constexpr const char* kBlockPolygons = "SreflPolygons";
 constexpr const char* kBlockPolygonPairs = "SreflPolygonPairs";
 constexpr const char* kBlockCylinders = "SreflCylinders";
 constexpr const char* kBlockOcclusion = "SreflOcclusion";
 constexpr const char* kBlockFootprint = "SreflFootprint";
+constexpr const char* kBlockTrace = "SreflTrace";
 
 // Largest arrays a variant takes: std140 vec4 arrays in the 16 KiB every GL 3.3 guarantees
 // (GL_MAX_UNIFORM_BLOCK_SIZE >= 16384: 1024 lights x 16 B; 512 objects x 2 vec4).
@@ -196,20 +196,6 @@ struct ViewStd140 {     // SreflView
     float shading[4];   // srefl_view_shading: albedo, exposure, 1 with the direct light / 0 without, unused
 };
 
-enum class MirrorKind : int { disc = 0, sphere = 1, light_marker = 2, polygon = 3, cylinder = 4 };  // srefl_mirror_kind
-// SreflMirror: one mirror (or light marker) of the camera view, one draw; its clip matrix is
-// SreflView's. draw/pack_blocks.hpp's pack_mirror_block fills it.
-struct MirrorStd140 {
-    float center[4];    // srefl_mirror_center: xyz relative to the view's origin, w: radius
-    float normal[4];    // srefl_mirror_normal: xyz the disc's unit normal, w unused
-    float eye[4];       // srefl_mirror_eye: xyz the camera's position relative to the origin, w unused
-    float reflectance;  // srefl_mirror_reflectance: R in [0, 1]
-    int kind;           // srefl_mirror_kind: MirrorKind
-    int count;          // srefl_mirror_count: a polygon's vertex count
-    float height;       // srefl_mirror_height: a cylinder's height
-    float vertex[16][4];  // srefl_mirror_vertex: a polygon's vertices relative to the origin (xyz), w unused
-};
-
 static_assert(sizeof(LightStd140) == 16 && offsetof(LightStd140, intensity) == 12, "std140 vec4");
 static_assert(sizeof(LightSizeStd140) == 16 && offsetof(LightSizeStd140, radius) == 0, "std140 vec4");
 static_assert(sizeof(CircleCenterStd140) == 16 && offsetof(CircleCenterStd140, radius) == 12, "std140 vec4");
@@ -236,11 +222,16 @@ static_assert(sizeof(GridStd140) == 16 && offsetof(GridStd140, dz) == 12, "std14
 static_assert(sizeof(TermBlockersStd140) == 16 && sizeof(BlockerStd140) == 16, "std140 uvec4, vec4");
 static_assert(sizeof(ViewStd140) == 96 && offsetof(ViewStd140, floor) == 64 && offsetof(ViewStd140, shading) == 80,
               "std140 mat4, vec4, vec4");
-static_assert(sizeof(MirrorStd140) == 320 && offsetof(MirrorStd140, eye) == 32 &&
-                  offsetof(MirrorStd140, reflectance) == 48 && offsetof(MirrorStd140, kind) == 52 &&
-                  offsetof(MirrorStd140, count) == 56 && offsetof(MirrorStd140, height) == 60 &&
-                  offsetof(MirrorStd140, vertex) == 64,
-              "std140 vec4, vec4, vec4, float, int, int, float, vec4[16]");
+
+// SreflTrace: the camera and the environment of the camera view's rays (glsl/view/trace_block.glsl).
+struct TraceStd140 {
+    float eye[4];          // srefl_trace_eye: the camera relative to the view's origin, w: a reflected ray's t0
+    float right[4];        // srefl_trace_right: right * tan(fov/2) * aspect, w: the target's width [pixels]
+    float up[4];           // srefl_trace_up: up * tan(fov/2), w: the target's height [pixels]
+    float forward[4];      // srefl_trace_forward: the unit view direction, w unused
+    float environment[4];  // srefl_trace_environment: rgb radiance [W/(sr m^2)], w unused
+};
+static_assert(sizeof(TraceStd140) == 80 && offsetof(TraceStd140, environment) == 64, "std140 5 x vec4");
 
 // The counts a floor variant's arrays are sized by (the SREFL_HOST_..._COUNT defines).
 struct BlockCounts {
@@ -325,16 +316,13 @@ inline BlockLayout footprint_block_layout() {
              {"srefl_footprint_corner[0]", offsetof(FootprintStd140, corner)}}};
 }
 
-inline BlockLayout mirror_block_layout() {
-    return {kBindingMirror, kBlockMirror, sizeof(MirrorStd140),
-            {{"srefl_mirror_center", offsetof(MirrorStd140, center)},
-             {"srefl_mirror_normal", offsetof(MirrorStd140, normal)},
-             {"srefl_mirror_eye", offsetof(MirrorStd140, eye)},
-             {"srefl_mirror_reflectance", offsetof(MirrorStd140, reflectance)},
-             {"srefl_mirror_kind", offsetof(MirrorStd140, kind)},
-             {"srefl_mirror_count", offsetof(MirrorStd140, count)},
-             {"srefl_mirror_height", offsetof(MirrorStd140, height)},
-             {"srefl_mirror_vertex[0]", offsetof(MirrorStd140, vertex)}}};
+inline BlockLayout trace_block_layout() {
+    return {kBindingTrace, kBlockTrace, sizeof(TraceStd140),
+            {{"srefl_trace_eye", offsetof(TraceStd140, eye)},
+             {"srefl_trace_right", offsetof(TraceStd140, right)},
+             {"srefl_trace_up", offsetof(TraceStd140, up)},
+             {"srefl_trace_forward", offsetof(TraceStd140, forward)},
+             {"srefl_trace_environment", offsetof(TraceStd140, environment)}}};
 }
 
 // Every block name and binding, for the GL binding and the prologue's defines.
@@ -352,7 +340,7 @@ inline const std::vector<BlockBinding>& block_bindings() {
         {kBindingView, kBlockView, "SREFL_HOST_BINDING_VIEW"},
         {kBindingCirclePairs, kBlockCirclePairs, "SREFL_HOST_BINDING_CIRCLE_PAIRS"},
         {kBindingSpherePairs, kBlockSpherePairs, "SREFL_HOST_BINDING_SPHERE_PAIRS"},
-        {kBindingMirror, kBlockMirror, "SREFL_HOST_BINDING_MIRROR"},
+        {kBindingTrace, kBlockTrace, "SREFL_HOST_BINDING_TRACE"},
         {kBindingLightSizes, kBlockLightSizes, "SREFL_HOST_BINDING_LIGHT_SIZES"},
         {kBindingPolygons, kBlockPolygons, "SREFL_HOST_BINDING_POLYGONS"},
         {kBindingPolygonPairs, kBlockPolygonPairs, "SREFL_HOST_BINDING_POLYGON_PAIRS"},

@@ -27,7 +27,9 @@ if(SREFL_GL_TESTS)
   # Under the sanitizers, not the GPU-against-GPU bit comparison of the map's runs: its minute is
   # llvmpipe compiling, which no sanitizer sees (MapPass's host code runs in the other GL tests).
   if(SREFL_SANITIZE)
-    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit")
+    # Nor the camera view's comparisons (CameraView_GL): llvmpipe's and the double ray tracer's
+    # seconds; their host code runs in render's CLI test.
+    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:CameraView_GL.*")
   endif()
   gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60 ${SREFL_GL_TEST_FILTER}
     PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"

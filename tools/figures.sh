@@ -69,6 +69,12 @@ sed 's/"objects"/"occlusion": false, "objects"/' "$scene" > "$tmp/occlusion_off.
 "$srefl" floor "$tmp/occlusion_off.json" -o "$out/occlusion_off.floor.png" --extent -3 -3 4 3 --size 280 240 \
     --method exact --cpu
 
+# What the camera sees (docs/physics.md "The camera's view"): a chrome ball showing the lamp (a
+# light with a size) and the lit floor; a disc's underside showing the bulb's glare and the floor.
+for case in chrome_ball disc_glare; do
+    "$srefl" render "docs/figures/$case.json" -o "$out/$case.png" --size "${size[@]}"
+done
+
 # The strip: the disc's scene with the light at x = -0.4 ... 0.4; the patch runs the other way,
 # xs = -d xl / h (docs/physics.md).
 frames=()

@@ -5,7 +5,7 @@
 // through SREFL_HOST_FLOOR_REFLECTED with its share of that image. Where the host defines
 // SREFL_HOST_DIRECT_VISIBILITY(F, L, light), each light's direct term is multiplied by it: the
 // fraction of the light that the objects leave visible from F (its shadows; glsl/view/shadow_*.glsl).
-// Exposed, tone-mapped, sRGB-encoded.
+// Exposed, tone-mapped, sRGB-encoded; linear radiance where srefl_view_shading.w > 0.
 // Host inputs: those of glsl/floor/reflected.glsl, SREFL_HOST_IN(location),
 //   SREFL_HOST_VIEW_SAMPLES                shading samples per pixel, >= 1
 //   SREFL_HOST_FLOOR_REFLECTED(F, Fx, Fy, g)  E of the sample centered on F whose floor steps
@@ -59,5 +59,7 @@ void main() {
         }
     }
     float radiance = srefl_view_shading.x * SREFL_INV_PI * E;  // albedo/pi * E
-    srefl_frag_color = vec4(srefl_srgb_encode(srefl_reinhard(vec3(radiance * srefl_view_shading.y))), 1.0);
+    srefl_frag_color = srefl_view_shading.w > 0.0
+                           ? vec4(vec3(radiance), 1.0)
+                           : vec4(srefl_srgb_encode(srefl_reinhard(vec3(radiance * srefl_view_shading.y))), 1.0);
 }

@@ -1,6 +1,7 @@
 #include "draw/pack_blocks.hpp"
 
 #include "draw/float_guard.hpp"
+#include "reference/camera_view.hpp"
 #include "reference/circle.hpp"
 #include "reference/polygon.hpp"
 #include "reference/sphere_cutoff.hpp"
@@ -77,22 +78,22 @@ void pack_occlusion_block(const DrawList& d, glm::dvec3 origin, std::vector<unsi
 
 }  // namespace
 
-PackedBlock pack_mirror_block(MirrorKind kind, glm::dvec3 center, double radius, glm::dvec3 normal,
-                              double reflectance, glm::dvec3 eye, glm::dvec3 origin, double height,
-                              const std::vector<glm::dvec3>& vertices) {
-    MirrorStd140 m{};
-    const size_t count = std::min<size_t>(vertices.size(), 16);
-    for (size_t k = 0; k < count; ++k) put3(m.vertex[k], glm::vec3(vertices[k] - origin));
-    m.count = int(count);
-    m.height = float(height);
-    put3(m.center, glm::vec3(center - origin));
-    m.center[3] = float(radius);
-    put3(m.normal, glm::vec3(normal));
-    put3(m.eye, glm::vec3(eye - origin));
-    m.reflectance = float(reflectance);
-    m.kind = int(kind);
-    PackedBlock out{kBindingMirror, kBlockMirror, std::vector<unsigned char>(sizeof m)};
-    std::memcpy(out.bytes.data(), &m, sizeof m);
+PackedBlock pack_trace_block(const Scene& scene, glm::dvec3 origin, int width, int height) {
+    const ref::CameraFrame frame = ref::camera_frame(scene.camera, width, height);
+    double size = glm::length(scene.camera.position - origin);
+    for (const Object& o : scene.objects) size = std::max(size, glm::length(o.center - origin) + o.radius);
+    for (const Light& l : scene.lights) size = std::max(size, glm::length(l.position - origin) + l.radius);
+    TraceStd140 t{};
+    put3(t.eye, glm::vec3(scene.camera.position - origin));
+    t.eye[3] = float(kTraceRayStart * size);
+    put3(t.right, glm::vec3(frame.right * (frame.tan_half_fov * frame.aspect)));
+    t.right[3] = float(width);
+    put3(t.up, glm::vec3(frame.up * frame.tan_half_fov));
+    t.up[3] = float(height);
+    put3(t.forward, glm::vec3(frame.forward));
+    put3(t.environment, glm::vec3(scene.environment));
+    PackedBlock out{kBindingTrace, kBlockTrace, std::vector<unsigned char>(sizeof t)};
+    std::memcpy(out.bytes.data(), &t, sizeof t);
     return out;
 }
 

@@ -45,13 +45,11 @@ PackedBlock pack_grid_block(const FloorGrid& grid, glm::dvec3 origin);
 // origin-relative world coordinates). Throws BlockLimitError past the limit.
 PackedBlock pack_footprint_block(const std::vector<glm::dvec2>& corners, const glm::dmat4& clip, glm::dvec3 origin);
 
-// SreflMirror for one draw of the camera view: a disc, sphere, polygon or cylinder (MirrorKind) or
-// a light's marker, center, eye and vertices relative to `origin` (subtracted in double, as the
-// scene blocks). A cylinder passes its axis as `normal` and its `height`; a polygon its `vertices`
-// (at most ref::kPolygonMaxVertices, 16).
-PackedBlock pack_mirror_block(MirrorKind kind, glm::dvec3 center, double radius, glm::dvec3 normal,
-                              double reflectance, glm::dvec3 eye, glm::dvec3 origin, double height = 0.0,
-                              const std::vector<glm::dvec3>& vertices = {});
+// SreflTrace for the camera view's rays at width x height pixels: the camera's frame
+// (ref::camera_frame) with the eye relative to `origin` (subtracted in double, as the scene
+// blocks), a reflected ray's start kTraceRayStart of the scene's size, the environment.
+constexpr double kTraceRayStart = 1e-5;  // float32 rounds a hit point by ~6e-8 of the scene's size
+PackedBlock pack_trace_block(const Scene& scene, glm::dvec3 origin, int width, int height);
 
 // The counts the draw list's variant sizes its arrays by.
 BlockCounts block_counts(const DrawList& drawn);

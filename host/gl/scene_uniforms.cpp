@@ -31,7 +31,7 @@ SceneUniforms::SceneUniforms(const DrawList& drawn, glm::dvec3 origin, double sp
 
 void SceneUniforms::bind_blocks(GLuint program) {
     for (const BlockBinding& b : block_bindings())
-        if (b.binding != kBindingGrid && b.binding != kBindingView && b.binding != kBindingMirror &&
+        if (b.binding != kBindingGrid && b.binding != kBindingView && b.binding != kBindingTrace &&
             b.binding != kBindingFootprint)  // the passes' own
             bind_uniform_block(program, b.name, b.binding);
 }

@@ -118,9 +118,15 @@ std::vector<CatalogShader> shader_catalog(Target target) {
         v.circles = 2, v.horizontal_circles = 1, v.spheres = 1, v.polygons = 1, v.cylinders = 1, v.subsamples = 1;
         out.push_back({"floor_view_irradiance", "frag", compose_floor_shader(v, FloorStage::view_irradiance_fragment, target)});
     }
-    // The camera view's mirrors (view_pass.cpp).
-    out.push_back({"mirror", "vert", compose_shader("", "view/mirror.vert.glsl", target)});
-    out.push_back({"mirror", "frag", compose_shader("", "view/mirror.frag.glsl", target)});
+    {  // the camera view's rays (view_pass.cpp): every kind, lights with a size, shadows and occlusion
+        FloorVariant v;
+        v.circles = 2, v.horizontal_circles = 1, v.spheres = 1, v.polygons = 1, v.cylinders = 1, v.subsamples = 1;
+        v.sized_lights = true, v.direct_shadows = true;
+        out.push_back({"view_trace", "frag", compose_floor_shader(v, FloorStage::view_trace_fragment, target)});
+        FloorVariant none;  // no object, point lights: the environment and the floor alone
+        none.subsamples = 1;
+        out.push_back({"view_trace_empty", "frag", compose_floor_shader(none, FloorStage::view_trace_fragment, target)});
+    }
     return out;
 }
 

@@ -259,6 +259,28 @@ void append_direct_shadows(const FloorVariant& v, std::ostringstream& defines, s
     defines << "#define SREFL_HOST_DIRECT_VISIBILITY(F, L, light) (" << (product.empty() ? "1.0" : product) << ")\n";
 }
 
+// The camera view's rays (FloorStage::view_trace_fragment): each kind's intersection (glsl/view/trace_*.glsl)
+// and, where some light has a radius, the light spheres'; SREFL_HOST_TRACE_OBJECTS calls them.
+void append_trace_kinds(const FloorVariant& v, std::ostringstream& defines, std::set<std::string>& seen,
+                        std::string& body) {
+    append_resolved("view/trace_hit.glsl", seen, body);
+    std::string calls;
+    const std::pair<int, const char*> kinds[4] = {
+        {v.circles, "circles"}, {v.spheres, "spheres"}, {v.polygons, "polygons"}, {v.cylinders, "cylinders"}};
+    for (const auto& [count, name] : kinds) {
+        if (count == 0) continue;
+        append_resolved(std::string("view/trace_") + name + ".glsl", seen, body);
+        calls += std::string(" srefl_trace_") + name + "(o, d, skip, t0, h);";
+    }
+    if (v.sized_lights) {
+        append_resolved("floor/light_sizes.glsl", seen, body);
+        append_resolved("view/trace_lights.glsl", seen, body);
+        calls += " srefl_trace_lights(o, d, t0, h);";
+    }
+    if (!v.direct_shadows) defines << "#define SREFL_HOST_DIRECT_VISIBILITY(F, L, light) 1.0\n";
+    defines << "#define SREFL_HOST_TRACE_OBJECTS(o, d, skip, t0, h)" << calls << "\n";
+}
+
 // Objects that block each other (docs/physics.md "Occlusion"): a variant with occlusion_mirrors
 // > 0 tests each lit term's path L -> S -> F against its blockers (SreflOcclusion's mask of the
 // term). Only the mirror kinds whose terms have blockers find S, and only the blocker kinds in
@@ -495,8 +517,11 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         append_resolved("lib/point_irradiance.glsl", seen, body);
     }
     append_resolved("floor/reflected.glsl", seen, body);
-    if (view && v.direct_shadows) append_direct_shadows(v, defines, seen, body);
-    append_resolved(view                                             ? "view/floor.frag.glsl"
+    const bool trace = stage == FloorStage::view_trace_fragment;
+    if ((view || trace) && v.direct_shadows) append_direct_shadows(v, defines, seen, body);
+    if (trace) append_trace_kinds(v, defines, seen, body);
+    append_resolved(trace                                            ? "view/trace.frag.glsl"
+                    : view                                           ? "view/floor.frag.glsl"
                     : stage == FloorStage::view_irradiance_fragment ? "view/floor_irradiance.frag.glsl"
                     : stage == FloorStage::map_chunk_fragment       ? "floor/map_chunk.frag.glsl"
                                                                     : "floor/map.frag.glsl",

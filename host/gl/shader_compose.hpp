@@ -100,9 +100,12 @@ struct FloorVariant {
 // map_chunk_fragment: the map pass's form for a driver that caps a fragment's loop iterations
 // (host/gl/loop_budget.hpp): the same sums drawn in runs, and the census of what one evaluation
 // of the terms spends.
+// view_trace_fragment: the camera view's rays (glsl/view/trace.frag.glsl, with fullscreen_vertex):
+// the mirrors, the light spheres and the floor they show, drawn over the floor pass; its variant
+// has every object (the rays meet any of them) and direct_shadows where there are objects.
 enum class FloorStage {
     map_fragment, fullscreen_vertex, view_fragment, view_vertex, footprint_vertex, view_irradiance_fragment,
-    map_chunk_fragment
+    map_chunk_fragment, view_trace_fragment
 };
 
 // The complete shader source for the target, #version line first.

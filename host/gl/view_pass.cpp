@@ -7,6 +7,7 @@
 #include "shader_interface.hpp"
 #include "gl/gl_program.hpp"
 #include "io/image_io.hpp"
+#include "reference/camera_view.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,19 +24,6 @@ namespace {
 // The floor quad reaches this far beyond the objects and lights: at 50 units the direct term of
 // a light 1 unit up has fallen to 1/125000 of its peak, below one 8-bit step after tone mapping.
 constexpr double kFloorMargin = 50.0;
-// The mirror meshes of glsl/view/mirror.vert.glsl: vertex counts of its defaults.
-constexpr int kDiscVertices = 3 * 96;
-constexpr int kSphereVertices = 6 * 48 * 96;
-constexpr int kTubeVertices = 6 * 96;  // a cylinder's side: SREFL_OPT_DISC_SEGMENTS quads
-// The light's marker: a small emissive sphere whose radius is this fraction of its distance to
-// the camera, so it looks the same size (about 1 % of the view's height at 45 degrees) anywhere.
-constexpr double kMarkerAngularRadius = 0.006;
-
-
-glm::vec3 background() {  // display-linear night blue beyond the floor: the far floor is that dark too
-    return {0.012f, 0.014f, 0.022f};
-}
-
 }  // namespace
 
 double auto_exposure(const Scene& scene) {
@@ -57,13 +45,12 @@ glm::dvec3 view_origin(const Scene& scene) {
 }
 
 glm::dmat4 view_clip_matrix(const Camera& camera, glm::dvec3 origin, int width, int height) {
-    const glm::dvec3 eye = camera.position - origin, target = camera.target - origin;
-    glm::dvec3 forward = target - eye;
-    const double distance = glm::length(forward);
-    if (!(distance > 0.0)) forward = glm::dvec3(0.0, 0.0, -1.0);  // no direction: look along -z
-    forward = glm::normalize(forward);
-    // lookAt's up must not be parallel to the view direction.
-    const glm::dvec3 up = std::abs(forward.y) > 0.999 ? glm::dvec3(0.0, 0.0, -1.0) : glm::dvec3(0.0, 1.0, 0.0);
+    const glm::dvec3 eye = camera.position - origin;
+    const double distance = glm::length(camera.target - camera.position);  // > 0: the scene's rule
+    // The reference's frame (right = forward x +y, or +x looking straight up or down): lookAt
+    // with its up gives the same right.
+    const ref::CameraFrame frame = ref::camera_frame(camera, width, height);
+    const glm::dvec3 forward = frame.forward, up = frame.up;
     const double reach = glm::length(eye) + 2.0 * kFloorMargin;
     const double near_plane = std::max(1e-3, 0.01 * std::min(std::max(distance, 1e-3), reach));
     return glm::perspective(glm::radians(camera.fov_deg), double(width) / double(height), near_plane,
@@ -134,22 +121,19 @@ double view_footprint_aspect(const glm::dmat4& clip, double half, int width, int
     return worst;
 }
 
-ViewPass::ViewPass(int width, int height, int samples) : width_(width), height_(height) {
+ViewPass::ViewPass(int width, int height, int samples, bool linear) : width_(width), height_(height) {
     GLint max_samples = 1;
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     samples_ = std::max(1, std::min(samples, int(max_samples)));
+    const GLenum colour = linear ? GL_RGBA32F : GL_RGBA8;
 
-    mirror_program_ = link_program(compose_shader("", "view/mirror.vert.glsl", Target::gl330),
-                                   compose_shader("", "view/mirror.frag.glsl", Target::gl330));
-    bind_uniform_block(mirror_program_.get(), kBlockView, kBindingView);
-    bind_uniform_block(mirror_program_.get(), kBlockMirror, kBindingMirror);
     vao_ = GlVertexArray::create();
     view_ubo_ = GlBuffer::create();
-    mirror_ubo_ = GlBuffer::create();
+    trace_ubo_ = GlBuffer::create();
 
     msaa_colour_ = GlRenderbuffer::create();
     glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour_.get());
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, colour, width, height);
     msaa_depth_ = GlRenderbuffer::create();
     glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_.get());
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width, height);
@@ -161,7 +145,7 @@ ViewPass::ViewPass(int width, int height, int samples) : width_(width), height_(
 
     resolved_colour_ = GlRenderbuffer::create();
     glBindRenderbuffer(GL_RENDERBUFFER, resolved_colour_.get());
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glRenderbufferStorage(GL_RENDERBUFFER, colour, width, height);
     resolved_fbo_ = GlFramebuffer::create();
     glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo_.get());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_colour_.get());
@@ -325,6 +309,17 @@ void ViewPass::update_sphere_tables(const FloorVariant& variant, const DrawList&
     sphere_tables_variant_ = variant, sphere_tables_inputs_ = std::move(inputs);
 }
 
+ViewFloor view_trace(const Scene& scene, const ViewSettings& settings) {
+    DrawListOptions options;
+    options.method = settings.method == Method::splat ? Method::exact : settings.method;
+    options.cull = false;
+    options.every_light = true;
+    ViewFloor f{make_draw_list(scene, options), {}};
+    f.variant = variant_of(f.drawn, options.method, 1);
+    f.variant.direct_shadows = !scene.objects.empty();
+    return f;
+}
+
 ViewFloor view_floor(const Scene& scene, const ViewSettings& settings, int width, int height) {
     const glm::dvec3 origin = view_origin(scene);
     const glm::mat4 clip(view_clip_matrix(scene.camera, origin, width, height));
@@ -385,13 +380,13 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
     block.shading[0] = float(scene.floor_albedo);
     block.shading[1] = float(exposure);
     block.shading[2] = settings.reflection_only ? 0.0f : 1.0f;
+    block.shading[3] = settings.linear ? 1.0f : 0.0f;
     glBindBuffer(GL_UNIFORM_BUFFER, view_ubo_.get());
     glBufferData(GL_UNIFORM_BUFFER, sizeof block, &block, GL_STREAM_DRAW);
 
     glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
     glViewport(0, 0, width_, height_);
-    const glm::vec3 bg = settings.reflection_only ? glm::vec3(0.0f) : background();
-    glClearColor(srgb8(bg.r) / 255.0f, srgb8(bg.g) / 255.0f, srgb8(bg.b) / 255.0f, 1.0f);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);  // the rays' draw covers what the floor does not
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glBindVertexArray(vao_.get());
@@ -408,42 +403,84 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }
 
-    if (!settings.reflection_only) {
-        glUseProgram(mirror_program_.get());
-        glBindBufferBase(GL_UNIFORM_BUFFER, kBindingMirror, mirror_ubo_.get());
-        auto draw_mesh = [&](MirrorKind kind, glm::dvec3 center, double radius, glm::dvec3 normal, double reflectance) {
-            const PackedBlock block = pack_mirror_block(kind, center, radius, normal, reflectance,
-                                                        scene.camera.position, origin);
-            glBindBuffer(GL_UNIFORM_BUFFER, mirror_ubo_.get());
-            glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.bytes.size()), block.bytes.data(), GL_STREAM_DRAW);
-            glDrawArrays(GL_TRIANGLES, 0, kind == MirrorKind::disc ? kDiscVertices : kSphereVertices);
-        };
-        for (const Object& o : scene.objects) {
-            if (o.type == ObjectType::polygon) {
-                const PackedBlock block = pack_mirror_block(MirrorKind::polygon, o.center, o.radius, o.normal, o.reflectance,
-                                                            scene.camera.position, origin, 0.0, o.vertices);
-                glBindBuffer(GL_UNIFORM_BUFFER, mirror_ubo_.get());
-                glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.bytes.size()), block.bytes.data(), GL_STREAM_DRAW);
-                glDrawArrays(GL_TRIANGLES, 0, 3 * int(o.vertices.size()));
-            } else if (o.type == ObjectType::cylinder) {
-                const PackedBlock block = pack_mirror_block(MirrorKind::cylinder, o.center, o.radius, o.axis, o.reflectance,
-                                                            scene.camera.position, origin, o.height);
-                glBindBuffer(GL_UNIFORM_BUFFER, mirror_ubo_.get());
-                glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.bytes.size()), block.bytes.data(), GL_STREAM_DRAW);
-                glDrawArrays(GL_TRIANGLES, 0, kTubeVertices);
-            } else {
-                draw_mesh(o.type == ObjectType::circle ? MirrorKind::disc : MirrorKind::sphere, o.center, o.radius, o.normal,
-                          o.reflectance);
-            }
-        }
-        // A light with a size is drawn as the sphere of its radius (the marker's size at least).
-        for (const Light& l : scene.lights)
-            draw_mesh(MirrorKind::light_marker, l.position,
-                      std::max(l.radius, kMarkerAngularRadius * glm::length(l.position - scene.camera.position)),
-                      glm::dvec3(0.0, 1.0, 0.0), 0.0);
-    }
+    if (!settings.reflection_only) draw_rays(scene, settings, origin);
     glDisable(GL_DEPTH_TEST);
     check_gl("view pass draw");
+}
+
+void ViewPass::draw_rays(const Scene& scene, const ViewSettings& settings, glm::dvec3 origin) {
+    const ViewFloor rays = view_trace(scene, settings);
+    const SceneUniforms uniforms(rays.drawn, origin, settings.sphere_cutoff);
+    GlBuffer light_sizes;  // the light spheres' radii where no object's block holds them
+    if (rays.variant.sized_lights && scene.objects.empty()) {
+        const PackedBlock sizes = pack_light_sizes_block(rays.drawn);
+        light_sizes = GlBuffer::create();
+        glBindBuffer(GL_UNIFORM_BUFFER, light_sizes.get());
+        glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(sizes.bytes.size()), sizes.bytes.data(), GL_STREAM_DRAW);
+    }
+    const PackedBlock trace = pack_trace_block(scene, origin, width_, height_);
+    glBindBuffer(GL_UNIFORM_BUFFER, trace_ubo_.get());
+    glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(trace.bytes.size()), trace.bytes.data(), GL_STREAM_DRAW);
+
+    auto it = trace_programs_.find(rays.variant);
+    if (it == trace_programs_.end()) {
+        GlProgram program = link_program(compose_floor_shader(rays.variant, FloorStage::fullscreen_vertex, Target::gl330),
+                                         compose_floor_shader(rays.variant, FloorStage::view_trace_fragment, Target::gl330));
+        SceneUniforms::bind_blocks(program.get());
+        bind_uniform_block(program.get(), kBlockView, kBindingView);
+        bind_uniform_block(program.get(), kBlockTrace, kBindingTrace);
+        it = trace_programs_.emplace(rays.variant, std::move(program)).first;
+    }
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(it->second.get());
+    uniforms.bind();
+    if (light_sizes.get() != 0) glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(kBindingLightSizes), light_sizes.get());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingView, view_ubo_.get());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingTrace, trace_ubo_.get());
+    glBindVertexArray(vao_.get());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+std::vector<float> ViewPass::read_linear() {
+    resolve();
+    std::vector<float> rgba(size_t(width_) * height_ * 4), rgb(size_t(width_) * height_ * 3);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_.get());
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data());
+    check_gl("view pass linear read-back");
+    for (int y = 0; y < height_; ++y)  // GL's row 0 is the bottom
+        for (int x = 0; x < width_; ++x)
+            for (int ch = 0; ch < 3; ++ch)
+                rgb[(size_t(height_ - 1 - y) * width_ + x) * 3 + ch] = rgba[(size_t(y) * width_ + x) * 4 + ch];
+    return rgb;
+}
+
+LinearView render_view_linear(const Scene& scene, ViewSettings settings, int width, int height, int K) {
+    GLint max_side = 4096;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_side);
+    LinearView out;
+    out.rays = std::max(1, std::min(K, int(max_side) / std::max(width, height)));
+    K = out.rays;
+    settings.linear = true;
+    settings.sphere_cutoff = 0.0;
+    // The floor point-sampled at the rays' points, as the reference: its filtered edges are an area
+    // mean over each sub-pixel, another estimate of the pixel's mean (6e-3 rel-L1 from the K x K
+    // mean of the paper's disc seen from below at 3 x 3, against 9e-6 point-sampled).
+    settings.filtered_edges = false;
+    ViewPass pass(width * K, height * K, 1, true);
+    pass.draw(scene, settings);
+    const std::vector<float> fine = pass.read_linear();
+    out.rgb.assign(size_t(width) * height * 3, 0.0f);
+    const size_t fine_width = size_t(width) * K;
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i)
+            for (int c = 0; c < 3; ++c) {
+                double sum = 0.0;
+                for (int b = 0; b < K; ++b)
+                    for (int a = 0; a < K; ++a) sum += fine[((size_t(j) * K + b) * fine_width + size_t(i) * K + a) * 3 + c];
+                out.rgb[(size_t(j) * width + i) * 3 + c] = float(sum / double(K * K));
+            }
+    return out;
 }
 
 void ViewPass::resolve() {

@@ -4,9 +4,9 @@
 // window: draw() into the pass's framebuffer, then read_rgb() or blit_to() the window's.
 // Needs a current OpenGL 3.3+ core context.
 //
-// The camera (scene.camera): a pinhole at `position` looking at `target`, up +y (or -z when
-// looking straight up or down), vertical field of view fov_deg, aspect width/height: glm's
-// lookAt and perspective. Pixel (i, j), row j = 0 at the top, sees NDC x = (2 (i + 0.5)/W - 1),
+// The camera (scene.camera): a pinhole at `position` looking at `target`, up +y (a camera looking
+// straight up or down takes +x as its right: ref::camera_frame), vertical field of view fov_deg,
+// aspect width/height: glm's lookAt and perspective. Pixel (i, j), row j = 0 at the top, sees NDC x = (2 (i + 0.5)/W - 1),
 // y = (1 - 2 (j + 0.5)/H).
 #pragma once
 #include "floor_grid.hpp"
@@ -54,6 +54,8 @@ struct ViewSettings {
     // evaluation at the pixel's center.
     bool filtered_edges = true;
     int shading_samples = 1;  // FloorVariant::view_samples: the floor's reflected term at N points a pixel
+    // Linear radiance out (a pass made with linear = true: `render -o OUT.pfm`), not tone-mapped.
+    bool linear = false;
 };
 
 // An exposure that maps the brightest floor point under a light to x = 2 on the Reinhard curve
@@ -102,15 +104,35 @@ struct ViewFloor {
 };
 ViewFloor view_floor(const Scene& scene, const ViewSettings& settings, int width, int height);
 
+// The camera view's rays as ViewPass::draw compiles them (FloorStage::view_trace_fragment, drawn
+// over the floor): every object and light, none culled (a reflected ray may meet the floor
+// anywhere), the direct light's shadows always on where there are objects, one evaluation a ray.
+ViewFloor view_trace(const Scene& scene, const ViewSettings& settings);
+
+// The camera view's linear RGB radiance [W/(sr m^2)] at width x height, rows top-first, 3 floats
+// a pixel (`render -o OUT.pfm`): drawn at K times the size (K lowered to fit
+// GL_MAX_RENDERBUFFER_SIZE; `rays` says what was used) and each K x K block averaged, so a pixel
+// is the mean over the same K x K ray grid as ref::view_reference's: the floor point-sampled there
+// (settings.filtered_edges off), the spheres' far-field early-out off (settings.sphere_cutoff 0:
+// their tail is radiance too). Needs a current context.
+struct LinearView {
+    std::vector<float> rgb;
+    int rays = 1;
+};
+LinearView render_view_linear(const Scene& scene, ViewSettings settings, int width, int height, int K);
+
 class ViewPass {
 public:
-    ViewPass(int width, int height, int samples = 4);  // samples clamped to GL_MAX_SAMPLES
+    // samples clamped to GL_MAX_SAMPLES; linear: float colour targets (RGBA32F), for
+    // ViewSettings::linear and read_linear.
+    ViewPass(int width, int height, int samples = 4, bool linear = false);
     ViewPass(const ViewPass&) = delete;
     ViewPass& operator=(const ViewPass&) = delete;
 
     // One frame into the pass's framebuffer (compiles the floor variant the scene needs, once).
     void draw(const Scene& scene, const ViewSettings& settings);
     std::vector<std::uint8_t> read_rgb();  // the resolved frame, rows top-first, 3 bytes a pixel
+    std::vector<float> read_linear();      // the same as floats (a linear pass), 3 a pixel
     void blit_to(GLuint framebuffer, int width, int height);  // resolve into e.g. a window's (0)
     int width() const { return width_; }
     int height() const { return height_; }
@@ -134,6 +156,8 @@ private:
     // or the variant changed since the last frame.
     void update_sphere_tables(const FloorVariant& variant, const DrawList& drawn, glm::dvec3 origin,
                               const SceneUniforms& uniforms);
+    // The camera's rays over the floor (FloorStage::view_trace_fragment), one full-screen draw.
+    void draw_rays(const Scene& scene, const ViewSettings& settings, glm::dvec3 origin);
     void resolve();
 
     int width_, height_, samples_ = 1;
@@ -147,9 +171,9 @@ private:
     std::unique_ptr<SphereTables> sphere_tables_;
     FloorVariant sphere_tables_variant_;
     std::vector<double> sphere_tables_inputs_;  // what they were filled from (lights, spheres, origin)
-    GlProgram mirror_program_;
+    std::map<FloorVariant, GlProgram> trace_programs_;
     GlVertexArray vao_;
-    GlBuffer view_ubo_, mirror_ubo_;
+    GlBuffer view_ubo_, trace_ubo_;
     GlRenderbuffer msaa_colour_, msaa_depth_, resolved_colour_;
     GlFramebuffer msaa_fbo_, resolved_fbo_;
 };

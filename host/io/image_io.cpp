@@ -25,6 +25,14 @@ void write_pfm(const std::string& path, const Image& image) {
     out.commit();
 }
 
+void write_pfm_rgb(const std::string& path, int width, int height, const std::vector<float>& rgb) {
+    AtomicFile out(path);
+    out.write("PF\n" + std::to_string(width) + " " + std::to_string(height) + "\n-1.0\n");
+    for (int j = height - 1; j >= 0; --j)
+        out.write(&rgb[static_cast<size_t>(j) * width * 3], static_cast<size_t>(width) * 3 * sizeof(float));
+    out.commit();
+}
+
 namespace {
 
 struct PfmHeader {

@@ -20,6 +20,9 @@ constexpr long long kPfmMaxPixels = 16384LL * 16384LL;
 // Grey float32 PFM: "Pf", scale -1.0 (little endian), rows bottom-first as the format defines,
 // so image row height-1 (the bottom of the displayed picture) is written first.
 void write_pfm(const std::string& path, const Image& image);
+// Colour float32 PFM: "PF", scale -1.0, rows bottom-first; `rgb` holds width x height pixels of
+// 3 floats, rows top-first (image row height-1 is written first).
+void write_pfm_rgb(const std::string& path, int width, int height, const std::vector<float>& rgb);
 // Reads a PFM; its header is checked against the file's real size before anything is allocated.
 Image read_pfm(const std::string& path);
 // The same from the file's bytes (what read_pfm and the fuzz target use); `name` for messages.

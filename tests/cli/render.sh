@@ -21,7 +21,7 @@ expect_exit() {  # CODE ARGS...: the command exits with CODE and says one line o
     [ "$(wc -l < "$dir/err")" -ge 1 ] || fail "srefl $* said nothing on stderr"
 }
 expect_exit 2 render "$dir/disc.json"
-expect_exit 2 render "$dir/disc.json" -o "$dir/x.pfm"
+expect_exit 2 render "$dir/disc.json" -o "$dir/x.tiff"  # .png or .pfm only
 expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --size 0 10
 expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --method fast
 expect_exit 2 render "$dir/disc.json" -o "$dir/x.png" --exposure -1

@@ -32,8 +32,8 @@ TEST(GlDiagnostics_GL, ACompileLogNamesTheFileAndLine) {
         EXPECT_NE(std::string(e.what()).find("fragment"), std::string::npos) << e.what();
     }
     // The same file and a line in the including file: the resolver resumes the numbering.
-    const std::string included = srefl::resolve_includes("view/mirror.frag.glsl");
-    EXPECT_NE(included.find("#line 1 " + std::to_string(srefl::glsl_file_number("view/sky_gradient.glsl"))),
+    const std::string included = srefl::resolve_includes("view/trace.frag.glsl");
+    EXPECT_NE(included.find("#line 1 " + std::to_string(srefl::glsl_file_number("view/trace_hit.glsl"))),
               std::string::npos);
 }
 

@@ -251,17 +251,20 @@ TEST(ShaderInterface_GL, SplatBlocksMatchTheHeader) {
 
 namespace {
 
-// The camera view's mirrors: SreflView and SreflMirror as the GLSL compiler lays them out.
-TEST(ShaderInterface_GL, MirrorBlocksMatchTheHeader) {
+// The camera view's rays: SreflView and SreflTrace as the GLSL compiler lays them out (a scene of
+// one point light and no object: SreflLights besides).
+TEST(ShaderInterface_GL, TraceBlocksMatchTheHeader) {
     SREFL_REQUIRE_CONTEXT();
-    const srefl::GlProgram program =
-        srefl::link_program(for_gl45(srefl::compose_shader("", "view/mirror.vert.glsl", srefl::Target::vk450)),
-                            for_gl45(srefl::compose_shader("", "view/mirror.frag.glsl", srefl::Target::vk450)));
-    expect_block(program.get(), srefl::mirror_block_layout(), "mirror");
-    expect_block(program.get(), srefl::view_block_layout(), "mirror");
+    srefl::FloorVariant v;
+    v.subsamples = 1;
+    const srefl::GlProgram program = srefl::link_program(
+        for_gl45(srefl::compose_floor_shader(v, srefl::FloorStage::fullscreen_vertex, srefl::Target::vk450)),
+        for_gl45(srefl::compose_floor_shader(v, srefl::FloorStage::view_trace_fragment, srefl::Target::vk450)));
+    expect_block(program.get(), srefl::trace_block_layout(), "trace");
+    expect_block(program.get(), srefl::view_block_layout(), "trace");
     GLint active = 0;
     glGetProgramiv(program.get(), GL_ACTIVE_UNIFORM_BLOCKS, &active);
-    EXPECT_EQ(active, 2);
+    EXPECT_EQ(active, 3);
     GLint loose = 0;  // every uniform in a block: no location to look up
     glGetProgramiv(program.get(), GL_ACTIVE_UNIFORMS, &loose);
     GLint in_blocks = 0;

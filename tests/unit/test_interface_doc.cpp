@@ -60,7 +60,7 @@ TEST(InterfaceDoc, BlockTableMatchesTheHeader) {
     std::vector<srefl::BlockLayout> layouts = srefl::floor_block_layouts(counts);
     layouts.push_back(srefl::grid_block_layout());
     layouts.push_back(srefl::view_block_layout());
-    layouts.push_back(srefl::mirror_block_layout());
+    layouts.push_back(srefl::trace_block_layout());
     layouts.push_back(srefl::footprint_block_layout());
     ASSERT_EQ(layouts.size(), srefl::block_bindings().size());  // every binding has a layout
 

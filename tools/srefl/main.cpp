@@ -19,7 +19,7 @@ const char* kUsage =
     "usage: srefl <command> ...\n"
     "  floor  SCENE.json -o OUT.pfm|OUT.png --extent X0 Z0 X1 Z1 --size W H [--method paper|exact|splat]\n"
     "         [--samples N] [--cpu]\n"
-    "  render SCENE.json -o OUT.png [--size W H] [--method ...] [--samples N]\n"
+    "  render SCENE.json -o OUT.png|OUT.pfm [--size W H] [--method ...] [--samples N] [--rays K] [--cpu]\n"
     "  points SCENE.json\n"
     "  probe  SCENE.json --points FILE [--method paper|exact] [--cpu]   (E at receivers x y z nx ny nz)\n"
     "  shader SCENE.json [--target gl330|es300|vk450] [--method paper|exact]\n"

@@ -1,26 +1,49 @@
-// `srefl render`: the camera's view (contract): the floor lit directly and by the reflection,
-// the objects as mirrors, a marker at each light. Options beyond the contract (additions):
-// --reflection-only (the floor's reflected term alone, nothing else drawn: what the tests use to
-// find the patch), --exposure X (0 or absent: host/gl/view_pass.hpp's auto_exposure) and
-// --sphere-table N (the exact spheres read from N x N tables, host/gl/sphere_tables.hpp) and
-// --no-edge-filter (the patch edges of one evaluation a pixel, unfiltered: the staircase, for
-// comparison). --samples N: under exact and paper, N shading samples of the floor a pixel
-// (FloorVariant::view_samples; 1 by default, the filtered edge); under splat its photon count.
+// `srefl render`: the camera's view (contract: "What the camera sees"): the floor lit directly and
+// by the reflection, the mirrors showing what their reflected rays meet, the light spheres, the
+// environment. `-o OUT.png`: tone-mapped (exposure, Reinhard, sRGB); `-o OUT.pfm`: linear RGB
+// radiance [W/(sr m^2)], a colour PFM, each pixel the mean of --rays K x K rays (default 4: the
+// GPU draws the view at K times the size and averages each K x K block).
+// Options beyond the contract (additions): --cpu (the double-precision reference,
+// host/reference/camera_view.hpp, K x K rays a pixel, PNG or PFM), --rays K, --reflection-only
+// (the floor's reflected term alone, nothing else drawn: what the tests use to find the patch),
+// --exposure X (0 or absent: host/gl/view_pass.hpp's auto_exposure) and --sphere-table N (the
+// exact spheres read from N x N tables, host/gl/sphere_tables.hpp) and --no-edge-filter (the
+// patch edges of one evaluation a pixel, unfiltered: the staircase, for comparison). --samples N:
+// under exact and paper, N shading samples of the floor a pixel (FloorVariant::view_samples; 1 by
+// default, the filtered edge); under splat its photon count.
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
 #include "gl/view_pass.hpp"
 #include "io/image_io.hpp"
+#include "reference/camera_view.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace srefl::cli {
 
 bool ends_with(const std::string& s, const std::string& suffix);  // floor_command.cpp
 
+namespace {
+
+// The PNG of a linear picture (rows top-first, 3 floats a pixel), tone-mapped as the GPU's:
+// exposure, Reinhard x/(1 + x), sRGB.
+std::vector<std::uint8_t> tone_map(const std::vector<float>& rgb, double exposure) {
+    std::vector<std::uint8_t> out(rgb.size());
+    for (size_t i = 0; i < rgb.size(); ++i) {
+        const double x = std::max(0.0, double(rgb[i]) * exposure);
+        out[i] = srgb8(x / (1.0 + x));
+    }
+    return out;
+}
+
+}  // namespace
+
 int render_command(Args args) {
     const auto out = args.value("-o");
-    if (!out) throw UsageError("needs -o OUT.png");
-    if (!ends_with(*out, ".png")) throw UsageError("-o: the file must end in .png");
+    if (!out) throw UsageError("needs -o OUT.png or OUT.pfm");
+    const bool pfm = ends_with(*out, ".pfm");
+    if (!pfm && !ends_with(*out, ".png")) throw UsageError("-o: the file must end in .png or .pfm");
     int width = 960, height = 540;
     if (auto s = args.integers("--size", 2, 1, 8192)) width = (*s)[0], height = (*s)[1];
     ViewSettings settings;
@@ -34,8 +57,12 @@ int render_command(Args args) {
             settings.shading_samples = int(*n);
         }
     }
+    int rays = 4;
+    if (auto n = args.integer("--rays", 1, 16)) rays = int(*n);
+    const bool cpu = args.flag("--cpu");
     settings.filtered_edges = !args.flag("--no-edge-filter");
     settings.reflection_only = args.flag("--reflection-only");
+    if (cpu && settings.reflection_only) throw UsageError("--reflection-only: not with --cpu");
     if (auto e = args.numbers("--exposure", 1)) {
         if ((*e)[0] < 0.0) throw UsageError("--exposure: must be >= 0");
         settings.exposure = (*e)[0];
@@ -48,13 +75,27 @@ int render_command(Args args) {
     if (settings.method == Method::splat)
         std::fputs("srefl: render: note: the camera view draws the splat method's floor with the exact method "
                    "(its converged limit); --samples is not used\n", stderr);
+    const double exposure = settings.exposure > 0.0 ? settings.exposure : auto_exposure(scene);
 
+    if (cpu) {
+        const std::vector<float> rgb = ref::view_reference(scene, settings.method, width, height, rays);
+        if (pfm) write_pfm_rgb(*out, width, height, rgb);
+        else write_png_rgb(*out, width, height, tone_map(rgb, exposure));
+        return 0;
+    }
     auto context = EglContext::create();
     // The camera view draws splat's floor with the exact method.
     check_gpu_limits(path, scene, settings.method == Method::splat ? Method::exact : settings.method);
-    ViewPass pass(width, height);
-    pass.draw(scene, settings);
-    write_png_rgb(*out, width, height, pass.read_rgb());
+    if (!pfm) {
+        ViewPass pass(width, height);
+        pass.draw(scene, settings);
+        write_png_rgb(*out, width, height, pass.read_rgb());
+        return 0;
+    }
+    const LinearView view = render_view_linear(scene, settings, width, height, rays);
+    if (view.rays < rays)
+        std::fprintf(stderr, "srefl: render: note: %d x %d rays a pixel (the GPU's largest picture)\n", view.rays, view.rays);
+    write_pfm_rgb(*out, width, height, view.rgb);
     return 0;
 }
 

@@ -2,7 +2,8 @@
 // variant `srefl floor` compiles for the same scene, --extent and --size (the same draw list,
 // map_draw_list, so the same culling). --realtime: the camera view's one-pass floor that `render`
 // and `view` compile by default instead (view_floor: the same culling and variant; --size W H the
-// view's, default theirs, 960 540). --vertex: either's vertex shader.
+// view's, default theirs, 960 540). --trace: the camera view's rays drawn over that floor
+// (view_trace: every object, the mirrors and what they show). --vertex: any of these' vertex shader.
 #include "cli.hpp"
 #include "gl/map_pass.hpp"
 #include "gl/shader_compose.hpp"
@@ -20,6 +21,15 @@ int shader_command(Args args) {
         target = *parsed;
     }
     auto vertex = args.flag("--vertex");
+    if (args.flag("--trace")) {  // the camera view's rays (view_trace), drawn over the floor
+        ViewSettings settings;
+        settings.method = method_arg(args);
+        const Scene scene = load_scene_arg(args.positional("SCENE.json"));
+        args.expect_empty();
+        const FloorVariant v = view_trace(scene, settings).variant;
+        std::cout << compose_floor_shader(v, vertex ? FloorStage::fullscreen_vertex : FloorStage::view_trace_fragment, target);
+        return 0;
+    }
     if (args.flag("--realtime")) {
         int width = 960, height = 540;
         if (auto s = args.integers("--size", 2, 1, 8192)) width = (*s)[0], height = (*s)[1];
