@@ -154,6 +154,22 @@ TEST(CameraView_GL, SizedLightUnderAChromeSphereMatchesTheReference) {
     expect_close("light with a size, chrome sphere", srefl::parse_scene(kChromeBall), 32, 24, 3);
 }
 
+// Soft shadows of the direct light (a light with a size): the GPU's closed forms
+// (glsl/lib/*_light_visibility.glsl; the can shadows hard from the light's center) against the
+// reference's quadrature over the light's directions. Not the contract's perfect-mirror figure:
+// the closed forms' stated error (host/reference/light_visibility.hpp) over a picture of
+// scenes/shadows.json with the light's radius 0.15 (rho/|L - F| ~ 0.1 over the shadows): measured
+// rel-L1 2.5e-3 over the picture, 5.3e-3 beside the lamp's image (at 48 x 27, 3 x 3 rays: 2.8e-3;
+// 1.7e-3 without the can), held at 8e-3.
+TEST(CameraView_GL, SoftShadowsWithinTheClosedFormsError) {
+    SREFL_REQUIRE_CONTEXT();
+    std::string text = read_scene_file("shadows.json");
+    const std::string point = "\"intensity\": 4}";
+    ASSERT_NE(text.find(point), std::string::npos);
+    text.replace(text.find(point), point.size(), "\"intensity\": 4, \"radius\": 0.15}");
+    expect_close("soft shadows, scenes/shadows.json", srefl::parse_scene(text), 32, 18, 2, 8e-3);
+}
+
 // The glare of mirror `object`: the centroid (in pixels), weighted by radiance, of its pixels at
 // least half as bright as its brightest (channel 0); z: that brightest value. A glare smaller
 // than a pixel still has its brightest pixels where the rays meet it, on both sides alike.
