@@ -458,8 +458,11 @@ std::vector<float> ViewPass::read_linear() {
 LinearView render_view_linear(const Scene& scene, ViewSettings settings, int width, int height, int K) {
     GLint max_side = 4096;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_side);
+    // At most kMaxLinearPixels in the float picture (16 bytes each, twice, and its read-back).
+    constexpr double kMaxLinearPixels = 16.0 * 1024 * 1024;
     LinearView out;
-    out.rays = std::max(1, std::min(K, int(max_side) / std::max(width, height)));
+    const int by_memory = int(std::sqrt(kMaxLinearPixels / (double(width) * double(height))));
+    out.rays = std::max(1, std::min({K, int(max_side) / std::max(width, height), by_memory}));
     K = out.rays;
     settings.linear = true;
     settings.sphere_cutoff = 0.0;

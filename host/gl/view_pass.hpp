@@ -111,7 +111,7 @@ ViewFloor view_trace(const Scene& scene, const ViewSettings& settings);
 
 // The camera view's linear RGB radiance [W/(sr m^2)] at width x height, rows top-first, 3 floats
 // a pixel (`render -o OUT.pfm`): drawn at K times the size (K lowered to fit
-// GL_MAX_RENDERBUFFER_SIZE; `rays` says what was used) and each K x K block averaged, so a pixel
+// GL_MAX_RENDERBUFFER_SIZE and 16 Mi float pixels; `rays` says what was used) and each K x K block averaged, so a pixel
 // is the mean over the same K x K ray grid as ref::view_reference's: the floor point-sampled there
 // (settings.filtered_edges off), the spheres' far-field early-out off (settings.sphere_cutoff 0:
 // their tail is radiance too). Needs a current context.

@@ -94,7 +94,7 @@ int render_command(Args args) {
     }
     const LinearView view = render_view_linear(scene, settings, width, height, rays);
     if (view.rays < rays)
-        std::fprintf(stderr, "srefl: render: note: %d x %d rays a pixel (the GPU's largest picture)\n", view.rays, view.rays);
+        std::fprintf(stderr, "srefl: render: note: %d x %d rays a pixel (the GPU's largest float picture)\n", view.rays, view.rays);
     write_pfm_rgb(*out, width, height, view.rgb);
     return 0;
 }
