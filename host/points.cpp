@@ -109,6 +109,12 @@ json object_points(const Light& light, const Object& o) {
              : o.type == ObjectType::polygon ? polygon_points(light, o)
                                              : cylinder_points(light, o);
     j["reflects"] = reach.reflects;
+    if (o.roughness > 0.0) {
+        // docs/physics.md "Rough mirrors": the GGX lobe's tails reach past every edge.
+        j["roughness"] = o.roughness;
+        j["rough"] = "the patch and bounds above are the perfect mirror's (what the paper method draws); under the "
+                     "exact method this rough mirror's light is not bounded: it has no edge and reaches past them";
+    }
     if (!reach.reflects) {
         // Only what is drawn (issue 16): an object that does not reflect has no patch on the
         // floor, whatever its kind; its mirror geometry (virtual light, tangency) stays.

@@ -102,11 +102,11 @@ Object parse_object(const json& j, const std::string& field) {
     Object o;
     if (type == "circle") {
         o.type = ObjectType::circle;
-        allow_only(j, field, {"type", "center", "radius", "reflectance", "normal"});
+        allow_only(j, field, {"type", "center", "radius", "reflectance", "normal", "roughness"});
     } else if (type == "sphere") {
         o.type = ObjectType::sphere;
         if (j.contains("normal")) fail(field + ".normal", "only circles have a normal");
-        allow_only(j, field, {"type", "center", "radius", "reflectance"});
+        allow_only(j, field, {"type", "center", "radius", "reflectance", "roughness"});
     } else {
         fail(field + ".type", "must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\", not \"" + shortened(type.get<std::string>()) + "\"");
     }
@@ -129,6 +129,15 @@ Object parse_object(const json& j, const std::string& field) {
     return o;
 }
 
+// roughness: optional, in [0, kSceneMaxRoughness] (default 0, a perfect mirror).
+double parse_roughness(const json& j, const std::string& field) {
+    if (!j.contains("roughness")) return 0.0;
+    const double a = number(j["roughness"], field + ".roughness");
+    if (!(a >= 0.0 && a <= kSceneMaxRoughness))
+        fail(field + ".roughness", "must be in [0, " + fmt(kSceneMaxRoughness) + "], is " + fmt(a));
+    return a;
+}
+
 // reflectance: optional, in [0, 1] (default 1).
 double parse_reflectance(const json& j, const std::string& field) {
     if (!j.contains("reflectance")) return 1.0;
@@ -142,7 +151,7 @@ double parse_reflectance(const json& j, const std::string& field) {
 // or closer than 1e-6 of it to another vertex (repeated) or to the line through its neighbours
 // (collinear), is an error; so is an outline that turns both ways or winds more than once.
 Object parse_polygon(const json& j, const std::string& field) {
-    allow_only(j, field, {"type", "vertices", "reflectance"});
+    allow_only(j, field, {"type", "vertices", "reflectance", "roughness"});
     const std::string vfield = field + ".vertices";
     const json& list = required(j, "vertices", field);
     if (!list.is_array() || list.size() < 3 || list.size() > 16)
@@ -192,7 +201,7 @@ Object parse_polygon(const json& j, const std::string& field) {
 
 // The outer side surface of a right circular cylinder (docs/usage.md "More mirrors").
 Object parse_cylinder(const json& j, const std::string& field) {
-    allow_only(j, field, {"type", "center", "axis", "radius", "height", "reflectance"});
+    allow_only(j, field, {"type", "center", "axis", "radius", "height", "reflectance", "roughness"});
     Object o;
     o.type = ObjectType::cylinder;
     o.center = vec3(required(j, "center", field), field + ".center");
@@ -262,6 +271,22 @@ std::string mark_overflowing_numbers(const std::string& text) {
             ++i;
             continue;
         }
+        // The non-finite words some writers emit (Python's json: NaN, Infinity, -Infinity) are
+        // no JSON either; marked likewise, so that the field is named.
+        bool word_marked = false;
+        for (const char* word : {"NaN", "-Infinity", "Infinity"}) {
+            const size_t n = std::strlen(word);
+            const bool starts = text.compare(i, n, word) == 0 && (i == 0 || !std::isalnum(static_cast<unsigned char>(text[i - 1])));
+            if (starts && (i + n == text.size() || !std::isalnum(static_cast<unsigned char>(text[i + n])))) {
+                out.append(text, copied, i - copied);
+                out += std::string("\"") + kNonFinite + "\"";
+                copied = i + n;
+                i += n;
+                word_marked = true;
+                break;
+            }
+        }
+        if (word_marked) continue;
         if (!(c == '-' || std::isdigit(static_cast<unsigned char>(c)))) {
             ++i;
             continue;
@@ -370,8 +395,10 @@ Scene parse_scene(const std::string& json_text) {
     }
     const json& objects = required(j, "objects", "");
     if (!objects.is_array()) fail("objects", "must be an array");
-    for (size_t i = 0; i < objects.size(); ++i)
+    for (size_t i = 0; i < objects.size(); ++i) {
         scene.objects.push_back(parse_object(objects[i], "objects[" + std::to_string(i) + "]"));
+        scene.objects.back().roughness = parse_roughness(objects[i], "objects[" + std::to_string(i) + "]");
+    }
     // The floor shader's arrays (gl/scene_uniforms.hpp): refused here, before any work.
     for (ObjectType kind : {ObjectType::circle, ObjectType::sphere}) {
         size_t n = 0;
@@ -500,6 +527,12 @@ std::string read_scene_text(const std::string& path, size_t limit) {
     if (text.size() > limit)
         throw SceneError("the file is larger than the limit of " + std::to_string(limit) + " bytes");
     return text;
+}
+
+bool has_rough_objects(const Scene& scene) {
+    for (const Object& o : scene.objects)
+        if (o.roughness > 0.0) return true;
+    return false;
 }
 
 const char* to_string(ObjectType type) {

@@ -31,6 +31,9 @@ struct Object {
     // center, radius `radius`, reaching height/2 to either side of center along the axis.
     glm::dvec3 axis{0.0, 1.0, 0.0};
     double height = 1.0;
+    // alpha in [0, 0.5]: GGX width of a rough (microfacet) mirror (docs/physics.md "Rough
+    // mirrors"); 0 is the perfect mirror.
+    double roughness = 0.0;
 };
 
 struct Camera {
@@ -73,6 +76,11 @@ Scene load_scene(const std::string& path);
 std::string read_scene_text(const std::string& path, size_t limit = kSceneMaxBytes);
 
 const char* to_string(ObjectType type);
+
+// The largest roughness srefl accepts (docs/physics.md "Rough mirrors").
+constexpr double kSceneMaxRoughness = 0.5;
+// Whether some object of the scene is a rough mirror (roughness > 0).
+bool has_rough_objects(const Scene& scene);
 
 // The distance from point L to the nearest point of object o (0 on it, negative inside a sphere).
 // A light of radius rho meets o iff this is < rho (a sphere: |L - C| - r, i.e. |L - C| < r + rho;

@@ -5,6 +5,7 @@
 #include "reference/occlusion.hpp"
 #include "reference/polygon.hpp"
 #include "reference/reach.hpp"
+#include "reference/rough_mirror.hpp"
 #include "reference/sized_light.hpp"
 #include "reference/sized_light_exact.hpp"
 #include "reference/sphere.hpp"
@@ -113,7 +114,8 @@ std::uint64_t term_hash(std::uint64_t index) {  // splitmix64's finalizer: disti
     return z ^ (z >> 31);
 }
 
-Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3 N, bool floor_only) {
+// pixel: the map's pixel size (0 off a map), which decides whether a rough term's blur is narrow.
+Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3 N, bool floor_only, double pixel = 0.0) {
     Terms t;
     // docs/physics.md "Occlusion": the exact method drops a blocked term (a sized light is tested
     // from its center); the paper's additive model never does.
@@ -125,6 +127,25 @@ Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3
             // The host's one decision (reference/reach.hpp) is the floor's: a disc lit from above
             // lights no floor, but it does light a ceiling.
             if (floor_only && !reflects(light, o)) continue;
+            if (o.roughness > 0.0 && method != Method::paper) {
+                // A rough mirror (docs/physics.md "Rough mirrors"): the surface integral, each
+                // path tested for occlusion. Its tails reach everywhere; where its blur on the
+                // floor (reflected rays spread by ~2 alpha: 2 alpha |F - center|) is narrower
+                // than 2 pixels, the pixel's edge test takes the perfect mirror's lit set, so that
+                // the blurred edge gets the fine grid. Wider, the lattice resolves it.
+                const RoughBlockers blockers{occlusion ? &scene : nullptr, k};
+                const double e = rough_irradiance(o, light.position, light.intensity, F, N, kRoughNodes, blockers);
+                t.E += e;
+                bool lit = e > 0.0;
+                if (2.0 * o.roughness * glm::length(F - o.center) < 2.0 * pixel) {
+                    Object perfect = o;
+                    perfect.roughness = 0.0;
+                    lit = object_irradiance(perfect, light, method, F, N) > 0.0;
+                }
+                t.lit += lit;
+                if (lit) t.which += term_hash(term);
+                continue;
+            }
             double e = object_irradiance(o, light, method, F, N);
             if (occlusion && e > 0.0 && term_blocked(scene, k, light.position, F)) e = 0.0;
             t.E += e;
@@ -134,8 +155,8 @@ Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3
     return t;
 }
 
-Terms floor_terms(const Scene& scene, Method method, glm::dvec3 F) {
-    return receiver_terms(scene, method, F, {0.0, 1.0, 0.0}, true);
+Terms floor_terms(const Scene& scene, Method method, glm::dvec3 F, double pixel = 0.0) {
+    return receiver_terms(scene, method, F, {0.0, 1.0, 0.0}, true, pixel);
 }
 
 glm::dvec3 floor_point(const FloorGrid& grid, double u, double v) {
@@ -143,11 +164,14 @@ glm::dvec3 floor_point(const FloorGrid& grid, double u, double v) {
     return {xz.x, 0.0, xz.y};
 }
 
+double pixel_size(const FloorGrid& grid) { return std::max(grid.dx(), grid.dz()); }
+
 // The midpoint mean of E over a k x k grid of pixel (i, j).
 double grid_mean(const Scene& scene, Method method, const FloorGrid& grid, int i, int j, int k) {
     double sum = 0.0;
     for (int b = 0; b < k; ++b)
-        for (int a = 0; a < k; ++a) sum += floor_terms(scene, method, floor_point(grid, i + (a + 0.5) / k, j + (b + 0.5) / k)).E;
+        for (int a = 0; a < k; ++a)
+            sum += floor_terms(scene, method, floor_point(grid, i + (a + 0.5) / k, j + (b + 0.5) / k), pixel_size(grid)).E;
     return sum / (k * k);
 }
 
@@ -165,7 +189,7 @@ LatticeMean lattice_mean(const Scene& scene, Method method, const FloorGrid& gri
     std::uint64_t first = 0;
     for (int b = 0; b <= k; ++b)
         for (int a = 0; a <= k; ++a) {
-            const Terms t = floor_terms(scene, method, floor_point(grid, i + double(a) / k, j + double(b) / k));
+            const Terms t = floor_terms(scene, method, floor_point(grid, i + double(a) / k, j + double(b) / k), pixel_size(grid));
             const double w = (a == 0 || a == k ? 0.5 : 1.0) * (b == 0 || b == k ? 0.5 : 1.0);
             sum += w * t.E;
             lo = std::min(lo, t.lit), hi = std::max(hi, t.lit);

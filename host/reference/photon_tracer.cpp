@@ -1,6 +1,7 @@
 #include "reference/photon_tracer.hpp"
 
 #include "reference/reach.hpp"
+#include "reference/rough_mirror.hpp"
 
 #include <glm/geometric.hpp>
 #include <algorithm>
@@ -161,6 +162,44 @@ bool hit_object(const Pair& p, glm::dvec3 origin, glm::dvec3 d, glm::dvec3& hit,
     return true;
 }
 
+// A rough mirror (docs/physics.md "Rough mirrors"): the microfacet normal m from GGX's
+// distribution of visible normals seen from wi (Heitz 2018, "Sampling the GGX Distribution of
+// Visible Normals", written for the isotropic case), the photon reflected about m. The density of
+// wo is D_wi(m) / (4 |wi.m|) with D_wi = G1(wi) max(0, wi.m) D(m) / (n.wi), so the estimator of
+// f (n.wo) / pdf is F G2 / G1(wi). Returns that weight, 0 where wo leaves below the face.
+double rough_reflection(const Object& o, glm::dvec3 d, glm::dvec3 normal, glm::dvec3& out, Rng& rng) {
+    const double alpha = o.roughness;
+    glm::dvec3 n = normal;
+    const glm::dvec3 wi = -glm::normalize(d);
+    if (glm::dot(n, wi) < 0.0) n = -n;
+    const double ci = glm::dot(n, wi);
+    if (!(ci > 0.0)) return 0.0;
+    const glm::dvec3 helper = std::abs(n.x) < 0.5 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    const glm::dvec3 bx = glm::normalize(glm::cross(n, helper)), by = glm::cross(n, bx);
+    const glm::dvec3 ve(glm::dot(wi, bx), glm::dot(wi, by), ci);
+    // The view direction stretched to the hemisphere configuration of unit roughness.
+    const glm::dvec3 vh = glm::normalize(glm::dvec3(alpha * ve.x, alpha * ve.y, ve.z));
+    const double lensq = vh.x * vh.x + vh.y * vh.y;
+    const glm::dvec3 t1 = lensq > 0.0 ? glm::dvec3(-vh.y, vh.x, 0.0) / std::sqrt(lensq) : glm::dvec3(1, 0, 0);
+    const glm::dvec3 t2 = glm::cross(vh, t1);
+    const double u1 = rng.uniform(), u2 = rng.uniform();
+    const double rr = std::sqrt(u1), phi = 2.0 * M_PI * u2;
+    const double p1 = rr * std::cos(phi);
+    double p2 = rr * std::sin(phi);
+    const double sh = 0.5 * (1.0 + vh.z);
+    p2 = (1.0 - sh) * std::sqrt(std::max(0.0, 1.0 - p1 * p1)) + sh * p2;
+    const glm::dvec3 nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0, 1.0 - p1 * p1 - p2 * p2)) * vh;
+    const glm::dvec3 me = glm::normalize(glm::dvec3(alpha * nh.x, alpha * nh.y, std::max(0.0, nh.z)));
+    const glm::dvec3 m = me.x * bx + me.y * by + me.z * n;
+    const double im = glm::dot(wi, m);
+    out = 2.0 * im * m - wi;
+    const double co = glm::dot(n, out);
+    if (!(co > 0.0) || !(im > 0.0)) return 0.0;
+    // F(wi.m) / R: the tracer's weight already holds R; a Fresnel law's ratio plugs in here.
+    const double fresnel_ratio = o.reflectance > 0.0 ? rough_fresnel(o, im) / o.reflectance : 0.0;
+    return fresnel_ratio * ggx_g2(alpha, ci, co) / ggx_g1(alpha, ci);
+}
+
 // Nearest-hit tracing (docs/physics.md "Occlusion"): whether the ray origin + t d meets object o
 // at some t in (0, t_max) -- a sphere's or a cylinder's side surface at a root of its quadratic
 // (the cylinder's within its height), a disc's or polygon's plane inside its outline. Written
@@ -237,6 +276,12 @@ void trace_range(const Pair& p, long long first, long long last, double power, R
         }
         glm::dvec3 hit, out;
         if (!hit_object(p, origin, d, hit, out)) continue;
+        if (p.object.roughness > 0.0) {
+            // The surface normal is along d - out (out = d - 2 (d.m) m).
+            const glm::dvec3 normal = glm::normalize(d - out);
+            w *= rough_reflection(p.object, d, normal, out, rng);
+            if (!(w > 0.0)) continue;
+        }
         // From L above the floor to a hit above it, the straight path stays above: anything else
         // met the floor first (or hit the mirror under the floor).
         if (!(origin.y > 0.0) || !(hit.y > 0.0) || !(out.y < 0.0)) continue;

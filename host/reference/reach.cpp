@@ -43,11 +43,28 @@ Reach cylinder_reach(glm::dvec3 L, const Object& o) {
     return {};
 }
 
+// A rough flat mirror sends light into every direction on the light's side of its plane: some
+// goes down unless the plane is horizontal with the light above it (and the mirror is above
+// the floor). A superset of the perfect mirror's rule.
+bool rough_flat_reaches(glm::dvec3 L, const Object& o) {
+    const double a = glm::dot(L - o.center, o.normal);
+    if (a == 0.0) return false;
+    double highest = o.center.y + o.radius * std::sqrt(std::max(0.0, 1.0 - o.normal.y * o.normal.y));
+    if (o.type == ObjectType::polygon) {
+        highest = -INFINITY;
+        for (const glm::dvec3& v : o.vertices) highest = std::max(highest, v.y);
+    }
+    if (!(highest > 0.0)) return false;
+    return !(std::abs(o.normal.y) == 1.0 && a * o.normal.y > 0.0);
+}
+
 }  // namespace
 
 bool reflects(const Light& light, const Object& o) {
     const glm::dvec3 L = light.position;
     if (!(L.y > 0.0)) return false;
+    if (o.roughness > 0.0 && (o.type == ObjectType::circle || o.type == ObjectType::polygon))
+        return rough_flat_reaches(L, o);
     switch (o.type) {
         case ObjectType::sphere: return true;
         case ObjectType::polygon: return polygon_reach(L, o).reflects;
@@ -154,6 +171,9 @@ bool cylinder_may_touch(glm::dvec3 L, const Object& o, double x0, double z0, dou
 
 bool patch_outline(const Light& light, const Object& o, bool paper_model, std::vector<glm::dvec2>& points) {
     points.clear();
+    // A rough mirror's lobe has tails in every direction: no patch is bounded (the paper's model
+    // ignores roughness, so its patch stands).
+    if (o.roughness > 0.0 && !paper_model) return false;
     if (o.type == ObjectType::cylinder) return false;  // bounded along its axis only
     if (o.type == ObjectType::polygon) {
         // A light with a size widens the patch by its penumbra: not bounded here.
@@ -193,6 +213,7 @@ double patch_outline_growth(const std::vector<glm::dvec2>& points, double margin
 
 bool patch_may_touch(const Light& light, const Object& o, bool paper_model, double x0, double z0, double x1,
                      double z1, double margin) {
+    if (o.roughness > 0.0 && !paper_model) return true;  // unbounded (patch_outline)
     if (o.type == ObjectType::cylinder) return cylinder_may_touch(light.position, o, x0, z0, x1, z1, margin);
     std::vector<glm::dvec2> points;
     if (!patch_outline(light, o, paper_model, points)) return true;  // unbounded: may touch

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace srefl::cli {
@@ -107,6 +108,14 @@ std::string output_arg(const char* option, const std::string& path) {
         throw UsageError(std::string(option) + ": " + e.what());
     }
     return path;
+}
+
+void note_paper_ignores_roughness(const Scene& scene, Method method) {
+    static bool said = false;
+    if (method != Method::paper || said || !has_rough_objects(scene)) return;
+    said = true;
+    std::fprintf(stderr, "srefl: note: the paper method ignores roughness: its rough mirrors are drawn as perfect "
+                         "ones (--method exact takes it)\n");
 }
 
 Method method_arg(Args& args) {

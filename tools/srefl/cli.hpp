@@ -40,6 +40,9 @@ struct SceneFileError : std::runtime_error {
 };
 Scene load_scene_arg(const std::string& path);
 Method method_arg(Args& args);  // --method paper|exact|splat, default exact
+// The paper's models have no rough mirrors: under Method::paper a scene with some says so on
+// stderr, once a run (docs/physics.md "Rough mirrors").
+void note_paper_ignores_roughness(const Scene& scene, Method method);
 // An output file named by `option`, checked before the work (io/atomic_file.hpp's
 // check_output_path): UsageError "OPTION: PATH: reason" if it cannot be written.
 std::string output_arg(const char* option, const std::string& path);

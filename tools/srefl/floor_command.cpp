@@ -92,9 +92,15 @@ int floor_command(Args args) {
     const Scene scene = load_scene_arg(path);
     args.expect_empty();
     output_arg("-o", *out);  // before the work, not after it
+    note_paper_ignores_roughness(scene, method);
 
     Image map;
-    if (cpu) {  // the double-precision reference; the brute force's twin is the photon tracer
+    // Rough mirrors have no GPU form in this build: the double reference draws them (exact).
+    const bool rough_on_cpu = !cpu && method == Method::exact && has_rough_objects(scene);
+    if (rough_on_cpu)
+        std::fputs("srefl: note: rough mirrors are evaluated by the double-precision reference (as --cpu) in this "
+                   "build\n", stderr);
+    if (cpu || rough_on_cpu) {  // the double-precision reference; the brute force's twin is the photon tracer
         map = method == Method::splat ? ref::trace_photons(scene, grid, samples, 1) : ref::floor_map(scene, method, grid);
     } else {
         // The GPU brute force (glsl/splat/) intersects discs and spheres only.

@@ -23,6 +23,7 @@ int probe_command(Args args) {
     const std::string scene_path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(scene_path);
     args.expect_empty();
+    note_paper_ignores_roughness(scene, method);
     std::vector<Receiver> receivers;
     try {
         receivers = read_receivers(*points);
@@ -31,7 +32,11 @@ int probe_command(Args args) {
     }
 
     std::vector<double> E(receivers.size());
-    if (cpu) {
+    const bool rough_on_cpu = !cpu && method == Method::exact && has_rough_objects(scene);
+    if (rough_on_cpu)
+        std::fputs("srefl: note: rough mirrors are evaluated by the double-precision reference (as --cpu) in this "
+                   "build\n", stderr);
+    if (cpu || rough_on_cpu) {
         for (std::size_t i = 0; i < receivers.size(); ++i)
             E[i] = ref::receiver_irradiance(scene, method, receivers[i].point, receivers[i].normal);
     } else if (!receivers.empty()) {

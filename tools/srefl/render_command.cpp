@@ -45,6 +45,10 @@ int render_command(Args args) {
     const Scene scene = load_scene_arg(path);
     args.expect_empty();
     output_arg("-o", *out);  // before the work, not after it
+    note_paper_ignores_roughness(scene, settings.method);
+    if (settings.method != Method::paper && has_rough_objects(scene))
+        std::fputs("srefl: render: note: the camera view draws rough mirrors and their light as perfect mirrors in "
+                   "this build (floor and probe take roughness)\n", stderr);
     if (settings.method == Method::splat)
         std::fputs("srefl: render: note: the camera view draws the splat method's floor with the exact method "
                    "(its converged limit); --samples is not used\n", stderr);

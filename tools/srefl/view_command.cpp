@@ -42,6 +42,10 @@ int view_command(Args args) {
     // Key 2 switches to the exact method at any frame: its limits, whatever the --method. The
     // window's context comes later: its pair blocks are the pass's to check.
     check_gpu_limits(path, scene, Method::exact, false);
+    note_paper_ignores_roughness(scene, options.method);
+    if (has_rough_objects(scene))
+        std::fputs("srefl: view: note: the camera view draws rough mirrors and their light as perfect mirrors in "
+                   "this build (floor and probe take roughness)\n", stderr);
     return run_viewer(scene, options);
 #else
     (void)args;
