@@ -9,10 +9,11 @@ target_compile_definitions(srefl_unit_tests PRIVATE
   SREFL_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 # Under the sanitizers, not the sized cylinder's error tables: their half minute is the double
 # quadrature over the light (sized_light_exact's surface integral), whose code the other tests
-# run there too; RadiusZeroIsThePointFormula keeps the cylinder's path under them.
+# run there too; RadiusZeroIsThePointFormula keeps the cylinder's path under them. Nor the rough
+# mirrors' closed-form table (half a minute of the surface quadrature the other RoughMirror tests run).
 if(SREFL_SANITIZE)
   set(SREFL_UNIT_TEST_FILTER TEST_FILTER
-      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges")
+      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges:RoughMirror.ClosedFormAgainstTheIntegral")
 endif()
 gtest_discover_tests(srefl_unit_tests DISCOVERY_TIMEOUT 60 ${SREFL_UNIT_TEST_FILTER})
 
