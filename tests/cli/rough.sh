@@ -89,5 +89,15 @@ assert 0.94 * ta < tb < ta, (ta, tb)
 assert sum(1 for v in b if v > 0) > sum(1 for v in a if v > 0), "the blur reaches past the perfect patch"
 PY
 
+# 6. Rough mirrors have no GPU form in this build: the GPU path says so once and gives --cpu's bytes.
+"$SREFL" floor "$DIR/d1.json" -o "$DIR/d1_gpu.pfm" --extent -4 -4 4 4 --size 12 12 2>"$DIR/err"
+case $? in
+    0) grep -q "^srefl: note: rough mirrors are evaluated by the double-precision reference" "$DIR/err" ||
+           fail "the GPU path on a rough scene does not say what it does: $(cat "$DIR/err")"
+       cmp -s "$DIR/d1.pfm" "$DIR/d1_gpu.pfm" || fail "the GPU path's rough map is not --cpu's" ;;
+    3) echo "note: no OpenGL context, the GPU path is not checked" ;;
+    *) fail "floor on the GPU path, rough: $(cat "$DIR/err")" ;;
+esac
+
 [ "$failures" -eq 0 ] || { echo "$failures failure(s)"; exit 1; }
 echo "rough mirrors at the command line: as expected"

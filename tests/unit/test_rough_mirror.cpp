@@ -9,6 +9,7 @@
 #include "reference/photon_tracer.hpp"
 #include "reference/polygon.hpp"
 #include "reference/quadrature.hpp"
+#include "reference/reach.hpp"
 #include "reference/rough_closed.hpp"
 #include "reference/rough_mirror.hpp"
 #include "reference/sphere.hpp"
@@ -353,6 +354,39 @@ TEST(RoughMirror, StiffCases) {
         EXPECT_LT(conv, 2e-3) << n.name;
         EXPECT_LT(tot, 0.01) << n.name;  // 2e5 photons: the total's noise is ~0.3 %
     }
+}
+
+// Reach (reference/reach.hpp): a rough flat mirror sends light to every direction on the light's
+// side, so a tilted disc whose every perfect ray goes up still lights the floor (the photons see
+// it too), while a horizontal one lit from above does not; the host's culling calls a rough term
+// unbounded under the exact method and keeps the perfect patch for the paper's.
+TEST(RoughMirror, ReachAndCulling) {
+    // Tilted by 27 degrees, facing up: L' = (-0.76, 1.48, 0) lies under the whole disc, yet the
+    // floor past x = 4.1 is on the light's side of its plane.
+    Object d = disc(0.5);
+    d.normal = glm::normalize(dvec3(0.5, 1.0, 0.0));
+    const srefl::Light light{{0.0, 3.0, 0.0}, 1.0};
+    Object perfect = d;
+    perfect.roughness = 0.0;
+    EXPECT_FALSE(ref::reflects(light, perfect));
+    EXPECT_TRUE(ref::reflects(light, d));
+    Scene sc;
+    sc.lights.push_back(light);
+    sc.objects.push_back(d);
+    const FloorGrid g = grid(4.5, -4, 12.5, 4, 8);
+    const Image p = ref::trace_photons(sc, g, 100000, 3);
+    double photons = 0.0;
+    for (float v : p.pixels) photons += v;
+    EXPECT_GT(photons, 0.0);
+    const double e = ref::floor_irradiance(sc, Method::exact, {6.0, 0.0, 0.0});
+    EXPECT_GT(e, 0.0);
+    Object flat = disc(0.2);
+    flat.normal = {0.0, 1.0, 0.0};
+    EXPECT_FALSE(ref::reflects({{0.0, 3.0, 0.0}, 1.0}, flat));  // lit from above, horizontal
+    EXPECT_TRUE(ref::patch_may_touch(light, d, false, 100.0, 100.0, 101.0, 101.0, 0.0));
+    std::vector<glm::dvec2> outline;
+    EXPECT_FALSE(ref::patch_outline({{0.3, 1.2, 0.2}, 1.0}, disc(0.2), false, outline));
+    EXPECT_TRUE(ref::patch_outline({{0.3, 1.2, 0.2}, 1.0}, disc(0.2), true, outline));
 }
 
 }  // namespace
