@@ -95,8 +95,9 @@ int floor_command(Args args) {
     note_paper_ignores_roughness(scene, method);
 
     Image map;
-    // Rough mirrors have no GPU form in this build: the double reference draws them (exact).
-    const bool rough_on_cpu = !cpu && method == Method::exact && has_rough_objects(scene);
+    // Rough mirrors have no GPU form in this build: the double reference draws them (exact; the
+    // splat method's photon tracer samples their microfacets).
+    const bool rough_on_cpu = !cpu && method != Method::paper && has_rough_objects(scene);
     if (rough_on_cpu)
         std::fputs("srefl: note: rough mirrors are evaluated by the double-precision reference (as --cpu) in this "
                    "build\n", stderr);
