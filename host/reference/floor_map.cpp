@@ -128,13 +128,14 @@ Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3
             // lights no floor, but it does light a ceiling.
             if (floor_only && !reflects(light, o)) continue;
             if (o.roughness > 0.0 && method != Method::paper) {
-                // A rough mirror (docs/physics.md "Rough mirrors"): the surface integral, each
-                // path tested for occlusion. Its tails reach everywhere; where its blur on the
+                // A rough mirror (docs/physics.md "Rough mirrors"): the surface integral (and the
+                // light sphere's, for a light with a size), each path tested for occlusion. Its tails reach everywhere; where its blur on the
                 // floor (reflected rays spread by ~2 alpha: 2 alpha |F - center|) is narrower
                 // than 2 pixels, the pixel's edge test takes the perfect mirror's lit set, so that
                 // the blurred edge gets the fine grid. Wider, the lattice resolves it.
                 const RoughBlockers blockers{occlusion ? &scene : nullptr, k};
-                const double e = rough_irradiance(o, light.position, light.intensity, F, N, kRoughNodes, blockers);
+                const double e =
+                    rough_irradiance(o, light.position, light.intensity, F, N, kRoughNodes, blockers, light.radius);
                 t.E += e;
                 bool lit = e > 0.0;
                 if (2.0 * o.roughness * glm::length(F - o.center) < 2.0 * pixel) {

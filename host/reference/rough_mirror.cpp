@@ -35,11 +35,12 @@ double ggx_g1(double alpha, double cos_theta) { return 1.0 / (1.0 + ggx_lambda(a
 double rough_fresnel(const Object& o, double /*cos_ih*/) { return o.reflectance; }
 
 double rough_integrand(const Object& o, glm::dvec3 S, glm::dvec3 n, glm::dvec3 L, double I, glm::dvec3 x,
-                       glm::dvec3 N) {
+                       glm::dvec3 N, glm::dvec3 emitter) {
     glm::dvec3 wi = L - S, wo = x - S;
     const double dL2 = glm::dot(wi, wi), dx2 = glm::dot(wo, wo);
     if (!(dL2 > 0.0) || !(dx2 > 0.0)) return 0.0;
     wi /= std::sqrt(dL2), wo /= std::sqrt(dx2);
+    if (emitter != glm::dvec3(0.0)) I *= std::max(0.0, -glm::dot(emitter, wi));  // a Lambertian emitter
     double ci = glm::dot(n, wi);
     const bool two_faces = o.type == ObjectType::circle || o.type == ObjectType::polygon;
     if (two_faces && ci < 0.0) n = -n, ci = -ci;
@@ -97,7 +98,7 @@ void basis(glm::dvec3 n, glm::dvec3& e1, glm::dvec3& e2) {
 }
 
 // A disc or a polygon: rows v = const of the outline in the plane's coordinates (u, v) about S0.
-double flat_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 x, glm::dvec3 N, int nodes,
+double flat_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 me, glm::dvec3 x, glm::dvec3 N, int nodes,
                        const RoughBlockers& blockers) {
     const glm::dvec3 P = o.center, n = o.normal;
     const double a = glm::dot(L - P, n), b = glm::dot(x - P, n);
@@ -118,7 +119,7 @@ double flat_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 x, gl
     const GaussLegendre& g = rule(nodes);
     auto value = [&](double u, double v) {
         const glm::dvec3 S = S0 + u * e1 + v * e2;
-        const double e = rough_integrand(o, S, n, L, I, x, N);
+        const double e = rough_integrand(o, S, n, L, I, x, N, me);
         return e > 0.0 && path_blocked(blockers, L, S, x) ? 0.0 : e;
     };
     if (o.type == ObjectType::circle) {
@@ -163,7 +164,7 @@ double flat_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 x, gl
 }
 
 // The sphere: geodesic polar coordinates (beta, phi) about the reflection point's normal m0.
-double sphere_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 x, glm::dvec3 N, int nodes,
+double sphere_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 me, glm::dvec3 x, glm::dvec3 N, int nodes,
                          const RoughBlockers& blockers) {
     const glm::dvec3 C = o.center;
     const double r = o.radius;
@@ -241,7 +242,7 @@ double sphere_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 x, 
             [&](double rho) {
                 glm::dvec3 m;
                 const glm::dvec3 S = point(rho * dir, m);
-                const double e = rough_integrand(o, S, m, L, I, x, N);
+                const double e = rough_integrand(o, S, m, L, I, x, N, me);
                 if (!(e > 0.0) || path_blocked(blockers, L, S, x)) return 0.0;
                 const double beta = rho * ell / r;
                 return e * w1 * w2 * rho * (beta > 0.0 ? std::sin(beta) / beta : 1.0);
@@ -252,7 +253,7 @@ double sphere_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 x, 
 }
 
 // The cylinder: arc length s about the reflection point's azimuth by the axial position z.
-double cylinder_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 x, glm::dvec3 N, int nodes,
+double cylinder_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 me, glm::dvec3 x, glm::dvec3 N, int nodes,
                            const RoughBlockers& blockers) {
     const glm::dvec3 C = o.center, ax = o.axis;
     const double r = o.radius, hh = 0.5 * o.height;
@@ -319,7 +320,7 @@ double cylinder_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 x
             [&](double dz) {
                 glm::dvec3 m;
                 const glm::dvec3 S = point(arc, zc + dz, m);
-                const double e = rough_integrand(o, S, m, L, I, x, N);
+                const double e = rough_integrand(o, S, m, L, I, x, N, me);
                 return e > 0.0 && path_blocked(blockers, L, S, x) ? 0.0 : e;
             },
             -hh - zc, hh - zc, wz, g);
@@ -329,12 +330,45 @@ double cylinder_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 x
 
 }  // namespace
 
+namespace {
+
+double point_source(const Object& o, glm::dvec3 L, double I, glm::dvec3 me, glm::dvec3 x, glm::dvec3 N, int nodes,
+                    const RoughBlockers& blockers) {
+    if (o.type == ObjectType::sphere) return sphere_irradiance(o, L, I, me, x, N, nodes, blockers);
+    if (o.type == ObjectType::cylinder) return cylinder_irradiance(o, L, I, me, x, N, nodes, blockers);
+    return flat_irradiance(o, L, I, me, x, N, nodes, blockers);
+}
+
+}  // namespace
+
 double rough_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 x, glm::dvec3 N, int nodes,
-                        RoughBlockers blockers) {
+                        RoughBlockers blockers, double rho, int light_nodes) {
     if (!(o.roughness > 0.0) || !(I > 0.0) || !(o.reflectance > 0.0)) return 0.0;
-    if (o.type == ObjectType::sphere) return sphere_irradiance(o, L, I, x, N, nodes, blockers);
-    if (o.type == ObjectType::cylinder) return cylinder_irradiance(o, L, I, x, N, nodes, blockers);
-    return flat_irradiance(o, L, I, x, N, nodes, blockers);
+    if (!(rho > 0.0)) return point_source(o, L, I, glm::dvec3(0.0), x, N, nodes, blockers);
+    // A light with a size: its sphere's surface, each patch dA a Lambertian emitter of radiance
+    // Le = I/(pi rho^2) (intensity Le dA cos toward S), by Gauss-Legendre in cos(polar) and the
+    // trapezoid in azimuth about the direction to the mirror: the hemisphere facing away from
+    // the mirror still lights parts of a large one, so the whole sphere is taken.
+    const glm::dvec3 toward = glm::normalize(o.center - L);
+    glm::dvec3 e1, e2;
+    basis(toward, e1, e2);
+    // The two hemispheres apart (cos(polar) in [0, 1] and [-1, 0]): for a receiver's path near
+    // the axis the emitters' horizon, where their cosine has its kink, lies near the equator.
+    const GaussLegendre& g = rule(light_nodes);
+    const int n_az = 2 * light_nodes;
+    const double Le = I / (M_PI * rho * rho);
+    double sum = 0.0;
+    for (double half : {0.5, -0.5})
+        for (size_t a = 0; a < g.nodes.size(); ++a) {
+            const double ct = half * (1.0 + g.nodes[a]), st = std::sqrt(std::max(0.0, 1.0 - ct * ct));
+            for (int b = 0; b < n_az; ++b) {
+                const double phi = 2.0 * M_PI * (b + 0.5) / n_az;
+                const glm::dvec3 m = ct * toward + st * (std::cos(phi) * e1 + std::sin(phi) * e2);
+                const double dA = rho * rho * 0.5 * g.weights[a] * 2.0 * M_PI / n_az;
+                sum += point_source(o, L + rho * m, Le * dA, -m, x, N, nodes, blockers);
+            }
+        }
+    return sum;
 }
 
 }  // namespace srefl::ref

@@ -33,8 +33,10 @@ double rough_fresnel(const Object& o, double cos_ih);
 // for a sphere or a cylinder; either side for a disc or a polygon, which mirror both faces):
 // f I (n.wi)/|L - S|^2 (n.wo) max(0, N.(S - x)/|S - x|)/|S - x|^2, with
 // f (n.wi)(n.wo) = F D G2 / 4. Zero where wi or wo is behind the face.
+// emitter: zero for a point light of intensity I; else the unit outward normal of a Lambertian
+// emitter at L (a patch of a light sphere), whose intensity toward S is I max(0, emitter.(S - L))/|S - L|.
 double rough_integrand(const Object& o, glm::dvec3 S, glm::dvec3 n, glm::dvec3 L, double I, glm::dvec3 x,
-                       glm::dvec3 N);
+                       glm::dvec3 N, glm::dvec3 emitter = glm::dvec3(0.0));
 
 // Whether a path L -> S -> x is blocked by another object (the occlusion test per quadrature node).
 struct RoughBlockers {
@@ -51,8 +53,14 @@ struct RoughBlockers {
 // removes the square root); sphere: geodesic polar coordinates about the reflection point;
 // cylinder: arc length by axial position. `nodes` Gauss nodes per coordinate and piece; the
 // error at the default is stated in docs/physics.md and held by tests/unit/test_rough_mirror.cpp.
+// A light with a size (rho > 0: a sphere of radiance I/(pi rho^2) about L): the integral over its
+// surface too, light_nodes Gauss nodes in cos(polar) a hemisphere by 2 light_nodes azimuths, each patch a
+// Lambertian emitter taken as a point source (its own lobe concentration). The photon tracer's
+// sized-light photons are the independent route (tests/unit/test_rough_mirror.cpp).
 constexpr int kRoughNodes = 24;
+constexpr int kRoughLightNodes = 6;
 double rough_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 x, glm::dvec3 N,
-                        int nodes = kRoughNodes, RoughBlockers blockers = {});
+                        int nodes = kRoughNodes, RoughBlockers blockers = {}, double rho = 0.0,
+                        int light_nodes = kRoughLightNodes);
 
 }  // namespace srefl::ref

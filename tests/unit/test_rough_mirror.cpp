@@ -389,4 +389,61 @@ TEST(RoughMirror, ReachAndCulling) {
     EXPECT_TRUE(ref::patch_outline({{0.3, 1.2, 0.2}, 1.0}, disc(0.2), true, outline));
 }
 
+// A light with a size over a rough mirror: the quadrature over the light sphere's surface too
+// (kRoughLightNodes) against the tracer's photons, emitted from that surface (an independent
+// sampling of the same light), chi^2 per pixel as in QuadratureAgreesWithPhotons; and rho -> 0
+// gives the point light.
+TEST(RoughMirror, SizedLightAgreesWithPhotons) {
+    const Object o = disc(0.1);
+    const dvec3 L(0.3, 1.2, 0.2);
+    const double rho = 0.2;
+    Scene sc;
+    sc.lights.push_back({L, 1.0, rho});
+    sc.objects.push_back(o);
+    const FloorGrid g = grid(-3.5, -2.5, 2.5, 3.5, 12);
+    const long long n = 300000;
+    const Image photons = ref::trace_photons(sc, g, n, 91);
+    const ref::GaussLegendre gl = ref::gauss_legendre(2);
+    Image quad(g.width, g.height);
+    for (int j = 0; j < g.height; ++j)
+        for (int i = 0; i < g.width; ++i) {
+            double sum = 0.0;
+            for (int b = 0; b < 2; ++b)
+                for (int a = 0; a < 2; ++a) {
+                    const glm::dvec2 p = g.at(i + 0.5 + 0.5 * gl.nodes[a], j + 0.5 + 0.5 * gl.nodes[b]);
+                    sum += 0.25 * ref::rough_irradiance(o, L, 1.0, {p.x, 0.0, p.y}, {0, 1, 0}, 16, {}, rho);
+                }
+            quad.at(i, j) = float(sum);
+        }
+    // A sized photon's power is 4 I R Omega_x cos_e / N (photon_tracer.hpp): at most w, the cone
+    // Omega_x from the light sphere's nearest point, so E w / A bounds a pixel's variance and
+    // chi^2 computed with it stays under 1 in expectation (measured 0.53: the bound is loose).
+    const double D = glm::length(o.center - L) - rho, r = o.radius;
+    const double w = 4.0 * o.reflectance * 2.0 * M_PI * (1.0 - std::sqrt(1.0 - r * r / (D * D))) / double(n);
+    const double area = g.dx() * g.dz();
+    double chi2 = 0.0, tp = 0.0, tq = 0.0;
+    int used = 0;
+    for (size_t i = 0; i < quad.pixels.size(); ++i) {
+        tp += photons.pixels[i], tq += quad.pixels[i];
+        if (quad.pixels[i] * area / w < 100.0) continue;
+        const double d = photons.pixels[i] - quad.pixels[i];
+        chi2 += d * d / (quad.pixels[i] * w / area);
+        ++used;
+    }
+    ASSERT_GT(used, 15);
+    chi2 /= used;
+    std::printf("rough disc alpha 0.10 under a light of radius 0.2: chi^2 per pixel %.3f over %d pixels, totals %.4f / %.4f\n",
+                chi2, used, tp, tq);
+    EXPECT_LT(chi2, 1.35);
+    EXPECT_LT(std::abs(tp - tq), 0.01 * tq);
+    double worst = 0.0;
+    for (const dvec3 x : {dvec3(0.4, 0.0, 0.3), dvec3(-1.0, 0.0, 0.5), dvec3(1.5, 0.0, -0.8)}) {
+        const double point = ref::rough_irradiance(o, L, 1.0, x, {0, 1, 0});
+        const double tiny = ref::rough_irradiance(o, L, 1.0, x, {0, 1, 0}, ref::kRoughNodes, {}, 1e-6);
+        worst = std::max(worst, std::abs(tiny - point) / point);
+    }
+    std::printf("rough, light radius 1e-6 against the point light: %.2e relative\n", worst);
+    EXPECT_LT(worst, 3e-4);  // the light rule's own error (measured 1.2e-4: the emitters' horizon crosses its nodes)
+}
+
 }  // namespace
