@@ -10,10 +10,12 @@ target_compile_definitions(srefl_unit_tests PRIVATE
 # Under the sanitizers, not the sized cylinder's error tables: their half minute is the double
 # quadrature over the light (sized_light_exact's surface integral), whose code the other tests
 # run there too; RadiusZeroIsThePointFormula keeps the cylinder's path under them. Nor the rough
-# mirrors' closed-form table (half a minute of the surface quadrature the other RoughMirror tests run).
+# mirrors' closed-form table and their photon comparisons (seconds of the surface quadrature and
+# the tracer each: QuadratureConverges, TendsToThePerfectMirror and ReachAndCulling keep both
+# routes' code under the sanitizers).
 if(SREFL_SANITIZE)
   set(SREFL_UNIT_TEST_FILTER TEST_FILTER
-      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges:RoughMirror.ClosedFormAgainstTheIntegral")
+      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges:RoughMirror.ClosedFormAgainstTheIntegral:RoughMirror.QuadratureAgreesWithPhotons:RoughMirror.StiffCases:RoughMirror.SizedLightAgreesWithPhotons")
 endif()
 gtest_discover_tests(srefl_unit_tests DISCOVERY_TIMEOUT 60 ${SREFL_UNIT_TEST_FILTER})
 
