@@ -99,6 +99,14 @@ json cylinder_points(const Light& light, const Object& o) {
     j["light_axial"] = along;
     j["light_distance_from_axis"] = glm::length(d - along * o.axis);
     j["ends"] = json::array({vec(o.center - 0.5 * o.height * o.axis), vec(o.center + 0.5 * o.height * o.axis)});
+    if (has_inner_face(o)) {
+        // docs/physics.md "Concave faces": every root of the in-plane law of reflection, summed;
+        // its caustic makes no bounded patch the floor pass could cull to.
+        j["side"] = o.side == Side::inner ? "inner" : "both";
+        j["concave"] = "every reflection point per floor point (up to 4 on the inner face), their contributions "
+                       "summed; infinite on the caustic, finite pixel means";
+        j["bounded"] = false;
+    }
     return j;
 }
 

@@ -97,6 +97,7 @@ Object parse_object(const json& j, const std::string& field) {
     if (!j.is_object()) fail(field, "must be an object");
     const json& type = required(j, "type", field);
     if (!type.is_string()) fail(field + ".type", "must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\"");
+    if (type != "cylinder" && j.contains("side")) fail(field + ".side", "only cylinders have a side (an outer and an inner face)");
     if (type == "polygon") return parse_polygon(j, field);
     if (type == "cylinder") return parse_cylinder(j, field);
     Object o;
@@ -190,11 +191,25 @@ Object parse_polygon(const json& j, const std::string& field) {
     return o;
 }
 
+// "side": "outer" (the default), "inner" or "both" (docs/usage.md "Concave faces").
+Side parse_side(const json& j, const std::string& field) {
+    if (!j.contains("side")) return Side::outer;
+    const json& s = j["side"];
+    if (s.is_string()) {
+        const std::string v = s.get<std::string>();
+        if (v == "outer") return Side::outer;
+        if (v == "inner") return Side::inner;
+        if (v == "both") return Side::both;
+    }
+    fail(field + ".side", "must be \"outer\", \"inner\" or \"both\"");
+}
+
 // The outer side surface of a right circular cylinder (docs/usage.md "More mirrors").
 Object parse_cylinder(const json& j, const std::string& field) {
-    allow_only(j, field, {"type", "center", "axis", "radius", "height", "reflectance"});
+    allow_only(j, field, {"type", "center", "axis", "radius", "height", "reflectance", "side"});
     Object o;
     o.type = ObjectType::cylinder;
+    o.side = parse_side(j, field);
     o.center = vec3(required(j, "center", field), field + ".center");
     // Normalized as a circle's normal is: scaled by its largest component first, so a tiny axis
     // (1e-300, or a denormal) neither underflows to a zero length nor a huge one overflows.
@@ -216,7 +231,8 @@ Object parse_cylinder(const json& j, const std::string& field) {
 void check_lights_outside_cylinders(const Scene& scene, bool single_light) {
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
-        if (o.type != ObjectType::cylinder) continue;
+        // A bulb inside a reflector lights its inner face (contract: valid for inner and both).
+        if (o.type != ObjectType::cylinder || has_inner_face(o)) continue;
         for (size_t k = 0; k < scene.lights.size(); ++k) {
             const glm::dvec3 d = scene.lights[k].position - o.center;
             const double along = glm::dot(d, o.axis);
@@ -334,7 +350,8 @@ PeakBound peak_irradiance(const Light& l, const Object& o) {
 void check_peak_irradiance(const Scene& scene, bool single_light) {
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
-        if (!(o.reflectance > 0.0)) continue;
+        // A concave face focuses: its E is infinite on the caustic, its pixel means finite.
+        if (!(o.reflectance > 0.0) || has_inner_face(o)) continue;
         for (size_t k = 0; k < scene.lights.size(); ++k) {
             const Light& l = scene.lights[k];
             if (!(l.intensity > 0.0) || !ref::reflects(l, o)) continue;

@@ -16,6 +16,10 @@ struct Light {
 
 enum class ObjectType { circle, sphere, polygon, cylinder };
 
+// Which face of a cylinder mirrors (docs/physics.md "Concave faces"): the convex outer face, the
+// concave inner one (a ring, a cup), or both. Discs, polygons and spheres have no `side`.
+enum class Side { outer, inner, both };
+
 struct Object {
     ObjectType type = ObjectType::circle;
     glm::dvec3 center{0.0, 2.0, 0.0};  // P for a circle, C for a sphere
@@ -31,7 +35,12 @@ struct Object {
     // center, radius `radius`, reaching height/2 to either side of center along the axis.
     glm::dvec3 axis{0.0, 1.0, 0.0};
     double height = 1.0;
+    Side side = Side::outer;
 };
+
+// Whether the object's inner (concave) face mirrors: a floor point may then see several
+// reflection points of it, and the light may stand inside it.
+inline bool has_inner_face(const Object& o) { return o.side != Side::outer; }
 
 struct Camera {
     glm::dvec3 position{0.0, 4.0, 8.0};

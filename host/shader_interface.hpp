@@ -161,7 +161,8 @@ struct CylinderAxisStd140 {
 };
 struct CylinderMaterialStd140 {
     float reflectance;  // R
-    float unused[3];
+    float side;         // 0 outer, 1 inner, 2 both (Side; read only by a variant with concave_cylinders)
+    float unused[2];
 };
 // SreflOcclusion (docs/physics.md "Occlusion"; draw/occlusion_table.hpp):
 // srefl_term_blockers[SREFL_HOST_OCCLUSION_TERMS], one per light x drawn mirror, then

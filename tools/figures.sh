@@ -41,6 +41,9 @@ for case in plate can; do
     "$srefl" floor "scenes/$case.json" -o "$out/$case.floor.png" --extent -4 -4 4 4 --size 256 256
 done
 
+# A ring's caustic (the concave face, docs/physics.md "Concave faces"): the floor map from above.
+"$srefl" floor scenes/ring_caustic.json -o "$out/ring_caustic.floor.png" --extent -1.2 -1.2 1.2 1.2 --size 256 256
+
 # Fig. 5: the application's view, reached with the paper's keys: V x3 (light x + 0.3), L (sphere).
 if command -v xvfb-run >/dev/null; then
     xvfb-run -a -s "-screen 0 1280x720x24" "$srefl" view scenes/paper_fig3_circle_below.json \

@@ -17,7 +17,12 @@ float srefl_probe_cylinders(vec3 F, vec3 N, vec3 L, float I, int light) {
                                                      srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w,
                                                      srefl_cylinder_material[k].x);
 #endif
-        E += SREFL_HOST_CYLINDER_UNBLOCKED(F, L, light, k, e);
+        e = SREFL_HOST_CYLINDER_UNBLOCKED(F, L, light, k, e);
+#ifdef SREFL_HOST_CONCAVE_CYLINDERS
+        int paths;
+        e = srefl_floor_cylinder_faces(F, N, L, I, light, k, e, paths);
+#endif
+        E += e;
     }
     return E;
 }
@@ -30,6 +35,9 @@ bool srefl_probe_inside_cylinders(vec3 F) {
         float along = dot(w, srefl_cylinder_axis[k].xyz);
         vec3 off = w - along * srefl_cylinder_axis[k].xyz;
         float r = srefl_cylinder_center[k].w;
+#ifdef SREFL_HOST_CONCAVE_CYLINDERS
+        if (int(srefl_cylinder_material[k].y) != 0) continue;  // a ring's or a cup's inside is lit
+#endif
         if (abs(along) <= 0.5 * srefl_cylinder_axis[k].w && dot(off, off) < r * r) return true;
     }
     return false;

@@ -56,6 +56,7 @@ DrawList make_draw_list(const Scene& scene, const DrawListOptions& opt) {
         d.horizontal_circles = 0;
         d.polygon_patches = false;
     }
+    d.self_occlusion = scene.occlusion && opt.method == Method::exact;
     // docs/physics.md "Occlusion": the exact method only (the paper's model adds every patch).
     if (opt.method == Method::exact) {
         const bool decided = opt.occlusion_pairs == OcclusionPairs::decided && g;
@@ -84,6 +85,8 @@ FloorVariant variant_of(const DrawList& d, Method method, int subsamples, bool d
     v.direct_light = direct_light;
     v.sphere_steps = sphere_steps;
     v.sized_lights = has_sized_light(d);
+    v.concave_cylinders = std::any_of(d.cylinders.begin(), d.cylinders.end(), has_inner_face);
+    v.self_occlusion = v.concave_cylinders && d.self_occlusion;
     if (!d.occlusion.empty()) {
         v.occlusion_mirrors = d.occlusion.mirrors;
         for (int k = 0; k < kOcclusionKinds; ++k) {

@@ -42,6 +42,8 @@ struct DrawList {
     int horizontal_circles = 0;
     // Which blockers each term's paths are tested against (empty: no occlusion code).
     OcclusionTable occlusion;
+    // A concave face's own wall blocks its paths (the scene's occlusion, the exact method).
+    bool self_occlusion = false;
 };
 
 DrawList make_draw_list(const Scene& scene, const DrawListOptions& options);

@@ -301,7 +301,8 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
             CylinderCenterStd140 c{};
             put3(c.center, glm::vec3(o.center - origin));
             // Rounding must not put a light on or inside a cylinder's side surface (docs/stability.md).
-            c.radius = float_cylinder_radius(o.center - origin, o.axis, o.radius, lights_rel);
+            // A concave face may hold the light inside: its radius is the scene's.
+            c.radius = has_inner_face(o) ? float(o.radius) : float_cylinder_radius(o.center - origin, o.axis, o.radius, lights_rel);
             centers.push_back(c);
             CylinderAxisStd140 a{};
             put3(a.axis, glm::vec3(o.axis));
@@ -309,6 +310,7 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
             axes.push_back(a);
             CylinderMaterialStd140 m{};
             m.reflectance = float(o.reflectance);
+            m.side = float(int(o.side));
             materials.push_back(m);
         }
         auto& bytes = block(kBindingCylinders, kBlockCylinders);

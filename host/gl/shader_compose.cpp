@@ -184,10 +184,12 @@ std::string compose_compute_shader(const std::string& glsl_file, int local_size,
 bool FloorVariant::operator<(const FloorVariant& o) const {
     return std::tie(method, lights, circles, horizontal_circles, spheres, polygons, polygon_patches, cylinders,
                     subsamples, direct_light, sphere_steps, sized_lights, sphere_table, filtered_edges, footprint_strips,
-                    view_samples, direct_shadows, occlusion_mirrors, blockers, tested) <
+                    view_samples, direct_shadows, occlusion_mirrors, blockers, tested, concave_cylinders,
+                    self_occlusion) <
            std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.polygons, o.polygon_patches,
                     o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights, o.sphere_table,
-                    o.filtered_edges, o.footprint_strips, o.view_samples, o.direct_shadows, o.occlusion_mirrors, o.blockers, o.tested);
+                    o.filtered_edges, o.footprint_strips, o.view_samples, o.direct_shadows, o.occlusion_mirrors, o.blockers, o.tested,
+                    o.concave_cylinders, o.self_occlusion);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -296,6 +298,18 @@ void write_unblocked_hooks(const FloorVariant& v, std::ostringstream& defines) {
         defines << unblocked_hook(v, 3, "CYLINDER",
                                   "srefl_cylinder_reflection_point(F, L, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz, "
                                   "srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w)");
+    if (v.concave_cylinders)  // each inner path's own S (floor/cylinders.glsl)
+        defines << unblocked_hook(v, 3, "CYLINDER_PATH", "vec4(S, 1.0)", "(F, L, light, k, e, S)");
+}
+
+// Cylinders with a concave face (docs/physics.md "Concave faces"): the inner paths' solver, and
+// whether their own walls block them.
+void append_concave_faces(const FloorVariant& v, std::ostringstream& defines, std::set<std::string>& seen,
+                          std::string& body) {
+    if (!v.concave_cylinders) return;
+    defines << "#define SREFL_HOST_CONCAVE_CYLINDERS 1\n"
+            << "#define SREFL_HOST_SELF_OCCLUSION " << (v.self_occlusion ? "true" : "false") << "\n";
+    append_resolved("lib/cylinder_inner_irradiance.glsl", seen, body);
 }
 
 // What goes before the kinds' files: the hook's declaration and the reflection points it finds.
@@ -481,6 +495,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         // under both methods too; a point light's source is the one it was.
         defines << "#define SREFL_HOST_CYLINDER_COUNT " << v.cylinders << "\n";
         append_resolved("lib/cylinder_irradiance_exact.glsl", seen, body);
+        append_concave_faces(v, defines, seen, body);
         if (v.sized_lights) {
             defines << cylinder_sized_term_define("CYLINDER_TERM", "vec3(0.0, 1.0, 0.0)");
             append_resolved("lib/cylinder_irradiance_sized.glsl", seen, body);
@@ -579,6 +594,7 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
     if (v.cylinders > 0) {
         defines << "#define SREFL_HOST_CYLINDER_COUNT " << v.cylinders << "\n";
         append_resolved("lib/cylinder_irradiance_exact.glsl", seen, body);
+        append_concave_faces(v, defines, seen, body);
         if (sized) {
             defines << cylinder_sized_term_define("CYLINDER_RECEIVER_TERM", "N");
             append_resolved("lib/cylinder_irradiance_sized.glsl", seen, body);

@@ -58,6 +58,12 @@ struct FloorVariant {
     // Set by the view pass where some object may shadow the visible floor (draw/shadow_pairs.hpp);
     // false: none of the shadow code. No part in the map and probe stages.
     bool direct_shadows = false;
+    // Some drawn cylinder mirrors on its inner face (docs/physics.md "Concave faces"):
+    // srefl_cylinder_inner_paths per cylinder whose side says so (SreflCylinders' side), and the
+    // number of lit paths in the edge test (the caustic's folds). self_occlusion: their own walls
+    // block their paths (the scene's occlusion, the exact method). false: none of that code.
+    bool concave_cylinders = false;
+    bool self_occlusion = false;
     // The exact spheres tabulated: the side n of each light x sphere's table (host/gl/sphere_tables.hpp,
     // glsl/floor/sphere_tables.glsl), one fetch a fragment instead of the solve; 0: the solve (the
     // default, and what every map takes). Ignored under the paper's method.

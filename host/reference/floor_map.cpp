@@ -2,8 +2,10 @@
 
 #include "reference/circle.hpp"
 #include "reference/cylinder.hpp"
+#include "reference/cylinder_faces.hpp"
 #include "reference/occlusion.hpp"
 #include "reference/polygon.hpp"
+#include "reference/quadrature.hpp"
 #include "reference/reach.hpp"
 #include "reference/sized_light.hpp"
 #include "reference/sized_light_exact.hpp"
@@ -86,13 +88,40 @@ double object_irradiance(const Object& o, const Light& light, Method method, glm
 bool inside_object(const Object& o, glm::dvec3 F) {
     const glm::dvec3 w = F - o.center;
     if (o.type == ObjectType::sphere) return glm::dot(w, w) < o.radius * o.radius;
-    if (o.type == ObjectType::cylinder) {
+    if (o.type == ObjectType::cylinder && !has_inner_face(o)) {  // a ring's or a cup's inside is lit
         const double along = glm::dot(w, o.axis);
         const glm::dvec3 off = w - along * o.axis;
         return std::abs(along) <= 0.5 * o.height && glm::dot(off, off) < o.radius * o.radius;
     }
     return false;
 }
+
+}  // namespace
+
+double cylinder_faces_term(const Scene& scene, size_t k, const Light& light, Method method, glm::dvec3 F,
+                           glm::dvec3 N, int* lit_paths) {
+    // The outer face's term where the side has it and the light sees it, plus each inner path;
+    // the inner paths' own wall blocks them where occlusion is on, the other objects each one. A
+    // light with a size lights the inner face from its center (its caustic stays sharp).
+    const Object& o = scene.objects[k];
+    const glm::dvec3 L = light.position;
+    const bool occlusion = scene.occlusion && method != Method::paper && scene.objects.size() > 1;
+    double e = 0.0;
+    int outer_lit = 0;
+    if (o.side == Side::both && sees_outer_face(L, o.center, o.axis, o.radius)) {
+        e = object_irradiance(o, light, method, F, N);
+        if (occlusion && e > 0.0 && term_blocked(scene, k, L, F)) e = 0.0;
+        outer_lit = e > 0.0;
+    }
+    const PathBlocked others = [&](glm::dvec3 S) { return occlusion && path_blocked(scene, k, L, S, F); };
+    int paths = 0;
+    e += cylinder_inner_irradiance_unblocked(F, N, L, light.intensity, o.center, o.axis, o.radius, o.height,
+                                             o.reflectance, scene.occlusion && method != Method::paper, others, &paths);
+    if (lit_paths) *lit_paths = paths + outer_lit;
+    return e;
+}
+
+namespace {
 
 // E at F, how many light x object terms are nonzero there (the twin of
 // srefl_floor_reflected_terms) and which: a change of either over a pixel marks an edge of some
@@ -125,11 +154,19 @@ Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3
             // The host's one decision (reference/reach.hpp) is the floor's: a disc lit from above
             // lights no floor, but it does light a ceiling.
             if (floor_only && !reflects(light, o)) continue;
-            double e = object_irradiance(o, light, method, F, N);
-            if (occlusion && e > 0.0 && term_blocked(scene, k, light.position, F)) e = 0.0;
+            double e = 0.0;
+            std::uint64_t folds = 0;
+            if (o.type == ObjectType::cylinder && has_inner_face(o)) {
+                int paths = 0;
+                e = cylinder_faces_term(scene, k, light, method, F, N, &paths);
+                folds = std::uint64_t(paths) << 40;
+            } else {
+                e = object_irradiance(o, light, method, F, N);
+                if (occlusion && e > 0.0 && term_blocked(scene, k, light.position, F)) e = 0.0;
+            }
             t.E += e;
             t.lit += e > 0.0;
-            if (e > 0.0) t.which += term_hash(term);
+            if (e > 0.0) t.which += term_hash(term + folds);
         }
     return t;
 }
@@ -149,6 +186,59 @@ double grid_mean(const Scene& scene, Method method, const FloorGrid& grid, int i
     for (int b = 0; b < k; ++b)
         for (int a = 0; a < k; ++a) sum += floor_terms(scene, method, floor_point(grid, i + (a + 0.5) / k, j + (b + 0.5) / k)).E;
     return sum / (k * k);
+}
+
+// A pixel that a fold of a concave face's caustic crosses (docs/physics.md "Concave faces"): E
+// has a 1/sqrt singularity on the fold's lit side, which a midpoint grid converges to slowly (its
+// 32 x 32 grid is 5-15 % off in such pixels). So the mean is taken row by row: Gauss-Legendre over
+// the rows (kFoldRows), and along each row the places where the lit paths change (the folds, the
+// rims' edges: a change of `which`, 64 samples then bisection) split it into pieces, each
+// integrated after u = a + (b - a)(1 - cos(pi t))/2, whose du vanishes like the square root's
+// pole grows at both ends, by Gauss-Legendre (kFoldNodes). A row that meets the fold twice within
+// 1/64 of the pixel (near the fold's tangent point) merges the two.
+constexpr int kFoldRows = 24, kFoldNodes = 16, kFoldSamples = 64;
+
+double fold_mean(const Scene& scene, Method method, const FloorGrid& grid, int i, int j) {
+    static const GaussLegendre rows = gauss_legendre(kFoldRows), nodes = gauss_legendre(kFoldNodes);
+    double sum = 0.0;
+    for (int r = 0; r < kFoldRows; ++r) {
+        const double v = 0.5 * (rows.nodes[size_t(r)] + 1.0);
+        auto at = [&](double u) { return floor_terms(scene, method, floor_point(grid, i + u, j + v)); };
+        std::vector<double> cuts{0.0};
+        Terms prev = at(0.0);
+        for (int m = 1; m <= kFoldSamples; ++m) {
+            const double u = double(m) / kFoldSamples;
+            const Terms cur = at(u);
+            if (cur.which != prev.which || cur.lit != prev.lit) {
+                double a = double(m - 1) / kFoldSamples, b = u;
+                for (int it = 0; it < 48; ++it) {
+                    const double c = 0.5 * (a + b);
+                    const Terms t = at(c);
+                    (t.which == prev.which && t.lit == prev.lit ? a : b) = c;
+                }
+                cuts.push_back(0.5 * (a + b));
+            }
+            prev = cur;
+        }
+        cuts.push_back(1.0);
+        double row = 0.0;
+        for (size_t p = 0; p + 1 < cuts.size(); ++p) {
+            const double a = cuts[p], b = cuts[p + 1];
+            for (int n = 0; n < kFoldNodes; ++n) {
+                const double t = 0.5 * (nodes.nodes[size_t(n)] + 1.0);
+                const double u = a + (b - a) * 0.5 * (1.0 - std::cos(M_PI * t));
+                const double du = (b - a) * 0.5 * M_PI * std::sin(M_PI * t) * 0.5;  // 0.5: t's [-1, 1] -> [0, 1]
+                row += nodes.weights[size_t(n)] * du * at(u).E;
+            }
+        }
+        sum += 0.5 * rows.weights[size_t(r)] * row;
+    }
+    return sum;
+}
+
+bool has_concave_face(const Scene& scene) {
+    return std::any_of(scene.objects.begin(), scene.objects.end(),
+                       [](const Object& o) { return o.type == ObjectType::cylinder && has_inner_face(o); });
 }
 
 // The trapezoidal mean over the (k+1)^2 lattice u, v = a/k, b/k, and whether the lit terms (their
@@ -187,11 +277,14 @@ double floor_irradiance(const Scene& scene, Method method, glm::dvec3 F) { retur
 
 Image floor_map(const Scene& scene, Method method, const FloorGrid& grid) {
     Image image(grid.width, grid.height);
+    const bool folds = has_concave_face(scene);
     auto rows = [&](int first, int step) {
         for (int j = first; j < grid.height; j += step)
             for (int i = 0; i < grid.width; ++i) {
                 const LatticeMean m = lattice_mean(scene, method, grid, i, j, kBaseSubsamples);
-                image.at(i, j) = float(m.edge ? grid_mean(scene, method, grid, i, j, kEdgeSubsamples) : m.mean);
+                image.at(i, j) = float(!m.edge ? m.mean
+                                       : folds ? fold_mean(scene, method, grid, i, j)
+                                               : grid_mean(scene, method, grid, i, j, kEdgeSubsamples));
             }
     };
     const int n = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 16u));

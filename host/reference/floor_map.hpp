@@ -46,6 +46,13 @@ double floor_irradiance(const Scene& scene, Method method, glm::dvec3 F);
 // `srefl probe --cpu` prints it.
 double receiver_irradiance(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3 N);
 
+// The term of light `light` and cylinder scene.objects[k] with a concave face (side inner or both;
+// docs/physics.md "Concave faces") at the receiver (F, N): its outer face's term where it has one,
+// plus every inner path's, each blocked as the scene's occlusion says (its own wall included);
+// lit_paths (if given): how many paths light F (the map's edge test sees a fold by it).
+double cylinder_faces_term(const Scene& scene, size_t k, const Light& light, Method method, glm::dvec3 F,
+                           glm::dvec3 N, int* lit_paths = nullptr);
+
 // The map of pixel means of floor_irradiance over the grid (both cores).
 Image floor_map(const Scene& scene, Method method, const FloorGrid& grid);
 

@@ -107,7 +107,11 @@ bool term_blocked(const Scene& scene, size_t mirror, glm::dvec3 L, glm::dvec3 F)
     if (scene.objects.size() < 2) return false;
     const ReflectionPoint s = object_reflection_point(F, L, scene.objects[mirror]);
     if (!s.found) return false;
-    const glm::dvec3 Sa = glm::mix(s.S, L, kOcclusionEndTrim), Sb = glm::mix(s.S, F, kOcclusionEndTrim);
+    return path_blocked(scene, mirror, L, s.S, F);
+}
+
+bool path_blocked(const Scene& scene, size_t mirror, glm::dvec3 L, glm::dvec3 S, glm::dvec3 F) {
+    const glm::dvec3 Sa = glm::mix(S, L, kOcclusionEndTrim), Sb = glm::mix(S, F, kOcclusionEndTrim);
     for (size_t k = 0; k < scene.objects.size(); ++k) {
         if (k == mirror) continue;
         const Object& blocker = scene.objects[k];

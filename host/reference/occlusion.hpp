@@ -54,6 +54,8 @@ ReflectionPoint object_reflection_point(glm::dvec3 F, glm::dvec3 L, const Object
 // block its own term. Where S is not found the term is not blocked. A light with a size is
 // tested from its center (the caller passes its position).
 bool term_blocked(const Scene& scene, size_t mirror, glm::dvec3 L, glm::dvec3 F);
+// The same for one given path L -> S -> F of that mirror (a concave face has several).
+bool path_blocked(const Scene& scene, size_t mirror, glm::dvec3 L, glm::dvec3 S, glm::dvec3 F);
 
 // The legs L-S and S-F are tested short of S by this share of their length, so that a blocker
 // meeting the path only at S (the mirror listed twice, an object touching the mirror there) does

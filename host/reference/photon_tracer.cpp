@@ -161,6 +161,41 @@ bool hit_object(const Pair& p, glm::dvec3 origin, glm::dvec3 d, glm::dvec3& hit,
     return true;
 }
 
+// A cylinder with a concave face (docs/physics.md "Concave faces"): the ray's hits on its side
+// surface within the height, each on the face it meets (from outside: the outer face; from
+// inside: the inner one), kept where that face mirrors. With occlusion the first hit alone stops
+// the ray (a face that does not mirror absorbs it); without, every mirror hit reflects a copy.
+int cylinder_face_hits(const Object& o, glm::dvec3 origin, glm::dvec3 d, bool first_only, glm::dvec3 hits[2],
+                       glm::dvec3 outs[2]) {
+    const glm::dvec3 a = o.axis, oc = origin - o.center;
+    const glm::dvec3 op = oc - glm::dot(oc, a) * a, dp = d - glm::dot(d, a) * a;
+    const double A = glm::dot(dp, dp), B = glm::dot(op, dp), c = glm::dot(op, op) - o.radius * o.radius;
+    if (!(A > 0.0)) return 0;
+    const double disc = B * B - A * c;
+    if (disc < 0.0) return 0;
+    const double sq = std::sqrt(disc);
+    // The roots of A t^2 + 2 B t + c, each from the form without cancellation.
+    const double q = B >= 0.0 ? -(B + sq) : -(B - sq);
+    double t[2] = {q / A, q != 0.0 ? c / q : 0.0};
+    if (t[0] > t[1]) std::swap(t[0], t[1]);
+    int n = 0;
+    for (double tk : t) {
+        if (!(tk > 0.0)) continue;
+        const glm::dvec3 rel = oc + tk * d;
+        if (std::abs(glm::dot(rel, a)) > 0.5 * o.height) continue;
+        const glm::dvec3 m = (op + tk * dp) / o.radius;  // outward
+        const bool inner = glm::dot(d, m) > 0.0;
+        const bool mirrors = inner ? o.side != Side::outer : o.side != Side::inner;
+        if (mirrors) {
+            hits[n] = o.center + rel;
+            outs[n] = d - 2.0 * glm::dot(d, m) * m;
+            ++n;
+        }
+        if (first_only) break;
+    }
+    return n;
+}
+
 // Nearest-hit tracing (docs/physics.md "Occlusion"): whether the ray origin + t d meets object o
 // at some t in (0, t_max) -- a sphere's or a cylinder's side surface at a root of its quadratic
 // (the cylinder's within its height), a disc's or polygon's plane inside its outline. Written
@@ -211,7 +246,9 @@ bool ray_blocked(const std::vector<Object>& objects, size_t self, glm::dvec3 ori
 // scene's objects, p's own at index self), a photon counts only if its first hit is p's object
 // and its reflected ray reaches the floor before any other object.
 void trace_range(const Pair& p, long long first, long long last, double power, Rng& rng,
-                 const FloorGrid& grid, std::vector<double>& acc, const std::vector<Object>* blockers, size_t self) {
+                 const FloorGrid& grid, std::vector<double>& acc, const std::vector<Object>* blockers, size_t self,
+                 bool occlusion) {
+    const bool concave = p.object.type == ObjectType::cylinder && has_inner_face(p.object);
     const glm::dvec3 L = p.light.position;
     const double weight = power * p.object.reflectance;
     const double inv_dx = 1.0 / grid.dx(), inv_dz = 1.0 / grid.dz();
@@ -235,20 +272,26 @@ void trace_range(const Pair& p, long long first, long long last, double power, R
         } else {
             d = cone_direction(p.axis, p.e1, p.e2, p.one_minus_cos, rng);
         }
-        glm::dvec3 hit, out;
-        if (!hit_object(p, origin, d, hit, out)) continue;
-        // From L above the floor to a hit above it, the straight path stays above: anything else
-        // met the floor first (or hit the mirror under the floor).
-        if (!(origin.y > 0.0) || !(hit.y > 0.0) || !(out.y < 0.0)) continue;
-        const double s = -hit.y / out.y;
-        if (blockers) {
-            const double t_hit = glm::dot(hit - origin, d) / glm::dot(d, d);
-            if (ray_blocked(*blockers, self, origin, d, t_hit) || ray_blocked(*blockers, self, hit, out, s)) continue;
+        glm::dvec3 hits[2], outs[2];
+        const int n_hits = concave ? cylinder_face_hits(p.object, origin, d, occlusion, hits, outs)
+                                   : int(hit_object(p, origin, d, hits[0], outs[0]));
+        for (int h = 0; h < n_hits; ++h) {
+            const glm::dvec3 hit = hits[h], out = outs[h];
+            // From L above the floor to a hit above it, the straight path stays above: anything else
+            // met the floor first (or hit the mirror under the floor).
+            if (!(origin.y > 0.0) || !(hit.y > 0.0) || !(out.y < 0.0)) continue;
+            const double s = -hit.y / out.y;
+            if (blockers) {
+                const double t_hit = glm::dot(hit - origin, d) / glm::dot(d, d);
+                if (ray_blocked(*blockers, self, origin, d, t_hit) || ray_blocked(*blockers, self, hit, out, s)) continue;
+            }
+            // A concave face's own wall: the reflected ray meets it again before the floor.
+            if (concave && occlusion && ray_meets(p.object, hit + 1e-9 * s * out, out, s)) continue;
+            const double fx = hit.x + s * out.x, fz = hit.z + s * out.z;
+            const double fi = std::floor((fx - grid.x0) * inv_dx), fj = std::floor((fz - grid.z0) * inv_dz);
+            if (fi < 0.0 || fj < 0.0 || fi >= grid.width || fj >= grid.height) continue;
+            acc[static_cast<size_t>(fj) * grid.width + static_cast<size_t>(fi)] += w;
         }
-        const double fx = hit.x + s * out.x, fz = hit.z + s * out.z;
-        const double fi = std::floor((fx - grid.x0) * inv_dx), fj = std::floor((fz - grid.z0) * inv_dz);
-        if (fi < 0.0 || fj < 0.0 || fi >= grid.width || fj >= grid.height) continue;
-        acc[static_cast<size_t>(fj) * grid.width + static_cast<size_t>(fi)] += w;
     }
 }
 
@@ -283,7 +326,7 @@ Image trace_photons(const Scene& scene, const FloorGrid& grid, long long photons
                                  static_cast<double>(photons_per_pair);
             const long long first = photons_per_pair * stream / kStreams;
             const long long last = photons_per_pair * (stream + 1) / kStreams;
-            trace_range(p, first, last, power, rng, grid, acc[stream], blockers, object_of[k]);
+            trace_range(p, first, last, power, rng, grid, acc[stream], blockers, object_of[k], scene.occlusion);
         }
     };
     const int n_threads =

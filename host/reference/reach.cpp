@@ -35,7 +35,8 @@ Reach polygon_reach(glm::dvec3 L, const Object& o) {
 // The outer surface is seen only from outside the circle of radius r around the axis.
 Reach cylinder_reach(glm::dvec3 L, const Object& o) {
     const glm::dvec3 d = L - o.center;
-    if (!(glm::length(d - glm::dot(d, o.axis) * o.axis) > o.radius))
+    // The inner face is seen from inside, and from outside over a rim (docs/physics.md "Concave faces").
+    if (!has_inner_face(o) && !(glm::length(d - glm::dot(d, o.axis) * o.axis) > o.radius))
         return {false, "light within the cylinder's radius beyond an open end: it sees only the inside"};
     const double top = o.center.y + 0.5 * o.height * std::abs(o.axis.y) +
                        o.radius * std::sqrt(std::max(0.0, 1.0 - o.axis.y * o.axis.y));
@@ -134,6 +135,7 @@ bool sized_closed_form_points(glm::dvec3 L, glm::dvec3 Lv, const Object& o, doub
 bool cylinder_may_touch(glm::dvec3 L, const Object& o, double x0, double z0, double x1, double z1, double margin) {
     const glm::dvec3 a = o.axis, V = L - o.center;
     const double La = glm::dot(V, a), Lp = glm::length(V - La * a);
+    if (has_inner_face(o)) return true;  // the concave face's paths: no bound derived (kept, never culled)
     if (!(Lp > o.radius)) return false;  // no outer surface seen (cylinder_reach)
     double far = 0.0, fa_lo = INFINITY, fa_hi = -INFINITY;
     for (glm::dvec3 F : {glm::dvec3(x0, 0, z0), glm::dvec3(x1, 0, z0), glm::dvec3(x0, 0, z1), glm::dvec3(x1, 0, z1)}) {

@@ -469,6 +469,12 @@ long double precise_irradiance(const Scene& scene, glm::dvec3 F) {
             // The host's one reach decision (reference/reach.hpp) is a decision, not arithmetic:
             // every path follows it, this one too.
             if (!ref::reflects(l, o)) continue;
+            // A concave face: the double reference (its roots bisected to the last bit of phi,
+            // 1e-16 against float32's 1e-7), as long double has no twin of it.
+            if (o.type == ObjectType::cylinder && has_inner_face(o)) {
+                E += ref::cylinder_faces_term(scene, k, l, Method::exact, F, {0.0, 1.0, 0.0});
+                continue;
+            }
             const TermLD t = term_E(l, o, Fl);
             if (!(t.E > 0)) continue;
             bool blocked = false;
@@ -487,6 +493,10 @@ double closed_form_irradiance(const Scene& scene, glm::dvec3 F) {
     for (const Light& l : scene.lights)
         for (size_t k = 0; k < scene.objects.size(); ++k) {
             if (!ref::reflects(l, scene.objects[k])) continue;
+            if (scene.objects[k].type == ObjectType::cylinder && has_inner_face(scene.objects[k])) {
+                E += ref::cylinder_faces_term(scene, k, l, Method::exact, F, {0.0, 1.0, 0.0});
+                continue;
+            }
             const double e = ref_term(l, scene.objects[k], F);
             if (e > 0.0 && !(occlusion && ref::term_blocked(scene, k, l.position, F))) E += e;
         }

@@ -12,9 +12,10 @@ def polygon(vs, R=1.0):
     o = {"type": "polygon", "vertices": vs}
     if R != 1.0: o["reflectance"] = R
     return o
-def cylinder(c, axis, r, h, R=1.0):
+def cylinder(c, axis, r, h, R=1.0, side=None):
     o = {"type": "cylinder", "center": c, "axis": axis, "radius": r, "height": h}
     if R != 1.0: o["reflectance"] = R
+    if side: o["side"] = side
     return o
 def circle(c, r, R=1.0, n=None):
     o = {"type": "circle", "center": c, "radius": r}
@@ -319,6 +320,29 @@ for o, tag in ((1e4, "1e4"), (1e6, "1e6")):
     add(f"filter_offset_{tag}", f"filtered edge, disc and light moved by ({tag}, 0, -{tag})",
         scene([o + 0.3, 1.0, -o + 0.2], [circle([o, d, -o], r)]), box(o - 0.6, -o - 0.4, 1.8), filter=True,
         why="float32 rounding only (measured 2.8e-7): positions relative to the map's center in double, as unfiltered")
+# 17. Concave faces (docs/physics.md "Concave faces"): a ring on the floor lit over its rim. The
+# reference is the double solver (its roots bisected to the last bit); E is infinite on the caustic,
+# so float32 and double disagree in the pixels the fold crosses: the bound is what they cost.
+ring = lambda **k: cylinder([0, 0.25, 0], [0, 1, 0], 1.0, 0.5, side="inner", **k)
+add("concave_ring", "a ring on the floor lit from outside over its rim: its caustic inside",
+    scene([1.6, 1.1, 0.3], [ring()]), box(0, 0, 1.1), bound=2e-3,
+    why="float32 root finding against double's, fold pixels included")
+# The cusp: a light far along +x makes the nephroid's cusp at x = -r/2 on the axis line.
+add("concave_ring_cusp", "floor points around the caustic's cusp (light 50 away: the nephroid's cusp)",
+    scene([50.0, 30.0, 0.0], [ring()]), box(-0.5, 0.0, 0.05), bound=2e-2,
+    why="a cusp: three roots meet, the float32 bracketing of g' misses a pair nearest it")
+add("concave_light_near_rim_plane", "the light 1e-4 over the rim's plane, outside the ring",
+    scene([1.6, 0.5 + 1e-4, 0.3], [ring()]), box(0, 0, 1.1), bound=2e-3,
+    why="grazing paths over the rim: float32's S_a against the height")
+add("concave_ring_height_1e-4", "a ring of height 1e-4 (a thin hoop) lit over its rim",
+    scene([1.6, 1.1, 0.3], [cylinder([0, 0.3, 0], [0, 1, 0], 1.0, 1e-4, side="inner")]), box(0, 0, 1.5), bound=2e-3,
+    why="float32 rounding of S_a against a height of 1e-4")
+add("concave_radius_1e6_offset", "a ring of radius 1e6 moved by (1e6, 0, -1e6), the light over its rim",
+    scene([1e6 + 1.6e6, 1.1e6, -1e6 + 0.3e6], [cylinder([1e6, 0.25e6, -1e6], [0, 1, 0], 1e6, 0.5e6, side="inner")]),
+    box(1e6, -1e6, 1.1e6), bound=2e-3, why="positions relative to the map's center in double; the rest scales")
+add("concave_bulb_inside", "a bulb inside a reflector (a light inside the cylinder, both faces)",
+    scene([0.1, 1.0, 0.05], [cylinder([0, 1.0, 0], [0, 1, 0], 0.6, 1.2, side="both")]), box(0, 0, 3.0), bound=2e-3,
+    why="float32 root finding against double's")
 with open(os.path.join(out, "catalog.json"), "w") as f:
     json.dump({"cases": cases}, f, indent=1); f.write("\n")
 print(len(cases), "cases")
