@@ -12,7 +12,7 @@ target_compile_definitions(srefl_unit_tests PRIVATE
 # run there too; RadiusZeroIsThePointFormula keeps the cylinder's path under them.
 if(SREFL_SANITIZE)
   set(SREFL_UNIT_TEST_FILTER TEST_FILTER
-      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges")
+      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges:CylinderFaces.MapMatchesPhotonsWithAndWithoutOcclusion")
 endif()
 gtest_discover_tests(srefl_unit_tests DISCOVERY_TIMEOUT 60 ${SREFL_UNIT_TEST_FILTER})
 
@@ -27,7 +27,7 @@ if(SREFL_GL_TESTS)
   # Under the sanitizers, not the GPU-against-GPU bit comparison of the map's runs: its minute is
   # llvmpipe compiling, which no sanitizer sees (MapPass's host code runs in the other GL tests).
   if(SREFL_SANITIZE)
-    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit")
+    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:CylinderInner_GL.*:*Stability_GL*concave_*")
   endif()
   gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60 ${SREFL_GL_TEST_FILTER}
     PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"

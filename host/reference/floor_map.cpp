@@ -190,7 +190,7 @@ double grid_mean(const Scene& scene, Method method, const FloorGrid& grid, int i
 
 // A pixel that a fold of a concave face's caustic crosses (docs/physics.md "Concave faces"): E
 // has a 1/sqrt singularity on the fold's lit side, which a midpoint grid converges to slowly (its
-// 32 x 32 grid is 5-15 % off in such pixels). So the mean is taken row by row: Gauss-Legendre over
+// 32 x 32 grid is 5-15 % off in such pixels, and the 5 x 5 lattice beside them). So the mean is taken row by row: Gauss-Legendre over
 // the rows (kFoldRows), and along each row the places where the lit paths change (the folds, the
 // rims' edges: a change of `which`, 64 samples then bisection) split it into pieces, each
 // integrated after u = a + (b - a)(1 - cos(pi t))/2, whose du vanishes like the square root's
@@ -246,6 +246,7 @@ bool has_concave_face(const Scene& scene) {
 struct LatticeMean {
     double mean;
     bool edge;
+    bool steep;  // E varies by more than 2x over the lattice (a pixel beside a caustic's fold)
 };
 
 LatticeMean lattice_mean(const Scene& scene, Method method, const FloorGrid& grid, int i, int j, int k) {
@@ -253,16 +254,18 @@ LatticeMean lattice_mean(const Scene& scene, Method method, const FloorGrid& gri
     int lo = 1 << 30, hi = -1;
     bool changes = false;
     std::uint64_t first = 0;
+    double e_lo = INFINITY, e_hi = 0.0;
     for (int b = 0; b <= k; ++b)
         for (int a = 0; a <= k; ++a) {
             const Terms t = floor_terms(scene, method, floor_point(grid, i + double(a) / k, j + double(b) / k));
             const double w = (a == 0 || a == k ? 0.5 : 1.0) * (b == 0 || b == k ? 0.5 : 1.0);
             sum += w * t.E;
+            e_lo = std::min(e_lo, t.E), e_hi = std::max(e_hi, t.E);
             lo = std::min(lo, t.lit), hi = std::max(hi, t.lit);
             if (a == 0 && b == 0) first = t.which;
             changes = changes || t.which != first;
         }
-    return {sum / (k * k), lo != hi || changes};
+    return {sum / (k * k), lo != hi || changes, e_hi > 2.0 * e_lo};
 }
 
 }  // namespace
@@ -282,9 +285,10 @@ Image floor_map(const Scene& scene, Method method, const FloorGrid& grid) {
         for (int j = first; j < grid.height; j += step)
             for (int i = 0; i < grid.width; ++i) {
                 const LatticeMean m = lattice_mean(scene, method, grid, i, j, kBaseSubsamples);
-                image.at(i, j) = float(!m.edge ? m.mean
-                                       : folds ? fold_mean(scene, method, grid, i, j)
-                                               : grid_mean(scene, method, grid, i, j, kEdgeSubsamples));
+                // Beside a fold the 1/sqrt tail is steep for the lattice's trapezoids too.
+                image.at(i, j) = float(folds && (m.edge || m.steep) ? fold_mean(scene, method, grid, i, j)
+                                       : m.edge                   ? grid_mean(scene, method, grid, i, j, kEdgeSubsamples)
+                                                                  : m.mean);
             }
     };
     const int n = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 16u));

@@ -215,14 +215,18 @@ void expect_photons_agree(const Scene& scene, const FloorGrid& grid, long long p
         }
     ASSERT_GT(n, 20);
     EXPECT_LT(chi2 / n, max_chi2) << n << " pixels";
-    EXPECT_NEAR(sum_ph / sum_ref, 1.0, 5e-3);  // total power: 1e7 photons, well under 1e-3 noise
+    EXPECT_NEAR(sum_ph / sum_ref, 1.0, 5e-3);  // total power: ~1e6 photons on the floor, 1e-3 noise
 }
 
 TEST(CylinderFaces, MapMatchesPhotonsWithAndWithoutOcclusion) {
+    // 24 x 24 pixels (their means near the folds integrated row by row, floor_map.hpp), 3e6
+    // photons: >= 50 expected a pixel where compared. The chi^2 bound: its mean over ~400 pixels
+    // has a standard deviation of ~0.07 at the photon noise alone; 1.5 leaves room for the fold
+    // pixels' quadrature (at 12 x 12 one pixel by the cusp is 28 % off: chi^2 3.8).
     FloorGrid grid{-1.2, -1.2, 1.2, 1.2, 24, 24};
     for (bool occ : {false, true}) {
         SCOPED_TRACE(occ ? "occlusion" : "no occlusion");
-        expect_photons_agree(ring_scene(Side::inner, occ, {1.6, 1.1, 0.3}), grid, 4'000'000, 1.3);
+        expect_photons_agree(ring_scene(Side::inner, occ, {1.6, 1.1, 0.3}), grid, 3'000'000, 1.5);
     }
 }
 
