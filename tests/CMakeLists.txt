@@ -15,7 +15,7 @@ target_compile_definitions(srefl_unit_tests PRIVATE
 # routes' code under the sanitizers).
 if(SREFL_SANITIZE)
   set(SREFL_UNIT_TEST_FILTER TEST_FILTER
-      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges:RoughMirror.ClosedFormAgainstTheIntegral:RoughMirror.QuadratureAgreesWithPhotons:RoughMirror.StiffCases:RoughMirror.SizedLightAgreesWithPhotons")
+      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges:RoughMirror.ClosedFormAgainstTheIntegral:RoughMirror.QuadratureAgreesWithPhotons:RoughMirror.StiffCases:RoughMirror.SizedLightAgreesWithPhotons:CylinderFaces.MapMatchesPhotonsWithAndWithoutOcclusion")
 endif()
 gtest_discover_tests(srefl_unit_tests DISCOVERY_TIMEOUT 60 ${SREFL_UNIT_TEST_FILTER})
 
@@ -32,7 +32,7 @@ if(SREFL_GL_TESTS)
   if(SREFL_SANITIZE)
     # Nor the camera view's comparisons (CameraView_GL): llvmpipe's and the double ray tracer's
     # seconds; their host code runs in render's CLI test.
-    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:CameraView_GL.*")
+    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:CameraView_GL.*:CylinderInner_GL.*:*Stability_GL*concave_*")
   endif()
   gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60 ${SREFL_GL_TEST_FILTER}
     PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"

@@ -138,7 +138,11 @@ bool term_blocked(const Scene& scene, size_t mirror, glm::dvec3 L, glm::dvec3 F)
     if (scene.objects.size() < 2) return false;
     const ReflectionPoint s = object_reflection_point(F, L, scene.objects[mirror]);
     if (!s.found) return false;
-    const auto [Sa, Sb] = path_legs(L, glm::dvec4(s.S, 1.0), F);
+    return path_blocked(scene, mirror, L, s.S, F);
+}
+
+bool path_blocked(const Scene& scene, size_t mirror, glm::dvec3 L, glm::dvec3 S, glm::dvec3 F) {
+    const auto [Sa, Sb] = path_legs(L, glm::dvec4(S, 1.0), F);
     for (size_t k = 0; k < scene.objects.size(); ++k) {
         if (k == mirror) continue;
         const Object& blocker = scene.objects[k];
