@@ -25,9 +25,11 @@ if(SREFL_GL_TESTS)
   target_compile_definitions(srefl_gl_tests PRIVATE
     SREFL_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
   # Under the sanitizers, not the GPU-against-GPU bit comparison of the map's runs: its minute is
-  # llvmpipe compiling, which no sanitizer sees (MapPass's host code runs in the other GL tests).
+  # llvmpipe compiling, which no sanitizer sees (MapPass's host code runs in the other GL tests);
+  # nor the headers' error statements measured again (HeaderErrors_GL: llvmpipe compiling every
+  # library function and the double references' quadratures, code the other tests run there).
   if(SREFL_SANITIZE)
-    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit")
+    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:HeaderErrors_GL.*")
   endif()
   gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60 ${SREFL_GL_TEST_FILTER}
     PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"

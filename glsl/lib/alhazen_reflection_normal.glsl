@@ -13,10 +13,14 @@
 // Start at the middle of the arc of S seen from both ends (alpha in
 // [max(0, phi - acos(r/b)), min(phi, acos(r/a))]), then SREFL_ALHAZEN_REFLECTION_NORMAL_STEPS
 // Halley steps, each rotating m by delta as normalize((1 - delta^2/3) m + delta m_perp), a
-// rotation exact to O(delta^5). No trigonometry, no branches in the loop. Error: see
+// rotation exact to O(delta^5). No trigonometry, no branches in the loop. Its effect on E: see
 // the callers' headers (the sphere's: 2 steps reach the float32 floor over 1000 random scenes;
 // the mirror kinds that call it name no other, so a scene's shader holds no kind it lacks). C++ twin: srefl::ref::alhazen_reflection_normal
 // (host/reference/sphere.hpp; an Illinois root there).
+// Error: float32 <= 1.1e-6 rad (r = 1, a 1.001 to 100, b 1.001 to 1000, phi over the arc seen from
+//   both; 2e4 inputs; 2 Halley steps against the converged root; where both find one); model 0
+//   (exact: the root of the law of reflection);
+//   measured by HeaderErrors_GL.alhazen_reflection_normal
 #ifndef SREFL_ALHAZEN_REFLECTION_NORMAL
 #define SREFL_ALHAZEN_REFLECTION_NORMAL
 #ifndef SREFL_ALHAZEN_REFLECTION_NORMAL_STEPS

@@ -1,6 +1,9 @@
 // srefl_circle_coverage_paper: the paper's forward test: is floor point F in the patch circle?
 //   F  the floor point; L the light; P the disc's center, r its radius (horizontal disc)
 // Returns 1.0 inside the circle of srefl_circle_patch_paper, else 0.0. Squared lengths compared.
+// Error: float32 <= 1.3e-7 band (96^2 floor maps over the patch, horizontal disc, the light 0.05 d
+//   to 0.95 d under its plane); model 0 (exact for a horizontal disc);
+//   measured by HeaderErrors_GL.circle_coverage_paper
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_COVERAGE_PAPER
 #define SREFL_CIRCLE_COVERAGE_PAPER

@@ -7,6 +7,9 @@
 // F on the light's side of the disc's plane, F -> L' crossing it within r, at or above the
 // floor), else 0. Any disc orientation, any receiver.
 // Twin: srefl::ref::circle_irradiance_exact_at.
+// Error: float32 <= 2.0e-7 rel-L1 (8192 receivers of any normal in [-3, 3] x [0, 3] x [-3, 3] a
+//   scene, a horizontal disc with the light below and offset, one tilted 30 deg, |L - P| ~ 1); model
+//   0 (exact); measured by HeaderErrors_GL.circle_irradiance_exact_at
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_IRRADIANCE_EXACT_AT
 #define SREFL_CIRCLE_IRRADIANCE_EXACT_AT

@@ -24,6 +24,12 @@
 // straddles the rim.
 // Measured against the floor map's pixel means (32 x 32 refined edges), tests/gl/test_filtered_edge.cpp.
 // Twin: srefl::ref::circle_irradiance_filtered (host/reference/filtered_edge.hpp).
+// Error: float32 <= 4.6e-7 rel-L1 (64^2 floor maps over the lit patch and a tenth around, a
+//   horizontal disc with the light below and offset, one tilted 30 deg, |L - P| ~ 1, rho/|L - P| 0
+//   to 0.3, the map's own pixel); model <= 2.5e-3 rel-L1 (against the pixel's mean of the exact
+//   point formula (32^2 sub-samples), 32^2 maps, point lights, a horizontal disc with the light
+//   below and offset, one tilted 30 deg, |L - P| ~ 1);
+//   measured by HeaderErrors_GL.circle_irradiance_filtered
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_IRRADIANCE_FILTERED
 #define SREFL_CIRCLE_IRRADIANCE_FILTERED

@@ -11,6 +11,9 @@
 // L and P are the same for many fragments, compute them once and call
 // srefl_circle_irradiance_patch (the project's floor shader does). The floor's form of
 // srefl_circle_irradiance_paper_at (F.y = 0, N = (0, 1, 0)).
+// Error: float32 <= 1.6e-7 rel-L1 (64^2 floor maps over the lit patch and a tenth around,
+//   horizontal disc, the light 0.05 d to 0.95 d under its plane); model 0 (exact for a horizontal
+//   disc); measured by HeaderErrors_GL.circle_irradiance_paper
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_IRRADIANCE_PAPER
 #define SREFL_CIRCLE_IRRADIANCE_PAPER

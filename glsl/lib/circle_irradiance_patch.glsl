@@ -7,6 +7,9 @@
 //   RI    R I, reflectance times the light's intensity [W/sr]
 // Returns R I cos(theta)/|F - L'|^2 [W/m^2] inside the patch circle, else 0 (also for the
 // sentinel r1 < 0: no reflection reaches the floor).
+// Error: float32 <= 1.6e-7 rel-L1 (64^2 floor maps over the lit patch and a tenth around, the
+//   characteristic points from the host in double, the light 0.05 d to 0.95 d under the disc); model
+//   0 (exact for a horizontal disc); measured by HeaderErrors_GL.circle_irradiance_patch
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_IRRADIANCE_PATCH
 #define SREFL_CIRCLE_IRRADIANCE_PATCH

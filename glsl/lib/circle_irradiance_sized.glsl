@@ -16,17 +16,24 @@
 // Ignored: the osculating circle's departure from the rim's image across the cap, the weight's
 // cubic terms, N's horizon cutting the cone (grazing receivers).
 // Twin: srefl::ref::circle_irradiance_sized (host/reference/sized_light.hpp).
-// Measured (tests/unit/test_sized_light_closed.cpp, SizedLightClosed.DiscErrorTable: rel-L1 along
-// a line across the patch against circle_irradiance_sized_cone / max |error| over the peak; the
-// twin in double, the cone quadrature to ~1e-9):
+// Along one line across the patch (tests/unit/test_sized_light_closed.cpp,
+// SizedLightClosed.DiscErrorTable: rel-L1 against circle_irradiance_sized_cone / max |error| over
+// the peak; the twin in double, the cone quadrature to ~1e-9; a line along the light's offset,
+// where the error is smallest, so these understate the whole map's):
 //   rho/|L - P|               1e-3            1e-2            0.03            0.1             0.3
 //   horizontal, light below   1.0e-15/3.0e-12 5.5e-12/3.7e-10 4.2e-10/1.0e-08 5.1e-08/4.0e-07 3.9e-06/1.2e-05
 //   horizontal, light offset  4.6e-15/1.4e-11 1.2e-11/4.8e-10 2.0e-09/3.6e-08 6.0e-07/3.6e-06 1.6e-04/3.7e-04
 //   tilted 17 deg             1.7e-15/3.9e-12 2.4e-11/1.6e-08 1.1e-09/4.0e-08 1.3e-07/1.6e-06 1.1e-05/5.3e-05
 //   tilted 30 deg             4.3e-13/6.7e-10 4.3e-10/6.7e-08 1.1e-08/6.2e-07 3.9e-07/6.9e-06 9.5e-06/5.8e-05
-// The rel-L1 grows as (rho/|L - P|)^4 or faster (the dropped terms are third order in beta, in a
-// penumbra O(beta) wide). In float32 (llvmpipe) the GPU map's error is float's instead (1.5e-4 over
-// tests/gl/test_floor_sized.cpp's maps at rho/D = 0.01, the same at 0.3).
+// Over whole maps (HeaderErrors_GL, rel-L1 at rho/|L - P| 0.01, 0.03, 0.1, 0.3): below 7.5e-11,
+// 1.6e-8, 2.3e-6, 2.0e-4; offset 2.0e-8, 5.7e-7, 2.3e-5, 7.7e-4; tilted 30 deg 7.9e-9, 2.9e-7,
+// 1.3e-5, 4.6e-4: it grows as about (rho/|L - P|)^3 (the dropped terms are third order in beta,
+// in a penumbra O(beta) wide). Float32 adds at most 3.9e-7 at every size.
+// Error: float32 <= 5.0e-7 rel-L1 (64^2 floor maps over the lit patch and a tenth around, a
+//   horizontal disc with the light below and offset, one tilted 30 deg, |L - P| ~ 1, rho/|L - P|
+//   0.01 to 0.3); model <= 8.1e-4 rel-L1 (against the cone quadrature, 32^2 maps, the same scenes
+//   and rho/|L - P| 0.01 to 0.3, worst at 0.3 offset);
+//   measured by HeaderErrors_GL.circle_irradiance_sized
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_IRRADIANCE_SIZED
 #define SREFL_CIRCLE_IRRADIANCE_SIZED

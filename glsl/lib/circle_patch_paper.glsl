@@ -6,6 +6,8 @@
 // r1 = r (2d - yl)/h; r1 = -1.0 (the sentinel) when no reflection reaches the floor.
 // Caution: it divides by h, so center and radius lose all float32 precision as h -> 0+;
 // srefl_disc_coverage is the stable per-fragment form.
+// Error: float32 <= 1.6e-6 rel (of r1; 2e4 random lights 0.05 d to 0.95 d under a horizontal disc,
+//   r 0.1 to 1); model 0 (exact); measured by HeaderErrors_GL.circle_patch_paper
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_PATCH_PAPER
 #define SREFL_CIRCLE_PATCH_PAPER

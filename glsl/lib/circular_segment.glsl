@@ -11,6 +11,9 @@
 // and its series to x^9 (truncation 1e-12): sqrt and division only, float rounding only; there
 // theta - s c >= 0.018 and the terms no longer cancel badly.
 // Twin: srefl::ref::circular_segment (host/reference/sized_light.hpp).
+// Error: float32 <= 7.0e-7 abs (2e4 theta over [0, pi], dense at both ends); model 0 (exact: the
+//   series' truncation, 4e-7 relative, is below float32's);
+//   measured by HeaderErrors_GL.circular_segment
 #ifndef SREFL_CIRCULAR_SEGMENT
 #define SREFL_CIRCULAR_SEGMENT
 #include "lib/constants.glsl"

@@ -18,6 +18,9 @@
 // Float32 against the twin (tests/gl/test_cone_trace_ellipse.cpp, llvmpipe): center 2.2e-7 of
 // |F - P| + |S - P|, the support and its point <= 9e-6 of A.
 // Twin: srefl::ref::cone_trace_ellipse (host/reference/cone_trace_ellipse.hpp).
+// Error: float32 <= 1.7e-5 rel (the center over |F - P| + |S - P|, the axes over A; 2e4 random
+//   apexes and balls 0.1 to 3 off planes tilted to 60 deg, rho to 0.9 of the ball's clearance);
+//   model 0 (exact); measured by HeaderErrors_GL.cone_trace_ellipse
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CONE_TRACE_ELLIPSE
 #define SREFL_CONE_TRACE_ELLIPSE

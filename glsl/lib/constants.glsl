@@ -6,6 +6,8 @@
 // turns negative), so their guards keep tan finite and positive. (This file goes into every
 // shader: its comment names no file of the light-size code, which a point-light shader must not
 // hold, tests/unit/test_shader_compose.cpp.)
+// Error: float32 0 (abs 0 over the five constants against the floats nearest their values); model
+//   0 (exact); measured by HeaderErrors_GL.constants
 #ifndef SREFL_CONSTANTS
 #define SREFL_CONSTANTS
 #define SREFL_PI 3.14159265358979

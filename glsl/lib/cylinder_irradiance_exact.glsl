@@ -22,6 +22,9 @@
 // 2 steps, the default, reach the float32 floor.
 // The floor's form of srefl_cylinder_irradiance_exact_at (N = (0, 1, 0)).
 // C++ twin: srefl::ref::cylinder_irradiance_exact (host/reference/cylinder.hpp).
+// Error: float32 <= 2.3e-7 rel-L1 (64^2 floor maps over the lit part of [-12, 12]^2, vertical
+//   beside, horizontal below, oblique; r 0.4 to 0.5); model 0 (exact);
+//   measured by HeaderErrors_GL.cylinder_irradiance_exact
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CYLINDER_IRRADIANCE_EXACT
 #define SREFL_CYLINDER_IRRADIANCE_EXACT

@@ -15,8 +15,11 @@
 // E_perp = R I r c/((1 + kappa^2)(s_perp + t_perp)(r c (s_perp + t_perp) + 2 s_perp t_perp)),
 // E = E_perp max(N.(S - F), 0)/t, written as a product so grazing incidence (c -> 0) gives 0, not 1/0.
 // The formula matches a finite-difference Jacobian of the traced ray map to <= 1e-6 over 3000
-// random configurations (tests/unit/test_cylinder_reference.cpp). Float32 error: phase 2's check.
+// random configurations (tests/unit/test_cylinder_reference.cpp).
 // C++ twin: srefl::ref::cylinder_irradiance_exact_at (host/reference/cylinder.hpp).
+// Error: float32 <= 2.9e-7 rel-L1 (8192 receivers a scene as circle_irradiance_exact_at's, the
+//   three cylinders of cylinder_irradiance_exact); model 0 (exact);
+//   measured by HeaderErrors_GL.cylinder_irradiance_exact_at
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CYLINDER_IRRADIANCE_EXACT_AT
 #define SREFL_CYLINDER_IRRADIANCE_EXACT_AT

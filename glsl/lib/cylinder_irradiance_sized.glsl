@@ -30,6 +30,10 @@
 // kinds holds to rho/D = 0.03 only. Float32 error: the GPU's maps against the twin's, <= 5.2e-7 (the same test).
 // Not modelled: a light that reaches under the floor (the center's L.y > 0 decides).
 // C++ twin: srefl::ref::cylinder_irradiance_sized (host/reference/cylinder.hpp).
+// Error: float32 <= 3.0e-7 rel-L1 (64^2 floor maps over the lit part of [-12, 12]^2, vertical
+//   beside, horizontal below, oblique, rho/|L - C| 0.01 to 0.3); model <= 5.9e-2 rel-L1 (against the
+//   light's surface integral at 16 x 32 nodes, 10^2 maps, vertical beside and horizontal below,
+//   rho/|L - C| 0.01, 0.1, 0.3, worst at 0.3); measured by HeaderErrors_GL.cylinder_irradiance_sized
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CYLINDER_IRRADIANCE_SIZED
 #define SREFL_CYLINDER_IRRADIANCE_SIZED

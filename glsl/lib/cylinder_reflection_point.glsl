@@ -8,6 +8,9 @@
 // Returns (S, 1); (0, 0) where there is none: no point of the cross-section seen from both
 // L_perp and F_perp, or |S_a| > h/2.
 // Twin: ref::cylinder_reflection_point (reference/cylinder.hpp).
+// Error: float32 <= 4.5e-7 of-scene (2e4 random cylinders, the light 1.01 r to 20 r and the
+//   receiver to 100 r from the axis; where both find one); model 0 (exact);
+//   measured by HeaderErrors_GL.cylinder_reflection_point
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CYLINDER_REFLECTION_POINT
 #define SREFL_CYLINDER_REFLECTION_POINT

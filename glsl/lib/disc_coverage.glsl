@@ -8,6 +8,9 @@
 // Stability: Q = F + s (L' - F) with s = b/(a + b), a = (L - P).n and b = (F - P).n of the same
 // sign: a sum, never a difference, so it stays accurate as the light nears the plane (a -> 0),
 // where the paper's forward form divides by h = a.
+// Error: float32 <= 3.8e-7 band (96^2 floor maps over the patches, a horizontal disc with the
+//   light below and offset, one tilted 30 deg, |L - P| ~ 1, and the light 1e-3 and 1e-2 off the
+//   plane); model 0 (exact); measured by HeaderErrors_GL.disc_coverage
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_DISC_COVERAGE
 #define SREFL_DISC_COVERAGE

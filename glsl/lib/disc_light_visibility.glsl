@@ -17,6 +17,10 @@
 //   horizontal    3.0e-5/6.4e-4   1.9e-4/2.0e-3   9.6e-4/6.9e-3   6.6e-3/2.3e-2
 //   tilted 22 deg 4.1e-5/8.5e-4   4.1e-4/5.7e-3   3.3e-3/2.1e-2   1.9e-2/7.5e-2
 // (the tilted trace's shift from Q0, O(beta^2), moves the penumbra).
+// Error: float32 <= 4.0e-6 abs (of the fraction, 64^2 maps over the shadow, the light 2 over the
+//   floor, rho/|L - F| 0.01 to 0.3, a disc of radius 0.3 halfway, horizontal and tilted 22 deg);
+//   model <= 6.5e-2 abs (of the fraction against a quadrature over the light's directions, 20^2
+//   maps, the same cases, worst at 0.3 tilted); measured by HeaderErrors_GL.disc_light_visibility
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_DISC_LIGHT_VISIBILITY
 #define SREFL_DISC_LIGHT_VISIBILITY

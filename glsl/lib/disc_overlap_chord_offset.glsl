@@ -5,6 +5,8 @@
 // is exact in floating point: Sterbenz), so the sum does not cancel: coincident circles (d small)
 // and a small trace on a large rim keep their digits (srefl_disc_overlap_fraction's float32 error
 // fell from 3.5e-6 to 4.5e-7 with it). Twin: srefl::ref::disc_overlap_chord_offset.
+// Error: float32 <= 1.3e-4 rel (of the smaller radius; 5e4 random crossing circles, r1/r2 1e-3 to
+//   1e3); model 0 (exact); measured by HeaderErrors_GL.disc_overlap_chord_offset
 #ifndef SREFL_DISC_OVERLAP_CHORD_OFFSET
 #define SREFL_DISC_OVERLAP_CHORD_OFFSET
 float srefl_disc_overlap_chord_offset(float d, float ri, float rj) {

@@ -11,6 +11,8 @@
 // 1e3 (tests/gl/test_probe_kinds.cpp, ProbeKinds_GL.OverlapFractionsFloat32); the former
 // acos(c) - c sqrt(1 - c^2) form was off by 1e-2 relative for a 0.07 trace fraction.
 // Twin: srefl::ref::disc_overlap_fraction.
+// Error: float32 <= 6.0e-7 abs (5e4 random pairs of circles, r1/r2 1e-3 to 1e3, d 0 to 1.2 (r1 +
+//   r2)); model 0 (exact); measured by HeaderErrors_GL.disc_overlap_fraction
 #ifndef SREFL_DISC_OVERLAP_FRACTION
 #define SREFL_DISC_OVERLAP_FRACTION
 #include "lib/circular_segment.glsl"

@@ -19,6 +19,9 @@
 // (2/3)(1 - d^2)^(3/2)/pi along the inward normal). Float32 error (DiscPolygonOverlap_GL.Float32,
 // llvmpipe): 2.2e-7 absolute in f, 5.9e-8 in m. Twin: srefl::ref::disc_polygon_overlap
 // (host/reference/disc_polygon_overlap.hpp).
+// Error: float32 <= 2.3e-7 abs (f and each component of m; 3e4 random polygons of 3 to 8 vertices
+//   0.5 to 1e3 radii across, the disc near a corner); model 0 (exact);
+//   measured by HeaderErrors_GL.disc_polygon_overlap
 #ifndef SREFL_DISC_POLYGON_OVERLAP
 #define SREFL_DISC_POLYGON_OVERLAP
 #include "lib/circular_segment.glsl"

@@ -13,6 +13,8 @@
 // Fast paths, exact: t >= h gives 1, t <= -h gives 0. slope = curv = 0: the lens's area fraction.
 // Float32: <= 9.1e-7 absolute against the twin over 3e4 lenses, h/rc from 1e-4 to 3 (llvmpipe,
 // tests/gl/test_disc_rim.cpp). Twin: srefl::ref::disc_rim_fraction (host/reference/sized_light.hpp).
+// Error: float32 <= 2.3e-6 abs (3e4 random lenses, h/rc 1e-4 to 3, |slope| h <= 0.5, curv h^2 <=
+//   0.5); model 0 (exact); measured by HeaderErrors_GL.disc_rim_fraction
 #ifndef SREFL_DISC_RIM_FRACTION
 #define SREFL_DISC_RIM_FRACTION
 #include "lib/circular_segment.glsl"

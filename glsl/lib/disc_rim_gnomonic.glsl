@@ -12,6 +12,9 @@
 // Float32 against the twin (tests/gl/test_disc_rim.cpp,
 // llvmpipe): xi and nu 6.4e-7, kappa 2.2e-6 relative.
 // Twin: srefl::ref::disc_rim_gnomonic (host/reference/sized_light.hpp).
+// Error: float32 <= 1.5e-6 rel (xi and nu absolute, kappa and k over themselves; 5000 rims of
+//   radius 0.3 to 1 seen from 2 below, the axis within 27 deg of the vertical); model 0 (exact);
+//   measured by HeaderErrors_GL.disc_rim_gnomonic
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_DISC_RIM_GNOMONIC
 #define SREFL_DISC_RIM_GNOMONIC

@@ -6,6 +6,8 @@
 // (float32 asin near |x| = 1 does not). 1 or 0 without trigonometry when |t| >= h; h = 0 is a step.
 // Float32 error: <= 2e-7 absolute (ProbeKinds_GL.OverlapFractionsFloat32). Twin:
 // srefl::ref::halfplane_disc_fraction.
+// Error: float32 <= 2.4e-7 abs (t/h over [-1.1, 1.1], h 1e-3 to 1e3); model 0 (exact);
+//   measured by HeaderErrors_GL.halfplane_disc_fraction
 #ifndef SREFL_HALFPLANE_DISC_FRACTION
 #define SREFL_HALFPLANE_DISC_FRACTION
 #include "lib/circular_segment.glsl"

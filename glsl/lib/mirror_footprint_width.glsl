@@ -13,6 +13,9 @@
 // uniform with variance (dQx.u^2 + dQy.u^2)/12; a uniform disc of radius h projects to a
 // semicircle of variance h^2/4. Matching the variances lets the pixel's blur and the light's trace
 // add in quadrature (variances of independent blurs add). Twin: srefl::ref::mirror_footprint_width.
+// Error: float32 <= 2.3e-5 rel (2e4 random footprints 1e-4 to 1 wide, planes within 60 deg of
+//   horizontal, a and b 0.01 to 3); model 0 (exact: the footprint's first-order image);
+//   measured by HeaderErrors_GL.mirror_footprint_width
 #ifndef SREFL_MIRROR_FOOTPRINT_WIDTH
 #define SREFL_MIRROR_FOOTPRINT_WIDTH
 float srefl_mirror_footprint_width(vec3 Fx, vec3 Fy, vec3 v, vec3 n, float a, float b, vec3 u) {

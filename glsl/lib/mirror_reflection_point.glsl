@@ -8,6 +8,9 @@
 // no reflected path). Whether S lies inside the outline is the irradiance's business, not this
 // one's: the caller asks only where the term is lit. sF / (sF - sL') has opposite signs above
 // and below, so no cancellation. Twin: ref::mirror_reflection_point (reference/occlusion.hpp).
+// Error: float32 <= 1.7e-6 of-scene (2e4 random planes, the light and the receiver within 4, both
+//   1e-3 or more off the plane); model 0 (exact);
+//   measured by HeaderErrors_GL.mirror_reflection_point
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_MIRROR_REFLECTION_POINT
 #define SREFL_MIRROR_REFLECTION_POINT

@@ -5,6 +5,8 @@
 //   I   its radiant intensity [W/sr]
 // Returns I max(N.(Lv - F), 0)/|Lv - F|^3 [W/m^2]: 0 where the source is behind the receiver.
 // inversesqrt (2 ULP) instead of length and a division. Twin: srefl::ref::point_irradiance_at.
+// Error: float32 <= 3.8e-6 rel (2e4 receivers of any normal, the source 0.01 to 10 away and in
+//   front); model 0 (exact); measured by HeaderErrors_GL.point_irradiance_at
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POINT_IRRADIANCE_AT
 #define SREFL_POINT_IRRADIANCE_AT

@@ -11,6 +11,8 @@
 // sign), else 0.0. Q = F + s (L' - F), s = b/(a + b) with a = (L - P).n, b = (F - P).n of one sign:
 // a sum, never a difference, so it stays accurate as the light nears the plane.
 // C++ twin: srefl::ref::polygon_coverage (host/reference/polygon.hpp).
+// Error: float32 <= 3.8e-7 band (96^2 floor maps over the patches, a square, a tilted triangle and
+//   a tilted hexagon, |L - P| ~ 1); model 0 (exact); measured by HeaderErrors_GL.polygon_coverage
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_COVERAGE
 #define SREFL_POLYGON_COVERAGE

@@ -18,6 +18,10 @@
 // light's share of an offset, as for Gaussians): Fx = Fy = 0 is the sized form.
 // Twin: srefl::ref::polygon_irradiance_filtered
 // (host/reference/filtered_edge.hpp).
+// Error: float32 <= 4.3e-7 rel-L1 (64^2 floor maps over the lit patch and a tenth around, the
+//   polygons of polygon_irradiance_exact, rho/|L - P| 0 to 0.3, the map's own pixel); model <=
+//   2.8e-3 rel-L1 (against the pixel's mean of the exact point formula (32^2 sub-samples), 32^2
+//   maps, point lights, the same polygons); measured by HeaderErrors_GL.polygon_irradiance_filtered
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_IRRADIANCE_FILTERED
 #define SREFL_POLYGON_IRRADIANCE_FILTERED

@@ -13,6 +13,9 @@
 // inverse test (tests/unit/test_mirror_photons.cpp, ForwardPatchEqualsInverseTest, in double).
 // It divides by L'.y - V_i.y on the host: as the light nears the plane the patch grows without
 // bound and float32 loses it, as for the disc's eq. 2-3. C++ twin: srefl::ref::polygon_irradiance_patch.
+// Error: float32 <= 1.4e-7 rel-L1 (64^2 floor maps over the lit patch and a tenth around, the
+//   polygons of polygon_irradiance_exact, the corners from the host in double); model 0 (exact where
+//   the patch is bounded); measured by HeaderErrors_GL.polygon_irradiance_patch
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_IRRADIANCE_PATCH
 #define SREFL_POLYGON_IRRADIANCE_PATCH

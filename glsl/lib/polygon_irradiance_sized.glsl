@@ -32,10 +32,14 @@
 // the closed form's share, 8.6e-5 against 8.4e-5.) Before: the per-edge losses summed about Q0
 // (a corner's overlap counted twice) 1.1e-3/0.13 at a corner at 1e-2; the trace as its support
 // circle about Q0 with a uniform weight 6.4e-4 at 0.1, 5.7e-3 at 0.3. What is left is the weight's
-// curvature over the trace, growing as (rho/|L - P|)^3. Over a whole floor map
-// (tests/gl/test_floor_sized_polygons.cpp, rel-L1): square 1.7e-7 at rho/D = 0.01, 1.5e-5 at 0.1,
-// 7.8e-4 at 0.3; triangle tilted 1.0e-5 at 0.1; hexagon tilted 1.9e-7 at 0.03, 8.4e-6 at 0.1,
-// 7.0e-4 at 0.3 (the aim: 2e-3 to rho/D = 0.3).
+// curvature over the trace, growing as (rho/|L - P|)^3. Over whole floor maps (HeaderErrors_GL,
+// rel-L1 at rho/|L - P| 0.03, 0.1, 0.3): square 6.9e-7, 2.3e-5, 9.5e-4; triangle tilted 7.0e-7,
+// 2.2e-5, 9.3e-4; hexagon tilted 1.6e-7, 1.4e-5, 1.2e-3 (the aim, 2e-3 to rho/D = 0.3, holds).
+// The tables above run along lines and understate the maps' figures.
+// Error: float32 <= 4.4e-7 rel-L1 (64^2 floor maps over the lit patch and a tenth around, a
+//   square, a tilted triangle and a tilted hexagon, rho/|L - P| 0.01 to 0.3); model <= 1.3e-3 rel-L1
+//   (against the cone quadrature, 32^2 maps, the same polygons and rho/|L - P| 0.01 to 0.3, worst at
+//   0.3); measured by HeaderErrors_GL.polygon_irradiance_sized
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_IRRADIANCE_SIZED
 #define SREFL_POLYGON_IRRADIANCE_SIZED

@@ -5,6 +5,9 @@
 //   P  a point of the plane, n its unit normal (either sign)
 //   V  the vertices V[0..count) in order, either winding (.xyz), 3 <= count <= 16
 // Twin: srefl::ref::polygon_orientation.
+// Error: float32 0 (wrong 0 over 200 random convex polygons of 3 to 16 vertices, 1e-3 to 1e3
+//   across, planes of any tilt, either winding); model 0 (exact);
+//   measured by HeaderErrors_GL.polygon_orientation
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_ORIENTATION
 #define SREFL_POLYGON_ORIENTATION

@@ -5,6 +5,9 @@
 //   C, axis  the center and unit axis
 //   r, h     the radius and height
 // Twin: ref::segment_meets_cylinder (reference/occlusion.hpp).
+// Error: float32 <= 3.8e-7 band (of the segment's length; 4e4 segments with both ends within 2 of
+//   a cylinder of radius 0.5, height 2, oblique axis); model 0 (exact);
+//   measured by HeaderErrors_GL.segment_meets_cylinder
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SEGMENT_MEETS_CYLINDER
 #define SREFL_SEGMENT_MEETS_CYLINDER

@@ -5,6 +5,8 @@
 //   P, n  the disc's center and unit normal
 //   r     its radius
 // Twin: ref::segment_meets_disc (reference/occlusion.hpp).
+// Error: float32 <= 1.3e-7 band (of the segment's length; 4e4 segments with both ends within 2 of
+//   a tilted disc of radius 0.8); model 0 (exact); measured by HeaderErrors_GL.segment_meets_disc
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SEGMENT_MEETS_DISC
 #define SREFL_SEGMENT_MEETS_DISC

@@ -5,6 +5,8 @@
 //   P, n      a point of the plane (the centroid) and its unit normal (either side)
 //   V, count  the vertices (xyz) in order (either winding), count of them, 3 to 16
 // Twin: ref::segment_meets_polygon (reference/occlusion.hpp).
+// Error: float32 <= 1.3e-7 band (of the segment's length; 4e4 segments with both ends within 2 of
+//   a tilted hexagon 2 across); model 0 (exact); measured by HeaderErrors_GL.segment_meets_polygon
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SEGMENT_MEETS_POLYGON
 #define SREFL_SEGMENT_MEETS_POLYGON

@@ -3,6 +3,8 @@
 //   a, b  the segment's ends
 //   C, r  the sphere's center and radius
 // Touching (distance r) does not block. Twin: ref::segment_meets_sphere (reference/occlusion.hpp).
+// Error: float32 <= 3.8e-7 band (of the segment's length; 4e4 segments with both ends within 2 of
+//   a sphere of radius 0.6); model 0 (exact); measured by HeaderErrors_GL.segment_meets_sphere
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SEGMENT_MEETS_SPHERE
 #define SREFL_SEGMENT_MEETS_SPHERE

@@ -44,6 +44,11 @@
 // pass takes ~25x the point formula's time on llvmpipe (srefl bench, rows edge_sphere_sized).
 // Twin: srefl::ref::sphere_irradiance_exact_sized (host/reference/sphere_sized_exact.hpp; it takes
 // any even number of azimuths as a parameter). Each ray: srefl_sphere_sized_ray.
+// Error: float32 <= 6.1e-6 rel-L1 (48^2 floor maps over the lit part of [-6, 6]^2, light below,
+//   beside, and 0.1 r off the surface; r 0.5 to 0.6, rho/|L - C| 0.01 to 0.3); model <= 8.5e-5
+//   rel-L1 (against the light's surface integral at 32 x 64 nodes, 10^2 maps, light below and
+//   beside, rho/|L - C| 0.01 to 0.3, worst at 0.3);
+//   measured by HeaderErrors_GL.sphere_irradiance_exact_sized
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_IRRADIANCE_EXACT_SIZED
 #define SREFL_SPHERE_IRRADIANCE_EXACT_SIZED

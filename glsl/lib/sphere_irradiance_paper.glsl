@@ -4,6 +4,10 @@
 //   F  the floor point; L the light, outside the sphere, I its intensity [W/sr]
 //   C  the sphere's center, r its radius, R its reflectance in [0, 1]
 // Returns R I cos(theta)/|F - L'|^2 [W/m^2] where F is lit through the tangency disc, else 0.
+// Error: float32 <= 3.5e-7 rel-L1 (64^2 floor maps over the lit part of [-6, 6]^2, light below,
+//   beside, and 0.1 r off the surface; r 0.5 to 0.6); model <= 2.6 rel-L1 (against the exact sphere,
+//   64^2 maps over both lit parts, the same scenes: the paper's model);
+//   measured by HeaderErrors_GL.sphere_irradiance_paper
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_IRRADIANCE_PAPER
 #define SREFL_SPHERE_IRRADIANCE_PAPER

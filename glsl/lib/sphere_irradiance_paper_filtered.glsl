@@ -8,6 +8,10 @@
 // Returns [W/m^2] srefl_circle_irradiance_filtered for the tangency disc (center Ct, unit normal
 // (L - C)/|L - C|, radius rt).
 // Twin: srefl::ref::sphere_irradiance_paper_filtered (host/reference/filtered_edge.hpp).
+// Error: float32 <= 1.8e-6 rel-L1 (64^2 floor maps over the lit part of [-6, 6]^2, light below and
+//   beside, rho/|L - C| 0 to 0.3, the map's own pixel); model <= 2.5 rel-L1 (against the pixel's
+//   mean of the exact sphere (16^2 sub-samples), 32^2 maps, point lights below and beside: the
+//   paper's model); measured by HeaderErrors_GL.sphere_irradiance_paper_filtered
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_IRRADIANCE_PAPER_FILTERED
 #define SREFL_SPHERE_IRRADIANCE_PAPER_FILTERED

@@ -9,6 +9,10 @@
 // disc closed form's on the tangency disc (its header's table). It does not test F inside the
 // sphere (a caller that can put receivers there tests that first).
 // Twin: srefl::ref::sphere_irradiance_paper_sized (host/reference/sized_light.hpp).
+// Error: float32 <= 2.5e-6 rel-L1 (64^2 floor maps over the lit part of [-6, 6]^2, light below and
+//   beside, rho/|L - C| 0.01 to 0.3); model <= 2.6 rel-L1 (against the exact sphere's rule in
+//   double, 32^2 maps, the same cases: the paper's model);
+//   measured by HeaderErrors_GL.sphere_irradiance_paper_sized
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_IRRADIANCE_PAPER_SIZED
 #define SREFL_SPHERE_IRRADIANCE_PAPER_SIZED

@@ -7,6 +7,9 @@
 // Returns (S, 1); (0, 0) where there is none (F in the shadow, F or L inside the sphere).
 // Steps: SREFL_SPHERE_IRRADIANCE_EXACT_STEPS, as the
 // irradiance (one option for both). Twin: ref::sphere_reflection_point (reference/sphere.hpp).
+// Error: float32 <= 2.0e-7 of-scene (2e4 random spheres, the light 1.01 r to 20 r and the receiver
+//   to 100 r from the center; where both find one); model 0 (exact);
+//   measured by HeaderErrors_GL.sphere_reflection_point
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_REFLECTION_POINT
 #define SREFL_SPHERE_REFLECTION_POINT

@@ -9,6 +9,9 @@
 // Returns the ray's integral of h sigma dsigma/(1 + tau^2)^(3/2), which the caller weights by
 // 2 R I/(K det J). Options: SREFL_SPHERE_SIZED_GAUSS, SREFL_SPHERE_SIZED_SECANT_STEPS (the caller's).
 // Twin: srefl::ref::sphere_sized_ray (host/reference/sphere_sized_exact.hpp).
+// Error: float32 <= 6.1e-6 rel-L1 (through its caller's maps, those of
+//   sphere_irradiance_exact_sized: 48^2 floor maps, light below, beside and 0.1 r off, rho/|L - C|
+//   0.01 to 0.3); model 0 (exact: its caller's rule); measured by HeaderErrors_GL.sphere_sized_ray
 #ifndef SREFL_SPHERE_SIZED_RAY_GLSL
 #define SREFL_SPHERE_SIZED_RAY_GLSL
 #ifndef SREFL_SPHERE_SIZED_GAUSS

@@ -13,6 +13,8 @@
 // srefl_sphere_table_offset: the floor offset e of the table coordinate uv (the inverse).
 // srefl_sphere_table_weight_inverse: 1/w at the floor offset e, which takes the stored E w back to E.
 // Twins: srefl::ref::sphere_table_uv, sphere_table_offset, sphere_table_weight_inverse.
+// Error: float32 <= 1.7e-5 rel (uv absolute, e and 1/w over themselves; uv over [1e-3, 1 - 1e-3]^2
+//   at 128^2); model 0 (exact); measured by HeaderErrors_GL.sphere_table_warp
 #ifndef SREFL_SPHERE_TABLE_WARP
 #define SREFL_SPHERE_TABLE_WARP
 vec2 srefl_sphere_table_uv(vec2 e) {
