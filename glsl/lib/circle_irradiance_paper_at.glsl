@@ -14,9 +14,9 @@
 // mirrored (heights measured downwards from F.y) for F above the disc. Returns R I max(N.(L' - F), 0)/|L' - F|^3 [W/m^2]
 // inside the circle, else 0. On the floor (F.y = 0) its arithmetic is the floor form's.
 // Twin: srefl::ref::circle_irradiance_paper_at.
-// Error: float32 <= 2.4e-7 rel-L1 (8192 receivers a scene as circle_irradiance_exact_at's,
-//   horizontal disc, the light 0.05 d to 0.95 d under its plane); model 0 (exact for a horizontal
-//   disc); measured by HeaderErrors_GL.circle_irradiance_paper_at
+// Error: float32 <= 2.4e-7 rel-L1 (8192 receivers a scene, of any normal, in [-3, 3] x [0, 3] x
+//   [-3, 3], horizontal disc, the light 0.05 d to 0.95 d under its plane); model 0 (exact for a
+//   horizontal disc); measured by HeaderErrors_GL.circle_irradiance_paper_at
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CIRCLE_IRRADIANCE_PAPER_AT
 #define SREFL_CIRCLE_IRRADIANCE_PAPER_AT

@@ -17,8 +17,8 @@
 // The formula matches a finite-difference Jacobian of the traced ray map to <= 1e-6 over 3000
 // random configurations (tests/unit/test_cylinder_reference.cpp).
 // C++ twin: srefl::ref::cylinder_irradiance_exact_at (host/reference/cylinder.hpp).
-// Error: float32 <= 2.9e-7 rel-L1 (8192 receivers a scene as circle_irradiance_exact_at's, the
-//   three cylinders of cylinder_irradiance_exact); model 0 (exact);
+// Error: float32 <= 2.9e-7 rel-L1 (8192 receivers a scene, of any normal, in [-3, 3] x [0, 3] x
+//   [-3, 3], the three cylinders of cylinder_irradiance_exact); model 0 (exact);
 //   measured by HeaderErrors_GL.cylinder_irradiance_exact_at
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CYLINDER_IRRADIANCE_EXACT_AT

@@ -5,8 +5,8 @@
 //   L  the light, I its intensity [W/sr]
 //   P, n, V, count  the polygon as in srefl_polygon_coverage; R its reflectance in [0, 1]
 // Returns E [W/m^2]. C++ twin: srefl::ref::polygon_irradiance_exact_at.
-// Error: float32 <= 1.8e-7 rel-L1 (8192 receivers a scene as circle_irradiance_exact_at's, the
-//   polygons of polygon_irradiance_exact); model 0 (exact);
+// Error: float32 <= 1.8e-7 rel-L1 (8192 receivers a scene, of any normal, in [-3, 3] x [0, 3] x
+//   [-3, 3], the polygons of polygon_irradiance_exact); model 0 (exact);
 //   measured by HeaderErrors_GL.polygon_irradiance_exact_at
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_IRRADIANCE_EXACT_AT

@@ -30,9 +30,9 @@
 // double reference to 7.3e-8 rel-L1. Cost: each step ~40 flops, one division, one inversesqrt.
 // Twin: srefl::ref::sphere_irradiance_exact_at. SREFL_SPHERE_IRRADIANCE_EXACT_STEPS keeps the floor
 // form's name: one option for both.
-// Error: float32 <= 5.0e-7 rel-L1 (8192 receivers a scene as circle_irradiance_exact_at's, outside
-//   the sphere, light below, beside, and 0.1 r off the surface; r 0.5 to 0.6); model 0 (exact);
-//   measured by HeaderErrors_GL.sphere_irradiance_exact_at
+// Error: float32 <= 5.0e-7 rel-L1 (8192 receivers a scene, of any normal, in [-3, 3] x [0, 3] x
+//   [-3, 3], outside the sphere, light below, beside, and 0.1 r off the surface; r 0.5 to 0.6);
+//   model 0 (exact); measured by HeaderErrors_GL.sphere_irradiance_exact_at
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_IRRADIANCE_EXACT_AT
 #define SREFL_SPHERE_IRRADIANCE_EXACT_AT

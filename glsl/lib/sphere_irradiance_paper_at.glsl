@@ -12,8 +12,9 @@
 // receiver"). It does not test F inside the sphere (the tangency disc lies inside it): a caller
 // that can put receivers there tests that first (srefl probe does). Twin:
 // srefl::ref::sphere_irradiance_paper_at.
-// Error: float32 <= 5.3e-7 rel-L1 (8192 receivers a scene as sphere_irradiance_exact_at's); model
-//   <= 1.9 rel-L1 (against the exact sphere on the same receivers: the paper's model);
+// Error: float32 <= 5.3e-7 rel-L1 (8192 receivers a scene, of any normal, in [-3, 3] x [0, 3] x
+//   [-3, 3], outside the sphere, light below, beside, and 0.1 r off the surface; r 0.5 to 0.6);
+//   model <= 1.9 rel-L1 (against the exact sphere on the same receivers: the paper's model);
 //   measured by HeaderErrors_GL.sphere_irradiance_paper_at
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_IRRADIANCE_PAPER_AT

@@ -22,36 +22,7 @@ namespace fs = std::filesystem;
 const std::map<std::string, std::string> kWithoutTwinTest = {
     // Helpers reached through their callers' twin tests (test_mirror_twins, test_sphere_exact_glsl,
     // test_occlusion_twins, test_filtered_edge, test_probe_kinds), not on their own.
-    {"alhazen_reflection_normal", "through the sphere's and cylinder's GLSL twin tests"},
-    {"circle_coverage_paper", "through the paper's disc (test_circle_paper_glsl)"},
-    {"circle_patch_paper", "through the paper's disc (test_circle_paper_glsl)"},
-    {"circular_segment", "double only (test_circular_segment); on the GPU through the overlaps"},
-    {"disc_coverage", "double only (test_circle_reference); on the GPU through the disc's maps"},
-    {"disc_overlap_chord_offset", "through srefl_disc_overlap_fraction (test_probe_kinds)"},
-    {"mirror_footprint_width", "through the filtered edges (test_filtered_edge)"},
-    {"point_irradiance", "through every flat mirror's maps"},
-    {"point_irradiance_at", "through every flat mirror's probes"},
-    {"polygon_coverage", "through the polygon's maps (test_floor_pixels)"},
-    {"polygon_orientation", "through the polygon's sized and filtered forms"},
-    {"sphere_sized_ray", "through srefl_sphere_irradiance_exact_sized (test_sphere_sized_glsl)"},
-    {"sphere_tangency", "through the paper's sphere (maps, test_filtered_edge)"},
-    {"sphere_virtual_light_paper", "through the paper's sphere (maps)"},
-    {"sphere_table_uv", "through the sphere tables (test_sphere_table)"},
-    {"sphere_table_offset", "through the sphere tables (test_sphere_table)"},
-    {"sphere_table_weight_inverse", "through the sphere tables (test_sphere_table)"},
-    // Irradiance forms held against the double reference through whole maps and probes
-    // (test_floor_pixels*, test_probe_kinds, test_stability_GL) rather than function by function.
-    {"circle_irradiance_exact", "floor maps against ref::floor_irradiance"},
-    {"circle_irradiance_exact_at", "probes against ref::receiver_irradiance"},
-    {"circle_irradiance_paper_at", "probes against ref::receiver_irradiance"},
-    {"circle_irradiance_patch", "floor maps (the paper's method)"},
-    {"circle_irradiance_sized", "sized floor maps and probes (test_floor_sized, test_probe_kinds)"},
-    {"cylinder_irradiance_exact_at", "probes against ref::receiver_irradiance (test_probe_kinds)"},
-    {"polygon_irradiance_exact_at", "probes against ref::receiver_irradiance (test_probe_kinds)"},
-    {"polygon_light_visibility", "double only (test_light_visibility); on the GPU through the shadows"},
-    {"sphere_irradiance_exact_at", "probes against ref::receiver_irradiance (test_probe_pass)"},
-    {"sphere_irradiance_paper", "floor maps (the paper's method)"},
-    {"sphere_irradiance_paper_at", "probes against ref::receiver_irradiance"},
+    {"sphere_sized_ray", "through srefl_sphere_irradiance_exact_sized (test_sphere_sized_glsl, test_header_errors)"},
 };
 
 std::string root() { return std::string(SREFL_TEST_SCENES) + "/../.."; }
