@@ -16,7 +16,8 @@
 // (|v_n| - rho)(|v_n| + rho) and |v|^2 - rho^2 as |v_t|^2 + that, so a light near the plane or a
 // nearly vertical axis keeps its digits.
 // Float32 against the twin (tests/gl/test_cone_trace_ellipse.cpp, llvmpipe): center 2.2e-7 of
-// |F - P| + |S - P|, the support and its point <= 9e-6 of A.
+// |F - P| + |S - P|, the support and its point <= 9e-6 of A; the axes over a wider range (planes
+// to 60 deg, balls to 0.9 of their clearance), the Error line.
 // Twin: srefl::ref::cone_trace_ellipse (host/reference/cone_trace_ellipse.hpp).
 // Error: float32 <= 1.7e-5 rel (the center over |F - P| + |S - P|, the axes over A; 2e4 random
 //   apexes and balls 0.1 to 3 off planes tilted to 60 deg, rho to 0.9 of the ball's clearance);

@@ -12,7 +12,8 @@
 // a difference of terms ~ rc y^3, so past rc = 30 h the disc's thin sliver as A2 (x1^2 + y^2/5)).
 // Fast paths, exact: t >= h gives 1, t <= -h gives 0. slope = curv = 0: the lens's area fraction.
 // Float32: <= 9.1e-7 absolute against the twin over 3e4 lenses, h/rc from 1e-4 to 3 (llvmpipe,
-// tests/gl/test_disc_rim.cpp). Twin: srefl::ref::disc_rim_fraction (host/reference/sized_light.hpp).
+// tests/gl/test_disc_rim.cpp); with the weight's slope and curvature, the Error line.
+// Twin: srefl::ref::disc_rim_fraction (host/reference/sized_light.hpp).
 // Error: float32 <= 2.3e-6 abs (3e4 random lenses, h/rc 1e-4 to 3, |slope| h <= 0.5, curv h^2 <=
 //   0.5); model 0 (exact); measured by HeaderErrors_GL.disc_rim_fraction
 #ifndef SREFL_DISC_RIM_FRACTION
