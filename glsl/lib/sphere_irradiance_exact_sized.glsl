@@ -38,6 +38,9 @@
 // 3.1e-4, 32: 9.3e-5 at rho/D 0.3). Float32 adds 2e-7 to 6e-6 rel-L1 (SphereSizedGlsl_GL in
 // tests/gl/test_sphere_sized_glsl.cpp; per point up to ~2e-4 near the mirror: |p| - rho from
 // O(|L - M|) vectors). GPU floor maps: tests/gl/test_floor_sized.cpp.
+// The Error line's maps span the lit part of [-6, 6]^2, far field included, so their rel-L1 is
+// below these lines' across the shadow's edge (7.0e-4 at 0.3 beside): a window on the edge alone
+// gets the line's figure.
 // Cost: one Alhazen solve, the Jacobian (~80 flops), then per azimuth 3 + G mirror points (~35
 // flops and two inversesqrt each) and the clips (one sqrt, two divisions; the horizon's atan and
 // acos only where it can cut, never on the floor): ~12 x 350 flops at the defaults; the floor
