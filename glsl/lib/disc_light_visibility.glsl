@@ -19,8 +19,9 @@
 // (the tilted trace's shift from Q0, O(beta^2), moves the penumbra).
 // Error: float32 <= 4.0e-6 abs (of the fraction, 64^2 maps over the shadow, the light 2 over the
 //   floor, rho/|L - F| 0.01 to 0.3, a disc of radius 0.3 halfway, horizontal and tilted 22 deg);
-//   model <= 6.5e-2 abs (of the fraction against a quadrature over the light's directions, 20^2
-//   maps, the same cases, worst at 0.3 tilted); measured by HeaderErrors_GL.disc_light_visibility
+//   model <= 8.7e-2 abs (of the fraction against a quadrature over the light's directions, 20^2 maps
+//   and a line of 61 points across each through the blocker's foot, the same cases, worst at 0.3
+//   tilted); measured by HeaderErrors_GL.disc_light_visibility
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_DISC_LIGHT_VISIBILITY
 #define SREFL_DISC_LIGHT_VISIBILITY

@@ -15,8 +15,9 @@
 // an edge's middle): rho/|L - F| 1e-2: 2.9e-5/6.0e-4, 3e-2: 2.1e-4/1.9e-3, 0.1: 1.1e-3/7.1e-3.
 // Error: float32 <= 5.1e-6 abs (of the fraction, 64^2 maps over the shadow, the light 2 over the
 //   floor, rho/|L - F| 0.01 to 0.3, a square of side 0.6 and a tilted triangle halfway); model <=
-//   2.4e-1 abs (of the fraction against a quadrature over the light's directions, 20^2 maps, the
-//   same cases, worst at 0.3); measured by HeaderErrors_GL.polygon_light_visibility
+//   2.4e-1 abs (of the fraction against a quadrature over the light's directions, 20^2 maps and a
+//   line of 61 points across each through the blocker's foot, the same cases, worst at 0.3);
+//   measured by HeaderErrors_GL.polygon_light_visibility
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_LIGHT_VISIBILITY
 #define SREFL_POLYGON_LIGHT_VISIBILITY

@@ -24,8 +24,9 @@
 // the cosine across the light. Float32 against this twin: <= 3.1e-6 (DirectShadows_GL).
 // Error: float32 <= 1.1e-6 abs (of the fraction, 64^2 maps over the shadow, the light 2 over the
 //   floor, rho/|L - F| 0.01 to 0.3, a sphere of radius rho and 3 rho halfway); model <= 4.6e-2 abs
-//   (of the fraction against a quadrature over the light's directions, 20^2 maps, the same cases,
-//   worst at 0.3); measured by HeaderErrors_GL.sphere_light_visibility
+//   (of the fraction against a quadrature over the light's directions, 20^2 maps and a line of 61
+//   points across each through the blocker's foot, the same cases, worst at 0.3);
+//   measured by HeaderErrors_GL.sphere_light_visibility
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_SPHERE_LIGHT_VISIBILITY
 #define SREFL_SPHERE_LIGHT_VISIBILITY

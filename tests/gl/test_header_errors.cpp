@@ -1030,7 +1030,7 @@ TEST(HeaderErrors_GL, cylinder_irradiance_sized) {
 
 // Light 2 over the floor, the blocker halfway (as LightVisibility's tables), rho/|L - F| 0.01 to
 // 0.3; maps over the shadow and its penumbra. float32: max |error| of the fraction on 64^2 maps;
-// the model: against the quadrature on 20^2 maps.
+// the model: against the quadrature on 20^2 maps and a line of 61 points across each.
 struct VisCase {
     std::array<vec4, 4> s;
     std::function<double(dvec3)> model;
@@ -1069,7 +1069,10 @@ void visibility_holds(const std::string& stem, const std::string& call, std::vec
     for (size_t k = 0; k < got.size(); ++k) f = std::max(f, std::abs(double(got[k].x) - b.want[k]));
     double m = 0.0;
     for (const VisCase& v : cases) {
-        const std::vector<dvec3> F = grid(v.w, 20);
+        // The map, and a denser line across the shadow through the blocker's foot (z = 0), where
+        // the penumbra is steepest: a coarse map's samples can miss its worst point.
+        std::vector<dvec3> F = grid(v.w, 20);
+        for (int i = 0; i <= 60; ++i) F.push_back(fl(dvec3(v.w.x0 + (v.w.x1 - v.w.x0) * i / 60.0, 0.0, 0.0)));
         std::vector<double> e(F.size());
         parallel_for(int(F.size()), [&](int i) { e[i] = std::abs(v.model(F[i]) - visibility_quadrature(F[i], v.L, v.rho, v.blocked)); });
         for (double x : e) m = std::max(m, x);
