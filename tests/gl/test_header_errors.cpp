@@ -1831,6 +1831,170 @@ TEST(HeaderErrors_GL, constants) {
 }
 
 // Every header states its errors in the one format and names its test here.
+// ---- the app's occlusion helpers and the polygon's edge pass --------------------------------
+
+TEST(HeaderErrors_GL, path_legs) {
+    SREFL_REQUIRE_CONTEXT();
+    const auto in = random_inputs(20000, 61, [](std::mt19937& rng, GlslInput& g) {
+        g[0] = g4(near_blocker(rng)), g[1] = g4(near_blocker(rng), 1.0), g[2] = g4(dvec3(uni(rng, -4, 4), 0.0, uni(rng, -4, 4)));
+        return true;
+    });
+    const auto got = run("srefl_test_legs(in0.xyz, in1, in2.xyz)", "path_legs", in,
+                         "vec4 srefl_test_legs(vec3 L, vec4 S, vec3 F) { mat2x3 l = srefl_path_legs(L, S, F); "
+                         "return vec4(l[0], length(l[1] - F)); }\n");
+    double f = 0.0;
+    for (size_t k = 0; k < in.size(); ++k) {
+        const ref::PathLegs l = ref::path_legs(d3(in[k][0]), glm::dvec4(d3(in[k][1]), 1.0), d3(in[k][2]));
+        const double scene = glm::length(d3(in[k][0]) - d3(in[k][2])) + glm::length(d3(in[k][1]) - d3(in[k][2]));
+        f = std::max({f, glm::length(d3(got[k]) - l.Sa) / scene, std::abs(double(got[k].w) - glm::length(l.Sb - d3(in[k][2]))) / scene});
+    }
+    holds("path_legs", {f, "of-scene"}, std::nullopt);
+}
+
+// A blocker's helper: the share of random paths past the blocker where float32 and double answer
+// differently (paths from lights and reflection points about the blocker to the floor).
+template <class Twin>
+double path_blocked_wrong(const char* stem, const std::string& call, unsigned seed, Twin twin) {
+    const auto in = random_inputs(20000, seed, [](std::mt19937& rng, GlslInput& g) {
+        g[0] = g4(near_blocker(rng)), g[1] = g4(near_blocker(rng), 1.0), g[2] = g4(dvec3(uni(rng, -4, 4), 0.0, uni(rng, -4, 4)));
+        return true;
+    });
+    const auto got = run(call, stem, in);
+    int wrong = 0;
+    for (size_t k = 0; k < in.size(); ++k)
+        wrong += (got[k].x > 0.5f) != twin(d3(in[k][0]), glm::dvec4(d3(in[k][1]), 1.0), d3(in[k][2]));
+    return double(wrong) / double(in.size());
+}
+
+TEST(HeaderErrors_GL, path_blocked_by_sphere) {
+    SREFL_REQUIRE_CONTEXT();
+    const double w = path_blocked_wrong("path_blocked_by_sphere",
+                                        "float(srefl_path_blocked_by_sphere(in0.xyz, in1, in2.xyz, vec3(0.1, 2.0, 0.0), 0.6))", 62,
+                                        [](dvec3 L, glm::dvec4 S, dvec3 F) {
+                                            return ref::path_blocked_by_sphere(L, S, F, fl(dvec3(0.1, 2.0, 0.0)), fl(0.6));
+                                        });
+    holds("path_blocked_by_sphere", {w, "wrong"}, std::nullopt);
+}
+
+TEST(HeaderErrors_GL, path_blocked_by_disc) {
+    SREFL_REQUIRE_CONTEXT();
+    const dvec3 n = fl(glm::normalize(dvec3(0.3, 1.0, -0.2)));
+    const double w = path_blocked_wrong(
+        "path_blocked_by_disc",
+        "float(srefl_path_blocked_by_disc(in0.xyz, in1, in2.xyz, vec3(0.1, 2.0, 0.0), vec3(" + std::to_string(float(n.x)) + ", " +
+            std::to_string(float(n.y)) + ", " + std::to_string(float(n.z)) + "), 0.8))",
+        63, [](dvec3 L, glm::dvec4 S, dvec3 F) {
+            const dvec3 nn = fl(dvec3(vec3(std::stof(std::to_string(float(fl(glm::normalize(dvec3(0.3, 1.0, -0.2))).x))),
+                                         std::stof(std::to_string(float(fl(glm::normalize(dvec3(0.3, 1.0, -0.2))).y))),
+                                         std::stof(std::to_string(float(fl(glm::normalize(dvec3(0.3, 1.0, -0.2))).z))))));
+            return ref::path_blocked_by_disc(L, S, F, fl(dvec3(0.1, 2.0, 0.0)), nn, fl(0.8));
+        });
+    holds("path_blocked_by_disc", {w, "wrong"}, std::nullopt);
+}
+
+TEST(HeaderErrors_GL, path_blocked_by_polygon) {
+    SREFL_REQUIRE_CONTEXT();
+    // A square of side 1.2 at height 2, its plane horizontal.
+    ref::PolygonVertices V{};
+    const dvec3 corners[4] = {{-0.5, 2.0, -0.6}, {0.7, 2.0, -0.6}, {0.7, 2.0, 0.6}, {-0.5, 2.0, 0.6}};
+    for (int i = 0; i < 4; ++i) V[size_t(i)] = glm::dvec4(corners[i], 0.0);
+    const std::string defs =
+        "float srefl_test_poly(vec3 L, vec4 S, vec3 F) { vec4 V[16]; for (int i = 0; i < 16; ++i) V[i] = vec4(0.0);\n"
+        "    V[0] = vec4(-0.5, 2.0, -0.6, 0.0); V[1] = vec4(0.7, 2.0, -0.6, 0.0); V[2] = vec4(0.7, 2.0, 0.6, 0.0); V[3] = vec4(-0.5, 2.0, 0.6, 0.0);\n"
+        "    return float(srefl_path_blocked_by_polygon(L, S, F, vec3(0.1, 2.0, 0.0), vec3(0.0, 1.0, 0.0), V, 4)); }\n";
+    const auto in = random_inputs(20000, 64, [](std::mt19937& rng, GlslInput& g) {
+        g[0] = g4(near_blocker(rng)), g[1] = g4(near_blocker(rng), 1.0), g[2] = g4(dvec3(uni(rng, -4, 4), 0.0, uni(rng, -4, 4)));
+        return true;
+    });
+    const auto got = run("srefl_test_poly(in0.xyz, in1, in2.xyz)", "path_blocked_by_polygon", in, defs);
+    int wrong = 0;
+    for (size_t k = 0; k < in.size(); ++k)
+        wrong += (got[k].x > 0.5f) != ref::path_blocked_by_polygon(d3(in[k][0]), glm::dvec4(d3(in[k][1]), 1.0), d3(in[k][2]),
+                                                                    {0.1, 2.0, 0.0}, {0.0, 1.0, 0.0}, V, 4);
+    holds("path_blocked_by_polygon", {double(wrong) / double(in.size()), "wrong"}, std::nullopt);
+}
+
+TEST(HeaderErrors_GL, path_blocked_by_cylinder) {
+    SREFL_REQUIRE_CONTEXT();
+    const double w = path_blocked_wrong(
+        "path_blocked_by_cylinder",
+        "float(srefl_path_blocked_by_cylinder(in0.xyz, in1, in2.xyz, vec3(0.1, 2.0, 0.0), vec3(1.0, 0.0, 0.0), 0.5, 1.6))", 65,
+        [](dvec3 L, glm::dvec4 S, dvec3 F) {
+            return ref::path_blocked_by_cylinder(L, S, F, {0.1, 2.0, 0.0}, {1.0, 0.0, 0.0}, 0.5, 1.6);
+        });
+    holds("path_blocked_by_cylinder", {w, "wrong"}, std::nullopt);
+}
+
+TEST(HeaderErrors_GL, polygon_edge_cover) {
+    SREFL_REQUIRE_CONTEXT();
+    // The cone's trace on a tilted plane, the part every caller starts from: its center, against
+    // the twin, receivers on the floor, lights 0.5 to 3 over it, radii 1e-3 to 0.3 of the distance.
+    const dvec3 P{0.2, 1.6, -0.1}, n = fl(glm::normalize(dvec3(0.3, 1.0, 0.2)));
+    const auto in = random_inputs(20000, 66, [](std::mt19937& rng, GlslInput& g) {
+        const dvec3 F(uni(rng, -3, 3), 0.0, uni(rng, -3, 3)), Lv(uni(rng, -2, 2), uni(rng, 2.0, 5.0), uni(rng, -2, 2));
+        g[0] = g4(F, std::pow(10.0, uni(rng, -3, std::log10(0.3))) * glm::length(Lv - F)), g[1] = g4(Lv);
+        return true;
+    });
+    const std::string call = "srefl_polygon_cone_trace(in0.xyz, in1.xyz, in0.w, vec3(0.2, 1.6, -0.1), vec3(" +
+                             std::to_string(float(n.x)) + ", " + std::to_string(float(n.y)) + ", " + std::to_string(float(n.z)) + "))[0]";
+    const auto got = run(call, "polygon_edge_cover", in);
+    const dvec3 nn(std::stod(std::to_string(float(n.x))), std::stod(std::to_string(float(n.y))), std::stod(std::to_string(float(n.z))));
+    double f = 0.0;
+    for (size_t k = 0; k < in.size(); ++k) {
+        const dvec3 F = d3(in[k][0]), Lv = d3(in[k][1]);
+        const ref::ConeTraceEllipse e = ref::polygon_cone_trace(F, Lv, double(in[k][0].w), fl(P), nn);
+        const double scene = glm::length(F - fl(P)) + glm::length(Lv - fl(P));
+        f = std::max(f, glm::length(d3(got[k]) - e.center) / scene);
+    }
+    holds("polygon_edge_cover", {f, "of-scene"}, std::nullopt);
+}
+
+// ---- the concave face -------------------------------------------------------------------------
+
+TEST(HeaderErrors_GL, cylinder_inner_irradiance) {
+    SREFL_REQUIRE_CONTEXT();
+    // Rings on the floor lit over their rims and tilted cups with the light inside, 64^2 receivers
+    // each over the ring; the float32 sum against the twin where both count the same lit paths
+    // and no neighbour's count differs (off a band one step wide about the caustic's folds).
+    struct Ring { dvec3 L, C, axis; double r, h; };
+    const Ring rings[] = {{{1.6, 1.1, 0.3}, {0.0, 0.25, 0.0}, {0.0, 1.0, 0.0}, 1.0, 0.5},
+                          {{0.2, 1.6, -0.1}, {0.0, 1.5, 0.0}, fl(glm::normalize(dvec3(0.3, 0.95, 0.1))), 0.7, 1.2},
+                          {{-2.5, 0.9, 1.0}, {0.0, 0.4, 0.0}, {0.0, 1.0, 0.0}, 2.0, 0.8}};
+    double worst = 0.0;
+    constexpr int n = 64;
+    for (const Ring& c : rings) {
+        std::vector<GlslInput> in;
+        std::vector<double> twin;
+        std::vector<int> paths;
+        const double half = 1.2 * c.r;
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const dvec3 F = fl(dvec3(-half + 2 * half * (i + 0.5) / n, 0.0, -half + 2 * half * (j + 0.5) / n));
+                in.push_back({g4(F), g4(fl(c.L), c.r), g4(fl(c.C), c.h), g4(c.axis)});
+                int p = 0;
+                twin.push_back(ref::cylinder_inner_irradiance(F, {0, 1, 0}, fl(c.L), 1.0, fl(c.C), c.axis, fl(c.r), fl(c.h), 1.0, true, &p));
+                paths.push_back(p);
+            }
+        const auto got = run("srefl_test_inner(in0.xyz, in1.xyz, in2.xyz, in3.xyz, in1.w, in2.w)", "cylinder_inner_irradiance", in,
+                             "vec2 srefl_test_inner(vec3 F, vec3 L, vec3 C, vec3 axis, float r, float h) { int p;\n"
+                             "    float e = srefl_cylinder_inner_irradiance(F, vec3(0.0, 1.0, 0.0), L, 1.0, C, axis, r, h, 1.0, true, p);\n"
+                             "    return vec2(e, float(p)); }\n");
+        double diff = 0.0, sum = 0.0;
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const size_t k = size_t(j) * n + i;
+                bool band = false;
+                for (int dj = -1; dj <= 1; ++dj)
+                    for (int di = -1; di <= 1; ++di)
+                        if (i + di >= 0 && j + dj >= 0 && i + di < n && j + dj < n && paths[size_t(j + dj) * n + i + di] != paths[k]) band = true;
+                if (band || int(got[k].y) != paths[k]) continue;
+                diff += std::abs(double(got[k].x) - twin[k]), sum += twin[k];
+            }
+        if (sum > 0.0) worst = std::max(worst, diff / sum);
+    }
+    holds("cylinder_inner_irradiance", {worst, "rel-L1"}, std::nullopt);
+}
+
 TEST(HeaderErrors_GL, EveryHeaderStatesItsErrors) {
     const ::testing::TestSuite* suite = nullptr;
     const ::testing::UnitTest* all = ::testing::UnitTest::GetInstance();
