@@ -9,6 +9,8 @@
 //   SREFL_HOST_CIRCLE_PATCH_TERMS(F, L, light)  their (E, lit count), or vec2(0.0) when there are none
 //   SREFL_HOST_CIRCLE_TERM(F, L, I, light, k)  E of the others' disc k: the exact inverse test
 //                                        (point lights) or the closed form of lights with a size
+//   SREFL_HOST_CIRCLE_RIM_TERM(F, L, I, light, k)  defined where the term is a rim form behind
+//                                        floor/circle_band.glsl's bound test (its inputs)
 //   SREFL_HOST_CIRCLE_UNBLOCKED(F, L, light, k, e)  the term e of disc k as it reaches F: e itself,
 //                                        or 0 where another object stands in its path
 //   SREFL_HOST_BINDING_CIRCLES           SreflCircles' binding (host/shader_interface.hpp)
@@ -18,13 +20,21 @@ SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CIRCLES) SreflCircles {
     vec4 srefl_circle_center[SREFL_HOST_CIRCLE_COUNT];  // xyz: P, w: r
     vec4 srefl_circle_normal[SREFL_HOST_CIRCLE_COUNT];  // xyz: unit n, w: R
 };
+#ifdef SREFL_HOST_CIRCLE_RIM_TERM
+#include "floor/circle_band.glsl"
+#endif
 
 // (E, how many discs light F, which: floor/floor_term.glsl): they let the map pass see one patch's edge inside another.
 // light: the light's index, for the per-pair data of the paper's method.
 vec3 srefl_floor_circles(vec3 F, vec3 L, float I, int light) {
     vec3 E = SREFL_HOST_CIRCLE_PATCH_TERMS(F, L, light);
-#if SREFL_HOST_HORIZONTAL_CIRCLE_COUNT < SREFL_HOST_CIRCLE_COUNT
+#if SREFL_HOST_HORIZONTAL_CIRCLE_COUNT + 1 == SREFL_HOST_CIRCLE_COUNT
+    {  // one trip written out (floor/reflected.glsl says why)
+        const int k = SREFL_HOST_HORIZONTAL_CIRCLE_COUNT;
+#elif SREFL_HOST_HORIZONTAL_CIRCLE_COUNT < SREFL_HOST_CIRCLE_COUNT
     for (int k = SREFL_HOST_HORIZONTAL_CIRCLE_COUNT; k < SREFL_HOST_CIRCLE_COUNT; ++k) {
+#endif
+#if SREFL_HOST_HORIZONTAL_CIRCLE_COUNT < SREFL_HOST_CIRCLE_COUNT
         float e = SREFL_HOST_CIRCLE_TERM(F, L, I, light, k);
         e = SREFL_HOST_CIRCLE_UNBLOCKED(F, L, light, k, e);
         E += srefl_floor_term(e, light, k);

@@ -20,7 +20,12 @@ SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CYLINDERS) SreflCylinders {
 // (E, how many cylinders light F, which: floor/floor_term.glsl): they let the map pass see one patch's edge inside another.
 vec3 srefl_floor_cylinders(vec3 F, vec3 L, float I, int light) {
     vec3 E = vec3(0.0);
+#if SREFL_HOST_CYLINDER_COUNT == 1
+    {  // one trip written out (floor/reflected.glsl says why)
+        const int k = 0;
+#else
     for (int k = 0; k < SREFL_HOST_CYLINDER_COUNT; ++k) {
+#endif
 #ifdef SREFL_HOST_CYLINDER_TERM
         float e = SREFL_HOST_CYLINDER_TERM(F, vec3(0.0, 1.0, 0.0), L, I, light, k);
 #else

@@ -10,7 +10,12 @@
 #include "floor/floor_term.glsl"
 vec3 srefl_floor_polygons(vec3 F, vec3 L, float I, int light) {
     vec3 E = vec3(0.0);
+#if SREFL_HOST_POLYGON_COUNT == 1
+    {  // one trip written out (floor/reflected.glsl says why)
+        const int k = 0;
+#else
     for (int k = 0; k < SREFL_HOST_POLYGON_COUNT; ++k) {
+#endif
         float e = SREFL_HOST_POLYGON_TERM(F, L, I, light, k);
         e = SREFL_HOST_POLYGON_UNBLOCKED(F, L, light, k, e);
         E += srefl_floor_term(e, light, 1024 + k);

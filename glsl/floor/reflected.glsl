@@ -17,7 +17,14 @@ SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_LIGHTS) SreflLights {
 // meets another term's edge.
 vec3 srefl_floor_reflected_terms(vec3 F) {
     vec3 E = vec3(0.0);
+    // One light: its trip written out, no loop. A GPU compiler may keep a one-trip loop around a
+    // long body (Mesa's unroller has a size limit), and then weighs it as several trips.
+#if SREFL_HOST_LIGHT_COUNT == 1
+    {
+        const int k = 0;
+#else
     for (int k = 0; k < SREFL_HOST_LIGHT_COUNT; ++k) {
+#endif
         E += SREFL_HOST_OBJECT_TERMS(F, srefl_light[k].xyz, srefl_light[k].w, k);
 #ifdef SREFL_HOST_DIRECT_LIGHT
         E.x += srefl_point_irradiance(F, srefl_light[k].xyz, srefl_light[k].w);  // bench baseline only

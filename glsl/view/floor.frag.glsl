@@ -41,7 +41,13 @@ void main() {
     // stratified for any n; each takes a 1/sqrt(n) share of the pixel's sides, placed by the
     // homography F(s) = F + (s.x Fx + s.y Fy)/D, D = 1 + s.g, with its steps and g there.
     float share = inversesqrt(float(SREFL_HOST_VIEW_SAMPLES));
+    // One sample: its trip written out, no loop (glsl/floor/reflected.glsl says why).
+#if SREFL_HOST_VIEW_SAMPLES == 1
+    {
+        const int i = 0;
+#else
     for (int i = 0; i < SREFL_HOST_VIEW_SAMPLES; ++i) {
+#endif
         vec2 s = vec2((float(i) + 0.5) / float(SREFL_HOST_VIEW_SAMPLES) - 0.5, fract(float(i) * 0.6180339887 + 0.5) - 0.5);
         float D = 1.0 + dot(s, g);
         vec3 d = (s.x * Fx + s.y * Fy) / D;

@@ -97,6 +97,12 @@ std::string sampler_declaration(Target target, const std::string& type) {
                                    : target == Target::es300 ? "uniform highp " + type : "uniform " + type;
 }
 
+}  // namespace
+
+const char* const kCircleBand = "#define SREFL_HOST_CIRCLE_BAND(near) (near)\n";
+
+namespace {
+
 // SREFL_HOST_SPHERE_TERM(F, L, I, light, k): the method's function on sphere k.
 std::string sphere_term_define(bool paper) {
     return std::string("#define SREFL_HOST_SPHERE_TERM(F, L, I, light, k) ") +
@@ -398,14 +404,22 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         }
         const char* disc = "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w, "
                            "srefl_circle_normal[k].w)";
+        // Both rim forms behind the bound test of floor/circle_band.glsl: a wave away from every
+        // rim runs the point formula only (the forms' own fast paths, decided before their cost).
         if (filtered) {
-            defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_filtered(F, "
+            defines << "#define SREFL_HOST_CIRCLE_RIM_TERM(F, L, I, light, k) srefl_circle_irradiance_filtered(F, "
                        "vec3(0.0, 1.0, 0.0), srefl_pixel_footprint_x, srefl_pixel_footprint_y, L, I, " << rho << ", "
-                    << disc << "\n";
+                    << disc << "\n"
+                    << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_floor_circle_banded(F, "
+                       "srefl_pixel_footprint_x, srefl_pixel_footprint_y, L, I, " << rho << ", light, k)\n"
+                    << kCircleBand;
             append_resolved("lib/circle_irradiance_filtered.glsl", seen, body);
         } else if (v.sized_lights) {
-            defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_sized(F, "
-                       "vec3(0.0, 1.0, 0.0), L, I, srefl_light_size[light].x, " << disc << "\n";
+            defines << "#define SREFL_HOST_CIRCLE_RIM_TERM(F, L, I, light, k) srefl_circle_irradiance_sized(F, "
+                       "vec3(0.0, 1.0, 0.0), L, I, srefl_light_size[light].x, " << disc << "\n"
+                    << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_floor_circle_banded(F, vec3(0.0), "
+                       "vec3(0.0), L, I, srefl_light_size[light].x, light, k)\n"
+                    << kCircleBand;
             append_resolved("lib/circle_irradiance_sized.glsl", seen, body);
         } else if (horizontal < v.circles) {
             defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_exact(F, L, I, " << disc
