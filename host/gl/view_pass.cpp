@@ -353,7 +353,10 @@ ViewFloor view_floor(const Scene& scene, const ViewSettings& settings, int width
     variant.footprint_strips = settings.filtered_edges && view_splits_footprints(scene, width, height);
     variant.view_samples = std::max(1, settings.shading_samples);
     variant.direct_shadows = shadows;
-    if (settings.method != Method::paper && variant.spheres > 0) variant.sphere_table = settings.sphere_table;
+    if (settings.method != Method::paper && variant.spheres > 0)
+        variant.sphere_table = settings.sphere_table > 0 ? settings.sphere_table
+                               : variant.sized_lights    ? settings.sized_sphere_table
+                                                         : 0;
     return f;
 }
 

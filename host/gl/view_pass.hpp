@@ -27,6 +27,9 @@
 
 namespace srefl {
 
+// The side of the real-time defaults' sphere tables under a light with a size (ViewSettings).
+constexpr int kSizedSphereTable = 256;
+
 struct ViewSettings {
     Method method = Method::exact;  // the floor's reflection: paper or exact (splat draws exact)
     bool reflection_only = false;   // floor shows the reflected term alone; no direct light, no objects
@@ -49,6 +52,11 @@ struct ViewSettings {
     // The exact spheres tabulated at n x n per light x sphere (gl/sphere_tables.hpp: one fetch a
     // fragment; filled again only when a light or a sphere moves); 0: solved per fragment.
     int sphere_table = 0;
+    // Where a drawn light has a size and sphere_table is 0: the exact spheres' integral over the
+    // light read from tables of this side (filled by the same integral), not solved per fragment
+    // (its ~600x a PBR floor's cost by ACO's estimate; docs/physics.md "The sphere in one fetch").
+    // 0: solved per fragment.
+    int sized_sphere_table = kSizedSphereTable;
     // The flat mirrors' patch edges filtered over each pixel's footprint on the floor
     // (FloorVariant::filtered_edges, docs/physics.md "Filtered edges"); false: the staircase of one
     // evaluation at the pixel's center.

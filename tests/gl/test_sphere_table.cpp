@@ -141,3 +141,20 @@ TEST(SphereTableView_GL, SamePictureFilledOnChangeOnly) {
     pass.draw(scene, settings);
     EXPECT_EQ(pass.sphere_table_fills(), 2) << "the sphere moved: one fill";
 }
+
+// The real-time defaults (render, view) under a light with a size read the exact spheres from
+// tables of side kSizedSphereTable, filled by the integral over the light (its per-fragment
+// solve costs ~600x a PBR floor by ACO's estimate; the table one fetch); point lights keep the
+// solve; --sphere-table N and the paper's method as before. The table's error against the solve:
+// SphereTable_GL's cases "fig4b offset, rho 0.1" and "beside, rho 0.3" (7.1e-5 rel-L1 at 256).
+TEST(SphereTableView_GL, SizedLightsTakeATableByDefault) {
+    const srefl::Scene sized = srefl::parse_scene(kCases[5].json), point = srefl::parse_scene(kCases[1].json);
+    srefl::ViewSettings settings;
+    EXPECT_EQ(srefl::view_floor(sized, settings, 960, 540).variant.sphere_table, srefl::kSizedSphereTable);
+    EXPECT_EQ(srefl::view_floor(point, settings, 960, 540).variant.sphere_table, 0);
+    settings.sphere_table = 64;
+    EXPECT_EQ(srefl::view_floor(sized, settings, 960, 540).variant.sphere_table, 64);
+    settings.sphere_table = 0;
+    settings.method = srefl::Method::paper;
+    EXPECT_EQ(srefl::view_floor(sized, settings, 960, 540).variant.sphere_table, 0);
+}
