@@ -1,11 +1,13 @@
 #include "bench/aco_suite.hpp"
 
 #include "bench/aco_paths.hpp"
+#include "bench/aco_targets.hpp"
 #include "bench/bench_glsl.hpp"
 #include "bench/cost_suite.hpp"
 #include "bench/suite.hpp"
 #include "gl/view_pass.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -14,14 +16,26 @@
 namespace srefl::bench {
 namespace {
 
-// --quick compiles these cases only (of cost_cases()): the empty floor, a filtered disc, the
-// exact sphere, a polygon; with the baseline and the real-time defaults, a few seconds.
-const std::set<std::string> kQuickCases{"floor", "disc_filtered", "sphere_exact", "polygon_exact"};
+// --quick leaves out these cases of cost_cases() (the targets table reads none of them): the
+// Halley step counts, the exact sphere's integral per fragment, the paper's polygon.
+const std::set<std::string> kNotQuick{"sphere_exact_halley_1", "sphere_exact_halley_3", "sphere_exact_sized",
+                                      "polygon_points"};
+
+// The paper's four scenes (accuracy_suite): the targets' whole terms in the view.
+const std::vector<std::string> kPaperScenes{"circle_fig3a", "circle_fig3b", "sphere_fig4a", "sphere_fig4b"};
 
 // The size `render` and `view` draw at by default (render_command.cpp, the viewer's window).
 constexpr int kViewWidth = 960, kViewHeight = 540;
 
+bool scene_in(const std::vector<BenchScene>& suite, const std::string& name) {
+    for (const BenchScene& s : suite)
+        if (s.name == name) return true;
+    return false;
+}
+
 }  // namespace
+
+const std::vector<std::string>& paper_scenes() { return kPaperScenes; }
 
 double AcoTable::fraction(const AcoRow& r, std::size_t f) const {
     if (rows.empty() || !r.stats.at(f).ok() || !rows[0].stats.at(f).ok() || rows[0].stats[f].inverse_throughput <= 0)
@@ -43,19 +57,34 @@ std::vector<AcoShader> aco_shaders(bool quick, const std::vector<BenchRow>& time
                    fullscreen, bench_glsl_sources().at("pbr_floor.frag.glsl"), false});
     for (const CostCase& c : cost_cases()) {
         // The cheapest-path cases are the same shader as their case of every path.
-        if (c.path != CostPath::all || (quick && !kQuickCases.count(c.name))) continue;
+        if (c.path != CostPath::all || (quick && kNotQuick.count(c.name))) continue;
         out.push_back({c.name, c.what, fullscreen, compose_floor_shader(c.variant, FloorStage::map_fragment, Target::vk450),
                        c.name != "floor"});
     }
-    for (AcoShader& p : sphere_path_shaders()) out.push_back(std::move(p));
+    for (AcoShader& p : path_shaders(path_cases())) out.push_back(std::move(p));
+    for (AcoShader& p : view_path_shaders(view_paths())) out.push_back(std::move(p));
     std::set<FloorVariant> seen;
-    for (const BenchScene& s : accuracy_suite(quick)) {
-        const FloorVariant v = view_floor(s.scene, ViewSettings{}, kViewWidth, kViewHeight).variant;
-        if (!seen.insert(v).second) continue;
-        out.push_back({"view_default." + s.name,
-                       "the one-pass floor `render` and `view` compile for " + s.name + " by default (960x540)",
-                       compose_floor_shader(v, FloorStage::view_vertex, Target::vk450),
+    // The paper's scenes each by name (the targets read them), the others once a variant.
+    auto view = [&](const std::string& name, const std::string& what, const Scene& scene, bool once) {
+        const FloorVariant v = view_floor(scene, ViewSettings{}, kViewWidth, kViewHeight).variant;
+        if (!seen.insert(v).second && once) return;
+        out.push_back({name, what, compose_floor_shader(v, FloorStage::view_vertex, Target::vk450),
                        compose_floor_shader(v, FloorStage::view_fragment, Target::vk450), false});
+    };
+    // The real-time defaults: quick runs the quick suite's scenes and the paper's four.
+    for (const BenchScene& s : accuracy_suite(false)) {
+        const bool paper = std::find(kPaperScenes.begin(), kPaperScenes.end(), s.name) != kPaperScenes.end();
+        if (quick && !paper && !scene_in(accuracy_suite(true), s.name)) continue;
+        view("view_default." + s.name, "the one-pass floor `render` and `view` compile for " + s.name + " by default (960x540)",
+             s.scene, !paper);
+    }
+    // The same views with no object: what the whole term is measured against.
+    for (const BenchScene& s : accuracy_suite(false)) {
+        if (std::find(kPaperScenes.begin(), kPaperScenes.end(), s.name) == kPaperScenes.end()) continue;
+        Scene empty = s.scene;
+        empty.objects.clear();
+        view("view_empty." + s.name, "the same view of " + s.name + " with no object (the whole term's base)", empty,
+             false);
     }
     if (quick) return out;
     std::set<FloorVariant> timed_seen;
@@ -103,7 +132,10 @@ AcoTable bench_aco_table(const std::vector<AcoShader>& shaders) {
         }
         std::fprintf(stderr, "[bench] aco %-28s%s\n", r.name.c_str(), line.c_str());
     }
-    table.path_weighted = path_weighted_section(table, sphere_skip_share());
+    table.paths = path_cases();
+    table.views = view_paths(kViewWidth, kViewHeight);
+    table.path_weighted = path_weighted_section(table);
+    print_targets(table);
     std::fprintf(stderr, "[bench] aco: %zu shaders x %zu families compiled in %.1f s\n", table.rows.size(),
                  families.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return table;

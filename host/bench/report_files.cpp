@@ -1,6 +1,7 @@
 #include "bench/report_files.hpp"
 
 #include "bench/aco_report.hpp"
+#include "bench/aco_targets.hpp"
 #include "bench/sphere_table_rows.hpp"
 
 #include "io/atomic_file.hpp"
@@ -260,6 +261,7 @@ void write_report(const std::string& path, const BenchResult& result, const Benc
                 << r.cost.loops_left << " | " << r.source.what << " |\n";
         }
     }
+    write_targets_section(out, result.aco);
     write_aco_section(out, result.aco);
     out << "\nFiles: results.csv (every row, all columns), error_vs_time.png (log-log rel-L1 against ms per "
            "frame; one panel per object type), shader_cost.csv (the instruction counts above)"
