@@ -9,8 +9,9 @@
 //   SREFL_HOST_CIRCLE_PATCH_TERMS(F, L, light)  their (E, lit count), or vec2(0.0) when there are none
 //   SREFL_HOST_CIRCLE_TERM(F, L, I, light, k)  E of the others' disc k: the exact inverse test
 //                                        (point lights) or the closed form of lights with a size
-//   SREFL_HOST_CIRCLE_RIM_TERM(F, L, I, light, k)  defined where the term is a rim form behind
-//                                        floor/circle_band.glsl's bound test (its inputs)
+//   SREFL_HOST_CIRCLE_NEAR(F, L, I, light, k, e)  defined where the term is a rim form: false
+//                                        where it need not run, e then its value (floor/circle_band.glsl)
+//   SREFL_HOST_CIRCLE_BAND(near)         with it: the test's use, (near); a cost measurement may force it
 //   SREFL_HOST_CIRCLE_UNBLOCKED(F, L, light, k, e)  the term e of disc k as it reaches F: e itself,
 //                                        or 0 where another object stands in its path
 //   SREFL_HOST_BINDING_CIRCLES           SreflCircles' binding (host/shader_interface.hpp)
@@ -20,9 +21,6 @@ SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CIRCLES) SreflCircles {
     vec4 srefl_circle_center[SREFL_HOST_CIRCLE_COUNT];  // xyz: P, w: r
     vec4 srefl_circle_normal[SREFL_HOST_CIRCLE_COUNT];  // xyz: unit n, w: R
 };
-#ifdef SREFL_HOST_CIRCLE_RIM_TERM
-#include "floor/circle_band.glsl"
-#endif
 
 // (E, how many discs light F, which: floor/floor_term.glsl): they let the map pass see one patch's edge inside another.
 // light: the light's index, for the per-pair data of the paper's method.
@@ -35,7 +33,12 @@ vec3 srefl_floor_circles(vec3 F, vec3 L, float I, int light) {
     for (int k = SREFL_HOST_HORIZONTAL_CIRCLE_COUNT; k < SREFL_HOST_CIRCLE_COUNT; ++k) {
 #endif
 #if SREFL_HOST_HORIZONTAL_CIRCLE_COUNT < SREFL_HOST_CIRCLE_COUNT
+#ifdef SREFL_HOST_CIRCLE_NEAR
+        float e;
+        if (SREFL_HOST_CIRCLE_BAND(SREFL_HOST_CIRCLE_NEAR(F, L, I, light, k, e))) e = SREFL_HOST_CIRCLE_TERM(F, L, I, light, k);
+#else
         float e = SREFL_HOST_CIRCLE_TERM(F, L, I, light, k);
+#endif
         e = SREFL_HOST_CIRCLE_UNBLOCKED(F, L, light, k, e);
         E += srefl_floor_term(e, light, k);
     }

@@ -27,8 +27,12 @@ struct Branch {
 
 Branch branch_of(const std::string& name) {
     if (name == "sphere_exact") return {kSphereBranch, "continue;", ""};
+    if (name.rfind("polygon", 0) == 0)
+        return {kPolygonBand, "#define SREFL_HOST_POLYGON_BAND(near) ((near) && false)\n",
+                "#define SREFL_HOST_POLYGON_BAND(near) ((near) || true)\n"};
     const std::string band = kCircleBand;
-    return {band, "#define SREFL_HOST_CIRCLE_BAND(near) (false)\n", "#define SREFL_HOST_CIRCLE_BAND(near) (true)\n"};
+    return {band, "#define SREFL_HOST_CIRCLE_BAND(near) ((near) && false)\n",
+            "#define SREFL_HOST_CIRCLE_BAND(near) ((near) || true)\n"};
 }
 
 std::string forced(std::string text, const std::string& branch, const std::string& with) {
@@ -94,8 +98,42 @@ bool disc_band_near(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, do
     return !(std::abs(glm::length(q) - r) > 1.001 * reach + 1e-5 * r);
 }
 
+bool polygon_band_near(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double rho,
+                       const std::vector<glm::dvec3>& V) {
+    const size_t count = V.size();
+    glm::dvec3 P(0.0);
+    for (const glm::dvec3& x : V) P += x / double(count);
+    const glm::dvec3 n = glm::normalize(glm::cross(V[1] - V[0], V[2] - V[0]));
+    const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
+    const glm::dvec3 v = L - 2.0 * a * n - F;
+    const double d2 = glm::dot(v, v), c = v.y;
+    if (a * b <= 0.0 || L.y <= 0.0 || c <= 0.0) return false;
+    const double s = b / (a + b);
+    const glm::dvec3 q = (F - P) + s * v;
+    if (q.y + P.y < 0.0) return false;
+    const double g = a / ((a + b) * (a + b));
+    const glm::dvec3 dQx = (1.0 - s) * Fx + (g * glm::dot(Fx, n)) * v;
+    const glm::dvec3 dQy = (1.0 - s) * Fy + (g * glm::dot(Fy, n)) * v;
+    const double vn = glm::dot(v, n), vt2 = std::max(d2 - vn * vn, 0.0);
+    const double m2 = (std::abs(vn) - rho) * (std::abs(vn) + rho);
+    if (!(m2 > 0.0)) return true;
+    const double reach = (std::abs(b) * std::sqrt(vt2 + m2) + std::abs(s) * rho * std::sqrt(vt2)) * rho / m2 +
+                         std::sqrt((glm::dot(dQx, dQx) + glm::dot(dQy, dQy)) / 3.0);
+    glm::dvec3 area(0.0);
+    for (size_t i = 0; i < count; ++i) area += glm::cross(V[i] - P, V[(i + 1) % count] - P);
+    const double orientation = glm::dot(area, n) > 0.0 ? 1.0 : -1.0;
+    double least = 1e300, size = 0.0;
+    for (size_t i = 0; i < count; ++i) {
+        const glm::dvec3 m = orientation * glm::cross(n, V[(i + 1) % count] - V[i]);
+        least = std::min(least, glm::dot(m / glm::length(m), q - (V[i] - P)));
+        size = std::max(size, glm::dot(m, m));
+    }
+    return !(std::abs(least) > 1.001 * reach + 1e-5 * std::sqrt(size));
+}
+
 std::vector<PathCase> path_cases(int width, int height) {
     const std::vector<BenchScene> suite = accuracy_suite(true);
+    const std::vector<BenchScene> all = accuracy_suite(false);
     std::vector<PathCase> out;
     // The sphere: a fragment past rho_c skips.
     if (const BenchScene* s = scene_named(suite, "sphere_fig4a")) {
@@ -134,6 +172,26 @@ std::vector<PathCase> path_cases(int width, int height) {
             return disc_band_near({F.x, 0.0, F.y}, Fx, Fy, l.position, l.radius, o.center, o.normal, o.radius);
         }, c);
         out.push_back(c);
+    }
+    // The polygon: the same bound against its edges, on polygon_plate (and the same under a light of
+    // radius 0.1, rho/D = 0.1).
+    if (const BenchScene* plate = scene_named(all, "polygon_plate")) {
+        for (const bool filtered : {true, false}) {
+            BenchScene s = *plate;
+            if (!filtered) s.scene.lights[0].radius = 0.1, s.name += " (light radius 0.1)";
+            PathCase c{filtered ? "polygon_filtered" : "polygon_sized", "fast", "rim", s.name,
+                       std::string("the polygon's bound test: the rim's forms where the ") +
+                           (filtered ? "footprint" : "light's trace") + " may meet an edge"};
+            const Light& l = s.scene.lights.at(0);
+            const FloorGrid g = grid_of(s, width, height);
+            const glm::dvec3 Fx = filtered ? glm::dvec3(g.dx(), 0, 0) : glm::dvec3(0.0);
+            const glm::dvec3 Fy = filtered ? glm::dvec3(0, 0, g.dz()) : glm::dvec3(0.0);
+            count_shares(width, height, [&](int i, int j) {
+                const glm::dvec2 F = g.at(i + 0.5, j + 0.5);
+                return polygon_band_near({F.x, 0.0, F.y}, Fx, Fy, l.position, l.radius, s.scene.objects.at(0).vertices);
+            }, c);
+            out.push_back(c);
+        }
     }
     return out;
 }

@@ -56,6 +56,11 @@ std::vector<AcoShader> view_path_shaders(const std::vector<ViewPath>& views);
 // NaN where a row is missing.
 double view_term_weighted(const AcoTable& table, const std::string& scene, std::size_t f);
 
+// The bound test of glsl/floor/polygon_band.glsl in double, for the polygon of vertices V
+// (convex, in order): true where its rim forms run.
+bool polygon_band_near(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double rho,
+                       const std::vector<glm::dvec3>& V);
+
 // The report's lines for the path-weighted figures, from the table's path rows; "" without them.
 std::string path_weighted_section(const AcoTable& table);
 

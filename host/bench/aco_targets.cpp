@@ -68,7 +68,8 @@ std::vector<AcoTarget> aco_targets(const AcoTable& table) {
     add("point light: cone", "no cone in this tree's cost cases", 0.5, [](std::size_t) { return kMissing; });
     add("edges filtered: disc", "disc_filtered path-weighted on circle_fig3a (its bound test) less disc_exact", 0.1,
         more("disc_filtered", "disc_exact", true));
-    add("edges filtered: polygon", "polygon_filtered less polygon_exact", 0.1, more("polygon_filtered", "polygon_exact", false));
+    add("edges filtered: polygon", "polygon_filtered path-weighted on polygon_plate (its bound test) less polygon_exact",
+        0.1, more("polygon_filtered", "polygon_exact", true));
     add("edges filtered: the paper's sphere", "sphere_paper_filtered less sphere_paper", 0.1,
         more("sphere_paper_filtered", "sphere_paper", false));
     add("a light with a size: disc", "term of disc_sized, path-weighted on circle_fig3a_sized (its bound test)", 1.0,
@@ -80,7 +81,8 @@ std::vector<AcoTarget> aco_targets(const AcoTable& table) {
         term_of("sphere_table_sized"));
     add("a light with a size: sphere, exact, solved per fragment (the floor map's form)", "term of sphere_exact_sized",
         1.0, term_of("sphere_exact_sized"));
-    add("a light with a size: polygon", "term of polygon_sized", 1.0, term_of("polygon_sized"));
+    add("a light with a size: polygon", "term of polygon_sized, path-weighted on polygon_plate at light radius 0.1", 1.0,
+        [&](std::size_t f) { return weighted("polygon_sized", f); });
     add("a light with a size: cylinder", "term of cylinder_sized", 1.0, term_of("cylinder_sized"));
     add("occlusion: a disc's term against one sphere", "disc_exact_occluded less disc_exact (one pair)", 0.25,
         more("disc_exact_occluded", "disc_exact", false));

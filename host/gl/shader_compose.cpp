@@ -100,6 +100,7 @@ std::string sampler_declaration(Target target, const std::string& type) {
 }  // namespace
 
 const char* const kCircleBand = "#define SREFL_HOST_CIRCLE_BAND(near) (near)\n";
+const char* const kPolygonBand = "#define SREFL_HOST_POLYGON_BAND(near) (near)\n";
 
 namespace {
 
@@ -404,23 +405,28 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         }
         const char* disc = "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w, "
                            "srefl_circle_normal[k].w)";
-        // Both rim forms behind the bound test of floor/circle_band.glsl: a wave away from every
-        // rim runs the point formula only (the forms' own fast paths, decided before their cost).
+        // Both rim forms behind the bound test of floor/circle_band.glsl (SREFL_HOST_CIRCLE_NEAR): a
+        // wave away from every rim runs the point formula only (the forms' own fast paths, decided
+        // before their cost).
+        const char* disc_R = "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w, "
+                             "srefl_circle_normal[k].w, e)";
         if (filtered) {
-            defines << "#define SREFL_HOST_CIRCLE_RIM_TERM(F, L, I, light, k) srefl_circle_irradiance_filtered(F, "
+            defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_filtered(F, "
                        "vec3(0.0, 1.0, 0.0), srefl_pixel_footprint_x, srefl_pixel_footprint_y, L, I, " << rho << ", "
                     << disc << "\n"
-                    << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_floor_circle_banded(F, "
-                       "srefl_pixel_footprint_x, srefl_pixel_footprint_y, L, I, " << rho << ", light, k)\n"
+                    << "#define SREFL_HOST_CIRCLE_NEAR(F, L, I, light, k, e) srefl_floor_circle_near(F, "
+                       "srefl_pixel_footprint_x, srefl_pixel_footprint_y, L, I, " << rho << ", " << disc_R << "\n"
                     << kCircleBand;
             append_resolved("lib/circle_irradiance_filtered.glsl", seen, body);
+            append_resolved("floor/circle_band.glsl", seen, body);
         } else if (v.sized_lights) {
-            defines << "#define SREFL_HOST_CIRCLE_RIM_TERM(F, L, I, light, k) srefl_circle_irradiance_sized(F, "
+            defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_sized(F, "
                        "vec3(0.0, 1.0, 0.0), L, I, srefl_light_size[light].x, " << disc << "\n"
-                    << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_floor_circle_banded(F, vec3(0.0), "
-                       "vec3(0.0), L, I, srefl_light_size[light].x, light, k)\n"
+                    << "#define SREFL_HOST_CIRCLE_NEAR(F, L, I, light, k, e) srefl_floor_circle_near(F, vec3(0.0), "
+                       "vec3(0.0), L, I, srefl_light_size[light].x, " << disc_R << "\n"
                     << kCircleBand;
             append_resolved("lib/circle_irradiance_sized.glsl", seen, body);
+            append_resolved("floor/circle_band.glsl", seen, body);
         } else if (horizontal < v.circles) {
             defines << "#define SREFL_HOST_CIRCLE_TERM(F, L, I, light, k) srefl_circle_irradiance_exact(F, L, I, " << disc
                     << "\n";
@@ -482,6 +488,8 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         if (patches) append_resolved("lib/polygon_irradiance_patch.glsl", seen, body);
         if (sized) append_resolved("lib/polygon_irradiance_sized.glsl", seen, body);
         if (filtered) append_resolved("lib/polygon_irradiance_filtered.glsl", seen, body);
+        // Both rim forms behind floor/polygon_band.glsl's bound test.
+        if (sized || filtered) defines << kPolygonBand;
         append_resolved("floor/polygons.glsl", seen, body);
         if (patches) append_resolved("floor/polygon_patches.glsl", seen, body);
         if (sized) append_resolved("floor/polygon_sized.glsl", seen, body);

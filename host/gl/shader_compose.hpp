@@ -108,6 +108,8 @@ enum class FloorStage {
 // The define of the discs' bound test (glsl/floor/circle_band.glsl) as composed, "(near)": a
 // cost measurement replaces its body by (true) or (false) to force one path (bench/aco_paths.hpp).
 extern const char* const kCircleBand;
+// The polygons' (glsl/floor/polygon_band.glsl), "#define SREFL_HOST_POLYGON_BAND(near) (near)".
+extern const char* const kPolygonBand;
 
 // The complete shader source for the target, #version line first.
 std::string compose_floor_shader(const FloorVariant& variant, FloorStage stage, Target target);
