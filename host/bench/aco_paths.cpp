@@ -321,6 +321,13 @@ std::vector<AcoShader> view_path_shaders(const std::vector<ViewPath>& views) {
         const Branch band = branch_of("disc_filtered");
         out.push_back({"view_path." + p.scene + ".fast", "the view of " + p.scene + ", one strip, the disc's band fast",
                        vertex, p.disc ? forced(base, band.text, band.cheap) : base, false});
+        if (p.strips) {  // two trips: the second's cost is a trip's
+            std::string two = forced(compose_floor_shader(v, FloorStage::view_fragment, Target::vk450), one_trip_from,
+                                     "int count = 2;");
+            if (v.spheres > 0 && v.sphere_table == 0 && v.method == Method::exact) two = forced(two, kSphereBranch, "");
+            out.push_back({"view_path." + p.scene + ".fast2", "the view of " + p.scene + ", two strips, the band fast",
+                           vertex, p.disc ? forced(two, band.text, band.cheap) : two, false});
+        }
         if (p.disc)
             out.push_back({"view_path." + p.scene + ".rim", "the view of " + p.scene + ", one strip, the disc's band near",
                            vertex, forced(base, band.text, band.costly), false});
@@ -340,12 +347,18 @@ double view_term_weighted(const AcoTable& table, const std::string& scene, std::
         if (!fast || !empty || (p.disc && !rim) || !fast->stats.at(f).ok() || !empty->stats.at(f).ok() ||
             (rim && !rim->stats.at(f).ok()) || table.rows.empty() || !table.rows[0].stats[f].ok())
             return nan;
+        const AcoRow* two = row_named(table, "view_path." + scene + ".fast2");
+        if (p.strips && (!two || !two->stats.at(f).ok())) return nan;
         const int wave = fast->stats[f].subgroup_size;
         const double share = p.disc ? (wave == 32 ? p.rim_32 : p.rim_64) : 0.0;
         const double trips = wave == 32 ? p.mean_trips_32 : p.mean_trips_64;
-        const double one = (1.0 - share) * fast->stats[f].inverse_throughput +
-                           (rim ? share * rim->stats[f].inverse_throughput : 0.0);
-        return trips * (one - empty->stats[f].inverse_throughput) / table.rows[0].stats[f].inverse_throughput;
+        // One trip and the loop's set-up, each further trip the second's cost, the rim's extra in
+        // every trip of a wave near the rim.
+        const double one = fast->stats[f].inverse_throughput;
+        const double trip = p.strips ? two->stats[f].inverse_throughput - one : 0.0;
+        const double rim_extra = rim ? rim->stats[f].inverse_throughput - one : 0.0;
+        return (one - empty->stats[f].inverse_throughput + (trips - 1.0) * trip + share * trips * rim_extra) /
+               table.rows[0].stats[f].inverse_throughput;
     }
     return nan;
 }
@@ -389,9 +402,10 @@ std::string path_weighted_section(const AcoTable& table) {
         out << "\nThe paper's four views (960x540, the real-time default), path-weighted: the footprint's strip loop "
                "(glsl/floor/pixel_footprint.glsl, K trips a fragment where the footprint is over 3 times longer than "
                "wide) stays a loop, which ACO weighs as 4 trips; a wave runs the trips of its longest footprint. So each "
-               "view is compiled with the loop forced to one trip (and a disc's band each way, a sphere's early-out "
-               "forced to solve), and its whole term is mean trips x (one trip, the band weighted by the share of "
-               "waves near the rim, less the same view with no object, one trip). Waves: 8x8 (wave64) or 8x4 (wave32) "
+               "view is compiled with the loop forced to one trip and to two (and a disc's band each way, a sphere's "
+               "early-out forced to solve), and its whole term is the one-trip shader less the same view with no "
+               "object, plus (mean trips - 1) x the second trip's cost, plus the share of waves near the rim x mean "
+               "trips x the rim's extra cost a trip. Waves: 8x8 (wave64) or 8x4 (wave32) "
                "tiles with a floor fragment; K and the rim from the homography's footprint of each pixel.\n\n"
                "| scene | floor pixels | strip loop | family | wave | mean trips | waves near the rim | as compiled: "
                "x PBR less the empty view | path-weighted whole term x PBR |\n|---|---|---|---|---|---|---|---|---|\n";

@@ -45,15 +45,16 @@ bool disc_band_near(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, do
 // the whole pixel's footprint (its strips' are shorter: an upper bound on the rim's share).
 std::vector<ViewPath> view_paths(int width = 960, int height = 540);
 
-// Per view: "view_path.<scene>.fast" (the strip loop forced to one trip, the disc's band forced
+// Per view: "view_path.<scene>.fast" (the strip loop forced to one trip; ".fast2" to two, the disc's band forced
 // fast, the sphere's early-out forced to solve: no fragment of the paper's sphere views is past
 // rho_c's waves), ".rim" (a disc's band forced near), and "view_path.<scene>.empty" (the same view
 // with no object, one trip). Throws std::logic_error where a branch is not once in its text.
 std::vector<AcoShader> view_path_shaders(const std::vector<ViewPath>& views);
 
-// The whole term of the paper's view `scene` on family f, x PBR, path-weighted: the mean trips x
-// (the one-trip shader, its band weighted by the rim's share, less the empty view's one trip);
-// NaN where a row is missing.
+// The whole term of the paper's view `scene` on family f, x PBR, path-weighted: the one-trip
+// shader less the empty view, (mean trips - 1) x a trip (".fast2", two trips, less ".fast"), the
+// rim's share x mean trips x the rim's extra a trip (".rim" less ".fast"); NaN where a row is
+// missing.
 double view_term_weighted(const AcoTable& table, const std::string& scene, std::size_t f);
 
 // The bound test of glsl/floor/polygon_band.glsl in double, for the polygon of vertices V

@@ -103,11 +103,18 @@ AcoTable bench_aco_table(const std::vector<AcoShader>& shaders) {
     const std::vector<std::string>& families = vk::aco_families();
     const auto t0 = std::chrono::steady_clock::now();
     if (table.why_not.empty()) {
+        // Each distinct pair compiled once (the paper's views share variants, so do their empty views).
         std::vector<vk::AcoShaderText> texts;
-        for (const AcoShader& s : shaders) texts.push_back({s.vertex, s.fragment});
-        std::vector<std::vector<vk::AcoStats>> stats = vk::aco_stats(texts, families);
+        std::map<std::pair<std::string, std::string>, std::size_t> index;
+        std::vector<std::size_t> of;
+        for (const AcoShader& s : shaders) {
+            const auto it = index.emplace(std::make_pair(s.vertex, s.fragment), texts.size());
+            if (it.second) texts.push_back({s.vertex, s.fragment});
+            of.push_back(it.first->second);
+        }
+        const std::vector<std::vector<vk::AcoStats>> stats = vk::aco_stats(texts, families);
         for (std::size_t i = 0; i < shaders.size(); ++i)
-            table.rows.push_back({shaders[i].name, shaders[i].what, shaders[i].term, std::move(stats[i])});
+            table.rows.push_back({shaders[i].name, shaders[i].what, shaders[i].term, stats[of[i]]});
         // Without the baseline on the first family there is nothing to compare with.
         if (table.rows.empty() || !table.rows[0].stats[0].ok())
             table.why_not = table.rows.empty() ? "no shader" : table.rows[0].stats[0].why_not;
@@ -136,7 +143,7 @@ AcoTable bench_aco_table(const std::vector<AcoShader>& shaders) {
     table.views = view_paths(kViewWidth, kViewHeight);
     table.path_weighted = path_weighted_section(table);
     print_targets(table);
-    std::fprintf(stderr, "[bench] aco: %zu shaders x %zu families compiled in %.1f s\n", table.rows.size(),
+    std::fprintf(stderr, "[bench] aco: %zu shaders (the distinct ones once) x %zu families compiled in %.1f s\n", table.rows.size(),
                  families.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return table;
 }

@@ -77,6 +77,15 @@ grep -q "Filtered edges" "$DIR/report.md" || fail "report.md: no filtered edges 
 grep -q "ACO's statistics" "$DIR/report.md" || fail "report.md: no ACO section"
 grep -q "| pbr_floor |" "$DIR/report.md" || grep -q "Not measured: RADV not available" "$DIR/report.md" ||
     fail "report.md: neither ACO's figures nor why they are missing"
+# The targets (every family: figure, target, met or missed), or why they are not measured.
+grep -q "^## Targets" "$DIR/report.md" || fail "report.md: no Targets section"
+if grep -q "| pbr_floor |" "$DIR/report.md"; then
+    grep -q "^| point light: disc, tilted | .* | <= 0.15x | [0-9.-]*: \(met\|missed by\)" "$DIR/report.md" ||
+        fail "report.md: no disc target row"
+    grep -q "^| the paper's sphere_fig4a, the whole term (path-weighted) |" "$DIR/report.md" ||
+        fail "report.md: no whole-term target of the paper's scenes"
+    grep -q '^\[bench\] target ' "$DIR/stderr" || fail "no target lines on stderr"
+fi
 grep -q "^,*multi_4" <(cut -d, -f1 "$DIR/results.csv") || fail "no composition scene"
 grep -q "Renderer: " "$DIR/report.md" || fail "report.md: no renderer"
 grep -q "Date: " "$DIR/report.md" || fail "report.md: no date"
