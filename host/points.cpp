@@ -102,11 +102,22 @@ json cylinder_points(const Light& light, const Object& o) {
     return j;
 }
 
+// A cone, as a cylinder: the exact reflection under both methods; the geometry it uses, with
+// each end's radius and the half-angle beta (tan beta = (r1 - r0)/h).
+json cone_points(const Light& light, const Object& o) {
+    json j = cylinder_points(light, o);
+    j["paper_method"] = "exact (the paper has no construction for a cone)";
+    j["radii"] = json::array({o.radius, o.radius1});
+    j["half_angle_deg"] = std::atan2(o.radius1 - o.radius, o.height) * 180.0 / M_PI;
+    return j;
+}
+
 json object_points(const Light& light, const Object& o) {
     const ref::Reach reach = ref::reflection_reach(light, o);
     json j = o.type == ObjectType::circle    ? circle_points(light, o)
              : o.type == ObjectType::sphere  ? sphere_points(light, o)
              : o.type == ObjectType::polygon ? polygon_points(light, o)
+             : o.type == ObjectType::cone    ? cone_points(light, o)
                                              : cylinder_points(light, o);
     j["reflects"] = reach.reflects;
     if (!reach.reflects) {

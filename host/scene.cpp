@@ -92,13 +92,15 @@ Light parse_light(const json& j, const std::string& field) {
 
 Object parse_polygon(const json& j, const std::string& field);
 Object parse_cylinder(const json& j, const std::string& field);
+Object parse_cone(const json& j, const std::string& field);
 
 Object parse_object(const json& j, const std::string& field) {
     if (!j.is_object()) fail(field, "must be an object");
     const json& type = required(j, "type", field);
-    if (!type.is_string()) fail(field + ".type", "must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\"");
+    if (!type.is_string()) fail(field + ".type", "must be \"circle\", \"sphere\", \"polygon\", \"cylinder\" or \"cone\"");
     if (type == "polygon") return parse_polygon(j, field);
     if (type == "cylinder") return parse_cylinder(j, field);
+    if (type == "cone") return parse_cone(j, field);
     Object o;
     if (type == "circle") {
         o.type = ObjectType::circle;
@@ -108,7 +110,7 @@ Object parse_object(const json& j, const std::string& field) {
         if (j.contains("normal")) fail(field + ".normal", "only circles have a normal");
         allow_only(j, field, {"type", "center", "radius", "reflectance"});
     } else {
-        fail(field + ".type", "must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\", not \"" + shortened(type.get<std::string>()) + "\"");
+        fail(field + ".type", "must be \"circle\", \"sphere\", \"polygon\", \"cylinder\" or \"cone\", not \"" + shortened(type.get<std::string>()) + "\"");
     }
     o.center = vec3(required(j, "center", field), field + ".center");
     o.radius = number(required(j, "radius", field), field + ".radius");
@@ -211,6 +213,57 @@ Object parse_cylinder(const json& j, const std::string& field) {
     return o;
 }
 
+// The outer side surface of a right circular frustum (docs/usage.md "More mirrors"): the
+// cylinder's center, axis and height, and "radii": [r0, r1], r0 at center - axis h/2.
+Object parse_cone(const json& j, const std::string& field) {
+    allow_only(j, field, {"type", "center", "axis", "height", "radii", "reflectance"});
+    Object o;
+    o.type = ObjectType::cone;
+    o.center = vec3(required(j, "center", field), field + ".center");
+    const glm::dvec3 axis = vec3(required(j, "axis", field), field + ".axis");
+    const double big = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
+    if (!(big > 0.0)) fail(field + ".axis", "must not be zero");
+    o.axis = glm::normalize(axis / big);
+    o.normal = o.axis;  // unused by cones; kept a unit vector
+    o.height = number(required(j, "height", field), field + ".height");
+    if (!(o.height > 0.0)) fail(field + ".height", "must be > 0, is " + fmt(o.height));
+    if (!(o.height <= kSceneMaxLength)) fail(field + ".height", "must be <= " + fmt(kSceneMaxLength) + ", is " + fmt(o.height));
+    const json& radii = required(j, "radii", field);
+    if (!radii.is_array() || radii.size() != 2) fail(field + ".radii", "must be an array of 2 numbers [r0, r1]");
+    double r[2];
+    for (int i = 0; i < 2; ++i) {
+        const std::string f = field + ".radii[" + std::to_string(i) + "]";
+        r[i] = number(radii[i], f);
+        if (!(r[i] >= 0.0)) fail(f, "must be >= 0, is " + fmt(r[i]));
+        if (!(r[i] <= kSceneMaxLength)) fail(f, "must be <= " + fmt(kSceneMaxLength) + ", is " + fmt(r[i]));
+    }
+    if (!(r[0] > 0.0 || r[1] > 0.0)) fail(field + ".radii", "must not both be 0");
+    o.radius = r[0], o.radius1 = r[1];
+    o.reflectance = parse_reflectance(j, field);
+    return o;
+}
+
+// A light inside (or on) a cone: its axial coordinate within the height and its distance from
+// the axis at most the radius there (the same rule as the cylinder's).
+void check_lights_outside_cones(const Scene& scene, bool single_light) {
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        if (o.type != ObjectType::cone) continue;
+        for (size_t k = 0; k < scene.lights.size(); ++k) {
+            const glm::dvec3 d = scene.lights[k].position - o.center;
+            const double along = glm::dot(d, o.axis);
+            const double across = glm::length(d - along * o.axis);
+            const double r = o.radius + (o.radius1 - o.radius) * (along / o.height + 0.5);
+            if (!(across > r) && !(std::abs(along) > 0.5 * o.height)) {
+                const std::string light = single_light ? "light" : "lights[" + std::to_string(k) + "]";
+                fail("objects[" + std::to_string(i) + "]", light + ".position is inside the cone (distance " +
+                                                               fmt(across) + " from the axis <= radius " + fmt(r) +
+                                                               " there, within its height)");
+            }
+        }
+    }
+}
+
 // A light inside (or on) a cylinder, closer to the axis than r and within its height, has no
 // outside to reflect; the same rule as for spheres (on the surface counts as inside).
 void check_lights_outside_cylinders(const Scene& scene, bool single_light) {
@@ -299,6 +352,11 @@ double lowest_height(const Object& o) {
     if (o.type == ObjectType::sphere) low -= o.radius;
     if (o.type == ObjectType::cylinder)
         low -= 0.5 * o.height * std::abs(o.axis.y) + o.radius * std::sqrt(std::max(0.0, 1.0 - o.axis.y * o.axis.y));
+    if (o.type == ObjectType::cone) {  // y is linear along a generator: the lower rim's lowest point
+        const double across = std::sqrt(std::max(0.0, 1.0 - o.axis.y * o.axis.y));
+        low = std::min(o.center.y - 0.5 * o.height * o.axis.y - o.radius * across,
+                       o.center.y + 0.5 * o.height * o.axis.y - o.radius1 * across);
+    }
     return std::max(0.0, low);
 }
 
@@ -395,6 +453,9 @@ Scene parse_scene(const std::string& json_text) {
                                 std::to_string(scene.lights.size()) + " x " + std::to_string(polygons) + ")");
         if (cylinders > kMaxCylinders)
             fail("objects", "at most " + std::to_string(kMaxCylinders) + " cylinders (has " + std::to_string(cylinders) + ")");
+        const size_t cones = count(ObjectType::cone);
+        if (cones > kMaxCones)
+            fail("objects", "at most " + std::to_string(kMaxCones) + " cones (has " + std::to_string(cones) + ")");
     }
     if (j.contains("floor")) {
         allow_only(j["floor"], "floor", {"albedo"});
@@ -439,6 +500,7 @@ Scene parse_scene(const std::string& json_text) {
         }
     }
     check_lights_outside_cylinders(scene, j.contains("light"));
+    check_lights_outside_cones(scene, j.contains("light"));
     check_peak_irradiance(scene, j.contains("light"));
     return scene;
 }
@@ -452,6 +514,16 @@ double light_object_distance(glm::dvec3 L, const Object& o) {
         const double q = glm::length(v - a * o.axis);
         const double beyond = std::max(0.0, std::abs(a) - 0.5 * o.height);
         return std::hypot(q - o.radius, beyond);
+    }
+    if (o.type == ObjectType::cone) {
+        // In L's meridian half-plane (q from the axis, a along it) the side is the segment from
+        // (r0, -h/2) to (r1, h/2): the distance to it.
+        const glm::dvec3 v = L - o.center;
+        const double a = glm::dot(v, o.axis);
+        const double q = glm::length(v - a * o.axis);
+        const double dq = o.radius1 - o.radius, da = o.height;
+        const double t = std::clamp(((q - o.radius) * dq + (a + 0.5 * o.height) * da) / (dq * dq + da * da), 0.0, 1.0);
+        return std::hypot(q - (o.radius + t * dq), a - (-0.5 * o.height + t * da));
     }
     if (o.type == ObjectType::polygon) {
         // The foot of L on the plane if it lies inside the outline, else the nearest edge point.
@@ -508,6 +580,7 @@ const char* to_string(ObjectType type) {
         case ObjectType::sphere: return "sphere";
         case ObjectType::polygon: return "polygon";
         case ObjectType::cylinder: return "cylinder";
+        case ObjectType::cone: return "cone";
     }
     return "?";
 }

@@ -14,7 +14,7 @@ struct Light {
     double radius = 0.0;     // rho: a sphere of radiance I/(pi rho^2); 0 is a point (docs/physics.md, "Lights with a size")
 };
 
-enum class ObjectType { circle, sphere, polygon, cylinder };
+enum class ObjectType { circle, sphere, polygon, cylinder, cone };
 
 struct Object {
     ObjectType type = ObjectType::circle;
@@ -31,6 +31,10 @@ struct Object {
     // center, radius `radius`, reaching height/2 to either side of center along the axis.
     glm::dvec3 axis{0.0, 1.0, 0.0};
     double height = 1.0;
+    // Cones (docs/physics.md "Cones"): the outer side surface of a frustum about axis and height
+    // as a cylinder's, radius r0 = `radius` at center - axis height/2 and r1 = `radius1` at
+    // center + axis height/2.
+    double radius1 = 0.0;
 };
 
 struct Camera {

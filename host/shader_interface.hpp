@@ -41,6 +41,7 @@ enum Binding : int {
     kBindingCylinders = 11,    // SreflCylinders
     kBindingOcclusion = 12,    // SreflOcclusion: only where some object may block another's light
     kBindingFootprint = 13,    // SreflFootprint: one term's footprint polygon (glsl/floor/footprint.glsl)
+    kBindingCones = 17,        // SreflCones (14 to 16 are the texture units below)
 };
 
 // The tabulated spheres' texture array (glsl/floor/sphere_tables.glsl): its GL texture unit and
@@ -64,6 +65,7 @@ constexpr const char* kBlockPolygonPairs = "SreflPolygonPairs";
 constexpr const char* kBlockCylinders = "SreflCylinders";
 constexpr const char* kBlockOcclusion = "SreflOcclusion";
 constexpr const char* kBlockFootprint = "SreflFootprint";
+constexpr const char* kBlockCones = "SreflCones";
 
 // Largest arrays a variant takes: std140 vec4 arrays in the 16 KiB every GL 3.3 guarantees
 // (GL_MAX_UNIFORM_BLOCK_SIZE >= 16384: 1024 lights x 16 B; 512 objects x 2 vec4).
@@ -78,6 +80,7 @@ constexpr std::size_t kPolygonVec4s = 18;
 constexpr std::size_t kMaxPolygons = kMaxUniformBlockBytes / (16 * kPolygonVec4s);      // 56
 constexpr std::size_t kMaxPolygonPairs = kMaxUniformBlockBytes / (16 * kPolygonVec4s);  // lights x polygons
 constexpr std::size_t kMaxCylinders = kMaxUniformBlockBytes / (16 * 3);                  // 341
+constexpr std::size_t kMaxCones = kMaxUniformBlockBytes / (16 * 3);                      // 341, 3 vec4 as a cylinder
 // SREFL_HOST_SPHERE_PAIRS' z past any cutoff: no early-out (a float, below FLT_MAX).
 constexpr float kNoCutoff = 3e38f;
 
@@ -163,6 +166,20 @@ struct CylinderMaterialStd140 {
     float reflectance;  // R
     float unused[3];
 };
+// SreflCones: srefl_cone_center[N], srefl_cone_axis[N], srefl_cone_material[N].
+struct ConeCenterStd140 {
+    float center[3];  // C
+    float r0;         // the radius at C - axis h/2
+};
+struct ConeAxisStd140 {
+    float axis[3];  // unit axis
+    float height;   // h
+};
+struct ConeMaterialStd140 {
+    float reflectance;  // R
+    float r1;           // the radius at C + axis h/2
+    float unused[2];
+};
 // SreflOcclusion (docs/physics.md "Occlusion"; draw/occlusion_table.hpp):
 // srefl_term_blockers[SREFL_HOST_OCCLUSION_TERMS], one per light x drawn mirror, then
 // srefl_blocker[SREFL_HOST_BLOCKER_VEC4S]: the blockers by kind (discs 2 vec4, spheres 1,
@@ -230,6 +247,9 @@ static_assert(16 * sizeof(PolygonVertexStd140) + sizeof(PolygonPlaneStd140) + si
 static_assert(sizeof(CylinderCenterStd140) == 16 && offsetof(CylinderCenterStd140, radius) == 12, "std140 vec4");
 static_assert(sizeof(CylinderAxisStd140) == 16 && offsetof(CylinderAxisStd140, height) == 12, "std140 vec4");
 static_assert(sizeof(CylinderMaterialStd140) == 16 && offsetof(CylinderMaterialStd140, reflectance) == 0, "std140 vec4");
+static_assert(sizeof(ConeCenterStd140) == 16 && offsetof(ConeCenterStd140, r0) == 12, "std140 vec4");
+static_assert(sizeof(ConeAxisStd140) == 16 && offsetof(ConeAxisStd140, height) == 12, "std140 vec4");
+static_assert(sizeof(ConeMaterialStd140) == 16 && offsetof(ConeMaterialStd140, r1) == 4, "std140 vec4");
 static_assert(sizeof(FootprintStd140) == 64 + 16 * kMaxFootprintCorners && offsetof(FootprintStd140, corner) == 64,
               "std140 mat4, vec4[]");
 static_assert(sizeof(GridStd140) == 16 && offsetof(GridStd140, dz) == 12, "std140 vec4");
@@ -251,6 +271,7 @@ struct BlockCounts {
     int polygons = 0;            // SREFL_HOST_POLYGON_COUNT
     bool polygon_patches = false;  // SreflPolygonPairs declared (--method paper, polygons > 0)
     int cylinders = 0;           // SREFL_HOST_CYLINDER_COUNT
+    int cones = 0;               // SREFL_HOST_CONE_COUNT
     bool sized_lights = false;   // some drawn light has a radius > 0: SreflLightSizes (with discs or polygons)
     int occlusion_terms = 0;     // SREFL_HOST_OCCLUSION_TERMS; 0: no SreflOcclusion
     int blocker_vec4s = 0;       // SREFL_HOST_BLOCKER_VEC4S
@@ -304,6 +325,14 @@ inline std::vector<BlockLayout> floor_block_layouts(const BlockCounts& c) {
                        {{"srefl_cylinder_center[0]", 0},
                         {"srefl_cylinder_axis[0]", Y * sizeof(CylinderCenterStd140)},
                         {"srefl_cylinder_material[0]", Y * (sizeof(CylinderCenterStd140) + sizeof(CylinderAxisStd140))}}});
+    if (c.cones > 0) {
+        const std::size_t K = std::size_t(c.cones);
+        out.push_back({kBindingCones, kBlockCones,
+                       K * (sizeof(ConeCenterStd140) + sizeof(ConeAxisStd140) + sizeof(ConeMaterialStd140)),
+                       {{"srefl_cone_center[0]", 0},
+                        {"srefl_cone_axis[0]", K * sizeof(ConeCenterStd140)},
+                        {"srefl_cone_material[0]", K * (sizeof(ConeCenterStd140) + sizeof(ConeAxisStd140))}}});
+    }
     if (c.occlusion_terms > 0) {
         const std::size_t T = std::size_t(c.occlusion_terms), B = std::size_t(c.blocker_vec4s);
         out.push_back({kBindingOcclusion, kBlockOcclusion, T * sizeof(TermBlockersStd140) + B * sizeof(BlockerStd140),
@@ -359,6 +388,7 @@ inline const std::vector<BlockBinding>& block_bindings() {
         {kBindingCylinders, kBlockCylinders, "SREFL_HOST_BINDING_CYLINDERS"},
         {kBindingOcclusion, kBlockOcclusion, "SREFL_HOST_BINDING_OCCLUSION"},
         {kBindingFootprint, kBlockFootprint, "SREFL_HOST_BINDING_FOOTPRINT"},
+        {kBindingCones, kBlockCones, "SREFL_HOST_BINDING_CONES"},
     };
     return all;
 }

@@ -34,6 +34,7 @@ DrawList make_draw_list(const Scene& scene, const DrawListOptions& opt) {
             case ObjectType::sphere: drawn[int(OcclusionKind::sphere)].push_back(index); break;
             case ObjectType::polygon: drawn[int(OcclusionKind::polygon)].push_back(index); break;
             case ObjectType::cylinder: drawn[int(OcclusionKind::cylinder)].push_back(index); break;
+            case ObjectType::cone: d.cones.push_back(o); break;  // outside the occlusion table (draw_list.hpp)
         }
     }
     // The paper's closed form holds for horizontal circles: the floor shader takes them first.
@@ -80,6 +81,7 @@ FloorVariant variant_of(const DrawList& d, Method method, int subsamples, bool d
     v.polygons = int(d.polygons.size());
     v.polygon_patches = d.polygon_patches && !has_sized_light(d);
     v.cylinders = int(d.cylinders.size());
+    v.cones = int(d.cones.size());
     v.subsamples = subsamples;
     v.direct_light = direct_light;
     v.sphere_steps = sphere_steps;

@@ -33,6 +33,9 @@ struct DrawList {
     std::vector<Object> spheres;
     std::vector<Object> polygons;   // scene order
     std::vector<Object> cylinders;  // scene order
+    // Cones (scene order): drawn by the floor and probe passes where no object may block another's
+    // light (tools/srefl: the double reference otherwise); no part in the occlusion table yet.
+    std::vector<Object> cones;
     // --method paper: each light x polygon pair's characteristic points (SreflPolygonPairs), the
     // exact test where the patch is unbounded; exact: the exact test for every polygon.
     bool polygon_patches = false;

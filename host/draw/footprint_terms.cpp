@@ -18,6 +18,7 @@ std::vector<Object>& kind_list(DrawList& d, ObjectType t) {
         case ObjectType::sphere: return d.spheres;
         case ObjectType::polygon: return d.polygons;
         case ObjectType::cylinder: break;
+        case ObjectType::cone: break;  // not drawn by the GPU passes yet
     }
     return d.cylinders;
 }

@@ -16,7 +16,8 @@ static_assert(int(ObjectType::circle) == int(OcclusionKind::circle) && int(Objec
 std::string occlusion_limit_error(const Scene& scene, Method method) {
     static const char* const kKindNames[kOcclusionKinds] = {"discs", "spheres", "polygons", "cylinders"};
     std::array<std::size_t, kOcclusionKinds> of_kind{};  // OcclusionKind order, as ObjectType's
-    for (const Object& o : scene.objects) ++of_kind[std::size_t(o.type)];
+    for (const Object& o : scene.objects)
+        if (o.type != ObjectType::cone) ++of_kind[std::size_t(o.type)];  // cones are no blockers on the GPU yet
     const std::size_t lights = scene.lights.size(), objects = scene.objects.size();
     const auto n = [](std::size_t v) { return std::to_string(v); };
 

@@ -52,6 +52,7 @@ bool ball_meets_floor_fan(glm::dvec3 B, double rb, glm::dvec3 M, double rm, doub
 }  // namespace
 
 double bounding_radius(const Object& o) {
+    if (o.type == ObjectType::cone) return std::hypot(std::max(o.radius, o.radius1), 0.5 * o.height);
     return o.type == ObjectType::cylinder ? std::hypot(o.radius, 0.5 * o.height) : o.radius;
 }
 

@@ -19,6 +19,7 @@ int kind_of(ObjectType t) {
         case ObjectType::sphere: return int(OcclusionKind::sphere);
         case ObjectType::polygon: return int(OcclusionKind::polygon);
         case ObjectType::cylinder: return int(OcclusionKind::cylinder);
+        case ObjectType::cone: break;  // not drawn by the GPU passes yet (tools/srefl: the reference)
     }
     return 0;
 }

@@ -118,6 +118,7 @@ BlockCounts block_counts(const DrawList& d) {
     c.polygons = int(d.polygons.size());
     c.polygon_patches = d.polygon_patches && !d.polygons.empty() && !has_sized_light(d);
     c.cylinders = int(d.cylinders.size());
+    c.cones = int(d.cones.size());
     c.sized_lights = has_sized_light(d);
     if (!d.occlusion.empty()) {
         c.occlusion_terms = c.lights * d.occlusion.mirrors;
@@ -132,7 +133,7 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
     if (d.circles.size() > kMaxObjectsPerKind || d.spheres.size() > kMaxObjectsPerKind || d.lights.size() > kMaxLights)
         throw BlockLimitError("the floor shader takes at most " + std::to_string(kMaxObjectsPerKind) +
                               " objects of a kind and " + std::to_string(kMaxLights) + " lights");
-    if (d.polygons.size() > kMaxPolygons || d.cylinders.size() > kMaxCylinders ||
+    if (d.polygons.size() > kMaxPolygons || d.cylinders.size() > kMaxCylinders || d.cones.size() > kMaxCones ||
         (d.polygon_patches && std::max<size_t>(1, d.lights.size()) * d.polygons.size() > kMaxPolygonPairs))
         throw BlockLimitError("the floor shader takes at most " + std::to_string(kMaxPolygons) + " polygons, " +
                               std::to_string(kMaxPolygonPairs) + " light x polygon pairs and " +
@@ -312,6 +313,29 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
             materials.push_back(m);
         }
         auto& bytes = block(kBindingCylinders, kBlockCylinders);
+        append(bytes, centers);
+        append(bytes, axes);
+        append(bytes, materials);
+    }
+    if (!d.cones.empty()) {
+        std::vector<ConeCenterStd140> centers;
+        std::vector<ConeAxisStd140> axes;
+        std::vector<ConeMaterialStd140> materials;
+        for (const Object& o : d.cones) {
+            ConeCenterStd140 c{};
+            put3(c.center, glm::vec3(o.center - origin));
+            c.r0 = float(o.radius);
+            centers.push_back(c);
+            ConeAxisStd140 a{};
+            put3(a.axis, glm::vec3(o.axis));
+            a.height = float(o.height);
+            axes.push_back(a);
+            ConeMaterialStd140 m{};
+            m.reflectance = float(o.reflectance);
+            m.r1 = float(o.radius1);
+            materials.push_back(m);
+        }
+        auto& bytes = block(kBindingCones, kBlockCones);
         append(bytes, centers);
         append(bytes, axes);
         append(bytes, materials);

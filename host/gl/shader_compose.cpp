@@ -184,10 +184,10 @@ std::string compose_compute_shader(const std::string& glsl_file, int local_size,
 bool FloorVariant::operator<(const FloorVariant& o) const {
     return std::tie(method, lights, circles, horizontal_circles, spheres, polygons, polygon_patches, cylinders,
                     subsamples, direct_light, sphere_steps, sized_lights, sphere_table, filtered_edges, footprint_strips,
-                    view_samples, direct_shadows, occlusion_mirrors, blockers, tested) <
+                    view_samples, direct_shadows, occlusion_mirrors, blockers, tested, cones) <
            std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.polygons, o.polygon_patches,
                     o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights, o.sphere_table,
-                    o.filtered_edges, o.footprint_strips, o.view_samples, o.direct_shadows, o.occlusion_mirrors, o.blockers, o.tested);
+                    o.filtered_edges, o.footprint_strips, o.view_samples, o.direct_shadows, o.occlusion_mirrors, o.blockers, o.tested, o.cones);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -488,6 +488,12 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
         append_resolved("floor/cylinders.glsl", seen, body);
         terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_cylinders(F, L, I, light)";
     }
+    if (v.cones > 0) {  // the exact form under both methods and any light (docs/physics.md "Cones")
+        defines << "#define SREFL_HOST_CONE_COUNT " << v.cones << "\n";
+        append_resolved("lib/cone_irradiance_exact.glsl", seen, body);
+        append_resolved("floor/cones.glsl", seen, body);
+        terms += std::string(terms.empty() ? "" : " + ") + "srefl_floor_cones(F, L, I, light)";
+    }
     defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) (" << (terms.empty() ? "vec3(0.0)" : terms) << ")\n";
     append_occlusion_tail(v, defines, seen, body);
     if (v.direct_light) {
@@ -587,6 +593,14 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
         append_resolved("floor/probe_cylinders.glsl", seen, body);
         add(terms, "srefl_probe_cylinders(F, N, L, I, light)", " + ");
         add(inside, "srefl_probe_inside_cylinders(F)", " || ");
+    }
+    if (v.cones > 0) {
+        defines << "#define SREFL_HOST_CONE_COUNT " << v.cones << "\n";
+        append_resolved("lib/cone_irradiance_exact.glsl", seen, body);
+        append_resolved("floor/cones.glsl", seen, body);
+        append_resolved("floor/probe_cones.glsl", seen, body);
+        add(terms, "srefl_probe_cones(F, N, L, I, light)", " + ");
+        add(inside, "srefl_probe_inside_cones(F)", " || ");
     }
     defines << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec3(0.0)\n"
             << "#define SREFL_HOST_PROBE_TERMS(F, N, L, I, light) (" << (terms.empty() ? "0.0" : terms) << ")\n"

@@ -37,6 +37,7 @@ struct FloorVariant {
     // --method paper), the exact test otherwise; false: the exact test for all.
     bool polygon_patches = false;
     int cylinders = 0;  // cylinders' side surfaces, exact under both methods (glsl/floor/cylinders.glsl)
+    int cones = 0;      // cones' side surfaces, exact under both methods (glsl/floor/cones.glsl)
     // Sub-samples per pixel side of the map pass: ref::kBaseSubsamples with edge refinement (the
     // floor command's pixel means), or 1: one evaluation at the pixel's center, no refinement
     // (what a real-time floor pass pays per fragment).

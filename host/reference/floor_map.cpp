@@ -1,6 +1,7 @@
 #include "reference/floor_map.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/cone.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/occlusion.hpp"
 #include "reference/polygon.hpp"
@@ -46,6 +47,9 @@ double sized_object_irradiance(const Object& o, const Light& light, Method metho
                    ? cylinder_irradiance_sized(F, N, L, I, rho, o.center, o.axis, o.radius, o.height, o.reflectance)
                    : cylinder_irradiance_sized_surface(F, N, L, I, rho, o.center, o.axis, o.radius, o.height,
                                                        o.reflectance, kCylinderPolarNodes, kCylinderAzimuthNodes);
+    // The cone: the centre path's point formula (docs/physics.md "Cones", its error stated there).
+    if (o.type == ObjectType::cone)
+        return cone_irradiance_exact_at(F, N, L, I, o.center, o.axis, o.radius, o.radius1, o.height, o.reflectance);
     if (method == Method::paper) return sphere_irradiance_paper_sized(F, N, L, I, rho, o.center, o.radius, o.reflectance);
     return sphere_irradiance_sized_surface(F, N, L, I, rho, o.center, o.radius, o.reflectance, kSpherePolarNodes,
                                            kSphereAzimuthNodes);
@@ -70,6 +74,8 @@ double object_irradiance(const Object& o, const Light& light, Method method, glm
     }
     if (o.type == ObjectType::cylinder)  // the paper has no construction: every method is exact
         return cylinder_irradiance_exact_at(F, N, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
+    if (o.type == ObjectType::cone)  // as the cylinder: the paper has none, every method is exact
+        return cone_irradiance_exact_at(F, N, L, I, o.center, o.axis, o.radius, o.radius1, o.height, o.reflectance);
     if (o.type == ObjectType::circle) {
         // The paper's closed form exists for horizontal discs only; tilted ones are exact.
         const bool horizontal = std::abs(o.normal.y) == 1.0;
@@ -90,6 +96,12 @@ bool inside_object(const Object& o, glm::dvec3 F) {
         const double along = glm::dot(w, o.axis);
         const glm::dvec3 off = w - along * o.axis;
         return std::abs(along) <= 0.5 * o.height && glm::dot(off, off) < o.radius * o.radius;
+    }
+    if (o.type == ObjectType::cone) {
+        const double along = glm::dot(w, o.axis);
+        const glm::dvec3 off = w - along * o.axis;
+        const double r = o.radius + (o.radius1 - o.radius) * (along / o.height + 0.5);
+        return std::abs(along) <= 0.5 * o.height && glm::dot(off, off) < r * r;
     }
     return false;
 }

@@ -1,6 +1,7 @@
 #include "reference/occlusion.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/cone.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/sphere.hpp"
 
@@ -79,6 +80,7 @@ bool segment_meets_object(glm::dvec3 a, glm::dvec3 b, const Object& o) {
         case ObjectType::polygon:
             return segment_meets_polygon(a, b, o.center, o.normal, polygon_vertices(o.vertices), int(o.vertices.size()));
         case ObjectType::cylinder: return segment_meets_cylinder(a, b, o.center, o.axis, o.radius, o.height);
+        case ObjectType::cone: return segment_meets_cone(a, b, o.center, o.axis, o.radius, o.radius1, o.height);
     }
     return false;
 }
@@ -90,6 +92,10 @@ ReflectionPoint object_reflection_point(glm::dvec3 F, glm::dvec3 L, const Object
     }
     if (o.type == ObjectType::cylinder) {
         const CylinderReflection c = cylinder_reflection_point(F, L, o.center, o.axis, o.radius, o.height);
+        return {c.found, c.S};
+    }
+    if (o.type == ObjectType::cone) {
+        const ConeReflection c = cone_reflection_point(F, L, o.center, o.axis, o.radius, o.radius1, o.height);
         return {c.found, c.S};
     }
     return mirror_reflection_point(F, L, o.center, o.normal);

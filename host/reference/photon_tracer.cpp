@@ -1,5 +1,6 @@
 #include "reference/photon_tracer.hpp"
 
+#include "reference/cone.hpp"
 #include "reference/reach.hpp"
 
 #include <glm/geometric.hpp>
@@ -63,7 +64,10 @@ Cone object_cone(glm::dvec3 from, const Object& object) {
     c.e2 = glm::cross(c.axis, c.e1);
     // The bounding sphere: a polygon's radius bounds its vertices around their centroid; a
     // cylinder's is its half-diagonal.
-    const double r = object.type == ObjectType::cylinder ? std::hypot(object.radius, 0.5 * object.height) : object.radius;
+    const double r = object.type == ObjectType::cylinder ? std::hypot(object.radius, 0.5 * object.height)
+                     : object.type == ObjectType::cone
+                         ? std::hypot(std::max(object.radius, object.radius1), 0.5 * object.height)
+                         : object.radius;
     if (D > r) {  // the cone of the (bounding) sphere: sin(half-angle) = r/D
         const double k = r * r / (D * D);
         c.one_minus_cos = k / (1.0 + std::sqrt(1.0 - k));  // 1 - sqrt(1 - k) without cancellation
@@ -130,6 +134,16 @@ bool hit_object(const Pair& p, glm::dvec3 origin, glm::dvec3 d, glm::dvec3& hit,
         reflected = d - 2.0 * glm::dot(d, m) * m;
         return true;
     }
+    if (o.type == ObjectType::cone) {
+        // The first crossing of the side surface; a mirror only where the ray meets it from outside.
+        double t[2];
+        if (cone_ray_roots(origin, d, o.center, o.axis, o.radius, o.radius1, o.height, t) == 0) return false;
+        hit = origin + t[0] * d;
+        const glm::dvec3 m = cone_normal_at(hit, o.center, o.axis, o.radius, o.radius1, o.height);
+        if (!(glm::dot(d, m) < 0.0)) return false;
+        reflected = d - 2.0 * glm::dot(d, m) * m;
+        return true;
+    }
     if (o.type == ObjectType::polygon) {
         // The plane, then the hit inside the outline: every edge's cross product on one side.
         const double dn = glm::dot(d, o.normal);
@@ -185,6 +199,10 @@ bool ray_meets(const Object& o, glm::dvec3 origin, glm::dvec3 d, double t_max) {
         const glm::dvec3 op = oc - glm::dot(oc, a) * a, dp = d - glm::dot(d, a) * a;
         return root_in_range(glm::dot(dp, dp), 2.0 * glm::dot(op, dp), glm::dot(op, op) - o.radius * o.radius,
                              [&](double t) { return std::abs(glm::dot(oc + t * d, a)) <= 0.5 * o.height; });
+    }
+    if (o.type == ObjectType::cone) {
+        double t[2];
+        return cone_ray_roots(origin, d, o.center, o.axis, o.radius, o.radius1, o.height, t) > 0 && t[0] < t_max;
     }
     const double dn = glm::dot(d, o.normal);
     if (dn == 0.0) return false;

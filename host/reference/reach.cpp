@@ -43,6 +43,16 @@ Reach cylinder_reach(glm::dvec3 L, const Object& o) {
     return {};
 }
 
+// The outer surface: seen from L unless the frustum lies at or under the floor (a light beyond
+// the narrow end within the cone's extension sees no outer point: its map is 0, not culled).
+Reach cone_reach(const Object& o) {
+    const double across = std::sqrt(std::max(0.0, 1.0 - o.axis.y * o.axis.y));
+    const double top = std::max(o.center.y - 0.5 * o.height * o.axis.y + o.radius * across,
+                                o.center.y + 0.5 * o.height * o.axis.y + o.radius1 * across);
+    if (!(top > 0.0)) return {false, "the cone is at or under the floor"};
+    return {};
+}
+
 }  // namespace
 
 bool reflects(const Light& light, const Object& o) {
@@ -52,6 +62,7 @@ bool reflects(const Light& light, const Object& o) {
         case ObjectType::sphere: return true;
         case ObjectType::polygon: return polygon_reach(L, o).reflects;
         case ObjectType::cylinder: return cylinder_reach(L, o).reflects;
+        case ObjectType::cone: return cone_reach(o).reflects;
         case ObjectType::circle: break;
     }
     const double a = glm::dot(L - o.center, o.normal);
@@ -65,6 +76,7 @@ Reach reflection_reach(const Light& light, const Object& o) {
     if (!(light.position.y > 0.0)) return {false, "light at or under the floor (y <= 0)"};
     if (o.type == ObjectType::polygon) return polygon_reach(light.position, o);
     if (o.type == ObjectType::cylinder) return cylinder_reach(light.position, o);
+    if (o.type == ObjectType::cone) return cone_reach(o);
     if (glm::dot(light.position - o.center, o.normal) == 0.0) return {false, "light in the disc's plane"};
     return {false, std::abs(o.normal.y) == 1.0 ? "light at or above the disc (yl >= d): its reflection goes up"
                                                : "every reflected ray goes up"};
@@ -154,7 +166,7 @@ bool cylinder_may_touch(glm::dvec3 L, const Object& o, double x0, double z0, dou
 
 bool patch_outline(const Light& light, const Object& o, bool paper_model, std::vector<glm::dvec2>& points) {
     points.clear();
-    if (o.type == ObjectType::cylinder) return false;  // bounded along its axis only
+    if (o.type == ObjectType::cylinder || o.type == ObjectType::cone) return false;  // bounded along its axis only
     if (o.type == ObjectType::polygon) {
         // A light with a size widens the patch by its penumbra: not bounded here.
         if (light.radius > 0.0) return false;

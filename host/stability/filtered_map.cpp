@@ -1,5 +1,6 @@
 #include "stability/filtered_map.hpp"
 
+#include "reference/cone.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/filtered_edge.hpp"
 #include "reference/occlusion.hpp"
@@ -31,6 +32,8 @@ double filtered_term(const Object& o, const Light& light, Method method, glm::dv
             return rho > 0.0 ? ref::cylinder_irradiance_sized(F, N, L, I, rho, o.center, o.axis, o.radius, o.height,
                                                               o.reflectance)
                              : ref::cylinder_irradiance_exact(F, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
+        case ObjectType::cone:  // the centre path's point formula, as the reference
+            return ref::cone_irradiance_exact(F, L, I, o.center, o.axis, o.radius, o.radius1, o.height, o.reflectance);
     }
     return 0.0;
 }

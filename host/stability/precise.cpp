@@ -1,6 +1,7 @@
 #include "stability/precise.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/cone.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/occlusion.hpp"
@@ -402,6 +403,7 @@ bool segment_meets(V3 a, V3 b, const Object& o) {
     switch (o.type) {
         case ObjectType::sphere: return segment_meets_sphere(a, b, c, o.radius);
         case ObjectType::cylinder: return segment_meets_cylinder(a, b, c, ld(o.axis), o.radius, o.height);
+        case ObjectType::cone: throw std::runtime_error("cones have no long-double twin yet");
         case ObjectType::circle: {
             V3 q;
             if (!plane_crossing(a, b, c, ld(o.normal), q)) return false;
@@ -429,6 +431,7 @@ TermLD term_E(const Light& l, const Object& o, V3 F) {
         // the light's center (sized_light.hpp).
         case ObjectType::sphere: return sphere_E(F, L, I, c, o.radius, R);
         case ObjectType::cylinder: return cylinder_E(F, L, I, c, ld(o.axis), o.radius, o.height, R);
+        case ObjectType::cone: throw std::runtime_error("cones have no long-double twin yet");
     }
     return {};
 }
@@ -451,6 +454,8 @@ double ref_term(const Light& l, const Object& o, glm::dvec3 F) {
         case ObjectType::sphere: return ref::sphere_irradiance_exact_at(F, N, L, I, o.center, o.radius, o.reflectance);
         case ObjectType::cylinder:
             return ref::cylinder_irradiance_exact_at(F, N, L, I, o.center, o.axis, o.radius, o.height, o.reflectance);
+        case ObjectType::cone:
+            return ref::cone_irradiance_exact_at(F, N, L, I, o.center, o.axis, o.radius, o.radius1, o.height, o.reflectance);
     }
     return 0.0;
 }

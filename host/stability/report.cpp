@@ -55,6 +55,7 @@ CaseResult run_case(const Case& c, bool gpu) {
             case ObjectType::sphere: r.sphere = true; break;
             case ObjectType::polygon: r.polygon = true; break;
             case ObjectType::cylinder: r.cylinder = true; break;
+            case ObjectType::cone: break;
         }
     r.sized = has_sized_light(c.scene);
     r.filter = c.filter;

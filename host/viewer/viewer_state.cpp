@@ -20,6 +20,11 @@ double lowest_point(const Object& o) {
         for (const glm::dvec3& v : o.vertices) low = std::min(low, v.y);
         return low;
     }
+    if (o.type == ObjectType::cone) {
+        const double across = std::sqrt(std::max(0.0, 1.0 - o.axis.y * o.axis.y));
+        return std::min(o.center.y - 0.5 * o.height * o.axis.y - o.radius * across,
+                        o.center.y + 0.5 * o.height * o.axis.y - o.radius1 * across);
+    }
     if (o.type == ObjectType::cylinder)
         return o.center.y - o.radius * std::sqrt(std::max(0.0, 1.0 - o.axis.y * o.axis.y)) -
                0.5 * o.height * std::abs(o.axis.y);

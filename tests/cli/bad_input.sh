@@ -149,14 +149,14 @@ grep -q '1 of 1 cases pass' "$D/stability.md" || fail "stability --out wrote no 
 s newline '{"light": {"position": [0, 1, 0]}, "objects": [], "a\nb\u0000c\u001b[2J\u0085": 1}'
 row 2 "srefl: $D/newline.json: a\\nb\\0c\\x1B[2J\\xC2\\x85: unknown key" "$SREFL" points "$D/newline.json"
 s type '{"light": {"position": [0, 1, 0]}, "objects": [{"type": "cu\nbe"}]}'
-row 2 "srefl: $D/type.json: objects[0].type: must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\", not \"cu\\nbe\"" "$SREFL" points "$D/type.json"
+row 2 "srefl: $D/type.json: objects[0].type: must be \"circle\", \"sphere\", \"polygon\", \"cylinder\" or \"cone\", not \"cu\\nbe\"" "$SREFL" points "$D/type.json"
 # A name of 1 MB is quoted by its first 64 bytes and "...", not as a 1 MB line.
 long=$(head -c 1000000 /dev/zero | tr '\0' k)
 k64=$(head -c 64 /dev/zero | tr '\0' k)
 s long_key "{\"light\": {\"position\": [0, 1, 0]}, \"objects\": [], \"$long\": 1}"
 row 2 "srefl: $D/long_key.json: $k64...: unknown key" "$SREFL" points "$D/long_key.json"
 s long_type "{\"light\": {\"position\": [0, 1, 0]}, \"objects\": [{\"type\": \"$long\"}]}"
-row 2 "srefl: $D/long_type.json: objects[0].type: must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\", not \"$k64...\"" "$SREFL" points "$D/long_type.json"
+row 2 "srefl: $D/long_type.json: objects[0].type: must be \"circle\", \"sphere\", \"polygon\", \"cylinder\" or \"cone\", not \"$k64...\"" "$SREFL" points "$D/long_type.json"
 s long_token "{\"light\": {\"position\": [0, 1, 0]}, \"objects\": [], \"$long"
 row 2 "srefl: $D/long_token.json: not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 1000052: syntax error while parsing object key - invalid string: missing closing quote; last read: '\"$(head -c 63 /dev/zero | tr '\0' k)...'; expected string literal" "$SREFL" points "$D/long_token.json"
 mkdir -p "$D/longcat"

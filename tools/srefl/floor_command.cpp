@@ -11,6 +11,7 @@
 #include "reference/floor_map.hpp"
 #include "reference/photon_tracer.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cmath>
 
@@ -60,6 +61,24 @@ void check_floor_gpu_limits(const std::string& path, const Scene& scene, Method 
 
 }  // namespace
 
+bool cones_take_reference(const Scene& scene, const char* command, const FloorGrid* extent) {
+    const bool cones = std::any_of(scene.objects.begin(), scene.objects.end(),
+                                   [](const Object& o) { return o.type == ObjectType::cone; });
+    const bool may_occlude = extent ? scene_may_occlude(scene, extent->x0, extent->z0, extent->x1, extent->z1)
+                                    : scene.occlusion && scene.objects.size() > 1;
+    if (!cones || !may_occlude) return false;
+    std::fprintf(stderr, "srefl: %s: note: the GPU passes do not occlude with cones yet: the double reference (--cpu) "
+                         "computes this scene\n", command);
+    return true;
+}
+
+void refuse_cones_in_view(const std::string& path, const Scene& scene) {
+    for (size_t i = 0; i < scene.objects.size(); ++i)
+        if (scene.objects[i].type == ObjectType::cone)
+            throw SceneFileError(path + ": objects[" + std::to_string(i) +
+                                 "]: the camera view does not draw cones yet in this build (floor and probe do)");
+}
+
 void check_gpu_limits(const std::string& path, const Scene& scene, Method method, bool context_current) {
     refuse(path, gpu_limit_error(scene, method, context_current ? max_uniform_block_bytes() : 0));
 }
@@ -87,11 +106,13 @@ int floor_command(Args args) {
     const FloorGrid grid = grid_args(args);
     const Method method = method_arg(args);
     const long long samples = args.integer("--samples", 1, 1'000'000'000).value_or(1'000'000);
-    const bool cpu = args.flag("--cpu");
+    const bool cpu_flag = args.flag("--cpu");
     const std::string path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(path);
     args.expect_empty();
     output_arg("-o", *out);  // before the work, not after it
+    const bool cpu =
+        cpu_flag || (method != Method::splat && cones_take_reference(scene, "floor", &grid));
 
     Image map;
     if (cpu) {  // the double-precision reference; the brute force's twin is the photon tracer
@@ -99,7 +120,8 @@ int floor_command(Args args) {
     } else {
         // The GPU brute force (glsl/splat/) intersects discs and spheres only.
         for (size_t i = 0; method == Method::splat && i < scene.objects.size(); ++i)
-            if (scene.objects[i].type == ObjectType::polygon || scene.objects[i].type == ObjectType::cylinder)
+            if (scene.objects[i].type == ObjectType::polygon || scene.objects[i].type == ObjectType::cylinder ||
+                scene.objects[i].type == ObjectType::cone)
                 throw SceneFileError(path + ": objects[" + std::to_string(i) + "]: --method splat takes " +
                                      to_string(scene.objects[i].type) + " objects with --cpu only in this build");
         auto context = EglContext::create();

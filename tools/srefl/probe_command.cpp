@@ -19,10 +19,11 @@ int probe_command(Args args) {
     if (!points) throw UsageError("needs --points FILE");
     const Method method = method_arg(args);
     if (method == Method::splat) throw UsageError("--method: paper or exact (splat has no per-point form)");
-    const bool cpu = args.flag("--cpu");
+    const bool cpu_flag = args.flag("--cpu");
     const std::string scene_path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(scene_path);
     args.expect_empty();
+    const bool cpu = cpu_flag || cones_take_reference(scene, "probe", nullptr);
     std::vector<Receiver> receivers;
     try {
         receivers = read_receivers(*points);

@@ -44,6 +44,7 @@ int render_command(Args args) {
     const std::string path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(path);
     args.expect_empty();
+    refuse_cones_in_view(path, scene);
     output_arg("-o", *out);  // before the work, not after it
     if (settings.method == Method::splat)
         std::fputs("srefl: render: note: the camera view draws the splat method's floor with the exact method "
