@@ -8,8 +8,12 @@
 //
 // Method. Along the generator at azimuth phi (u = cos phi e1 + sin phi e2) the tangent plane and
 // its outward normal n = (u - k axis)/sqrt(1 + k^2), k = (r1 - r0)/h, are constant; with L' the
-// light mirrored in it, F -> L' meets the generator's line where
-// g(u) = (L' - P).((F - P) x d) = 0, P = C - axis h/2 + r0 u, d = h axis + (r1 - r0) u. A point X is
+// light mirrored in it, F -> L' meets the generator's line (P = C - axis h/2 + r0 u, unit
+// direction e = (axis + k u)/sqrt(1 + k^2)) where the shortest path L -> S -> F with S on the line
+// obeys the law of reflection: the bisector of the unit directions from S to L and to F has no
+// part across the generator, g(u) = (unit(L - S) + unit(F - S)).(n x e) = 0. This residual stays
+// well conditioned at grazing incidence, where the plane crossing F -> L' (a ratio of the two
+// small heights over the plane) and the coplanarity's triple product lose float32's digits. A point X is
 // on the outer side for the azimuths of an arc about its own, of half-width acos(rho/|X_perp|),
 // rho the cone's radius at X's level: the intersection of L's and F's arcs (up to two windows) is
 // scanned in SREFL_CONE_REFLECTION_POINT_STEPS equal steps, so a window as narrow as a receiver
@@ -30,13 +34,21 @@
 #ifndef SREFL_CONE_REFLECTION_POINT_ITERATIONS
 #define SREFL_CONE_REFLECTION_POINT_ITERATIONS 12
 #endif
-// g at the unit radial direction U (positions relative to C: wl = L - C, wf = F - C, base = -axis h/2).
+// The residual at the unit radial direction U (positions relative to C: wl = L - C, wf = F - C,
+// base = -axis h/2): at the point S of the generator's line where the path L -> S -> F is
+// shortest (the unfolding: S = P + (l + (f - l) lp/(lp + fp)) e, l and f the projections of L and
+// F on the line of unit direction e, lp and fp their distances from it), the bisector of the unit
+// directions to L and F across the generator: 0 where it is the normal (the law of reflection).
 #define SREFL_CONE_G(U, out_g)                                                      \
     {                                                                               \
         vec3 P_ = base + r0 * (U);                                                  \
+        vec3 e_ = (axis + k * (U)) * cb;                                            \
         vec3 n_ = ((U) - k * axis) * cb;                                            \
-        vec3 Lv_ = wl - 2.0 * dot(wl - P_, n_) * n_;                                \
-        out_g = dot(Lv_ - P_, cross(wf - P_, h * axis + (r1 - r0) * (U)));          \
+        vec3 pl_ = wl - P_, pf_ = wf - P_;                                          \
+        float l_ = dot(pl_, e_), f_ = dot(pf_, e_);                                 \
+        float lp_ = length(pl_ - l_ * e_), fp_ = length(pf_ - f_ * e_);             \
+        vec3 S_ = (l_ + (f_ - l_) * (lp_ / (lp_ + fp_))) * e_;                      \
+        out_g = dot(normalize(pl_ - S_) + normalize(pf_ - S_), cross(n_, e_));      \
     }
 vec4 srefl_cone_reflection_point(vec3 F, vec3 L, vec3 C, vec3 axis, float r0, float r1, float h) {
     vec3 e1 = normalize(cross(axis, abs(axis.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
@@ -83,12 +95,15 @@ vec4 srefl_cone_reflection_point(vec3 F, vec3 L, vec3 C, vec3 axis, float r0, fl
                     else xa = xb, ga = gb;
                     xb = x, gb = gx;
                 }
-                float xr = abs(ga) < abs(gb) ? xa : xb;
+                float xr = ga == 0.0 ? xa : xb;  // the last iterate (ga is scaled by the halvings)
                 vec3 u = normalize(u0 + xr * t0);
-                vec3 P = base + r0 * u, n = (u - k * axis) * cb, d = h * axis + (r1 - r0) * u;
-                float a = dot(wl - P, n), b = dot(wf - P, n);
-                vec3 S = wf + (wl - 2.0 * a * n - wf) * (b / (a + b));
-                float along = dot(S - P, d) / dot(d, d);
+                vec3 P = base + r0 * u, n = (u - k * axis) * cb, e = (axis + k * u) * cb;
+                vec3 pl = wl - P, pf = wf - P;
+                float a = dot(pl, n), b = dot(pf, n), l = dot(pl, e), f = dot(pf, e);
+                float lp = length(pl - l * e), fp = length(pf - f * e);
+                float sigma = l + (f - l) * (lp / (lp + fp));  // S = P + sigma e
+                vec3 S = P + sigma * e;
+                float along = sigma * cb / h;  // |d| = h/cb
                 if (a > 0.0 && b > 0.0 && along >= 0.0 && along <= 1.0 && r0 + (r1 - r0) * along > 0.0)
                     return vec4(C + S, 1.0);
             }

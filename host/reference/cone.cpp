@@ -7,10 +7,11 @@
 namespace srefl::ref {
 namespace {
 
-// One generator's tangent plane and the coplanarity residual g (cone.hpp).
+// One generator's tangent plane and the residual g (cone.hpp).
 struct Generator {
     glm::dvec3 P, d, n;
-    double a, b;  // (L - P).n, (F - P).n: both > 0 where L and F are on the outer side
+    double a, b;   // (L - P).n, (F - P).n: both > 0 where L and F are on the outer side
+    double sigma;  // S = P + sigma d/|d|, the shortest path's point on the generator's line
     double g;
 };
 
@@ -38,8 +39,12 @@ Generator generator(double phi, const Frame& f, glm::dvec3 F, glm::dvec3 L, glm:
     g.n = (u - f.k * axis) * f.norm;
     g.a = glm::dot(L - g.P, g.n);
     g.b = glm::dot(F - g.P, g.n);
-    const glm::dvec3 Lv = L - 2.0 * g.a * g.n;
-    g.g = glm::dot(Lv - g.P, glm::cross(F - g.P, g.d));
+    const glm::dvec3 e = g.d / glm::length(g.d), pl = L - g.P, pf = F - g.P;
+    const double l = glm::dot(pl, e), f_ = glm::dot(pf, e);
+    const double lp = glm::length(pl - l * e), fp = glm::length(pf - f_ * e);
+    g.sigma = l + (f_ - l) * (lp / (lp + fp));
+    const glm::dvec3 S = g.sigma * e;  // S - P
+    g.g = glm::dot(glm::normalize(pl - S) + glm::normalize(pf - S), glm::cross(g.n, e));
     return g;
 }
 
@@ -113,9 +118,8 @@ ConeReflection cone_reflection_point(glm::dvec3 F, glm::dvec3 L, glm::dvec3 C, g
             }
             const Generator g = generator(glo == 0.0 ? lo : 0.5 * (lo + hi), f, F, L, C, axis, r0, r1, h);
             if (!outer(g)) continue;
-            const glm::dvec3 Lv = L - 2.0 * g.a * g.n;
-            const glm::dvec3 S = F + (Lv - F) * (g.b / (g.a + g.b));
-            const double along = glm::dot(S - g.P, g.d) / glm::dot(g.d, g.d);  // 0 at the r0 rim, 1 at r1's
+            const double along = g.sigma / glm::length(g.d);  // 0 at the r0 rim, 1 at r1's
+            const glm::dvec3 S = g.P + along * g.d;
             if (!(along >= 0.0 && along <= 1.0)) continue;
             const double r = r0 + (r1 - r0) * along;
             if (!(r > 0.0)) continue;  // the apex: no tangent plane

@@ -12,9 +12,14 @@ namespace srefl::ref {
 // axis): P = C - (h/2) axis + r0 u its r0 end, d = h axis + (r1 - r0) u to its r1 end, and the outward
 // unit normal n = (u - k axis)/sqrt(1 + k^2), k = (r1 - r0)/h = tan(beta), the same all along it.
 // A reflection point on it is a flat mirror's in that tangent plane: with L' = L - 2((L - P).n) n,
-// F -> L' meets the generator's line where g = (L' - P).((F - P) x d) = 0, and the point
-// S = F + (L' - F) b/(a + b), a = (L - P).n > 0, b = (F - P).n > 0 (L and F on the outer side),
-// lies on the frustum where its parameter along d is in [0, 1].
+// F -> L' meets the generator's line where the coplanarity (L' - P).((F - P) x d) = 0 holds,
+// with a = (L - P).n > 0 and b = (F - P).n > 0 (L and F on the outer side). Solved as: at the point
+// S = P + sigma e of the line (e = d/|d|) where the path L -> S -> F is shortest (the unfolding,
+// sigma = l + (f - l) lp/(lp + fp), l and f the projections of L - P and F - P on e, lp and fp
+// their distances from the line), the bisector of the unit directions to L and F has no part
+// across the generator: g = (unit(L - S) + unit(F - S)).(n x e) = 0 (well conditioned at grazing
+// incidence, in float32 too, where the plane crossing's ratio b/(a + b) of two small heights is
+// not). S lies on the frustum where sigma/|d| is in [0, 1].
 struct ConeReflection {
     bool found;
     glm::dvec3 S;
