@@ -1,0 +1,104 @@
+#!/usr/bin/env bash
+# Cones (docs/usage.md "More mirrors"): bad input, one stderr line naming the field and exit 2;
+# then what the commands do with a cone: floor and probe on the GPU where nothing may block
+# another's light (the double reference where it may, saying so), render and view refuse it,
+# points gives its geometry, the inside of a cone receives nothing.
+#   cones.sh SREFL [TESTS_DIR]
+set -u
+SREFL="$1"
+D="$(mktemp -d)"
+trap 'rm -rf "$D"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# row CODE 'EXPECTED STDERR LINE' CMD...: exit CODE and stderr exactly that one line.
+row() {
+    local code="$1" line="$2"
+    shift 2
+    timeout 60 "$@" >"$D/out" 2>"$D/err"
+    local rc=$?
+    [ "$rc" -eq "$code" ] || { fail "$* -> exit $rc, expected $code: $(head -c 300 "$D/err" | cat -v)"; return 1; }
+    [ "$(cat "$D/err")" = "$line" ] || { fail "$* -> stderr \"$(cat -v "$D/err")\", expected \"$line\""; return 1; }
+    return 0
+}
+s() { printf '%s' "$2" >"$D/$1.json"; }  # s NAME JSON
+cone() {  # cone 'EXTRA FIELDS' -> a scene with one cone (light beside it, outside)
+    printf '{"light": {"position": [1.5, 1, 0]}, "objects": [{"type": "cone", "center": [0, 2, 0], %s}]}' "$1"
+}
+ok='"axis": [0, 1, 0], "height": 1.5, "radii": [0.3, 0.8]'
+
+# 1. Bad input: each names its field.
+s axis0 "$(cone '"axis": [0, 0, 0], "height": 1, "radii": [0.3, 0.8]')"
+row 2 "srefl: $D/axis0.json: objects[0].axis: must not be zero" "$SREFL" points "$D/axis0.json"
+s axis2 "$(cone '"axis": [0, 1], "height": 1, "radii": [0.3, 0.8]')"
+row 2 "srefl: $D/axis2.json: objects[0].axis: must be an array of 3 numbers" "$SREFL" points "$D/axis2.json"
+s noaxis "$(cone '"height": 1, "radii": [0.3, 0.8]')"
+row 2 "srefl: $D/noaxis.json: objects[0].axis: missing" "$SREFL" points "$D/noaxis.json"
+s neg "$(cone '"axis": [0, 1, 0], "height": 1, "radii": [-0.1, 0.8]')"
+row 2 "srefl: $D/neg.json: objects[0].radii[0]: must be >= 0, is -0.1" "$SREFL" points "$D/neg.json"
+s neg1 "$(cone '"axis": [0, 1, 0], "height": 1, "radii": [0.3, -2]')"
+row 2 "srefl: $D/neg1.json: objects[0].radii[1]: must be >= 0, is -2" "$SREFL" points "$D/neg1.json"
+s zero "$(cone '"axis": [0, 1, 0], "height": 1, "radii": [0, 0]')"
+row 2 "srefl: $D/zero.json: objects[0].radii: must not both be 0" "$SREFL" points "$D/zero.json"
+s one "$(cone '"axis": [0, 1, 0], "height": 1, "radii": [0.5]')"
+row 2 "srefl: $D/one.json: objects[0].radii: must be an array of 2 numbers [r0, r1]" "$SREFL" points "$D/one.json"
+s three "$(cone '"axis": [0, 1, 0], "height": 1, "radii": [0.5, 0.2, 0.1]')"
+row 2 "srefl: $D/three.json: objects[0].radii: must be an array of 2 numbers [r0, r1]" "$SREFL" points "$D/three.json"
+s str "$(cone '"axis": [0, 1, 0], "height": 1, "radii": [0.5, "x"]')"
+row 2 "srefl: $D/str.json: objects[0].radii[1]: must be a number" "$SREFL" points "$D/str.json"
+s num "$(cone '"axis": [0, 1, 0], "height": 1, "radii": 0.5')"
+row 2 "srefl: $D/num.json: objects[0].radii: must be an array of 2 numbers [r0, r1]" "$SREFL" points "$D/num.json"
+s noradii "$(cone '"axis": [0, 1, 0], "height": 1')"
+row 2 "srefl: $D/noradii.json: objects[0].radii: missing" "$SREFL" points "$D/noradii.json"
+s radius "$(cone '"axis": [0, 1, 0], "height": 1, "radius": 0.5')"
+row 2 "srefl: $D/radius.json: objects[0].radius: unknown key" "$SREFL" points "$D/radius.json"
+s h0 "$(cone '"axis": [0, 1, 0], "height": 0, "radii": [0.3, 0.8]')"
+row 2 "srefl: $D/h0.json: objects[0].height: must be > 0, is 0" "$SREFL" points "$D/h0.json"
+s R2 "$(cone "$ok"', "reflectance": 2')"
+row 2 "srefl: $D/R2.json: objects[0].reflectance: must be in [0, 1], is 2" "$SREFL" points "$D/R2.json"
+# A light inside the frustum (on the axis, at the middle; and just inside the side at its level).
+s inside '{"light": {"position": [0, 2, 0]}, "objects": [{"type": "cone", "center": [0, 2, 0], "axis": [0, 1, 0], "height": 1.5, "radii": [0.3, 0.8]}]}'
+row 2 "srefl: $D/inside.json: objects[0]: light.position is inside the cone (distance 0 from the axis <= radius 0.55 there, within its height)" "$SREFL" points "$D/inside.json"
+s inside_side '{"lights": [{"position": [3, 1, 0]}, {"position": [0.79, 2.74, 0]}], "objects": [{"type": "cone", "center": [0, 2, 0], "axis": [0, 1, 0], "height": 1.5, "radii": [0.3, 0.8]}]}'
+row 2 "srefl: $D/inside_side.json: objects[0]: lights[1].position is inside the cone (distance 0.79 from the axis <= radius 0.796667 there, within its height)" "$SREFL" points "$D/inside_side.json"
+# Just outside the side there, and beyond the narrow end within the radius: valid.
+s outside_side '{"light": {"position": [0.8, 2.74, 0]}, "objects": [{"type": "cone", "center": [0, 2, 0], "axis": [0, 1, 0], "height": 1.5, "radii": [0.3, 0.8]}]}'
+row 0 "" "$SREFL" points "$D/outside_side.json"
+s beyond '{"light": {"position": [0, 0.2, 0]}, "objects": [{"type": "cone", "center": [0, 2, 0], "axis": [0, 1, 0], "height": 1.5, "radii": [0.3, 0.8]}]}'
+row 0 "" "$SREFL" points "$D/beyond.json"
+# A light sphere that meets the side.
+s meets '{"light": {"position": [1.5, 2, 0], "radius": 1.0}, "objects": [{"type": "cone", "center": [0, 2, 0], "axis": [0, 1, 0], "height": 1.5, "radii": [0.3, 0.8]}]}'
+row 2 "srefl: $D/meets.json: light.radius: the light sphere meets objects[0] (radius 1 > distance 0.901249)" "$SREFL" points "$D/meets.json"
+
+# 2. The commands. render and view refuse a cone; floor on the GPU agrees with --cpu.
+s good "$(cone "$ok")"
+row 2 "srefl: $D/good.json: objects[0]: the camera view does not draw cones yet in this build (floor and probe do)" "$SREFL" render "$D/good.json" -o "$D/r.png" --size 8 8
+row 0 "" "$SREFL" floor "$D/good.json" -o "$D/gpu.pfm" --size 24 24
+row 0 "" "$SREFL" floor "$D/good.json" -o "$D/cpu.pfm" --size 24 24 --cpu
+# float32 against double: 1.3e-7 measured on whole maps (docs/physics.md "Cones"); 1e-5 is room.
+"$SREFL" compare "$D/gpu.pfm" "$D/cpu.pfm" | awk '{ exit !($2 < 1e-5) }' || fail "cone: GPU floor vs --cpu: $("$SREFL" compare "$D/gpu.pfm" "$D/cpu.pfm")"
+# With a disc that may block it: the double reference, said once.
+s two "{\"light\": {\"position\": [1.5, 1, 0]}, \"objects\": [{\"type\": \"cone\", \"center\": [0, 2, 0], $ok}, {\"type\": \"circle\", \"center\": [1, 0.5, 0], \"radius\": 0.2}]}"
+row 0 "srefl: floor: note: the GPU passes do not occlude with cones yet: the double reference (--cpu) computes this scene" "$SREFL" floor "$D/two.json" -o "$D/two.pfm" --size 8 8
+# points: the cone's geometry.
+"$SREFL" points "$D/good.json" >"$D/points.json" || fail "points on a cone"
+python3 - "$D/points.json" <<'PY' || fail "points: the cone's entry"
+import json, sys
+o = json.load(open(sys.argv[1]))[0]
+assert o["type"] == "cone" and o["radii"] == [0.3, 0.8] and o["reflects"], o
+assert abs(o["half_angle_deg"] - 18.434948822922) < 1e-9, o
+PY
+# probe: inside the frustum 0, outside the GPU's equals --cpu's.
+printf '0 2 0 1 0 0\n3 0 0.4 0 1 0\n' >"$D/pts.txt"
+"$SREFL" probe "$D/good.json" --points "$D/pts.txt" >"$D/probe_gpu.txt" || fail "probe on a cone"
+"$SREFL" probe "$D/good.json" --points "$D/pts.txt" --cpu >"$D/probe_cpu.txt" || fail "probe --cpu on a cone"
+python3 - "$D/probe_gpu.txt" "$D/probe_cpu.txt" <<'PY' || fail "probe: $(paste "$D/probe_gpu.txt" "$D/probe_cpu.txt" | tr '\n' ' ')"
+import sys
+g = [float(x) for x in open(sys.argv[1])]
+c = [float(x) for x in open(sys.argv[2])]
+assert g[0] == 0.0 and c[0] == 0.0, (g, c)
+assert c[1] > 0 and abs(g[1] - c[1]) <= 1e-5 * c[1], (g, c)
+PY
+
+[ "$failures" -eq 0 ] || { echo "$failures failure(s)"; exit 1; }
+echo "cones: all checks passed"
