@@ -26,8 +26,10 @@ if(SREFL_GL_TESTS)
     SREFL_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
   # Under the sanitizers, not the GPU-against-GPU bit comparison of the map's runs: its minute is
   # llvmpipe compiling, which no sanitizer sees (MapPass's host code runs in the other GL tests).
+  # Nor the cones' float32 twins and maps: their ten seconds are llvmpipe's and the double
+  # reference's, which the unit tests (ConeReference) run there.
   if(SREFL_SANITIZE)
-    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit")
+    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:ConeTwins_GL.*:ConeFloor_GL.*")
   endif()
   gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60 ${SREFL_GL_TEST_FILTER}
     PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"

@@ -248,3 +248,50 @@ TEST(ConeReference, SegmentMeetsTheSide) {
 }
 
 }  // namespace
+
+namespace {
+
+// A light with a size: the cone takes the point formula at the light's center (the centre path).
+// Its error, against the mean of the point formula over the light's disc facing the reflection
+// point (each point of a uniform disc of radiance a point light of its share: the disc's 8 x 16
+// polar rule, the rims sampled), at 16 x 16 floor points over the patch, for rho/D = 0.03 and 0.3.
+double sized_error(double rho) {
+    const dvec3 C{0, 2, 0}, a{0, 1, 0}, L0{1.5, 1.0, 0.0};
+    const double r0 = 0.3, r1 = 0.8, h = 1.5;
+    const double D = glm::length(L0 - C), rad = rho * D;
+    double diff = 0.0, sum = 0.0;
+    for (int j = 0; j < 16; ++j)
+        for (int i = 0; i < 16; ++i) {
+            const dvec3 F{-4.0 + 0.5 * i + 0.25, 0.0, -4.0 + 0.5 * j + 0.25};
+            const auto s0 = cone_reflection_point(F, L0, C, a, r0, r1, h);
+            const dvec3 w = glm::normalize((s0.found ? s0.S : C) - L0);
+            const dvec3 e1 = glm::normalize(glm::cross(w, std::abs(w.x) < 0.5 ? dvec3(1, 0, 0) : dvec3(0, 1, 0)));
+            const dvec3 e2 = glm::cross(w, e1);
+            double mean = 0.0;
+            constexpr int kRings = 8, kSpokes = 16;
+            for (int ri = 0; ri < kRings; ++ri)
+                for (int si = 0; si < kSpokes; ++si) {
+                    const double q = (ri + 0.5) / kRings, t = 2 * M_PI * (si + 0.5) / kSpokes;
+                    const dvec3 x = L0 + rad * std::sqrt(q) * (std::cos(t) * e1 + std::sin(t) * e2);
+                    mean += cone_irradiance_receiver(F, {0, 1, 0}, x, 1.0, C, a, r0, r1, h, 1.0) / (kRings * kSpokes);
+                }
+            const double centre = cone_irradiance_receiver(F, {0, 1, 0}, L0, 1.0, C, a, r0, r1, h, 1.0);
+            diff += std::abs(centre - mean), sum += mean;
+        }
+    return diff / sum;
+}
+
+TEST(ConeReference, SizedLightTakesTheCentrePath) {
+    const double e003 = sized_error(0.03), e03 = sized_error(0.3);
+    std::printf("    a light with a size, the centre path against the disc's mean: rel-L1 %.2e at rho/D 0.03, "
+                "%.2e at 0.3\n", e003, e03);
+    // Measured 1.26e-1 and 6.96e-1 (the patch's rims are sharp under the point formula; the
+    // light's disc blurs them over a band of its width, and this patch is narrow): the model's
+    // cost, stated in docs/physics.md "Cones", held here so that it cannot grow unseen; and the
+    // disc's mean must differ (a rule that returned the centre's value would pass nothing).
+    EXPECT_LT(e003, 1.2 * 1.26e-1);
+    EXPECT_LT(e03, 1.2 * 6.96e-1);
+    EXPECT_GT(e003, 0.5 * 1.26e-1);
+}
+
+}  // namespace
