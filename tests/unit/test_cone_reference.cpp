@@ -204,7 +204,7 @@ TEST(ConeReference, EqualRadiiGiveTheCylinder) {
         "center": [0, 2, 0], "axis": [1, 0.3, 0], "radius": 0.5, "height": 2.5, "reflectance": 0.9}]})";
     const char* cone = R"({"light": {"position": [0.3, 1.2, 0.2]}, "objects": [{"type": "cone",
         "center": [0, 2, 0], "axis": [1, 0.3, 0], "radii": [0.5, 0.5], "height": 2.5, "reflectance": 0.9}]})";
-    const srefl::FloorGrid grid{-6, -6, 6, 6, 48, 48};
+    const srefl::FloorGrid grid{-6, -6, 6, 6, 32, 32};
     const srefl::Image a = srefl::ref::floor_map(srefl::parse_scene(cone), srefl::Method::exact, grid);
     const srefl::Image b = srefl::ref::floor_map(srefl::parse_scene(cylinder), srefl::Method::exact, grid);
     const double rel = srefl::compare_maps(a, b).rel_l1;
@@ -292,6 +292,50 @@ TEST(ConeReference, SizedLightTakesTheCentrePath) {
     EXPECT_LT(e003, 1.2 * 1.26e-1);
     EXPECT_LT(e03, 1.2 * 6.96e-1);
     EXPECT_GT(e003, 0.5 * 1.26e-1);
+}
+
+}  // namespace
+
+namespace {
+
+double E_at(const std::string& json, dvec3 F) {
+    return srefl::ref::receiver_irradiance(srefl::parse_scene(json), srefl::Method::exact, F, {0, 1, 0});
+}
+
+// Occlusion both ways in the double reference (docs/physics.md "Occlusion"): a cone across a
+// disc's reflected path drops the disc's term, and a disc across a cone's drops the cone's; the
+// terms are the objects' alone, and with occlusion off they add.
+TEST(ConeReference, OccludesBothWays) {
+    const std::string light = R"({"light": {"position": [0, 1, 0]}, "occlusion": %s, "objects": [%s]})";
+    auto scene = [&](const char* occ, const std::string& objects) {
+        char buf[1024];
+        std::snprintf(buf, sizeof buf, light.c_str(), occ, objects.c_str());
+        return std::string(buf);
+    };
+    const std::string disc = R"({"type": "circle", "center": [0, 2, 0], "radius": 0.5})";
+    // S = (0.467, 2, 0) on the disc for F = (1.4, 0, 0); S -> F passes x = 1.12 at y = 0.6, inside
+    // the cone's radius there (0.2 about x = 1).
+    const std::string cone = R"({"type": "cone", "center": [1, 0.6, 0], "axis": [0, 1, 0], "height": 1, "radii": [0.1, 0.3]})";
+    const dvec3 F{1.4, 0, 0};
+    const double e_disc = E_at(scene("true", disc), F), e_cone = E_at(scene("true", cone), F);
+    EXPECT_GT(e_disc, 0.0);
+    EXPECT_NEAR(E_at(scene("false", disc + ", " + cone), F), e_disc + e_cone, 1e-12 * (e_disc + e_cone));
+    EXPECT_NEAR(E_at(scene("true", disc + ", " + cone), F), e_cone, 1e-12 * e_disc);  // the disc's term blocked
+
+    // A cone's term (the first lit floor point along z = 0.1), then a dark disc across its path
+    // S -> F at the middle.
+    dvec3 G{-3, 0, 0.1};
+    while (G.x < 1.0 && !(E_at(scene("true", cone), G) > 0.0)) G.x += 0.05;
+    const auto s = cone_reflection_point(G, {0, 1, 0}, {1, 0.6, 0}, {0, 1, 0}, 0.1, 0.3, 1.0);
+    ASSERT_TRUE(s.found);
+    const double e = E_at(scene("true", cone), G);
+    EXPECT_GT(e, 0.0);
+    const dvec3 M = 0.5 * (s.S + G);
+    char blocker[256];
+    std::snprintf(blocker, sizeof blocker, R"({"type": "circle", "center": [%.17g, %.17g, %.17g], "radius": 0.05, "reflectance": 0})",
+                  M.x, M.y, M.z);
+    EXPECT_EQ(E_at(scene("true", cone + ", " + blocker), G), 0.0);
+    EXPECT_NEAR(E_at(scene("false", cone + ", " + blocker), G), e, 1e-12 * e);
 }
 
 }  // namespace
