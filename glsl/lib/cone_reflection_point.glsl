@@ -39,17 +39,8 @@
 // shortest (the unfolding: S = P + (l + (f - l) lp/(lp + fp)) e, l and f the projections of L and
 // F on the line of unit direction e, lp and fp their distances from it), the bisector of the unit
 // directions to L and F across the generator: 0 where it is the normal (the law of reflection).
-#define SREFL_CONE_G(U, out_g)                                                      \
-    {                                                                               \
-        vec3 P_ = base + r0 * (U);                                                  \
-        vec3 e_ = (axis + k * (U)) * cb;                                            \
-        vec3 n_ = ((U) - k * axis) * cb;                                            \
-        vec3 pl_ = wl - P_, pf_ = wf - P_;                                          \
-        float l_ = dot(pl_, e_), f_ = dot(pf_, e_);                                 \
-        float lp_ = length(pl_ - l_ * e_), fp_ = length(pf_ - f_ * e_);             \
-        vec3 S_ = (l_ + (f_ - l_) * (lp_ / (lp_ + fp_))) * e_;                      \
-        out_g = dot(normalize(pl_ - S_) + normalize(pf_ - S_), cross(n_, e_));      \
-    }
+// (one line: GLSL before 4.20 and ESSL 3.00 have no line continuation)
+#define SREFL_CONE_G(U, out_g) { vec3 P_ = base + r0 * (U); vec3 e_ = (axis + k * (U)) * cb; vec3 n_ = ((U) - k * axis) * cb; vec3 pl_ = wl - P_, pf_ = wf - P_; float l_ = dot(pl_, e_), f_ = dot(pf_, e_); float lp_ = length(pl_ - l_ * e_), fp_ = length(pf_ - f_ * e_); vec3 S_ = (l_ + (f_ - l_) * (lp_ / (lp_ + fp_))) * e_; out_g = dot(normalize(pl_ - S_) + normalize(pf_ - S_), cross(n_, e_)); }
 vec4 srefl_cone_reflection_point(vec3 F, vec3 L, vec3 C, vec3 axis, float r0, float r1, float h) {
     vec3 e1 = normalize(cross(axis, abs(axis.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
     vec3 e2 = cross(axis, e1);

@@ -72,6 +72,17 @@ std::vector<CatalogShader> shader_catalog(Target target) {
                                compose_floor_shader(filtered, FloorStage::view_fragment, target)});
             }
         }
+    // The third round's cones (the exact form under both methods), beside a disc, one sample a
+    // fragment: the map, the camera view's floor and the probe.
+    for (Method method : {Method::paper, Method::exact}) {
+        FloorVariant v;
+        v.method = method;
+        v.lights = 2, v.circles = 1, v.cones = 2, v.subsamples = 1;
+        const std::string name = std::string(to_string(method)) + ".c1k2";
+        out.push_back({"floor_map." + name, "frag", compose_floor_shader(v, FloorStage::map_fragment, target)});
+        out.push_back({"floor_view." + name, "frag", compose_floor_shader(v, FloorStage::view_fragment, target)});
+        out.push_back({"probe." + name, "frag", compose_probe_shader(v, target, 0)});
+    }
     // The tabulated spheres (gl/sphere_tables.hpp): their floor parts on every target, their fill
     // on GL's (the host's pass).
     FloorVariant tables;
