@@ -14,7 +14,7 @@ struct Light {
     double radius = 0.0;     // rho: a sphere of radiance I/(pi rho^2); 0 is a point (docs/physics.md, "Lights with a size")
 };
 
-enum class ObjectType { circle, sphere, polygon, cylinder };
+enum class ObjectType { circle, sphere, polygon, cylinder, cone };
 
 // Which face of a cylinder mirrors (docs/physics.md "Concave faces"): the convex outer face, the
 // concave inner one (a ring, a cup), or both. Discs, polygons and spheres have no `side`.
@@ -39,6 +39,10 @@ struct Object {
     // mirrors"); 0 is the perfect mirror.
     double roughness = 0.0;
     Side side = Side::outer;
+    // Cones (docs/physics.md "Cones"): the outer side surface of a frustum about axis and height
+    // as a cylinder's, radius r0 = `radius` at center - axis height/2 and r1 = `radius1` at
+    // center + axis height/2.
+    double radius1 = 0.0;
 };
 
 // Whether the object's inner (concave) face mirrors: a floor point may then see several

@@ -27,6 +27,8 @@
 #include "reference/circle.hpp"
 #include "reference/cone_trace_ellipse.hpp"
 #include "reference/cylinder.hpp"
+#include "reference/cylinder_faces.hpp"
+#include "reference/polygon_edge_cover.hpp"
 #include "reference/disc_polygon_overlap.hpp"
 #include "reference/filtered_edge.hpp"
 #include "reference/light_visibility.hpp"

@@ -71,6 +71,7 @@ int render_command(Args args) {
     const std::string path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(path);
     args.expect_empty();
+    refuse_cones_in_view(path, scene);
     output_arg("-o", *out);  // before the work, not after it
     note_paper_ignores_roughness(scene, settings.method);
     if (settings.method != Method::paper && has_rough_objects(scene))
