@@ -74,8 +74,59 @@ const json& required(const json& j, const char* key, const std::string& field) {
     return j.at(key);
 }
 
-Light parse_light(const json& j, const std::string& field) {
-    allow_only(j, field, {"position", "intensity", "radius"});
+// A number or [r, g, b] (colour becomes true), each in [lo, hi]; a number is repeated.
+glm::dvec3 channel_values(const json& j, const std::string& field, double lo, double hi, bool& colour) {
+    const auto one = [&](const json& v, const std::string& f) {
+        const double x = number(v, f);
+        if (!(x >= lo && x <= hi)) fail(f, "must be in [" + fmt(lo) + ", " + fmt(hi) + "], is " + fmt(x));
+        return x;
+    };
+    if (j.is_array()) {
+        if (j.size() != 3) fail(field, "must be a number or an array of 3 numbers [r, g, b]");
+        colour = true;
+        return {one(j[0], field + "[0]"), one(j[1], field + "[1]"), one(j[2], field + "[2]")};
+    }
+    if (!j.is_number() && !j.is_string()) fail(field, "must be a number or an array of 3 numbers [r, g, b]");
+    return glm::dvec3(one(j, field));
+}
+
+// The largest Fresnel index n or k srefl takes: (n^2 + k^2)^2 stays far inside float32's range
+// in the shader's formula (glsl/lib/fresnel_complex.glsl).
+constexpr double kMaxFresnelIndex = 1e6;
+
+// reflectance (a number or [r, g, b] in [0, 1], default 1) and fresnel (docs/usage.md, "Fresnel").
+void parse_optics(const json& j, const std::string& field, Object& o, bool& colour) {
+    o.channels.reflectance =
+        j.contains("reflectance") ? channel_values(j["reflectance"], field + ".reflectance", 0.0, 1.0, colour) : glm::dvec3(1.0);
+    if (j.contains("fresnel")) {
+        const json& f = j["fresnel"];
+        const std::string ff = field + ".fresnel";
+        if (f.is_string()) {
+            if (f.get<std::string>() != "schlick")
+                fail(ff, "must be \"schlick\" or {\"ior\": n, \"k\": k}, not \"" + shortened(f.get<std::string>()) + "\"");
+            // Schlick's R0 is the reflectance; the constant factor is then 1.
+            o.fresnel.kind = FresnelKind::schlick;
+            o.channels.r0 = o.channels.reflectance;
+            o.channels.reflectance = glm::dvec3(1.0);
+        } else if (f.is_object()) {
+            allow_only(f, ff, {"ior", "k"});
+            o.fresnel.kind = FresnelKind::complex;
+            o.channels.n = channel_values(required(f, "ior", ff), ff + ".ior", 0.0, kMaxFresnelIndex, colour);
+            for (int c = 0; c < 3; ++c)
+                if (!(o.channels.n[c] > 0.0)) fail(ff + ".ior", "must be > 0");
+            if (f.contains("k")) o.channels.k = channel_values(f["k"], ff + ".k", 0.0, kMaxFresnelIndex, colour);
+        } else {
+            fail(ff, "must be \"schlick\" or {\"ior\": n, \"k\": k}");
+        }
+    }
+    // The grey pipeline's values: channel 0 (a grey scene's three are equal; a colour scene is
+    // split into its channels before any of them is read, colour/channel_scenes.hpp).
+    o.reflectance = o.channels.reflectance[0];
+    o.fresnel.r0 = o.channels.r0[0], o.fresnel.n = o.channels.n[0], o.fresnel.k = o.channels.k[0];
+}
+
+Light parse_light(const json& j, const std::string& field, bool& colour) {
+    allow_only(j, field, {"position", "intensity", "radius", "color"});
     Light light;
     light.position = vec3(required(j, "position", field), field + ".position");
     if (j.contains("intensity")) {
@@ -87,26 +138,38 @@ Light parse_light(const json& j, const std::string& field) {
         light.radius = number(j["radius"], field + ".radius");
         if (light.radius < 0.0) fail(field + ".radius", "must be >= 0, is " + fmt(light.radius));
     }
+    if (j.contains("color")) {
+        const json& c = j["color"];
+        if (!c.is_array() || c.size() != 3) fail(field + ".color", "must be an array of 3 numbers [r, g, b]");
+        light.color = vec3(c, field + ".color", INFINITY);
+        for (int i = 0; i < 3; ++i)
+            if (!(light.color[i] >= 0.0)) fail(field + ".color[" + std::to_string(i) + "]", "must be >= 0, is " + fmt(light.color[i]));
+        const double most = std::max({light.color.x, light.color.y, light.color.z});
+        if (!(most > 0.0)) fail(field + ".color", "must not be all 0");
+        if (!(light.intensity * most <= kSceneMaxIntensity))
+            fail(field + ".color", "intensity x color must be <= " + fmt(kSceneMaxIntensity) + ", is " + fmt(light.intensity * most));
+        colour = true;
+    }
     return light;
 }
 
-Object parse_polygon(const json& j, const std::string& field);
-Object parse_cylinder(const json& j, const std::string& field);
+Object parse_polygon(const json& j, const std::string& field, bool& colour);
+Object parse_cylinder(const json& j, const std::string& field, bool& colour);
 
-Object parse_object(const json& j, const std::string& field) {
+Object parse_object(const json& j, const std::string& field, bool& colour) {
     if (!j.is_object()) fail(field, "must be an object");
     const json& type = required(j, "type", field);
     if (!type.is_string()) fail(field + ".type", "must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\"");
-    if (type == "polygon") return parse_polygon(j, field);
-    if (type == "cylinder") return parse_cylinder(j, field);
+    if (type == "polygon") return parse_polygon(j, field, colour);
+    if (type == "cylinder") return parse_cylinder(j, field, colour);
     Object o;
     if (type == "circle") {
         o.type = ObjectType::circle;
-        allow_only(j, field, {"type", "center", "radius", "reflectance", "normal"});
+        allow_only(j, field, {"type", "center", "radius", "reflectance", "normal", "fresnel"});
     } else if (type == "sphere") {
         o.type = ObjectType::sphere;
         if (j.contains("normal")) fail(field + ".normal", "only circles have a normal");
-        allow_only(j, field, {"type", "center", "radius", "reflectance"});
+        allow_only(j, field, {"type", "center", "radius", "reflectance", "fresnel"});
     } else {
         fail(field + ".type", "must be \"circle\", \"sphere\", \"polygon\" or \"cylinder\", not \"" + shortened(type.get<std::string>()) + "\"");
     }
@@ -114,11 +177,7 @@ Object parse_object(const json& j, const std::string& field) {
     o.radius = number(required(j, "radius", field), field + ".radius");
     if (!(o.radius > 0.0)) fail(field + ".radius", "must be > 0, is " + fmt(o.radius));
     if (!(o.radius <= kSceneMaxLength)) fail(field + ".radius", "must be <= " + fmt(kSceneMaxLength) + ", is " + fmt(o.radius));
-    if (j.contains("reflectance")) {
-        o.reflectance = number(j["reflectance"], field + ".reflectance");
-        if (o.reflectance < 0.0 || o.reflectance > 1.0)
-            fail(field + ".reflectance", "must be in [0, 1], is " + fmt(o.reflectance));
-    }
+    parse_optics(j, field, o, colour);
     if (j.contains("normal")) {
         // Any finite length: scaled by its largest component first, so the length cannot overflow.
         const glm::dvec3 n = vec3(j["normal"], field + ".normal", INFINITY);
@@ -129,20 +188,12 @@ Object parse_object(const json& j, const std::string& field) {
     return o;
 }
 
-// reflectance: optional, in [0, 1] (default 1).
-double parse_reflectance(const json& j, const std::string& field) {
-    if (!j.contains("reflectance")) return 1.0;
-    const double R = number(j["reflectance"], field + ".reflectance");
-    if (R < 0.0 || R > 1.0) fail(field + ".reflectance", "must be in [0, 1], is " + fmt(R));
-    return R;
-}
-
 // A flat convex polygon (docs/usage.md "More mirrors"). The tolerances are relative to its size
 // (the largest vertex distance from the centroid): a vertex off the plane by more than 1e-6 of it,
 // or closer than 1e-6 of it to another vertex (repeated) or to the line through its neighbours
 // (collinear), is an error; so is an outline that turns both ways or winds more than once.
-Object parse_polygon(const json& j, const std::string& field) {
-    allow_only(j, field, {"type", "vertices", "reflectance"});
+Object parse_polygon(const json& j, const std::string& field, bool& colour) {
+    allow_only(j, field, {"type", "vertices", "reflectance", "fresnel"});
     const std::string vfield = field + ".vertices";
     const json& list = required(j, "vertices", field);
     if (!list.is_array() || list.size() < 3 || list.size() > 16)
@@ -186,13 +237,13 @@ Object parse_polygon(const json& j, const std::string& field) {
     o.center = c;
     o.normal = normal;
     o.radius = size;
-    o.reflectance = parse_reflectance(j, field);
+    parse_optics(j, field, o, colour);
     return o;
 }
 
 // The outer side surface of a right circular cylinder (docs/usage.md "More mirrors").
-Object parse_cylinder(const json& j, const std::string& field) {
-    allow_only(j, field, {"type", "center", "axis", "radius", "height", "reflectance"});
+Object parse_cylinder(const json& j, const std::string& field, bool& colour) {
+    allow_only(j, field, {"type", "center", "axis", "radius", "height", "reflectance", "fresnel"});
     Object o;
     o.type = ObjectType::cylinder;
     o.center = vec3(required(j, "center", field), field + ".center");
@@ -207,7 +258,7 @@ Object parse_cylinder(const json& j, const std::string& field) {
     if (!(o.radius > 0.0)) fail(field + ".radius", "must be > 0, is " + fmt(o.radius));
     o.height = number(required(j, "height", field), field + ".height");
     if (!(o.height > 0.0)) fail(field + ".height", "must be > 0, is " + fmt(o.height));
-    o.reflectance = parse_reflectance(j, field);
+    parse_optics(j, field, o, colour);
     return o;
 }
 
@@ -318,7 +369,9 @@ struct PeakBound {
     std::string why;
 };
 PeakBound peak_irradiance(const Light& l, const Object& o) {
-    const double RI = o.reflectance * l.intensity;
+    // Every channel's (Fresnel's factor is <= 1): the largest reflectance times the largest intensity.
+    const glm::dvec3 R = o.channels.reflectance, c = l.color;
+    const double RI = std::max({R.x, R.y, R.z}) * l.intensity * std::max({c.x, c.y, c.z});
     if (o.type == ObjectType::circle || o.type == ObjectType::polygon) {
         const double a = glm::dot(l.position - o.center, o.normal);
         const double height = l.position.y - 2.0 * a * o.normal.y;  // L'.y
@@ -334,7 +387,7 @@ PeakBound peak_irradiance(const Light& l, const Object& o) {
 void check_peak_irradiance(const Scene& scene, bool single_light) {
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
-        if (!(o.reflectance > 0.0)) continue;
+        if (!(std::max({o.channels.reflectance.x, o.channels.reflectance.y, o.channels.reflectance.z}) > 0.0)) continue;
         for (size_t k = 0; k < scene.lights.size(); ++k) {
             const Light& l = scene.lights[k];
             if (!(l.intensity > 0.0) || !ref::reflects(l, o)) continue;
@@ -357,21 +410,21 @@ Scene parse_scene(const std::string& json_text) {
     Scene scene;
     if (j.contains("light") && j.contains("lights")) fail("lights", "give either \"light\" or \"lights\", not both");
     if (j.contains("light")) {
-        scene.lights.push_back(parse_light(j["light"], "light"));
+        scene.lights.push_back(parse_light(j["light"], "light", scene.colour));
     } else if (j.contains("lights")) {
         const json& lights = j["lights"];
         if (!lights.is_array() || lights.empty()) fail("lights", "must be a non-empty array");
         if (lights.size() > kMaxLights)
             fail("lights", "at most " + std::to_string(kMaxLights) + " lights, has " + std::to_string(lights.size()));
         for (size_t i = 0; i < lights.size(); ++i)
-            scene.lights.push_back(parse_light(lights[i], "lights[" + std::to_string(i) + "]"));
+            scene.lights.push_back(parse_light(lights[i], "lights[" + std::to_string(i) + "]", scene.colour));
     } else {
         fail("light", "missing");
     }
     const json& objects = required(j, "objects", "");
     if (!objects.is_array()) fail("objects", "must be an array");
     for (size_t i = 0; i < objects.size(); ++i)
-        scene.objects.push_back(parse_object(objects[i], "objects[" + std::to_string(i) + "]"));
+        scene.objects.push_back(parse_object(objects[i], "objects[" + std::to_string(i) + "]", scene.colour));
     // The floor shader's arrays (gl/scene_uniforms.hpp): refused here, before any work.
     for (ObjectType kind : {ObjectType::circle, ObjectType::sphere}) {
         size_t n = 0;
@@ -399,8 +452,15 @@ Scene parse_scene(const std::string& json_text) {
     if (j.contains("floor")) {
         allow_only(j["floor"], "floor", {"albedo"});
         if (j["floor"].contains("albedo")) {
-            scene.floor_albedo = number(j["floor"]["albedo"], "floor.albedo");
-            if (scene.floor_albedo < 0.0 || scene.floor_albedo > 1.0) fail("floor.albedo", "must be in [0, 1]");
+            const json& a = j["floor"]["albedo"];
+            if (a.is_array()) {
+                scene.floor_albedo_rgb = channel_values(a, "floor.albedo", 0.0, 1.0, scene.colour);
+            } else {
+                scene.floor_albedo = number(a, "floor.albedo");
+                if (scene.floor_albedo < 0.0 || scene.floor_albedo > 1.0) fail("floor.albedo", "must be in [0, 1]");
+            }
+            scene.floor_albedo = a.is_array() ? scene.floor_albedo_rgb[0] : scene.floor_albedo;
+            scene.floor_albedo_rgb = a.is_array() ? scene.floor_albedo_rgb : glm::dvec3(scene.floor_albedo);
         }
     }
     if (j.contains("camera")) scene.camera = parse_camera(j["camera"]);

@@ -12,15 +12,40 @@ struct Light {
     glm::dvec3 position{0.0, 1.0, 0.0};
     double intensity = 1.0;  // isotropic radiant intensity I
     double radius = 0.0;     // rho: a sphere of radiance I/(pi rho^2); 0 is a point (docs/physics.md, "Lights with a size")
+    // Its intensity in channel c is intensity * color[c] (docs/physics.md, "Colour"); the grey
+    // pipeline reads intensity only (colour/channel_scenes.hpp puts a channel's product there).
+    glm::dvec3 color{1.0, 1.0, 1.0};
 };
 
 enum class ObjectType { circle, sphere, polygon, cylinder };
+
+// The reflectance's dependence on the angle of incidence theta (docs/physics.md, "Fresnel"):
+// none (the constant reflectance), Schlick's R0 + (1 - R0)(1 - cos)^5, or the unpolarized
+// Fresnel reflectance of the complex index n + ik seen from air.
+enum class FresnelKind { none, schlick, complex };
+struct Fresnel {
+    FresnelKind kind = FresnelKind::none;
+    double r0 = 0.0;  // Schlick's R(0)
+    double n = 1.0;   // the complex index n + ik: n > 0, k >= 0
+    double k = 0.0;
+};
+
+// An object's optical values per channel (r, g, b) as the scene gave them, a number repeated
+// three times; colour/channel_scenes.hpp puts channel c into Object::reflectance and ::fresnel.
+struct ObjectChannels {
+    glm::dvec3 reflectance{1.0};
+    glm::dvec3 r0{0.0}, n{1.0}, k{0.0};
+};
 
 struct Object {
     ObjectType type = ObjectType::circle;
     glm::dvec3 center{0.0, 2.0, 0.0};  // P for a circle, C for a sphere
     double radius = 0.5;
-    double reflectance = 1.0;           // R in [0, 1]
+    // R in [0, 1], the constant factor of every formula; with Fresnel the term is also scaled by
+    // F(theta) (with Schlick's, R is 1 and the scene's reflectance is Fresnel's r0).
+    double reflectance = 1.0;
+    Fresnel fresnel;
+    ObjectChannels channels;
     glm::dvec3 normal{0.0, -1.0, 0.0};  // circles only; unit length after loading
     // Polygons (docs/physics.md "Polygon"): the vertices in order, 3 to 16, coplanar and convex.
     // After loading, center is their centroid (the mean vertex), normal the plane's unit normal
@@ -43,6 +68,10 @@ struct Scene {
     std::vector<Light> lights;
     std::vector<Object> objects;
     double floor_albedo = 0.8;
+    glm::dvec3 floor_albedo_rgb{0.8};
+    // Something has three channels (a light's color, a reflectance, a Fresnel index, the floor's
+    // albedo): every output is then RGB (docs/usage.md, "Colour"); false: grey, today's outputs.
+    bool colour = false;
     Camera camera;
     // Objects block each other's reflected light in the exact method (docs/physics.md
     // "Occlusion"); false: every term is added as if the others were not there.

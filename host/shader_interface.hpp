@@ -41,6 +41,7 @@ enum Binding : int {
     kBindingCylinders = 11,    // SreflCylinders
     kBindingOcclusion = 12,    // SreflOcclusion: only where some object may block another's light
     kBindingFootprint = 13,    // SreflFootprint: one term's footprint polygon (glsl/floor/footprint.glsl)
+    kBindingFresnel = 14,      // SreflFresnel: only where some drawn object has Fresnel (glsl/floor/fresnel.glsl)
 };
 
 // The tabulated spheres' texture array (glsl/floor/sphere_tables.glsl): its GL texture unit and
@@ -64,6 +65,7 @@ constexpr const char* kBlockPolygonPairs = "SreflPolygonPairs";
 constexpr const char* kBlockCylinders = "SreflCylinders";
 constexpr const char* kBlockOcclusion = "SreflOcclusion";
 constexpr const char* kBlockFootprint = "SreflFootprint";
+constexpr const char* kBlockFresnel = "SreflFresnel";
 
 // Largest arrays a variant takes: std140 vec4 arrays in the 16 KiB every GL 3.3 guarantees
 // (GL_MAX_UNIFORM_BLOCK_SIZE >= 16384: 1024 lights x 16 B; 512 objects x 2 vec4).
@@ -158,6 +160,15 @@ struct CylinderCenterStd140 {
 struct CylinderAxisStd140 {
     float axis[3];  // unit axis
     float height;   // h
+};
+// SreflFresnel.srefl_fresnel[SREFL_HOST_FRESNEL_COUNT]: one per drawn object of each kind that has
+// an object with Fresnel, the kinds in the order circles, spheres, polygons, cylinders
+// (fresnel_offsets, draw/draw_list.hpp).
+struct FresnelStd140 {
+    float kind;  // 0 none (the constant reflectance), 1 Schlick, 2 the complex index
+    float a;     // Schlick's r0, or n
+    float k;     // the complex index's k
+    float unused;
 };
 struct CylinderMaterialStd140 {
     float reflectance;  // R
@@ -254,6 +265,7 @@ struct BlockCounts {
     bool sized_lights = false;   // some drawn light has a radius > 0: SreflLightSizes (with discs or polygons)
     int occlusion_terms = 0;     // SREFL_HOST_OCCLUSION_TERMS; 0: no SreflOcclusion
     int blocker_vec4s = 0;       // SREFL_HOST_BLOCKER_VEC4S
+    int fresnel_objects = 0;     // SREFL_HOST_FRESNEL_COUNT; 0: no SreflFresnel
 };
 
 // One member of a block as GLSL introspection names it (an array: its first element).
@@ -309,6 +321,9 @@ inline std::vector<BlockLayout> floor_block_layouts(const BlockCounts& c) {
         out.push_back({kBindingOcclusion, kBlockOcclusion, T * sizeof(TermBlockersStd140) + B * sizeof(BlockerStd140),
                        {{"srefl_term_blockers[0]", 0}, {"srefl_blocker[0]", T * sizeof(TermBlockersStd140)}}});
     }
+    if (c.fresnel_objects > 0)
+        out.push_back({kBindingFresnel, kBlockFresnel, std::size_t(c.fresnel_objects) * sizeof(FresnelStd140),
+                       {{"srefl_fresnel[0]", 0}}});
     return out;
 }
 inline BlockLayout grid_block_layout() { return {kBindingGrid, kBlockGrid, sizeof(GridStd140), {{"srefl_grid", 0}}}; }
@@ -359,6 +374,7 @@ inline const std::vector<BlockBinding>& block_bindings() {
         {kBindingCylinders, kBlockCylinders, "SREFL_HOST_BINDING_CYLINDERS"},
         {kBindingOcclusion, kBlockOcclusion, "SREFL_HOST_BINDING_OCCLUSION"},
         {kBindingFootprint, kBlockFootprint, "SREFL_HOST_BINDING_FOOTPRINT"},
+        {kBindingFresnel, kBlockFresnel, "SREFL_HOST_BINDING_FRESNEL"},
     };
     return all;
 }

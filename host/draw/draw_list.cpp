@@ -70,6 +70,28 @@ bool has_sized_light(const DrawList& d) {
     return std::any_of(d.lights.begin(), d.lights.end(), [](const Light& l) { return l.radius > 0.0; });
 }
 
+namespace {
+const std::vector<Object>& kind_objects(const DrawList& d, int kind) {
+    return kind == 0 ? d.circles : kind == 1 ? d.spheres : kind == 2 ? d.polygons : d.cylinders;
+}
+}  // namespace
+
+std::array<bool, 4> fresnel_kinds(const DrawList& d) {
+    std::array<bool, 4> out{};
+    for (int kind = 0; kind < 4; ++kind)
+        for (const Object& o : kind_objects(d, kind)) out[size_t(kind)] = out[size_t(kind)] || o.fresnel.kind != FresnelKind::none;
+    return out;
+}
+
+std::array<int, 4> fresnel_offsets(const DrawList& d) {
+    const std::array<bool, 4> has = fresnel_kinds(d);
+    std::array<int, 4> out{-1, -1, -1, -1};
+    int at = 0;
+    for (int kind = 0; kind < 4; ++kind)
+        if (has[size_t(kind)]) out[size_t(kind)] = at, at += int(kind_objects(d, kind).size());
+    return out;
+}
+
 FloorVariant variant_of(const DrawList& d, Method method, int subsamples, bool direct_light, int sphere_steps) {
     FloorVariant v;
     v.method = method == Method::paper ? Method::paper : Method::exact;
@@ -84,6 +106,12 @@ FloorVariant variant_of(const DrawList& d, Method method, int subsamples, bool d
     v.direct_light = direct_light;
     v.sphere_steps = sphere_steps;
     v.sized_lights = has_sized_light(d);
+    v.fresnel = fresnel_kinds(d);
+    for (int kind = 0; kind < 4; ++kind)
+        for (const Object& o : kind_objects(d, kind)) {
+            v.fresnel_schlick = v.fresnel_schlick || o.fresnel.kind == FresnelKind::schlick;
+            v.fresnel_complex = v.fresnel_complex || o.fresnel.kind == FresnelKind::complex;
+        }
     if (!d.occlusion.empty()) {
         v.occlusion_mirrors = d.occlusion.mirrors;
         for (int k = 0; k < kOcclusionKinds; ++k) {

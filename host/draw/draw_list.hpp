@@ -8,6 +8,7 @@
 #include "method.hpp"
 #include "scene.hpp"
 
+#include <array>
 #include <vector>
 
 namespace srefl {
@@ -53,6 +54,12 @@ bool has_sized_light(const DrawList& drawn);
 
 // A horizontal circle: the characteristic-point path applies.
 bool is_horizontal_circle(const Object& o);
+
+// Fresnel (glsl/floor/fresnel.glsl): per kind (circles, spheres, polygons, cylinders) whether some
+// drawn object of it has Fresnel, and where each such kind's objects start in SreflFresnel (-1
+// for a kind without).
+std::array<bool, 4> fresnel_kinds(const DrawList& drawn);
+std::array<int, 4> fresnel_offsets(const DrawList& drawn);
 
 // The floor shader's variant for a draw list: its counts, the method, and the pass's choices.
 FloorVariant variant_of(const DrawList& drawn, Method method, int subsamples = 4, bool direct_light = false,

@@ -184,10 +184,12 @@ std::string compose_compute_shader(const std::string& glsl_file, int local_size,
 bool FloorVariant::operator<(const FloorVariant& o) const {
     return std::tie(method, lights, circles, horizontal_circles, spheres, polygons, polygon_patches, cylinders,
                     subsamples, direct_light, sphere_steps, sized_lights, sphere_table, filtered_edges, footprint_strips,
-                    view_samples, direct_shadows, occlusion_mirrors, blockers, tested) <
+                    view_samples, direct_shadows, occlusion_mirrors, blockers, tested, fresnel, fresnel_schlick,
+                    fresnel_complex) <
            std::tie(o.method, o.lights, o.circles, o.horizontal_circles, o.spheres, o.polygons, o.polygon_patches,
                     o.cylinders, o.subsamples, o.direct_light, o.sphere_steps, o.sized_lights, o.sphere_table,
-                    o.filtered_edges, o.footprint_strips, o.view_samples, o.direct_shadows, o.occlusion_mirrors, o.blockers, o.tested);
+                    o.filtered_edges, o.footprint_strips, o.view_samples, o.direct_shadows, o.occlusion_mirrors, o.blockers, o.tested,
+                    o.fresnel, o.fresnel_schlick, o.fresnel_complex);
 }
 
 std::string resolve_includes(const std::string& glsl_file) {
@@ -268,13 +270,69 @@ bool occludes(const FloorVariant& v) { return v.occlusion_mirrors > 0; }
 
 // A mirror kind's hook: `e` kept, or dropped where the path through S is blocked. S is found only
 // where the term is lit (the ternary: a GPU skips the solve there).
+// Fresnel (glsl/floor/fresnel.glsl): where the kind has an object with Fresnel, the hook's term
+// scaled by F(theta) at its reflection point; `term` the term as it reaches F.
+std::string fresnel_wrapped(const FloorVariant& v, int kind, const char* name, const std::string& term) {
+    if (!v.fresnel[size_t(kind)]) return term;
+    int at = 0;
+    const int counts[4] = {v.circles, v.spheres, v.polygons, v.cylinders};
+    for (int k = 0; k < kind; ++k) at += v.fresnel[size_t(k)] ? counts[k] : 0;
+    const std::string i = std::to_string(at) + " + (k)";
+    const std::string n = name;
+    if (n == "CIRCLE_PATCH") return "srefl_floor_fresnel_virtual(" + term + ", F, Lv, vec3(0.0, 1.0, 0.0), " + i + ")";
+    if (n == "CIRCLE")
+        return "srefl_floor_fresnel_flat(" + term + ", F, L, srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, " + i + ")";
+    if (n == "POLYGON")
+        return "srefl_floor_fresnel_flat(" + term + ", F, L, srefl_polygon_plane[k].xyz, srefl_polygon_normal[k].xyz, " + i + ")";
+    if (n == "SPHERE")
+        return "srefl_floor_fresnel_sphere(" + term + ", F, L, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w, " + i + ")";
+    return "srefl_floor_fresnel_cylinder(" + term + ", F, L, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz, "
+           "srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w, " + i + ")";
+}
+
 std::string unblocked_hook(const FloorVariant& v, int kind, const char* name, const std::string& point,
                            const char* parameters = "(F, L, light, k, e)") {
     const std::string head = std::string("#define SREFL_HOST_") + name + "_UNBLOCKED" + parameters + " ";
-    if (!occludes(v) || !v.tested[size_t(kind)]) return head + "(e)\n";
+    if (!occludes(v) || !v.tested[size_t(kind)]) return head + fresnel_wrapped(v, kind, name, "(e)") + "\n";
     const int offsets[4] = {0, v.circles, v.circles + v.spheres, v.circles + v.spheres + v.polygons};
-    return head + "srefl_floor_unblocked(e, L, (e) > 0.0 ? " + point + " : vec4(0.0), F, (light) * " +
-           std::to_string(v.occlusion_mirrors) + " + " + std::to_string(offsets[kind]) + " + (k))\n";
+    return head + fresnel_wrapped(v, kind, name,
+                                  "srefl_floor_unblocked(e, L, (e) > 0.0 ? " + point + " : vec4(0.0), F, (light) * " +
+                                      std::to_string(v.occlusion_mirrors) + " + " + std::to_string(offsets[kind]) +
+                                      " + (k))") +
+           "\n";
+}
+
+// Fresnel's block, formulas and factors (glsl/floor/fresnel.glsl), before the kinds' files; none
+// where no drawn object has Fresnel.
+void append_fresnel_head(const FloorVariant& v, std::ostringstream& defines, std::set<std::string>& seen,
+                         std::string& body) {
+    const std::array<bool, 4>& f = v.fresnel;
+    if (!(f[0] || f[1] || f[2] || f[3])) return;
+    const int counts[4] = {v.circles, v.spheres, v.polygons, v.cylinders};
+    int count = 0;
+    for (int k = 0; k < 4; ++k) count += f[size_t(k)] ? counts[k] : 0;
+    const std::string schlick = "srefl_fresnel_schlick(f.y, c)", complex = "srefl_fresnel_complex(f.y, f.z, c)";
+    defines << "#define SREFL_HOST_FRESNEL_COUNT " << std::max(count, 1) << "\n"
+            << "#define SREFL_HOST_FRESNEL(f, c) "
+            << (v.fresnel_schlick && v.fresnel_complex ? "((f).x == 1.0 ? " + schlick + " : (f).x == 2.0 ? " + complex + " : 1.0)"
+                : v.fresnel_schlick                  ? "((f).x == 1.0 ? " + schlick + " : 1.0)"
+                                                     : "((f).x == 2.0 ? " + complex + " : 1.0)")
+            << "\n";
+    if (v.fresnel_schlick) append_resolved("lib/fresnel_schlick.glsl", seen, body);
+    if (v.fresnel_complex) append_resolved("lib/fresnel_complex.glsl", seen, body);
+    if (f[0] || f[2]) {
+        defines << "#define SREFL_HOST_FRESNEL_FLAT 1\n";
+        append_resolved("lib/mirror_virtual_light.glsl", seen, body);
+    }
+    if (f[1]) {
+        defines << "#define SREFL_HOST_FRESNEL_SPHERE 1\n";
+        append_resolved("lib/sphere_reflection_point.glsl", seen, body);
+    }
+    if (f[3]) {
+        defines << "#define SREFL_HOST_FRESNEL_CYLINDER 1\n";
+        append_resolved("lib/cylinder_reflection_point.glsl", seen, body);
+    }
+    append_resolved("floor/fresnel.glsl", seen, body);
 }
 
 // The defines of the hooks of every kind present (the kinds' loops name them).
@@ -377,6 +435,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
     if (view) defines << "#define SREFL_HOST_VIEW_SAMPLES " << std::max(1, v.view_samples) << "\n";
     write_unblocked_hooks(v, defines);
     append_occlusion_head(v, seen, body);
+    append_fresnel_head(v, defines, seen, body);
     if (v.circles > 0) {
         // Horizontal discs (sorted first) are summed by their characteristic points, computed
         // once per light x disc in double on the host: for them the paper's closed form IS the
@@ -525,6 +584,7 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
     // The floor's hooks (every kind's sum calls them as the floor's do).
     write_unblocked_hooks(v, defines);
     append_occlusion_head(v, seen, body);
+    append_fresnel_head(v, defines, seen, body);
     if (v.circles > 0) {
         const char* disc = "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w, "
                            "srefl_circle_normal[k].w)";

@@ -87,6 +87,12 @@ struct FloorVariant {
     int occlusion_mirrors = 0;
     std::array<int, 4> blockers{};
     std::array<bool, 4> tested{};
+    // Fresnel (docs/physics.md "Fresnel", glsl/floor/fresnel.glsl): per mirror kind (circles,
+    // spheres, polygons, cylinders) whether some drawn object of it has Fresnel (its hook scales
+    // its terms), and which formulas the scene uses; all false: none of the Fresnel code.
+    std::array<bool, 4> fresnel{};
+    bool fresnel_schlick = false;
+    bool fresnel_complex = false;
     bool operator<(const FloorVariant& o) const;
 };
 

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <memory>
+#include <stdexcept>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -28,14 +29,16 @@ void write_pfm(const std::string& path, const Image& image) {
 namespace {
 
 struct PfmHeader {
-    int width = 0, height = 0;
+    int width = 0, height = 0, channels = 1;
     size_t length = 0;  // bytes up to the first pixel
 };
 
 // "Pf", white space, width, white space, height, white space, a negative scale, one white space
 // byte. Digits only (no signs, no exponents in the sizes), at most 128 bytes.
-PfmHeader parse_pfm_header(std::string_view b, const std::string& name) {
-    const auto bad = [&](const char* what) { return IoError(name + ": not a little-endian grey PFM (" + what + ")"); };
+PfmHeader parse_pfm_header(std::string_view b, const std::string& name, int channels = 1) {
+    const auto bad = [&](const char* what) {
+        return IoError(name + ": not a little-endian " + (channels == 3 ? "colour" : "grey") + " PFM (" + what + ")");
+    };
     size_t i = 0;
     const auto space = [&] {
         if (i >= b.size() || !std::isspace(static_cast<unsigned char>(b[i]))) throw bad("header");
@@ -48,10 +51,11 @@ PfmHeader parse_pfm_header(std::string_view b, const std::string& name) {
         if (digits == 0 || v < 1 || v > kPfmMaxSide) throw bad("size");
         return static_cast<int>(v);
     };
-    if (b.substr(0, 2) != "Pf") throw bad("magic");
+    if (b.substr(0, 2) != (channels == 3 ? "PF" : "Pf")) throw bad("magic");
     i = 2;
     space();
     PfmHeader h;
+    h.channels = channels;
     h.width = side();
     space();
     h.height = side();
@@ -70,7 +74,7 @@ PfmHeader parse_pfm_header(std::string_view b, const std::string& name) {
     return h;
 }
 
-size_t pixel_bytes(const PfmHeader& h) { return static_cast<size_t>(h.width) * h.height * sizeof(float); }
+size_t pixel_bytes(const PfmHeader& h) { return static_cast<size_t>(h.width) * h.height * h.channels * sizeof(float); }
 
 Image pixels_from(const PfmHeader& h, const char* data) {
     Image image(h.width, h.height);
@@ -93,7 +97,53 @@ Image decode_pfm(std::string_view bytes, const std::string& name) {
     return pixels_from(h, bytes.data() + h.length);
 }
 
+namespace {
+
+// The file's bytes, after the header's size check (read_pfm's reasons: see there).
+struct PfmBytes {
+    PfmHeader header;
+    std::string bytes;
+};
+PfmBytes read_pfm_bytes(const std::string& path, bool colour_too);
+
+}  // namespace
+
 Image read_pfm(const std::string& path) {
+    const PfmBytes f = read_pfm_bytes(path, false);
+    return pixels_from(f.header, f.bytes.data() + f.header.length);
+}
+
+std::vector<Image> read_pfm_channels(const std::string& path) {
+    const PfmBytes f = read_pfm_bytes(path, true);
+    const PfmHeader& h = f.header;
+    if (h.channels == 1) return {pixels_from(h, f.bytes.data() + h.length)};
+    std::vector<Image> planes(3, Image(h.width, h.height));
+    const char* data = f.bytes.data() + h.length;
+    for (int j = h.height - 1, k = 0; j >= 0; --j, ++k)
+        for (int i = 0; i < h.width; ++i)
+            for (int c = 0; c < 3; ++c)
+                std::memcpy(&planes[size_t(c)].at(i, j), data + ((size_t(k) * h.width + i) * 3 + c) * sizeof(float),
+                            sizeof(float));
+    return planes;
+}
+
+void write_pfm_rgb(const std::string& path, const std::vector<Image>& planes) {
+    if (planes.size() != 3) throw std::logic_error("write_pfm_rgb takes 3 planes");
+    const int w = planes[0].width, h = planes[0].height;
+    AtomicFile out(path);
+    out.write("PF\n" + std::to_string(w) + " " + std::to_string(h) + "\n-1.0\n");
+    std::vector<float> row(static_cast<size_t>(w) * 3);
+    for (int j = h - 1; j >= 0; --j) {  // bottom row first, as the grey map's
+        for (int i = 0; i < w; ++i)
+            for (int c = 0; c < 3; ++c) row[size_t(i) * 3 + c] = planes[size_t(c)].at(i, j);
+        out.write(row.data(), row.size() * sizeof(float));
+    }
+    out.commit();
+}
+
+namespace {
+
+PfmBytes read_pfm_bytes(const std::string& path, bool colour_too) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw IoError(path + ": " + std::strerror(errno));
     std::unique_ptr<int, void (*)(int*)> closer(new int(fd), [](int* f) { ::close(*f), delete f; });
@@ -114,15 +164,17 @@ Image read_pfm(const std::string& path) {
     };
     std::string head(static_cast<size_t>(std::min<off_t>(st.st_size, 256)), '\0');
     head.resize(read_all(head.data(), head.size()));
-    const PfmHeader h = parse_pfm_header(head, path);
+    const PfmHeader h = parse_pfm_header(head, path, colour_too && head.substr(0, 2) == "PF" ? 3 : 1);
     const size_t file_size = static_cast<size_t>(st.st_size);
     if (file_size != h.length + pixel_bytes(h)) throw IoError(size_mismatch(path, h, file_size));
     std::string bytes(file_size, '\0');
     std::memcpy(bytes.data(), head.data(), head.size());
     if (read_all(bytes.data() + head.size(), file_size - head.size()) != file_size - head.size())
         throw IoError(path + ": truncated while reading");
-    return pixels_from(h, bytes.data() + h.length);
+    return {h, std::move(bytes)};
 }
+
+}  // namespace
 
 std::uint8_t srgb8(double v) {
     v = std::clamp(v, 0.0, 1.0);
@@ -196,6 +248,27 @@ void write_png_tonemapped(const std::string& path, const Image& image) {
     std::vector<std::uint8_t> grey(image.pixels.size());
     for (size_t p = 0; p < grey.size(); ++p) grey[p] = srgb8(image.pixels[p] / white);
     write_png(path, image.width, image.height, PNG_COLOR_TYPE_GRAY, grey.data(), image.width);
+}
+
+void write_png_tonemapped_rgb(const std::string& path, const std::vector<Image>& planes) {
+    if (planes.size() != 3) throw std::logic_error("write_png_tonemapped_rgb takes 3 planes");
+    // One white for the three channels (the brightest channel's 99.5th percentile), so hues stay.
+    const size_t n = planes[0].pixels.size();
+    std::vector<float> lit;
+    for (size_t p = 0; p < n; ++p) {
+        const float v = std::max({planes[0].pixels[p], planes[1].pixels[p], planes[2].pixels[p]});
+        if (v > 0.0f && std::isfinite(v)) lit.push_back(v);
+    }
+    double white = 1.0;
+    if (!lit.empty()) {
+        const size_t k = std::min(lit.size() - 1, static_cast<size_t>(0.995 * lit.size()));
+        std::nth_element(lit.begin(), lit.begin() + k, lit.end());
+        white = lit[k];
+    }
+    std::vector<std::uint8_t> rgb(n * 3);
+    for (size_t p = 0; p < n; ++p)
+        for (int c = 0; c < 3; ++c) rgb[p * 3 + size_t(c)] = srgb8(planes[size_t(c)].pixels[p] / white);
+    write_png_rgb(path, planes[0].width, planes[0].height, rgb);
 }
 
 void write_png_rgb(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {

@@ -22,12 +22,20 @@ constexpr long long kPfmMaxPixels = 16384LL * 16384LL;
 void write_pfm(const std::string& path, const Image& image);
 // Reads a PFM; its header is checked against the file's real size before anything is allocated.
 Image read_pfm(const std::string& path);
+// A grey ("Pf") or colour ("PF", RGB float32 interleaved) PFM as its planes: 1 or 3 images.
+std::vector<Image> read_pfm_channels(const std::string& path);
+// Colour float32 PFM: "PF", scale -1.0, rows bottom-first, r g b a pixel; planes r, g, b of one size.
+void write_pfm_rgb(const std::string& path, const std::vector<Image>& planes);
 // The same from the file's bytes (what read_pfm and the fuzz target use); `name` for messages.
 Image decode_pfm(std::string_view bytes, const std::string& name);
 
 // 8-bit grey PNG of a floor map, tone-mapped: E / E_white, E_white the 99.5th percentile of the
 // lit pixels (so a few hot pixels don't darken the rest), clamped, sRGB-encoded.
 void write_png_tonemapped(const std::string& path, const Image& image);
+
+// 8-bit RGB PNG of a colour map's planes r, g, b, tone-mapped as write_png_tonemapped with one
+// white for all three (the largest channel's percentile), so a pixel keeps its hue.
+void write_png_tonemapped_rgb(const std::string& path, const std::vector<Image>& planes);
 
 // 8-bit RGB PNG, rows top-first, 3 bytes a pixel.
 void write_png_rgb(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);

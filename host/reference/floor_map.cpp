@@ -2,6 +2,7 @@
 
 #include "reference/circle.hpp"
 #include "reference/cylinder.hpp"
+#include "reference/fresnel.hpp"
 #include "reference/occlusion.hpp"
 #include "reference/polygon.hpp"
 #include "reference/reach.hpp"
@@ -51,8 +52,9 @@ double sized_object_irradiance(const Object& o, const Light& light, Method metho
                                            kSphereAzimuthNodes);
 }
 
-// One light x object term at the receiver (F, N) (docs/physics.md, "Any receiver").
-double object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F, glm::dvec3 N) {
+// One light x object term at the receiver (F, N) (docs/physics.md, "Any receiver"), at the
+// object's constant reflectance.
+double constant_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F, glm::dvec3 N) {
     const glm::dvec3 L = light.position;
     const double I = light.intensity;
     if (light.radius > 0.0) return sized_object_irradiance(o, light, method, F, N);
@@ -79,6 +81,23 @@ double object_irradiance(const Object& o, const Light& light, Method method, glm
     }
     return method == Method::paper ? sphere_irradiance_paper_at(F, N, L, I, o.center, o.radius, o.reflectance)
                                    : sphere_irradiance_exact_at(F, N, L, I, o.center, o.radius, o.reflectance);
+}
+
+// One light x object term at the receiver (F, N), Fresnel's factor included (docs/physics.md,
+// "Fresnel"): a point light's at the reflection point; a light with a size, for a sphere or a
+// cylinder under the exact method (whose reference integrates over the light's surface), per
+// light point, otherwise (the disc's and polygon's cone routes, the paper's forms) the factor at
+// the light's center, the centre path the GPU's closed forms take.
+double object_irradiance(const Object& o, const Light& light, Method method, glm::dvec3 F, glm::dvec3 N) {
+    if (o.fresnel.kind == FresnelKind::none) return constant_irradiance(o, light, method, F, N);
+    if (light.radius > 0.0 && method != Method::paper && (o.type == ObjectType::sphere || o.type == ObjectType::cylinder)) {
+        const bool sphere = o.type == ObjectType::sphere;
+        return object_irradiance_sized_fresnel(o, F, N, light.position, light.intensity, light.radius,
+                                               sphere ? kSpherePolarNodes : kCylinderPolarNodes,
+                                               sphere ? kSphereAzimuthNodes : kCylinderAzimuthNodes);
+    }
+    const double e = constant_irradiance(o, light, method, F, N);
+    return e > 0.0 ? e * object_fresnel(o, light.position, F) : e;
 }
 
 // F inside a solid object (contract, "Light on any surface"): a sphere's ball, a cylinder's

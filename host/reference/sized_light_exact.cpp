@@ -1,5 +1,9 @@
 #include "reference/sized_light_exact.hpp"
 
+#include "reference/fresnel.hpp"
+#include "reference/occlusion.hpp"
+#include "reference/polygon.hpp"
+
 #include "reference/circle.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/quadrature.hpp"
@@ -260,6 +264,35 @@ double cylinder_irradiance_sized_surface(glm::dvec3 F, glm::dvec3 N, glm::dvec3 
                                 S = res.S;
                                 return res.found ? cylinder_irradiance_exact_at(F, N, x, 1.0, C, axis, r, h, R) : 0.0;
                             });
+}
+
+double object_irradiance_sized_fresnel(const Object& o, glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
+                                       int n_polar, int n_azimuth) {
+    // The point formula of a light at x with its Fresnel factor there, and S_x for the rule's cos_e.
+    const auto G = [&](glm::dvec3 x, glm::dvec3& S) {
+        const ReflectionPoint s = object_reflection_point(F, x, o);
+        S = s.S;
+        if (!s.found) return 0.0;
+        double e = 0.0;
+        if (o.type == ObjectType::circle) e = circle_irradiance_exact_at(F, N, x, 1.0, o.center, o.normal, o.radius, o.reflectance);
+        else if (o.type == ObjectType::polygon)
+            e = polygon_irradiance_exact_at(F, N, x, 1.0, o.center, o.normal, polygon_vertices(o.vertices),
+                                            int(o.vertices.size()), o.reflectance);
+        else if (o.type == ObjectType::sphere) e = sphere_irradiance_exact_at(F, N, x, 1.0, o.center, o.radius, o.reflectance);
+        else e = cylinder_irradiance_exact_at(F, N, x, 1.0, o.center, o.axis, o.radius, o.height, o.reflectance);
+        return e > 0.0 ? e * object_fresnel(o, x, F) : 0.0;
+    };
+    glm::dvec3 S0;
+    if (o.type == ObjectType::cylinder) {
+        const CylinderReflection s0 = cylinder_reflection_point(F, L, o.center, o.axis, o.radius, HUGE_VAL);
+        S0 = s0.s_perp > 0.0 ? s0.S : o.center;
+    } else {
+        const ReflectionPoint s0 = o.type == ObjectType::sphere ? object_reflection_point(F, L, o)
+                                                                : mirror_reflection_point(F, L, o.center, o.normal);
+        S0 = s0.found ? s0.S : o.center;
+    }
+    if (!(glm::length(S0 - L) > rho)) S0 = o.center;
+    return surface_integral(L, I, rho, S0, n_polar, n_azimuth, G);
 }
 
 }  // namespace srefl::ref

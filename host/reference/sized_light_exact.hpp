@@ -11,6 +11,7 @@
 #include "reference/circle.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/sphere.hpp"
+#include "scene.hpp"
 
 #include <glm/vec3.hpp>
 
@@ -82,5 +83,12 @@ double sphere_irradiance_sized_surface(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L,
 double cylinder_irradiance_sized_surface(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
                                          glm::dvec3 C, glm::dvec3 axis, double r, double h, double R, int n_polar,
                                          int n_azimuth);
+
+// Route (b) for any mirror o (scene.hpp) with its Fresnel factor taken per light point x, at x's
+// own reflection point (reference/fresnel.hpp): the exact integral that the closed forms' model
+// (the factor at the light's center, the centre path) approximates. The point formula is the
+// kind's _exact_at (a polygon's too); the rule's axis as the kind's route (b) above.
+double object_irradiance_sized_fresnel(const Object& o, glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, double rho,
+                                       int n_polar, int n_azimuth);
 
 }  // namespace srefl::ref

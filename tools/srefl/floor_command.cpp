@@ -3,6 +3,7 @@
 #include "draw/occlusion_pairs.hpp"
 #include "draw/pack_blocks.hpp"
 #include "cli.hpp"
+#include "colour/channel_scenes.hpp"
 #include "gl/egl_context.hpp"
 #include "gl/gl_program.hpp"
 #include "gl/map_pass.hpp"
@@ -93,9 +94,12 @@ int floor_command(Args args) {
     args.expect_empty();
     output_arg("-o", *out);  // before the work, not after it
 
-    Image map;
+    // A colour scene is three grey ones (colour/channel_scenes.hpp): one map per channel.
+    std::vector<Image> maps;
     if (cpu) {  // the double-precision reference; the brute force's twin is the photon tracer
-        map = method == Method::splat ? ref::trace_photons(scene, grid, samples, 1) : ref::floor_map(scene, method, grid);
+        maps = channel_maps(scene, [&](const Scene& s) {
+            return method == Method::splat ? ref::trace_photons(s, grid, samples, 1) : ref::floor_map(s, method, grid);
+        });
     } else {
         // The GPU brute force (glsl/splat/) intersects discs and spheres only.
         for (size_t i = 0; method == Method::splat && i < scene.objects.size(); ++i)
@@ -109,11 +113,19 @@ int floor_command(Args args) {
         if (method == Method::splat && scene_may_occlude(scene, grid.x0, grid.z0, grid.x1, grid.z1))
             std::fprintf(stderr, "srefl: note: objects of this scene may block each other's light; the GPU splat "
                                  "does not occlude yet (--method exact and --cpu do; or set \"occlusion\": false)\n");
-        map = method == Method::splat ? SplatPass(scene, grid, samples).render() : MapPass(scene, method, grid).render();
+        maps = channel_maps(scene, [&](const Scene& s) {
+            return method == Method::splat ? SplatPass(s, grid, samples).render() : MapPass(s, method, grid).render();
+        });
     }
-    check_finite(map, path);
-    if (ends_with(*out, ".pfm")) write_pfm(*out, map);
-    else write_png_tonemapped(*out, map);
+    for (const Image& map : maps) check_finite(map, path);
+    if (maps.size() == 3) {
+        if (ends_with(*out, ".pfm")) write_pfm_rgb(*out, maps);
+        else write_png_tonemapped_rgb(*out, maps);
+    } else if (ends_with(*out, ".pfm")) {
+        write_pfm(*out, maps[0]);
+    } else {
+        write_png_tonemapped(*out, maps[0]);
+    }
     return 0;
 }
 

@@ -1,6 +1,7 @@
 // `srefl probe`: the reflected irradiance at receivers on any surface (contract: "Light on any
 // surface"; docs/usage.md, "probe").
 #include "cli.hpp"
+#include "colour/channel_scenes.hpp"
 #include "gl/egl_context.hpp"
 #include "gl/probe_pass.hpp"
 #include "io/receiver_file.hpp"
@@ -30,21 +31,28 @@ int probe_command(Args args) {
         throw SceneFileError(e.what());  // "srefl: FILE: line K: ...", exit 2
     }
 
-    std::vector<double> E(receivers.size());
+    // A colour scene is three grey ones (colour/channel_scenes.hpp): a column per channel.
+    const std::vector<Scene> channels = channel_scenes(scene);
+    std::vector<std::vector<double>> E(channels.size(), std::vector<double>(receivers.size()));
     if (cpu) {
-        for (std::size_t i = 0; i < receivers.size(); ++i)
-            E[i] = ref::receiver_irradiance(scene, method, receivers[i].point, receivers[i].normal);
+        for (size_t c = 0; c < channels.size(); ++c)
+            for (std::size_t i = 0; i < receivers.size(); ++i)
+                E[c][i] = ref::receiver_irradiance(channels[c], method, receivers[i].point, receivers[i].normal);
     } else if (!receivers.empty()) {
         auto context = EglContext::create();
         check_gpu_limits(scene_path, scene, method);
-        const std::vector<float> e = ProbePass(scene, method, receivers).render();
-        for (std::size_t i = 0; i < e.size(); ++i) E[i] = e[i];
+        for (size_t c = 0; c < channels.size(); ++c) {
+            const std::vector<float> e = ProbePass(channels[c], method, receivers).render();
+            for (std::size_t i = 0; i < e.size(); ++i) E[c][i] = e[i];
+        }
     }
     std::string out;
-    char line[40];
-    for (double e : E) {
-        if (!std::isfinite(e)) throw std::runtime_error("internal error: a receiver's E is not finite");
-        std::snprintf(line, sizeof line, "%.9g\n", e);
+    char line[80];
+    for (std::size_t i = 0; i < receivers.size(); ++i) {
+        for (const auto& column : E)
+            if (!std::isfinite(column[i])) throw std::runtime_error("internal error: a receiver's E is not finite");
+        if (E.size() == 3) std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", E[0][i], E[1][i], E[2][i]);
+        else std::snprintf(line, sizeof line, "%.9g\n", E[0][i]);
         out += line;
     }
     if (std::fwrite(out.data(), 1, out.size(), stdout) != out.size() || std::fflush(stdout) != 0)

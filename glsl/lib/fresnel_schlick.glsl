@@ -1,0 +1,13 @@
+// srefl_fresnel_schlick: Schlick's approximation of Fresnel's reflectance (docs/physics.md "Fresnel").
+//   r0  the reflectance at normal incidence, in [0, 1]
+//   c   cos(theta), theta the angle of incidence (clamped to [0, 1])
+// Returns r0 + (1 - r0)(1 - c)^5. Twin: ref::fresnel_schlick (reference/fresnel.hpp); float32
+// against it: 1.2e-7 absolute at most over c in [0, 1] (FresnelTwins_GL.SchlickMatchesItsTwin).
+#ifndef SREFL_FRESNEL_SCHLICK
+#define SREFL_FRESNEL_SCHLICK
+float srefl_fresnel_schlick(float r0, float c) {
+    float m = 1.0 - clamp(c, 0.0, 1.0);
+    float m2 = m * m;
+    return r0 + (1.0 - r0) * (m2 * m2 * m);
+}
+#endif
