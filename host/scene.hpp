@@ -44,8 +44,6 @@ struct Object {
     // R in [0, 1], the constant factor of every formula; with Fresnel the term is also scaled by
     // F(theta) (with Schlick's, R is 1 and the scene's reflectance is Fresnel's r0).
     double reflectance = 1.0;
-    Fresnel fresnel;
-    ObjectChannels channels;
     glm::dvec3 normal{0.0, -1.0, 0.0};  // circles only; unit length after loading
     // Polygons (docs/physics.md "Polygon"): the vertices in order, 3 to 16, coplanar and convex.
     // After loading, center is their centroid (the mean vertex), normal the plane's unit normal
@@ -56,6 +54,8 @@ struct Object {
     // center, radius `radius`, reaching height/2 to either side of center along the axis.
     glm::dvec3 axis{0.0, 1.0, 0.0};
     double height = 1.0;
+    Fresnel fresnel;          // none: the constant reflectance
+    ObjectChannels channels;  // the optical values per channel (colour/channel_scenes.hpp)
 };
 
 struct Camera {

@@ -25,6 +25,12 @@ done
 "$srefl" render scenes/sized_light_disc.json -o "$out/sized_light_disc.png" --size "${size[@]}"
 "$srefl" floor scenes/sized_light_disc.json -o "$out/sized_light_disc.floor.png" --extent -4 -4 4 4 --size 256 256
 
+# Colour and Fresnel: a gold coin (a colour scene) and a glass plate.
+"$srefl" floor scenes/gold_coin.json -o "$out/gold_coin.floor.png" --extent -4 -4 4 4 --size 256 256
+"$srefl" floor scenes/glass_plate.json -o "$out/glass_plate.floor.png" --extent -2 -4 6 4 --size 256 256
+"$srefl" render scenes/gold_coin.json -o "$out/gold_coin.png" --size "${size[@]}"
+"$srefl" render scenes/glass_plate.json -o "$out/glass_plate.png" --size "${size[@]}"
+
 # Fig. 4: the sphere, the paper's tangency-disc model beside the exact reflection.
 for case in below offset; do
     scene=scenes/paper_fig4_sphere_$case.json

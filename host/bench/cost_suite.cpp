@@ -54,6 +54,14 @@ FloorVariant occluded(FloorVariant v, int mirror_kind, int blocker_kind) {
     return v;
 }
 
+// Fresnel (docs/physics.md "Fresnel") on the variant's objects, the complex index's form: its
+// factor at the reflection point (a flat mirror's dot product, a curved one's second solve).
+FloorVariant with_fresnel(FloorVariant v) {
+    v.fresnel = {v.circles > 0, v.spheres > 0, v.polygons > 0, v.cylinders > 0};
+    v.fresnel_complex = true;
+    return v;
+}
+
 }  // namespace
 
 std::vector<CostCase> cost_cases() {
@@ -87,6 +95,13 @@ std::vector<CostCase> cost_cases() {
         {"polygon_sized", "polygon, a light with a size: the sized closed form (its trace clipped by the outline)",
          sized(floor_with_mirror(1, 0))},
         {"cylinder_exact", "cylinder's side, exact: 2 Halley steps (both methods)", floor_with_mirror(0, 1)},
+        {"disc_exact_fresnel", "tilted disc, exact, with Fresnel's complex index (theta from the virtual light)",
+         with_fresnel(floor_with(1, 0, 0))},
+        {"sphere_exact_fresnel", "sphere, exact, with Fresnel's complex index (theta at the solved reflection point)",
+         with_fresnel(floor_with(0, 0, 1))},
+        {"polygon_exact_fresnel", "polygon, exact, with Fresnel's complex index", with_fresnel(floor_with_mirror(1, 0))},
+        {"cylinder_exact_fresnel", "cylinder's side, exact, with Fresnel's complex index (theta at the solved point)",
+         with_fresnel(floor_with_mirror(0, 1))},
         {"disc_exact_occluded", "tilted disc, exact, its path tested against one sphere (S: the plane crossing)",
          occluded(floor_with(1, 0, 0), 0, 1)},
         {"sphere_exact_occluded", "sphere, exact, its path tested against one disc (S: a second Alhazen solve)",

@@ -1,4 +1,5 @@
 #include "reference/photon_tracer.hpp"
+#include "reference/fresnel.hpp"
 
 #include "reference/reach.hpp"
 
@@ -245,10 +246,15 @@ void trace_range(const Pair& p, long long first, long long last, double power, R
             const double t_hit = glm::dot(hit - origin, d) / glm::dot(d, d);
             if (ray_blocked(*blockers, self, origin, d, t_hit) || ray_blocked(*blockers, self, hit, out, s)) continue;
         }
+        // Fresnel at the photon's own angle of incidence (a light with a size: per light point):
+        // d - out = 2 (d.m) m, so cos(theta) = |d - out| / (2 |d|) for any kind.
+        const double f = p.object.fresnel.kind == FresnelKind::none
+                             ? 1.0
+                             : fresnel_factor(p.object.fresnel, glm::length(d - out) / (2.0 * glm::length(d)));
         const double fx = hit.x + s * out.x, fz = hit.z + s * out.z;
         const double fi = std::floor((fx - grid.x0) * inv_dx), fj = std::floor((fz - grid.z0) * inv_dz);
         if (fi < 0.0 || fj < 0.0 || fi >= grid.width || fj >= grid.height) continue;
-        acc[static_cast<size_t>(fj) * grid.width + static_cast<size_t>(fi)] += w;
+        acc[static_cast<size_t>(fj) * grid.width + static_cast<size_t>(fi)] += w * f;
     }
 }
 

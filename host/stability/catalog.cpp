@@ -1,5 +1,6 @@
 #include "stability/catalog.hpp"
 
+#include "colour/channel_scenes.hpp"
 #include "io/printable.hpp"
 
 #include <nlohmann/json.hpp>
@@ -135,7 +136,10 @@ std::vector<Case> load_catalog(const std::string& dir) {
     return parse_catalog(text, file, [&](const std::string& scene) {
         const std::string path = dir + "/" + scene;
         try {
-            return load_scene(path);
+            // A colour scene's table is its channel 0's (colour/channel_scenes.hpp): the grey
+            // pipeline each channel runs.
+            const Scene s = load_scene(path);
+            return s.colour ? channel_scene(s, 0) : s;
         } catch (const SceneError& e) {
             throw SceneError(dir + "/" + shortened(scene) + ": " + e.what());
         }

@@ -3,6 +3,7 @@
 #include "reference/circle.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/floor_map.hpp"
+#include "reference/fresnel.hpp"
 #include "reference/occlusion.hpp"
 #include "reference/polygon.hpp"
 #include "reference/reach.hpp"
@@ -13,6 +14,7 @@
 #include <glm/vec2.hpp>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 
 namespace srefl::stability {
@@ -457,6 +459,30 @@ double ref_term(const Light& l, const Object& o, glm::dvec3 F) {
 
 glm::dvec3 grid_center(const FloorGrid& g) { return {(g.x0 + g.x1) / 2, 0.0, (g.z0 + g.z1) / 2}; }
 
+// Fresnel's factor in long double (docs/physics.md "Fresnel"), at the term's own reflection point
+// S: pbrt's FrComplex in complex arithmetic (not the library's real form), Schlick's as written.
+LD fresnel_ld(const Object& o, V3 L, V3 S) {
+    if (o.fresnel.kind == FresnelKind::none) return 1;
+    V3 m = ld(o.normal);
+    if (o.type == ObjectType::sphere) m = unit(S - ld(o.center));
+    if (o.type == ObjectType::cylinder) {
+        const V3 a = ld(o.axis), w = S - ld(o.center);
+        const V3 radial = w - dot(w, a) * a;
+        m = unit(radial);
+    }
+    const V3 toL = L - S;
+    const LD c = std::min(LD(1), std::abs(dot(m, toL)) / len(toL));
+    if (o.fresnel.kind == FresnelKind::schlick) {
+        const LD r0 = o.fresnel.r0;
+        return r0 + (1 - r0) * std::pow(1 - c, LD(5));
+    }
+    using C = std::complex<LD>;
+    const C eta(o.fresnel.n, o.fresnel.k);
+    const C cos_t = std::sqrt(LD(1) - (1 - c * c) / (eta * eta));
+    const C parl = (eta * c - cos_t) / (eta * c + cos_t), perp = (c - eta * cos_t) / (c + eta * cos_t);
+    return (std::norm(parl) + std::norm(perp)) / 2;
+}
+
 }  // namespace
 
 long double precise_irradiance(const Scene& scene, glm::dvec3 F) {
@@ -476,7 +502,7 @@ long double precise_irradiance(const Scene& scene, glm::dvec3 F) {
             for (size_t j = 0; occlusion && j < scene.objects.size() && !blocked; ++j)
                 blocked = j != k && (segment_meets(ld(l.position), t.S, scene.objects[j]) ||
                                      segment_meets(t.S, Fl, scene.objects[j]));
-            if (!blocked) E += t.E;
+            if (!blocked) E += t.E * fresnel_ld(o, ld(l.position), t.S);
         }
     return E;
 }
@@ -487,7 +513,7 @@ double closed_form_irradiance(const Scene& scene, glm::dvec3 F) {
     for (const Light& l : scene.lights)
         for (size_t k = 0; k < scene.objects.size(); ++k) {
             if (!ref::reflects(l, scene.objects[k])) continue;
-            const double e = ref_term(l, scene.objects[k], F);
+            const double e = ref_term(l, scene.objects[k], F) * ref::object_fresnel(scene.objects[k], l.position, F);
             if (e > 0.0 && !(occlusion && ref::term_blocked(scene, k, l.position, F))) E += e;
         }
     return E;

@@ -43,7 +43,8 @@ size_t size_formula(const std::string& f, const srefl::BlockCounts& c) {
     while (s >> factor) {
         const std::map<std::string, int> n{{"N_L", c.lights},   {"N_C", c.circles},  {"N_H", c.horizontal_circles},
                                            {"N_S", c.spheres},  {"N_P", c.polygons}, {"N_Y", c.cylinders},
-                                           {"N_T", c.occlusion_terms}, {"N_B", c.blocker_vec4s}};
+                                           {"N_T", c.occlusion_terms}, {"N_B", c.blocker_vec4s},
+                                           {"N_F", c.fresnel_objects}};
         EXPECT_TRUE(n.count(factor)) << "unknown count " << factor << " in " << f;
         value *= n.count(factor) ? size_t(n.at(factor)) : 0;
     }
@@ -57,6 +58,7 @@ TEST(InterfaceDoc, BlockTableMatchesTheHeader) {
     counts.sized_lights = true;  // a light with a size: every block declared
     counts.occlusion_terms = 7;  // and objects that block each other
     counts.blocker_vec4s = 5;
+    counts.fresnel_objects = 6;  // and objects with Fresnel
     std::vector<srefl::BlockLayout> layouts = srefl::floor_block_layouts(counts);
     layouts.push_back(srefl::grid_block_layout());
     layouts.push_back(srefl::view_block_layout());

@@ -106,6 +106,11 @@ int floor_command(Args args) {
             if (scene.objects[i].type == ObjectType::polygon || scene.objects[i].type == ObjectType::cylinder)
                 throw SceneFileError(path + ": objects[" + std::to_string(i) + "]: --method splat takes " +
                                      to_string(scene.objects[i].type) + " objects with --cpu only in this build");
+        // Its photons take no Fresnel factor yet (the --cpu tracer's do, per photon).
+        for (size_t i = 0; method == Method::splat && i < scene.objects.size(); ++i)
+            if (scene.objects[i].fresnel.kind != FresnelKind::none)
+                throw SceneFileError(path + ": objects[" + std::to_string(i) +
+                                     "].fresnel: --method splat takes Fresnel with --cpu only in this build");
         auto context = EglContext::create();
         check_floor_gpu_limits(path, scene, method, grid);
         // The GPU floor pass occludes (docs/physics.md "Occlusion"); the GPU photon splat does not

@@ -11,6 +11,10 @@
 #include "gl/view_pass.hpp"
 #include "io/image_io.hpp"
 
+#include "colour/channel_scenes.hpp"
+
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace srefl::cli {
@@ -53,8 +57,30 @@ int render_command(Args args) {
     // The camera view draws splat's floor with the exact method.
     check_gpu_limits(path, scene, settings.method == Method::splat ? Method::exact : settings.method);
     ViewPass pass(width, height);
-    pass.draw(scene, settings);
-    write_png_rgb(*out, width, height, pass.read_rgb());
+    if (!scene.colour) {
+        pass.draw(scene, settings);
+        write_png_rgb(*out, width, height, pass.read_rgb());
+        return 0;
+    }
+    // A colour scene (colour/channel_scenes.hpp): channel c of the picture is channel c of the
+    // grey picture of channel c's scene, all three at one exposure (unless --exposure gives one,
+    // the auto exposure of each light at its brightest channel on the floor's brightest albedo),
+    // so the hues hold.
+    if (!(settings.exposure > 0.0)) {
+        Scene brightest = scene;
+        for (Light& l : brightest.lights) l.intensity *= std::max({l.color.x, l.color.y, l.color.z});
+        const glm::dvec3 a = scene.floor_albedo_rgb;
+        brightest.floor_albedo = std::max({a.x, a.y, a.z});
+        settings.exposure = auto_exposure(brightest);
+    }
+    std::vector<std::uint8_t> rgb;
+    for (int c = 0; c < 3; ++c) {
+        pass.draw(channel_scene(scene, c), settings);
+        const std::vector<std::uint8_t> grey = pass.read_rgb();
+        if (rgb.empty()) rgb.assign(grey.size(), 0);
+        for (size_t p = size_t(c); p < grey.size(); p += 3) rgb[p] = grey[p];
+    }
+    write_png_rgb(*out, width, height, rgb);
     return 0;
 }
 

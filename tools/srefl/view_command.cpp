@@ -3,7 +3,10 @@
 // after the last key) and exits, printing the state line; --frames alone runs N frames and exits;
 // --sphere-table N reads the exact spheres from N x N tables (host/gl/sphere_tables.hpp).
 #include "cli.hpp"
+#include "colour/channel_scenes.hpp"
 #include "viewer/viewer_state.hpp"
+
+#include <cstdio>
 #ifdef SREFL_HAS_WINDOW
 #include "window/viewer.hpp"
 #endif
@@ -42,6 +45,12 @@ int view_command(Args args) {
     // Key 2 switches to the exact method at any frame: its limits, whatever the --method. The
     // window's context comes later: its pair blocks are the pass's to check.
     check_gpu_limits(path, scene, Method::exact, false);
+    if (scene.colour) {
+        // The window draws one grey pass a frame: a colour scene's green channel (render writes
+        // the three channels).
+        std::fputs("srefl view: note: a colour scene is shown in its green channel (srefl render draws all three)\n", stderr);
+        return run_viewer(channel_scene(scene, 1), options);
+    }
     return run_viewer(scene, options);
 #else
     (void)args;
