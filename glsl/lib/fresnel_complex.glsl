@@ -7,8 +7,9 @@
 // the textbook form's numerators and denominators are, so glass at normal incidence loses no
 // digits; a and b come from the square root that does not cancel (a b = n k), so a metal of
 // large k keeps its digits. Twin: ref::fresnel_complex (reference/fresnel.hpp); float32 against
-// it: 4e-7 of R at most over c in [0, 1] for glass, gold, silver and k up to 1e6
-// (FresnelTwins_GL.ComplexMatchesItsTwin).
+// it: 4.8e-7 of R at most over c in [0, 1] for glass, water, gold, n and k up to 1e6 (measured by
+// FresnelTwins_GL.ComplexMatchesItsTwin, which holds 2e-6); an index n < 1 with k = 0 has a
+// critical angle where R has a square-root kink and n^2 - s^2 cancels: 2.4e-4 there (n = 0.6).
 #ifndef SREFL_FRESNEL_COMPLEX
 #define SREFL_FRESNEL_COMPLEX
 float srefl_fresnel_complex(float n, float k, float c) {

@@ -2,7 +2,8 @@
 //   r0  the reflectance at normal incidence, in [0, 1]
 //   c   cos(theta), theta the angle of incidence (clamped to [0, 1])
 // Returns r0 + (1 - r0)(1 - c)^5. Twin: ref::fresnel_schlick (reference/fresnel.hpp); float32
-// against it: 1.2e-7 absolute at most over c in [0, 1] (FresnelTwins_GL.SchlickMatchesItsTwin).
+// against it: 2.0e-7 absolute at most over c in [0, 1], r0 in [0, 1] (measured by
+// FresnelTwins_GL.SchlickMatchesItsTwin, which holds 5e-7).
 #ifndef SREFL_FRESNEL_SCHLICK
 #define SREFL_FRESNEL_SCHLICK
 float srefl_fresnel_schlick(float r0, float c) {

@@ -320,19 +320,10 @@ void append_fresnel_head(const FloorVariant& v, std::ostringstream& defines, std
             << "\n";
     if (v.fresnel_schlick) append_resolved("lib/fresnel_schlick.glsl", seen, body);
     if (v.fresnel_complex) append_resolved("lib/fresnel_complex.glsl", seen, body);
-    if (f[0] || f[2]) {
-        defines << "#define SREFL_HOST_FRESNEL_FLAT 1\n";
-        append_resolved("lib/mirror_virtual_light.glsl", seen, body);
-    }
-    if (f[1]) {
-        defines << "#define SREFL_HOST_FRESNEL_SPHERE 1\n";
-        append_resolved("lib/sphere_reflection_point.glsl", seen, body);
-    }
-    if (f[3]) {
-        defines << "#define SREFL_HOST_FRESNEL_CYLINDER 1\n";
-        append_resolved("lib/cylinder_reflection_point.glsl", seen, body);
-    }
     append_resolved("floor/fresnel.glsl", seen, body);
+    if (f[0] || f[2]) append_resolved("floor/fresnel_flat.glsl", seen, body);
+    if (f[1]) append_resolved("floor/fresnel_sphere.glsl", seen, body);
+    if (f[3]) append_resolved("floor/fresnel_cylinder.glsl", seen, body);
 }
 
 // The defines of the hooks of every kind present (the kinds' loops name them).

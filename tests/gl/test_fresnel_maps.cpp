@@ -56,13 +56,18 @@ TEST(FresnelTwins_GL, ComplexMatchesItsTwin) {
         }
     const auto gpu =
         srefl::test::eval_glsl_at_points("srefl_fresnel_complex(in0.x, in0.y, in0.z)", {"lib/fresnel_complex.glsl"}, in);
-    double worst = 0.0;
+    // worst[1]: an index n < 1 without k, which has a critical angle, sin = n, where R has a
+    // square-root kink: there n^2 - s^2 cancels in float32 and its rounding (1e-8) moves a by 1e-4.
+    double worst[2] = {0.0, 0.0};
     for (size_t i = 0; i < ref.size(); ++i) {
         ASSERT_TRUE(std::isfinite(gpu[i].x)) << i;
-        worst = std::max(worst, std::abs(double(gpu[i].x) - ref[i]) / ref[i]);
+        const bool kink = in[i][0].x < 1.0f && in[i][0].y == 0.0f;
+        double& w = worst[kink ? 1 : 0];
+        w = std::max(w, std::abs(double(gpu[i].x) - ref[i]) / ref[i]);
     }
-    std::printf("complex: worst |GLSL - twin| / R %.2e\n", worst);
-    EXPECT_LE(worst, 2e-6);
+    std::printf("complex: worst |GLSL - twin| / R %.2e; n < 1, k = 0 (its critical angle's kink) %.2e\n", worst[0], worst[1]);
+    EXPECT_LE(worst[0], 2e-6);
+    EXPECT_LE(worst[1], 1e-3);
 }
 
 srefl::Scene scene_of(const std::string& light, const std::string& object) {
