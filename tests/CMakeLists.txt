@@ -9,10 +9,12 @@ target_compile_definitions(srefl_unit_tests PRIVATE
   SREFL_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 # Under the sanitizers, not the sized cylinder's error tables: their half minute is the double
 # quadrature over the light (sized_light_exact's surface integral), whose code the other tests
-# run there too; RadiusZeroIsThePointFormula keeps the cylinder's path under them.
+# run there too; RadiusZeroIsThePointFormula keeps the cylinder's path under them. Nor Fresnel's
+# and colour's reference checks (the photon tracer, the per-light-point integral, the channels'
+# maps: ~15 s of double quadrature; Fresnel.* and FresnelCompose.* run there).
 if(SREFL_SANITIZE)
   set(SREFL_UNIT_TEST_FILTER TEST_FILTER
-      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges")
+      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges:FresnelReference.*:FresnelSized.*:ColourChannels.*")
 endif()
 gtest_discover_tests(srefl_unit_tests DISCOVERY_TIMEOUT 60 ${SREFL_UNIT_TEST_FILTER})
 
@@ -27,7 +29,7 @@ if(SREFL_GL_TESTS)
   # Under the sanitizers, not the GPU-against-GPU bit comparison of the map's runs: its minute is
   # llvmpipe compiling, which no sanitizer sees (MapPass's host code runs in the other GL tests).
   if(SREFL_SANITIZE)
-    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit")
+    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:FresnelMaps_GL.*")
   endif()
   gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60 ${SREFL_GL_TEST_FILTER}
     PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"

@@ -70,7 +70,7 @@ python3 - "$DIR/view.png" "$(dirname "${BASH_SOURCE[0]}")/../../tools" <<'PY' ||
 import sys
 sys.path.insert(0, sys.argv[2])
 from png_rgb import read_png
-rows = read_png(sys.argv[1])[2]
+rows = read_png(sys.argv[1])[3]
 s = [sum(r[3 * x + c] for r in rows[len(rows) // 2:] for x in range(len(r) // 3)) for c in range(3)]
 sys.exit(0 if s[0] > s[1] > s[2] else 1)
 PY

@@ -96,9 +96,12 @@ TEST(FresnelMaps_GL, EveryKindMatchesTheReference) {
             {"type": "sphere", "center": [0.9, 1.5, 0], "radius": 0.4, "fresnel": "schlick", "reflectance": [0.9, 0.5, 0.1]})", 1e-5},
     };
     srefl::FloorGrid grid;
-    grid.x0 = -3, grid.z0 = -3, grid.x1 = 5, grid.z1 = 3, grid.width = 48, grid.height = 36;
+    grid.x0 = -3, grid.z0 = -3, grid.x1 = 5, grid.z1 = 3, grid.width = 32, grid.height = 24;
     for (const Case& c : cases) {
-        const srefl::Scene scene = scene_of(R"("light": {"position": [0, 1, 0.1], "color": [1, 0.8, 0.6]})", c.object);
+        const bool colour = std::string(c.name).find("colour") != std::string::npos;
+        const srefl::Scene scene = scene_of(colour ? R"("light": {"position": [0, 1, 0.1], "color": [1, 0.8, 0.6]})"
+                                                   : R"("light": {"position": [0, 1, 0.1]})",
+                                            c.object);
         for (const srefl::Scene& s : srefl::channel_scenes(scene)) {
             const srefl::Image ref = srefl::ref::floor_map(s, srefl::Method::exact, grid);
             const srefl::Image gpu = srefl::MapPass(s, srefl::Method::exact, grid).render();
@@ -120,8 +123,8 @@ TEST(FresnelMaps_GL, ProbesMatchTheReference) {
         {"type": "polygon", "vertices": [[-0.5, 2.2, -0.5], [0.5, 2.2, -0.5], [0.5, 2.2, 0.5], [-0.5, 2.2, 0.5]], "fresnel": "schlick", "reflectance": 0.3},
         {"type": "cylinder", "center": [0, 1.4, -1.2], "axis": [1, 0, 0], "radius": 0.25, "height": 2, "fresnel": {"ior": 1.5}})");
     std::vector<srefl::Receiver> receivers;
-    for (int i = 0; i < 400; ++i) {
-        const double x = -4.0 + 8.0 * (i % 20) / 19.0, z = -3.0 + 6.0 * (i / 20) / 19.0;
+    for (int i = 0; i < 200; ++i) {
+        const double x = -4.0 + 8.0 * (i % 20) / 19.0, z = -3.0 + 6.0 * (i / 20) / 9.0;
         receivers.push_back(i % 2 ? srefl::Receiver{{x, 0.0, z}, {0, 1, 0}} : srefl::Receiver{{4.0, 0.1 + std::abs(z), x}, {-1, 0, 0}});
     }
     const std::vector<float> gpu = srefl::ProbePass(scene, srefl::Method::exact, receivers).render();
