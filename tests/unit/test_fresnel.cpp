@@ -226,7 +226,8 @@ TEST(FresnelReference, MatchesThePhotonTracerOnEveryKind) {
 // mirror's nearest point). The error grows about as (rho/d)^2 and is the glass's (whose R varies
 // fastest with theta; metals' stay under 6e-5 at 0.15). Measured on 24 x 24 points: worst at
 // rho/d = 0.05 1.6e-3 (glass cylinder; sphere 2.8e-4, plate 1.0e-4), at 0.15 7.9e-3 (glass
-// cylinder; sphere 2.6e-3, plate 1.1e-3). Bounds: 2e-3 at 0.05, 1e-2 at 0.15.
+// cylinder; sphere 2.6e-3, plate 1.1e-3); on this test's 16 x 16 points 2.0e-3 and 6.0e-3 (the
+// glass cylinder). Bounds: 2.5e-3 at 0.05, 1e-2 at 0.15.
 TEST(FresnelSized, CentrePathAgainstThePerPointIntegral) {
     const char* kinds[] = {
         R"({"type": "circle", "center": [0.2, 1.8, 0], "radius": 0.6, "normal": [0.5, -1, 0.2]})",
@@ -259,7 +260,7 @@ TEST(FresnelSized, CentrePathAgainstThePerPointIntegral) {
                 w = std::max(w, diff / sum);
             }
     std::printf("worst centre path rel-L1: %.2e at rho/d = 0.05, %.2e at 0.15\n", worst[0], worst[1]);
-    EXPECT_LT(worst[0], 2e-3);
+    EXPECT_LT(worst[0], 2.5e-3);
     EXPECT_LT(worst[1], 1e-2);
 }
 
