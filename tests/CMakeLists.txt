@@ -12,10 +12,11 @@ target_compile_definitions(srefl_unit_tests PRIVATE
 # run there too; RadiusZeroIsThePointFormula keeps the cylinder's path under them. Nor the rough
 # mirrors' closed-form table and their photon comparisons (seconds of the surface quadrature and
 # the tracer each: QuadratureConverges, TendsToThePerfectMirror and ReachAndCulling keep both
-# routes' code under the sanitizers).
+# routes' code under the sanitizers). Nor Fresnel's and colour's reference checks (~15 s of
+# double quadrature; Fresnel.* and FresnelCompose.* run there).
 if(SREFL_SANITIZE)
   set(SREFL_UNIT_TEST_FILTER TEST_FILTER
-      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges:RoughMirror.ClosedFormAgainstTheIntegral:RoughMirror.QuadratureAgreesWithPhotons:RoughMirror.StiffCases:RoughMirror.SizedLightAgreesWithPhotons:CylinderFaces.MapMatchesPhotonsWithAndWithoutOcclusion")
+      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges:FresnelReference.*:FresnelSized.*:ColourChannels.*:RoughMirror.ClosedFormAgainstTheIntegral:RoughMirror.QuadratureAgreesWithPhotons:RoughMirror.StiffCases:RoughMirror.SizedLightAgreesWithPhotons:CylinderFaces.MapMatchesPhotonsWithAndWithoutOcclusion")
 endif()
 gtest_discover_tests(srefl_unit_tests DISCOVERY_TIMEOUT 60 ${SREFL_UNIT_TEST_FILTER})
 
@@ -35,7 +36,7 @@ if(SREFL_GL_TESTS)
   if(SREFL_SANITIZE)
     # Nor the camera view's comparisons (CameraView_GL): llvmpipe's and the double ray tracer's
     # seconds; their host code runs in render's CLI test.
-    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:CameraView_GL.*:CylinderInner_GL.*:*Stability_GL*concave_*:HeaderErrors_GL.*:ConeTwins_GL.*:ConeFloor_GL.*")
+    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:CameraView_GL.*:CylinderInner_GL.*:*Stability_GL*concave_*:HeaderErrors_GL.*:ConeTwins_GL.*:ConeFloor_GL.*:FresnelMaps_GL.*")
   endif()
   gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60 ${SREFL_GL_TEST_FILTER}
     PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"

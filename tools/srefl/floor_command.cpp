@@ -3,6 +3,7 @@
 #include "draw/occlusion_pairs.hpp"
 #include "draw/pack_blocks.hpp"
 #include "cli.hpp"
+#include "colour/channel_scenes.hpp"
 #include "gl/egl_context.hpp"
 #include "gl/gl_program.hpp"
 #include "gl/map_pass.hpp"
@@ -115,15 +116,18 @@ int floor_command(Args args) {
     const bool cpu =
         cpu_flag || (method != Method::splat && cones_take_reference(scene, "floor", &grid));
 
-    Image map;
     // Rough mirrors have no GPU form in this build: the double reference draws them (exact; the
     // splat method's photon tracer samples their microfacets).
     const bool rough_on_cpu = !cpu && method != Method::paper && has_rough_objects(scene);
     if (rough_on_cpu)
         std::fputs("srefl: note: rough mirrors are evaluated by the double-precision reference (as --cpu) in this "
                    "build\n", stderr);
+    // A colour scene is three grey ones (colour/channel_scenes.hpp): one map per channel.
+    std::vector<Image> maps;
     if (cpu || rough_on_cpu) {  // the double-precision reference; the brute force's twin is the photon tracer
-        map = method == Method::splat ? ref::trace_photons(scene, grid, samples, 1) : ref::floor_map(scene, method, grid);
+        maps = channel_maps(scene, [&](const Scene& s) {
+            return method == Method::splat ? ref::trace_photons(s, grid, samples, 1) : ref::floor_map(s, method, grid);
+        });
     } else {
         // The GPU brute force (glsl/splat/) intersects discs and spheres only.
         for (size_t i = 0; method == Method::splat && i < scene.objects.size(); ++i)
@@ -131,6 +135,11 @@ int floor_command(Args args) {
                 scene.objects[i].type == ObjectType::cone)
                 throw SceneFileError(path + ": objects[" + std::to_string(i) + "]: --method splat takes " +
                                      to_string(scene.objects[i].type) + " objects with --cpu only in this build");
+        // Its photons take no Fresnel factor yet (the --cpu tracer's do, per photon).
+        for (size_t i = 0; method == Method::splat && i < scene.objects.size(); ++i)
+            if (scene.objects[i].fresnel.kind != FresnelKind::none)
+                throw SceneFileError(path + ": objects[" + std::to_string(i) +
+                                     "].fresnel: --method splat takes Fresnel with --cpu only in this build");
         auto context = EglContext::create();
         check_floor_gpu_limits(path, scene, method, grid);
         // The GPU floor pass occludes (docs/physics.md "Occlusion"); the GPU photon splat does not
@@ -138,11 +147,19 @@ int floor_command(Args args) {
         if (method == Method::splat && scene_may_occlude(scene, grid.x0, grid.z0, grid.x1, grid.z1))
             std::fprintf(stderr, "srefl: note: objects of this scene may block each other's light; the GPU splat "
                                  "does not occlude yet (--method exact and --cpu do; or set \"occlusion\": false)\n");
-        map = method == Method::splat ? SplatPass(scene, grid, samples).render() : MapPass(scene, method, grid).render();
+        maps = channel_maps(scene, [&](const Scene& s) {
+            return method == Method::splat ? SplatPass(s, grid, samples).render() : MapPass(s, method, grid).render();
+        });
     }
-    check_finite(map, path);
-    if (ends_with(*out, ".pfm")) write_pfm(*out, map);
-    else write_png_tonemapped(*out, map);
+    for (const Image& map : maps) check_finite(map, path);
+    if (maps.size() == 3) {
+        if (ends_with(*out, ".pfm")) write_pfm_rgb(*out, maps);
+        else write_png_tonemapped_rgb(*out, maps);
+    } else if (ends_with(*out, ".pfm")) {
+        write_pfm(*out, maps[0]);
+    } else {
+        write_png_tonemapped(*out, maps[0]);
+    }
     return 0;
 }
 

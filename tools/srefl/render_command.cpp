@@ -17,7 +17,10 @@
 #include "io/image_io.hpp"
 #include "reference/camera_view.hpp"
 
+#include "colour/channel_scenes.hpp"
+
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace srefl::cli {
@@ -83,7 +86,11 @@ int render_command(Args args) {
     const double exposure = settings.exposure > 0.0 ? settings.exposure : auto_exposure(scene);
 
     if (cpu) {
-        const std::vector<float> rgb = ref::view_reference(scene, settings.method, width, height, rays);
+        std::vector<float> rgb = ref::view_reference(scene.colour ? channel_scene(scene, 0) : scene, settings.method, width, height, rays);
+        for (int c = 1; scene.colour && c < 3; ++c) {
+            const std::vector<float> ch = ref::view_reference(channel_scene(scene, c), settings.method, width, height, rays);
+            for (size_t p = size_t(c); p < ch.size(); p += 3) rgb[p] = ch[p];
+        }
         if (pfm) write_pfm_rgb(*out, width, height, rgb);
         else write_png_rgb(*out, width, height, tone_map(rgb, exposure));
         return 0;
@@ -93,14 +100,45 @@ int render_command(Args args) {
     check_gpu_limits(path, scene, settings.method == Method::splat ? Method::exact : settings.method);
     if (!pfm) {
         ViewPass pass(width, height);
-        pass.draw(scene, settings);
-        write_png_rgb(*out, width, height, pass.read_rgb());
+        if (!scene.colour) {
+            pass.draw(scene, settings);
+            write_png_rgb(*out, width, height, pass.read_rgb());
+            return 0;
+        }
+        // A colour scene (colour/channel_scenes.hpp): channel c of the picture is channel c of the
+        // grey picture of channel c's scene, all three at one exposure (unless --exposure gives one,
+        // the auto exposure of each light at its brightest channel on the floor's brightest albedo),
+        // so the hues hold.
+        if (!(settings.exposure > 0.0)) {
+            Scene brightest = scene;
+            for (Light& l : brightest.lights) l.intensity *= std::max({l.color.x, l.color.y, l.color.z});
+            const glm::dvec3 a = scene.floor_albedo_rgb;
+            brightest.floor_albedo = std::max({a.x, a.y, a.z});
+            settings.exposure = auto_exposure(brightest);
+        }
+        std::vector<std::uint8_t> rgb;
+        for (int c = 0; c < 3; ++c) {
+            pass.draw(channel_scene(scene, c), settings);
+            const std::vector<std::uint8_t> grey = pass.read_rgb();
+            if (rgb.empty()) rgb.assign(grey.size(), 0);
+            for (size_t p = size_t(c); p < grey.size(); p += 3) rgb[p] = grey[p];
+        }
+        write_png_rgb(*out, width, height, rgb);
         return 0;
     }
-    const LinearView view = render_view_linear(scene, settings, width, height, rays);
-    if (view.rays < rays)
-        std::fprintf(stderr, "srefl: render: note: %d x %d rays a pixel (the GPU's largest float picture)\n", view.rays, view.rays);
-    write_pfm_rgb(*out, width, height, view.rgb);
+    // Linear radiance; a colour scene's channel c from channel c's grey scene.
+    std::vector<float> rgb;
+    for (int c = 0; c < (scene.colour ? 3 : 1); ++c) {
+        const LinearView view = render_view_linear(scene.colour ? channel_scene(scene, c) : scene, settings, width, height, rays);
+        if (view.rays < rays && c == 0)
+            std::fprintf(stderr, "srefl: render: note: %d x %d rays a pixel (the GPU's largest float picture)\n", view.rays, view.rays);
+        if (!scene.colour) rgb = view.rgb;
+        else {
+            if (rgb.empty()) rgb.assign(view.rgb.size(), 0.0f);
+            for (size_t p = size_t(c); p < view.rgb.size(); p += 3) rgb[p] = view.rgb[p];
+        }
+    }
+    write_pfm_rgb(*out, width, height, rgb);
     return 0;
 }
 
