@@ -23,7 +23,7 @@ SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CYLINDERS) SreflCylinders {
 
 #ifdef SREFL_HOST_CONCAVE_CYLINDERS
 // Cylinder k's term at the receiver (F, N) by its faces (docs/physics.md "Concave faces"): the
-// outer face's e_outer (its point or sized form, already past the other objects) where the side
+// outer face's e_outer (as the kind's loop found it, already past the other objects) where the side
 // has it, plus each lit inner path past the other objects; paths counts the lit ones (the term's
 // weight in the edge test takes it, so a pixel across a fold of the caustic refines). A light
 // with a size lights the inner face from its center.

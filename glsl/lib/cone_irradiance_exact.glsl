@@ -7,6 +7,8 @@
 // Returns E [W/m^2]; 0 (never NaN) where there is no reflection.
 // Float32 error against the double twin: tests/gl/test_cone_twins.cpp (docs/physics.md "Cones").
 // C++ twin: srefl::ref::cone_irradiance_exact (host/reference/cone.hpp).
+// Error: float32 <= 5.5e-7 rel-L1 (64^2 floor maps over [-4, 4]^2 of a can, a shade and an apex
+//   cone, lights beside and below); model 0 (exact); measured by HeaderErrors_GL.cone_irradiance_exact
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CONE_IRRADIANCE_EXACT
 #define SREFL_CONE_IRRADIANCE_EXACT

@@ -15,6 +15,8 @@
 // p = s + t; E = E_perp max(N.(S - F), 0)/t. r0 = r1 is the cylinder's formula. Written as a
 // product so that grazing incidence (cos_i -> 0) gives 0, not 1/0.
 // C++ twin: srefl::ref::cone_irradiance_exact_at (host/reference/cone.hpp).
+// Error: float32 <= 5.5e-7 rel-L1 (the maps of cone_irradiance_exact's cases, a tilted receiver's
+//   normal); model 0 (exact); measured by HeaderErrors_GL.cone_irradiance_exact_at
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CONE_IRRADIANCE_EXACT_AT
 #define SREFL_CONE_IRRADIANCE_EXACT_AT

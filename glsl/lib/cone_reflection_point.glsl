@@ -25,6 +25,8 @@
 // Options: SREFL_CONE_REFLECTION_POINT_STEPS (default 16), SREFL_CONE_REFLECTION_POINT_ITERATIONS
 // (Illinois iterations, default 12).
 // Twin: ref::cone_reflection_point (reference/cone.hpp), which scans 64 steps and bisects.
+// Error: float32 <= 9.9e-8 of-scene (where both find a point, the cases of cone_irradiance_exact);
+//   model 0 (exact); measured by HeaderErrors_GL.cone_reflection_point
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CONE_REFLECTION_POINT
 #define SREFL_CONE_REFLECTION_POINT

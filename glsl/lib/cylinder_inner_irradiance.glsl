@@ -23,9 +23,9 @@
 // C++ twin: srefl::ref::cylinder_inner_irradiance (host/reference/cylinder_faces.hpp), whose root
 // finder is the same route in double with bisection; the formula is checked against a
 // finite-difference Jacobian and photons (tests/unit/test_cylinder_faces.cpp).
-// Error: float32 <= 1.0e-5 rel-L1 (64^2 receivers over three rings and cups, off a band one step
-//   wide about the caustic's folds, where the counts of lit paths agree); model 0 (exact); measured
-//   by HeaderErrors_GL.cylinder_inner_irradiance
+// Error: float32 <= 4.6e-7 rel-L1 (64^2 receivers over three rings and cups, off a band one step
+//   wide about the caustic's folds, where the counts of lit paths agree); model 0 (exact);
+//   measured by HeaderErrors_GL.cylinder_inner_irradiance
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_CYLINDER_INNER_IRRADIANCE
 #define SREFL_CYLINDER_INNER_IRRADIANCE

@@ -10,6 +10,8 @@
 // it: 4.8e-7 of R at most over c in [0, 1] for glass, water, gold, n and k up to 1e6 (measured by
 // FresnelTwins_GL.ComplexMatchesItsTwin, which holds 2e-6); an index n < 1 with k = 0 has a
 // critical angle where R has a square-root kink and n^2 - s^2 cancels: 2.4e-4 there (n = 0.6).
+// Error: float32 <= 1.9e-6 abs (2e4 random n in [0.2, 4], k 0 or in [0, 5], cosines in [0, 1]);
+//   model 0 (exact); measured by HeaderErrors_GL.fresnel_complex
 #ifndef SREFL_FRESNEL_COMPLEX
 #define SREFL_FRESNEL_COMPLEX
 float srefl_fresnel_complex(float n, float k, float c) {

@@ -4,6 +4,8 @@
 // Returns r0 + (1 - r0)(1 - c)^5. Twin: ref::fresnel_schlick (reference/fresnel.hpp); float32
 // against it: 2.0e-7 absolute at most over c in [0, 1], r0 in [0, 1] (measured by
 // FresnelTwins_GL.SchlickMatchesItsTwin, which holds 5e-7).
+// Error: float32 <= 2.6e-7 abs (2e4 random r0 and cosines in [0, 1]); model 0 (exact);
+//   measured by HeaderErrors_GL.fresnel_schlick
 #ifndef SREFL_FRESNEL_SCHLICK
 #define SREFL_FRESNEL_SCHLICK
 float srefl_fresnel_schlick(float r0, float c) {

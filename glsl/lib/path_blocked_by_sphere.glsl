@@ -6,7 +6,7 @@
 //   C, r  the sphere's center and radius
 // An app's occlusion is this call for each blocker of the kind, the mirror itself left out (docs/library.md,
 // "Occlusion"). Twin: srefl::ref::path_blocked_by_sphere (reference/occlusion.hpp).
-// Error: float32 <= 1.0e-3 wrong (2e4 random paths about a sphere of radius 0.6); model 0 (exact);
+// Error: float32 <= 5.0e-5 wrong (one in 2e4 random paths about a sphere of radius 0.6: none measured); model 0 (exact);
 //   measured by HeaderErrors_GL.path_blocked_by_sphere
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_PATH_BLOCKED_BY_SPHERE

@@ -6,7 +6,7 @@
 // path only at S (the mirror listed twice, an object touching the mirror there) lies on S up to
 // rounding, and rounding would decide. Twin: srefl::ref::path_legs (reference/occlusion.hpp; the
 // trim is ref::kOcclusionEndTrim).
-// Error: float32 <= 1.0e-6 of-scene (2e4 paths, the light and S within 2 of (0, 2, 0), F on the floor
+// Error: float32 <= 1.4e-7 of-scene (2e4 paths, the light and S within 2 of (0, 2, 0), F on the floor
 //   within 4); model 0 (exact); measured by HeaderErrors_GL.path_legs
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_PATH_LEGS

@@ -28,9 +28,9 @@
 //   V     the vertices in order (either winding) in V[0..count).xyz, .w unused; count 3 to 16
 // Twins: srefl::ref::polygon_cone_trace, polygon_mirror_lit, polygon_edge_cover,
 // polygon_trace_share (host/reference/polygon_edge_cover.hpp).
-// Error: float32 <= 2.0e-6 of-scene (the trace's center; 2e4 floor receivers of a tilted plane,
-//   lights 2 to 5 high, radii 1e-3 to 0.3 of the distance); model 0 (exact); measured by
-//   HeaderErrors_GL.polygon_edge_cover
+// Error: float32 <= 3.1e-4 of-scene (the trace's center; 2e4 floor receivers of a tilted plane,
+//   lights 2 to 5 high, radii 1e-3 to 0.3 of the distance); model 0 (exact);
+//   measured by HeaderErrors_GL.polygon_edge_cover
 // Positions: relative to (ox, 0, oz), a point on the floor near the fragment; y = height over the floor.
 #ifndef SREFL_POLYGON_EDGE_COVER
 #define SREFL_POLYGON_EDGE_COVER

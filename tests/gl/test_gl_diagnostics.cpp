@@ -10,9 +10,9 @@
 
 namespace {
 
-// lib/point_irradiance_at.glsl's line 13 is its only line with `inversesqrt(`; defined away, that
+// lib/point_irradiance_at.glsl's line 15 is its only line with `inversesqrt(`; defined away, that
 // line (and only it) no longer parses.
-const char* kBrokenLine = "glsl/lib/point_irradiance_at.glsl:13";
+const char* kBrokenLine = "glsl/lib/point_irradiance_at.glsl:15";
 
 std::string broken_fragment() {
     return srefl::compose_shader("#define inversesqrt )\n", "lib/point_irradiance_at.glsl", srefl::Target::gl330) +

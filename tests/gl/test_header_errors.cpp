@@ -28,6 +28,8 @@
 #include "reference/cone_trace_ellipse.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/cylinder_faces.hpp"
+#include "reference/cone.hpp"
+#include "reference/fresnel.hpp"
 #include "reference/polygon_edge_cover.hpp"
 #include "reference/disc_polygon_overlap.hpp"
 #include "reference/filtered_edge.hpp"
@@ -1995,6 +1997,115 @@ TEST(HeaderErrors_GL, cylinder_inner_irradiance) {
         if (sum > 0.0) worst = std::max(worst, diff / sum);
     }
     holds("cylinder_inner_irradiance", {worst, "rel-L1"}, std::nullopt);
+}
+
+// ---- Fresnel and the cone ----------------------------------------------------------------------
+
+TEST(HeaderErrors_GL, fresnel_schlick) {
+    SREFL_REQUIRE_CONTEXT();
+    const auto in = random_inputs(20000, 71, [](std::mt19937& rng, GlslInput& g) {
+        g[0] = vec4(float(uni(rng, 0, 1)), float(uni(rng, 0, 1)), 0.0f, 0.0f);
+        return true;
+    });
+    const auto got = run("srefl_fresnel_schlick(in0.x, in0.y)", "fresnel_schlick", in);
+    double f = 0.0;
+    for (size_t k = 0; k < in.size(); ++k)
+        f = std::max(f, std::abs(got[k].x - ref::fresnel_schlick(double(in[k][0].x), double(in[k][0].y))));
+    holds("fresnel_schlick", {f, "abs"}, std::nullopt);
+}
+
+TEST(HeaderErrors_GL, fresnel_complex) {
+    SREFL_REQUIRE_CONTEXT();
+    // Glass-like to metal-like indices, every angle; n < 1 with k = 0 has a kink at its critical
+    // angle (total reflection), where float32's cosine moves R by its slope there.
+    const auto in = random_inputs(20000, 72, [](std::mt19937& rng, GlslInput& g) {
+        g[0] = vec4(float(uni(rng, 0.2, 4.0)), float(uni(rng, 0, 1) < 0.3 ? 0.0 : uni(rng, 0, 5)), float(uni(rng, 0, 1)), 0.0f);
+        return true;
+    });
+    const auto got = run("srefl_fresnel_complex(in0.x, in0.y, in0.z)", "fresnel_complex", in);
+    double f = 0.0;
+    for (size_t k = 0; k < in.size(); ++k)
+        f = std::max(f, std::abs(got[k].x - ref::fresnel_complex(double(in[k][0].x), double(in[k][0].y), double(in[k][0].z))));
+    holds("fresnel_complex", {f, "abs"}, std::nullopt);
+}
+
+// Three frustums (a cylinder-like can, a lamp shade, a cone with an apex) under lights beside and
+// below them; 64^2 floor receivers over [-4, 4]^2 each, the float32 maps against the twin's.
+struct ConeCase { dvec3 L, C, axis; double r0, r1, h; };
+const ConeCase kConeCases[] = {{{1.2, 1.0, 0.3}, {0.0, 2.0, 0.0}, {1.0, 0.0, 0.0}, 0.4, 0.45, 2.0},
+                               {{0.9, 0.8, -0.2}, {0.0, 1.8, 0.0}, {0.0, 1.0, 0.0}, 0.6, 0.3, 0.8},
+                               {{-0.8, 0.6, 0.5}, {0.0, 1.5, 0.0}, {0.3, 0.9, 0.2}, 0.0, 0.5, 1.0}};
+
+TEST(HeaderErrors_GL, cone_irradiance_exact) {
+    SREFL_REQUIRE_CONTEXT();
+    double worst = 0.0;
+    for (const ConeCase& c : kConeCases) {
+        const dvec3 axis = fl(glm::normalize(c.axis));
+        std::vector<GlslInput> in;
+        std::vector<double> twin;
+        for (int j = 0; j < 64; ++j)
+            for (int i = 0; i < 64; ++i) {
+                const dvec3 F = fl(dvec3(-4 + 8 * (i + 0.5) / 64, 0.0, -4 + 8 * (j + 0.5) / 64));
+                in.push_back({g4(F, fl(c.h)), g4(fl(c.L), fl(c.r0)), g4(fl(c.C), fl(c.r1)), g4(axis)});
+                twin.push_back(ref::cone_irradiance_exact(F, fl(c.L), 1.0, fl(c.C), axis, fl(c.r0), fl(c.r1), fl(c.h), 1.0));
+            }
+        const auto got = run("srefl_cone_irradiance_exact(in0.xyz, in1.xyz, 1.0, in2.xyz, in3.xyz, in1.w, in2.w, in0.w, 1.0)",
+                             "cone_irradiance_exact", in);
+        double d = 0.0, sum = 0.0;
+        for (size_t k = 0; k < in.size(); ++k) d += std::abs(got[k].x - twin[k]), sum += twin[k];
+        if (sum > 0.0) worst = std::max(worst, d / sum);
+    }
+    holds("cone_irradiance_exact", {worst, "rel-L1"}, std::nullopt);
+}
+
+TEST(HeaderErrors_GL, cone_irradiance_exact_at) {
+    SREFL_REQUIRE_CONTEXT();
+    double worst = 0.0;
+    const dvec3 N = fl(glm::normalize(dvec3(0.2, 1.0, -0.1)));
+    for (const ConeCase& c : kConeCases) {
+        const dvec3 axis = fl(glm::normalize(c.axis));
+        std::vector<GlslInput> in;
+        std::vector<double> twin;
+        for (int j = 0; j < 64; ++j)
+            for (int i = 0; i < 64; ++i) {
+                const dvec3 F = fl(dvec3(-4 + 8 * (i + 0.5) / 64, 0.0, -4 + 8 * (j + 0.5) / 64));
+                in.push_back({g4(F, fl(c.h)), g4(fl(c.L), fl(c.r0)), g4(fl(c.C), fl(c.r1)), g4(axis)});
+                twin.push_back(ref::cone_irradiance_exact_at(F, N, fl(c.L), 1.0, fl(c.C), axis, fl(c.r0), fl(c.r1), fl(c.h), 1.0));
+            }
+        const std::string n = "vec3(" + std::to_string(float(N.x)) + ", " + std::to_string(float(N.y)) + ", " + std::to_string(float(N.z)) + ")";
+        const auto got = run("srefl_cone_irradiance_exact_at(in0.xyz, " + n + ", in1.xyz, 1.0, in2.xyz, in3.xyz, in1.w, in2.w, in0.w, 1.0)",
+                             "cone_irradiance_exact_at", in);
+        double d = 0.0, sum = 0.0;
+        for (size_t k = 0; k < in.size(); ++k) d += std::abs(got[k].x - twin[k]), sum += twin[k];
+        if (sum > 0.0) worst = std::max(worst, d / sum);
+    }
+    // The receiver's normal in the GLSL is the printed float, the twin's that float's double: the
+    // same to 1e-6 of it, which moves E by less than float32's own rounding.
+    holds("cone_irradiance_exact_at", {worst, "rel-L1"}, std::nullopt);
+}
+
+TEST(HeaderErrors_GL, cone_reflection_point) {
+    SREFL_REQUIRE_CONTEXT();
+    double worst = 0.0;
+    for (const ConeCase& c : kConeCases) {
+        const dvec3 axis = fl(glm::normalize(c.axis));
+        std::vector<GlslInput> in;
+        std::vector<ref::ConeReflection> twin;
+        for (int j = 0; j < 64; ++j)
+            for (int i = 0; i < 64; ++i) {
+                const dvec3 F = fl(dvec3(-4 + 8 * (i + 0.5) / 64, 0.0, -4 + 8 * (j + 0.5) / 64));
+                in.push_back({g4(F, fl(c.h)), g4(fl(c.L), fl(c.r0)), g4(fl(c.C), fl(c.r1)), g4(axis)});
+                twin.push_back(ref::cone_reflection_point(F, fl(c.L), fl(c.C), axis, fl(c.r0), fl(c.r1), fl(c.h)));
+            }
+        const auto got = run("srefl_cone_reflection_point(in0.xyz, in1.xyz, in2.xyz, in3.xyz, in1.w, in2.w, in0.w)",
+                             "cone_reflection_point", in);
+        for (size_t k = 0; k < in.size(); ++k) {
+            if (!twin[k].found || !(got[k].w > 0.5f)) continue;
+            const double scene = glm::length(d3(in[k][1]) - d3(in[k][0])) + glm::length(d3(in[k][2]) - d3(in[k][0]));
+            worst = std::max(worst, glm::length(d3(got[k]) - twin[k].S) / scene);
+        }
+    }
+    holds("cone_reflection_point", {worst, "of-scene"}, std::nullopt);
 }
 
 TEST(HeaderErrors_GL, EveryHeaderStatesItsErrors) {

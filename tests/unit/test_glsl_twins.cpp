@@ -23,6 +23,12 @@ const std::map<std::string, std::string> kWithoutTwinTest = {
     // Helpers reached through their callers' twin tests (test_mirror_twins, test_sphere_exact_glsl,
     // test_occlusion_twins, test_filtered_edge, test_probe_kinds), not on their own.
     {"sphere_sized_ray", "through srefl_sphere_irradiance_exact_sized (test_sphere_sized_glsl, test_header_errors)"},
+    // The concave face's solver steps: through srefl_cylinder_inner_irradiance, which sums
+    // srefl_cylinder_inner_paths (test_cylinder_inner_glsl: root counts and E against the twin).
+    {"cylinder_inner_g", "through srefl_cylinder_inner_irradiance (test_cylinder_inner_glsl, test_header_errors)"},
+    {"cylinder_inner_root", "through srefl_cylinder_inner_irradiance (test_cylinder_inner_glsl, test_header_errors)"},
+    {"cylinder_inner_crosses", "through srefl_cylinder_inner_irradiance (test_cylinder_inner_glsl, test_header_errors)"},
+    {"cylinder_inner_paths", "its sum is srefl_cylinder_inner_irradiance (test_cylinder_inner_glsl, test_header_errors)"},
 };
 
 std::string root() { return std::string(SREFL_TEST_SCENES) + "/../.."; }
