@@ -33,10 +33,13 @@ if(SREFL_GL_TESTS)
   # nor the headers' error statements measured again (HeaderErrors_GL: llvmpipe compiling every
   # library function and the double references' quadratures, code the other tests run there); nor the cones' float32 twins and maps (ConeReference runs their
   # double reference there).
+  # Nor the longest map comparisons (MapLoopBudget_GL's 96 mirrors, FloorOcclusion_GL's maps and
+  # decided pairs): llvmpipe's minutes; the same host code runs under the sanitizers in their
+  # siblings (the loop budget's other cases, FloorOcclusion_GL.PaperNeverOccludes and the probes).
   if(SREFL_SANITIZE)
     # Nor the camera view's comparisons (CameraView_GL): llvmpipe's and the double ray tracer's
     # seconds; their host code runs in render's CLI test.
-    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:CameraView_GL.*:CylinderInner_GL.*:*Stability_GL*concave_*:HeaderErrors_GL.*:ConeTwins_GL.*:ConeFloor_GL.*:FresnelMaps_GL.*")
+    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:MapLoopBudget_GL.GpuEqualsCpuFrom1To96Mirrors:FloorOcclusion_GL.MapsMatchTheReference:FloorOcclusion_GL.DecidedPairsDrawWhatEveryPairDraws:CameraView_GL.*:CylinderInner_GL.*:*Stability_GL*concave_*:HeaderErrors_GL.*:ConeTwins_GL.*:ConeFloor_GL.*:FresnelMaps_GL.*")
   endif()
   gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60 ${SREFL_GL_TEST_FILTER}
     PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
