@@ -40,11 +40,11 @@ TEST(GlDiagnostics_GL, ACompileLogNamesTheFileAndLine) {
 TEST(GlDiagnostics, NamesEachCompilersLocations) {
     const int k = srefl::glsl_file_number("lib/point_irradiance_at.glsl");
     const std::string K = std::to_string(k);
-    EXPECT_EQ(srefl::name_glsl_lines(K + ":13(23): error: syntax error"),
+    EXPECT_EQ(srefl::name_glsl_lines(K + ":15(23): error: syntax error"),
               std::string(kBrokenLine) + "(23): error: syntax error\n");                        // Mesa
-    EXPECT_EQ(srefl::name_glsl_lines("ERROR: " + K + ":13: '' : syntax error"),
+    EXPECT_EQ(srefl::name_glsl_lines("ERROR: " + K + ":15: '' : syntax error"),
               std::string("ERROR: ") + kBrokenLine + ": '' : syntax error\n");                 // glslang
-    EXPECT_EQ(srefl::name_glsl_lines(K + "(13) : error C0000"), std::string(kBrokenLine) + " : error C0000\n");  // NVIDIA
+    EXPECT_EQ(srefl::name_glsl_lines(K + "(15) : error C0000"), std::string(kBrokenLine) + " : error C0000\n");  // NVIDIA
     EXPECT_EQ(srefl::name_glsl_lines("0:3(1): error: x"), "0:3(1): error: x\n");  // 0: the host's text stays
     EXPECT_EQ(srefl::glsl_file_of_number(k), std::optional<std::string>("lib/point_irradiance_at.glsl"));
     EXPECT_FALSE(srefl::glsl_file_of_number(0));
