@@ -97,7 +97,7 @@ std::vector<AcoShader> aco_shaders(bool quick, const std::vector<BenchRow>& time
     return out;
 }
 
-AcoTable bench_aco_table(const std::vector<AcoShader>& shaders) {
+AcoTable bench_aco_table(const std::vector<AcoShader>& shaders, bool first_family_only) {
     AcoTable table;
     table.why_not = vk::radv_missing();
     const std::vector<std::string>& families = vk::aco_families();
@@ -112,7 +112,13 @@ AcoTable bench_aco_table(const std::vector<AcoShader>& shaders) {
             if (it.second) texts.push_back({s.vertex, s.fragment});
             of.push_back(it.first->second);
         }
-        const std::vector<std::vector<vk::AcoStats>> stats = vk::aco_stats(texts, families);
+        std::vector<std::vector<vk::AcoStats>> stats =
+            vk::aco_stats(texts, first_family_only ? std::vector<std::string>{families[0]} : families);
+        for (std::vector<vk::AcoStats>& row : stats) {
+            row.resize(families.size());
+            for (std::size_t f = first_family_only ? 1 : families.size(); f < families.size(); ++f)
+                row[f].why_not = "not compiled (--quick compiles " + families[0] + " alone)";
+        }
         for (std::size_t i = 0; i < shaders.size(); ++i)
             table.rows.push_back({shaders[i].name, shaders[i].what, shaders[i].term, stats[of[i]]});
         // Without the baseline on the first family there is nothing to compare with.
@@ -144,7 +150,7 @@ AcoTable bench_aco_table(const std::vector<AcoShader>& shaders) {
     table.path_weighted = path_weighted_section(table);
     print_targets(table);
     std::fprintf(stderr, "[bench] aco: %zu shaders (the distinct ones once) x %zu families compiled in %.1f s\n", table.rows.size(),
-                 families.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                 first_family_only ? std::size_t(1) : families.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return table;
 }
 

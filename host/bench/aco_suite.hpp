@@ -75,6 +75,8 @@ std::vector<AcoShader> aco_shaders(bool quick, const std::vector<BenchRow>& time
 
 // Each shader on each family, one stderr line "[bench] aco ..." a row. Where RADV is missing or
 // the baseline fails, no rows and why_not says why (one stderr line).
-AcoTable bench_aco_table(const std::vector<AcoShader>& shaders);
+// first_family_only (--quick): the first family alone is compiled (the others' cells say so): the
+// compiles are most of a quick run's time, and one family shows the statistics are produced.
+AcoTable bench_aco_table(const std::vector<AcoShader>& shaders, bool first_family_only = false);
 
 }  // namespace srefl::bench

@@ -401,7 +401,7 @@ BenchResult run_bench(const BenchOptions& o) {
     result.equal = equal_error(result.rows);
     result.costs = bench_cost_table(result.costs_missing);  // GL-free: the shaders' SPIR-V
     if (result.costs_missing.empty()) attach_shader_costs(result.rows);
-    result.aco = bench_aco_table(aco_shaders(o.quick, result.rows));  // GL-free: RADV's compiler in a child process
+    result.aco = bench_aco_table(aco_shaders(o.quick, result.rows), o.quick);  // GL-free: RADV's compiler in a child process
     result.seconds = seconds_since(t0);
     return result;
 }

@@ -10,7 +10,9 @@ DIR="$(mktemp -d)"
 trap 'rm -rf "$DIR"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-"$SREFL" bench --quick --out "$DIR" 2>"$DIR/stderr"  # the default 1920x1080, as CI runs it
+# 640x360: the checks are of the report's shape, and llvmpipe's frames at the default 1920x1080
+# were most of this test's two minutes in CI.
+"$SREFL" bench --quick --size 640 360 --out "$DIR" 2>"$DIR/stderr"
 rc=$?
 if [ $rc -eq 3 ]; then cat "$DIR/stderr"; exit 77; fi
 [ $rc -eq 0 ] || { cat "$DIR/stderr"; fail "bench exited $rc"; }

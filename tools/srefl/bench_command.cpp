@@ -35,7 +35,7 @@ int bench_command(Args args) {
     if (aco_only) {
         // GL-free: the ACO table and its targets alone (report.md, aco_cost.csv).
         for (const char* name : {"/report.md", "/aco_cost.csv"}) output_arg("--out", out + name);
-        const bench::AcoTable table = bench::bench_aco_table(bench::aco_shaders(options.quick, {}));
+        const bench::AcoTable table = bench::bench_aco_table(bench::aco_shaders(options.quick, {}), options.quick);
         std::ostringstream report;
         report << "# srefl bench --aco-only\n\n- Date: " << bench::utc_now() << "\n- Command: build/srefl bench --aco-only"
                << (options.quick ? " --quick" : "") << " --out " << out << "\n";
