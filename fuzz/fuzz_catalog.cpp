@@ -4,7 +4,7 @@
 // run_case can map (1..kCatalogMaxSide pixels a side, a finite positive pixel size) and a bound
 // in (0, 1]. Scenes named by a case are a fixed valid scene ("bad.json": a rejected one), so the
 // fuzzer explores the catalog's own fields. Build and run: tools/fuzz.sh [SECONDS].
-#include "scene.hpp"
+#include "scene_file.hpp"
 #include "stability/catalog.hpp"
 
 #include <cmath>

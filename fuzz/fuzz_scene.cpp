@@ -6,7 +6,7 @@
 // Build and run: tools/fuzz.sh [SECONDS].
 #include "points.hpp"
 #include "reference/floor_map.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <glm/geometric.hpp>
 #include <cmath>

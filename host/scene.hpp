@@ -113,13 +113,6 @@ constexpr double kSceneMaxIntensity = 1e12;
 constexpr double kSceneMaxIrradiance = 1e30;
 constexpr size_t kSceneMaxBytes = 16u << 20;
 
-// Parses and validates a scene's JSON text; throws SceneError on any violation of the contract.
-Scene parse_scene(const std::string& json_text);
-// Reads the file, then parse_scene; a missing or unreadable file is a SceneError too.
-Scene load_scene(const std::string& path);
-// A scene file's text, at most `limit` bytes (SceneError past it, or if it cannot be read).
-std::string read_scene_text(const std::string& path, size_t limit = kSceneMaxBytes);
-
 const char* to_string(ObjectType type);
 
 // The largest roughness srefl accepts (docs/physics.md "Rough mirrors").

@@ -87,6 +87,10 @@ add_dependencies(srefl_cli_tests srefl)
 gtest_discover_tests(srefl_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
+# No include runs from a lower layer of host/ to a higher one (docs/architecture.md "Layers").
+add_test(NAME host_layers COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/layers.py --check)
+set_tests_properties(host_layers PROPERTIES LABELS docs)
+
 # The README's table of the GLSL library is what its headers say (tools/function_table.py).
 add_test(NAME readme_function_table COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/function_table.py --check)
 set_tests_properties(readme_function_table PROPERTIES LABELS docs)

@@ -3,8 +3,8 @@
 // (horizontal circles first), counted, and the shader variant they compile to. GL-free.
 #pragma once
 #include "floor_grid.hpp"
+#include "draw/floor_variant.hpp"
 #include "draw/occlusion_table.hpp"
-#include "gl/shader_compose.hpp"
 #include "method.hpp"
 #include "scene.hpp"
 

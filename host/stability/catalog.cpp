@@ -1,4 +1,5 @@
 #include "stability/catalog.hpp"
+#include "scene_file.hpp"
 
 #include "colour/channel_scenes.hpp"
 #include "io/printable.hpp"

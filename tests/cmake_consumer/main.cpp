@@ -1,7 +1,7 @@
 // Uses srefl's host library and finds its GLSL: the scene parser, the reference's closed form,
 // a library file on disk. Exit 0 when all three answer as docs/physics.md says.
 #include <srefl/reference/circle.hpp>
-#include <srefl/scene.hpp>
+#include <srefl/scene_file.hpp>
 
 #include <cstdio>
 #include <fstream>

@@ -3,7 +3,7 @@
 #include <srefl/draw/draw_list.hpp>
 #include <srefl/gl/shader_compose.hpp>
 #include <srefl/reference/circle.hpp>
-#include <srefl/scene.hpp>
+#include <srefl/scene_file.hpp>
 
 #include <cstdio>
 

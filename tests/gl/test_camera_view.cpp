@@ -19,6 +19,7 @@
 #include "../support/gl_fixture.hpp"
 #include "gl/view_pass.hpp"
 #include "reference/camera_view.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

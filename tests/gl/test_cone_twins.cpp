@@ -9,7 +9,7 @@
 #include "reference/cone.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

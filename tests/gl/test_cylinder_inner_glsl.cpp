@@ -8,7 +8,7 @@
 #include "reference/cylinder_faces.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

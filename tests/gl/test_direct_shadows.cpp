@@ -12,6 +12,7 @@
 #include "gl/view_pass.hpp"
 #include "reference/light_visibility.hpp"
 #include "reference/occlusion.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

@@ -40,6 +40,7 @@
 #include "reference/filtered_edge.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/sphere.hpp"
+#include "scene_file.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>

@@ -14,6 +14,7 @@
 #include "reference/cylinder.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>

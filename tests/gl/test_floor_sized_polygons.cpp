@@ -25,6 +25,7 @@
 #include "draw/draw_list.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>

@@ -11,7 +11,7 @@
 #include "reference/floor_map.hpp"
 #include "reference/fresnel.hpp"
 #include "reference/map_error.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>

@@ -9,6 +9,7 @@
 #include "gl/map_pass.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>

@@ -8,7 +8,7 @@
 #include "../support/glsl_eval.hpp"
 #include "polygon_pack.hpp"
 #include "reference/occlusion.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

@@ -20,6 +20,7 @@
 #include "reference/sized_light.hpp"
 #include "reference/sphere.hpp"
 #include "reference/sphere_sized_exact.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

@@ -5,6 +5,7 @@
 #include "gl/map_pass.hpp"
 #include "gl/probe_pass.hpp"
 #include "reference/floor_map.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

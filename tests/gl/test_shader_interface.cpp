@@ -10,6 +10,7 @@
 #include "gl/gl_program.hpp"
 #include "gl/shader_compose.hpp"
 #include "shader_interface.hpp"
+#include "scene_file.hpp"
 
 #include <GL/gl.h>
 #include <GL/glext.h>

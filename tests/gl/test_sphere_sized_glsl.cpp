@@ -10,7 +10,7 @@
 #include "reference/map_error.hpp"
 #include "reference/sphere.hpp"
 #include "reference/sphere_sized_exact.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>

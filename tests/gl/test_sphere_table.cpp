@@ -19,6 +19,7 @@
 #include "gl/map_pass.hpp"
 #include "gl/view_pass.hpp"
 #include "reference/map_error.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>

@@ -15,6 +15,7 @@
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
 #include "reference/photon_tracer.hpp"
+#include "scene_file.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

@@ -19,6 +19,7 @@
 #include "gl/splat_pass.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
+#include "scene_file.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 #include "draw/draw_list.hpp"
 #include "gl/map_pass.hpp"
 #include "reference/floor_map.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <cstdio>
 #include <memory>

@@ -9,7 +9,7 @@
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
 #include "reference/occlusion.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

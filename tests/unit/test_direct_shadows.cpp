@@ -6,7 +6,7 @@
 #include "draw/shadow_pairs.hpp"
 #include "gl/shader_compose.hpp"
 #include "reference/occlusion.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

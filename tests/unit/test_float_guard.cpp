@@ -7,7 +7,7 @@
 #include "draw/draw_list.hpp"
 #include "draw/float_guard.hpp"
 #include "floor_grid.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

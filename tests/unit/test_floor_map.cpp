@@ -5,7 +5,7 @@
 // do far better, and be within the 1e-3 the acceptance checks allow, at small and large grids.
 #include "../support/pixel_mean.hpp"
 #include "reference/floor_map.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 #include "reference/map_error.hpp"
 
 #include <glm/geometric.hpp>

@@ -10,7 +10,7 @@
 #include "reference/map_error.hpp"
 #include "reference/photon_tracer.hpp"
 #include "reference/sized_light_exact.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

@@ -4,7 +4,7 @@
 // point solvers of the kinds that have it.
 #include "draw/draw_list.hpp"
 #include "gl/shader_compose.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>

@@ -8,7 +8,7 @@
 #include "reference/floor_map.hpp"
 #include "reference/reach.hpp"
 #include "shader_interface.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <cmath>

@@ -6,6 +6,7 @@
 #include "reference/floor_map.hpp"
 #include "reference/occlusion.hpp"
 #include "reference/photon_tracer.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

@@ -8,6 +8,7 @@
 #include "draw/draw_list.hpp"
 #include "draw/pack_blocks.hpp"
 #include "gl/shader_compose.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>

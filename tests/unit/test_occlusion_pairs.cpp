@@ -5,6 +5,7 @@
 #include "draw/occlusion_pairs.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/occlusion.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

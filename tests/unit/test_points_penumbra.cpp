@@ -5,7 +5,7 @@
 #include "points.hpp"
 #include "reference/circle.hpp"
 #include "reference/floor_map.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <cstdio>

@@ -7,7 +7,7 @@
 #include "polygon_pack.hpp"
 #include "reference/polygon.hpp"
 #include "reference/sized_light.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

@@ -10,7 +10,7 @@
 #include "reference/polygon.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/sphere.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

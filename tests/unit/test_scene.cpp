@@ -1,5 +1,5 @@
 // Scene loading and validation (contract: "Scene file"): every invalid case names its field.
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <string>

@@ -1,6 +1,6 @@
 // The light's "radius" (contract: "Lights with a size"): parsed, defaulted, and a light sphere
 // that meets an object or the floor is refused naming light.radius / lights[k].radius.
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <string>

@@ -1,6 +1,6 @@
 // Scene loading of polygons and cylinders (contract "More mirrors"): each invalid outline and
 // each invalid cylinder is an error naming its field.
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

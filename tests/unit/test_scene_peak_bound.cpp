@@ -7,7 +7,7 @@
 // object, those inside it load.
 #include "reference/cylinder.hpp"
 #include "reference/sphere.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

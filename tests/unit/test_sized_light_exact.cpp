@@ -6,7 +6,7 @@
 #include "reference/floor_map.hpp"
 #include "reference/sized_light_exact.hpp"
 #include "reference/sphere.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

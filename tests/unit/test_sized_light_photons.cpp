@@ -7,7 +7,7 @@
 // test_sized_light_exact.cpp) and the float32 pixels.
 #include "reference/floor_map.hpp"
 #include "reference/photon_tracer.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <cmath>

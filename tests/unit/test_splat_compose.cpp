@@ -3,6 +3,7 @@
 // in the floor shaders); a light with a size links its own pass, from the light's surface; a
 // scene of both links both.
 #include "gl/splat_pass.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>

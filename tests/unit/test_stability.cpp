@@ -8,6 +8,7 @@
 #include "stability/report.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <cmath>

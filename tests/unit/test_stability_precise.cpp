@@ -8,7 +8,7 @@
 // blocker: each is >= 1e-3 of the map).
 #include "floor_grid.hpp"
 #include "reference/floor_map.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 #include "stability/precise.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,6 @@
 // The viewer's keys (host/viewer/viewer_state.hpp), without a window.
 #include "viewer/viewer_state.hpp"
+#include "scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

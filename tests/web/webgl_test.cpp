@@ -17,7 +17,7 @@
 #include "reference/circle.hpp"
 #include "reference/map_error.hpp"
 #include "reference/sphere.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <nlohmann/json.hpp>
 

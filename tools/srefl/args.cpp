@@ -1,4 +1,5 @@
 #include "cli.hpp"
+#include "scene_file.hpp"
 
 #include "io/atomic_file.hpp"
 

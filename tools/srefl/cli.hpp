@@ -2,7 +2,7 @@
 #pragma once
 #include "floor_grid.hpp"
 #include "method.hpp"
-#include "scene.hpp"
+#include "scene_file.hpp"
 
 #include <optional>
 #include <stdexcept>

@@ -11,6 +11,7 @@
 #include "io/image_io.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/photon_tracer.hpp"
+#include "scene_file.hpp"
 
 #include <algorithm>
 #include <cstdio>

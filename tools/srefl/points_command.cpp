@@ -1,6 +1,7 @@
 // `srefl points`: the characteristic points of every object's reflection, as JSON (contract).
 #include "cli.hpp"
 #include "points.hpp"
+#include "scene_file.hpp"
 
 #include <iostream>
 

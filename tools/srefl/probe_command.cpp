@@ -6,6 +6,7 @@
 #include "gl/probe_pass.hpp"
 #include "io/receiver_file.hpp"
 #include "reference/floor_map.hpp"
+#include "scene_file.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -16,6 +16,7 @@
 #include "gl/view_pass.hpp"
 #include "io/image_io.hpp"
 #include "reference/camera_view.hpp"
+#include "scene_file.hpp"
 
 #include "colour/channel_scenes.hpp"
 

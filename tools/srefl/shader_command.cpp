@@ -8,6 +8,7 @@
 #include "gl/map_pass.hpp"
 #include "gl/shader_compose.hpp"
 #include "gl/view_pass.hpp"
+#include "scene_file.hpp"
 
 #include <iostream>
 

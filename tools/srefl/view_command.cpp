@@ -5,6 +5,7 @@
 #include "cli.hpp"
 #include "colour/channel_scenes.hpp"
 #include "viewer/viewer_state.hpp"
+#include "scene_file.hpp"
 
 #include <cstdio>
 #ifdef SREFL_HAS_WINDOW
