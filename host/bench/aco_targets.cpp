@@ -65,7 +65,7 @@ std::vector<AcoTarget> aco_targets(const AcoTable& table) {
     add("point light: sphere, exact, by its table", "term of sphere_table (--sphere-table N: one fetch)", 0.5,
         term_of("sphere_table"));
     add("point light: cylinder", "term of cylinder_exact", 0.5, term_of("cylinder_exact"));
-    add("point light: cone", "no cone in this tree's cost cases", 0.5, [](std::size_t) { return kMissing; });
+    add("point light: cone", "term of cone_exact", 0.5, term_of("cone_exact"));
     add("edges filtered: disc", "disc_filtered path-weighted on circle_fig3a (its bound test) less disc_exact", 0.1,
         more("disc_filtered", "disc_exact", true));
     add("edges filtered: polygon", "polygon_filtered path-weighted on polygon_plate (its bound test) less polygon_exact",
@@ -84,6 +84,9 @@ std::vector<AcoTarget> aco_targets(const AcoTable& table) {
     add("a light with a size: polygon", "term of polygon_sized, path-weighted on polygon_plate at light radius 0.1", 1.0,
         [&](std::size_t f) { return weighted("polygon_sized", f); });
     add("a light with a size: cylinder", "term of cylinder_sized", 1.0, term_of("cylinder_sized"));
+    // A cone under a light with a size takes the point formula at the light's centre: the same shader.
+    add("a light with a size: cone", "term of cone_exact (the light's centre: no size code)", 1.0,
+        term_of("cone_exact"));
     add("occlusion: a disc's term against one sphere", "disc_exact_occluded less disc_exact (one pair)", 0.25,
         more("disc_exact_occluded", "disc_exact", false));
     add("occlusion: a sphere's term against one disc", "sphere_exact_occluded less sphere_exact (one pair)", 0.25,

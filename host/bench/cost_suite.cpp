@@ -44,6 +44,13 @@ FloorVariant floor_with_mirror(int polygons, int cylinders, Method method = Meth
     return v;
 }
 
+// The same with one cone (its side, the exact form under both methods and any light).
+FloorVariant floor_with_cone() {
+    FloorVariant v = floor_with(0, 0, 0);
+    v.cones = 1;
+    return v;
+}
+
 // Objects that block each other (docs/physics.md "Occlusion"): the variant's one mirror tested
 // against one blocker of the given kind (0 disc, 1 sphere, ...): the mirror's reflection point and
 // the blocker's two segment tests.
@@ -100,6 +107,8 @@ std::vector<CostCase> cost_cases() {
         {"cylinder_exact", "cylinder's side, exact: 2 Halley steps (both methods)", floor_with_mirror(0, 1)},
         {"cylinder_sized", "cylinder's side, a light with a size: the sized form (the field's 7-point rule, the rims' strip)",
          sized(floor_with_mirror(0, 1))},
+        {"cone_exact", "cone's side, exact: the outer arcs' roots by Illinois steps (both methods, any light)",
+         floor_with_cone()},
         {"disc_exact_fresnel", "tilted disc, exact, with Fresnel's complex index (theta from the virtual light)",
          with_fresnel(floor_with(1, 0, 0))},
         {"sphere_exact_fresnel", "sphere, exact, with Fresnel's complex index (theta at the solved reflection point)",

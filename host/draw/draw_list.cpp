@@ -53,10 +53,7 @@ DrawList make_draw_list(const Scene& scene, const DrawListOptions& opt) {
     const bool far = g && polygons_need_host_patches(d.lights, d.polygons, {(g->x0 + g->x1) / 2, 0.0, (g->z0 + g->z1) / 2},
                                                      0.5 * std::hypot(g->x1 - g->x0, g->z1 - g->z0));
     d.polygon_patches = (opt.method == Method::paper || far) && !d.polygons.empty();
-    if (has_sized_light(d)) {  // a penumbra: the sized closed form for every disc and polygon
-        d.horizontal_circles = 0;
-        d.polygon_patches = false;
-    }
+    apply_light_size_rule(d);
     d.self_occlusion = scene.occlusion && opt.method == Method::exact;
     // docs/physics.md "Occlusion": the exact method only (the paper's model adds every patch).
     if (opt.method == Method::exact) {
@@ -66,6 +63,12 @@ DrawList make_draw_list(const Scene& scene, const DrawListOptions& opt) {
                                            g ? g->x0 : 0.0, g ? g->z0 : 0.0, g ? g->x1 : 0.0, g ? g->z1 : 0.0);
     }
     return d;
+}
+
+void apply_light_size_rule(DrawList& d) {
+    if (!has_sized_light(d)) return;
+    d.horizontal_circles = 0;
+    d.polygon_patches = false;
 }
 
 bool has_sized_light(const DrawList& d) {
@@ -100,9 +103,9 @@ FloorVariant variant_of(const DrawList& d, Method method, int subsamples, bool d
     v.lights = std::max<int>(1, int(d.lights.size()));
     v.circles = int(d.circles.size());
     v.spheres = int(d.spheres.size());
-    v.horizontal_circles = has_sized_light(d) ? 0 : d.horizontal_circles;
+    v.horizontal_circles = d.horizontal_circles;
     v.polygons = int(d.polygons.size());
-    v.polygon_patches = d.polygon_patches && !has_sized_light(d);
+    v.polygon_patches = d.polygon_patches;
     v.cylinders = int(d.cylinders.size());
     v.cones = int(d.cones.size());
     v.subsamples = subsamples;

@@ -52,10 +52,14 @@ struct DrawList {
 
 DrawList make_draw_list(const Scene& scene, const DrawListOptions& options);
 
-// Some drawn light has a radius > 0: the variant compiles the size code (FloorVariant::sized_lights),
-// and every disc, horizontal ones too, takes the sized closed form (srefl_circle_irradiance_sized):
-// the characteristic points give a sharp circle, a sized light's patch has a penumbra.
+// Some drawn light has a radius > 0: the variant compiles the size code (FloorVariant::sized_lights).
 bool has_sized_light(const DrawList& drawn);
+
+// A light with a size: every disc, horizontal ones too, and every polygon take their sized closed
+// forms (no characteristic points, no polygon patches: those draw a sharp edge, a sized light's
+// patch has a penumbra). Decided here, once, for every draw list made (make_draw_list, the
+// footprint split); the variant, the block counts and the packer read the list as it is.
+void apply_light_size_rule(DrawList& drawn);
 
 // A horizontal circle: the characteristic-point path applies.
 bool is_horizontal_circle(const Object& o);

@@ -27,8 +27,8 @@ std::vector<Object>& kind_list(DrawList& d, ObjectType t) {
 void recount(DrawList& d, bool paper) {
     std::stable_partition(d.circles.begin(), d.circles.end(), is_horizontal_circle);
     d.horizontal_circles = int(std::count_if(d.circles.begin(), d.circles.end(), is_horizontal_circle));
-    if (has_sized_light(d)) d.horizontal_circles = 0;
     d.polygon_patches = paper && !d.polygons.empty();
+    apply_light_size_rule(d);
 }
 
 }  // namespace

@@ -114,10 +114,10 @@ BlockCounts block_counts(const DrawList& d) {
     BlockCounts c;
     c.lights = std::max<int>(1, int(d.lights.size()));
     c.circles = int(d.circles.size());
-    c.horizontal_circles = has_sized_light(d) ? 0 : d.horizontal_circles;  // sized: every disc by the closed form
+    c.horizontal_circles = d.horizontal_circles;
     c.spheres = int(d.spheres.size());
     c.polygons = int(d.polygons.size());
-    c.polygon_patches = d.polygon_patches && !d.polygons.empty() && !has_sized_light(d);
+    c.polygon_patches = d.polygon_patches && !d.polygons.empty();
     c.cylinders = int(d.cylinders.size());
     c.cones = int(d.cones.size());
     c.sized_lights = has_sized_light(d);
@@ -198,7 +198,7 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
     // The paper's characteristic points of every light x horizontal circle pair
     // (glsl/floor/circle_patches.glsl), once, in double, relative to the origin: the shader's
     // per-fragment test is then one distance.
-    if (d.horizontal_circles > 0 && !has_sized_light(d)) {
+    if (d.horizontal_circles > 0) {
         std::vector<CirclePairStd140> pairs;
         for (const Light& l : d.lights)
             for (int k = 0; k < d.horizontal_circles; ++k) {
