@@ -47,7 +47,7 @@ file(GLOB_RECURSE SREFL_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 list(FILTER SREFL_HOST_SOURCES EXCLUDE REGEX "/host/(examples|window|vk)/")
 set(SREFL_REFERENCE_SOURCES ${SREFL_HOST_SOURCES})
 list(FILTER SREFL_REFERENCE_SOURCES INCLUDE REGEX
-     "/host/(scene|scene_file|points|colour/.*|reference/.*|io/.*|draw/.*|gl/shader_compose|gl/shader_catalog)\\.cpp$")
+     "/host/(scene|scene_file|points|colour/.*|reference/.*|io/.*|draw/.*|compose/.*)\\.cpp$")
 set(SREFL_GL_SOURCES ${SREFL_HOST_SOURCES})
 list(REMOVE_ITEM SREFL_GL_SOURCES ${SREFL_REFERENCE_SOURCES})
 

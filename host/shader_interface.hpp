@@ -1,7 +1,7 @@
 // The composed floor shader's interface, in one place: every uniform block's binding, name and
 // std140 layout, the arrays' limits, and the names of the macros the host defines. GL-free: a
 // Vulkan host or a WebGL test reads the same numbers and uploads the same bytes
-// (draw/pack_blocks.hpp). The shader prologue (gl/shader_compose.cpp) writes the bindings and
+// (draw/pack_blocks.hpp). The shader prologue (compose/shader_compose.cpp) writes the bindings and
 // counts as SREFL_HOST_ defines from here, so the GLSL holds no binding literal; the GL test
 // tests/gl/test_shader_interface.cpp compares every block and member offset below with what the
 // GLSL compiler lays out, and docs/interface.md describes them for outsiders.

@@ -16,7 +16,7 @@ LAYERS = [
     ("truth", r"reference/.*"),
     ("packing", r"shader_interface\.hpp|draw/.*"),
     ("file", r"scene_file\.(hpp|cpp)|points\.(hpp|cpp)"),
-    ("composition", r"gl/(shader_compose|shader_catalog|glsl_sources)\.(hpp|cpp)"),
+    ("composition", r"compose/.*"),
     ("passes", r"gl/.*"),
     ("tools", r"(bench|stability|vk|viewer|window|examples)/.*"),
 ]

@@ -1,6 +1,6 @@
 // The drop-in library's include resolution in JavaScript: each `#include "lib/x.glsl"` line is
 // replaced by that file of `sources` (the include root is glsl/: web/glsl_library.js), each file
-// once, as host/gl/shader_compose.cpp does; the library's include guards would drop repeats anyway.
+// once, as host/compose/shader_compose.cpp does; the library's include guards would drop repeats anyway.
 // An unknown file throws, naming the file that includes it.
 function sreflResolveIncludes(text, sources, seen = new Set(), from = "the page's shader") {
   return text.split("\n").map((line) => {

@@ -2,7 +2,7 @@
 #pragma once
 #include "bench/frame_timer.hpp"
 #include "bench/spirv_cost.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "reference/map_error.hpp"
 
 #include <optional>

@@ -6,7 +6,7 @@
 #pragma once
 #include "bench/bench_row.hpp"
 #include "bench/shader_cost.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #include "bench/view_edge_rows.hpp"
 
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "gl/view_pass.hpp"
 #include "reference/floor_map.hpp"
 

@@ -1,5 +1,5 @@
 // The key of a floor shader: what a pass draws, decided by the packing layer (make_draw_list,
-// variant_of) and read by the composition (host/gl/shader_compose.hpp), which writes only the
+// variant_of) and read by the composition (host/compose/shader_compose.hpp), which writes only the
 // code it names.
 #pragma once
 #include "method.hpp"
@@ -64,7 +64,7 @@ struct FloorVariant {
     // srefl_circle_irradiance_filtered (horizontal ones too: their closed form has no edge to blur).
     bool filtered_edges = false;
     // With filtered_edges, in the camera view: a pixel's footprint longer than
-    // kFootprintStripAspect times its width is split into strips (at most kFootprintMaxStrips: host/gl/shader_compose.hpp),
+    // kFootprintStripAspect times its width is split into strips (at most kFootprintMaxStrips: host/compose/shader_compose.hpp),
     // each filtered (glsl/floor/pixel_footprint.glsl). Set by the view pass where some pixel of
     // the visible floor has such a footprint (view_footprint_aspect); false: one evaluation a
     // pixel, none of the split's code (a map's square cells, a view from above).

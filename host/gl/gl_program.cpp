@@ -1,6 +1,6 @@
 #include "gl/gl_program.hpp"
 
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 
 #include <cctype>
 #include <vector>

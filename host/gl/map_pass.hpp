@@ -5,7 +5,7 @@
 #include "draw/draw_list.hpp"
 #include "floor_grid.hpp"
 #include "gl/scene_uniforms.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "gl/sphere_tables.hpp"
 #include "scene.hpp"
 

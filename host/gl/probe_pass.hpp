@@ -4,7 +4,7 @@
 #pragma once
 #include "draw/draw_list.hpp"
 #include "gl/scene_uniforms.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "receiver.hpp"
 #include "scene.hpp"
 

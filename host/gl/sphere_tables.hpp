@@ -6,7 +6,7 @@
 #pragma once
 #include "gl/gl_object.hpp"
 #include "gl/scene_uniforms.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 
 #include <GL/gl.h>
 

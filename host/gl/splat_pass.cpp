@@ -2,7 +2,7 @@
 #include "constants.hpp"
 
 #include "gl/gl_program.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "shader_interface.hpp"
 #include "reference/reach.hpp"
 

@@ -12,7 +12,7 @@
 #include "floor_grid.hpp"
 #include "gl/gl_object.hpp"
 #include "gl/scene_uniforms.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "shader_interface.hpp"
 #include "gl/sphere_tables.hpp"
 #include "scene.hpp"

@@ -1,7 +1,7 @@
 // Uses srefl::reference alone (no OpenGL linked, none found): the scene parser, the double
 // reference's closed form and the composed shader's text, through the prefixed headers.
 #include <srefl/draw/draw_list.hpp>
-#include <srefl/gl/shader_compose.hpp>
+#include <srefl/compose/shader_compose.hpp>
 #include <srefl/reference/circle.hpp>
 #include <srefl/scene_file.hpp>
 

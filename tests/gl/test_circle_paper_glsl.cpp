@@ -3,7 +3,7 @@
 // function takes no normal, as the paper's form holds for horizontal discs only.
 #include "../support/gl_fixture.hpp"
 #include "gl/gl_program.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "reference/circle.hpp"
 
 #include <gtest/gtest.h>

@@ -21,7 +21,7 @@
 // Maps are 16x16 (the cone quadrature costs ~1.5 ms a sample point).
 #include "../support/gl_fixture.hpp"
 #include "gl/map_pass.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "draw/draw_list.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"

@@ -3,7 +3,7 @@
 #include "../support/gl_fixture.hpp"
 #include "gl/gl_object.hpp"
 #include "gl/gl_program.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 
 #include <gtest/gtest.h>
 #include <string>

@@ -2,7 +2,7 @@
 // float32 at chosen floor points by a compute shader (Mesa llvmpipe here), and the cylinder
 // solver's float32 error over 1200 random scenes per Halley step count.
 #include "gl/gl_program.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "../support/gl_fixture.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/polygon.hpp"

@@ -5,7 +5,7 @@
 // the share of differing answers must stay under 1e-3, and both answers must occur. Likewise the
 // reflection points the occlusion hook tests from (glsl/lib/*_reflection_point.glsl).
 #include "gl/gl_program.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "../support/gl_fixture.hpp"
 #include "reference/circle.hpp"
 #include "reference/cylinder.hpp"

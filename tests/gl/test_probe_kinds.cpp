@@ -56,6 +56,8 @@ double closed_form_term(const srefl::Object& o, const srefl::Light& l, Method me
             return method == Method::paper
                        ? ref::sphere_irradiance_paper_sized(F, N, L, I, rho, o.center, o.radius, o.reflectance)
                        : ref::sphere_irradiance_exact_sized(F, N, L, I, rho, o.center, o.radius, o.reflectance);
+        case srefl::ObjectType::cone:
+            break;  // no sized closed form: the cone's scenes are not among this test's
     }
     return 0.0;
 }

@@ -8,7 +8,7 @@
 #include "../support/gl_fixture.hpp"
 #include "draw/pack_blocks.hpp"
 #include "gl/gl_program.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "shader_interface.hpp"
 #include "scene_file.hpp"
 

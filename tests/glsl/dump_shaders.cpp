@@ -1,12 +1,12 @@
-// Writes every composed shader of host/gl/shader_catalog for every target into a folder, one
+// Writes every composed shader of host/compose/shader_catalog for every target into a folder, one
 // file each (NAME.TARGET.STAGE), for tests/glsl/validate.sh to run through glslang:
 //   dump_shaders DIR           the catalog (floor, view, library for gl330, es300, vk450;
 //                              compute for gl430, vk450)
 //   dump_shaders --broken DIR  one shader broken on purpose at a known line of a library file;
 //                              prints that "glsl/FILE:LINE"
 //   dump_shaders --name-lines  stdin (a glslang log) to stdout with "K:N" named "glsl/FILE:N"
-#include "gl/glsl_sources.hpp"
-#include "gl/shader_catalog.hpp"
+#include "compose/glsl_sources.hpp"
+#include "compose/shader_catalog.hpp"
 
 #include <cstdio>
 #include <cstring>

@@ -6,7 +6,7 @@
 #pragma once
 #include "draw/pack_blocks.hpp"
 #include "floor_grid.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "method.hpp"
 
 #include <string>

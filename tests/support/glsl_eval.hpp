@@ -20,7 +20,7 @@
 #pragma once
 #include "gl/gl_object.hpp"
 #include "gl/gl_program.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 
 #include <glm/vec4.hpp>
 #include <array>

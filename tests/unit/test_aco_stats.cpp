@@ -2,7 +2,7 @@
 // device of each family the bench reports gives every figure the bench prints, positive; where
 // RADV is missing the result says so. Values are the compiler's, not checked here. Skipped where
 // RADV or glslangValidator is not installed.
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "vk/aco_stats.hpp"
 #include "vk/glslang_spirv.hpp"
 #include "vk/spirv_interface.hpp"

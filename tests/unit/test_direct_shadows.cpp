@@ -4,7 +4,7 @@
 // rectangle, no floor point of it has its segment to the light (any point of a sized light's
 // sphere) blocked, over random scenes (ref::segment_meets_object, the reference's exact tests).
 #include "draw/shadow_pairs.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "reference/occlusion.hpp"
 #include "scene_file.hpp"
 

@@ -69,7 +69,8 @@ double term(const Case& c, glm::dvec2 p) {
         case ObjectType::polygon:
             return ref::polygon_irradiance_exact(F, L, 1.0, o.center, o.normal, ref::polygon_vertices(o.vertices),
                                                  int(o.vertices.size()), 1.0);
-        case ObjectType::cylinder: break;
+        case ObjectType::cylinder:
+        case ObjectType::cone: break;
     }
     return 0.0;
 }
@@ -196,7 +197,7 @@ TEST(Footprint, UnboundedPatchesHaveNone) {
     EXPECT_FALSE(ref::patch_footprint(light, can, false, 0.0));
 }
 
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 
 TEST(Footprint, NoFootprintCodeInTheFloorShaders) {
     // The full-floor and term shaders are the floor shaders of before: the footprint's block and

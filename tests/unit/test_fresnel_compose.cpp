@@ -3,7 +3,7 @@
 // with it compiles the formulas it uses only (Schlick's, the complex index's) and the reflection
 // point solvers of the kinds that have it.
 #include "draw/draw_list.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "scene_file.hpp"
 
 #include <gtest/gtest.h>

@@ -174,7 +174,9 @@ TEST(SceneParser, RangesAndCountsAreRefusedAtLoadNamingTheField) {
 // the same decision (lit), where forming L'.y = 2d - yl first rounded it to d and said it did not.
 TEST(Reach, ALightOneUlpUnderTheDiscReflectsOnEveryPath) {
     const srefl::Light light{{0.0, 2.0 - std::ldexp(1.0, -52), 0.0}, 1.0};
-    const srefl::Object disc{srefl::ObjectType::circle, {0.0, 2.0, 0.0}, 0.5, 1.0, {0.0, -1.0, 0.0}};
+    srefl::Object disc;
+    disc.type = srefl::ObjectType::circle, disc.center = {0.0, 2.0, 0.0}, disc.radius = 0.5;
+    disc.reflectance = 1.0, disc.normal = {0.0, -1.0, 0.0};
     EXPECT_TRUE(srefl::ref::reflection_reach(light, disc).reflects);
     const srefl::Light at{{0.0, 2.0, 0.0}, 1.0};
     EXPECT_FALSE(srefl::ref::reflection_reach(at, disc).reflects);

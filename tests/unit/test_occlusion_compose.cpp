@@ -7,7 +7,7 @@
 // does for the kinds.
 #include "draw/draw_list.hpp"
 #include "draw/pack_blocks.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "scene_file.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Per-scene composition (issue 6): a scene compiles in only the object kinds and the method it
 // uses. Checked on the text itself, case-insensitively, comments included: a circle-only shader
 // holds no "sphere" anywhere, a sphere-only one no "circle".
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>

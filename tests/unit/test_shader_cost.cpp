@@ -3,7 +3,7 @@
 // operations are known by construction, and on the exact sphere's Halley steps.
 #include "bench/cost_suite.hpp"
 #include "bench/shader_cost.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 
 #include <gtest/gtest.h>
 #include <cstdlib>

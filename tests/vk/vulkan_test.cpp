@@ -11,7 +11,7 @@
 #include "../support/client_maps.hpp"
 #include "../support/client_skip.hpp"
 #include "vk/glslang_spirv.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "reference/map_error.hpp"
 #include "vk/offscreen_renderer.hpp"
 

@@ -6,7 +6,7 @@
 // (view_trace: every object, the mirrors and what they show). --vertex: any of these' vertex shader.
 #include "cli.hpp"
 #include "gl/map_pass.hpp"
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 #include "gl/view_pass.hpp"
 #include "scene_file.hpp"
 

@@ -1,6 +1,6 @@
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 
-#include "gl/glsl_sources.hpp"
+#include "compose/glsl_sources.hpp"
 #include "reference/floor_map.hpp"
 #include "shader_interface.hpp"
 

@@ -1,7 +1,7 @@
 // Every shader the project composes, for every variant that matters, so that a test can run each
 // through glslang for every target (tests/glsl/). A new shader is added here once.
 #pragma once
-#include "gl/shader_compose.hpp"
+#include "compose/shader_compose.hpp"
 
 #include <string>
 #include <vector>

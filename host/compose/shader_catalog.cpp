@@ -1,6 +1,6 @@
-#include "gl/shader_catalog.hpp"
+#include "compose/shader_catalog.hpp"
 
-#include "gl/glsl_sources.hpp"
+#include "compose/glsl_sources.hpp"
 
 #include <algorithm>
 
