@@ -6,15 +6,17 @@ const int SREFL_TRACE_NOTHING = 0;
 const int SREFL_TRACE_FLOOR = 1;
 const int SREFL_TRACE_LIGHT = 2;
 const int SREFL_TRACE_MIRROR = 3;
-const int SREFL_TRACE_DARK = 4;  // a face that is not a mirror: a sphere's or a cylinder's inside
-// Object ids (a reflected ray skips the mirror it leaves): kind * SREFL_TRACE_KIND_IDS + index.
+const int SREFL_TRACE_DARK = 4;  // a face that is not a mirror: a sphere's inside, a side's other face
+// Object ids (a reflected ray skips the mirror it leaves): kind * SREFL_TRACE_KIND_IDS + index
+// (kinds 0 to 4: discs, spheres, polygons, cylinders, cones); -2 - id for an inner (concave)
+// face, which a ray leaving it may meet again (view/trace_cylinders.glsl).
 const int SREFL_TRACE_KIND_IDS = 1024;
 
 struct SreflTraceHit {
     float t;      // along the ray
     vec3 n;       // a mirror's unit normal, on the ray's side
     int kind;     // SREFL_TRACE_*
-    int id;       // the object's id, or the light's index
+    int id;       // the object's id (or -2 - id: its inner face), or the light's index
     float value;  // a mirror's reflectance, a light's radiance Le
 };
 

@@ -64,6 +64,7 @@ FootprintSplit split_footprints(const DrawList& drawn, Method method, const Foot
                 kind_list(out.full_floor, o.type).push_back(o);
             }
         }
+    out.full_floor.cones = drawn.cones;  // no footprint yet: every cone's term over the full floor
     recount(out.full_floor, paper);
     for (size_t i = 0; i < bounded_objects.size(); ++i) {
         const Object& o = *bounded_objects[i];

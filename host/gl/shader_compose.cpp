@@ -224,8 +224,8 @@ namespace {
 
 // The camera view's shadows of the direct light (FloorVariant::direct_shadows): per kind drawn, its
 // visibility product (glsl/view/shadow_*.glsl) with the term the lights need: the segment test
-// F -> L (a point), or the soft-shadow closed form where the light has a size (cylinders: hard
-// from the light's center, no closed form). SREFL_HOST_DIRECT_VISIBILITY(F, L, light) multiplies them.
+// F -> L (a point), or the soft-shadow closed form where the light has a size (cylinders and
+// cones: hard from the light's center, no closed form). SREFL_HOST_DIRECT_VISIBILITY(F, L, light) multiplies them.
 void append_direct_shadows(const FloorVariant& v, std::ostringstream& defines, std::set<std::string>& seen,
                            std::string& body) {
     const bool sized = v.sized_lights;
@@ -274,6 +274,11 @@ void append_direct_shadows(const FloorVariant& v, std::ostringstream& defines, s
         append_resolved("view/shadow_cylinders.glsl", seen, body);
         add("srefl_view_cylinders_visibility(F, L)");
     }
+    if (v.cones > 0) {
+        append_resolved("lib/segment_meets_cone.glsl", seen, body);
+        append_resolved("view/shadow_cones.glsl", seen, body);
+        add("srefl_view_cones_visibility(F, L)");
+    }
     defines << "#define SREFL_HOST_DIRECT_VISIBILITY(F, L, light) (" << (product.empty() ? "1.0" : product) << ")\n";
 }
 
@@ -283,8 +288,11 @@ void append_trace_kinds(const FloorVariant& v, std::ostringstream& defines, std:
                         std::string& body) {
     append_resolved("view/trace_hit.glsl", seen, body);
     std::string calls;
-    const std::pair<int, const char*> kinds[4] = {
-        {v.circles, "circles"}, {v.spheres, "spheres"}, {v.polygons, "polygons"}, {v.cylinders, "cylinders"}};
+    const std::pair<int, const char*> kinds[5] = {{v.circles, "circles"},
+                                                  {v.spheres, "spheres"},
+                                                  {v.polygons, "polygons"},
+                                                  {v.cylinders, "cylinders"},
+                                                  {v.cones, "cones"}};
     for (const auto& [count, name] : kinds) {
         if (count == 0) continue;
         append_resolved(std::string("view/trace_") + name + ".glsl", seen, body);

@@ -415,8 +415,9 @@ void ViewPass::draw(const Scene& scene, const ViewSettings& settings) {
 void ViewPass::draw_rays(const Scene& scene, const ViewSettings& settings, glm::dvec3 origin) {
     const ViewFloor rays = view_trace(scene, settings);
     const SceneUniforms uniforms(rays.drawn, origin, settings.sphere_cutoff);
-    GlBuffer light_sizes;  // the light spheres' radii where no object's block holds them
-    if (rays.variant.sized_lights && scene.objects.empty()) {
+    GlBuffer light_sizes;  // the light spheres' radii where no object's block holds them (cones' does not)
+    const FloorVariant& v = rays.variant;
+    if (v.sized_lights && v.circles == 0 && v.polygons == 0 && v.spheres == 0 && v.cylinders == 0) {
         const PackedBlock sizes = pack_light_sizes_block(rays.drawn);
         light_sizes = GlBuffer::create();
         glBindBuffer(GL_UNIFORM_BUFFER, light_sizes.get());

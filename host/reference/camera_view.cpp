@@ -1,6 +1,7 @@
 #include "reference/camera_view.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/cone.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/occlusion.hpp"
 
@@ -20,12 +21,19 @@ struct Hit {
     double t = INFINITY;
     glm::dvec3 normal{0.0};  // a mirror's unit normal on the ray's side
     int index = -1;          // the object or the light
+    bool inner = false;      // the object's inner (concave) face: a cylinder's or a cone's inside
 };
 
 // Rays start this far along from their surface (relative to the scene's scale), and a mirror's
 // reflected ray skips the mirror itself: a flat mirror cannot meet its own ray again, and the
-// convex outer faces (sphere, cylinder) send it away from themselves.
+// convex outer faces (sphere, cylinder, cone) send it away from themselves. A ray reflected by an
+// inner face stays inside the solid (the infinite cylinder, the cone's nappe) until it leaves it:
+// it can meet that object again only on its inner face, so that object's outer roots are skipped
+// (the root at the reflection point itself is one, whatever its rounding).
 constexpr double kRayStart = 1e-9;
+
+// Whether a side surface's face mirrors: `outer` where the ray meets it from outside.
+bool face_mirrors(const Object& o, bool outer) { return outer ? o.side != Side::inner : o.side != Side::outer; }
 
 // The nearest root t > t0 of |o + t d - C|^2 = r^2, and whether o is outside.
 bool sphere_root(glm::dvec3 o, glm::dvec3 d, glm::dvec3 C, double r, double t0, double& t, bool& outside) {
@@ -44,10 +52,14 @@ bool sphere_root(glm::dvec3 o, glm::dvec3 d, glm::dvec3 C, double r, double t0, 
     return false;
 }
 
-// The object's first hit along the ray past t0: its distance and its unit normal on the ray's
-// side; mirror false for a face that is not a mirror (a sphere's or a cylinder's inside).
-bool object_hit(const Object& o, glm::dvec3 p, glm::dvec3 d, double t0, double& t, glm::dvec3& n, bool& mirror) {
+// The object's first hit along the ray past t0: its distance, its unit normal on the ray's side
+// and whether that is its inner face; mirror false for a face that is not a mirror (a sphere's
+// inside, the inner face of a cylinder whose side is "outer", the outer face of one whose side is
+// "inner"). inner_only: the inner face's roots alone (a ray leaving this object's inner face).
+bool object_hit(const Object& o, glm::dvec3 p, glm::dvec3 d, double t0, double& t, glm::dvec3& n, bool& mirror,
+                bool& inner, bool inner_only = false) {
     mirror = true;
+    inner = false;
     switch (o.type) {
     case ObjectType::circle:
     case ObjectType::polygon: {
@@ -94,10 +106,48 @@ bool object_hit(const Object& o, glm::dvec3 p, glm::dvec3 d, double t0, double& 
             const glm::dvec3 S = oc + root * d;
             const double along = glm::dot(S, a);
             if (std::abs(along) > 0.5 * o.height) continue;
-            t = root;
             n = (S - along * a) / o.radius;
-            mirror = glm::dot(n, d) < 0.0;  // the outer face; its inside is not a mirror
-            if (!mirror) n = -n;
+            inner = !(glm::dot(n, d) < 0.0);
+            if (inner_only && !inner) continue;
+            t = root;
+            mirror = face_mirrors(o, !inner);
+            if (inner) n = -n;
+            return true;
+        }
+        return false;
+    }
+    case ObjectType::cone: {
+        // |q_perp| = rho0 + t rho1 along the ray (q = p + t d - C): cone.hpp's quadratic, its roots
+        // within the height and on the frustum's nappe (radius >= 0).
+        const glm::dvec3 a = o.axis, oc = p - o.center;
+        const double z0 = glm::dot(oc, a), dz = glm::dot(d, a);
+        const glm::dvec3 op = oc - z0 * a, dp = d - dz * a;
+        const double k = (o.radius1 - o.radius) / o.height;
+        const double rho0 = o.radius + k * (z0 + 0.5 * o.height), rho1 = k * dz;
+        const double A = glm::dot(dp, dp) - rho1 * rho1, B = glm::dot(op, dp) - rho0 * rho1,
+                     C = glm::dot(op, op) - rho0 * rho0;
+        double roots[2];
+        int count = 0;
+        if (!(std::abs(A) > 1e-12 * (glm::dot(dp, dp) + rho1 * rho1))) {  // along a generator: linear
+            if (B != 0.0) roots[count++] = -C / (2.0 * B);
+        } else {
+            const double disc = B * B - A * C;
+            if (disc < 0.0) return false;
+            const double q = -B - std::copysign(std::sqrt(disc), B);
+            roots[count++] = q / A;
+            if (q != 0.0) roots[count++] = C / q;
+            if (count == 2 && roots[1] < roots[0]) std::swap(roots[0], roots[1]);
+        }
+        for (int i = 0; i < count; ++i) {
+            const double root = roots[i];
+            if (!(root > t0) || std::abs(z0 + root * dz) > 0.5 * o.height || !(rho0 + root * rho1 >= 0.0)) continue;
+            if (!(glm::dot(op + root * dp, op + root * dp) > 0.0)) continue;  // the apex: no normal
+            n = cone_normal_at(p + root * d, o.center, a, o.radius, o.radius1, o.height);
+            inner = !(glm::dot(n, d) < 0.0);
+            if (inner_only && !inner) continue;
+            t = root;
+            mirror = face_mirrors(o, !inner);
+            if (inner) n = -n;
             return true;
         }
         return false;
@@ -106,7 +156,9 @@ bool object_hit(const Object& o, glm::dvec3 p, glm::dvec3 d, double t0, double& 
     return false;
 }
 
-Hit nearest_hit(const Scene& scene, glm::dvec3 p, glm::dvec3 d, int skip, double t0) {
+// skip: the mirror the ray leaves (-1: none); skip_inner: it leaves that mirror's inner face,
+// whose inner face it may meet again.
+Hit nearest_hit(const Scene& scene, glm::dvec3 p, glm::dvec3 d, int skip, double t0, bool skip_inner = false) {
     Hit h;
     if (d.y != 0.0) {
         const double t = -p.y / d.y;
@@ -121,12 +173,13 @@ Hit nearest_hit(const Scene& scene, glm::dvec3 p, glm::dvec3 d, int skip, double
             h.kind = HitKind::light, h.t = t, h.index = int(k);
     }
     for (size_t i = 0; i < scene.objects.size(); ++i) {
-        if (int(i) == skip) continue;
+        const bool self = int(i) == skip;
+        if (self && !skip_inner) continue;
         double t = 0.0;
         glm::dvec3 n;
-        bool mirror = true;
-        if (object_hit(scene.objects[i], p, d, t0, t, n, mirror) && t < h.t)
-            h.kind = mirror ? HitKind::mirror : HitKind::dark, h.t = t, h.normal = n, h.index = int(i);
+        bool mirror = true, inner = false;
+        if (object_hit(scene.objects[i], p, d, t0, t, n, mirror, inner, self) && t < h.t)
+            h.kind = mirror ? HitKind::mirror : HitKind::dark, h.t = t, h.normal = n, h.index = int(i), h.inner = inner;
     }
     return h;
 }
@@ -134,7 +187,9 @@ Hit nearest_hit(const Scene& scene, glm::dvec3 p, glm::dvec3 d, int skip, double
 // The object's bounding sphere: center and radius.
 void bounding_sphere(const Object& o, glm::dvec3& c, double& r) {
     c = o.center;
-    r = o.type == ObjectType::cylinder ? std::sqrt(o.radius * o.radius + 0.25 * o.height * o.height) : o.radius;
+    r = o.type == ObjectType::cylinder ? std::sqrt(o.radius * o.radius + 0.25 * o.height * o.height)
+        : o.type == ObjectType::cone   ? std::hypot(std::max(o.radius, o.radius1), 0.5 * o.height)
+                                       : o.radius;
 }
 
 double scene_scale(const Scene& scene) {
@@ -229,8 +284,8 @@ double view_direct_irradiance(const Scene& scene, glm::dvec3 F) {
                 for (const Object* o : near) {
                     double t = 0.0;
                     glm::dvec3 n;
-                    bool mirror = true;
-                    if (object_hit(*o, F, dir, 0.0, t, n, mirror) && t < tl) {
+                    bool mirror = true, inner = false;
+                    if (object_hit(*o, F, dir, 0.0, t, n, mirror, inner) && t < tl) {
                         blocked = true;
                         break;
                     }
@@ -246,8 +301,9 @@ glm::dvec3 view_ray_radiance(const Scene& scene, Method method, glm::dvec3 o, gl
     const double t0 = kRayStart * scene_scale(scene);
     glm::dvec3 throughput(1.0);
     int skip = -1;
+    bool skip_inner = false;
     for (int reflections = 0;; ++reflections) {
-        const Hit h = nearest_hit(scene, o, d, skip, reflections == 0 ? 0.0 : t0);
+        const Hit h = nearest_hit(scene, o, d, skip, reflections == 0 ? 0.0 : t0, skip_inner);
         switch (h.kind) {
         case HitKind::nothing: return throughput * scene.environment;
         case HitKind::dark: return glm::dvec3(0.0);
@@ -269,6 +325,7 @@ glm::dvec3 view_ray_radiance(const Scene& scene, Method method, glm::dvec3 o, gl
             o += h.t * d;
             d = glm::normalize(d - 2.0 * glm::dot(d, h.normal) * h.normal);
             skip = h.index;
+            skip_inner = h.inner;
             break;
         }
         }

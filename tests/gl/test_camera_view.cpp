@@ -100,6 +100,10 @@ void expect_close(const std::string& name, const srefl::Scene& scene, int width,
     EXPECT_GT(peak, 0.0) << name << ": a black picture proves nothing";
 }
 
+// The cones' and the open tubes' bounds: ~3x what llvmpipe measures (printed; the figures are
+// float32 against double in the intersections and the floor's closed forms, as above).
+constexpr double kConeBound = 1e-5, kTubeBound = 1e-5;
+
 // The paper's scenes seen from below and beside the mirror, looking up at it: the mirror shows the
 // lit floor, the floor its patch.
 srefl::Scene from_below(const std::string& file) {
@@ -140,6 +144,41 @@ TEST(CameraView_GL, MirrorsFacingEachOtherMatchTheReference) {
       "environment": [0.05, 0.05, 0.05],
       "camera": {"position": [0.5, 1.0, 1.2], "target": [-0.8, 0.95, 0.0], "fov_deg": 60}})");
     expect_close("two mirrors facing each other", s, 48, 36, 3);
+}
+
+// Cones (their outer face a mirror, the inside dark): a lamp shade open at both ends and a
+// pointed cone on an oblique axis, seen from above and beside, each showing the lit floor and the
+// other; the floor their reflections of the light below them and their shadows of the one above. "occlusion": false: the GPU's floor does not occlude with cones (the CLI's
+// render takes the reference where it would); the direct light's shadows are on in both.
+const char* kCones = R"({
+  "lights": [{"position": [1.5, 1.0, 0.0], "intensity": 10.0}, {"position": [-0.6, 3.6, 0.9], "intensity": 4.0}],
+  "objects": [
+    {"type": "cone", "center": [0, 2, 0], "axis": [0, 1, 0], "height": 1.5, "radii": [0.3, 0.8], "reflectance": 0.9},
+    {"type": "cone", "center": [1.3, 1.6, -0.9], "axis": [0.3, -1, 0.2], "height": 0.8, "radii": [0.35, 0.0]}],
+  "occlusion": false,
+  "environment": [0.02, 0.02, 0.02],
+  "camera": {"position": [2.8, 1.5, 3.2], "target": [0.3, 1.0, -0.3], "fov_deg": 55}})";
+
+TEST(CameraView_GL, ConesMatchTheReference) {
+    SREFL_REQUIRE_CONTEXT();
+    expect_close("two cones", srefl::parse_scene(kCones), 48, 36, 3, kConeBound);
+}
+
+// Open tubes seen at an angle where their insides show: one mirroring on both faces (a ray that
+// enters reflects off the inner wall, up to the two reflections in all), one on its inner face
+// alone (its outer face dark), one on its outer face alone (its inside dark).
+const char* kTubes = R"({
+  "light": {"position": [1.2, 0.7, -0.9], "intensity": 2.0},
+  "objects": [
+    {"type": "cylinder", "center": [0, 1.5, 0], "axis": [0.45, 0.25, 1], "radius": 0.4, "height": 1.0, "side": "both"},
+    {"type": "cylinder", "center": [-1.1, 1.2, -0.4], "axis": [0.2, 0.3, 1], "radius": 0.3, "height": 0.7, "side": "inner", "reflectance": 0.8},
+    {"type": "cylinder", "center": [1.2, 1.8, -0.3], "axis": [0.1, 0.2, 1], "radius": 0.3, "height": 0.8}],
+  "environment": [0.03, 0.03, 0.03],
+  "camera": {"position": [0.9, 1.0, 3.2], "target": [0.0, 1.4, 0.0], "fov_deg": 60}})";
+
+TEST(CameraView_GL, OpenTubesInsideMatchTheReference) {
+    SREFL_REQUIRE_CONTEXT();
+    expect_close("open tubes, insides seen", srefl::parse_scene(kTubes), 48, 36, 3, kTubeBound);
 }
 
 // A light with a size under a chrome sphere, the camera beside and below: the sphere shows the lamp

@@ -1563,6 +1563,21 @@ TEST(HeaderErrors_GL, segment_meets_cylinder) {
         });
 }
 
+TEST(HeaderErrors_GL, segment_meets_cone) {
+    SREFL_REQUIRE_CONTEXT();
+    const dvec3 axis = fl(glm::normalize(dvec3(1.0, 1.0, 0.5)));
+    // r1 in in0.w (the segment's first end has no other use for it).
+    segments_hold(
+        "segment_meets_cone", "float(srefl_segment_meets_cone(in0.xyz, in1.xyz, in2.xyz, in3.xyz, in2.w, in0.w, in3.w))",
+        [axis](std::mt19937& rng, GlslInput& g) {
+            g[0] = g4(near_blocker(rng), 0.7), g[1] = g4(near_blocker(rng)), g[2] = g4(dvec3(0.1, 2.0, 0.0), 0.2), g[3] = g4(axis, 2.0);
+            return true;
+        },
+        [](const GlslInput& g, dvec3 d1, dvec3 d2) {
+            return ref::segment_meets_cone(d3(g[0]) + d1, d3(g[1]) + d2, d3(g[2]), d3(g[3]), g[2].w, g[0].w, g[3].w);
+        });
+}
+
 // =================================================================================================
 // Building blocks of the closed forms: dense grids of their inputs.
 

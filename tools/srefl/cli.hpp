@@ -52,12 +52,15 @@ FloorGrid grid_args(Args& args);  // --extent X0 Z0 X1 Z1, --size W H (floor_com
 // against its GL_MAX_UNIFORM_BLOCK_SIZE too (floor_command.cpp).
 void check_gpu_limits(const std::string& path, const Scene& scene, Method method, bool context_current = true);
 // A scene with a cone whose objects may block each other's light over the map's rectangle
-// (draw/occlusion_pairs.hpp; a probe, extent null: occlusion on and two objects or more): the GPU
-// passes do not occlude with cones yet, so floor and probe compute it with the double reference
-// (as --cpu), saying so once on stderr. Where none may block another the GPU draws cones exactly.
+// (draw/occlusion_pairs.hpp; a probe or the camera view, extent null: occlusion on and two
+// objects or more): the GPU passes do not occlude with cones yet, so floor, probe and render
+// compute it with the double reference (as --cpu), saying so once on stderr. Where none may block
+// another the GPU draws cones exactly.
 bool cones_take_reference(const Scene& scene, const char* command, const FloorGrid* extent);
-// render and view do not draw cones yet: SceneFileError naming the first (exit 2).
-void refuse_cones_in_view(const std::string& path, const Scene& scene);
+// The window has no reference to fall back on: a scene where cones_take_reference would hold
+// (whatever the method: key 2 switches to the exact one) is a SceneFileError naming the first
+// cone (exit 2).
+void refuse_occluding_cones_in_view(const std::string& path, const Scene& scene);
 
 int floor_command(Args args);
 int points_command(Args args);

@@ -73,11 +73,13 @@ bool cones_take_reference(const Scene& scene, const char* command, const FloorGr
     return true;
 }
 
-void refuse_cones_in_view(const std::string& path, const Scene& scene) {
+void refuse_occluding_cones_in_view(const std::string& path, const Scene& scene) {
+    if (!scene.occlusion || scene.objects.size() < 2) return;
     for (size_t i = 0; i < scene.objects.size(); ++i)
         if (scene.objects[i].type == ObjectType::cone)
             throw SceneFileError(path + ": objects[" + std::to_string(i) +
-                                 "]: the camera view does not draw cones yet in this build (floor and probe do)");
+                                 "]: the window does not occlude with cones yet in this build (with \"occlusion\": "
+                                 "false it draws them; srefl render draws this scene with the double reference)");
 }
 
 void check_gpu_limits(const std::string& path, const Scene& scene, Method method, bool context_current) {

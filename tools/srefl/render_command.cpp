@@ -62,7 +62,7 @@ int render_command(Args args) {
     }
     int rays = 4;
     if (auto n = args.integer("--rays", 1, 16)) rays = int(*n);
-    const bool cpu = args.flag("--cpu");
+    bool cpu = args.flag("--cpu");
     settings.filtered_edges = !args.flag("--no-edge-filter");
     settings.reflection_only = args.flag("--reflection-only");
     if (cpu && settings.reflection_only) throw UsageError("--reflection-only: not with --cpu");
@@ -74,8 +74,13 @@ int render_command(Args args) {
     const std::string path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(path);
     args.expect_empty();
-    refuse_cones_in_view(path, scene);
     output_arg("-o", *out);  // before the work, not after it
+    // The paper's floor never occludes (the view's GPU draws its cones); exact and splat (drawn
+    // as exact) do.
+    if (!cpu && settings.method != Method::paper && cones_take_reference(scene, "render", nullptr)) {
+        if (settings.reflection_only) throw UsageError("--reflection-only: not on a scene the double reference draws");
+        cpu = true;
+    }
     note_paper_ignores_roughness(scene, settings.method);
     if (settings.method != Method::paper && has_rough_objects(scene))
         std::fputs("srefl: render: note: the camera view draws rough mirrors and their light as perfect mirrors in "
