@@ -134,6 +134,9 @@ std::vector<CatalogShader> shader_catalog(Target target) {
         v.circles = 2, v.horizontal_circles = 1, v.spheres = 1, v.polygons = 1, v.cylinders = 1, v.subsamples = 1;
         v.sized_lights = true, v.direct_shadows = true;
         out.push_back({"view_trace", "frag", compose_floor_shader(v, FloorStage::view_trace_fragment, target)});
+        FloorVariant faces = v;  // cones, and cylinders with their inner faces
+        faces.cones = 2, faces.concave_cylinders = true, faces.self_occlusion = true;
+        out.push_back({"view_trace_cones_inner_faces", "frag", compose_floor_shader(faces, FloorStage::view_trace_fragment, target)});
         FloorVariant none;  // no object, point lights: the environment and the floor alone
         none.subsamples = 1;
         out.push_back({"view_trace_empty", "frag", compose_floor_shader(none, FloorStage::view_trace_fragment, target)});

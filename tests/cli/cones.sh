@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Cones (docs/usage.md "More mirrors"): bad input, one stderr line naming the field and exit 2;
-# then what the commands do with a cone: floor and probe on the GPU where nothing may block
-# another's light (the double reference where it may, saying so), render and view refuse it,
+# then what the commands do with a cone: floor, probe and render on the GPU where nothing may
+# block another's light (the double reference where it may, saying so; view refuses that case),
 # points gives its geometry, the inside of a cone receives nothing.
 #   cones.sh SREFL [TESTS_DIR]
 set -u
@@ -70,9 +70,28 @@ row 0 "" "$SREFL" points "$D/beyond.json"
 s meets '{"light": {"position": [1.5, 2, 0], "radius": 1.0}, "objects": [{"type": "cone", "center": [0, 2, 0], "axis": [0, 1, 0], "height": 1.5, "radii": [0.3, 0.8]}]}'
 row 2 "srefl: $D/meets.json: light.radius: the light sphere meets objects[0] (radius 1 > distance 0.901249)" "$SREFL" points "$D/meets.json"
 
-# 2. The commands. render and view refuse a cone; floor on the GPU agrees with --cpu.
+# 2. The commands. render draws a cone on the GPU, its picture as the double reference's (--cpu);
+# floor on the GPU agrees with --cpu.
 s good "$(cone "$ok")"
-row 2 "srefl: $D/good.json: objects[0]: the camera view does not draw cones yet in this build (floor and probe do)" "$SREFL" render "$D/good.json" -o "$D/r.png" --size 8 8
+row 0 "" "$SREFL" render "$D/good.json" -o "$D/r.png" --size 8 8
+row 0 "" "$SREFL" render "$D/good.json" -o "$D/r.pfm" --size 24 16 --rays 2
+row 0 "" "$SREFL" render "$D/good.json" -o "$D/r_cpu.pfm" --size 24 16 --rays 2 --cpu
+# A colour PFM, finite and not black.
+pfm_ok() {
+    python3 - "$1" <<'PY'
+import struct, sys, math
+data = open(sys.argv[1], "rb").read()
+head = data.split(b"\n", 3)
+assert head[0] == b"PF", head[0]
+w, h = map(int, head[1].split())
+v = struct.unpack("<%df" % (3 * w * h), head[3][: 12 * w * h])
+assert all(math.isfinite(x) for x in v), "a NaN or Inf"
+assert max(v) > 0, "black"
+PY
+}
+pfm_ok "$D/r.pfm" || fail "render on a cone: the PFM"
+# float32 against double, the same rays: 2.4e-6 rel-L1 measured (CameraView_GL.ConesMatchTheReference); 1e-4 is room.
+"$SREFL" compare "$D/r.pfm" "$D/r_cpu.pfm" | awk '{ exit !($2 < 1e-4) }' || fail "cone: GPU render vs --cpu: $("$SREFL" compare "$D/r.pfm" "$D/r_cpu.pfm")"
 row 0 "" "$SREFL" floor "$D/good.json" -o "$D/gpu.pfm" --size 24 24
 row 0 "" "$SREFL" floor "$D/good.json" -o "$D/cpu.pfm" --size 24 24 --cpu
 # float32 against double: 1.3e-7 measured on whole maps (docs/physics.md "Cones"); 1e-5 is room.
@@ -80,6 +99,14 @@ row 0 "" "$SREFL" floor "$D/good.json" -o "$D/cpu.pfm" --size 24 24 --cpu
 # With a disc that may block it: the double reference, said once.
 s two "{\"light\": {\"position\": [1.5, 1, 0]}, \"objects\": [{\"type\": \"cone\", \"center\": [0, 2, 0], $ok}, {\"type\": \"circle\", \"center\": [1, 0.5, 0], \"radius\": 0.2}]}"
 row 0 "srefl: floor: note: the GPU passes do not occlude with cones yet: the double reference (--cpu) computes this scene" "$SREFL" floor "$D/two.json" -o "$D/two.pfm" --size 8 8
+# render too; view, which has no reference to fall back on, refuses it (before any window).
+row 0 "srefl: render: note: the GPU passes do not occlude with cones yet: the double reference (--cpu) computes this scene" "$SREFL" render "$D/two.json" -o "$D/two_view.pfm" --size 12 8 --rays 2
+pfm_ok "$D/two_view.pfm" || fail "render on a cone beside a disc: the PFM"
+if "$SREFL" view 2>&1 | grep -q "no window support"; then
+    echo "cones: view not built (no GLFW): its refusal not checked"
+else
+    row 2 "srefl: $D/two.json: objects[0]: the window does not occlude with cones yet in this build (with \"occlusion\": false it draws them; srefl render draws this scene with the double reference)" "$SREFL" view "$D/two.json" --frames 1
+fi
 # points: the cone's geometry.
 "$SREFL" points "$D/good.json" >"$D/points.json" || fail "points on a cone"
 python3 - "$D/points.json" <<'PY' || fail "points: the cone's entry"
