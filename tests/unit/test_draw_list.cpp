@@ -2,6 +2,7 @@
 // GL-free: the order and counts the shader relies on, and bytes that decode to the scene's values
 // relative to the origin, block by block the size host/shader_interface.hpp gives.
 #include "draw/draw_list.hpp"
+#include "draw/footprint_terms.hpp"
 #include "draw/pack_blocks.hpp"
 #include "reference/polygon.hpp"
 
@@ -55,6 +56,24 @@ TEST(DrawList, CullingDropsTheLightAboveAndEveryLightKeepsIt) {
     const DrawList all = make_draw_list(s, every);
     EXPECT_EQ(all.lights.size(), 2u);
     EXPECT_EQ(all.circles.size(), culled.circles.size());  // objects still culled alike
+}
+
+// The footprint route (draw/footprint_terms.hpp) has no footprint for a cone: its term stays on
+// the full floor beside a disc drawn over its footprint (else the camera view's floor lost it).
+TEST(DrawList, FootprintsKeepTheConesOnTheFullFloor) {
+    Scene s = two_lights_three_circles();
+    s.objects.resize(2);  // a tilted disc and a horizontal one
+    Object cone;
+    cone.type = ObjectType::cone;
+    cone.center = {2.0, 3.0, 0.0}, cone.axis = {0.0, 1.0, 0.0}, cone.height = 1.0, cone.radius = 0.3, cone.radius1 = 0.6;
+    s.objects.push_back(cone);
+    const DrawList d = make_draw_list(s, {Method::exact, false});
+    ASSERT_EQ(d.cones.size(), 1u);
+    const FootprintSplit split = split_footprints(d, Method::exact, [](const std::vector<glm::dvec2>&) { return 0.0; });
+    EXPECT_FALSE(split.terms.empty()) << "the horizontal disc's patch is bounded";
+    ASSERT_EQ(split.full_floor.cones.size(), 1u);
+    EXPECT_EQ(split.full_floor.cones[0].radius1, 0.6);
+    for (const FootprintTerm& t : split.terms) EXPECT_TRUE(t.drawn.cones.empty());
 }
 
 TEST(PackBlocks, BytesDecodeRelativeToTheOrigin) {
