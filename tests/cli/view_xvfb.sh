@@ -57,4 +57,17 @@ python3 -c "import sys; sys.exit(not ($x1 < $x0 - 20))" || fail "the patch did n
 view "$dir/disc.json" --size 480 270 --keys "YY AA SS R" --screenshot "$dir/camera.png" >/dev/null
 sed 's/"position": \[0, 7, 5\]/"position": [0.5, 6.5, 5.5]/' "$dir/disc.json" > "$dir/moved_camera.json"
 compare "$dir/camera.png" "$dir/moved_camera.json" 0 1 0
+# A cone and an open tube's inner face (the trace's cones and faces): the window's frame is the
+# picture render draws of the same scene (0 measured; half an 8-bit step of mean difference allowed).
+cat > "$dir/cone.json" <<'JSON'
+{"light": {"position": [1.5, 1, 0]}, "objects": [{"type": "cone", "center": [0, 2, 0], "axis": [0, 1, 0], "height": 1.5, "radii": [0.3, 0.8]},
+ {"type": "cylinder", "center": [1.6, 1.6, 0.4], "axis": [0.3, 0.2, 1], "radius": 0.3, "height": 0.6, "side": "both"}],
+ "occlusion": false, "camera": {"position": [2.8, 1.5, 3.2], "target": [0.3, 1.0, -0.3], "fov_deg": 55}}
+JSON
+view "$dir/cone.json" --size 160 90 --frames 1 --screenshot "$dir/cone_view.png" >/dev/null || fail "view on a cone exited non-zero"
+"$srefl" render "$dir/cone.json" -o "$dir/cone_render.png" --size 160 90 || fail "render on a cone exited non-zero"
+d=$($check diff "$dir/cone_view.png" "$dir/cone_render.png")
+python3 -c "import sys; sys.exit(not ($d < 0.5))" || fail "view and render differ on a cone (mean |diff| $d)"
+read -r _ _ lit <<<"$($check lit "$dir/cone_view.png" 40)"
+[ "$lit" -gt 500 ] || fail "the cone's view is dark ($lit pixels lit)"
 echo "view: all checks passed"
