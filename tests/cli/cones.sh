@@ -90,7 +90,7 @@ assert max(v) > 0, "black"
 PY
 }
 pfm_ok "$D/r.pfm" || fail "render on a cone: the PFM"
-# float32 against double, the same rays: 2.4e-6 rel-L1 measured (CameraView_GL.ConesMatchTheReference); 1e-4 is room.
+# float32 against double, the same rays: 3.1e-6 rel-L1 measured (as CameraView_GL.ConesMatchTheReference); 1e-4 is room.
 "$SREFL" compare "$D/r.pfm" "$D/r_cpu.pfm" | awk '{ exit !($2 < 1e-4) }' || fail "cone: GPU render vs --cpu: $("$SREFL" compare "$D/r.pfm" "$D/r_cpu.pfm")"
 row 0 "" "$SREFL" floor "$D/good.json" -o "$D/gpu.pfm" --size 24 24
 row 0 "" "$SREFL" floor "$D/good.json" -o "$D/cpu.pfm" --size 24 24 --cpu

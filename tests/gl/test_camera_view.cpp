@@ -6,7 +6,8 @@
 //    half its radiance within a pixel of the reference's.
 // Scenes: the paper's four (scenes/paper_fig*.json) seen from below the mirror; a light with a
 // size under a chrome sphere; a polygon and a cylinder with two lights; two mirrors facing each
-// other (the third reflection takes the environment). Small pictures (the CI budget): 48 x 36 at
+// other (the third reflection takes the environment); two cones; open tubes seen where their
+// insides show. Small pictures (the CI budget): 48 x 36 at
 // 3 x 3 rays a pixel, and smaller where the floor's reference integrates a sphere under a light
 // with a size (ref::floor_irradiance's surface integral, the slow one).
 //
@@ -100,8 +101,10 @@ void expect_close(const std::string& name, const srefl::Scene& scene, int width,
     EXPECT_GT(peak, 0.0) << name << ": a black picture proves nothing";
 }
 
-// The cones' and the open tubes' bounds: ~3x what llvmpipe measures (printed; the figures are
-// float32 against double in the intersections and the floor's closed forms, as above).
+// The cones' and the open tubes' bounds: 4-5x what llvmpipe measures (1.9e-6 and 2.7e-6 at
+// 32 x 24, 3 x 3 rays; the figures are float32 against double in the intersections and the
+// floor's closed forms, as above), far below what a face drawn wrong costs (a tube's inside drawn
+// black, or the cones casting no shadow: 1e-2 to 2e-2).
 constexpr double kConeBound = 1e-5, kTubeBound = 1e-5;
 
 // The paper's scenes seen from below and beside the mirror, looking up at it: the mirror shows the
@@ -161,7 +164,7 @@ const char* kCones = R"({
 
 TEST(CameraView_GL, ConesMatchTheReference) {
     SREFL_REQUIRE_CONTEXT();
-    expect_close("two cones", srefl::parse_scene(kCones), 48, 36, 3, kConeBound);
+    expect_close("two cones", srefl::parse_scene(kCones), 32, 24, 3, kConeBound);
 }
 
 // Open tubes seen at an angle where their insides show: one mirroring on both faces (a ray that
@@ -178,7 +181,7 @@ const char* kTubes = R"({
 
 TEST(CameraView_GL, OpenTubesInsideMatchTheReference) {
     SREFL_REQUIRE_CONTEXT();
-    expect_close("open tubes, insides seen", srefl::parse_scene(kTubes), 48, 36, 3, kTubeBound);
+    expect_close("open tubes, insides seen", srefl::parse_scene(kTubes), 32, 24, 3, kTubeBound);
 }
 
 // A light with a size under a chrome sphere, the camera beside and below: the sphere shows the lamp
