@@ -1,6 +1,6 @@
 // The camera view's shadows of the direct light by mirror cones: 0 where the segment from F to
 // the light's center crosses a cone's side surface, else 1 (docs/physics.md "Occlusion"). Hard
-// for a light with a size too, as the cylinders' (glsl/view/shadow_cylinders.glsl). The block is
+// for a light with a size too: no soft-shadow closed form for a cone yet. The block is
 // floor/cones.glsl's. Host inputs: SREFL_HOST_CONE_COUNT (>= 1).
 
 float srefl_view_cones_visibility(vec3 F, vec3 L) {

@@ -6,10 +6,10 @@ const int SREFL_TRACE_NOTHING = 0;
 const int SREFL_TRACE_FLOOR = 1;
 const int SREFL_TRACE_LIGHT = 2;
 const int SREFL_TRACE_MIRROR = 3;
-const int SREFL_TRACE_DARK = 4;  // a face that is not a mirror: a sphere's inside, a side's other face
+const int SREFL_TRACE_DARK = 4;  // a face that is not a mirror: a closed surface's inside, a side's other face
 // Object ids (a reflected ray skips the mirror it leaves): kind * SREFL_TRACE_KIND_IDS + index
-// (kinds 0 to 4: discs, spheres, polygons, cylinders, cones); -2 - id for an inner (concave)
-// face, which a ray leaving it may meet again (view/trace_cylinders.glsl).
+// (the kinds in the draw list's order); -2 - id for an inner (concave) face, which a ray leaving
+// it may meet again (its kind's trace then skips the object's entering roots only).
 const int SREFL_TRACE_KIND_IDS = 1024;
 
 struct SreflTraceHit {

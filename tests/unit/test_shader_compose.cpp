@@ -174,6 +174,37 @@ TEST(ShaderCompose, PolygonsAndCylindersOnlyWhereUsed) {
         }
 }
 
+// The camera view's rays (FloorStage::view_trace_fragment): the cones' trace and shadows only
+// where the scene has cones, the inner faces' branch compiled in only where a cylinder mirrors
+// on its inside (SREFL_HOST_CONCAVE_CYLINDERS, as floor/cylinders.glsl's).
+TEST(ShaderCompose, TraceKindsOnlyWhereUsed) {
+    for (Target t : kTargets) {
+        FloorVariant discs{Method::exact, 1, 2};
+        discs.direct_shadows = true;
+        const std::string d = lower(compose_floor_shader(discs, FloorStage::view_trace_fragment, t));
+        EXPECT_EQ(d.find("cone"), std::string::npos) << to_string(t);
+        EXPECT_EQ(d.find("cylinder"), std::string::npos) << to_string(t);
+        FloorVariant tubes{Method::exact, 1};
+        tubes.cylinders = 2, tubes.direct_shadows = true;
+        const std::string c = lower(compose_floor_shader(tubes, FloorStage::view_trace_fragment, t));
+        EXPECT_EQ(c.find("cone"), std::string::npos) << to_string(t);
+        EXPECT_NE(c.find("srefl_trace_cylinders(o, d, skip, t0, h);"), std::string::npos);
+        EXPECT_EQ(c.find("#define srefl_host_concave_cylinders"), std::string::npos) << "no inner face drawn";
+        tubes.concave_cylinders = true;
+        const std::string inner = lower(compose_floor_shader(tubes, FloorStage::view_trace_fragment, t));
+        EXPECT_NE(inner.find("#define srefl_host_concave_cylinders"), std::string::npos);
+        EXPECT_NE(inner.find("bool leaving_inner"), std::string::npos);
+        FloorVariant cones{Method::exact, 1};
+        cones.cones = 3, cones.direct_shadows = true;
+        const std::string k = lower(compose_floor_shader(cones, FloorStage::view_trace_fragment, t));
+        EXPECT_NE(k.find("srefl_trace_cones(o, d, skip, t0, h);"), std::string::npos);
+        EXPECT_NE(k.find("srefl_view_cones_visibility(f, l)"), std::string::npos);
+        cones.direct_shadows = false;
+        const std::string unshadowed = lower(compose_floor_shader(cones, FloorStage::view_trace_fragment, t));
+        EXPECT_EQ(unshadowed.find("srefl_segment_meets_cone"), std::string::npos);
+    }
+}
+
 TEST(ShaderCompose, VersionLineFirstAndIncludesResolved) {
     const std::pair<Target, const char*> expected[] = {
         {Target::gl330, "#version 330 core\n"}, {Target::es300, "#version 300 es\n"}, {Target::vk450, "#version 450\n"}};
