@@ -102,6 +102,7 @@ row 0 "srefl: floor: note: the GPU passes do not occlude with cones yet: the dou
 # render too; view, which has no reference to fall back on, refuses it (before any window).
 row 0 "srefl: render: note: the GPU passes do not occlude with cones yet: the double reference (--cpu) computes this scene" "$SREFL" render "$D/two.json" -o "$D/two_view.pfm" --size 12 8 --rays 2
 pfm_ok "$D/two_view.pfm" || fail "render on a cone beside a disc: the PFM"
+row 2 "srefl: render --reflection-only: not on a scene the double reference draws" "$SREFL" render "$D/two.json" -o "$D/two_r.png" --size 8 8 --reflection-only
 if "$SREFL" view 2>&1 | grep -q "no window support"; then
     echo "cones: view not built (no GLFW): its refusal not checked"
 else

@@ -57,6 +57,8 @@ void check_gpu_limits(const std::string& path, const Scene& scene, Method method
 // compute it with the double reference (as --cpu), saying so once on stderr. Where none may block
 // another the GPU draws cones exactly.
 bool cones_take_reference(const Scene& scene, const char* command, const FloorGrid* extent);
+// The same test, saying nothing.
+bool cones_may_occlude(const Scene& scene, const FloorGrid* extent);
 // The window has no reference to fall back on: a scene where cones_take_reference would hold
 // (whatever the method: key 2 switches to the exact one) is a SceneFileError naming the first
 // cone (exit 2).

@@ -62,19 +62,23 @@ void check_floor_gpu_limits(const std::string& path, const Scene& scene, Method 
 
 }  // namespace
 
-bool cones_take_reference(const Scene& scene, const char* command, const FloorGrid* extent) {
+bool cones_may_occlude(const Scene& scene, const FloorGrid* extent) {
     const bool cones = std::any_of(scene.objects.begin(), scene.objects.end(),
                                    [](const Object& o) { return o.type == ObjectType::cone; });
     const bool may_occlude = extent ? scene_may_occlude(scene, extent->x0, extent->z0, extent->x1, extent->z1)
                                     : scene.occlusion && scene.objects.size() > 1;
-    if (!cones || !may_occlude) return false;
+    return cones && may_occlude;
+}
+
+bool cones_take_reference(const Scene& scene, const char* command, const FloorGrid* extent) {
+    if (!cones_may_occlude(scene, extent)) return false;
     std::fprintf(stderr, "srefl: %s: note: the GPU passes do not occlude with cones yet: the double reference (--cpu) "
                          "computes this scene\n", command);
     return true;
 }
 
 void refuse_occluding_cones_in_view(const std::string& path, const Scene& scene) {
-    if (!scene.occlusion || scene.objects.size() < 2) return;
+    if (!cones_may_occlude(scene, nullptr)) return;
     for (size_t i = 0; i < scene.objects.size(); ++i)
         if (scene.objects[i].type == ObjectType::cone)
             throw SceneFileError(path + ": objects[" + std::to_string(i) +

@@ -10,7 +10,8 @@
 // exact spheres read from N x N tables, host/gl/sphere_tables.hpp) and --no-edge-filter (the
 // patch edges of one evaluation a pixel, unfiltered: the staircase, for comparison). --samples N:
 // under exact and paper, N shading samples of the floor a pixel (FloorVariant::view_samples; 1 by
-// default, the filtered edge); under splat its photon count.
+// default, the filtered edge); under splat its photon count. A scene whose cones may block or be
+// blocked (cones_take_reference, cli.hpp) is drawn by the reference, as --cpu, saying so.
 #include "cli.hpp"
 #include "gl/egl_context.hpp"
 #include "gl/view_pass.hpp"
@@ -77,9 +78,9 @@ int render_command(Args args) {
     output_arg("-o", *out);  // before the work, not after it
     // The paper's floor never occludes (the view's GPU draws its cones); exact and splat (drawn
     // as exact) do.
-    if (!cpu && settings.method != Method::paper && cones_take_reference(scene, "render", nullptr)) {
+    if (!cpu && settings.method != Method::paper && cones_may_occlude(scene, nullptr)) {
         if (settings.reflection_only) throw UsageError("--reflection-only: not on a scene the double reference draws");
-        cpu = true;
+        cpu = cones_take_reference(scene, "render", nullptr);
     }
     note_paper_ignores_roughness(scene, settings.method);
     if (settings.method != Method::paper && has_rough_objects(scene))
