@@ -77,6 +77,11 @@ add_test(NAME glslang_all_shaders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl/
 set_tests_properties(glslang_all_shaders PROPERTIES LABELS glsl SKIP_RETURN_CODE 77
                      ENVIRONMENT "${SREFL_VALIDATE_ENV}")
 
+# The camera view's host time a frame (tests/bench/view_host_bench.cpp): a printout, not a test.
+add_executable(srefl_view_host_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/view_host_bench.cpp)
+target_link_libraries(srefl_view_host_bench PRIVATE srefl_host)
+target_compile_definitions(srefl_view_host_bench PRIVATE SREFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The command line through its output (tests/cli/*.cpp): they run build/srefl.
 file(GLOB SREFL_CLI_GTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(srefl_cli_tests ${SREFL_CLI_GTESTS})
