@@ -4,6 +4,7 @@
 #include "reference/reach.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace srefl {
 namespace {
@@ -80,6 +81,30 @@ FootprintSplit split_footprints(const DrawList& drawn, Method method, const Foot
 bool footprints_apply(const FloorVariant& v) {
     return !v.filtered_edges && v.subsamples <= 1 && v.view_samples <= 1 && !v.direct_shadows &&
            v.occlusion_mirrors == 0;
+}
+
+double clipped_area(std::vector<glm::dvec2> p, double x0, double z0, double x1, double z1) {
+    auto clip = [&](auto inside, auto cross) {
+        std::vector<glm::dvec2> out;
+        for (size_t i = 0; i < p.size(); ++i) {
+            const glm::dvec2 a = p[i], b = p[(i + 1) % p.size()];
+            if (inside(a)) out.push_back(a);
+            if (inside(a) != inside(b)) out.push_back(cross(a, b));
+        }
+        p = out;
+    };
+    auto at_x = [](double x) { return [x](glm::dvec2 a, glm::dvec2 b) { return a + (b - a) * ((x - a.x) / (b.x - a.x)); }; };
+    auto at_z = [](double z) { return [z](glm::dvec2 a, glm::dvec2 b) { return a + (b - a) * ((z - a.y) / (b.y - a.y)); }; };
+    clip([&](glm::dvec2 a) { return a.x >= x0; }, at_x(x0));
+    clip([&](glm::dvec2 a) { return a.x <= x1; }, at_x(x1));
+    clip([&](glm::dvec2 a) { return a.y >= z0; }, at_z(z0));
+    clip([&](glm::dvec2 a) { return a.y <= z1; }, at_z(z1));
+    double area = 0.0;
+    for (size_t i = 0; i < p.size(); ++i) {
+        const glm::dvec2 a = p[i], b = p[(i + 1) % p.size()];
+        area += a.x * b.y - b.x * a.y;
+    }
+    return std::abs(area) / 2.0;
 }
 
 }  // namespace srefl

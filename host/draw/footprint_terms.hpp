@@ -44,4 +44,8 @@ FootprintSplit split_footprints(const DrawList& drawn, Method method, const Foot
 // shading samples). The one rule of the map pass and the camera view.
 bool footprints_apply(const FloorVariant& v);
 
+// The area of a convex polygon clipped to the rectangle [x0, x1] x [z0, z1] (Sutherland-Hodgman):
+// a footprint's share of a map.
+double clipped_area(std::vector<glm::dvec2> p, double x0, double z0, double x1, double z1);
+
 }  // namespace srefl

@@ -41,21 +41,14 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
     if (options.footprints && footprints_apply(variant_for(drawn))) drawn = setup_footprints(drawn, method, origin, options);
     uniforms_ = std::make_unique<SceneUniforms>(drawn, origin, options.sphere_cutoff);
     variant_ = variant_for(drawn);
-    const auto link = [&](FloorStage stage) {
-        GlProgram p = link_program(compose_floor_shader(variant_, FloorStage::fullscreen_vertex, Target::gl330),
-                                   compose_floor_shader(variant_, stage, Target::gl330));
-        SceneUniforms::bind_blocks(p.get());
-        bind_uniform_block(p.get(), kBlockGrid, kBindingGrid);
-        if (variant_.sphere_table > 0) SphereTables::bind_sampler(p.get());
-        return p;
-    };
+    const auto link = [&](FloorStage stage) { return programs_.get(variant_, FloorStage::fullscreen_vertex, stage); };
     // The pixel means first as runs (loop_budget.hpp): where the census finds no cap on the
     // driver's loops, map.frag.glsl's single draw instead.
     std::optional<int> passes;
     if (variant_.subsamples > 1 && options.loop_runs) {
         program_ = link(FloorStage::map_chunk_fragment);
         uniforms_->bind();
-        passes = measure_loop_passes(program_.get(), grid, origin);
+        passes = measure_loop_passes(program_, grid, origin);
         if (passes) {
             per_draw_ = srefl::samples_per_draw(*passes);
             if (per_draw_ == 0) throw LoopBudgetError(loop_budget_message(*passes));
@@ -108,43 +101,7 @@ glm::dmat4 map_clip_matrix(const FloorGrid& grid, const glm::dvec3& origin) {
     return m;
 }
 
-// The area of a convex polygon clipped to the rectangle [x0, x1] x [z0, z1] (Sutherland-Hodgman).
-double clipped_area(std::vector<glm::dvec2> p, double x0, double z0, double x1, double z1) {
-    auto clip = [&](auto inside, auto cross) {
-        std::vector<glm::dvec2> out;
-        for (size_t i = 0; i < p.size(); ++i) {
-            const glm::dvec2 a = p[i], b = p[(i + 1) % p.size()];
-            if (inside(a)) out.push_back(a);
-            if (inside(a) != inside(b)) out.push_back(cross(a, b));
-        }
-        p = out;
-    };
-    auto at_x = [](double x) { return [x](glm::dvec2 a, glm::dvec2 b) { return a + (b - a) * ((x - a.x) / (b.x - a.x)); }; };
-    auto at_z = [](double z) { return [z](glm::dvec2 a, glm::dvec2 b) { return a + (b - a) * ((z - a.y) / (b.y - a.y)); }; };
-    clip([&](glm::dvec2 a) { return a.x >= x0; }, at_x(x0));
-    clip([&](glm::dvec2 a) { return a.x <= x1; }, at_x(x1));
-    clip([&](glm::dvec2 a) { return a.y >= z0; }, at_z(z0));
-    clip([&](glm::dvec2 a) { return a.y <= z1; }, at_z(z1));
-    double area = 0.0;
-    for (size_t i = 0; i < p.size(); ++i) {
-        const glm::dvec2 a = p[i], b = p[(i + 1) % p.size()];
-        area += a.x * b.y - b.x * a.y;
-    }
-    return std::abs(area) / 2.0;
-}
-
 }  // namespace
-
-GLuint MapPass::footprint_program(const FloorVariant& v) {
-    auto it = footprint_programs_.find(v);
-    if (it != footprint_programs_.end()) return it->second.get();
-    GlProgram program = link_program(compose_floor_shader(v, FloorStage::footprint_vertex, Target::gl330),
-                                     compose_floor_shader(v, FloorStage::map_fragment, Target::gl330));
-    SceneUniforms::bind_blocks(program.get());
-    bind_uniform_block(program.get(), kBlockGrid, kBindingGrid);
-    bind_uniform_block(program.get(), kBlockFootprint, kBindingFootprint);
-    return footprint_programs_.emplace(v, std::move(program)).first->second.get();
-}
 
 DrawList MapPass::setup_footprints(const DrawList& drawn, Method method, const glm::dvec3& origin,
                                    const MapPassOptions& options) {
@@ -154,8 +111,9 @@ DrawList MapPass::setup_footprints(const DrawList& drawn, Method method, const g
     double area = 0.0;
     for (const FootprintTerm& t : split.terms) {
         const FloorVariant alone = variant_of(t.drawn, method, 1, false, options.sphere_steps);
-        FootprintDraw d{footprint_program(alone), std::make_unique<SceneUniforms>(t.drawn, origin, options.sphere_cutoff),
-                        GlBuffer::create(), int(t.corners.size())};
+        FootprintDraw d{programs_.get(alone, FloorStage::footprint_vertex, FloorStage::map_fragment),
+                        std::make_unique<SceneUniforms>(t.drawn, origin, options.sphere_cutoff), GlBuffer::create(),
+                        int(t.corners.size())};
         const PackedBlock block = pack_footprint_block(t.corners, clip, origin);
         glBindBuffer(GL_UNIFORM_BUFFER, d.block.get());
         glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.bytes.size()), block.bytes.data(), GL_STATIC_DRAW);
@@ -189,7 +147,7 @@ void MapPass::draw() {
     glBindBufferBase(GL_UNIFORM_BUFFER, kBindingGrid, grid_ubo_.get());
     if (sphere_tables_) sphere_tables_->bind();
     glBindVertexArray(vao_.get());
-    glUseProgram(program_.get());
+    glUseProgram(program_);
     uniforms_->bind();
     if (per_draw_ > 0) {
         draw_runs();
@@ -218,7 +176,7 @@ void MapPass::draw_runs() {
         const bool last = i + 1 == runs.size();  // into the map itself, whose one target takes E
         glBindFramebuffer(GL_FRAMEBUFFER, last ? fbo_.get() : run_states_[(i + 1) % 2].fbo.get());
         bind_state(&run_states_[i % 2]);
-        set_map_run(program_.get(), runs[i], last);
+        set_map_run(program_, runs[i], last);
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
     bind_state(nullptr);

@@ -2,6 +2,7 @@
 // framebuffer of the grid's size, read back. Needs a current OpenGL context (EglContext).
 #pragma once
 #include "gl/gl_object.hpp"
+#include "gl/program_cache.hpp"
 #include "draw/draw_list.hpp"
 #include "floor_grid.hpp"
 #include "gl/scene_uniforms.hpp"
@@ -11,7 +12,6 @@
 
 #include <GL/gl.h>
 #include <glm/vec3.hpp>
-#include <map>
 #include <memory>
 #include <vector>
 
@@ -68,7 +68,7 @@ public:
     double footprint_share() const { return footprint_share_; }
 
 private:
-    // One bounded object over its footprint (FootprintTerm): its program (of footprint_programs_)
+    // One bounded object over its footprint (FootprintTerm): its program (of programs_)
     // and blocks, the object alone, every light.
     struct FootprintDraw {
         GLuint program;
@@ -78,14 +78,14 @@ private:
     };
     // Compiles and uploads the footprint terms; returns what the full-map pass keeps.
     DrawList setup_footprints(const DrawList& drawn, Method method, const glm::dvec3& origin, const MapPassOptions& options);
-    GLuint footprint_program(const FloorVariant& variant);
     void draw_footprints();
 
     FloorGrid grid_;
     FloorVariant variant_;
     std::unique_ptr<SceneUniforms> uniforms_;  // the scene's blocks
     std::unique_ptr<SphereTables> sphere_tables_;  // null unless variant_.sphere_table
-    GlProgram program_;
+    ProgramCache programs_;
+    GLuint program_ = 0;  // of programs_: the map's, map_fragment or map_chunk_fragment
     GlBuffer grid_ubo_;  // SreflGrid
     GlVertexArray vao_;
     GlTexture texture_;
@@ -99,7 +99,6 @@ private:
     };
     RunState run_states_[2];
     void draw_runs();
-    std::map<FloorVariant, GlProgram> footprint_programs_;
     std::vector<FootprintDraw> footprints_;
     double footprint_share_ = 0.0;
 };
