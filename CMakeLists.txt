@@ -37,7 +37,8 @@ add_custom_command(
 # The host library, in two parts (issue 10):
 #   srefl::reference  no OpenGL: scene loading, the double-precision reference, image I/O, the
 #                     draw list and block packing, the shader composition (text) with the
-#                     embedded GLSL; for a user who wants the reference or the shader text alone;
+#                     embedded GLSL, the camera view's prepared frame; for a user who wants the
+#                     reference or the shader text alone;
 #   srefl::gl         the OpenGL passes (EGL, map, view, splat), the bench and stability runners;
 #   srefl::host       both (the umbrella, as before).
 # Headers: #include <srefl/scene.hpp>, <srefl/reference/circle.hpp>, ... both from this tree
@@ -47,7 +48,7 @@ file(GLOB_RECURSE SREFL_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 list(FILTER SREFL_HOST_SOURCES EXCLUDE REGEX "/host/(examples|window|vk)/")
 set(SREFL_REFERENCE_SOURCES ${SREFL_HOST_SOURCES})
 list(FILTER SREFL_REFERENCE_SOURCES INCLUDE REGEX
-     "/host/(scene|points|colour/.*|reference/.*|io/.*|draw/.*|gl/shader_compose|gl/shader_catalog)\\.cpp$")
+     "/host/(scene|points|colour/.*|reference/.*|io/.*|draw/.*|view/.*|gl/shader_compose|gl/shader_catalog)\\.cpp$")
 set(SREFL_GL_SOURCES ${SREFL_HOST_SOURCES})
 list(REMOVE_ITEM SREFL_GL_SOURCES ${SREFL_REFERENCE_SOURCES})
 

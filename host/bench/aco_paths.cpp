@@ -2,7 +2,8 @@
 
 #include "bench/cost_suite.hpp"
 #include "bench/suite.hpp"
-#include "gl/view_pass.hpp"
+#include "view/prepared_view.hpp"
+#include "view/view_geometry.hpp"
 #include "reference/sphere_cutoff.hpp"
 
 #include <algorithm>

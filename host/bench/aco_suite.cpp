@@ -5,7 +5,7 @@
 #include "bench/bench_glsl.hpp"
 #include "bench/cost_suite.hpp"
 #include "bench/suite.hpp"
-#include "gl/view_pass.hpp"
+#include "view/prepared_view.hpp"
 
 #include <algorithm>
 #include <chrono>

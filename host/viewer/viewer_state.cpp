@@ -2,6 +2,7 @@
 
 #include "reference/circle.hpp"
 #include "reference/sphere.hpp"
+#include "view/view_geometry.hpp"
 
 #include <cctype>
 #include <cmath>

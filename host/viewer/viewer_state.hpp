@@ -19,7 +19,7 @@
 // that would do the same. Positions are the scene's plus a whole number of steps, so repeated
 // moves do not accumulate rounding.
 #pragma once
-#include "gl/view_pass.hpp"
+#include "view/view_settings.hpp"
 #include "scene.hpp"
 
 #include <optional>

@@ -1,6 +1,6 @@
 // The camera view culls reflection terms by the floor it sees (issue 6): the visible-floor box
 // holds every floor point the frustum shows and leaves out what is behind the camera.
-#include "gl/view_pass.hpp"
+#include "view/view_geometry.hpp"
 
 #include <gtest/gtest.h>
 #include <random>

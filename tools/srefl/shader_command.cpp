@@ -7,7 +7,7 @@
 #include "cli.hpp"
 #include "gl/map_pass.hpp"
 #include "gl/shader_compose.hpp"
-#include "gl/view_pass.hpp"
+#include "view/prepared_view.hpp"
 
 #include <iostream>
 
