@@ -67,6 +67,7 @@ int run_viewer(const Scene& scene, const ViewerOptions& options) {
     const int last_frame = options.frames > 0 ? options.frames
                            : options.screenshot.empty() ? 0 : int(options.keys.size()) + 1;
     double frame_ms = 0.0;
+    std::string status = state.status();  // again only after a key (its patch is a solve)
     for (int frame = 1; !glfwWindowShouldClose(window.handle); ++frame) {
         if (frame <= int(options.keys.size())) pressed.push_back(options.keys[size_t(frame) - 1]);
         for (char c : pressed) {
@@ -74,6 +75,7 @@ int run_viewer(const Scene& scene, const ViewerOptions& options) {
             else if (ViewerState::is_key(c))
                 if (auto refused = state.apply(c)) std::fprintf(stderr, "srefl view: %s\n", refused->c_str());
         }
+        if (!pressed.empty()) status = state.status();
         pressed.clear();
 
         int fb_width = 0, fb_height = 0;
@@ -91,14 +93,14 @@ int run_viewer(const Scene& scene, const ViewerOptions& options) {
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         frame_ms = frame == 1 ? ms : 0.9 * frame_ms + 0.1 * ms;  // smoothed for reading
         char title[320];
-        std::snprintf(title, sizeof title, "srefl view  %s  %.1f ms", state.status().c_str(), frame_ms);
+        std::snprintf(title, sizeof title, "srefl view  %s  %.1f ms", status.c_str(), frame_ms);
         glfwSetWindowTitle(window.handle, title);
         glfwSwapBuffers(window.handle);
         glfwPollEvents();
 
         if (frame == last_frame) {
             if (!options.screenshot.empty()) write_png_rgb(options.screenshot, pass->width(), pass->height(), pass->read_rgb());
-            std::printf("%s  %.1f ms\n", state.status().c_str(), frame_ms);
+            std::printf("%s  %.1f ms\n", status.c_str(), frame_ms);
             break;
         }
     }
