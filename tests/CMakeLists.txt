@@ -38,8 +38,10 @@ if(SREFL_GL_TESTS)
   # siblings (the loop budget's other cases, FloorOcclusion_GL.PaperNeverOccludes and the probes).
   if(SREFL_SANITIZE)
     # Nor the camera view's comparisons (CameraView_GL): llvmpipe's and the double ray tracer's
-    # seconds; their host code runs in render's CLI test.
-    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:MapLoopBudget_GL.GpuEqualsCpuFrom1To96Mirrors:FloorOcclusion_GL.MapsMatchTheReference:FloorOcclusion_GL.DecidedPairsDrawWhatEveryPairDraws:CameraView_GL.*:CylinderInner_GL.*:*Stability_GL*concave_*:HeaderErrors_GL.*:ConeTwins_GL.*:ConeFloor_GL.*:FresnelMaps_GL.*")
+    # seconds; their host code runs in render's CLI test. Nor the prepared view's fresh passes
+    # (llvmpipe compiling ten passes' programs; PreparedView_GL.StillFramesRebuildNothing runs
+    # the same host code there).
+    set(SREFL_GL_TEST_FILTER TEST_FILTER "-PreparedView_GL.MovedFrameEqualsAFreshPass:MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:MapLoopBudget_GL.GpuEqualsCpuFrom1To96Mirrors:FloorOcclusion_GL.MapsMatchTheReference:FloorOcclusion_GL.DecidedPairsDrawWhatEveryPairDraws:CameraView_GL.*:CylinderInner_GL.*:*Stability_GL*concave_*:HeaderErrors_GL.*:ConeTwins_GL.*:ConeFloor_GL.*:FresnelMaps_GL.*")
   endif()
   gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60 ${SREFL_GL_TEST_FILTER}
     PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
