@@ -49,20 +49,29 @@ TEST(PreparedView, RebuildsWhatMoved) {
     EXPECT_EQ(r.trace, 6);
 }
 
-// A camera move keeps the rays' draw list and rebuilds the rest: the same frame as a fresh build.
+// A camera move keeps the rays' draw list and rebuilds the rest, a light move keeps the view's
+// sight where the origin and the floor quad stay: the same frame as a fresh build either way.
 TEST(PreparedView, FrameMatchesAFreshBuild) {
     Scene s = one_disc();
     const ViewSettings settings;
-    PreparedView kept(160, 90), fresh(160, 90);
+    PreparedView kept(160, 90);
     kept.update(s, settings);
-    s.camera.position.x += 0.5;
-    kept.update(s, settings);
-    fresh.update(s, settings);
-    const ViewFrame &a = kept.frame(), &b = fresh.frame();
-    EXPECT_EQ(std::memcmp(&a.view, &b.view, sizeof a.view), 0);
-    EXPECT_EQ(a.trace_block.bytes, b.trace_block.bytes);
-    EXPECT_EQ(a.floor.drawn.circles.size(), b.floor.drawn.circles.size());
-    EXPECT_FALSE(a.floor.variant < b.floor.variant || b.floor.variant < a.floor.variant);
+    for (int move = 0; move < 2; ++move) {
+        if (move == 0) s.camera.position.x += 0.5;
+        else s.lights[0].position.x += 0.05;  // the disc's rim stays farther from the origin
+        kept.update(s, settings);
+        PreparedView fresh(160, 90);
+        fresh.update(s, settings);
+        const ViewFrame &a = kept.frame(), &b = fresh.frame();
+        EXPECT_EQ(std::memcmp(&a.view, &b.view, sizeof a.view), 0);
+        EXPECT_EQ(a.trace_block.bytes, b.trace_block.bytes);
+        EXPECT_EQ(std::memcmp(&a.sight.clip, &b.sight.clip, sizeof a.sight.clip), 0);
+        ASSERT_EQ(a.sight.seen.has_value(), b.sight.seen.has_value());
+        if (a.sight.seen) EXPECT_EQ(std::memcmp(&*a.sight.seen, &*b.sight.seen, sizeof *a.sight.seen), 0);
+        EXPECT_EQ(a.sight.splits, b.sight.splits);
+        EXPECT_EQ(a.floor.drawn.circles.size(), b.floor.drawn.circles.size());
+        EXPECT_FALSE(a.floor.variant < b.floor.variant || b.floor.variant < a.floor.variant);
+    }
 }
 
 }  // namespace
