@@ -38,8 +38,10 @@ if(SREFL_GL_TESTS)
   # siblings (the loop budget's other cases, FloorOcclusion_GL.PaperNeverOccludes and the probes).
   if(SREFL_SANITIZE)
     # Nor the camera view's comparisons (CameraView_GL): llvmpipe's and the double ray tracer's
-    # seconds; their host code runs in render's CLI test.
-    set(SREFL_GL_TEST_FILTER TEST_FILTER "-MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:MapLoopBudget_GL.GpuEqualsCpuFrom1To96Mirrors:FloorOcclusion_GL.MapsMatchTheReference:FloorOcclusion_GL.DecidedPairsDrawWhatEveryPairDraws:CameraView_GL.*:CylinderInner_GL.*:*Stability_GL*concave_*:HeaderErrors_GL.*:ConeTwins_GL.*:ConeFloor_GL.*:FresnelMaps_GL.*")
+    # seconds; their host code runs in render's CLI test. Nor the prepared view's fresh passes
+    # (llvmpipe compiling ten passes' programs; PreparedView_GL.StillFramesRebuildNothing runs
+    # the same host code there).
+    set(SREFL_GL_TEST_FILTER TEST_FILTER "-PreparedView_GL.MovedFrameEqualsAFreshPass:MapLoopBudget_GL.RunsEqualTheSingleDrawBitForBit:MapLoopBudget_GL.GpuEqualsCpuFrom1To96Mirrors:FloorOcclusion_GL.MapsMatchTheReference:FloorOcclusion_GL.DecidedPairsDrawWhatEveryPairDraws:CameraView_GL.*:CylinderInner_GL.*:*Stability_GL*concave_*:HeaderErrors_GL.*:ConeTwins_GL.*:ConeFloor_GL.*:FresnelMaps_GL.*")
   endif()
   gtest_discover_tests(srefl_gl_tests DISCOVERY_TIMEOUT 60 ${SREFL_GL_TEST_FILTER}
     PROPERTIES LABELS gl SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
@@ -76,6 +78,11 @@ add_test(NAME glslang_all_shaders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl/
          $<TARGET_FILE:srefl_dump_shaders>)
 set_tests_properties(glslang_all_shaders PROPERTIES LABELS glsl SKIP_RETURN_CODE 77
                      ENVIRONMENT "${SREFL_VALIDATE_ENV}")
+
+# The camera view's host time a frame (tests/bench/view_host_bench.cpp): a printout, not a test.
+add_executable(srefl_view_host_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/view_host_bench.cpp)
+target_link_libraries(srefl_view_host_bench PRIVATE srefl_host)
+target_compile_definitions(srefl_view_host_bench PRIVATE SREFL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The command line through its output (tests/cli/*.cpp): they run build/srefl.
 file(GLOB SREFL_CLI_GTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

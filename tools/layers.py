@@ -17,6 +17,7 @@ LAYERS = [
     ("packing", r"shader_interface\.hpp|draw/.*"),
     ("file", r"scene_file\.(hpp|cpp)|points\.(hpp|cpp)"),
     ("composition", r"compose/.*"),
+    ("view", r"view/.*"),
     ("passes", r"gl/.*"),
     ("tools", r"(bench|stability|vk|viewer|window|examples)/.*"),
 ]

@@ -7,8 +7,8 @@
 #include "cli.hpp"
 #include "gl/map_pass.hpp"
 #include "compose/shader_compose.hpp"
-#include "gl/view_pass.hpp"
 #include "scene_file.hpp"
+#include "view/prepared_view.hpp"
 
 #include <iostream>
 
