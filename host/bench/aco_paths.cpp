@@ -3,6 +3,7 @@
 #include "bench/cost_suite.hpp"
 #include "bench/suite.hpp"
 #include "gl/view_pass.hpp"
+#include "reference/floor_band.hpp"
 #include "reference/sphere_cutoff.hpp"
 
 #include <algorithm>
@@ -78,59 +79,6 @@ const AcoRow* row_named(const AcoTable& table, const std::string& name) {
 
 }  // namespace
 
-bool disc_band_near(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double rho, glm::dvec3 P, glm::dvec3 n,
-                    double r) {
-    const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
-    const glm::dvec3 v = L - 2.0 * a * n - F;
-    const double d2 = glm::dot(v, v), c = v.y;
-    if (a * b <= 0.0 || L.y <= 0.0 || c <= 0.0) return false;
-    const double s = b / (a + b);
-    const glm::dvec3 q = (F - P) + s * v;
-    if (q.y + P.y < 0.0) return false;
-    const double g = a / ((a + b) * (a + b));
-    const glm::dvec3 dQx = (1.0 - s) * Fx + (g * glm::dot(Fx, n)) * v;
-    const glm::dvec3 dQy = (1.0 - s) * Fy + (g * glm::dot(Fy, n)) * v;
-    const double vn = glm::dot(v, n), vt2 = std::max(d2 - vn * vn, 0.0);
-    const double m2 = (std::abs(vn) - rho) * (std::abs(vn) + rho);
-    if (!(m2 > 0.0)) return true;
-    const double reach = (std::abs(b) * std::sqrt(vt2 + m2) + std::abs(s) * rho * std::sqrt(vt2)) * rho / m2 +
-                         std::sqrt((glm::dot(dQx, dQx) + glm::dot(dQy, dQy)) / 3.0);
-    return !(std::abs(glm::length(q) - r) > 1.001 * reach + 1e-5 * r);
-}
-
-bool polygon_band_near(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double rho,
-                       const std::vector<glm::dvec3>& V) {
-    const size_t count = V.size();
-    glm::dvec3 P(0.0);
-    for (const glm::dvec3& x : V) P += x / double(count);
-    const glm::dvec3 n = glm::normalize(glm::cross(V[1] - V[0], V[2] - V[0]));
-    const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
-    const glm::dvec3 v = L - 2.0 * a * n - F;
-    const double d2 = glm::dot(v, v), c = v.y;
-    if (a * b <= 0.0 || L.y <= 0.0 || c <= 0.0) return false;
-    const double s = b / (a + b);
-    const glm::dvec3 q = (F - P) + s * v;
-    if (q.y + P.y < 0.0) return false;
-    const double g = a / ((a + b) * (a + b));
-    const glm::dvec3 dQx = (1.0 - s) * Fx + (g * glm::dot(Fx, n)) * v;
-    const glm::dvec3 dQy = (1.0 - s) * Fy + (g * glm::dot(Fy, n)) * v;
-    const double vn = glm::dot(v, n), vt2 = std::max(d2 - vn * vn, 0.0);
-    const double m2 = (std::abs(vn) - rho) * (std::abs(vn) + rho);
-    if (!(m2 > 0.0)) return true;
-    const double reach = (std::abs(b) * std::sqrt(vt2 + m2) + std::abs(s) * rho * std::sqrt(vt2)) * rho / m2 +
-                         std::sqrt((glm::dot(dQx, dQx) + glm::dot(dQy, dQy)) / 3.0);
-    glm::dvec3 area(0.0);
-    for (size_t i = 0; i < count; ++i) area += glm::cross(V[i] - P, V[(i + 1) % count] - P);
-    const double orientation = glm::dot(area, n) > 0.0 ? 1.0 : -1.0;
-    double least = 1e300, size = 0.0;
-    for (size_t i = 0; i < count; ++i) {
-        const glm::dvec3 m = orientation * glm::cross(n, V[(i + 1) % count] - V[i]);
-        least = std::min(least, glm::dot(m / glm::length(m), q - (V[i] - P)));
-        size = std::max(size, glm::dot(m, m));
-    }
-    return !(std::abs(least) > 1.001 * reach + 1e-5 * std::sqrt(size));
-}
-
 std::vector<PathCase> path_cases(int width, int height) {
     const std::vector<BenchScene> suite = accuracy_suite(true);
     const std::vector<BenchScene> all = accuracy_suite(false);
@@ -169,7 +117,7 @@ std::vector<PathCase> path_cases(int width, int height) {
         const glm::dvec3 Fy = d.filtered ? glm::dvec3(0, 0, g.dz()) : glm::dvec3(0.0);
         count_shares(width, height, [&](int i, int j) {
             const glm::dvec2 F = g.at(i + 0.5, j + 0.5);
-            return disc_band_near({F.x, 0.0, F.y}, Fx, Fy, l.position, l.radius, o.center, o.normal, o.radius);
+            return ref::floor_circle_near({F.x, 0.0, F.y}, Fx, Fy, l.position, l.radius, o.center, o.normal, o.radius);
         }, c);
         out.push_back(c);
     }
@@ -188,7 +136,7 @@ std::vector<PathCase> path_cases(int width, int height) {
             const glm::dvec3 Fy = filtered ? glm::dvec3(0, 0, g.dz()) : glm::dvec3(0.0);
             count_shares(width, height, [&](int i, int j) {
                 const glm::dvec2 F = g.at(i + 0.5, j + 0.5);
-                return polygon_band_near({F.x, 0.0, F.y}, Fx, Fy, l.position, l.radius, s.scene.objects.at(0).vertices);
+                return ref::floor_polygon_near({F.x, 0.0, F.y}, Fx, Fy, l.position, l.radius, s.scene.objects.at(0).vertices);
             }, c);
             out.push_back(c);
         }
@@ -272,8 +220,8 @@ std::vector<ViewPath> view_paths(int width, int height) {
                 if (p.disc) {
                     const Object& o = s.scene.objects.at(0);
                     const glm::dvec3 F = *c + origin;
-                    rim[size_t(j) * width + i] = disc_band_near({F.x, 0.0, F.z}, Fx, Fy, l.position, l.radius, o.center,
-                                                                o.normal, o.radius);
+                    rim[size_t(j) * width + i] = ref::floor_circle_near({F.x, 0.0, F.z}, Fx, Fy, l.position, l.radius,
+                                                                        o.center, o.normal, o.radius);
                 }
             }
         p.floor_share = double(on_floor) / (double(width) * height);

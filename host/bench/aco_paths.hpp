@@ -9,7 +9,7 @@
 // 8 x 8 fragments (wave64) or 8 x 4 (wave32), as the family's compiled fragment shader reports its
 // subgroup size, over the case's 1920x1080 map (grid_of), counted on the CPU by the branch's
 // double twin (sphere: rho_c from ref::sphere_cutoff_radius, epsilon 1e-3 as the bench's cutoff
-// rows; disc: the bound test's twin, disc_band_near, with the map's cell as the footprint where
+// rows; disc: the bound test's twin, ref::floor_circle_near, with the map's cell as the footprint where
 // the case filters); a wave with any fragment on the costly side pays that side.
 #pragma once
 #include "bench/aco_suite.hpp"
@@ -21,7 +21,6 @@
 
 namespace srefl::bench {
 
-
 // The cases, their shares counted on maps of width x height.
 std::vector<PathCase> path_cases(int width = 1920, int height = 1080);
 
@@ -32,12 +31,6 @@ std::vector<AcoShader> path_shaders(const std::vector<PathCase>& cases);
 // The path-weighted inverse throughput of case `name` on family f, share x costly + (1 - share)
 // x cheap; 0 where the case or a path row is missing.
 double path_weighted(const AcoTable& table, const std::string& name, std::size_t f);
-
-// The bound test of glsl/floor/circle_band.glsl in double: true where the disc's rim forms run
-// (the blur of the light's trace, radius rho, and of the footprint Fx, Fy may meet the rim, or the
-// test cannot tell), false where the point formula or 0 stands; positions absolute.
-bool disc_band_near(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double rho, glm::dvec3 P, glm::dvec3 n,
-                    double r);
 
 // The paper's four views at width x height (the real-time default, view_floor): per wave, the
 // trips of the footprint's strip loop (the K of pixel_footprint.glsl from the footprint the
@@ -56,11 +49,6 @@ std::vector<AcoShader> view_path_shaders(const std::vector<ViewPath>& views);
 // rim's share x mean trips x the rim's extra a trip (".rim" less ".fast"); NaN where a row is
 // missing.
 double view_term_weighted(const AcoTable& table, const std::string& scene, std::size_t f);
-
-// The bound test of glsl/floor/polygon_band.glsl in double, for the polygon of vertices V
-// (convex, in order): true where its rim forms run.
-bool polygon_band_near(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double rho,
-                       const std::vector<glm::dvec3>& V);
 
 // The report's lines for the path-weighted figures, from the table's path rows; "" without them.
 std::string path_weighted_section(const AcoTable& table);

@@ -1,5 +1,5 @@
 // The discs' and polygons' bound tests (glsl/floor/circle_band.glsl, polygon_band.glsl) in their
-// double twins (bench::disc_band_near, polygon_band_near):
+// double twins (ref::floor_circle_near, floor_polygon_near):
 // wherever it sends a floor point to the cheap side, the rim's form it skips must give what the
 // cheap side gives, the point formula inside the aperture and 0 outside: checked against the
 // double forms themselves (ref::circle_irradiance_filtered, ref::circle_irradiance_sized) on a
@@ -7,9 +7,9 @@
 // horizontal and tilted discs, a square plate and a tilted pentagon. And the test must send most points to the cheap side (else it
 // saves nothing). Tolerance 1e-12 relative: the forms' fast paths return the point formula's own
 // value, so only the double rounding of two equal expressions separates them.
-#include "bench/aco_paths.hpp"
 #include "reference/circle.hpp"
 #include "reference/filtered_edge.hpp"
+#include "reference/floor_band.hpp"
 #include "reference/polygon.hpp"
 #include "reference/sized_light.hpp"
 
@@ -49,7 +49,7 @@ TEST(DiscBand, CheapSideEqualsTheRimForm) {
             for (int i = 0; i < 240; ++i) {
                 const glm::dvec3 F(c.x0 + (c.x1 - c.x0) * (i + 0.5) / 240, 0.0, c.z0 + (c.z1 - c.z0) * (j + 0.5) / 160);
                 ++all;
-                if (srefl::bench::disc_band_near(F, Fx, Fy, c.L, c.rho, c.P, n, c.r)) continue;
+                if (srefl::ref::floor_circle_near(F, Fx, Fy, c.L, c.rho, c.P, n, c.r)) continue;
                 ++cheap;
                 const double rim = c.pixel > 0.0 ? srefl::ref::circle_irradiance_filtered(F, N, Fx, Fy, c.L, 1.0, c.rho, c.P, n,
                                                                                           c.r, 0.9)
@@ -101,7 +101,7 @@ TEST(PolygonBand, CheapSideEqualsTheRimForm) {
             for (int i = 0; i < 240; ++i) {
                 const glm::dvec3 F(c.x0 + (c.x1 - c.x0) * (i + 0.5) / 240, 0.0, c.z0 + (c.z1 - c.z0) * (j + 0.5) / 160);
                 ++all;
-                if (srefl::bench::polygon_band_near(F, Fx, Fy, c.L, c.rho, c.V)) continue;
+                if (srefl::ref::floor_polygon_near(F, Fx, Fy, c.L, c.rho, c.V)) continue;
                 ++cheap;
                 const double rim = c.pixel > 0.0
                                        ? srefl::ref::polygon_irradiance_filtered(F, N, Fx, Fy, c.L, 1.0, c.rho, P, n, V, count, 0.9)
