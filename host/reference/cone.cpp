@@ -160,38 +160,13 @@ double cone_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 C,
     return cone_irradiance_exact_at(F, {0.0, 1.0, 0.0}, L, I, C, axis, r0, r1, h, R);
 }
 
-bool segment_meets_cone(glm::dvec3 a, glm::dvec3 b, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h) {
-    const glm::dvec3 d = b - a, ac = a - C;
-    const double z0 = glm::dot(ac, axis), dz = glm::dot(d, axis);
-    const glm::dvec3 op = ac - z0 * axis, dp = d - dz * axis;
-    const double k = (r1 - r0) / h;
-    // The radius along the segment's axial coordinate: rho0 + t rho1. |op + t dp|^2 = (rho0 + t rho1)^2.
-    const double rho0 = r0 + k * (z0 + 0.5 * h), rho1 = k * dz;
-    const double A = glm::dot(dp, dp) - rho1 * rho1, B = glm::dot(op, dp) - rho0 * rho1,
-                 c = glm::dot(op, op) - rho0 * rho0;
-    double roots[2];
-    int count = 0;
-    const double scale = glm::dot(dp, dp) + rho1 * rho1;
-    if (!(std::abs(A) > 1e-12 * scale)) {  // linear (the segment parallel to a generator)
-        if (B != 0.0) roots[count++] = -c / (2.0 * B);
-    } else {
-        const double disc = B * B - A * c;
-        if (disc < 0.0) return false;
-        const double qq = -B - std::copysign(std::sqrt(disc), B);
-        roots[count++] = qq / A;
-        if (qq != 0.0) roots[count++] = c / qq;
-    }
-    for (int i = 0; i < count; ++i) {
-        const double t = roots[i];
-        if (!(t >= 0.0 && t <= 1.0)) continue;
-        // Within the height, and on this nappe (the radius there >= 0, the squared form's other root is the mirror nappe's).
-        if (std::abs(z0 + t * dz) <= 0.5 * h && rho0 + t * rho1 >= 0.0) return true;
-    }
-    return false;
-}
+namespace {
 
-int cone_ray_roots(glm::dvec3 origin, glm::dvec3 d, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h,
-                   double t[2]) {
+// The line origin + t d against the side surface |q_perp| = rho0 + t rho1 (q = x - C, the
+// radius at the line's axial coordinate): its roots t within the height and on this nappe (the
+// radius there >= 0; the squared form's other root is the mirror nappe's), unordered.
+int cone_line_roots(glm::dvec3 origin, glm::dvec3 d, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h,
+                    double t[2]) {
     const glm::dvec3 oc = origin - C;
     const double z0 = glm::dot(oc, axis), dz = glm::dot(d, axis);
     const glm::dvec3 op = oc - z0 * axis, dp = d - dz * axis;
@@ -201,7 +176,7 @@ int cone_ray_roots(glm::dvec3 origin, glm::dvec3 d, glm::dvec3 C, glm::dvec3 axi
                  c = glm::dot(op, op) - rho0 * rho0;
     double roots[2];
     int count = 0;
-    if (!(std::abs(A) > 1e-12 * (glm::dot(dp, dp) + rho1 * rho1))) {
+    if (!(std::abs(A) > 1e-12 * (glm::dot(dp, dp) + rho1 * rho1))) {  // linear (the line parallel to a generator)
         if (B != 0.0) roots[count++] = -c / (2.0 * B);
     } else {
         const double disc = B * B - A * c;
@@ -212,7 +187,27 @@ int cone_ray_roots(glm::dvec3 origin, glm::dvec3 d, glm::dvec3 C, glm::dvec3 axi
     }
     int n = 0;
     for (int i = 0; i < count; ++i)
-        if (roots[i] > 0.0 && std::abs(z0 + roots[i] * dz) <= 0.5 * h && rho0 + roots[i] * rho1 >= 0.0) t[n++] = roots[i];
+        if (std::abs(z0 + roots[i] * dz) <= 0.5 * h && rho0 + roots[i] * rho1 >= 0.0) t[n++] = roots[i];
+    return n;
+}
+
+}  // namespace
+
+bool segment_meets_cone(glm::dvec3 a, glm::dvec3 b, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h) {
+    double t[2];
+    const int n = cone_line_roots(a, b - a, C, axis, r0, r1, h, t);
+    for (int i = 0; i < n; ++i)
+        if (t[i] >= 0.0 && t[i] <= 1.0) return true;
+    return false;
+}
+
+int cone_ray_roots(glm::dvec3 origin, glm::dvec3 d, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h,
+                   double t[2]) {
+    double all[2];
+    const int count = cone_line_roots(origin, d, C, axis, r0, r1, h, all);
+    int n = 0;
+    for (int i = 0; i < count; ++i)
+        if (all[i] > 0.0) t[n++] = all[i];
     if (n == 2 && t[1] < t[0]) std::swap(t[0], t[1]);
     return n;
 }
