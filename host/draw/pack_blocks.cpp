@@ -298,16 +298,19 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
         append(bytes, corners);
         append(bytes, patches);
     }
-    if (!d.cylinders.empty()) {
+    // The cylinders' and the cones' blocks share one layout: per object C and a radius, the unit axis
+    // and h, R and a value of the kind's own (a cone: r0 and r1 where a cylinder has r and its side).
+    static_assert(offsetof(ConeCenterStd140, r0) == offsetof(CylinderCenterStd140, radius) &&
+                      offsetof(ConeMaterialStd140, r1) == offsetof(CylinderMaterialStd140, side),
+                  "the cones' block is the cylinders' layout");
+    auto axial = [&](const std::vector<Object>& objects, int binding, const char* name, auto radius, auto own) {
         std::vector<CylinderCenterStd140> centers;
         std::vector<CylinderAxisStd140> axes;
         std::vector<CylinderMaterialStd140> materials;
-        for (const Object& o : d.cylinders) {
+        for (const Object& o : objects) {
             CylinderCenterStd140 c{};
             put3(c.center, glm::vec3(o.center - origin));
-            // Rounding must not put a light on or inside a cylinder's side surface (docs/stability.md).
-            // A concave face may hold the light inside: its radius is the scene's.
-            c.radius = has_inner_face(o) ? float(o.radius) : float_cylinder_radius(o.center - origin, o.axis, o.radius, lights_rel);
+            c.radius = radius(o);
             centers.push_back(c);
             CylinderAxisStd140 a{};
             put3(a.axis, glm::vec3(o.axis));
@@ -315,37 +318,26 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
             axes.push_back(a);
             CylinderMaterialStd140 m{};
             m.reflectance = float(o.reflectance);
-            m.side = float(int(o.side));
+            m.side = own(o);
             materials.push_back(m);
         }
-        auto& bytes = block(kBindingCylinders, kBlockCylinders);
+        auto& bytes = block(binding, name);
         append(bytes, centers);
         append(bytes, axes);
         append(bytes, materials);
-    }
-    if (!d.cones.empty()) {
-        std::vector<ConeCenterStd140> centers;
-        std::vector<ConeAxisStd140> axes;
-        std::vector<ConeMaterialStd140> materials;
-        for (const Object& o : d.cones) {
-            ConeCenterStd140 c{};
-            put3(c.center, glm::vec3(o.center - origin));
-            c.r0 = float(o.radius);
-            centers.push_back(c);
-            ConeAxisStd140 a{};
-            put3(a.axis, glm::vec3(o.axis));
-            a.height = float(o.height);
-            axes.push_back(a);
-            ConeMaterialStd140 m{};
-            m.reflectance = float(o.reflectance);
-            m.r1 = float(o.radius1);
-            materials.push_back(m);
-        }
-        auto& bytes = block(kBindingCones, kBlockCones);
-        append(bytes, centers);
-        append(bytes, axes);
-        append(bytes, materials);
-    }
+    };
+    if (!d.cylinders.empty())
+        axial(
+            d.cylinders, kBindingCylinders, kBlockCylinders,
+            [&](const Object& o) {
+                // Rounding must not put a light on or inside a cylinder's side surface (docs/stability.md).
+                // A concave face may hold the light inside: its radius is the scene's.
+                return has_inner_face(o) ? float(o.radius) : float_cylinder_radius(o.center - origin, o.axis, o.radius, lights_rel);
+            },
+            [](const Object& o) { return float(int(o.side)); });
+    if (!d.cones.empty())
+        axial(d.cones, kBindingCones, kBlockCones, [](const Object& o) { return float(o.radius); },
+              [](const Object& o) { return float(o.radius1); });
     if (!d.occlusion.empty()) pack_occlusion_block(d, origin, block(kBindingOcclusion, kBlockOcclusion));
     // Fresnel's values of the objects of each kind that has some (glsl/floor/fresnel.glsl).
     const std::array<bool, 4> fresnel = fresnel_kinds(d);
