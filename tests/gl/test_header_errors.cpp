@@ -493,6 +493,35 @@ double model_rel_l1(const std::vector<Case>& cases, int n) {
     return worst;
 }
 
+// One case a scene: make(scene, case) sets its scene, twin (and exact reference, or receivers);
+// a case without receivers gets its window: the lit part of its twin at up (plus its exact
+// reference where with_exact) over [-R, R]^2, n^2 samples (lit_window).
+template <class Scene, class Make>
+std::vector<Case> cases_of(const std::vector<Scene>& scenes, Make make, double R = 6.0, int n = 128, bool with_exact = false) {
+    std::vector<Case> out;
+    for (const Scene& x : scenes) {
+        Case c;
+        make(x, c);
+        if (c.points.empty())
+            c.w = with_exact ? lit_window([&](dvec3 F) { return c.twin(F, kUp) + c.exact(F); }, R, n)
+                             : lit_window([&](dvec3 F) { return c.twin(F, kUp); }, R, n);
+        out.push_back(c);
+    }
+    return out;
+}
+
+// The statement of a function taken as exact in its model: float32's rel-L1 over the cases.
+void exact_holds(const std::string& stem, const std::string& call, const std::vector<Case>& cases, const std::string& more = "") {
+    holds(stem, {float32_rel_l1(stem, call, cases, 64, more), "rel-L1"}, std::nullopt);
+}
+
+// ... and of a model: float32's rel-L1 over the f32 cases, the model's over the model cases' n^2 maps.
+void model_holds(const std::string& stem, const std::string& call, const std::vector<Case>& f32, const std::vector<Case>& model,
+                 int n, const std::string& more = "") {
+    const double f = float32_rel_l1(stem, call, f32, 64, more);
+    holds(stem, {f, "rel-L1"}, Measured{model_rel_l1(model, n), "rel-L1"});
+}
+
 // The pixel's mean of E over the n x n pixel centers' cells (sub x sub midpoints).
 std::function<double(dvec3)> pixel_mean(std::function<double(dvec3)> E, double dx, double dz, int sub) {
     return [=](dvec3 F) {
@@ -523,35 +552,25 @@ std::vector<DiscAt> disc_scenes(const std::vector<double>& qs) {
 
 TEST(HeaderErrors_GL, circle_irradiance_exact) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const DiscAt& d : disc_scenes({0.0})) {
-        Case c;
-        c.s = disc_scene(d.L, 0.0, d.P, d.n, d.r);
-        c.twin = [d](dvec3 F, dvec3) { return ref::circle_irradiance_exact(F, d.L, 1.0, d.P, d.n, d.r, 1.0); };
-        c.w = lit_window([&](dvec3 F) { return c.twin(F, kUp); });
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("circle_irradiance_exact",
-                                    "srefl_circle_irradiance_exact(in0.xyz, hdr_s(0).xyz, 1.0, hdr_s(1).xyz, hdr_s(2).xyz, hdr_s(1).w, 1.0)", cases);
-    holds("circle_irradiance_exact", {f, "rel-L1"}, std::nullopt);
+    exact_holds("circle_irradiance_exact",
+                "srefl_circle_irradiance_exact(in0.xyz, hdr_s(0).xyz, 1.0, hdr_s(1).xyz, hdr_s(2).xyz, hdr_s(1).w, 1.0)",
+                cases_of(disc_scenes({0.0}), [](const DiscAt& d, Case& c) {
+                    c.s = disc_scene(d.L, 0.0, d.P, d.n, d.r);
+                    c.twin = [d](dvec3 F, dvec3) { return ref::circle_irradiance_exact(F, d.L, 1.0, d.P, d.n, d.r, 1.0); };
+                }));
 }
 
 std::vector<std::pair<dvec3, dvec3>> scene_receivers(unsigned seed) { return receivers({-3, 0, -3}, {3, 3, 3}, 8192, seed); }
 
 TEST(HeaderErrors_GL, circle_irradiance_exact_at) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const DiscAt& d : disc_scenes({0.0})) {
-        Case c;
-        c.s = disc_scene(d.L, 0.0, d.P, d.n, d.r);
-        c.twin = [d](dvec3 F, dvec3 N) { return ref::circle_irradiance_exact_at(F, N, d.L, 1.0, d.P, d.n, d.r, 1.0); };
-        c.points = scene_receivers(3);
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1(
-        "circle_irradiance_exact_at",
-        "srefl_circle_irradiance_exact_at(in0.xyz, in1.xyz, hdr_s(0).xyz, 1.0, hdr_s(1).xyz, hdr_s(2).xyz, hdr_s(1).w, 1.0)", cases);
-    holds("circle_irradiance_exact_at", {f, "rel-L1"}, std::nullopt);
+    exact_holds("circle_irradiance_exact_at",
+                "srefl_circle_irradiance_exact_at(in0.xyz, in1.xyz, hdr_s(0).xyz, 1.0, hdr_s(1).xyz, hdr_s(2).xyz, hdr_s(1).w, 1.0)",
+                cases_of(disc_scenes({0.0}), [](const DiscAt& d, Case& c) {
+                    c.s = disc_scene(d.L, 0.0, d.P, d.n, d.r);
+                    c.twin = [d](dvec3 F, dvec3 N) { return ref::circle_irradiance_exact_at(F, N, d.L, 1.0, d.P, d.n, d.r, 1.0); };
+                    c.points = scene_receivers(3);
+                }));
 }
 
 // The paper's eq. 2-3 divides by h = d - yl: horizontal discs with the light from 0.05 d to 0.95 d
@@ -565,65 +584,43 @@ std::vector<DiscAt> paper_scenes() {
 
 TEST(HeaderErrors_GL, circle_irradiance_paper) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const DiscAt& d : paper_scenes()) {
-        Case c;
-        c.s = disc_scene(d.L, 0.0, d.P, d.n, d.r);
-        c.twin = [d](dvec3 F, dvec3) { return ref::circle_irradiance_paper(F, d.L, 1.0, d.P, d.r, 1.0); };
-        c.w = lit_window([&](dvec3 F) { return c.twin(F, kUp); }, 24.0);
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("circle_irradiance_paper",
-                                    "srefl_circle_irradiance_paper(in0.xyz, hdr_s(0).xyz, 1.0, hdr_s(1).xyz, hdr_s(1).w, 1.0)", cases);
-    holds("circle_irradiance_paper", {f, "rel-L1"}, std::nullopt);
+    exact_holds("circle_irradiance_paper", "srefl_circle_irradiance_paper(in0.xyz, hdr_s(0).xyz, 1.0, hdr_s(1).xyz, hdr_s(1).w, 1.0)",
+                cases_of(paper_scenes(), [](const DiscAt& d, Case& c) {
+                    c.s = disc_scene(d.L, 0.0, d.P, d.n, d.r);
+                    c.twin = [d](dvec3 F, dvec3) { return ref::circle_irradiance_paper(F, d.L, 1.0, d.P, d.r, 1.0); };
+                }, 24.0));
 }
 
 TEST(HeaderErrors_GL, circle_irradiance_paper_at) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const DiscAt& d : paper_scenes()) {
-        Case c;
-        c.s = disc_scene(d.L, 0.0, d.P, d.n, d.r);
-        c.twin = [d](dvec3 F, dvec3 N) { return ref::circle_irradiance_paper_at(F, N, d.L, 1.0, d.P, d.r, 1.0); };
-        c.points = scene_receivers(4);
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("circle_irradiance_paper_at",
-                                    "srefl_circle_irradiance_paper_at(in0.xyz, in1.xyz, hdr_s(0).xyz, 1.0, hdr_s(1).xyz, hdr_s(1).w, 1.0)",
-                                    cases);
-    holds("circle_irradiance_paper_at", {f, "rel-L1"}, std::nullopt);
+    exact_holds("circle_irradiance_paper_at",
+                "srefl_circle_irradiance_paper_at(in0.xyz, in1.xyz, hdr_s(0).xyz, 1.0, hdr_s(1).xyz, hdr_s(1).w, 1.0)",
+                cases_of(paper_scenes(), [](const DiscAt& d, Case& c) {
+                    c.s = disc_scene(d.L, 0.0, d.P, d.n, d.r);
+                    c.twin = [d](dvec3 F, dvec3 N) { return ref::circle_irradiance_paper_at(F, N, d.L, 1.0, d.P, d.r, 1.0); };
+                    c.points = scene_receivers(4);
+                }));
 }
 
 TEST(HeaderErrors_GL, circle_irradiance_patch) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const DiscAt& d : paper_scenes()) {
-        // The characteristic points in double on the host, rounded as a uniform would be.
-        const dvec3 spot = fl(ref::circle_patch_paper(d.L, d.P, d.r)), Lv = fl(ref::mirror_virtual_light(d.L, d.P, d.n));
-        Case c;
-        c.s = {g4(spot), g4(Lv), vec4(0.0f), vec4(0.0f)};
-        c.twin = [=](dvec3 F, dvec3) { return ref::circle_irradiance_patch(F, spot, Lv, 1.0); };
-        c.w = lit_window([&](dvec3 F) { return c.twin(F, kUp); }, 24.0);
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("circle_irradiance_patch", "srefl_circle_irradiance_patch(in0.xyz, hdr_s(0).xyz, hdr_s(1).xyz, 1.0)", cases);
-    holds("circle_irradiance_patch", {f, "rel-L1"}, std::nullopt);
+    exact_holds("circle_irradiance_patch", "srefl_circle_irradiance_patch(in0.xyz, hdr_s(0).xyz, hdr_s(1).xyz, 1.0)",
+                cases_of(paper_scenes(), [](const DiscAt& d, Case& c) {
+                    // The characteristic points in double on the host, rounded as a uniform would be.
+                    const dvec3 spot = fl(ref::circle_patch_paper(d.L, d.P, d.r)), Lv = fl(ref::mirror_virtual_light(d.L, d.P, d.n));
+                    c.s = {g4(spot), g4(Lv), vec4(0.0f), vec4(0.0f)};
+                    c.twin = [=](dvec3 F, dvec3) { return ref::circle_irradiance_patch(F, spot, Lv, 1.0); };
+                }, 24.0));
 }
 
 TEST(HeaderErrors_GL, circle_irradiance_sized) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const DiscAt& d : disc_scenes({0.01, 0.03, 0.1, 0.3})) {
-        Case c;
+    const std::vector<Case> cases = cases_of(disc_scenes({0.01, 0.03, 0.1, 0.3}), [](const DiscAt& d, Case& c) {
         c.s = disc_scene(d.L, d.rho, d.P, d.n, d.r);
         c.twin = [d](dvec3 F, dvec3 N) { return ref::circle_irradiance_sized(F, N, d.L, 1.0, d.rho, d.P, d.n, d.r, 1.0); };
         c.exact = [d](dvec3 F) { return ref::circle_irradiance_sized_cone(F, kUp, d.L, 1.0, d.rho, d.P, d.n, d.r, 1.0, 1e-8); };
-        c.w = lit_window([&](dvec3 F) { return c.twin(F, kUp); });
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("circle_irradiance_sized", std::string("srefl_circle_irradiance_sized(in0.xyz, in1.xyz, ") + kDiscArgs + ")", cases);
-    const double m = model_rel_l1(cases, 32);
-    holds("circle_irradiance_sized", {f, "rel-L1"}, Measured{m, "rel-L1"});
+    });
+    model_holds("circle_irradiance_sized", std::string("srefl_circle_irradiance_sized(in0.xyz, in1.xyz, ") + kDiscArgs + ")", cases, cases, 32);
 }
 
 // The filter against the pixel's mean of the exact point formula (32^2 sub-samples a pixel): the
@@ -645,12 +642,10 @@ TEST(HeaderErrors_GL, circle_irradiance_filtered) {
             else if (d.rho == 0.0) model.push_back(k);
         }
     }
-    const double f = float32_rel_l1("circle_irradiance_filtered",
-                                    std::string("srefl_circle_irradiance_filtered(in0.xyz, in1.xyz, vec3(hdr_s(3).x, 0.0, 0.0), "
-                                                "vec3(0.0, 0.0, hdr_s(3).y), ") + kDiscArgs + ")",
-                                    f32);
-    const double m = model_rel_l1(model, 32);
-    holds("circle_irradiance_filtered", {f, "rel-L1"}, Measured{m, "rel-L1"});
+    model_holds("circle_irradiance_filtered",
+                std::string("srefl_circle_irradiance_filtered(in0.xyz, in1.xyz, vec3(hdr_s(3).x, 0.0, 0.0), vec3(0.0, 0.0, hdr_s(3).y), ") +
+                    kDiscArgs + ")",
+                f32, model, 32);
 }
 
 // ---- polygons --------------------------------------------------------------------------------
@@ -675,39 +670,29 @@ std::array<vec4, 4> polygon_scene(const PolyAt& a, vec4 s3 = vec4(0.0f)) {
     return {g4(a.p.L, a.rho), g4(a.p.P, double(a.index)), g4(a.p.n, double(a.p.count)), s3};
 }
 const char* kPolyArgs = "hdr_s(0).xyz, 1.0, hdr_s(0).w, hdr_s(1).xyz, hdr_s(2).xyz, hdr_polygon(int(hdr_s(1).w)), int(hdr_s(2).w), 1.0";
+const char* kPolyPointArgs = "hdr_s(0).xyz, 1.0, hdr_s(1).xyz, hdr_s(2).xyz, hdr_polygon(int(hdr_s(1).w)), int(hdr_s(2).w), 1.0";
 
 TEST(HeaderErrors_GL, polygon_irradiance_exact) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const PolyAt& a : polygon_scenes({0.0})) {
-        Case c;
-        c.s = polygon_scene(a);
-        c.twin = [a](dvec3 F, dvec3) { return ref::polygon_irradiance_exact(F, a.p.L, 1.0, a.p.P, a.p.n, a.p.W, a.p.count, 1.0); };
-        c.w = lit_window([&](dvec3 F) { return c.twin(F, kUp); });
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("polygon_irradiance_exact",
-                                    "srefl_polygon_irradiance_exact(in0.xyz, hdr_s(0).xyz, 1.0, hdr_s(1).xyz, hdr_s(2).xyz, "
-                                    "hdr_polygon(int(hdr_s(1).w)), int(hdr_s(2).w), 1.0)",
-                                    cases, 64, polygon_glsl(polygons()));
-    holds("polygon_irradiance_exact", {f, "rel-L1"}, std::nullopt);
+    exact_holds("polygon_irradiance_exact", std::string("srefl_polygon_irradiance_exact(in0.xyz, ") + kPolyPointArgs + ")",
+                cases_of(polygon_scenes({0.0}), [](const PolyAt& a, Case& c) {
+                    c.s = polygon_scene(a);
+                    c.twin = [a](dvec3 F, dvec3) { return ref::polygon_irradiance_exact(F, a.p.L, 1.0, a.p.P, a.p.n, a.p.W, a.p.count, 1.0); };
+                }),
+                polygon_glsl(polygons()));
 }
 
 TEST(HeaderErrors_GL, polygon_irradiance_exact_at) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const PolyAt& a : polygon_scenes({0.0})) {
-        Case c;
-        c.s = polygon_scene(a);
-        c.twin = [a](dvec3 F, dvec3 N) { return ref::polygon_irradiance_exact_at(F, N, a.p.L, 1.0, a.p.P, a.p.n, a.p.W, a.p.count, 1.0); };
-        c.points = scene_receivers(5);
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("polygon_irradiance_exact_at",
-                                    "srefl_polygon_irradiance_exact_at(in0.xyz, in1.xyz, hdr_s(0).xyz, 1.0, hdr_s(1).xyz, hdr_s(2).xyz, "
-                                    "hdr_polygon(int(hdr_s(1).w)), int(hdr_s(2).w), 1.0)",
-                                    cases, 64, polygon_glsl(polygons()));
-    holds("polygon_irradiance_exact_at", {f, "rel-L1"}, std::nullopt);
+    exact_holds("polygon_irradiance_exact_at", std::string("srefl_polygon_irradiance_exact_at(in0.xyz, in1.xyz, ") + kPolyPointArgs + ")",
+                cases_of(polygon_scenes({0.0}), [](const PolyAt& a, Case& c) {
+                    c.s = polygon_scene(a);
+                    c.twin = [a](dvec3 F, dvec3 N) {
+                        return ref::polygon_irradiance_exact_at(F, N, a.p.L, 1.0, a.p.P, a.p.n, a.p.W, a.p.count, 1.0);
+                    };
+                    c.points = scene_receivers(5);
+                }),
+                polygon_glsl(polygons()));
 }
 
 TEST(HeaderErrors_GL, polygon_irradiance_patch) {
@@ -729,29 +714,22 @@ TEST(HeaderErrors_GL, polygon_irradiance_patch) {
         images.push_back(img);
         cases.push_back(c);
     }
-    const double f = float32_rel_l1("polygon_irradiance_patch",
-                                    "srefl_polygon_irradiance_patch(in0.xyz, hdr_polygon(int(hdr_s(1).w)), int(hdr_s(2).w), hdr_s(0).xyz, 1.0)",
-                                    cases, 64, polygon_glsl(images));
-    holds("polygon_irradiance_patch", {f, "rel-L1"}, std::nullopt);
+    exact_holds("polygon_irradiance_patch",
+                "srefl_polygon_irradiance_patch(in0.xyz, hdr_polygon(int(hdr_s(1).w)), int(hdr_s(2).w), hdr_s(0).xyz, 1.0)", cases,
+                polygon_glsl(images));
 }
 
 TEST(HeaderErrors_GL, polygon_irradiance_sized) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const PolyAt& a : polygon_scenes({0.01, 0.03, 0.1, 0.3})) {
-        Case c;
+    const std::vector<Case> cases = cases_of(polygon_scenes({0.01, 0.03, 0.1, 0.3}), [](const PolyAt& a, Case& c) {
         c.s = polygon_scene(a);
         c.twin = [a](dvec3 F, dvec3 N) { return ref::polygon_irradiance_sized(F, N, a.p.L, 1.0, a.rho, a.p.P, a.p.n, a.p.W, a.p.count, 1.0); };
         c.exact = [a](dvec3 F) {
             return ref::polygon_irradiance_sized_cone(F, kUp, a.p.L, 1.0, a.rho, a.p.P, a.p.n, a.p.W, a.p.count, 1.0, 1e-8);
         };
-        c.w = lit_window([&](dvec3 F) { return c.twin(F, kUp); });
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("polygon_irradiance_sized", std::string("srefl_polygon_irradiance_sized(in0.xyz, in1.xyz, ") + kPolyArgs + ")",
-                                    cases, 64, polygon_glsl(polygons()));
-    const double m = model_rel_l1(cases, 32);
-    holds("polygon_irradiance_sized", {f, "rel-L1"}, Measured{m, "rel-L1"});
+    });
+    model_holds("polygon_irradiance_sized", std::string("srefl_polygon_irradiance_sized(in0.xyz, in1.xyz, ") + kPolyArgs + ")", cases, cases,
+                32, polygon_glsl(polygons()));
 }
 
 TEST(HeaderErrors_GL, polygon_irradiance_filtered) {
@@ -775,12 +753,10 @@ TEST(HeaderErrors_GL, polygon_irradiance_filtered) {
             else if (a.rho == 0.0) model.push_back(c);
         }
     }
-    const double f = float32_rel_l1("polygon_irradiance_filtered",
-                                    std::string("srefl_polygon_irradiance_filtered(in0.xyz, in1.xyz, vec3(hdr_s(3).x, 0.0, 0.0), "
-                                                "vec3(0.0, 0.0, hdr_s(3).y), ") + kPolyArgs + ")",
-                                    f32, 64, polygon_glsl(polygons()));
-    const double m = model_rel_l1(model, 32);
-    holds("polygon_irradiance_filtered", {f, "rel-L1"}, Measured{m, "rel-L1"});
+    model_holds("polygon_irradiance_filtered",
+                std::string("srefl_polygon_irradiance_filtered(in0.xyz, in1.xyz, vec3(hdr_s(3).x, 0.0, 0.0), vec3(0.0, 0.0, hdr_s(3).y), ") +
+                    kPolyArgs + ")",
+                f32, model, 32, polygon_glsl(polygons()));
 }
 
 // ---- spheres ---------------------------------------------------------------------------------
@@ -793,6 +769,12 @@ struct SphereAt {
     dvec3 L, C;
     double r, rho, q;
 };
+std::vector<std::pair<dvec3, dvec3>> outside_sphere(const std::vector<std::pair<dvec3, dvec3>>& receivers, const SphereAt& s) {
+    std::vector<std::pair<dvec3, dvec3>> out;
+    for (auto p : receivers)
+        if (glm::length(p.first - s.C) > s.r) out.push_back(p);
+    return out;
+}
 std::vector<SphereAt> sphere_scenes(const std::vector<double>& qs, int count = 3) {
     std::vector<SphereAt> out;
     for (int k = 0; k < count; ++k)
@@ -805,49 +787,32 @@ std::vector<SphereAt> sphere_scenes(const std::vector<double>& qs, int count = 3
 
 TEST(HeaderErrors_GL, sphere_irradiance_exact) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const SphereAt& s : sphere_scenes({0.0})) {
-        Case c;
-        c.s = sphere_scene(s.L, 0.0, s.C, s.r);
-        c.twin = [s](dvec3 F, dvec3) { return ref::sphere_irradiance_exact(F, s.L, 1.0, s.C, s.r, 1.0); };
-        c.w = lit_window([&](dvec3 F) { return c.twin(F, kUp); });
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("sphere_irradiance_exact", std::string("srefl_sphere_irradiance_exact(in0.xyz, ") + kSphereArgs + ")", cases);
-    holds("sphere_irradiance_exact", {f, "rel-L1"}, std::nullopt);
+    exact_holds("sphere_irradiance_exact", std::string("srefl_sphere_irradiance_exact(in0.xyz, ") + kSphereArgs + ")",
+                cases_of(sphere_scenes({0.0}), [](const SphereAt& s, Case& c) {
+                    c.s = sphere_scene(s.L, 0.0, s.C, s.r);
+                    c.twin = [s](dvec3 F, dvec3) { return ref::sphere_irradiance_exact(F, s.L, 1.0, s.C, s.r, 1.0); };
+                }));
 }
 
 TEST(HeaderErrors_GL, sphere_irradiance_exact_at) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const SphereAt& s : sphere_scenes({0.0})) {
-        Case c;
-        c.s = sphere_scene(s.L, 0.0, s.C, s.r);
-        c.twin = [s](dvec3 F, dvec3 N) { return ref::sphere_irradiance_exact_at(F, N, s.L, 1.0, s.C, s.r, 1.0); };
-        for (auto p : scene_receivers(6))
-            if (glm::length(p.first - s.C) > s.r) c.points.push_back(p);
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("sphere_irradiance_exact_at", std::string("srefl_sphere_irradiance_exact_at(in0.xyz, in1.xyz, ") + kSphereArgs + ")",
-                                    cases);
-    holds("sphere_irradiance_exact_at", {f, "rel-L1"}, std::nullopt);
+    exact_holds("sphere_irradiance_exact_at", std::string("srefl_sphere_irradiance_exact_at(in0.xyz, in1.xyz, ") + kSphereArgs + ")",
+                cases_of(sphere_scenes({0.0}), [](const SphereAt& s, Case& c) {
+                    c.s = sphere_scene(s.L, 0.0, s.C, s.r);
+                    c.twin = [s](dvec3 F, dvec3 N) { return ref::sphere_irradiance_exact_at(F, N, s.L, 1.0, s.C, s.r, 1.0); };
+                    c.points = outside_sphere(scene_receivers(6), s);
+                }));
 }
 
 // The paper's model against the exact sphere (its error is the model's: a bounded patch).
 TEST(HeaderErrors_GL, sphere_irradiance_paper) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const SphereAt& s : sphere_scenes({0.0})) {
-        Case c;
+    const std::vector<Case> cases = cases_of(sphere_scenes({0.0}), [](const SphereAt& s, Case& c) {
         c.s = sphere_scene(s.L, 0.0, s.C, s.r);
         c.twin = [s](dvec3 F, dvec3) { return ref::sphere_irradiance_paper(F, s.L, 1.0, s.C, s.r, 1.0); };
         c.exact = [s](dvec3 F) { return ref::sphere_irradiance_exact(F, s.L, 1.0, s.C, s.r, 1.0); };
-        c.w = lit_window([&](dvec3 F) { return c.twin(F, kUp) + c.exact(F); });
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("sphere_irradiance_paper", std::string("srefl_sphere_irradiance_paper(in0.xyz, ") + kSphereArgs + ")", cases);
-    const double m = model_rel_l1(cases, 64);
-    holds("sphere_irradiance_paper", {f, "rel-L1"}, Measured{m, "rel-L1"});
+    }, 6.0, 128, true);
+    model_holds("sphere_irradiance_paper", std::string("srefl_sphere_irradiance_paper(in0.xyz, ") + kSphereArgs + ")", cases, cases, 64);
 }
 
 TEST(HeaderErrors_GL, sphere_irradiance_paper_at) {
@@ -858,8 +823,7 @@ TEST(HeaderErrors_GL, sphere_irradiance_paper_at) {
         Case c;
         c.s = sphere_scene(s.L, 0.0, s.C, s.r);
         c.twin = [s](dvec3 F, dvec3 N) { return ref::sphere_irradiance_paper_at(F, N, s.L, 1.0, s.C, s.r, 1.0); };
-        for (auto p : scene_receivers(7))
-            if (glm::length(p.first - s.C) > s.r) c.points.push_back(p);
+        c.points = outside_sphere(scene_receivers(7), s);
         Acc a;
         for (auto [F, N] : c.points) a.add(c.twin(F, N), ref::sphere_irradiance_exact_at(F, N, s.L, 1.0, s.C, s.r, 1.0));
         worst_model = std::max(worst_model, a.rel_l1());
@@ -872,20 +836,14 @@ TEST(HeaderErrors_GL, sphere_irradiance_paper_at) {
 
 TEST(HeaderErrors_GL, sphere_irradiance_paper_sized) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const SphereAt& s : sphere_scenes({0.01, 0.1, 0.3}, 2)) {
-        Case c;
+    const std::vector<Case> cases = cases_of(sphere_scenes({0.01, 0.1, 0.3}, 2), [](const SphereAt& s, Case& c) {
         c.s = sphere_scene(s.L, s.rho, s.C, s.r);
         c.twin = [s](dvec3 F, dvec3 N) { return ref::sphere_irradiance_paper_sized(F, N, s.L, 1.0, s.rho, s.C, s.r, 1.0); };
         // Against the exact sphere's rule in double (itself within 7e-4 of the light's integral).
         c.exact = [s](dvec3 F) { return ref::sphere_irradiance_exact_sized(F, kUp, s.L, 1.0, s.rho, s.C, s.r, 1.0); };
-        c.w = lit_window([&](dvec3 F) { return c.twin(F, kUp) + c.exact(F); }, 6.0, 48);
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("sphere_irradiance_paper_sized", std::string("srefl_sphere_irradiance_paper_sized(in0.xyz, in1.xyz, ") + kSphereSizedArgs + ")",
-                                    cases);
-    const double m = model_rel_l1(cases, 32);
-    holds("sphere_irradiance_paper_sized", {f, "rel-L1"}, Measured{m, "rel-L1"});
+    }, 6.0, 48, true);
+    model_holds("sphere_irradiance_paper_sized",
+                std::string("srefl_sphere_irradiance_paper_sized(in0.xyz, in1.xyz, ") + kSphereSizedArgs + ")", cases, cases, 32);
 }
 
 TEST(HeaderErrors_GL, sphere_irradiance_paper_filtered) {
@@ -907,44 +865,32 @@ TEST(HeaderErrors_GL, sphere_irradiance_paper_filtered) {
             else if (s.rho == 0.0) model.push_back(c);
         }
     }
-    const double f = float32_rel_l1("sphere_irradiance_paper_filtered",
-                                    std::string("srefl_sphere_irradiance_paper_filtered(in0.xyz, vec3(hdr_s(3).x, 0.0, 0.0), "
-                                                "vec3(0.0, 0.0, hdr_s(3).y), ") + kSphereSizedArgs + ")",
-                                    f32);
-    const double m = model_rel_l1(model, 32);
-    holds("sphere_irradiance_paper_filtered", {f, "rel-L1"}, Measured{m, "rel-L1"});
+    model_holds("sphere_irradiance_paper_filtered",
+                std::string("srefl_sphere_irradiance_paper_filtered(in0.xyz, vec3(hdr_s(3).x, 0.0, 0.0), vec3(0.0, 0.0, hdr_s(3).y), ") +
+                    kSphereSizedArgs + ")",
+                f32, model, 32);
 }
 
 // The exact sphere under a light with a size: float32 on 48^2 maps; the rule against the light's
 // surface integral (32 x 64 nodes a half) on 10^2 maps (it costs ~5 ms a point).
 double sphere_sized_float32() {
-    static const double worst = [] {
-        std::vector<Case> cases;
-        for (const SphereAt& s : sphere_scenes({0.01, 0.03, 0.1, 0.3})) {
-            Case c;
+    static const double worst = float32_rel_l1(
+        "sphere_irradiance_exact_sized", std::string("srefl_sphere_irradiance_exact_sized(in0.xyz, in1.xyz, ") + kSphereSizedArgs + ")",
+        cases_of(sphere_scenes({0.01, 0.03, 0.1, 0.3}), [](const SphereAt& s, Case& c) {
             c.s = sphere_scene(s.L, s.rho, s.C, s.r);
             c.twin = [s](dvec3 F, dvec3 N) { return ref::sphere_irradiance_exact_sized(F, N, s.L, 1.0, s.rho, s.C, s.r, 1.0); };
-            c.w = lit_window([&](dvec3 F) { return c.twin(F, kUp); }, 6.0, 48);
-            cases.push_back(c);
-        }
-        return float32_rel_l1("sphere_irradiance_exact_sized",
-                              std::string("srefl_sphere_irradiance_exact_sized(in0.xyz, in1.xyz, ") + kSphereSizedArgs + ")", cases, 48);
-    }();
+        }, 6.0, 48),
+        48);
     return worst;
 }
 
 TEST(HeaderErrors_GL, sphere_irradiance_exact_sized) {
     SREFL_REQUIRE_CONTEXT();
     const double f = sphere_sized_float32();
-    std::vector<Case> cases;
-    for (const SphereAt& s : sphere_scenes({0.01, 0.1, 0.3}, 2)) {
-        Case c;
+    const double m = model_rel_l1(cases_of(sphere_scenes({0.01, 0.1, 0.3}, 2), [](const SphereAt& s, Case& c) {
         c.twin = [s](dvec3 F, dvec3 N) { return ref::sphere_irradiance_exact_sized(F, N, s.L, 1.0, s.rho, s.C, s.r, 1.0); };
         c.exact = [s](dvec3 F) { return ref::sphere_irradiance_sized_surface(F, kUp, s.L, 1.0, s.rho, s.C, s.r, 1.0, 32, 64); };
-        c.w = lit_window([&](dvec3 F) { return c.twin(F, kUp); }, 6.0, 48);
-        cases.push_back(c);
-    }
-    const double m = model_rel_l1(cases, 10);
+    }, 6.0, 48), 10);
     holds("sphere_irradiance_exact_sized", {f, "rel-L1"}, Measured{m, "rel-L1"});
 }
 
@@ -980,54 +926,37 @@ const char* kCylArgs = "hdr_s(0).xyz, 1.0, hdr_s(1).xyz, hdr_s(2).xyz, hdr_s(1).
 
 TEST(HeaderErrors_GL, cylinder_irradiance_exact) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const Cyl& y : cylinder_scenes({0.0})) {
-        Case c;
-        c.s = cylinder_scene(y);
-        c.twin = [y](dvec3 F, dvec3) { return ref::cylinder_irradiance_exact(F, y.L, 1.0, y.C, y.axis, y.r, y.h, 1.0); };
-        c.w = lit_window([&](dvec3 F) { return c.twin(F, kUp); }, 12.0);
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("cylinder_irradiance_exact", std::string("srefl_cylinder_irradiance_exact(in0.xyz, ") + kCylArgs + ")", cases);
-    holds("cylinder_irradiance_exact", {f, "rel-L1"}, std::nullopt);
+    exact_holds("cylinder_irradiance_exact", std::string("srefl_cylinder_irradiance_exact(in0.xyz, ") + kCylArgs + ")",
+                cases_of(cylinder_scenes({0.0}), [](const Cyl& y, Case& c) {
+                    c.s = cylinder_scene(y);
+                    c.twin = [y](dvec3 F, dvec3) { return ref::cylinder_irradiance_exact(F, y.L, 1.0, y.C, y.axis, y.r, y.h, 1.0); };
+                }, 12.0));
 }
 
 TEST(HeaderErrors_GL, cylinder_irradiance_exact_at) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases;
-    for (const Cyl& y : cylinder_scenes({0.0})) {
-        Case c;
-        c.s = cylinder_scene(y);
-        c.twin = [y](dvec3 F, dvec3 N) { return ref::cylinder_irradiance_exact_at(F, N, y.L, 1.0, y.C, y.axis, y.r, y.h, 1.0); };
-        c.points = scene_receivers(8);
-        cases.push_back(c);
-    }
-    const double f = float32_rel_l1("cylinder_irradiance_exact_at",
-                                    std::string("srefl_cylinder_irradiance_exact_at(in0.xyz, in1.xyz, ") + kCylArgs + ")", cases);
-    holds("cylinder_irradiance_exact_at", {f, "rel-L1"}, std::nullopt);
+    exact_holds("cylinder_irradiance_exact_at", std::string("srefl_cylinder_irradiance_exact_at(in0.xyz, in1.xyz, ") + kCylArgs + ")",
+                cases_of(cylinder_scenes({0.0}), [](const Cyl& y, Case& c) {
+                    c.s = cylinder_scene(y);
+                    c.twin = [y](dvec3 F, dvec3 N) { return ref::cylinder_irradiance_exact_at(F, N, y.L, 1.0, y.C, y.axis, y.r, y.h, 1.0); };
+                    c.points = scene_receivers(8);
+                }));
 }
 
 // float32 on 64^2 maps; the form against the light's surface integral (16 x 32 nodes a half) on
 // 10^2 maps (~1.2 ms a point).
 TEST(HeaderErrors_GL, cylinder_irradiance_sized) {
     SREFL_REQUIRE_CONTEXT();
-    std::vector<Case> cases, model;
-    const std::vector<Cyl> scenes = cylinder_scenes({0.01, 0.1, 0.3});
-    for (size_t k = 0; k < scenes.size(); ++k) {
-        const Cyl y = scenes[k];
-        Case c;
+    const std::vector<Case> cases = cases_of(cylinder_scenes({0.01, 0.1, 0.3}), [](const Cyl& y, Case& c) {
         c.s = cylinder_scene(y);
         c.twin = [y](dvec3 F, dvec3 N) { return ref::cylinder_irradiance_sized(F, N, y.L, 1.0, y.rho, y.C, y.axis, y.r, y.h, 1.0); };
         c.exact = [y](dvec3 F) { return ref::cylinder_irradiance_sized_surface(F, kUp, y.L, 1.0, y.rho, y.C, y.axis, y.r, y.h, 1.0, 16, 32); };
-        c.w = lit_window([&](dvec3 F) { return c.twin(F, kUp); }, 12.0, 64);
-        cases.push_back(c);
-        if (k < 6) model.push_back(c);  // vertical and horizontal (the oblique one: float32 only)
-    }
-    const double f = float32_rel_l1("cylinder_irradiance_sized", std::string("srefl_cylinder_irradiance_sized(in0.xyz, in1.xyz, hdr_s(0).xyz, 1.0, hdr_s(0).w, ") +
-                                                                     "hdr_s(1).xyz, hdr_s(2).xyz, hdr_s(1).w, hdr_s(2).w, 1.0)",
-                                    cases);
-    const double m = model_rel_l1(model, 10);
-    holds("cylinder_irradiance_sized", {f, "rel-L1"}, Measured{m, "rel-L1"});
+    }, 12.0, 64);
+    const std::vector<Case> model(cases.begin(), cases.begin() + 6);  // vertical and horizontal (the oblique one: float32 only)
+    model_holds("cylinder_irradiance_sized",
+                "srefl_cylinder_irradiance_sized(in0.xyz, in1.xyz, hdr_s(0).xyz, 1.0, hdr_s(0).w, hdr_s(1).xyz, hdr_s(2).xyz, hdr_s(1).w, "
+                "hdr_s(2).w, 1.0)",
+                cases, model, 10);
 }
 
 // ---- the light's visibility ------------------------------------------------------------------
@@ -1183,6 +1112,16 @@ dvec3 uvec(std::mt19937& rng) {
 }
 dvec3 d3(const vec4& v) { return dvec3(vec3(v)); }
 
+// The statement of a function taken as exact, measured on inputs: the worst of err(input, the
+// GPU's output) over them (a skipped input's err 0).
+template <class Err>
+void worst_holds(const std::string& stem, const char* metric, const std::string& call, const std::vector<GlslInput>& in, Err err) {
+    const std::vector<vec4> got = run(call, stem, in);
+    double f = 0.0;
+    for (size_t k = 0; k < in.size(); ++k) f = std::max(f, err(in[k], got[k]));
+    holds(stem, {f, metric}, std::nullopt);
+}
+
 TEST(HeaderErrors_GL, point_irradiance) {
     SREFL_REQUIRE_CONTEXT();
     // Floor points out to 10 from a source 0.01 to 5 above the floor.
@@ -1191,13 +1130,11 @@ TEST(HeaderErrors_GL, point_irradiance) {
         g[1] = g4(dvec3(uni(rng, -2, 2), std::pow(10.0, uni(rng, -2, std::log10(5.0))), uni(rng, -2, 2)));
         return true;
     });
-    const auto got = run("srefl_point_irradiance(in0.xyz, in1.xyz, 1.0)", "point_irradiance", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) {
-        const double want = ref::point_irradiance(d3(in[k][0]), d3(in[k][1]), 1.0);
-        f = std::max(f, std::abs(got[k].x - want) / want);
-    }
-    holds("point_irradiance", {f, "rel"}, std::nullopt);
+    worst_holds("point_irradiance", "rel", "srefl_point_irradiance(in0.xyz, in1.xyz, 1.0)", in,
+                [&](const GlslInput& g, vec4 got) {
+                    const double want = ref::point_irradiance(d3(g[0]), d3(g[1]), 1.0);
+                    return std::abs(got.x - want) / want;
+                });
 }
 
 TEST(HeaderErrors_GL, point_irradiance_at) {
@@ -1210,13 +1147,11 @@ TEST(HeaderErrors_GL, point_irradiance_at) {
         g[0] = g4(F), g[1] = g4(N), g[2] = g4(Lv);
         return true;
     });
-    const auto got = run("srefl_point_irradiance_at(in0.xyz, in1.xyz, in2.xyz, 1.0)", "point_irradiance_at", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) {
-        const double want = ref::point_irradiance_at(d3(in[k][0]), d3(in[k][1]), d3(in[k][2]), 1.0);
-        f = std::max(f, std::abs(got[k].x - want) / want);
-    }
-    holds("point_irradiance_at", {f, "rel"}, std::nullopt);
+    worst_holds("point_irradiance_at", "rel", "srefl_point_irradiance_at(in0.xyz, in1.xyz, in2.xyz, 1.0)", in,
+                [&](const GlslInput& g, vec4 got) {
+                    const double want = ref::point_irradiance_at(d3(g[0]), d3(g[1]), d3(g[2]), 1.0);
+                    return std::abs(got.x - want) / want;
+                });
 }
 
 // A mirror's plane through P (|P| <= 2), the light and the receiver within 4 of it.
@@ -1227,14 +1162,12 @@ TEST(HeaderErrors_GL, mirror_virtual_light) {
         g[0] = g4(P + 4.0 * dvec3(uni(rng, -1, 1), uni(rng, -1, 1), uni(rng, -1, 1))), g[1] = g4(P), g[2] = g4(uvec(rng));
         return true;
     });
-    const auto got = run("srefl_mirror_virtual_light(in0.xyz, in1.xyz, in2.xyz)", "mirror_virtual_light", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) {
-        const dvec3 L = d3(in[k][0]), P = d3(in[k][1]);
-        const dvec3 want = ref::mirror_virtual_light(L, P, d3(in[k][2]));
-        f = std::max(f, glm::length(d3(got[k]) - want) / (2.0 * glm::length(L - P)));
-    }
-    holds("mirror_virtual_light", {f, "of-scene"}, std::nullopt);
+    worst_holds("mirror_virtual_light", "of-scene", "srefl_mirror_virtual_light(in0.xyz, in1.xyz, in2.xyz)", in,
+                [&](const GlslInput& g, vec4 got) {
+                    const dvec3 L = d3(g[0]), P = d3(g[1]);
+                    const dvec3 want = ref::mirror_virtual_light(L, P, d3(g[2]));
+                    return glm::length(d3(got) - want) / (2.0 * glm::length(L - P));
+                });
 }
 
 TEST(HeaderErrors_GL, mirror_reflection_point) {
@@ -1249,18 +1182,13 @@ TEST(HeaderErrors_GL, mirror_reflection_point) {
         g[0] = g4(F), g[1] = g4(L), g[2] = g4(P), g[3] = g4(n);
         return true;
     });
-    const auto got = run("srefl_mirror_reflection_point(in0.xyz, in1.xyz, in2.xyz, in3.xyz)", "mirror_reflection_point", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) {
-        const dvec3 F = d3(in[k][0]), L = d3(in[k][1]), P = d3(in[k][2]);
-        const ref::ReflectionPoint s = ref::mirror_reflection_point(F, L, P, d3(in[k][3]));
-        if (!s.found || got[k].w != 1.0f) {
-            f = 1.0;
-            continue;
-        }
-        f = std::max(f, glm::length(d3(got[k]) - s.S) / (glm::length(L - P) + glm::length(F - P)));
-    }
-    holds("mirror_reflection_point", {f, "of-scene"}, std::nullopt);
+    worst_holds("mirror_reflection_point", "of-scene", "srefl_mirror_reflection_point(in0.xyz, in1.xyz, in2.xyz, in3.xyz)", in,
+                [&](const GlslInput& g, vec4 got) {
+                    const dvec3 F = d3(g[0]), L = d3(g[1]), P = d3(g[2]);
+                    const ref::ReflectionPoint s = ref::mirror_reflection_point(F, L, P, d3(g[3]));
+                    if (!s.found || got.w != 1.0f) return 1.0;
+                    return glm::length(d3(got) - s.S) / (glm::length(L - P) + glm::length(F - P));
+                });
 }
 
 // Spheres of radius 0.5 at the origin: the light from 1.01 r to 20 r away, the receiver to 100 r.
@@ -1278,15 +1206,13 @@ std::vector<GlslInput> sphere_inputs(unsigned seed) {
 TEST(HeaderErrors_GL, sphere_reflection_point) {
     SREFL_REQUIRE_CONTEXT();
     const auto in = sphere_inputs(25);
-    const auto got = run("srefl_sphere_reflection_point(in0.xyz, in1.xyz, in2.xyz, in2.w)", "sphere_reflection_point", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) {
-        const dvec3 F = d3(in[k][0]), L = d3(in[k][1]), C = d3(in[k][2]);
-        const ref::SphereReflection s = ref::sphere_reflection_point(F, L, C, in[k][2].w);
-        if (!s.found || got[k].w != 1.0f) continue;  // at the shadow's edge: the irradiance is ~0 there
-        f = std::max(f, glm::length(d3(got[k]) - s.S) / (glm::length(L - C) + glm::length(F - C)));
-    }
-    holds("sphere_reflection_point", {f, "of-scene"}, std::nullopt);
+    worst_holds("sphere_reflection_point", "of-scene", "srefl_sphere_reflection_point(in0.xyz, in1.xyz, in2.xyz, in2.w)", in,
+                [&](const GlslInput& g, vec4 got) {
+                    const dvec3 F = d3(g[0]), L = d3(g[1]), C = d3(g[2]);
+                    const ref::SphereReflection s = ref::sphere_reflection_point(F, L, C, g[2].w);
+                    if (!s.found || got.w != 1.0f) return 0.0;  // at the shadow's edge: the irradiance is ~0 there
+                    return glm::length(d3(got) - s.S) / (glm::length(L - C) + glm::length(F - C));
+                });
 }
 
 TEST(HeaderErrors_GL, alhazen_reflection_normal) {
@@ -1298,14 +1224,12 @@ TEST(HeaderErrors_GL, alhazen_reflection_normal) {
         g[0] = vec4(float(a), float(b * std::cos(phi)), float(b * std::sin(phi)), 1.0f);
         return true;
     });
-    const auto got = run("srefl_alhazen_reflection_normal(in0.x, in0.yz, in0.w)", "alhazen_reflection_normal", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) {
-        const dvec2 m = ref::alhazen_reflection_normal(in[k][0].x, dvec2(in[k][0].y, in[k][0].z), 1.0);
-        if (m == dvec2(0.0) || (got[k].x == 0.0f && got[k].y == 0.0f)) continue;
-        f = std::max(f, glm::length(dvec2(got[k].x, got[k].y) - m));
-    }
-    holds("alhazen_reflection_normal", {f, "rad"}, std::nullopt);
+    worst_holds("alhazen_reflection_normal", "rad", "srefl_alhazen_reflection_normal(in0.x, in0.yz, in0.w)", in,
+                [&](const GlslInput& g, vec4 got) {
+                    const dvec2 m = ref::alhazen_reflection_normal(g[0].x, dvec2(g[0].y, g[0].z), 1.0);
+                    if (m == dvec2(0.0) || (got.x == 0.0f && got.y == 0.0f)) return 0.0;
+                    return glm::length(dvec2(got.x, got.y) - m);
+                });
 }
 
 TEST(HeaderErrors_GL, cylinder_reflection_point) {
@@ -1321,41 +1245,35 @@ TEST(HeaderErrors_GL, cylinder_reflection_point) {
         g[0] = g4(around(1.01, 100.0), r), g[1] = g4(around(1.01, 20.0), h), g[2] = g4(C), g[3] = g4(axis);
         return true;
     });
-    const auto got = run("srefl_cylinder_reflection_point(in0.xyz, in1.xyz, in2.xyz, in3.xyz, in0.w, in1.w)", "cylinder_reflection_point", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) {
-        const dvec3 F = d3(in[k][0]), L = d3(in[k][1]), C = d3(in[k][2]);
-        const ref::CylinderReflection s = ref::cylinder_reflection_point(F, L, C, d3(in[k][3]), in[k][0].w, in[k][1].w);
-        if (!s.found || got[k].w != 1.0f) continue;  // at the shadow's edge or a rim
-        f = std::max(f, glm::length(d3(got[k]) - s.S) / (glm::length(L - C) + glm::length(F - C)));
-    }
-    holds("cylinder_reflection_point", {f, "of-scene"}, std::nullopt);
+    worst_holds("cylinder_reflection_point", "of-scene", "srefl_cylinder_reflection_point(in0.xyz, in1.xyz, in2.xyz, in3.xyz, in0.w, in1.w)", in,
+                [&](const GlslInput& g, vec4 got) {
+                    const dvec3 F = d3(g[0]), L = d3(g[1]), C = d3(g[2]);
+                    const ref::CylinderReflection s = ref::cylinder_reflection_point(F, L, C, d3(g[3]), g[0].w, g[1].w);
+                    if (!s.found || got.w != 1.0f) return 0.0;  // at the shadow's edge or a rim
+                    return glm::length(d3(got) - s.S) / (glm::length(L - C) + glm::length(F - C));
+                });
 }
 
 TEST(HeaderErrors_GL, sphere_tangency) {
     SREFL_REQUIRE_CONTEXT();
     const auto in = sphere_inputs(28);
-    const auto got = run("srefl_sphere_tangency(in1.xyz, in2.xyz, in2.w)", "sphere_tangency", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) {
-        const dvec3 L = d3(in[k][1]), C = d3(in[k][2]);
-        const ref::TangencyCircle t = ref::sphere_tangency(L, C, in[k][2].w);
-        const double e = std::max(glm::length(d3(got[k]) - t.center), std::abs(got[k].w - t.radius));
-        f = std::max(f, e / glm::length(L - C));
-    }
-    holds("sphere_tangency", {f, "of-scene"}, std::nullopt);
+    worst_holds("sphere_tangency", "of-scene", "srefl_sphere_tangency(in1.xyz, in2.xyz, in2.w)", in,
+                [&](const GlslInput& g, vec4 got) {
+                    const dvec3 L = d3(g[1]), C = d3(g[2]);
+                    const ref::TangencyCircle t = ref::sphere_tangency(L, C, g[2].w);
+                    const double e = std::max(glm::length(d3(got) - t.center), std::abs(got.w - t.radius));
+                    return e / glm::length(L - C);
+                });
 }
 
 TEST(HeaderErrors_GL, sphere_virtual_light_paper) {
     SREFL_REQUIRE_CONTEXT();
     const auto in = sphere_inputs(29);
-    const auto got = run("srefl_sphere_virtual_light_paper(in1.xyz, in2.xyz, in2.w)", "sphere_virtual_light_paper", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) {
-        const dvec3 L = d3(in[k][1]), C = d3(in[k][2]);
-        f = std::max(f, glm::length(d3(got[k]) - ref::sphere_virtual_light_paper(L, C, in[k][2].w)) / glm::length(L - C));
-    }
-    holds("sphere_virtual_light_paper", {f, "of-scene"}, std::nullopt);
+    worst_holds("sphere_virtual_light_paper", "of-scene", "srefl_sphere_virtual_light_paper(in1.xyz, in2.xyz, in2.w)", in,
+                [&](const GlslInput& g, vec4 got) {
+                    const dvec3 L = d3(g[1]), C = d3(g[2]);
+                    return glm::length(d3(got) - ref::sphere_virtual_light_paper(L, C, g[2].w)) / glm::length(L - C);
+                });
 }
 
 TEST(HeaderErrors_GL, circle_patch_paper) {
@@ -1366,13 +1284,11 @@ TEST(HeaderErrors_GL, circle_patch_paper) {
         g[0] = g4(dvec3(uni(rng, -1, 1), 2.0 * (1.0 - uni(rng, 0.05, 0.95)), uni(rng, -1, 1))), g[1] = g4(P, uni(rng, 0.1, 1.0));
         return true;
     });
-    const auto got = run("srefl_circle_patch_paper(in0.xyz, in1.xyz, in1.w)", "circle_patch_paper", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) {
-        const dvec3 w = ref::circle_patch_paper(d3(in[k][0]), d3(in[k][1]), in[k][1].w);
-        f = std::max(f, glm::length(d3(got[k]) - w) / w.z);
-    }
-    holds("circle_patch_paper", {f, "rel"}, std::nullopt);
+    worst_holds("circle_patch_paper", "rel", "srefl_circle_patch_paper(in0.xyz, in1.xyz, in1.w)", in,
+                [&](const GlslInput& g, vec4 got) {
+                    const dvec3 w = ref::circle_patch_paper(d3(g[0]), d3(g[1]), g[1].w);
+                    return glm::length(d3(got) - w) / w.z;
+                });
 }
 
 // =================================================================================================
@@ -1581,22 +1497,18 @@ std::vector<GlslInput> overlaps(unsigned seed, bool crossing_only) {
 TEST(HeaderErrors_GL, disc_overlap_fraction) {
     SREFL_REQUIRE_CONTEXT();
     const auto in = overlaps(32, false);
-    const auto got = run("srefl_disc_overlap_fraction(in0.x, in0.y, in0.z)", "disc_overlap_fraction", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) f = std::max(f, std::abs(got[k].x - ref::disc_overlap_fraction(in[k][0].x, in[k][0].y, in[k][0].z)));
-    holds("disc_overlap_fraction", {f, "abs"}, std::nullopt);
+    worst_holds("disc_overlap_fraction", "abs", "srefl_disc_overlap_fraction(in0.x, in0.y, in0.z)", in,
+                [&](const GlslInput& g, vec4 got) { return std::abs(got.x - ref::disc_overlap_fraction(g[0].x, g[0].y, g[0].z)); });
 }
 
 TEST(HeaderErrors_GL, disc_overlap_chord_offset) {
     SREFL_REQUIRE_CONTEXT();
     const auto in = overlaps(33, true);
-    const auto got = run("srefl_disc_overlap_chord_offset(in0.x, in0.y, in0.z)", "disc_overlap_chord_offset", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) {
-        const double d = in[k][0].x, ri = in[k][0].y, rj = in[k][0].z;
-        f = std::max(f, std::abs(got[k].x - ref::disc_overlap_chord_offset(d, ri, rj)) / std::min(ri, rj));
-    }
-    holds("disc_overlap_chord_offset", {f, "rel"}, std::nullopt);
+    worst_holds("disc_overlap_chord_offset", "rel", "srefl_disc_overlap_chord_offset(in0.x, in0.y, in0.z)", in,
+                [&](const GlslInput& g, vec4 got) {
+                    const double d = g[0].x, ri = g[0].y, rj = g[0].z;
+                    return std::abs(got.x - ref::disc_overlap_chord_offset(d, ri, rj)) / std::min(ri, rj);
+                });
 }
 
 TEST(HeaderErrors_GL, circular_segment) {
@@ -1607,10 +1519,8 @@ TEST(HeaderErrors_GL, circular_segment) {
         const double u = (k + 0.5) / 20000, theta = M_PI * (u < 0.5 ? std::pow(2 * u, 3) / 2 : 1 - std::pow(2 - 2 * u, 3) / 2);
         in.push_back({vec4(float(std::sin(theta)), float(std::cos(theta)), 0.0f, 0.0f)});
     }
-    const auto got = run("srefl_circular_segment(in0.x, in0.y)", "circular_segment", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) f = std::max(f, std::abs(got[k].x - ref::circular_segment(in[k][0].x, in[k][0].y)));
-    holds("circular_segment", {f, "abs"}, std::nullopt);
+    worst_holds("circular_segment", "abs", "srefl_circular_segment(in0.x, in0.y)", in,
+                [&](const GlslInput& g, vec4 got) { return std::abs(got.x - ref::circular_segment(g[0].x, g[0].y)); });
 }
 
 TEST(HeaderErrors_GL, halfplane_disc_fraction) {
@@ -1618,10 +1528,8 @@ TEST(HeaderErrors_GL, halfplane_disc_fraction) {
     std::vector<GlslInput> in;
     for (double h : {1e-3, 1.0, 1e3})
         for (int k = 0; k <= 10000; ++k) in.push_back({vec4(float(h * (-1.1 + 2.2 * k / 10000)), float(h), 0.0f, 0.0f)});
-    const auto got = run("srefl_halfplane_disc_fraction(in0.x, in0.y)", "halfplane_disc_fraction", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k) f = std::max(f, std::abs(got[k].x - ref::halfplane_disc_fraction(in[k][0].x, in[k][0].y)));
-    holds("halfplane_disc_fraction", {f, "abs"}, std::nullopt);
+    worst_holds("halfplane_disc_fraction", "abs", "srefl_halfplane_disc_fraction(in0.x, in0.y)", in,
+                [&](const GlslInput& g, vec4 got) { return std::abs(got.x - ref::halfplane_disc_fraction(g[0].x, g[0].y)); });
 }
 
 // Lenses with h/rc from 1e-4 to 3, t over [-h, h], the weight's slope and curvature as the
@@ -1634,11 +1542,8 @@ TEST(HeaderErrors_GL, disc_rim_fraction) {
         g[1] = vec4(float(uni(rng, 0.0, 0.5) / (h * h)), 0.0f, 0.0f, 0.0f);
         return true;
     });
-    const auto got = run("srefl_disc_rim_fraction(in0.x, in0.y, in0.z, in0.w, in1.x)", "disc_rim_fraction", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k)
-        f = std::max(f, std::abs(got[k].x - ref::disc_rim_fraction(in[k][0].x, in[k][0].y, in[k][0].z, in[k][0].w, in[k][1].x)));
-    holds("disc_rim_fraction", {f, "abs"}, std::nullopt);
+    worst_holds("disc_rim_fraction", "abs", "srefl_disc_rim_fraction(in0.x, in0.y, in0.z, in0.w, in1.x)", in,
+                [&](const GlslInput& g, vec4 got) { return std::abs(got.x - ref::disc_rim_fraction(g[0].x, g[0].y, g[0].z, g[0].w, g[1].x)); });
 }
 
 // As DiscRim_GL: rims of radius 0.3 to 1 seen from receivers 2 below, the chart's axis within
@@ -2007,11 +1912,8 @@ TEST(HeaderErrors_GL, fresnel_schlick) {
         g[0] = vec4(float(uni(rng, 0, 1)), float(uni(rng, 0, 1)), 0.0f, 0.0f);
         return true;
     });
-    const auto got = run("srefl_fresnel_schlick(in0.x, in0.y)", "fresnel_schlick", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k)
-        f = std::max(f, std::abs(got[k].x - ref::fresnel_schlick(double(in[k][0].x), double(in[k][0].y))));
-    holds("fresnel_schlick", {f, "abs"}, std::nullopt);
+    worst_holds("fresnel_schlick", "abs", "srefl_fresnel_schlick(in0.x, in0.y)", in,
+                [&](const GlslInput& g, vec4 got) { return std::abs(got.x - ref::fresnel_schlick(double(g[0].x), double(g[0].y))); });
 }
 
 TEST(HeaderErrors_GL, fresnel_complex) {
@@ -2022,11 +1924,8 @@ TEST(HeaderErrors_GL, fresnel_complex) {
         g[0] = vec4(float(uni(rng, 0.2, 4.0)), float(uni(rng, 0, 1) < 0.3 ? 0.0 : uni(rng, 0, 5)), float(uni(rng, 0, 1)), 0.0f);
         return true;
     });
-    const auto got = run("srefl_fresnel_complex(in0.x, in0.y, in0.z)", "fresnel_complex", in);
-    double f = 0.0;
-    for (size_t k = 0; k < in.size(); ++k)
-        f = std::max(f, std::abs(got[k].x - ref::fresnel_complex(double(in[k][0].x), double(in[k][0].y), double(in[k][0].z))));
-    holds("fresnel_complex", {f, "abs"}, std::nullopt);
+    worst_holds("fresnel_complex", "abs", "srefl_fresnel_complex(in0.x, in0.y, in0.z)", in,
+                [&](const GlslInput& g, vec4 got) { return std::abs(got.x - ref::fresnel_complex(double(g[0].x), double(g[0].y), double(g[0].z))); });
 }
 
 // Three frustums (a cylinder-like can, a lamp shade, a cone with an apex) under lights beside and
