@@ -8,21 +8,8 @@ set -u
 SREFL="$1"
 D="$(mktemp -d)"
 trap 'rm -rf "$D"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# row CODE 'EXPECTED STDERR LINE' CMD...: exit CODE and stderr exactly that one line.
-row() {
-    local code="$1" line="$2"
-    shift 2
-    timeout 60 "$@" >"$D/out" 2>"$D/err"
-    local rc=$?
-    [ "$rc" -eq "$code" ] || { fail "$* -> exit $rc, expected $code: $(head -c 300 "$D/err" | cat -v)"; return 1; }
-    [ "$(wc -l <"$D/err")" -eq 1 ] || { fail "$* -> stderr is not one line: $(cat -v "$D/err")"; return 1; }
-    [ "$(cat "$D/err")" = "$line" ] || { fail "$* -> stderr \"$(cat -v "$D/err")\", expected \"$line\""; return 1; }
-    LC_ALL=C grep -q '[^[:print:]]' "$D/err" && { fail "$* -> stderr holds unprintable bytes: $(cat -v "$D/err")"; return 1; }
-    return 0
-}
+DIR="$D"  # cli_expect.sh's folder
+source "$(dirname "${BASH_SOURCE[0]}")/../support/cli_expect.sh"
 
 s() { printf '%s' "$2" >"$D/$1.json"; }  # s NAME JSON
 disc='{"type": "circle", "center": [0, 2, 0], "radius": 0.5}'

@@ -8,19 +8,8 @@ set -u
 SREFL="$1"
 D="$(mktemp -d)"
 trap 'rm -rf "$D"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# row CODE 'EXPECTED STDERR LINE' CMD...: exit CODE and stderr exactly that one line.
-row() {
-    local code="$1" line="$2"
-    shift 2
-    timeout 60 "$@" >"$D/out" 2>"$D/err"
-    local rc=$?
-    [ "$rc" -eq "$code" ] || { fail "$* -> exit $rc, expected $code: $(head -c 300 "$D/err" | cat -v)"; return 1; }
-    [ "$(cat "$D/err")" = "$line" ] || { fail "$* -> stderr \"$(cat -v "$D/err")\", expected \"$line\""; return 1; }
-    return 0
-}
+DIR="$D"  # cli_expect.sh's folder
+source "$(dirname "${BASH_SOURCE[0]}")/../support/cli_expect.sh"
 s() { printf '%s' "$2" >"$D/$1.json"; }  # s NAME JSON
 cone() {  # cone 'EXTRA FIELDS' -> a scene with one cone (light beside it, outside)
     printf '{"light": {"position": [1.5, 1, 0]}, "objects": [{"type": "cone", "center": [0, 2, 0], %s}]}' "$1"
