@@ -69,10 +69,8 @@ std::optional<int> measure_loop_passes(GLuint chunk_program, const FloorGrid& gr
     return fewest <= 1.0f ? kLoopCap : kLoopCap - int(fewest);
 }
 
-std::string loop_budget_message(int passes) {
-    return "objects: one evaluation of this scene's light x object terms (with their occlusion tests) takes " +
-           std::string(passes >= kLoopCap ? "at least " : "") + std::to_string(passes) +
-           " loop passes, and this OpenGL driver (Mesa's llvmpipe) ends a fragment's loops after " +
+std::string loop_budget_message(const std::string& what) {
+    return "objects: " + what + ", and this OpenGL driver (Mesa's llvmpipe) ends a fragment's loops after " +
            std::to_string(kLoopCap) + " in all: fewer lights x objects, or \"occlusion\": false";
 }
 

@@ -53,7 +53,8 @@ std::optional<int> measure_loop_passes(GLuint chunk_program, const FloorGrid& gr
 // srefl_map_census, the state's unit); the program in use.
 void set_map_run(GLuint chunk_program, const MapRun& run, bool last, int census_trips = 0);
 
-// The refusal's text: what one evaluation spends against the cap.
-std::string loop_budget_message(int passes);
+// The refusal's text, every pass's: `what` (in words: what ran out, or what one evaluation
+// spends) against the cap.
+std::string loop_budget_message(const std::string& what);
 
 }  // namespace srefl

@@ -58,7 +58,10 @@ MapPass::MapPass(const Scene& scene, Method method, const FloorGrid& grid, MapPa
         passes = measure_loop_passes(program_.get(), grid, origin);
         if (passes) {
             per_draw_ = srefl::samples_per_draw(*passes);
-            if (per_draw_ == 0) throw LoopBudgetError(loop_budget_message(*passes));
+            if (per_draw_ == 0)
+                throw LoopBudgetError(loop_budget_message(
+                    "one evaluation of this scene's light x object terms (with their occlusion tests) takes " +
+                    std::string(*passes >= kLoopCap ? "at least " : "") + std::to_string(*passes) + " loop passes"));
         } else {
             program_ = link(FloorStage::map_fragment);
         }
@@ -239,8 +242,7 @@ Image MapPass::read() {
     // missed a costlier path. Shorter runs, down to one sample a draw, before giving up.
     if (per_draw_ > 0 && *std::min_element(image.pixels.begin(), image.pixels.end()) < 0.0f) {
         if (per_draw_ == 1)
-            throw LoopBudgetError("objects: a single sample of this scene's terms ran out of the OpenGL driver's " +
-                                  std::to_string(kLoopCap) + " loop passes (Mesa's llvmpipe)");
+            throw LoopBudgetError(loop_budget_message("a single sample of this scene's terms ran out of loop passes"));
         per_draw_ = std::max(1, per_draw_ / 2);
         draw();
         return read();

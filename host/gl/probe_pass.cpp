@@ -115,8 +115,7 @@ std::vector<float> ProbePass::render(const Group& group) {
     all.resize(count);  // member i is pixel i of the row-major target
     for (float e : all)
         if (e < 0.0f)
-            throw LoopBudgetError("objects: a receiver's terms ran out of the OpenGL driver's " + std::to_string(kLoopCap) +
-                                  " loop passes (Mesa's llvmpipe): fewer lights x objects, or \"occlusion\": false");
+            throw LoopBudgetError(loop_budget_message("a receiver's terms ran out of loop passes"));
     return all;
 }
 
