@@ -33,10 +33,11 @@ bool ball_meets_light_cone(glm::dvec3 B, double rb, glm::dvec3 L, glm::dvec3 M, 
     return best < 1e-9 * (glm::length(B - L) + glm::length(M - L) + rb + rm);  // slack for the search's rounding
 }
 
-// Whether the ball (B, rb) meets the points (1 - t) S + t F, S in the ball (M, rm), F in the
-// floor rectangle: for each t a flat rectangle (1 - t) M + t Rect grown by (1 - t) rm. The
-// distance from B to the rectangle is convex in t (the rectangles are the slices of one convex
-// set in (t, p)), so the signed distance is too.
+}  // namespace
+
+// For each t a flat rectangle (1 - t) M + t Rect grown by (1 - t) rm. The distance from B to the
+// rectangle is convex in t (the rectangles are the slices of one convex set in (t, p)), so the
+// signed distance is too.
 bool ball_meets_floor_fan(glm::dvec3 B, double rb, glm::dvec3 M, double rm, double x0, double z0, double x1, double z1) {
     auto g = [&](double t) {
         const double s = 1.0 - t;
@@ -48,8 +49,6 @@ bool ball_meets_floor_fan(glm::dvec3 B, double rb, glm::dvec3 M, double rm, doub
     const double scale = glm::length(B - M) + std::abs(x1 - x0) + std::abs(z1 - z0) + std::abs(x0) + std::abs(z0) + rb + rm;
     return convex_minimum(g) < 1e-9 * scale;
 }
-
-}  // namespace
 
 double bounding_radius(const Object& o) {
     if (o.type == ObjectType::cone) return std::hypot(std::max(o.radius, o.radius1), 0.5 * o.height);

@@ -15,6 +15,10 @@ namespace srefl {
 bool blocker_may_meet_term(const Light& light, const Object& mirror, const Object& blocker, double x0, double z0,
                            double x1, double z1);
 
+// Whether the ball (B, rb) meets the points (1 - t) S + t F, S in the ball (M, rm), F in the floor
+// rectangle [x0, x1] x [z0, z1], t in [0, 1] (a mirror's paths to the floor; a sized light's rays).
+bool ball_meets_floor_fan(glm::dvec3 B, double rb, glm::dvec3 M, double rm, double x0, double z0, double x1, double z1);
+
 // The bounding sphere's radius of an object around its center (a cylinder's half-diagonal).
 double bounding_radius(const Object& o);
 
