@@ -3,9 +3,18 @@
 #include <glm/geometric.hpp>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace srefl::ref {
+namespace {
 
+// The lines both tests share, for the mirror plane through P with unit normal n: nullopt where no
+// path reflects at F (the forms give 0), else the reflection point Q0 - P and the blur's reach
+// from Q0, infinite where the light's cone does not close on the plane (m^2 <= 0 or NaN: near).
+struct FloorBand {
+    glm::dvec3 q;
+    double reach;
+};
 std::optional<FloorBand> floor_band(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double rho, glm::dvec3 P,
                                     glm::dvec3 n) {
     const double a = glm::dot(L - P, n), b = glm::dot(F - P, n);
@@ -20,17 +29,18 @@ std::optional<FloorBand> floor_band(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, 
     const glm::dvec3 dQy = (1.0 - s) * Fy + (g * glm::dot(Fy, n)) * v;
     const double vn = glm::dot(v, n), vt2 = std::max(d2 - vn * vn, 0.0);
     const double m2 = (std::abs(vn) - rho) * (std::abs(vn) + rho);
-    if (!(m2 > 0.0)) return FloorBand{q, 0.0, true};
+    if (!(m2 > 0.0)) return FloorBand{q, INFINITY};
     const double reach = (std::abs(b) * std::sqrt(vt2 + m2) + std::abs(s) * rho * std::sqrt(vt2)) * rho / m2 +
                          std::sqrt((glm::dot(dQx, dQx) + glm::dot(dQy, dQy)) / 3.0);
-    return FloorBand{q, reach, false};
+    return FloorBand{q, reach};
 }
+
+}  // namespace
 
 bool floor_circle_near(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L, double rho, glm::dvec3 P, glm::dvec3 n,
                        double r) {
     const std::optional<FloorBand> band = floor_band(F, Fx, Fy, L, rho, P, n);
     if (!band) return false;
-    if (band->open) return true;
     return !(std::abs(glm::length(band->q) - r) > 1.001 * band->reach + 1e-5 * r);
 }
 
@@ -42,7 +52,6 @@ bool floor_polygon_near(glm::dvec3 F, glm::dvec3 Fx, glm::dvec3 Fy, glm::dvec3 L
     const glm::dvec3 n = glm::normalize(glm::cross(V[1] - V[0], V[2] - V[0]));
     const std::optional<FloorBand> band = floor_band(F, Fx, Fy, L, rho, P, n);
     if (!band) return false;
-    if (band->open) return true;
     glm::dvec3 area(0.0);
     for (size_t i = 0; i < count; ++i) area += glm::cross(V[i] - P, V[(i + 1) % count] - P);
     const double orientation = glm::dot(area, n) > 0.0 ? 1.0 : -1.0;
