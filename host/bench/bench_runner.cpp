@@ -45,6 +45,19 @@ void print(const BenchRow& r) {
     std::fprintf(stderr, "\n");
 }
 
+// The scene's baseline row (the pass with no object, timed first; its shader where `pass`), added
+// and printed.
+BenchRow baseline_row(const BenchScene& s, const FloorGrid& grid, const FrameTime& time, const MapPass* pass,
+                      std::vector<BenchRow>& rows) {
+    BenchRow base = row_of(s, "baseline", grid);
+    base.time = time;
+    base.baseline_ms = base.time.median_ms;
+    if (pass) base.shader = pass->variant();
+    rows.push_back(base);
+    print(base);
+    return base;
+}
+
 // The real-time floor pass's options (one evaluation a fragment), each named.
 MapPassOptions real_time(bool cull = true) {
     MapPassOptions o;
@@ -97,12 +110,7 @@ void accuracy_scene(const BenchScene& s, const BenchOptions& o, const Timing& ti
          [&] { base_direct.draw(); }, [&] { paper_direct.draw(); }, [&] { exact_direct.draw(); },
          [&] { exact_cut.draw(); }, [&] { exact_1.draw(); }, [&] { exact_3.draw(); }},
         timing.warmup, timing.min_reps, timing.max_reps, 9 * timing.budget_s);
-    BenchRow base = row_of(s, "baseline", grid);
-    base.time = times[0];
-    base.baseline_ms = base.time.median_ms;
-    base.shader = base_pass.variant();
-    rows.push_back(base);
-    print(base);
+    const BenchRow base = baseline_row(s, grid, times[0], &base_pass, rows);
     for (Method m : {Method::paper, Method::exact}) {
         BenchRow r = row_of(s, to_string(m), grid);
         const MapPass& timed = m == Method::paper ? paper_pass : exact_pass;
@@ -212,12 +220,7 @@ void edge_scene(const BenchScene& s, const BenchOptions& o, const Timing& timing
         }
     const std::vector<FrameTime> times =
         time_interleaved(draws, timing.warmup, timing.min_reps, timing.max_reps, double(draws.size()) * timing.budget_s);
-    BenchRow base = row_of(s, "baseline", grid);
-    base.time = times[0];
-    base.baseline_ms = base.time.median_ms;
-    base.shader = base_pass.variant();
-    rows.push_back(base);
-    print(base);
+    const BenchRow base = baseline_row(s, grid, times[0], &base_pass, rows);
     size_t k = 0;
     for (Method m : methods) {
         const Image reference = MapPass(s.scene, m, error_grid).render();  // the refined pixel means
@@ -313,11 +316,7 @@ void composition_scene(const BenchScene& s, const BenchOptions& o, const Timing&
     }
     const std::vector<FrameTime> times =
         time_interleaved(draws, timing.warmup, timing.min_reps, timing.max_reps, 4 * timing.budget_s);
-    BenchRow base = row_of(s, "baseline", grid);
-    base.time = times[0];
-    base.baseline_ms = base.time.median_ms;
-    rows.push_back(base);
-    print(base);
+    const BenchRow base = baseline_row(s, grid, times[0], nullptr, rows);
     for (int k = 0; k < 3; ++k) {
         BenchRow r = row_of(s, "exact", grid);
         r.variant = variants[k].name;
@@ -351,12 +350,7 @@ void occlusion_scene(const BenchScene& s, const BenchOptions& o, const Timing& t
     const std::vector<FrameTime> times = time_interleaved(
         {[&] { base_pass.draw(); }, [&] { pairs_pass.draw(); }, [&] { every_pass.draw(); }, [&] { off_pass.draw(); }},
         timing.warmup, timing.min_reps, timing.max_reps, 4 * timing.budget_s);
-    BenchRow base = row_of(s, "baseline", grid);
-    base.time = times[0];
-    base.baseline_ms = base.time.median_ms;
-    base.shader = base_pass.variant();
-    rows.push_back(base);
-    print(base);
+    const BenchRow base = baseline_row(s, grid, times[0], &base_pass, rows);
     const struct {
         const char* variant;
         const MapPass& timed;
