@@ -21,6 +21,7 @@
 #define VK_NO_PROTOTYPES  // every entry point from the loader the child opens
 #include <vulkan/vulkan.h>
 #define SREFL_HAS_VULKAN_HEADERS 1
+#include "vk/pipeline_state.hpp"
 #endif
 
 namespace srefl::vk {
@@ -208,60 +209,16 @@ std::string pipeline_stats(const Device& d, const std::vector<uint32_t>& vertex,
     // A float attachment of the output's width at each location the fragment shader writes.
     std::vector<VkFormat> formats;
     for (int c : fs_.output_components) formats.push_back(c == 0 ? VK_FORMAT_UNDEFINED : float_format(c));
-    std::vector<VkPipelineColorBlendAttachmentState> blends(formats.size());
-    for (auto& b : blends) b.colorWriteMask = 0xf;
     VkPipelineRenderingCreateInfo rendering{};
     rendering.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO;
     rendering.colorAttachmentCount = uint32_t(formats.size());
     rendering.pColorAttachmentFormats = formats.data();
-
-    VkPipelineShaderStageCreateInfo stages[2] = {};
-    stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = module(vertex);
-    stages[0].pName = "main";
-    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = module(fragment);
-    stages[1].pName = "main";
-    VkPipelineVertexInputStateCreateInfo vertex_input{};
-    vertex_input.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
-    VkPipelineInputAssemblyStateCreateInfo assembly{};
-    assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkViewport viewport{0.0f, 0.0f, 256.0f, 256.0f, 0.0f, 1.0f};
-    VkRect2D scissor{{0, 0}, {256, 256}};
-    VkPipelineViewportStateCreateInfo viewport_state{};
-    viewport_state.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
-    viewport_state.viewportCount = 1;
-    viewport_state.pViewports = &viewport;
-    viewport_state.scissorCount = 1;
-    viewport_state.pScissors = &scissor;
-    VkPipelineRasterizationStateCreateInfo raster{};
-    raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo multisample{};
-    multisample.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-    VkPipelineColorBlendStateCreateInfo blend{};
-    blend.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
-    blend.attachmentCount = uint32_t(blends.size());
-    blend.pAttachments = blends.data();
-    VkGraphicsPipelineCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
-    info.pNext = &rendering;
-    info.flags = VK_PIPELINE_CREATE_CAPTURE_STATISTICS_BIT_KHR;
-    info.stageCount = 2;
-    info.pStages = stages;
-    info.pVertexInputState = &vertex_input;
-    info.pInputAssemblyState = &assembly;
-    info.pViewportState = &viewport_state;
-    info.pRasterizationState = &raster;
-    info.pMultisampleState = &multisample;
-    info.pColorBlendState = &blend;
-    info.layout = layout;
+    const VkShaderModule vertex_module = module(vertex), fragment_module = module(fragment);
+    FullscreenPipeline state(vertex_module, fragment_module, {256, 256}, formats.size(), layout);
+    state.info.pNext = &rendering;
+    state.info.flags = VK_PIPELINE_CREATE_CAPTURE_STATISTICS_BIT_KHR;
     VkPipeline pipeline;
-    SREFL_VK(d.vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    SREFL_VK(d.vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &state.info, nullptr, &pipeline));
 
     VkPipelineInfoKHR pipeline_info{};
     pipeline_info.sType = VK_STRUCTURE_TYPE_PIPELINE_INFO_KHR;

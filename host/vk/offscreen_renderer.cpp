@@ -1,5 +1,6 @@
 #include "vk/offscreen_renderer.hpp"
 
+#include "vk/pipeline_state.hpp"
 #include "vk/spirv_dont_unroll.hpp"
 
 #include <vulkan/vulkan.h>
@@ -301,57 +302,12 @@ std::vector<float> OffscreenRenderer::draw(const std::vector<uint32_t>& vertex_s
     }
 
     // The pipeline: no vertex input, one triangle, the whole image as viewport.
-    VkPipelineShaderStageCreateInfo stages[2] = {};
-    stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = d.shader(d.dont_unroll ? spirv_dont_unroll(vertex_spirv) : vertex_spirv, cleanup);
-    stages[0].pName = "main";
-    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = d.shader(d.dont_unroll ? spirv_dont_unroll(fragment_spirv) : fragment_spirv, cleanup);
-    stages[1].pName = "main";
-    VkPipelineVertexInputStateCreateInfo vertex_input{};
-    vertex_input.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
-    VkPipelineInputAssemblyStateCreateInfo assembly{};
-    assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
-    VkRect2D scissor{{0, 0}, extent};
-    VkPipelineViewportStateCreateInfo viewport_state{};
-    viewport_state.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
-    viewport_state.viewportCount = 1;
-    viewport_state.pViewports = &viewport;
-    viewport_state.scissorCount = 1;
-    viewport_state.pScissors = &scissor;
-    VkPipelineRasterizationStateCreateInfo raster{};
-    raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = VK_CULL_MODE_NONE;
-    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-    raster.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo multisample{};
-    multisample.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-    VkPipelineColorBlendAttachmentState blend_attachment{};
-    blend_attachment.colorWriteMask =
-        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-    VkPipelineColorBlendStateCreateInfo blend{};
-    blend.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
-    blend.attachmentCount = 1;
-    blend.pAttachments = &blend_attachment;
-    VkGraphicsPipelineCreateInfo pipeline_info{};
-    pipeline_info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
-    pipeline_info.stageCount = 2;
-    pipeline_info.pStages = stages;
-    pipeline_info.pVertexInputState = &vertex_input;
-    pipeline_info.pInputAssemblyState = &assembly;
-    pipeline_info.pViewportState = &viewport_state;
-    pipeline_info.pRasterizationState = &raster;
-    pipeline_info.pMultisampleState = &multisample;
-    pipeline_info.pColorBlendState = &blend;
-    pipeline_info.layout = layout;
-    pipeline_info.renderPass = pass;
+    const VkShaderModule vertex_module = d.shader(d.dont_unroll ? spirv_dont_unroll(vertex_spirv) : vertex_spirv, cleanup);
+    const VkShaderModule fragment_module = d.shader(d.dont_unroll ? spirv_dont_unroll(fragment_spirv) : fragment_spirv, cleanup);
+    FullscreenPipeline state(vertex_module, fragment_module, extent, 1, layout);
+    state.info.renderPass = pass;
     VkPipeline pipeline;
-    SREFL_VK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &pipeline));
+    SREFL_VK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &state.info, nullptr, &pipeline));
     cleanup.add([=] { vkDestroyPipeline(dev, pipeline, nullptr); });
 
     // Record: the pass, then the image into a host-visible buffer.
@@ -377,7 +333,7 @@ std::vector<float> OffscreenRenderer::draw(const std::vector<uint32_t>& vertex_s
     pass_begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
     pass_begin.renderPass = pass;
     pass_begin.framebuffer = framebuffer;
-    pass_begin.renderArea = scissor;
+    pass_begin.renderArea = state.scissor;
     pass_begin.clearValueCount = 1;
     pass_begin.pClearValues = &clear;
     vkCmdBeginRenderPass(cmd, &pass_begin, VK_SUBPASS_CONTENTS_INLINE);
