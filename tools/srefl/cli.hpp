@@ -57,12 +57,14 @@ void check_gpu_limits(const std::string& path, const Scene& scene, Method method
 // compute it with the double reference (as --cpu), saying so once on stderr. Where none may block
 // another the GPU draws cones exactly.
 bool cones_take_reference(const Scene& scene, const char* command, const FloorGrid* extent);
-// The same test, saying nothing.
-bool cones_may_occlude(const Scene& scene, const FloorGrid* extent);
+// The same for a cone with Fresnel, whose factor the GPU passes do not take yet (any method).
+// cones_beyond_gpu: why the reference must compute the scene (the occlusion or the Fresnel
+// factor), or nullptr, saying nothing.
+const char* cones_beyond_gpu(const Scene& scene, const FloorGrid* extent);
 // The window has no reference to fall back on: a scene where cones_take_reference would hold
 // (whatever the method: key 2 switches to the exact one) is a SceneFileError naming the first
 // cone (exit 2).
-void refuse_occluding_cones_in_view(const std::string& path, const Scene& scene);
+void refuse_cones_beyond_gpu_in_view(const std::string& path, const Scene& scene);
 
 int floor_command(Args args);
 int points_command(Args args);

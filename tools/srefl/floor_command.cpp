@@ -63,28 +63,32 @@ void check_floor_gpu_limits(const std::string& path, const Scene& scene, Method 
 
 }  // namespace
 
-bool cones_may_occlude(const Scene& scene, const FloorGrid* extent) {
-    const bool cones = std::any_of(scene.objects.begin(), scene.objects.end(),
-                                   [](const Object& o) { return o.type == ObjectType::cone; });
+const char* cones_beyond_gpu(const Scene& scene, const FloorGrid* extent) {
+    auto is_cone = [](const Object& o) { return o.type == ObjectType::cone; };
+    if (std::any_of(scene.objects.begin(), scene.objects.end(),
+                    [&](const Object& o) { return is_cone(o) && o.fresnel.kind != FresnelKind::none; }))
+        return "take no cone's Fresnel factor";
     const bool may_occlude = extent ? scene_may_occlude(scene, extent->x0, extent->z0, extent->x1, extent->z1)
                                     : scene.occlusion && scene.objects.size() > 1;
-    return cones && may_occlude;
+    return may_occlude && std::any_of(scene.objects.begin(), scene.objects.end(), is_cone) ? "do not occlude with cones"
+                                                                                         : nullptr;
 }
 
 bool cones_take_reference(const Scene& scene, const char* command, const FloorGrid* extent) {
-    if (!cones_may_occlude(scene, extent)) return false;
-    std::fprintf(stderr, "srefl: %s: note: the GPU passes do not occlude with cones yet: the double reference (--cpu) "
-                         "computes this scene\n", command);
+    const char* why = cones_beyond_gpu(scene, extent);
+    if (!why) return false;
+    std::fprintf(stderr, "srefl: %s: note: the GPU passes %s yet: the double reference (--cpu) computes this scene\n",
+                 command, why);
     return true;
 }
 
-void refuse_occluding_cones_in_view(const std::string& path, const Scene& scene) {
-    if (!cones_may_occlude(scene, nullptr)) return;
+void refuse_cones_beyond_gpu_in_view(const std::string& path, const Scene& scene) {
+    const char* why = cones_beyond_gpu(scene, nullptr);
+    if (!why) return;
     for (size_t i = 0; i < scene.objects.size(); ++i)
         if (scene.objects[i].type == ObjectType::cone)
-            throw SceneFileError(path + ": objects[" + std::to_string(i) +
-                                 "]: the window does not occlude with cones yet in this build (with \"occlusion\": "
-                                 "false it draws them; srefl render draws this scene with the double reference)");
+            throw SceneFileError(path + ": objects[" + std::to_string(i) + "]: the window's GPU passes " + why +
+                                 " yet in this build (srefl render draws this scene with the double reference)");
 }
 
 void check_gpu_limits(const std::string& path, const Scene& scene, Method method, bool context_current) {

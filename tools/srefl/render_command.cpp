@@ -78,8 +78,10 @@ int render_command(Args args) {
     args.expect_empty();
     output_arg("-o", *out);  // before the work, not after it
     // The paper's floor never occludes (the view's GPU draws its cones); exact and splat (drawn
-    // as exact) do.
-    if (!cpu && settings.method != Method::paper && cones_may_occlude(scene, nullptr)) {
+    // as exact) do. A cone's Fresnel factor: no GPU pass takes it, under any method.
+    const char* cones_why = cones_beyond_gpu(scene, nullptr);
+    const bool occlusion_only = cones_why && std::string(cones_why).find("occlude") != std::string::npos;
+    if (!cpu && cones_why && !(occlusion_only && settings.method == Method::paper)) {
         if (settings.reflection_only) throw UsageError("--reflection-only: not on a scene the double reference draws");
         cpu = cones_take_reference(scene, "render", nullptr);
     }

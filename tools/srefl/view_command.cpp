@@ -43,7 +43,7 @@ int view_command(Args args) {
     const std::string path = args.positional("SCENE.json");
     const Scene scene = load_scene_arg(path);
     args.expect_empty();
-    refuse_occluding_cones_in_view(path, scene);
+    refuse_cones_beyond_gpu_in_view(path, scene);
     // Key 2 switches to the exact method at any frame: its limits, whatever the --method. The
     // window's context comes later: its pair blocks are the pass's to check.
     check_gpu_limits(path, scene, Method::exact, false);
