@@ -2,7 +2,7 @@
 // floor. Per fragment the camera ray through the pixel's center meets, nearest first, the floor
 // y = 0, a light sphere, a mirror, or nothing. The floor the ray meets first inside the floor quad
 // is the floor pass's (discarded here); everything else is shaded here: a light sphere its
-// radiance; a mirror the reflected ray's radiance times its reflectance, at most
+// radiance; a mirror the reflected ray's radiance times its reflectance and Fresnel's factor, at most
 // SREFL_TRACE_MAX_REFLECTIONS in all, then the environment; the floor seen in a mirror (or beyond
 // the quad) albedo/pi * (the lights' direct irradiance with the objects' shadows + the reflected
 // irradiance of the same composed functions the floor pass evaluates, srefl_floor_reflected); the
@@ -14,6 +14,8 @@
 //                                             calls (view/trace_*.glsl), then the lights' where
 //                                             some light has a radius
 //   SREFL_HOST_DIRECT_VISIBILITY(F, L, light)  the light's visible fraction from F (1.0: no object)
+//   SREFL_HOST_TRACE_FRESNEL(id, c)            the mirror id's Fresnel factor at c = cos(theta)
+//                                             (view/trace_fresnel.glsl; 1.0: no object has Fresnel)
 #include "lib/point_irradiance.glsl"
 #include "view/view_block.glsl"
 #include "view/trace_block.glsl"
@@ -82,7 +84,7 @@ void main() {
             radiance = throughput * srefl_trace_environment.rgb;
             break;
         }
-        throughput *= h.value;
+        throughput *= h.value * SREFL_HOST_TRACE_FRESNEL(h.id, abs(dot(d, h.n)));
         o += h.t * d;
         d = normalize(reflect(d, h.n));
         skip = h.id;

@@ -137,6 +137,9 @@ std::vector<CatalogShader> shader_catalog(Target target) {
         FloorVariant faces = v;  // cones, and cylinders with their inner faces
         faces.cones = 2, faces.concave_cylinders = true, faces.self_occlusion = true;
         out.push_back({"view_trace_cones_inner_faces", "frag", compose_floor_shader(faces, FloorStage::view_trace_fragment, target)});
+        FloorVariant fresnel = v;  // Fresnel's factor at the mirrors: both formulas, two kinds with it
+        fresnel.fresnel = {true, false, true, false}, fresnel.fresnel_schlick = true, fresnel.fresnel_complex = true;
+        out.push_back({"view_trace_fresnel", "frag", compose_floor_shader(fresnel, FloorStage::view_trace_fragment, target)});
         FloorVariant none;  // no object, point lights: the environment and the floor alone
         none.subsamples = 1;
         out.push_back({"view_trace_empty", "frag", compose_floor_shader(none, FloorStage::view_trace_fragment, target)});

@@ -293,6 +293,21 @@ void append_trace_kinds(const FloorVariant& v, std::ostringstream& defines, std:
     }
     if (!v.direct_shadows) defines << "#define SREFL_HOST_DIRECT_VISIBILITY(F, L, light) 1.0\n";
     defines << "#define SREFL_HOST_TRACE_OBJECTS(o, d, skip, t0, h)" << calls << "\n";
+    // Fresnel's factor at a mirror the ray meets: SreflFresnel's layout (draw_list's
+    // fresnel_offsets: each kind with Fresnel in turn, every object of it), where some kind has it.
+    const int counts[4] = {v.circles, v.spheres, v.polygons, v.cylinders};
+    std::string at;
+    for (int kind = 0, next = 0; kind < 4; ++kind) {
+        at += std::string(kind ? ", " : "") + std::to_string(v.fresnel[size_t(kind)] ? next : -1);
+        if (v.fresnel[size_t(kind)]) next += counts[kind];
+    }
+    if (std::find(v.fresnel.begin(), v.fresnel.end(), true) == v.fresnel.end()) {
+        defines << "#define SREFL_HOST_TRACE_FRESNEL(id, c) 1.0\n";
+    } else {
+        defines << "#define SREFL_HOST_TRACE_FRESNEL_AT ivec4(" << at << ")\n"
+                << "#define SREFL_HOST_TRACE_FRESNEL(id, c) srefl_trace_fresnel(id, c)\n";
+        append_resolved("view/trace_fresnel.glsl", seen, body);
+    }
 }
 
 // Objects that block each other (docs/physics.md "Occlusion"): a variant with occlusion_mirrors

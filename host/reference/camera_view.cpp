@@ -3,6 +3,7 @@
 #include "reference/circle.hpp"
 #include "reference/cone.hpp"
 #include "reference/floor_map.hpp"
+#include "reference/fresnel.hpp"
 #include "reference/occlusion.hpp"
 
 #include <algorithm>
@@ -321,7 +322,9 @@ glm::dvec3 view_ray_radiance(const Scene& scene, Method method, glm::dvec3 o, gl
         }
         case HitKind::mirror: {
             if (reflections == kViewMaxReflections) return throughput * scene.environment;
-            throughput *= scene.objects[size_t(h.index)].reflectance;
+            // Fresnel at the angle between the ray and the mirror's normal (1 without "fresnel").
+            const Object& m = scene.objects[size_t(h.index)];
+            throughput *= m.reflectance * fresnel_factor(m.fresnel, std::abs(glm::dot(d, h.normal)));
             o += h.t * d;
             d = glm::normalize(d - 2.0 * glm::dot(d, h.normal) * h.normal);
             skip = h.index;

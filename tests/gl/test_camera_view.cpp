@@ -185,6 +185,33 @@ TEST(CameraView_GL, OpenTubesInsideMatchTheReference) {
     expect_close("open tubes, insides seen", srefl::parse_scene(kTubes), 32, 24, 3, kTubeBound);
 }
 
+// Fresnel in every kind that takes it on the GPU: a Schlick disc, a gold-like sphere (n, k), a
+// glass plate and a glass tube on both faces, beside a disc without Fresnel (its kind's factor 1),
+// seen from low and beside so that the angles run from near-normal to grazing.
+const char* kFresnel = R"({
+  "light": {"position": [0.2, 0.8, 0.3], "intensity": 3.0},
+  "objects": [
+    {"type": "circle", "center": [-1.0, 1.8, 0.0], "normal": [0.3, -1, 0], "radius": 0.5, "reflectance": 0.05, "fresnel": "schlick"},
+    {"type": "circle", "center": [1.0, 2.4, -0.8], "normal": [0, -1, 0.2], "radius": 0.4, "reflectance": 0.7},
+    {"type": "sphere", "center": [0.9, 1.7, 0.2], "radius": 0.45, "fresnel": {"ior": 0.2, "k": 3.4}},
+    {"type": "polygon", "vertices": [[-0.5, 2.6, -0.9], [0.4, 2.5, -0.9], [0.4, 2.7, 0.0], [-0.5, 2.8, 0.0]], "fresnel": {"ior": 1.5}},
+    {"type": "cylinder", "center": [-0.3, 1.2, 0.9], "axis": [1, 0.2, 0.4], "radius": 0.25, "height": 0.8, "side": "both", "fresnel": {"ior": 1.5}}],
+  "environment": [0.2, 0.2, 0.2],
+  "camera": {"position": [2.6, 0.6, 3.0], "target": [0.0, 1.9, 0.0], "fov_deg": 60}})";
+
+TEST(CameraView_GL, FresnelInEachKindMatchesTheReference) {
+    SREFL_REQUIRE_CONTEXT();
+    const srefl::Scene scene = srefl::parse_scene(kFresnel);
+    expect_close("Fresnel in each kind", scene, 32, 24, 3, 1e-5);
+    // The factor shows: without it the same picture differs by far more than the bound.
+    srefl::Scene plain = scene;
+    for (srefl::Object& o : plain.objects) o.fresnel = srefl::Fresnel{};
+    const std::vector<float> with = srefl::ref::view_reference(scene, srefl::Method::exact, 32, 24, 3);
+    const double apart = rel_l1({with, srefl::ref::view_reference(plain, srefl::Method::exact, 32, 24, 3), 32, 24});
+    std::printf("CameraView: Fresnel against none: rel-L1 %.3g\n", apart);
+    EXPECT_GT(apart, 1e-2);
+}
+
 // A light with a size under a chrome sphere, the camera beside and below: the sphere shows the lamp
 // (the glare) and the lit floor, the floor its soft shadow and the reflection.
 const char* kChromeBall = R"({

@@ -95,3 +95,30 @@ TEST(CameraViewFaces, ConeHitsMatchItsRayRoots) {
 }
 
 }  // namespace
+
+// A mirror's Fresnel factor in the camera view, by hand: a horizontal disc at y = 2 facing up,
+// no light, the ray from above at angle theta to the normal; it sees the environment times
+// R F(theta) (Schlick's r0 + (1 - r0)(1 - c)^5 written out here, and glass's unpolarized
+// dielectric Fresnel from Snell's law, not the library's complex-index form).
+TEST(CameraViewFaces, MirrorsTakeFresnelAtTheRaysAngle) {
+    Scene s;
+    Object disc;
+    disc.type = ObjectType::circle, disc.center = dvec3(0.0, 2.0, 0.0), disc.radius = 1.0;
+    disc.normal = dvec3(0.0, 1.0, 0.0), disc.reflectance = 0.9;
+    s.environment = kEnvironment;
+    for (double theta_deg : {0.0, 30.0, 60.0, 85.0}) {
+        const double theta = theta_deg * M_PI / 180.0, c = std::cos(theta);
+        const dvec3 d(std::sin(theta), -c, 0.0), o = dvec3(0.0, 2.0, 0.0) - 1.5 * d;
+        disc.fresnel.kind = FresnelKind::schlick, disc.fresnel.r0 = 0.04;
+        s.objects = {disc};
+        const double schlick = 0.04 + 0.96 * std::pow(1.0 - c, 5.0);
+        expect_radiance(s, o, d, 0.9 * schlick * kEnvironment, "Schlick");
+        disc.fresnel.kind = FresnelKind::complex, disc.fresnel.n = 1.5, disc.fresnel.k = 0.0;
+        s.objects = {disc};
+        const double st = std::sin(theta) / 1.5, ct = std::sqrt(1.0 - st * st);
+        const double rs = (c - 1.5 * ct) / (c + 1.5 * ct), rp = (1.5 * c - ct) / (1.5 * c + ct);
+        const dvec3 got = ref::view_ray_radiance(s, Method::exact, o, d);
+        for (int ch = 0; ch < 3; ++ch)
+            EXPECT_NEAR(got[ch], 0.9 * 0.5 * (rs * rs + rp * rp) * kEnvironment[ch], 1e-14) << "glass at " << theta_deg;
+    }
+}
