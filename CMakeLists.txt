@@ -12,6 +12,11 @@ option(SREFL_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(SREFL_TESTS "Build the tests" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12's SLP vectorizer drops the rounding of double(float(x)) where it pairs two of them (the
+# host's float32 emulation: tests/unit/test_float_rounding.cpp fails with it on).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-tree-slp-vectorize)
+endif()
 if(SREFL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

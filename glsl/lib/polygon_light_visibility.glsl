@@ -14,7 +14,7 @@
 // along a line through an edge's middle; along the diagonal through a corner's shadow):
 // rho/|L - F| 1e-2: 3.8e-6/7.9e-5; 7.2e-5/6.7e-4, 3e-2: 1.4e-4/1.8e-3; 3.1e-4/1.8e-3, 0.1:
 // 1.1e-3/6.1e-3; 1.0e-3/5.0e-3 (the max at 1e-2 the quadrature grid's).
-// Error: float32 <= 5.1e-6 abs (of the fraction, 64^2 maps over the shadow, the light 2 over the
+// Error: float32 <= 7.1e-6 abs (of the fraction, 64^2 maps over the shadow, the light 2 over the
 //   floor, rho/|L - F| 0.01 to 0.3, a square of side 0.6 and a tilted triangle halfway); model <=
 //   2.4e-1 abs (of the fraction against a quadrature over the light's directions, 20^2 maps and a
 //   line of 61 points across each through the blocker's foot, the same cases, worst at 0.3);
