@@ -71,6 +71,15 @@ glm::dvec3 vec3(const json& j, const std::string& field, double limit = kSceneMa
     return {bounded(j[0], field + "[0]", limit), bounded(j[1], field + "[1]", limit), bounded(j[2], field + "[2]", limit)};
 }
 
+// A unit vector from a non-zero vec3: scaled by its largest component first, so a tiny one
+// (1e-300, or a denormal) neither underflows to a zero length nor a huge one overflows.
+glm::dvec3 unit_vector(const json& j, const std::string& field, double limit = kSceneMaxLength) {
+    const glm::dvec3 v = vec3(j, field, limit);
+    const double big = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(big > 0.0)) fail(field, "must not be zero");
+    return glm::normalize(v / big);
+}
+
 const json& required(const json& j, const char* key, const std::string& field) {
     if (!j.contains(key)) fail(field.empty() ? key : field + "." + key, "missing");
     return j.at(key);
@@ -184,11 +193,7 @@ Object parse_object(const json& j, const std::string& field, bool& colour) {
     if (!(o.radius <= kSceneMaxLength)) fail(field + ".radius", "must be <= " + fmt(kSceneMaxLength) + ", is " + fmt(o.radius));
     parse_optics(j, field, o, colour);
     if (j.contains("normal")) {
-        // Any finite length: scaled by its largest component first, so the length cannot overflow.
-        const glm::dvec3 n = vec3(j["normal"], field + ".normal", INFINITY);
-        const double big = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
-        if (!(big > 0.0)) fail(field + ".normal", "must not be zero");
-        o.normal = glm::normalize(n / big);
+        o.normal = unit_vector(j["normal"], field + ".normal", INFINITY);  // any finite length
     }
     return o;
 }
@@ -274,12 +279,7 @@ Object parse_cylinder(const json& j, const std::string& field, bool& colour) {
     o.type = ObjectType::cylinder;
     o.side = parse_side(j, field);
     o.center = vec3(required(j, "center", field), field + ".center");
-    // Normalized as a circle's normal is: scaled by its largest component first, so a tiny axis
-    // (1e-300, or a denormal) neither underflows to a zero length nor a huge one overflows.
-    const glm::dvec3 axis = vec3(required(j, "axis", field), field + ".axis");
-    const double big = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
-    if (!(big > 0.0)) fail(field + ".axis", "must not be zero");
-    o.axis = glm::normalize(axis / big);
+    o.axis = unit_vector(required(j, "axis", field), field + ".axis");
     o.normal = o.axis;  // unused by cylinders; kept a unit vector
     o.radius = number(required(j, "radius", field), field + ".radius");
     if (!(o.radius > 0.0)) fail(field + ".radius", "must be > 0, is " + fmt(o.radius));
@@ -296,10 +296,7 @@ Object parse_cone(const json& j, const std::string& field, bool& colour) {
     Object o;
     o.type = ObjectType::cone;
     o.center = vec3(required(j, "center", field), field + ".center");
-    const glm::dvec3 axis = vec3(required(j, "axis", field), field + ".axis");
-    const double big = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
-    if (!(big > 0.0)) fail(field + ".axis", "must not be zero");
-    o.axis = glm::normalize(axis / big);
+    o.axis = unit_vector(required(j, "axis", field), field + ".axis");
     o.normal = o.axis;  // unused by cones; kept a unit vector
     o.height = number(required(j, "height", field), field + ".height");
     if (!(o.height > 0.0)) fail(field + ".height", "must be > 0, is " + fmt(o.height));

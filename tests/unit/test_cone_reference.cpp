@@ -194,7 +194,9 @@ TEST(ConeReference, EqualRadiiGiveTheCylinder) {
         const double cone = cone_irradiance_receiver(F, N, L, 1.0, C, a, r, r, h, 0.9);
         if (cyl > 0.0) ++lit;
         worst = std::max(worst, std::abs(cone - cyl) / std::max(cyl, 1e-300));
-        if (cyl == 0.0) EXPECT_EQ(cone, 0.0) << i;
+        if (cyl == 0.0) {
+            EXPECT_EQ(cone, 0.0) << i;
+        }
     }
     std::printf("    r0 = r1: max relative difference from the cylinder %.3g over %d lit points\n", worst, lit);
     EXPECT_GT(lit, 300);

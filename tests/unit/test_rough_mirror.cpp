@@ -197,7 +197,9 @@ TEST(RoughMirror, TendsToThePerfectMirror) {
                 // A pixel centre within a few lobe widths of the edge would differ by O(1): none is.
                 if (e0 > 0.0) ++lit;
                 worst = std::max(worst, std::abs(e - e0) / std::max(e0, 1e-300) * (e0 > 0.0));
-                if (e0 == 0.0) EXPECT_LT(e, 1e-6) << c.name;
+                if (e0 == 0.0) {
+                    EXPECT_LT(e, 1e-6) << c.name;
+                }
             }
         EXPECT_GT(lit, 5) << c.name;
     }
@@ -257,6 +259,7 @@ double closed_form(const Object& o, dvec3 L, dvec3 x) {
         case ObjectType::sphere: return ref::sphere_irradiance_rough(x, N, L, 1.0, o.center, o.radius, o.reflectance, o.roughness);
         case ObjectType::cylinder:
             return ref::cylinder_irradiance_rough(x, N, L, 1.0, o.center, o.axis, o.radius, o.height, o.reflectance, o.roughness);
+        case ObjectType::cone: break;  // no rough closed form: not among this table's kinds
     }
     return 0.0;
 }
