@@ -61,6 +61,14 @@ bool object_hit(const Object& o, glm::dvec3 p, glm::dvec3 d, double t0, double& 
                 bool& inner, bool inner_only = false) {
     mirror = true;
     inner = false;
+    // A curved side's root t with its outward unit normal N: its outer face or its inner one (each
+    // a mirror where the side says so), the normal turned to the ray; inner_only skips the outer.
+    auto take = [&](double root, glm::dvec3 N) {
+        inner = !(glm::dot(N, d) < 0.0);
+        if (inner_only && !inner) return false;
+        t = root, n = inner ? -N : N, mirror = face_mirrors(o, !inner);
+        return true;
+    };
     switch (o.type) {
     case ObjectType::circle:
     case ObjectType::polygon: {
@@ -107,49 +115,21 @@ bool object_hit(const Object& o, glm::dvec3 p, glm::dvec3 d, double t0, double& 
             const glm::dvec3 S = oc + root * d;
             const double along = glm::dot(S, a);
             if (std::abs(along) > 0.5 * o.height) continue;
-            n = (S - along * a) / o.radius;
-            inner = !(glm::dot(n, d) < 0.0);
-            if (inner_only && !inner) continue;
-            t = root;
-            mirror = face_mirrors(o, !inner);
-            if (inner) n = -n;
-            return true;
+            if (take(root, (S - along * a) / o.radius)) return true;
         }
         return false;
     }
     case ObjectType::cone: {
-        // |q_perp| = rho0 + t rho1 along the ray (q = p + t d - C): cone.hpp's quadratic, its roots
-        // within the height and on the frustum's nappe (radius >= 0).
-        const glm::dvec3 a = o.axis, oc = p - o.center;
-        const double z0 = glm::dot(oc, a), dz = glm::dot(d, a);
-        const glm::dvec3 op = oc - z0 * a, dp = d - dz * a;
-        const double k = (o.radius1 - o.radius) / o.height;
-        const double rho0 = o.radius + k * (z0 + 0.5 * o.height), rho1 = k * dz;
-        const double A = glm::dot(dp, dp) - rho1 * rho1, B = glm::dot(op, dp) - rho0 * rho1,
-                     C = glm::dot(op, op) - rho0 * rho0;
         double roots[2];
-        int count = 0;
-        if (!(std::abs(A) > 1e-12 * (glm::dot(dp, dp) + rho1 * rho1))) {  // along a generator: linear
-            if (B != 0.0) roots[count++] = -C / (2.0 * B);
-        } else {
-            const double disc = B * B - A * C;
-            if (disc < 0.0) return false;
-            const double q = -B - std::copysign(std::sqrt(disc), B);
-            roots[count++] = q / A;
-            if (q != 0.0) roots[count++] = C / q;
-            if (count == 2 && roots[1] < roots[0]) std::swap(roots[0], roots[1]);
-        }
+        const int count = cone_line_roots(p, d, o.center, o.axis, o.radius, o.radius1, o.height, roots);
+        if (count == 2 && roots[1] < roots[0]) std::swap(roots[0], roots[1]);
+        const glm::dvec3 a = o.axis, oc = p - o.center;
+        const glm::dvec3 op = oc - glm::dot(oc, a) * a, dp = d - glm::dot(d, a) * a;
         for (int i = 0; i < count; ++i) {
             const double root = roots[i];
-            if (!(root > t0) || std::abs(z0 + root * dz) > 0.5 * o.height || !(rho0 + root * rho1 >= 0.0)) continue;
+            if (!(root > t0)) continue;
             if (!(glm::dot(op + root * dp, op + root * dp) > 0.0)) continue;  // the apex: no normal
-            n = cone_normal_at(p + root * d, o.center, a, o.radius, o.radius1, o.height);
-            inner = !(glm::dot(n, d) < 0.0);
-            if (inner_only && !inner) continue;
-            t = root;
-            mirror = face_mirrors(o, !inner);
-            if (inner) n = -n;
-            return true;
+            if (take(root, cone_normal_at(p + root * d, o.center, a, o.radius, o.radius1, o.height))) return true;
         }
         return false;
     }

@@ -160,8 +160,6 @@ double cone_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 C,
     return cone_irradiance_exact_at(F, {0.0, 1.0, 0.0}, L, I, C, axis, r0, r1, h, R);
 }
 
-namespace {
-
 // The line origin + t d against the side surface |q_perp| = rho0 + t rho1 (q = x - C, the
 // radius at the line's axial coordinate): its roots t within the height and on this nappe (the
 // radius there >= 0; the squared form's other root is the mirror nappe's), unordered.
@@ -190,8 +188,6 @@ int cone_line_roots(glm::dvec3 origin, glm::dvec3 d, glm::dvec3 C, glm::dvec3 ax
         if (std::abs(z0 + roots[i] * dz) <= 0.5 * h && rho0 + roots[i] * rho1 >= 0.0) t[n++] = roots[i];
     return n;
 }
-
-}  // namespace
 
 bool segment_meets_cone(glm::dvec3 a, glm::dvec3 b, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h) {
     double t[2];

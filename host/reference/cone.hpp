@@ -69,6 +69,11 @@ double cone_irradiance_exact(glm::dvec3 F, glm::dvec3 L, double I, glm::dvec3 C,
 // q = x - C: a quadratic along the segment.
 bool segment_meets_cone(glm::dvec3 a, glm::dvec3 b, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h);
 
+// The line origin + t d against the side surface: its roots t within the height and on the
+// frustum's nappe (0 to 2, unordered, any sign): segment_meets_cone's, cone_ray_roots' and the
+// camera view's hits.
+int cone_line_roots(glm::dvec3 origin, glm::dvec3 d, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h,
+                    double t[2]);
 // The ray origin + t d, t > 0: the parameters t of its crossings of the side surface, ascending
 // (0 to 2; the cone's quadratic |q_perp| = r0 + k (q.axis + h/2), the roots within the height
 // and on the frustum's nappe). The photon tracer's and the tests' traced rays, written from the

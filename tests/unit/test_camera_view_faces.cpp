@@ -1,7 +1,8 @@
 // The double ray tracer's faces (host/reference/camera_view.hpp): rays worked out by hand in an
 // open tube (its inner wall by the cylinder's side: the reflections inside, the third mirror's
-// environment, the faces that are not mirrors black), and the cone's hits against the cone's own
-// ray roots (host/reference/cone.hpp's cone_ray_roots and cone_normal_at, separate code).
+// environment, the faces that are not mirrors black), and the cone's hits against its ray roots
+// (host/reference/cone.hpp's cone_ray_roots, which share the camera view's quadratic) held to the
+// frustum's own equation.
 #include "reference/camera_view.hpp"
 #include "reference/cone.hpp"
 
@@ -78,6 +79,12 @@ TEST(CameraViewFaces, ConeHitsMatchItsRayRoots) {
         if (!hit) continue;
         ++hits;
         const dvec3 X = o + t[0] * d, N = ref::cone_normal_at(X, c.center, c.axis, c.radius, c.radius1, c.height);
+        // The hit is on the frustum, by its own equation (the roots share cone.cpp's quadratic with
+        // the camera view): its distance from the axis is the radius at its height, within the height.
+        const double z = glm::dot(X - c.center, c.axis);
+        EXPECT_LE(std::abs(z), 0.5 * c.height + 1e-12) << "ray " << k;
+        EXPECT_NEAR(glm::length(X - c.center - z * c.axis), c.radius + (c.radius1 - c.radius) * (z / c.height + 0.5), 1e-12)
+            << "ray " << k;
         dvec3 want(0.0);
         if (glm::dot(N, d) < 0.0) {
             const dvec3 r = d - 2.0 * glm::dot(d, N) * N;
