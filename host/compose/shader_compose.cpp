@@ -270,6 +270,16 @@ void append_direct_shadows(const FloorVariant& v, std::ostringstream& defines, s
     defines << "#define SREFL_HOST_DIRECT_VISIBILITY(F, L, light) (" << (product.empty() ? "1.0" : product) << ")\n";
 }
 
+// Where a kind's objects start in SreflFresnel (draw_list's fresnel_offsets, from the variant's
+// counts: each kind with Fresnel in turn, every object of it); -1 for a kind without Fresnel.
+int fresnel_start(const FloorVariant& v, int kind) {
+    if (!v.fresnel[size_t(kind)]) return -1;
+    const int counts[4] = {v.circles, v.spheres, v.polygons, v.cylinders};
+    int at = 0;
+    for (int k = 0; k < kind; ++k) at += v.fresnel[size_t(k)] ? counts[k] : 0;
+    return at;
+}
+
 // The camera view's rays (FloorStage::view_trace_fragment): each kind's intersection (glsl/view/trace_*.glsl)
 // and, where some light has a radius, the light spheres'; SREFL_HOST_TRACE_OBJECTS calls them.
 void append_trace_kinds(const FloorVariant& v, std::ostringstream& defines, std::set<std::string>& seen,
@@ -293,14 +303,9 @@ void append_trace_kinds(const FloorVariant& v, std::ostringstream& defines, std:
     }
     if (!v.direct_shadows) defines << "#define SREFL_HOST_DIRECT_VISIBILITY(F, L, light) 1.0\n";
     defines << "#define SREFL_HOST_TRACE_OBJECTS(o, d, skip, t0, h)" << calls << "\n";
-    // Fresnel's factor at a mirror the ray meets: SreflFresnel's layout (draw_list's
-    // fresnel_offsets: each kind with Fresnel in turn, every object of it), where some kind has it.
-    const int counts[4] = {v.circles, v.spheres, v.polygons, v.cylinders};
+    // Fresnel's factor at a mirror the ray meets, where some kind has it.
     std::string at;
-    for (int kind = 0, next = 0; kind < 4; ++kind) {
-        at += std::string(kind ? ", " : "") + std::to_string(v.fresnel[size_t(kind)] ? next : -1);
-        if (v.fresnel[size_t(kind)]) next += counts[kind];
-    }
+    for (int kind = 0; kind < 4; ++kind) at += std::string(kind ? ", " : "") + std::to_string(fresnel_start(v, kind));
     if (std::find(v.fresnel.begin(), v.fresnel.end(), true) == v.fresnel.end()) {
         defines << "#define SREFL_HOST_TRACE_FRESNEL(id, c) 1.0\n";
     } else {
@@ -323,10 +328,7 @@ bool occludes(const FloorVariant& v) { return v.occlusion_mirrors > 0; }
 // scaled by F(theta) at its reflection point; `term` the term as it reaches F.
 std::string fresnel_wrapped(const FloorVariant& v, int kind, const char* name, const std::string& term) {
     if (!v.fresnel[size_t(kind)]) return term;
-    int at = 0;
-    const int counts[4] = {v.circles, v.spheres, v.polygons, v.cylinders};
-    for (int k = 0; k < kind; ++k) at += v.fresnel[size_t(k)] ? counts[k] : 0;
-    const std::string i = std::to_string(at) + " + (k)";
+    const std::string i = std::to_string(fresnel_start(v, kind)) + " + (k)";
     const std::string n = name;
     if (n == "CIRCLE_PATCH") return "srefl_floor_fresnel_virtual(" + term + ", F, Lv, vec3(0.0, 1.0, 0.0), " + i + ")";
     if (n == "CIRCLE")
