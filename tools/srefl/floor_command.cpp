@@ -63,19 +63,19 @@ void check_floor_gpu_limits(const std::string& path, const Scene& scene, Method 
 
 }  // namespace
 
-const char* cones_beyond_gpu(const Scene& scene, const FloorGrid* extent) {
+const char* cones_beyond_gpu(const Scene& scene, const FloorGrid* extent, bool occludes) {
     auto is_cone = [](const Object& o) { return o.type == ObjectType::cone; };
     if (std::any_of(scene.objects.begin(), scene.objects.end(),
                     [&](const Object& o) { return is_cone(o) && o.fresnel.kind != FresnelKind::none; }))
         return "take no cone's Fresnel factor";
     const bool may_occlude = extent ? scene_may_occlude(scene, extent->x0, extent->z0, extent->x1, extent->z1)
                                     : scene.occlusion && scene.objects.size() > 1;
-    return may_occlude && std::any_of(scene.objects.begin(), scene.objects.end(), is_cone) ? "do not occlude with cones"
+    return occludes && may_occlude && std::any_of(scene.objects.begin(), scene.objects.end(), is_cone) ? "do not occlude with cones"
                                                                                          : nullptr;
 }
 
-bool cones_take_reference(const Scene& scene, const char* command, const FloorGrid* extent) {
-    const char* why = cones_beyond_gpu(scene, extent);
+bool cones_take_reference(const Scene& scene, const char* command, const FloorGrid* extent, bool occludes) {
+    const char* why = cones_beyond_gpu(scene, extent, occludes);
     if (!why) return false;
     std::fprintf(stderr, "srefl: %s: note: the GPU passes %s yet: the double reference (--cpu) computes this scene\n",
                  command, why);

@@ -79,11 +79,10 @@ int render_command(Args args) {
     output_arg("-o", *out);  // before the work, not after it
     // The paper's floor never occludes (the view's GPU draws its cones); exact and splat (drawn
     // as exact) do. A cone's Fresnel factor: no GPU pass takes it, under any method.
-    const char* cones_why = cones_beyond_gpu(scene, nullptr);
-    const bool occlusion_only = cones_why && std::string(cones_why).find("occlude") != std::string::npos;
-    if (!cpu && cones_why && !(occlusion_only && settings.method == Method::paper)) {
+    const bool occludes = settings.method != Method::paper;
+    if (!cpu && cones_beyond_gpu(scene, nullptr, occludes)) {
         if (settings.reflection_only) throw UsageError("--reflection-only: not on a scene the double reference draws");
-        cpu = cones_take_reference(scene, "render", nullptr);
+        cpu = cones_take_reference(scene, "render", nullptr, occludes);
     }
     note_paper_ignores_roughness(scene, settings.method);
     if (settings.method != Method::paper && has_rough_objects(scene))
