@@ -25,11 +25,11 @@ struct MirrorKind {
     // the cone neither blocks nor is tested, and its Fresnel is the reference's (render/floor say so).
     int slot;
 
-    // Occlusion: S of the kind's hook (an expression of F, L and the object k) and the files that
+    // Occlusion (a blocker's size in srefl_blocker: kBlockerVec4s[slot], shader_interface.hpp):
+    // S of the kind's hook (an expression of F, L and the object k) and the files that
     // find it (nullptr: none more).
     const char* reflection_point;
     const char* reflection_point_files[2];
-    int blocker_vec4s;  // a blocker's vec4s in srefl_blocker (floor/occlusion_block.glsl)
 
     // Fresnel: the factor's file, and its call up to the object's index, % where the term goes.
     const char* fresnel_file;

@@ -350,7 +350,7 @@ void append_occlusion_tail(const FloorVariant& v, ShaderText& text) {
         if (n == 0) continue;
         text.defines << "#define SREFL_HOST_BLOCKING_" << kind->macro << "_COUNT " << n << "\n"
                      << "#define SREFL_HOST_BLOCKING_" << kind->macro << "_AT " << at << "\n";
-        at += n * kind->blocker_vec4s;
+        at += n * kBlockerVec4s[kind->slot];
         any += (any.empty() ? "" : " || ") + std::string("srefl_blocked_by_") + kind->plural + "(L, Sa, Sb, F, m." +
                "xyzw"[kind->slot] + ")";
     }

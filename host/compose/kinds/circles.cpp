@@ -87,7 +87,7 @@ bool always(const FloorVariant&) { return true; }
 const MirrorKind kCircles = {
     "circles", "CIRCLE", "disc", &FloorVariant::circles, 0,
     "srefl_mirror_reflection_point(F, L, srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz)",
-    {"lib/mirror_reflection_point.glsl", "floor/patch_reflection_point.glsl"}, 2,
+    {"lib/mirror_reflection_point.glsl", "floor/patch_reflection_point.glsl"},
     "floor/fresnel_flat.glsl", "srefl_floor_fresnel_flat(%, F, L, srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz",
     "srefl_circle_center[k].xyz, srefl_circle_normal[k].xyz, srefl_circle_center[k].w", "(F, L, light, k)",
     always, true, false, more_hooks, floor_terms, probe_terms,

@@ -16,7 +16,7 @@ void terms(TermsContext& c) {
 
 const MirrorKind kCones = {
     "cones", "CONE", "cone", &FloorVariant::cones, -1,
-    nullptr, {nullptr, nullptr}, 0,
+    nullptr, {nullptr, nullptr},
     nullptr, nullptr,
     nullptr, nullptr,
     nullptr, false, true, nullptr, terms, terms,

@@ -53,7 +53,7 @@ const MirrorKind kCylinders = {
     "cylinders", "CYLINDER", "cylinder", &FloorVariant::cylinders, 3,
     "srefl_cylinder_reflection_point(F, L, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz, "
     "srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w)",
-    {"lib/cylinder_reflection_point.glsl", nullptr}, 2,
+    {"lib/cylinder_reflection_point.glsl", nullptr},
     "floor/fresnel_cylinder.glsl",
     "srefl_floor_fresnel_cylinder(%, F, L, srefl_cylinder_center[k].xyz, srefl_cylinder_axis[k].xyz, "
     "srefl_cylinder_center[k].w, srefl_cylinder_axis[k].w",

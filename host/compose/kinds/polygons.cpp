@@ -56,7 +56,7 @@ bool always(const FloorVariant&) { return true; }
 const MirrorKind kPolygons = {
     "polygons", "POLYGON", "polygon", &FloorVariant::polygons, 2,
     "srefl_mirror_reflection_point(F, L, srefl_polygon_plane[k].xyz, srefl_polygon_normal[k].xyz)",
-    {"lib/mirror_reflection_point.glsl", nullptr}, 18,
+    {"lib/mirror_reflection_point.glsl", nullptr},
     "floor/fresnel_flat.glsl", "srefl_floor_fresnel_flat(%, F, L, srefl_polygon_plane[k].xyz, srefl_polygon_normal[k].xyz",
     "srefl_polygon_plane[k].xyz, srefl_polygon_normal[k].xyz, V, int(srefl_polygon_plane[k].w)", "(F, L, light, V, k)",
     always, true, false, nullptr, floor_terms, probe_terms,

@@ -76,7 +76,7 @@ void probe_terms(TermsContext& c) {
 const MirrorKind kSpheres = {
     "spheres", "SPHERE", "sphere", &FloorVariant::spheres, 1,
     "srefl_sphere_reflection_point(F, L, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w)",
-    {"lib/sphere_reflection_point.glsl", nullptr}, 1,
+    {"lib/sphere_reflection_point.glsl", nullptr},
     "floor/fresnel_sphere.glsl", "srefl_floor_fresnel_sphere(%, F, L, srefl_sphere_center[k].xyz, srefl_sphere_center[k].w",
     "srefl_sphere_center[k].xyz, srefl_sphere_center[k].w", "(F, L, light, k)",
     sized_exact, true, true, nullptr, floor_terms, probe_terms,
