@@ -24,6 +24,9 @@ struct ShaderText {
     void file(const std::string& glsl_file) { append_resolved(glsl_file, seen, body); }
 };
 
+// The shader's text: the target's prologue (with the bindings the text names), the defines, the files.
+std::string finished(Target target, const ShaderText& text);
+
 // What the floor's and the probe's shaders decided before their kinds write their terms.
 struct TermsContext {
     const FloorVariant& v;

@@ -363,15 +363,14 @@ void append_occlusion_tail(const FloorVariant& v, ShaderText& text) {
     text.file("floor/occlusion.glsl");
 }
 
-// The shader's text: its prologue, the defines, the files.
+}  // namespace
+
+namespace compose {
+
 std::string finished(Target target, const ShaderText& text) {
     const std::string all = text.defines.str() + text.body;
     return prologue(target, all) + all;
 }
-
-}  // namespace
-
-namespace compose {
 
 std::string unblocked_hook(const FloorVariant& v, const MirrorKind& kind, const std::string& name, const std::string& point,
                            const char* parameters, const std::string& fresnel_call) {
@@ -454,7 +453,7 @@ std::string compose_floor_shader(const FloorVariant& v, FloorStage stage, Target
               : stage == FloorStage::view_irradiance_fragment ? "view/floor_irradiance.frag.glsl"
               : stage == FloorStage::map_chunk_fragment       ? "floor/map_chunk.frag.glsl"
                                                               : "floor/map.frag.glsl");
-    return finished(target, text);
+    return compose::finished(target, text);
 }
 
 std::string compose_probe_shader(const FloorVariant& v, Target target, int probe_unit) {
@@ -491,33 +490,7 @@ std::string compose_probe_shader(const FloorVariant& v, Target target, int probe
     append_occlusion_tail(v, text);
     text.file("floor/reflected.glsl");
     text.file("floor/probe.frag.glsl");
-    return finished(target, text);
-}
-
-std::string compose_sphere_table_fill_shader(const FloorVariant& v) {
-    std::ostringstream defines;
-    defines << "#define SREFL_HOST_LIGHT_COUNT " << v.lights << "\n"
-            << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n"
-            << "#define SREFL_HOST_SPHERE_TABLE_SIZE " << v.sphere_table << "\n"
-            << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec3(0.0)\n";
-    if (v.sphere_steps > 0) defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
-    // A light with a size: the table holds the integral over the mirror's normals, so the floor's
-    // fetch pays for none of it.
-    const char* sphere = "srefl_sphere_center[k].xyz, srefl_sphere_center[k].w, srefl_sphere_material[k].x)";
-    defines << "#define SREFL_HOST_SPHERE_TABLE_TERM(F, light, k) "
-            << (v.sized_lights ? "srefl_sphere_irradiance_exact_sized(F, vec3(0.0, 1.0, 0.0), srefl_light[light].xyz, "
-                                 "srefl_light[light].w, srefl_light_size[light].x, "
-                               : "srefl_sphere_irradiance_exact(F, srefl_light[light].xyz, srefl_light[light].w, ")
-            << sphere << "\n";
-    std::set<std::string> seen;
-    std::string body;
-    if (v.sized_lights) append_resolved("floor/light_sizes.glsl", seen, body);
-    append_resolved(v.sized_lights ? "lib/sphere_irradiance_exact_sized.glsl" : "lib/sphere_irradiance_exact.glsl", seen,
-                    body);
-    append_resolved("floor/reflected.glsl", seen, body);
-    append_resolved("floor/sphere_table_fill.frag.glsl", seen, body);
-    const std::string text = defines.str() + body;
-    return prologue(Target::gl330, text) + text;
+    return compose::finished(target, text);
 }
 
 }  // namespace srefl

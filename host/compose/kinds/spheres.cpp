@@ -83,3 +83,29 @@ const MirrorKind kSpheres = {
 };
 
 }  // namespace srefl::compose
+
+namespace srefl {
+
+// The spheres' tables are filled by a pass of their own (shader_compose.hpp).
+std::string compose_sphere_table_fill_shader(const FloorVariant& v) {
+    compose::ShaderText text;
+    text.defines << "#define SREFL_HOST_LIGHT_COUNT " << v.lights << "\n"
+                 << "#define SREFL_HOST_SPHERE_COUNT " << v.spheres << "\n"
+                 << "#define SREFL_HOST_SPHERE_TABLE_SIZE " << v.sphere_table << "\n"
+                 << "#define SREFL_HOST_OBJECT_TERMS(F, L, I, light) vec3(0.0)\n";
+    if (v.sphere_steps > 0) text.defines << "#define SREFL_SPHERE_IRRADIANCE_EXACT_STEPS " << v.sphere_steps << "\n";
+    // A light with a size: the table holds the integral over the mirror's normals, so the floor's
+    // fetch pays for none of it.
+    text.defines << "#define SREFL_HOST_SPHERE_TABLE_TERM(F, light, k) "
+                 << (v.sized_lights ? "srefl_sphere_irradiance_exact_sized(F, vec3(0.0, 1.0, 0.0), srefl_light[light].xyz, "
+                                      "srefl_light[light].w, srefl_light_size[light].x, "
+                                    : "srefl_sphere_irradiance_exact(F, srefl_light[light].xyz, srefl_light[light].w, ")
+                 << compose::kSphere << "\n";
+    if (v.sized_lights) text.file("floor/light_sizes.glsl");
+    text.file(v.sized_lights ? "lib/sphere_irradiance_exact_sized.glsl" : "lib/sphere_irradiance_exact.glsl");
+    text.file("floor/reflected.glsl");
+    text.file("floor/sphere_table_fill.frag.glsl");
+    return compose::finished(Target::gl330, text);
+}
+
+}  // namespace srefl
