@@ -7,6 +7,7 @@
 //   SREFL_HOST_CONE_COUNT      cones drawn, >= 1
 //   SREFL_HOST_BINDING_CONES   SreflCones' binding (host/shader_interface.hpp)
 
+#include "lib/cone_irradiance_exact.glsl"
 #include "floor/floor_term.glsl"
 SREFL_HOST_UNIFORM_BLOCK(SREFL_HOST_BINDING_CONES) SreflCones {
     vec4 srefl_cone_center[SREFL_HOST_CONE_COUNT];    // xyz: C, w: r0 (at C - axis h/2)

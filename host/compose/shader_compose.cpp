@@ -253,7 +253,8 @@ void append_direct_shadows(const FloorVariant& v, ShaderText& text) {
                                    : "(" + hard + " ? 0.0 : 1.0)")
                          << "\n";
         }
-        text.file("lib/segment_meets_" + shape + ".glsl");
+        // The host's macro calls the segment test and the closed form; a hard shadow's file includes its test.
+        if (kind->shadow_args) text.file("lib/segment_meets_" + shape + ".glsl");
         if (sized && kind->shadow_args) text.file("lib/" + shape + "_light_visibility.glsl");
         text.file("view/shadow_" + plural + ".glsl");
         product += (product.empty() ? "" : " * ") + std::string("srefl_view_") + plural + "_visibility(F, L" +

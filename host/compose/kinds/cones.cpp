@@ -8,7 +8,6 @@ namespace {
 
 void terms(TermsContext& c) {
     c.text.defines << "#define SREFL_HOST_CONE_COUNT " << c.v.cones << "\n";
-    c.text.file("lib/cone_irradiance_exact.glsl");
     c.text.file("floor/cones.glsl");
 }
 
