@@ -165,7 +165,7 @@ struct CylinderAxisStd140 {
     float height;   // h
 };
 // SreflFresnel.srefl_fresnel[SREFL_HOST_FRESNEL_COUNT]: one per drawn object of each kind that has
-// an object with Fresnel, the kinds in the order circles, spheres, polygons, cylinders
+// an object with Fresnel, the kinds in the order circles, spheres, polygons, cylinders, cones
 // (fresnel_offsets, draw/draw_list.hpp).
 struct FresnelStd140 {
     float kind;  // 0 none (the constant reflectance), 1 Schlick, 2 the complex index

@@ -6,6 +6,8 @@
 // Host inputs:
 //   SREFL_HOST_CONE_COUNT      cones drawn, >= 1
 //   SREFL_HOST_BINDING_CONES   SreflCones' binding (host/shader_interface.hpp)
+//   SREFL_HOST_CONE_UNBLOCKED(F, L, light, k, e)  the term e of cone k as it reaches F: e itself,
+//                              or scaled by Fresnel's factor at its reflection point
 
 #include "lib/cone_irradiance_exact.glsl"
 #include "floor/floor_term.glsl"
@@ -22,7 +24,7 @@ vec3 srefl_floor_cones(vec3 F, vec3 L, float I, int light) {
         float e = srefl_cone_irradiance_exact(F, L, I, srefl_cone_center[k].xyz, srefl_cone_axis[k].xyz,
                                               srefl_cone_center[k].w, srefl_cone_material[k].y, srefl_cone_axis[k].w,
                                               srefl_cone_material[k].x);
-        E += srefl_floor_term(e, light, 2048 + k);
+        E += srefl_floor_term(SREFL_HOST_CONE_UNBLOCKED(F, L, light, k, e), light, 2048 + k);
     }
     return E;
 }

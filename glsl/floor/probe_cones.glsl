@@ -2,14 +2,17 @@
 // (F, N) of any orientation, and whether F is inside one (docs/physics.md, "Cones" and "Any
 // receiver"). The block is floor/cones.glsl's, which the host puts before this file. The exact
 // form under both methods, as the reference's. Interface: docs/interface.md.
-// Host inputs: SREFL_HOST_CONE_COUNT (>= 1), as floor/cones.glsl.
+// Host inputs: SREFL_HOST_CONE_COUNT (>= 1) and SREFL_HOST_CONE_UNBLOCKED, as floor/cones.glsl.
 
+// light: the light's index (the term's, for SREFL_HOST_CONE_UNBLOCKED).
 float srefl_probe_cones(vec3 F, vec3 N, vec3 L, float I, int light) {
     float E = 0.0;
-    for (int k = 0; k < SREFL_HOST_CONE_COUNT; ++k)
-        E += srefl_cone_irradiance_exact_at(F, N, L, I, srefl_cone_center[k].xyz, srefl_cone_axis[k].xyz,
-                                            srefl_cone_center[k].w, srefl_cone_material[k].y, srefl_cone_axis[k].w,
-                                            srefl_cone_material[k].x);
+    for (int k = 0; k < SREFL_HOST_CONE_COUNT; ++k) {
+        float e = srefl_cone_irradiance_exact_at(F, N, L, I, srefl_cone_center[k].xyz, srefl_cone_axis[k].xyz,
+                                                 srefl_cone_center[k].w, srefl_cone_material[k].y, srefl_cone_axis[k].w,
+                                                 srefl_cone_material[k].x);
+        E += SREFL_HOST_CONE_UNBLOCKED(F, L, light, k, e);
+    }
     return E;
 }
 

@@ -21,8 +21,9 @@ struct MirrorKind {
     const char* macro;   // "CIRCLE"
     const char* shape;   // "disc": glsl/lib/segment_meets_<shape>.glsl, <shape>_light_visibility.glsl
     int FloorVariant::*count;
-    // The kind's place in FloorVariant's per-kind arrays (blockers, tested, fresnel), -1 for none:
-    // the cone neither blocks nor is tested, and its Fresnel is the reference's (render/floor say so).
+    // The kind's place in FloorVariant's per-kind arrays: fresnel's (every kind), blockers' and
+    // tested's (the first four: a cone neither blocks nor is tested in the floor's occlusion, whose
+    // scenes the double reference computes).
     int slot;
 
     // Occlusion (a blocker's size in srefl_blocker: kBlockerVec4s[slot], shader_interface.hpp):

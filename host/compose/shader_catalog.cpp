@@ -82,6 +82,10 @@ std::vector<CatalogShader> shader_catalog(Target target) {
         out.push_back({"floor_map." + name, "frag", compose_floor_shader(v, FloorStage::map_fragment, target)});
         out.push_back({"floor_view." + name, "frag", compose_floor_shader(v, FloorStage::view_fragment, target)});
         out.push_back({"probe." + name, "frag", compose_probe_shader(v, target, 0)});
+        FloorVariant fresnel = v;  // Fresnel's factor on the cones, Schlick's and the complex index
+        fresnel.fresnel[4] = true, fresnel.fresnel_schlick = true, fresnel.fresnel_complex = true;
+        out.push_back({"floor_map_fresnel." + name, "frag", compose_floor_shader(fresnel, FloorStage::map_fragment, target)});
+        out.push_back({"probe_fresnel." + name, "frag", compose_probe_shader(fresnel, target, 0)});
     }
     // The tabulated spheres (gl/sphere_tables.hpp): their floor parts on every target, their fill
     // on GL's (the host's pass).
@@ -140,6 +144,9 @@ std::vector<CatalogShader> shader_catalog(Target target) {
         FloorVariant fresnel = v;  // Fresnel's factor at the mirrors: both formulas, two kinds with it
         fresnel.fresnel = {true, false, true, false}, fresnel.fresnel_schlick = true, fresnel.fresnel_complex = true;
         out.push_back({"view_trace_fresnel", "frag", compose_floor_shader(fresnel, FloorStage::view_trace_fragment, target)});
+        FloorVariant cones = faces;  // and on the cones
+        cones.fresnel = {true, false, true, false, true}, cones.fresnel_schlick = true;
+        out.push_back({"view_trace_fresnel_cones", "frag", compose_floor_shader(cones, FloorStage::view_trace_fragment, target)});
         FloorVariant none;  // no object, point lights: the environment and the floor alone
         none.subsamples = 1;
         out.push_back({"view_trace_empty", "frag", compose_floor_shader(none, FloorStage::view_trace_fragment, target)});

@@ -204,7 +204,9 @@ using compose::mirror_kinds;
 using compose::ShaderText;
 using compose::TermsContext;
 
-bool has_fresnel(const FloorVariant& v, const MirrorKind& kind) { return kind.slot >= 0 && v.fresnel[size_t(kind.slot)]; }
+bool has_fresnel(const FloorVariant& v, const MirrorKind& kind) { return v.fresnel[size_t(kind.slot)]; }
+// Whether the kind takes part in the floor's occlusion (the first kOcclusionKinds slots).
+bool occludes_kind(const FloorVariant& v, const MirrorKind& kind) { return kind.slot < int(v.tested.size()); }
 
 // Objects that block each other (docs/physics.md "Occlusion"): a variant with occlusion_mirrors
 // > 0 tests each lit term's path L -> S -> F against its blockers (SreflOcclusion's mask of the
@@ -212,7 +214,7 @@ bool has_fresnel(const FloorVariant& v, const MirrorKind& kind) { return kind.sl
 // some mask are tested; a variant without blocking gets none of it, and each kind's loop keeps
 // its term unchanged (the hook macro is the term itself).
 bool occludes(const FloorVariant& v) { return v.occlusion_mirrors > 0; }
-bool tested(const FloorVariant& v, const MirrorKind& kind) { return kind.slot >= 0 && v.tested[size_t(kind.slot)]; }
+bool tested(const FloorVariant& v, const MirrorKind& kind) { return occludes_kind(v, kind) && v.tested[size_t(kind.slot)]; }
 
 // The objects of the kinds before `kind` (each counted where `counts` says): where its objects
 // start in a block that holds the kinds in turn.
@@ -281,19 +283,20 @@ void append_trace_kinds(const FloorVariant& v, ShaderText& text) {
     if (!v.direct_shadows) text.defines << "#define SREFL_HOST_DIRECT_VISIBILITY(F, L, light) 1.0\n";
     text.defines << "#define SREFL_HOST_TRACE_OBJECTS(o, d, skip, t0, h)" << calls << "\n";
     // Fresnel's factor at a mirror the ray meets, where some kind has it: SREFL_HOST_TRACE_FRESNEL_AT
-    // holds each slot's start.
+    // holds the first four kinds' starts, SREFL_HOST_TRACE_FRESNEL_CONES_AT the cones' where they have it.
     std::string at;
     bool any = false;
     for (const MirrorKind* kind : mirror_kinds()) {
-        if (kind->slot < 0) continue;
-        at += std::string(kind->slot ? ", " : "") + std::to_string(fresnel_start(v, *kind));
+        if (kind->slot < 4) at += std::string(kind->slot ? ", " : "") + std::to_string(fresnel_start(v, *kind));
         any = any || has_fresnel(v, *kind);
     }
     if (!any) {
         text.defines << "#define SREFL_HOST_TRACE_FRESNEL(id, c) 1.0\n";
     } else {
-        text.defines << "#define SREFL_HOST_TRACE_FRESNEL_AT ivec4(" << at << ")\n"
-                     << "#define SREFL_HOST_TRACE_FRESNEL(id, c) srefl_trace_fresnel(id, c)\n";
+        text.defines << "#define SREFL_HOST_TRACE_FRESNEL_AT ivec4(" << at << ")\n";
+        if (has_fresnel(v, compose::kCones))
+            text.defines << "#define SREFL_HOST_TRACE_FRESNEL_CONES_AT " << fresnel_start(v, compose::kCones) << "\n";
+        text.defines << "#define SREFL_HOST_TRACE_FRESNEL(id, c) srefl_trace_fresnel(id, c)\n";
         text.file("view/trace_fresnel.glsl");
     }
 }
@@ -345,7 +348,7 @@ void append_occlusion_tail(const FloorVariant& v, ShaderText& text) {
     if (!occludes(v)) return;
     int at = 0;
     std::string any;
-    auto blockers = [&](const MirrorKind& kind) { return kind.slot < 0 ? 0 : v.blockers[size_t(kind.slot)]; };
+    auto blockers = [&](const MirrorKind& kind) { return occludes_kind(v, kind) ? v.blockers[size_t(kind.slot)] : 0; };
     for (const MirrorKind* kind : mirror_kinds()) {
         const int n = blockers(*kind);
         if (n == 0) continue;

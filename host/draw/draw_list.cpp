@@ -75,25 +75,26 @@ bool has_sized_light(const DrawList& d) {
     return std::any_of(d.lights.begin(), d.lights.end(), [](const Light& l) { return l.radius > 0.0; });
 }
 
-namespace {
-const std::vector<Object>& kind_objects(const DrawList& d, int kind) {
-    return kind == 0 ? d.circles : kind == 1 ? d.spheres : kind == 2 ? d.polygons : d.cylinders;
+const std::vector<Object>& fresnel_kind_objects(const DrawList& d, int kind) {
+    const std::vector<Object>* kinds[kFresnelKinds] = {&d.circles, &d.spheres, &d.polygons, &d.cylinders, &d.cones};
+    return *kinds[kind];
 }
-}  // namespace
 
-std::array<bool, 4> fresnel_kinds(const DrawList& d) {
-    std::array<bool, 4> out{};
-    for (int kind = 0; kind < 4; ++kind)
-        for (const Object& o : kind_objects(d, kind)) out[size_t(kind)] = out[size_t(kind)] || o.fresnel.kind != FresnelKind::none;
+std::array<bool, kFresnelKinds> fresnel_kinds(const DrawList& d) {
+    std::array<bool, kFresnelKinds> out{};
+    for (int kind = 0; kind < kFresnelKinds; ++kind)
+        for (const Object& o : fresnel_kind_objects(d, kind))
+            out[size_t(kind)] = out[size_t(kind)] || o.fresnel.kind != FresnelKind::none;
     return out;
 }
 
-std::array<int, 4> fresnel_offsets(const DrawList& d) {
-    const std::array<bool, 4> has = fresnel_kinds(d);
-    std::array<int, 4> out{-1, -1, -1, -1};
+std::array<int, kFresnelKinds> fresnel_offsets(const DrawList& d) {
+    const std::array<bool, kFresnelKinds> has = fresnel_kinds(d);
+    std::array<int, kFresnelKinds> out{};
+    out.fill(-1);
     int at = 0;
-    for (int kind = 0; kind < 4; ++kind)
-        if (has[size_t(kind)]) out[size_t(kind)] = at, at += int(kind_objects(d, kind).size());
+    for (int kind = 0; kind < kFresnelKinds; ++kind)
+        if (has[size_t(kind)]) out[size_t(kind)] = at, at += int(fresnel_kind_objects(d, kind).size());
     return out;
 }
 
@@ -115,8 +116,8 @@ FloorVariant variant_of(const DrawList& d, Method method, int subsamples, bool d
     v.concave_cylinders = std::any_of(d.cylinders.begin(), d.cylinders.end(), has_inner_face);
     v.self_occlusion = v.concave_cylinders && d.self_occlusion;
     v.fresnel = fresnel_kinds(d);
-    for (int kind = 0; kind < 4; ++kind)
-        for (const Object& o : kind_objects(d, kind)) {
+    for (int kind = 0; kind < kFresnelKinds; ++kind)
+        for (const Object& o : fresnel_kind_objects(d, kind)) {
             v.fresnel_schlick = v.fresnel_schlick || o.fresnel.kind == FresnelKind::schlick;
             v.fresnel_complex = v.fresnel_complex || o.fresnel.kind == FresnelKind::complex;
         }

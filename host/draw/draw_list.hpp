@@ -64,11 +64,13 @@ void apply_light_size_rule(DrawList& drawn);
 // A horizontal circle: the characteristic-point path applies.
 bool is_horizontal_circle(const Object& o);
 
-// Fresnel (glsl/floor/fresnel.glsl): per kind (circles, spheres, polygons, cylinders) whether some
-// drawn object of it has Fresnel, and where each such kind's objects start in SreflFresnel (-1
-// for a kind without).
-std::array<bool, 4> fresnel_kinds(const DrawList& drawn);
-std::array<int, 4> fresnel_offsets(const DrawList& drawn);
+// Fresnel (glsl/floor/fresnel.glsl): per kind (circles, spheres, polygons, cylinders, cones)
+// whether some drawn object of it has Fresnel, and where each such kind's objects start in
+// SreflFresnel (-1 for a kind without).
+std::array<bool, kFresnelKinds> fresnel_kinds(const DrawList& drawn);
+std::array<int, kFresnelKinds> fresnel_offsets(const DrawList& drawn);
+// The drawn objects of Fresnel's kind `kind` (0 to kFresnelKinds - 1).
+const std::vector<Object>& fresnel_kind_objects(const DrawList& drawn, int kind);
 
 // The floor shader's variant for a draw list: its counts, the method, and the pass's choices.
 FloorVariant variant_of(const DrawList& drawn, Method method, int subsamples = 4, bool direct_light = false,

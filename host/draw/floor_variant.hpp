@@ -8,6 +8,10 @@
 
 namespace srefl {
 
+// The mirror kinds Fresnel's factor takes, in the order of SreflFresnel and of FloorVariant::fresnel:
+// circles, spheres, polygons, cylinders, cones.
+constexpr int kFresnelKinds = 5;
+
 // What a floor shader is compiled for: the key of its cache.
 struct FloorVariant {
     Method method = Method::exact;  // paper or exact (splat has its own passes)
@@ -82,9 +86,9 @@ struct FloorVariant {
     std::array<int, 4> blockers{};
     std::array<bool, 4> tested{};
     // Fresnel (docs/physics.md "Fresnel", glsl/floor/fresnel.glsl): per mirror kind (circles,
-    // spheres, polygons, cylinders) whether some drawn object of it has Fresnel (its hook scales
+    // spheres, polygons, cylinders, cones) whether some drawn object of it has Fresnel (its hook scales
     // its terms), and which formulas the scene uses; all false: none of the Fresnel code.
-    std::array<bool, 4> fresnel{};
+    std::array<bool, kFresnelKinds> fresnel{};
     bool fresnel_schlick = false;
     bool fresnel_complex = false;
     bool operator<(const FloorVariant& o) const;

@@ -127,9 +127,9 @@ BlockCounts block_counts(const DrawList& d) {
             c.blocker_vec4s += int(d.occlusion.blockers[size_t(k)].size()) * kBlockerVec4s[k];
         c.blocker_vec4s = std::max(c.blocker_vec4s, 1);
     }
-    const std::array<bool, 4> fresnel = fresnel_kinds(d);
-    const int kind_counts[4] = {c.circles, c.spheres, c.polygons, c.cylinders};
-    for (int kind = 0; kind < 4; ++kind) c.fresnel_objects += fresnel[size_t(kind)] ? kind_counts[kind] : 0;
+    const std::array<bool, kFresnelKinds> fresnel = fresnel_kinds(d);
+    for (int kind = 0; kind < kFresnelKinds; ++kind)
+        c.fresnel_objects += fresnel[size_t(kind)] ? int(fresnel_kind_objects(d, kind).size()) : 0;
     return c;
 }
 
@@ -340,13 +340,12 @@ std::vector<PackedBlock> pack_floor_blocks(const DrawList& d, glm::dvec3 origin,
               [](const Object& o) { return float(o.radius1); });
     if (!d.occlusion.empty()) pack_occlusion_block(d, origin, block(kBindingOcclusion, kBlockOcclusion));
     // Fresnel's values of the objects of each kind that has some (glsl/floor/fresnel.glsl).
-    const std::array<bool, 4> fresnel = fresnel_kinds(d);
-    if (fresnel[0] || fresnel[1] || fresnel[2] || fresnel[3]) {
+    const std::array<bool, kFresnelKinds> fresnel = fresnel_kinds(d);
+    if (std::find(fresnel.begin(), fresnel.end(), true) != fresnel.end()) {
         std::vector<FresnelStd140> values;
-        const std::vector<Object>* kinds[4] = {&d.circles, &d.spheres, &d.polygons, &d.cylinders};
-        for (int kind = 0; kind < 4; ++kind)
-            for (size_t i = 0; fresnel[size_t(kind)] && i < kinds[kind]->size(); ++i) {
-                const Fresnel& f = (*kinds[kind])[i].fresnel;
+        for (int kind = 0; kind < kFresnelKinds; ++kind)
+            for (size_t i = 0; fresnel[size_t(kind)] && i < fresnel_kind_objects(d, kind).size(); ++i) {
+                const Fresnel& f = fresnel_kind_objects(d, kind)[i].fresnel;
                 FresnelStd140 e{};
                 e.kind = f.kind == FresnelKind::schlick ? 1.0f : f.kind == FresnelKind::complex ? 2.0f : 0.0f;
                 e.a = float(f.kind == FresnelKind::schlick ? f.r0 : f.n);

@@ -1,6 +1,7 @@
 #include "reference/fresnel.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/cone.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/sphere.hpp"
 
@@ -55,6 +56,10 @@ double incidence_cosine(const Object& o, glm::dvec3 L, glm::dvec3 F) {
         const SphereReflection s = sphere_reflection_point(F, L, o.center, o.radius);
         if (!s.found) return 1.0;
         S = s.S, n = (S - o.center) / o.radius;
+    } else if (o.type == ObjectType::cone) {
+        const ConeReflection s = cone_reflection_point(F, L, o.center, o.axis, o.radius, o.radius1, o.height);
+        if (!s.found) return 1.0;
+        S = s.S, n = s.n;
     } else {
         const CylinderReflection s = cylinder_reflection_point(F, L, o.center, o.axis, o.radius, o.height);
         if (!s.found) return 1.0;

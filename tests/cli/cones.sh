@@ -97,13 +97,13 @@ if "$SREFL" view 2>&1 | grep -q "no window support"; then
 else
     row 2 "srefl: $D/two.json: objects[0]: the window's GPU passes do not occlude with cones yet in this build (srefl render draws this scene with the double reference)" "$SREFL" view "$D/two.json" --frames 1
 fi
-# A cone with Fresnel: no GPU pass takes its factor, so floor and probe compute it with the
-# reference (said once): the map equals --cpu's bit for bit (the GPU's, which left the factor out,
-# was 25x too bright on glass: rel-L1 24).
+# A cone with Fresnel: the GPU takes its factor at the reflection point (floor/fresnel_cone.glsl).
+# float32 against double on the glass cone: the factor's own rounding on top of the cone's 1.3e-7;
+# 1e-5 as the other kinds' Fresnel maps (FresnelMaps_GL). Leaving the factor out gives rel-L1 24.
 s glass "{\"light\": {\"position\": [1.5, 1, 0]}, \"objects\": [{\"type\": \"cone\", \"center\": [0, 2, 0], $ok, \"fresnel\": {\"ior\": 1.5}}]}"
-row 0 "srefl: floor: note: the GPU passes take no cone's Fresnel factor yet: the double reference (--cpu) computes this scene" "$SREFL" floor "$D/glass.json" -o "$D/glass.pfm" --size 8 8
-row 0 "" "$SREFL" floor "$D/glass.json" -o "$D/glass_cpu.pfm" --size 8 8 --cpu
-cmp -s "$D/glass.pfm" "$D/glass_cpu.pfm" || fail "a cone with Fresnel: floor is not --cpu's map"
+row 0 "" "$SREFL" floor "$D/glass.json" -o "$D/glass.pfm" --size 24 24
+row 0 "" "$SREFL" floor "$D/glass.json" -o "$D/glass_cpu.pfm" --size 24 24 --cpu
+"$SREFL" compare "$D/glass.pfm" "$D/glass_cpu.pfm" | awk '{ exit !($2 < 1e-5) }' || fail "a glass cone: GPU floor vs --cpu: $("$SREFL" compare "$D/glass.pfm" "$D/glass_cpu.pfm")"
 # points: the cone's geometry.
 "$SREFL" points "$D/good.json" >"$D/points.json" || fail "points on a cone"
 python3 - "$D/points.json" <<'PY' || fail "points: the cone's entry"

@@ -212,6 +212,29 @@ TEST(CameraView_GL, FresnelInEachKindMatchesTheReference) {
     EXPECT_GT(apart, 1e-2);
 }
 
+// Fresnel on cones (floor/fresnel_cone.glsl, the trace's cone start): a glass lamp shade and a
+// gold pointed cone beside it; no object blocks another (the GPU passes do not occlude with cones).
+const char* kFresnelCones = R"({
+  "light": {"position": [0.2, 0.8, 0.3], "intensity": 3.0},
+  "occlusion": false,
+  "objects": [
+    {"type": "cone", "center": [-0.8, 1.9, 0.0], "axis": [0, 1, 0.2], "height": 0.7, "radii": [0.6, 0.25], "fresnel": {"ior": 1.5}},
+    {"type": "cone", "center": [0.9, 1.6, -0.3], "axis": [0.3, 1, 0], "height": 0.9, "radii": [0.0, 0.4], "fresnel": {"ior": 0.43, "k": 2.45}}],
+  "environment": [0.2, 0.2, 0.2],
+  "camera": {"position": [2.6, 0.6, 3.0], "target": [0.0, 1.9, 0.0], "fov_deg": 60}})";
+
+TEST(CameraView_GL, FresnelOnConesMatchesTheReference) {
+    SREFL_REQUIRE_CONTEXT();
+    const srefl::Scene scene = srefl::parse_scene(kFresnelCones);
+    expect_close("Fresnel on cones", scene, 32, 24, 3, 1e-5);
+    srefl::Scene plain = scene;
+    for (srefl::Object& o : plain.objects) o.fresnel = srefl::Fresnel{};
+    const std::vector<float> with = srefl::ref::view_reference(scene, srefl::Method::exact, 32, 24, 3);
+    const double apart = rel_l1({with, srefl::ref::view_reference(plain, srefl::Method::exact, 32, 24, 3), 32, 24});
+    std::printf("CameraView: Fresnel on cones against none: rel-L1 %.3g\n", apart);
+    EXPECT_GT(apart, 1e-2);
+}
+
 // A light with a size under a chrome sphere, the camera beside and below: the sphere shows the lamp
 // (the glare) and the lit floor, the floor its soft shadow and the reflection.
 const char* kChromeBall = R"({

@@ -92,6 +92,8 @@ TEST(FresnelMaps_GL, EveryKindMatchesTheReference) {
         {"sphere, gold", R"({"type": "sphere", "center": [0.6, 1.4, 0], "radius": 0.5, "fresnel": {"ior": 0.43, "k": 2.45}})", 1e-5},
         {"sphere, glass", R"({"type": "sphere", "center": [0.6, 1.4, 0], "radius": 0.5, "reflectance": 0.9, "fresnel": {"ior": 1.5}})", 1e-5},
         {"cylinder, glass", R"({"type": "cylinder", "center": [0.5, 1.2, 0], "axis": [0, 0, 1], "radius": 0.3, "height": 1.5, "fresnel": {"ior": 1.5}})", 1e-5},
+        {"cone, glass", R"({"type": "cone", "center": [0.8, 1.5, 0], "axis": [0, 1, 0.3], "radii": [0.2, 0.5], "height": 0.8, "fresnel": {"ior": 1.5}})", 1e-5},
+        {"cone, gold", R"({"type": "cone", "center": [0.6, 1.5, 0], "axis": [0, 1, 0.2], "radii": [0.2, 0.6], "height": 0.8, "fresnel": {"ior": 0.43, "k": 2.45}})", 1e-5},
         {"colour disc + sphere", R"({"type": "circle", "center": [-0.8, 1.6, 0], "radius": 0.5, "normal": [-0.3, -1, 0], "reflectance": [0.9, 0.6, 0.3], "fresnel": {"ior": [1.5, 1.6, 1.7], "k": [0, 0.5, 2]}},
             {"type": "sphere", "center": [0.9, 1.5, 0], "radius": 0.4, "fresnel": "schlick", "reflectance": [0.9, 0.5, 0.1]})", 1e-5},
     };
@@ -114,7 +116,7 @@ TEST(FresnelMaps_GL, EveryKindMatchesTheReference) {
 }
 
 // The probe's receivers with Fresnel: a wall and the floor, every kind; float32 of E: 1e-5 of the
-// largest value (the probes' own bound, tests/gl/test_probe_kinds.cpp).
+// largest value (the probes' own bound, tests/gl/test_probe_kinds.cpp), the cones' below.
 TEST(FresnelMaps_GL, ProbesMatchTheReference) {
     SREFL_REQUIRE_CONTEXT();
     const srefl::Scene scene = scene_of(R"("light": {"position": [0, 1, 0.1]})", R"(
@@ -122,20 +124,30 @@ TEST(FresnelMaps_GL, ProbesMatchTheReference) {
         {"type": "sphere", "center": [0.9, 1.5, 0], "radius": 0.4, "fresnel": {"ior": 0.43, "k": 2.45}},
         {"type": "polygon", "vertices": [[-0.5, 2.2, -0.5], [0.5, 2.2, -0.5], [0.5, 2.2, 0.5], [-0.5, 2.2, 0.5]], "fresnel": "schlick", "reflectance": 0.3},
         {"type": "cylinder", "center": [0, 1.4, -1.2], "axis": [1, 0, 0], "radius": 0.25, "height": 2, "fresnel": {"ior": 1.5}})");
+    // Cones (which the GPU passes do not occlude with: occlusion off), glass and gold.
+    const srefl::Scene cones = scene_of(R"("light": {"position": [0, 1, 0.1]}, "occlusion": false)", R"(
+        {"type": "cone", "center": [0.8, 1.5, 0], "axis": [0, 1, 0.3], "radii": [0.2, 0.5], "height": 0.8, "fresnel": {"ior": 1.5}},
+        {"type": "cone", "center": [-1.0, 1.7, 0.5], "axis": [0.2, 1, 0], "radii": [0.6, 0.1], "height": 0.6, "fresnel": {"ior": 0.43, "k": 2.45}})");
     std::vector<srefl::Receiver> receivers;
     for (int i = 0; i < 200; ++i) {
         const double x = -4.0 + 8.0 * (i % 20) / 19.0, z = -3.0 + 6.0 * (i / 20) / 9.0;
         receivers.push_back(i % 2 ? srefl::Receiver{{x, 0.0, z}, {0, 1, 0}} : srefl::Receiver{{4.0, 0.1 + std::abs(z), x}, {-1, 0, 0}});
     }
-    const std::vector<float> gpu = srefl::ProbePass(scene, srefl::Method::exact, receivers).render();
-    double peak = 0.0, worst = 0.0;
-    std::vector<double> ref;
-    for (const auto& r : receivers) ref.push_back(srefl::ref::receiver_irradiance(scene, srefl::Method::exact, r.point, r.normal));
-    for (double v : ref) peak = std::max(peak, v);
-    for (size_t i = 0; i < ref.size(); ++i) worst = std::max(worst, std::abs(double(gpu[i]) - ref[i]));
-    std::printf("probes with Fresnel: worst |GPU - reference| %.2e of the peak %.3e\n", worst / peak, peak);
-    EXPECT_GT(peak, 0.0);
-    EXPECT_LE(worst, 1e-5 * peak);
+    for (const srefl::Scene* s : {&scene, &cones}) {
+        const std::vector<float> gpu = srefl::ProbePass(*s, srefl::Method::exact, receivers).render();
+        double peak = 0.0, worst = 0.0;
+        std::vector<double> ref;
+        for (const auto& r : receivers) ref.push_back(srefl::ref::receiver_irradiance(*s, srefl::Method::exact, r.point, r.normal));
+        for (double v : ref) peak = std::max(peak, v);
+        for (size_t i = 0; i < ref.size(); ++i) worst = std::max(worst, std::abs(double(gpu[i]) - ref[i]));
+        std::printf("probes with Fresnel (%s): worst |GPU - reference| %.2e of the peak %.3e\n",
+                    s == &cones ? "cones" : "the other kinds", worst / peak, peak);
+        EXPECT_GT(peak, 0.0);
+        // The cones: their float32 term at a wall receiver they light at grazing incidence, the same
+        // without Fresnel (6.9e-5 of that receiver's own E; the glass's few percent make the peak
+        // small: measured 1.7e-5 of it).
+        EXPECT_LE(worst, (s == &cones ? 5e-5 : 1e-5) * peak);
+    }
 }
 
 }  // namespace

@@ -197,7 +197,8 @@ TEST(FresnelReference, MatchesThePhotonTracerOnEveryKind) {
         R"({"type": "circle", "center": [0.2, 1.6, 0], "radius": 0.6, "normal": [0.5, -1, 0.2], "fresnel": {"ior": 1.5}})",
         R"({"type": "polygon", "vertices": [[-0.5, 1.5, -0.5], [0.6, 1.9, -0.5], [0.6, 1.9, 0.5], [-0.5, 1.5, 0.5]], "fresnel": {"ior": 1.5}})",
         R"({"type": "sphere", "center": [0.6, 1.4, 0], "radius": 0.5, "fresnel": {"ior": 1.5}})",
-        R"({"type": "cylinder", "center": [0.5, 1.2, 0], "axis": [0, 0, 1], "radius": 0.3, "height": 1.5, "fresnel": {"ior": 1.5}})"};
+        R"({"type": "cylinder", "center": [0.5, 1.2, 0], "axis": [0, 0, 1], "radius": 0.3, "height": 1.5, "fresnel": {"ior": 1.5}})",
+        R"({"type": "cone", "center": [0.8, 1.5, 0], "axis": [0, 1, 0.3], "radii": [0.2, 0.5], "height": 0.8, "fresnel": {"ior": 1.5}})"};
     srefl::FloorGrid grid;
     grid.x0 = -3, grid.z0 = -3, grid.x1 = 5, grid.z1 = 3, grid.width = 32, grid.height = 24;
     for (const char* o : objects) {

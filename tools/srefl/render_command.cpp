@@ -78,7 +78,7 @@ int render_command(Args args) {
     args.expect_empty();
     output_arg("-o", *out);  // before the work, not after it
     // The paper's floor never occludes (the view's GPU draws its cones); exact and splat (drawn
-    // as exact) do. A cone's Fresnel factor: no GPU pass takes it, under any method.
+    // as exact) do.
     const bool occludes = settings.method != Method::paper;
     if (!cpu && cones_beyond_gpu(scene, nullptr, occludes)) {
         if (settings.reflection_only) throw UsageError("--reflection-only: not on a scene the double reference draws");
