@@ -21,7 +21,10 @@
 // the Illinois method on u(delta) = normalize(u_lo + delta axis x u_lo), the tangent of the angle
 // from the step's start: the root is found from vectors, not angles, so the steps' sin and cos
 // (whose GLSL precision is not guaranteed) only place the samples. The first root whose S lies
-// between the rims is returned, as the twin's.
+// between the rims is returned, as the twin's. The windows' scans, each bracket's refinement and
+// its root's check are one flat loop of one residual a trip: the scan stops at a bracket, refines
+// it, and goes on past a rejected root (a loop within a loop runs a wave's longest inner trips at
+// each outer trip, and a compiler's static estimate weighs it its trips times the outer's).
 // Options: SREFL_CONE_REFLECTION_POINT_STEPS (default 16), SREFL_CONE_REFLECTION_POINT_ITERATIONS
 // (Illinois iterations, default 12).
 // Twin: ref::cone_reflection_point (reference/cone.hpp), which scans 64 steps and bisects.
@@ -36,13 +39,6 @@
 #ifndef SREFL_CONE_REFLECTION_POINT_ITERATIONS
 #define SREFL_CONE_REFLECTION_POINT_ITERATIONS 12
 #endif
-// The residual at the unit radial direction U (positions relative to C: wl = L - C, wf = F - C,
-// base = -axis h/2): at the point S of the generator's line where the path L -> S -> F is
-// shortest (the unfolding: S = P + (l + (f - l) lp/(lp + fp)) e, l and f the projections of L and
-// F on the line of unit direction e, lp and fp their distances from it), the bisector of the unit
-// directions to L and F across the generator: 0 where it is the normal (the law of reflection).
-// (one line: GLSL before 4.20 and ESSL 3.00 have no line continuation)
-#define SREFL_CONE_G(U, out_g) { vec3 P_ = base + r0 * (U); vec3 e_ = (axis + k * (U)) * cb; vec3 n_ = ((U) - k * axis) * cb; vec3 pl_ = wl - P_, pf_ = wf - P_; float l_ = dot(pl_, e_), f_ = dot(pf_, e_); float lp_ = length(pl_ - l_ * e_), fp_ = length(pf_ - f_ * e_); vec3 S_ = (l_ + (f_ - l_) * (lp_ / (lp_ + fp_))) * e_; out_g = dot(normalize(pl_ - S_) + normalize(pf_ - S_), cross(n_, e_)); }
 vec4 srefl_cone_reflection_point(vec3 F, vec3 L, vec3 C, vec3 axis, float r0, float r1, float h) {
     vec3 e1 = normalize(cross(axis, abs(axis.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
     vec3 e2 = cross(axis, e1);
@@ -60,50 +56,82 @@ vec4 srefl_cone_reflection_point(vec3 F, vec3 L, vec3 C, vec3 axis, float r0, fl
     float phl = atan(ql.y, ql.x);
     float delta = atan(qf.y, qf.x) - phl;
     delta -= 2.0 * pi * floor(delta / (2.0 * pi) + 0.5);  // to [-pi, pi]
-    for (int m = -1; m <= 1; ++m) {
-        float lo = max(-al, delta - af + 2.0 * pi * float(m));
-        float hi = min(al, delta + af + 2.0 * pi * float(m));
-        if (!(lo < hi)) continue;
-        float step = (hi - lo) / float(SREFL_CONE_REFLECTION_POINT_STEPS);
-        vec3 u0 = cos(phl + lo) * e1 + sin(phl + lo) * e2;
-        float g0;
-        SREFL_CONE_G(u0, g0);
-        for (int i = 1; i <= SREFL_CONE_REFLECTION_POINT_STEPS; ++i) {
-            float ph = phl + lo + float(i) * step;
-            vec3 u1 = cos(ph) * e1 + sin(ph) * e2;
-            float g1;
-            SREFL_CONE_G(u1, g1);
-            if ((g0 > 0.0) != (g1 > 0.0) || g0 == 0.0) {
-                // Illinois on delta in [0, d1], u(delta) = normalize(u0 + delta t0).
-                vec3 t0 = cross(axis, u0);
-                float d1 = dot(u1, t0) / dot(u1, u0);
-                float xa = 0.0, ga = g0, xb = d1, gb = g1;
-                for (int it = 0; it < SREFL_CONE_REFLECTION_POINT_ITERATIONS; ++it) {
-                    if (ga == 0.0 || gb == ga) break;
-                    float x = xb - gb * (xb - xa) / (gb - ga);
-                    float gx;
-                    vec3 ux = normalize(u0 + x * t0);
-                    SREFL_CONE_G(ux, gx);
-                    if ((gx > 0.0) == (gb > 0.0)) ga *= 0.5;  // the retained end's weight halves (Illinois)
-                    else xa = xb, ga = gb;
-                    xb = x, gb = gx;
+    // The windows (lo, hi) about L's azimuth, in scan order, the empty ones (lo >= hi) dropped:
+    // wa the one being scanned, wb and wc those after it.
+    vec2 wa = vec2(max(-al, delta - af - 2.0 * pi), min(al, delta + af - 2.0 * pi));
+    vec2 wb = vec2(max(-al, delta - af), min(al, delta + af));
+    vec2 wc = vec2(max(-al, delta - af + 2.0 * pi), min(al, delta + af + 2.0 * pi));
+    if (!(wb.x < wb.y)) wb = wc, wc = vec2(0.0);
+    if (!(wa.x < wa.y)) wa = wb, wb = wc, wc = vec2(0.0);
+    if (!(wa.x < wa.y)) return vec4(0.0);
+    float step = (wa.y - wa.x) / float(SREFL_CONE_REFLECTION_POINT_STEPS);
+    // One loop, one residual a trip (a loop in a loop costs its trips times the outer's): the
+    // scan's sample i of the window wa while it < 0; from a step (u0, g0) -> (u1, g1) whose g
+    // changes sign, the Illinois iterates x on delta in [0, d1], u(delta) = normalize(u0 + delta t0)
+    // (it of them so far), then the check of the root's point; a rejected root lets the scan go on
+    // from u1.
+    int i = 0, it = -1;
+    vec3 u0 = vec3(0.0), u1 = vec3(0.0), t0 = vec3(0.0);
+    float g0 = 0.0, g1 = 0.0, xa = 0.0, ga = 0.0, xb = 0.0, gb = 0.0, x = 0.0;
+    const int trips = 3 * (SREFL_CONE_REFLECTION_POINT_STEPS + 1) * (SREFL_CONE_REFLECTION_POINT_ITERATIONS + 2);
+    for (int trip = 0; trip < trips; ++trip) {
+        vec3 u;
+        if (it < 0) {
+            float ph = phl + wa.x + float(i) * step;
+            u = cos(ph) * e1 + sin(ph) * e2;
+        } else {
+            u = normalize(u0 + x * t0);
+        }
+        // The residual at u: at the point S = P + sigma e of the generator's line where the path
+        // L -> S -> F is shortest (the unfolding: sigma = l + (f - l) lp/(lp + fp), l and f the
+        // projections of L and F on the line of unit direction e, lp and fp their distances from
+        // it), the bisector of the unit directions to L and F across the generator: 0 where it is
+        // the normal (the law of reflection). Positions relative to C.
+        vec3 P = base + r0 * u, e = (axis + k * u) * cb, n = (u - k * axis) * cb;
+        vec3 pl = wl - P, pf = wf - P;
+        float l = dot(pl, e), f = dot(pf, e);
+        float lp = length(pl - l * e), fp = length(pf - f * e);
+        float sigma = l + (f - l) * (lp / (lp + fp));
+        vec3 S = sigma * e;
+        float g = dot(normalize(pl - S) + normalize(pf - S), cross(n, e));
+        bool check = false;
+        if (it < 0) {
+            if (i > 0 && ((g0 > 0.0) != (g > 0.0) || g0 == 0.0)) {
+                t0 = cross(axis, u0);
+                xa = 0.0, ga = g0, xb = dot(u, t0) / dot(u, u0), gb = g;
+                u1 = u, g1 = g, it = 0;
+                if (ga == 0.0 || gb == ga || SREFL_CONE_REFLECTION_POINT_ITERATIONS == 0) {
+                    // No iterate (g0 = 0: the root is u0's): the next trip evaluates the end for the check.
+                    x = ga == 0.0 ? xa : xb;
+                    it = SREFL_CONE_REFLECTION_POINT_ITERATIONS;
+                } else {
+                    x = xb - gb * (xb - xa) / (gb - ga);
                 }
-                float xr = ga == 0.0 ? xa : xb;  // the last iterate (ga is scaled by the halvings)
-                vec3 u = normalize(u0 + xr * t0);
-                vec3 P = base + r0 * u, n = (u - k * axis) * cb, e = (axis + k * u) * cb;
-                vec3 pl = wl - P, pf = wf - P;
-                float a = dot(pl, n), b = dot(pf, n), l = dot(pl, e), f = dot(pf, e);
-                float lp = length(pl - l * e), fp = length(pf - f * e);
-                float sigma = l + (f - l) * (lp / (lp + fp));  // S = P + sigma e
-                vec3 S = P + sigma * e;
-                float along = sigma * cb / h;  // |d| = h/cb
-                if (a > 0.0 && b > 0.0 && along >= 0.0 && along <= 1.0 && r0 + (r1 - r0) * along > 0.0)
-                    return vec4(C + S, 1.0);
+            } else {
+                u0 = u, g0 = g, ++i;
             }
-            u0 = u1, g0 = g1;
+        } else if (it < SREFL_CONE_REFLECTION_POINT_ITERATIONS) {
+            if ((g > 0.0) == (gb > 0.0)) ga *= 0.5;  // the retained end's weight halves (Illinois)
+            else xa = xb, ga = gb;
+            xb = x, gb = g, ++it;
+            // The last iterate is this trip's u: ga turns 0 only as g1 = 0's end, where x was d1.
+            check = it == SREFL_CONE_REFLECTION_POINT_ITERATIONS || ga == 0.0 || gb == ga;
+            if (!check) x = xb - gb * (xb - xa) / (gb - ga);
+        } else {
+            check = true;
+        }
+        if (check) {
+            float along = sigma * cb / h;  // |d| = h/cb
+            if (dot(pl, n) > 0.0 && dot(pf, n) > 0.0 && along >= 0.0 && along <= 1.0 && r0 + (r1 - r0) * along > 0.0)
+                return vec4(C + (P + S), 1.0);
+            u0 = u1, g0 = g1, it = -1, ++i;
+        }
+        if (i > SREFL_CONE_REFLECTION_POINT_STEPS) {
+            wa = wb, wb = wc, wc = vec2(0.0), i = 0;
+            if (!(wa.x < wa.y)) break;
+            step = (wa.y - wa.x) / float(SREFL_CONE_REFLECTION_POINT_STEPS);
         }
     }
     return vec4(0.0);
 }
-#undef SREFL_CONE_G
 #endif
