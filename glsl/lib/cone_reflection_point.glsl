@@ -56,13 +56,13 @@ vec4 srefl_cone_reflection_point(vec3 F, vec3 L, vec3 C, vec3 axis, float r0, fl
     float phl = atan(ql.y, ql.x);
     float delta = atan(qf.y, qf.x) - phl;
     delta -= 2.0 * pi * floor(delta / (2.0 * pi) + 0.5);  // to [-pi, pi]
-    // The windows (lo, hi) about L's azimuth, in scan order, the empty ones (lo >= hi) dropped:
-    // wa the one being scanned, wb and wc those after it.
+    // The windows (lo, hi) about L's azimuth in scan order, the empty ones (lo >= hi) passed over:
+    // wa the one scanned, wb the next. F's arc and its copies 2 pi to either side meet L's in at
+    // most two: the copy at -2 pi only where delta > 0, the one at +2 pi only where delta < 0.
     vec2 wa = vec2(max(-al, delta - af - 2.0 * pi), min(al, delta + af - 2.0 * pi));
     vec2 wb = vec2(max(-al, delta - af), min(al, delta + af));
-    vec2 wc = vec2(max(-al, delta - af + 2.0 * pi), min(al, delta + af + 2.0 * pi));
-    if (!(wb.x < wb.y)) wb = wc, wc = vec2(0.0);
-    if (!(wa.x < wa.y)) wa = wb, wb = wc, wc = vec2(0.0);
+    if (!(wa.x < wa.y)) wa = wb, wb = vec2(max(-al, delta - af + 2.0 * pi), min(al, delta + af + 2.0 * pi));
+    if (!(wa.x < wa.y)) wa = wb, wb = vec2(0.0);
     if (!(wa.x < wa.y)) return vec4(0.0);
     float step = (wa.y - wa.x) / float(SREFL_CONE_REFLECTION_POINT_STEPS);
     // One loop, one residual a trip (a loop in a loop costs its trips times the outer's): the
@@ -127,7 +127,7 @@ vec4 srefl_cone_reflection_point(vec3 F, vec3 L, vec3 C, vec3 axis, float r0, fl
             u0 = u1, g0 = g1, it = -1, ++i;
         }
         if (i > SREFL_CONE_REFLECTION_POINT_STEPS) {
-            wa = wb, wb = wc, wc = vec2(0.0), i = 0;
+            wa = wb, wb = vec2(0.0), i = 0;
             if (!(wa.x < wa.y)) break;
             step = (wa.y - wa.x) / float(SREFL_CONE_REFLECTION_POINT_STEPS);
         }
