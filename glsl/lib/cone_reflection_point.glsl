@@ -26,7 +26,9 @@
 // it, and goes on past a rejected root (a loop within a loop runs a wave's longest inner trips at
 // each outer trip, and a compiler's static estimate weighs it its trips times the outer's).
 // Options: SREFL_CONE_REFLECTION_POINT_STEPS (default 16), SREFL_CONE_REFLECTION_POINT_ITERATIONS
-// (Illinois iterations, default 12).
+// (Illinois iterations at most, default 12), SREFL_CONE_REFLECTION_POINT_TOLERANCE (the Illinois
+// step, relative to the bracket, under which its iterate is taken: default 6e-8, float32's
+// resolution of the bracket; 0: every iteration).
 // Twin: ref::cone_reflection_point (reference/cone.hpp), which scans 64 steps and bisects.
 // Error: float32 <= 9.9e-8 of-scene (where both find a point, the cases of cone_irradiance_exact);
 //   model 0 (exact); measured by HeaderErrors_GL.cone_reflection_point
@@ -38,6 +40,9 @@
 #endif
 #ifndef SREFL_CONE_REFLECTION_POINT_ITERATIONS
 #define SREFL_CONE_REFLECTION_POINT_ITERATIONS 12
+#endif
+#ifndef SREFL_CONE_REFLECTION_POINT_TOLERANCE
+#define SREFL_CONE_REFLECTION_POINT_TOLERANCE 6e-8
 #endif
 vec4 srefl_cone_reflection_point(vec3 F, vec3 L, vec3 C, vec3 axis, float r0, float r1, float h) {
     vec3 e1 = normalize(cross(axis, abs(axis.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
@@ -72,7 +77,7 @@ vec4 srefl_cone_reflection_point(vec3 F, vec3 L, vec3 C, vec3 axis, float r0, fl
     // from u1.
     int i = 0, it = -1;
     vec3 u0 = vec3(0.0), u1 = vec3(0.0), t0 = vec3(0.0);
-    float g0 = 0.0, g1 = 0.0, xa = 0.0, ga = 0.0, xb = 0.0, gb = 0.0, x = 0.0;
+    float g0 = 0.0, g1 = 0.0, xa = 0.0, ga = 0.0, xb = 0.0, gb = 0.0, x = 0.0, tol = 0.0;
     const int trips = 3 * (SREFL_CONE_REFLECTION_POINT_STEPS + 1) * (SREFL_CONE_REFLECTION_POINT_ITERATIONS + 2);
     for (int trip = 0; trip < trips; ++trip) {
         vec3 u;
@@ -99,6 +104,7 @@ vec4 srefl_cone_reflection_point(vec3 F, vec3 L, vec3 C, vec3 axis, float r0, fl
             if (i > 0 && ((g0 > 0.0) != (g > 0.0) || g0 == 0.0)) {
                 t0 = cross(axis, u0);
                 xa = 0.0, ga = g0, xb = dot(u, t0) / dot(u, u0), gb = g;
+                tol = SREFL_CONE_REFLECTION_POINT_TOLERANCE * abs(xb);
                 u1 = u, g1 = g, it = 0;
                 if (ga == 0.0 || gb == ga || SREFL_CONE_REFLECTION_POINT_ITERATIONS == 0) {
                     // No iterate (g0 = 0: the root is u0's): the next trip evaluates the end for the check.
@@ -116,7 +122,11 @@ vec4 srefl_cone_reflection_point(vec3 F, vec3 L, vec3 C, vec3 axis, float r0, fl
             xb = x, gb = g, ++it;
             // The last iterate is this trip's u: ga turns 0 only as g1 = 0's end, where x was d1.
             check = it == SREFL_CONE_REFLECTION_POINT_ITERATIONS || ga == 0.0 || gb == ga;
-            if (!check) x = xb - gb * (xb - xa) / (gb - ga);
+            if (!check) {
+                x = xb - gb * (xb - xa) / (gb - ga);
+                // A step under float32's resolution of the bracket: this iterate is the root.
+                check = abs(x - xb) < tol;
+            }
         } else {
             check = true;
         }
