@@ -1,8 +1,9 @@
 // The cone's GLSL functions (glsl/lib/cone_*.glsl) against their double twins (host/reference/cone.hpp),
 // in float32 on the GPU (Mesa llvmpipe here) at random floor points, by scene family: the
 // half-angle near 0 (a cylinder), ordinary frustums, near 90 degrees (a flat annulus), a cone
-// with its apex, and a large radius far from the origin; then whole GPU floor maps against the
-// double reference's (ref::floor_map), the figure docs/physics.md "Cones" states.
+// with its apex, and a large radius far from the origin; the reflection point's refinement stop
+// against every iteration; then whole GPU floor maps against the double reference's
+// (ref::floor_map), the figure docs/physics.md "Cones" states.
 #include "../support/gl_fixture.hpp"
 #include "../support/glsl_eval.hpp"
 #include "gl/map_pass.hpp"
@@ -148,6 +149,49 @@ TEST(ConeTwins_GL, FunctionsMatchTheirTwins) {
         EXPECT_LT(worst_at, f.bound) << f.name;
         EXPECT_LT(worst_flips, 3e-3) << f.name;  // points within float32 rounding of a rim or the silhouette
     }
+}
+
+// The refinement's stop (SREFL_CONE_REFLECTION_POINT_TOLERANCE: an Illinois step under 6e-8 of
+// its bracket) against every iteration (0): the same points lit, the same root to float32's
+// rounding. A stop that came early (a larger tolerance) moves S by the iterates' remaining error.
+TEST(ConeTwins_GL, RefinementStopKeepsTheRoot) {
+    SREFL_REQUIRE_CONTEXT();
+    std::mt19937_64 g(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    constexpr int kScenes = 8, kPoints = 512;
+    std::vector<GlslInput> in;
+    for (const Family& f : kFamilies)
+        for (int scene = 0; scene < kScenes; ++scene) {
+            const SceneDraw s = draw_scene(g, f);
+            const dvec3 base{s.C.x, 0.0, s.C.z};
+            for (int i = 0; i < kPoints; ++i)
+                in.push_back({v4(base + 6.0 * f.scale * dvec3(u(g), 0.0, u(g)), 0.0), v4(s.L, s.r1), v4(s.C, s.r0),
+                              v4(s.a, s.h)});
+        }
+    const std::string call = "srefl_cone_reflection_point(in0.xyz, in1.xyz, in2.xyz, in3.xyz, in2.w, in1.w, in3.w)";
+    const char* lib = "lib/cone_reflection_point.glsl";
+    const auto stop = srefl::test::eval_glsl_at_points(call, {lib}, in);
+    const auto all =
+        srefl::test::eval_glsl_at_points(call, {lib}, in, "#define SREFL_CONE_REFLECTION_POINT_TOLERANCE 0.0\n");
+    // Against the path and against float32's spacing at S (|S| + the path: the positions' own
+    // rounding, which the large offset's family makes the larger).
+    int lit = 0, flips = 0;
+    double worst = 0.0, worst_ulp = 0.0;
+    for (size_t i = 0; i < in.size(); ++i) {
+        if ((stop[i].w > 0.5f) != (all[i].w > 0.5f)) ++flips;
+        if (!(stop[i].w > 0.5f) || !(all[i].w > 0.5f)) continue;
+        ++lit;
+        const dvec3 S = d3(all[i]), F = d3(in[i][0]), L = d3(in[i][1]);
+        const double d = glm::length(d3(stop[i]) - S), path = glm::length(S - L) + glm::length(S - F);
+        worst = std::max(worst, d / path);
+        worst_ulp = std::max(worst_ulp, d / (glm::length(S) + path));
+    }
+    std::printf("    %d lit points of %zu: lit/unlit flips %d; max |S_stop - S_all|/path %.2e, /(|S| + path) %.2e\n",
+                lit, in.size(), flips, worst, worst_ulp);
+    EXPECT_GT(lit, int(in.size()) / 10);
+    EXPECT_EQ(flips, 0);
+    EXPECT_LT(worst, 1e-6);      // measured 4.2e-7
+    EXPECT_LT(worst_ulp, 3e-7);  // measured 1.9e-7: a few float32 roundings
 }
 
 // Whole maps: the GPU floor pass (its sub-samples and refinement) against ref::floor_map on the
