@@ -1,6 +1,7 @@
 #include "reference/rough_mirror.hpp"
 
 #include "reference/circle.hpp"
+#include "reference/cone.hpp"
 #include "reference/occlusion.hpp"
 #include "reference/quadrature.hpp"
 #include "reference/sphere.hpp"
@@ -328,6 +329,120 @@ double cylinder_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 m
     return integrate_concentrated(column, lo * r, hi * r, ws, g);
 }
 
+// The cone: the arc at the reflection point's radius about its azimuth, by the distance along
+// the generator, on which the normal is constant (the cylinder's coordinates on a frustum: the
+// area element is r(l) dphi dl, r(l) the radius l along the generator from the r0 rim). Each
+// azimuth window where both L and x see the outer face (cone_outer_windows) is taken apart, so no
+// kink lies inside a rule's range.
+double cone_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 me, glm::dvec3 x, glm::dvec3 N, int nodes,
+                       const RoughBlockers& blockers) {
+    const glm::dvec3 C = o.center, ax = o.axis;
+    const double r0 = o.radius, r1 = o.radius1, h = o.height;
+    double wlo[3], whi[3];
+    const int windows = cone_outer_windows(x, L, C, ax, r0, r1, h, wlo, whi);
+    if (windows == 0) return 0.0;
+    glm::dvec3 e1, e2;
+    cone_azimuth_frame(ax, e1, e2);
+    const double k = (r1 - r0) / h, cb = 1.0 / std::sqrt(1.0 + k * k), len = h / cb;
+    // S at azimuth phi, l along the generator: C + (l cb - h/2) axis + r(l) u, normal (u - k axis) cb.
+    auto point = [&](double phi, double l, glm::dvec3& m, double& rad) {
+        const glm::dvec3 u = std::cos(phi) * e1 + std::sin(phi) * e2;
+        m = (u - k * ax) * cb;
+        rad = r0 + (r1 - r0) * (l / len);
+        return C + (l * cb - 0.5 * h) * ax + rad * u;
+    };
+    // tan^2(theta_h) at azimuth phi, l along the generator: the lobe's exponent.
+    auto tan2_at = [&](double phi, double l) {
+        glm::dvec3 m;
+        double rad;
+        const glm::dvec3 S = point(phi, l, m, rad);
+        const glm::dvec3 hv = glm::normalize(glm::normalize(L - S) + glm::normalize(x - S));
+        const glm::dvec3 mxh = glm::cross(m, hv);
+        const double mh = glm::dot(m, hv);
+        return glm::dot(mxh, mxh) / (mh * mh);
+    };
+    const ConeReflection s = cone_reflection_point(x, L, C, ax, r0, r1, h);
+    double phi0 = 0.0, l0 = 0.5 * len;
+    if (s.found) {
+        const glm::dvec3 w = s.S - C;
+        phi0 = std::atan2(glm::dot(w, e2), glm::dot(w, e1));
+        l0 = (glm::dot(w, ax) + 0.5 * h) / cb;
+    } else {
+        // The perfect reflection point lies off the frustum (past a rim or out of the windows): the
+        // lobe's peak on it is where tan^2(theta_h) is least. Along a generator that is the
+        // shortest path's point (the unfolding) clamped to the rims; over the azimuths, the least
+        // of 64 samples a window refined by golden section.
+        auto along = [&](double phi) {
+            const glm::dvec3 u = std::cos(phi) * e1 + std::sin(phi) * e2;
+            const glm::dvec3 P = C - 0.5 * h * ax + r0 * u, e = (h * ax + (r1 - r0) * u) / len;
+            const glm::dvec3 pl = L - P, pf = x - P;
+            const double l = glm::dot(pl, e), f = glm::dot(pf, e);
+            const double lp = glm::length(pl - l * e), fp = glm::length(pf - f * e);
+            return std::clamp(l + (f - l) * (lp / (lp + fp)), 0.0, len);
+        };
+        auto cost = [&](double phi) { return tan2_at(phi, along(phi)); };
+        double best = INFINITY;
+        for (int w = 0; w < windows; ++w) {
+            const int n = 64;
+            const double step = (whi[w] - wlo[w]) / n;
+            int at = 0;
+            double c_at = INFINITY;
+            for (int i = 0; i <= n; ++i) {
+                const double c = cost(wlo[w] + i * step);
+                if (c < c_at) c_at = c, at = i;
+            }
+            double a = wlo[w] + std::max(at - 1, 0) * step, b = wlo[w] + std::min(at + 1, n) * step;
+            const double gr = 0.5 * (std::sqrt(5.0) - 1.0);
+            for (int it = 0; it < 60; ++it) {
+                const double p = b - gr * (b - a), q = a + gr * (b - a);
+                if (cost(p) < cost(q)) b = q;
+                else a = p;
+            }
+            const double phi = 0.5 * (a + b), c = cost(phi);
+            if (c < best) best = c, phi0 = phi, l0 = along(phi);
+        }
+    }
+    glm::dvec3 m0;
+    double rad0;
+    const glm::dvec3 S0 = point(phi0, l0, m0, rad0);
+    if (!(rad0 > 0.0)) return 0.0;
+    // The lobe's quadratic form tan^2(theta_h) in (arc s = rad0 dphi, dl), by differences, as the
+    // cylinder's: its principal widths and the tilt of each column's peak.
+    auto tan2 = [&](double arc, double dl) { return tan2_at(phi0 + arc / rad0, l0 + dl); };
+    const double inv = 1.0 / glm::length(L - S0) + 1.0 / glm::length(x - S0), kappa = cb / rad0;
+    double ws = o.roughness / (kappa + 0.5 * inv), wl = 2.0 * o.roughness / inv, tilt = 0.0;
+    if (s.found) {
+        const double eps = 1e-4 / std::max(kappa, inv);
+        const double a = tan2(eps, 0.0) / (eps * eps), c = tan2(0.0, eps) / (eps * eps);
+        const double b = 0.5 * (tan2(eps, eps) / (eps * eps) - a - c);
+        if (a > 0.0 && c > 0.0 && a * c - b * b > 0.0) {
+            tilt = -b / c;
+            wl = o.roughness / std::sqrt(c);
+            ws = o.roughness / std::sqrt(a - b * b / c);
+        }
+    }
+    const GaussLegendre& g = rule(nodes);
+    double sum = 0.0;
+    for (int w = 0; w < windows; ++w) {
+        const double mid = 0.5 * (wlo[w] + whi[w]);
+        const double p0 = mid + std::remainder(phi0 - mid, 2.0 * M_PI);  // phi0 nearest this window
+        auto column = [&](double arc) {
+            const double lc = l0 + tilt * arc;  // the column's peak
+            return integrate_concentrated(
+                [&](double dl) {
+                    glm::dvec3 m;
+                    double rad;
+                    const glm::dvec3 S = point(p0 + arc / rad0, lc + dl, m, rad);
+                    const double e = rough_integrand(o, S, m, L, I, x, N, me) * (rad / rad0);
+                    return e > 0.0 && path_blocked(blockers, L, S, x) ? 0.0 : e;
+                },
+                -lc, len - lc, wl, g);
+        };
+        sum += integrate_concentrated(column, (wlo[w] - p0) * rad0, (whi[w] - p0) * rad0, ws, g);
+    }
+    return sum;
+}
+
 }  // namespace
 
 namespace {
@@ -336,6 +451,7 @@ double point_source(const Object& o, glm::dvec3 L, double I, glm::dvec3 me, glm:
                     const RoughBlockers& blockers) {
     if (o.type == ObjectType::sphere) return sphere_irradiance(o, L, I, me, x, N, nodes, blockers);
     if (o.type == ObjectType::cylinder) return cylinder_irradiance(o, L, I, me, x, N, nodes, blockers);
+    if (o.type == ObjectType::cone) return cone_irradiance(o, L, I, me, x, N, nodes, blockers);
     return flat_irradiance(o, L, I, me, x, N, nodes, blockers);
 }
 

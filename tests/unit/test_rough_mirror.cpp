@@ -82,6 +82,20 @@ Object drum(double alpha) {
     return o;
 }
 
+// A lamp shade, its axis tilted: the cone's outer face (wider above, so it faces the floor).
+Object frustum(double alpha) {
+    Object o;
+    o.type = ObjectType::cone;
+    o.center = {0.0, 2.0, 0.0};
+    o.axis = glm::normalize(dvec3(0.15, 1.0, 0.0));
+    o.normal = o.axis;
+    o.radius = 0.3;
+    o.radius1 = 0.7;
+    o.height = 1.2;
+    o.roughness = alpha;
+    return o;
+}
+
 struct Case {
     const char* name;
     Object (*make)(double);
@@ -100,6 +114,7 @@ const Case kCases[] = {
     {"polygon", pentagon, {0.4, 1.0, -0.2}, grid(-3.0, -3.0, 3.0, 3.0, 16)},
     {"sphere", ball, {1.5, 2.5, 0.3}, grid(-4.0, -4.0, 2.0, 2.0, 16)},
     {"cylinder", drum, {0.3, 2.5, 0.8}, grid(-3.0, -4.0, 3.0, 2.0, 16)},
+    {"cone", frustum, {1.2, 1.0, 0.2}, grid(-1.0, -4.0, 7.0, 4.0, 16)},
 };
 
 // Pixel means of the quadrature by a 3 x 3 Gauss rule over the pixel: at alpha >= 0.05 the
@@ -123,7 +138,9 @@ Image quadrature_map(const Object& o, dvec3 L, const FloorGrid& g, int nodes) {
 }
 
 double cone_omega(dvec3 L, const Object& o) {
-    const double r = o.type == ObjectType::cylinder ? std::hypot(o.radius, 0.5 * o.height) : o.radius;
+    const double r = o.type == ObjectType::cylinder ? std::hypot(o.radius, 0.5 * o.height)
+                     : o.type == ObjectType::cone   ? std::hypot(std::max(o.radius, o.radius1), 0.5 * o.height)
+                                                    : o.radius;  // the photon tracer's bounding sphere
     const double D = glm::length(L - o.center);
     return D > r ? 2.0 * M_PI * (1.0 - std::sqrt(1.0 - r * r / (D * D))) : 4.0 * M_PI;
 }
@@ -274,6 +291,7 @@ TEST(RoughMirror, ClosedFormAgainstTheIntegral) {
                                    {2.05e-2, 7.66e-2, 1.23e-1, 1.90e-1, 3.41e-1}};
     int row = 0;
     for (const Case& c : kCases) {
+        if (c.make(0.0).type == ObjectType::cone) continue;  // no rough closed form for a cone
         FloorGrid g = c.grid;
         g.width = g.height = 16;
         std::printf("rough closed form, %-8s", c.name);
