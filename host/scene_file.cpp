@@ -172,7 +172,8 @@ Object parse_object(const json& j, const std::string& field, bool& colour) {
     if (!j.is_object()) fail(field, "must be an object");
     const json& type = required(j, "type", field);
     if (!type.is_string()) fail(field + ".type", "must be \"circle\", \"sphere\", \"polygon\", \"cylinder\" or \"cone\"");
-    if (type != "cylinder" && j.contains("side")) fail(field + ".side", "only cylinders have a side (an outer and an inner face)");
+    if (type != "cylinder" && type != "cone" && j.contains("side"))
+        fail(field + ".side", "only cylinders and cones have a side (an outer and an inner face)");
     if (type == "polygon") return parse_polygon(j, field, colour);
     if (type == "cylinder") return parse_cylinder(j, field, colour);
     if (type == "cone") return parse_cone(j, field, colour);
@@ -292,9 +293,10 @@ Object parse_cylinder(const json& j, const std::string& field, bool& colour) {
 // The outer side surface of a right circular frustum (docs/usage.md "More mirrors"): the
 // cylinder's center, axis and height, and "radii": [r0, r1], r0 at center - axis h/2.
 Object parse_cone(const json& j, const std::string& field, bool& colour) {
-    allow_only(j, field, {"type", "center", "axis", "height", "radii", "reflectance", "roughness", "fresnel"});
+    allow_only(j, field, {"type", "center", "axis", "height", "radii", "reflectance", "roughness", "side", "fresnel"});
     Object o;
     o.type = ObjectType::cone;
+    o.side = parse_side(j, field);
     o.center = vec3(required(j, "center", field), field + ".center");
     o.axis = unit_vector(required(j, "axis", field), field + ".axis");
     o.normal = o.axis;  // unused by cones; kept a unit vector
@@ -321,7 +323,8 @@ Object parse_cone(const json& j, const std::string& field, bool& colour) {
 void check_lights_outside_cones(const Scene& scene, bool single_light) {
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
-        if (o.type != ObjectType::cone) continue;
+        // A bulb in a lamp shade lights its inner face (contract: valid for inner and both).
+        if (o.type != ObjectType::cone || has_inner_face(o)) continue;
         for (size_t k = 0; k < scene.lights.size(); ++k) {
             const glm::dvec3 d = scene.lights[k].position - o.center;
             const double along = glm::dot(d, o.axis);

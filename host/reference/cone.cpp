@@ -215,4 +215,42 @@ glm::dvec3 cone_normal_at(glm::dvec3 X, glm::dvec3 C, glm::dvec3 axis, double r0
     return (u - k * axis) / std::sqrt(1.0 + k * k);
 }
 
+ConeResidualFrame cone_residual_frame(glm::dvec3 axis, double r0, double r1, double h) {
+    const Frame f = cone_frame(axis, r0, r1, h);
+    return {f.e1, f.e2, f.k, f.norm};
+}
+
+ConeResidual cone_residual(double phi, const ConeResidualFrame& frame, glm::dvec3 F, glm::dvec3 L, glm::dvec3 C,
+                           glm::dvec3 axis, double r0, double r1, double h) {
+    const Generator g = generator(phi, Frame{frame.e1, frame.e2, frame.k, frame.norm}, F, L, C, axis, r0, r1, h);
+    return {g.P, g.d, g.n, g.a, g.b, g.sigma / glm::length(g.d), g.g};
+}
+
+int cone_inner_windows(glm::dvec3 F, glm::dvec3 L, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h,
+                       double lo[3], double hi[3]) {
+    const Frame f = cone_frame(axis, r0, r1, h);
+    // The complement of the outer arc: about the opposite azimuth, of half-width pi - half (none
+    // where the outer arc is the whole circle, the whole circle where it is none).
+    auto inner = [](Arc x) { return Arc{x.center + M_PI, x.half < 0.0 ? M_PI : M_PI - x.half}; };
+    Arc a = inner(outer_arc(L, f, C, axis, r0, h)), b = inner(outer_arc(F, f, C, axis, r0, h));
+    if (!(a.half > 0.0) || !(b.half > 0.0)) return 0;
+    if (a.half >= M_PI && b.half >= M_PI) {
+        lo[0] = a.center - M_PI, hi[0] = a.center + M_PI;
+        return 1;
+    }
+    if (a.half >= M_PI) std::swap(a, b);
+    if (b.half >= M_PI) {
+        lo[0] = a.center - a.half, hi[0] = a.center + a.half;
+        return 1;
+    }
+    const double delta = std::remainder(b.center - a.center, 2.0 * M_PI);
+    int n = 0;
+    for (int m = -1; m <= 1; ++m) {
+        const double l = std::max(-a.half, delta - b.half + 2.0 * M_PI * m);
+        const double u = std::min(a.half, delta + b.half + 2.0 * M_PI * m);
+        if (l < u) lo[n] = a.center + l, hi[n] = a.center + u, ++n;
+    }
+    return n;
+}
+
 }  // namespace srefl::ref

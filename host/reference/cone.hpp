@@ -83,4 +83,27 @@ int cone_ray_roots(glm::dvec3 origin, glm::dvec3 d, glm::dvec3 C, glm::dvec3 axi
 // The outward unit normal at a point X of the side surface.
 glm::dvec3 cone_normal_at(glm::dvec3 X, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h);
 
+// cone_reflection_point's residual at one azimuth, for the concave face's solver
+// (cone_faces.hpp): the generator (its r0 end P, d to its r1 end, outward unit normal n),
+// a = (L - P).n and b = (F - P).n, the shortest path's point S = P + along d on its line and g.
+struct ConeResidual {
+    glm::dvec3 P, d, n;
+    double a, b, along, g;
+};
+// The azimuths' frame (e1, e2 as cone_reflection_point takes them), the slope k and cos(beta),
+// made once for many azimuths.
+struct ConeResidualFrame {
+    glm::dvec3 e1, e2;
+    double k, norm;
+};
+ConeResidualFrame cone_residual_frame(glm::dvec3 axis, double r0, double r1, double h);
+ConeResidual cone_residual(double phi, const ConeResidualFrame& frame, glm::dvec3 F, glm::dvec3 L, glm::dvec3 C,
+                           glm::dvec3 axis, double r0, double r1, double h);
+// The azimuth windows where L and F are both on the inner side of the tangent plane ((X - P).n < 0):
+// each point's inner arc is the complement of its outer one (cone_outer_windows), the whole circle
+// for a point inside the cone's extension at its level. 0 to 2 intervals [lo, hi]; a single one
+// of length 2 pi where both arcs are the whole circle (then g is periodic over it).
+int cone_inner_windows(glm::dvec3 F, glm::dvec3 L, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h,
+                       double lo[3], double hi[3]);
+
 }  // namespace srefl::ref

@@ -2,6 +2,7 @@
 
 #include "reference/circle.hpp"
 #include "reference/cone.hpp"
+#include "reference/cone_faces.hpp"
 #include "reference/cylinder.hpp"
 #include "reference/cylinder_faces.hpp"
 #include "reference/fresnel.hpp"
@@ -119,7 +120,7 @@ bool inside_object(const Object& o, glm::dvec3 F) {
         const glm::dvec3 off = w - along * o.axis;
         return std::abs(along) <= 0.5 * o.height && glm::dot(off, off) < o.radius * o.radius;
     }
-    if (o.type == ObjectType::cone) {
+    if (o.type == ObjectType::cone && !has_inner_face(o)) {  // a shade's inside is lit
         const double along = glm::dot(w, o.axis);
         const glm::dvec3 off = w - along * o.axis;
         const double r = o.radius + (o.radius1 - o.radius) * (along / o.height + 0.5);
@@ -149,6 +150,28 @@ double cylinder_faces_term(const Scene& scene, size_t k, const Light& light, Met
     int paths = 0;
     e += cylinder_inner_irradiance_unblocked(F, N, L, light.intensity, o.center, o.axis, o.radius, o.height,
                                              o.reflectance, scene.occlusion && method != Method::paper, others, &paths);
+    if (lit_paths) *lit_paths = paths + outer_lit;
+    return e;
+}
+
+double cone_faces_term(const Scene& scene, size_t k, const Light& light, Method method, glm::dvec3 F, glm::dvec3 N,
+                       int* lit_paths) {
+    // As cylinder_faces_term: the outer face's term where the side has it (0 where the light sees
+    // no outer point), plus each inner path, blocked by its own wall and the other objects.
+    const Object& o = scene.objects[k];
+    const glm::dvec3 L = light.position;
+    const bool occlusion = scene.occlusion && method != Method::paper && scene.objects.size() > 1;
+    double e = 0.0;
+    int outer_lit = 0;
+    if (o.side == Side::both) {
+        e = object_irradiance(o, light, method, F, N);
+        if (occlusion && e > 0.0 && term_blocked(scene, k, L, F)) e = 0.0;
+        outer_lit = e > 0.0;
+    }
+    const PathBlocked others = [&](glm::dvec3 S) { return occlusion && path_blocked(scene, k, L, S, F); };
+    int paths = 0;
+    e += cone_inner_irradiance_unblocked(F, N, L, light.intensity, o.center, o.axis, o.radius, o.radius1, o.height,
+                                         o.reflectance, scene.occlusion && method != Method::paper, others, &paths);
     if (lit_paths) *lit_paths = paths + outer_lit;
     return e;
 }
@@ -209,9 +232,10 @@ Terms receiver_terms(const Scene& scene, Method method, glm::dvec3 F, glm::dvec3
             }
             double e = 0.0;
             std::uint64_t folds = 0;
-            if (o.type == ObjectType::cylinder && has_inner_face(o)) {
+            if ((o.type == ObjectType::cylinder || o.type == ObjectType::cone) && has_inner_face(o)) {
                 int paths = 0;
-                e = cylinder_faces_term(scene, k, light, method, F, N, &paths);
+                e = o.type == ObjectType::cone ? cone_faces_term(scene, k, light, method, F, N, &paths)
+                                               : cylinder_faces_term(scene, k, light, method, F, N, &paths);
                 folds = std::uint64_t(paths) << 40;
             } else {
                 e = object_irradiance(o, light, method, F, N);
@@ -294,7 +318,9 @@ double fold_mean(const Scene& scene, Method method, const FloorGrid& grid, int i
 
 bool has_concave_face(const Scene& scene) {
     return std::any_of(scene.objects.begin(), scene.objects.end(),
-                       [](const Object& o) { return o.type == ObjectType::cylinder && has_inner_face(o); });
+                       [](const Object& o) {
+                           return (o.type == ObjectType::cylinder || o.type == ObjectType::cone) && has_inner_face(o);
+                       });
 }
 
 // The trapezoidal mean over the (k+1)^2 lattice u, v = a/k, b/k, and whether the lit terms (their

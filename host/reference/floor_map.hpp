@@ -52,6 +52,9 @@ double receiver_irradiance(const Scene& scene, Method method, glm::dvec3 F, glm:
 // lit_paths (if given): how many paths light F (the map's edge test sees a fold by it).
 double cylinder_faces_term(const Scene& scene, size_t k, const Light& light, Method method, glm::dvec3 F,
                            glm::dvec3 N, int* lit_paths = nullptr);
+// The same for a cone with a concave face (reference/cone_faces.hpp).
+double cone_faces_term(const Scene& scene, size_t k, const Light& light, Method method, glm::dvec3 F, glm::dvec3 N,
+                       int* lit_paths = nullptr);
 
 // The map of pixel means of floor_irradiance over the grid (both cores).
 Image floor_map(const Scene& scene, Method method, const FloorGrid& grid);

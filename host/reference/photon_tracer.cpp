@@ -251,6 +251,30 @@ int cylinder_face_hits(const Object& o, glm::dvec3 origin, glm::dvec3 d, bool fi
     return n;
 }
 
+// A cone with a concave face: as cylinder_face_hits, on the frustum's side surface (the apex,
+// which has no normal, reflects nothing).
+int cone_face_hits(const Object& o, glm::dvec3 origin, glm::dvec3 d, bool first_only, glm::dvec3 hits[2],
+                   glm::dvec3 outs[2]) {
+    double t[2];
+    const int count = cone_ray_roots(origin, d, o.center, o.axis, o.radius, o.radius1, o.height, t);
+    int n = 0;
+    for (int k = 0; k < count; ++k) {
+        const glm::dvec3 hit = origin + t[k] * d, w = hit - o.center;
+        const glm::dvec3 off = w - glm::dot(w, o.axis) * o.axis;
+        if (!(glm::dot(off, off) > 0.0)) continue;
+        const glm::dvec3 m = cone_normal_at(hit, o.center, o.axis, o.radius, o.radius1, o.height);  // outward
+        const bool inner = glm::dot(d, m) > 0.0;
+        const bool mirrors = inner ? o.side != Side::outer : o.side != Side::inner;
+        if (mirrors) {
+            hits[n] = hit;
+            outs[n] = d - 2.0 * glm::dot(d, m) * m;
+            ++n;
+        }
+        if (first_only) break;
+    }
+    return n;
+}
+
 // Nearest-hit tracing (docs/physics.md "Occlusion"): whether the ray origin + t d meets object o
 // at some t in (0, t_max) -- a sphere's or a cylinder's side surface at a root of its quadratic
 // (the cylinder's within its height), a disc's or polygon's plane inside its outline. Written
@@ -307,7 +331,8 @@ bool ray_blocked(const std::vector<Object>& objects, size_t self, glm::dvec3 ori
 void trace_range(const Pair& p, long long first, long long last, double power, Rng& rng,
                  const FloorGrid& grid, std::vector<double>& acc, const std::vector<Object>* blockers, size_t self,
                  bool occlusion) {
-    const bool concave = p.object.type == ObjectType::cylinder && has_inner_face(p.object);
+    const bool concave =
+        (p.object.type == ObjectType::cylinder || p.object.type == ObjectType::cone) && has_inner_face(p.object);
     const glm::dvec3 L = p.light.position;
     const double weight = power * p.object.reflectance;
     const double inv_dx = 1.0 / grid.dx(), inv_dz = 1.0 / grid.dz();
@@ -332,8 +357,9 @@ void trace_range(const Pair& p, long long first, long long last, double power, R
             d = cone_direction(p.axis, p.e1, p.e2, p.one_minus_cos, rng);
         }
         glm::dvec3 hits[2], outs[2];
-        const int n_hits = concave ? cylinder_face_hits(p.object, origin, d, occlusion, hits, outs)
-                                   : int(hit_object(p, origin, d, hits[0], outs[0]));
+        const int n_hits = !concave ? int(hit_object(p, origin, d, hits[0], outs[0]))
+                           : p.object.type == ObjectType::cone ? cone_face_hits(p.object, origin, d, occlusion, hits, outs)
+                                                               : cylinder_face_hits(p.object, origin, d, occlusion, hits, outs);
         for (int h = 0; h < n_hits; ++h) {
             const glm::dvec3 hit = hits[h];
             glm::dvec3 out = outs[h];

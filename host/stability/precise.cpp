@@ -507,6 +507,10 @@ long double precise_irradiance(const Scene& scene, glm::dvec3 F) {
                 E += ref::cylinder_faces_term(scene, k, l, Method::exact, F, {0.0, 1.0, 0.0});
                 continue;
             }
+            if (o.type == ObjectType::cone && has_inner_face(o)) {
+                E += ref::cone_faces_term(scene, k, l, Method::exact, F, {0.0, 1.0, 0.0});
+                continue;
+            }
             const TermLD t = term_E(l, o, Fl);
             if (!(t.E > 0)) continue;
             bool blocked = false;
@@ -527,6 +531,10 @@ double closed_form_irradiance(const Scene& scene, glm::dvec3 F) {
             if (!ref::reflects(l, scene.objects[k])) continue;
             if (scene.objects[k].type == ObjectType::cylinder && has_inner_face(scene.objects[k])) {
                 E += ref::cylinder_faces_term(scene, k, l, Method::exact, F, {0.0, 1.0, 0.0});
+                continue;
+            }
+            if (scene.objects[k].type == ObjectType::cone && has_inner_face(scene.objects[k])) {
+                E += ref::cone_faces_term(scene, k, l, Method::exact, F, {0.0, 1.0, 0.0});
                 continue;
             }
             const double e = ref_term(l, scene.objects[k], F) * ref::object_fresnel(scene.objects[k], l.position, F);

@@ -38,10 +38,10 @@ s number_side "{\"light\": {\"position\": [3, 1, 0]}, \"objects\": [{$cyl, \"sid
 expect 2 'objects\[0\]\.side: must be' "$SREFL" points "$DIR/number_side.json"
 for kind in '"type": "circle", "center": [0, 2, 0], "radius": 0.5' '"type": "sphere", "center": [0, 2, 0], "radius": 0.5'; do
     s side_on "{\"light\": {\"position\": [0.2, 1, 0]}, \"objects\": [{$kind, \"side\": \"inner\"}]}"
-    expect 2 'objects\[0\]\.side: only cylinders have a side' "$SREFL" points "$DIR/side_on.json"
+    expect 2 'objects\[0\]\.side: only cylinders and cones have a side' "$SREFL" points "$DIR/side_on.json"
 done
 s side_on_polygon "{\"light\": {\"position\": [0.2, 1, 0]}, \"objects\": [{\"type\": \"polygon\", \"vertices\": [[0,2,0],[1,2,0],[0,2,1]], \"side\": \"both\"}]}"
-expect 2 'objects\[0\]\.side: only cylinders have a side' "$SREFL" points "$DIR/side_on_polygon.json"
+expect 2 'objects\[0\]\.side: only cylinders and cones have a side' "$SREFL" points "$DIR/side_on_polygon.json"
 
 [ "$failures" -eq 0 ] && echo "concave: all passed"
 exit $((failures > 0))

@@ -1,0 +1,313 @@
+// The cone's concave face (docs/physics.md "Concave faces"): the reflection points against a ray
+// traced through the law of reflection, the irradiance against a finite-difference Jacobian of the
+// traced ray map (a route that shares nothing with the closed form but the geometry), r0 = r1
+// against the cylinder's inner face, the map against photons (chi^2 and total power), and the
+// self-occlusion rule.
+#include "reference/cone.hpp"
+#include "reference/cone_faces.hpp"
+#include "reference/cylinder_faces.hpp"
+#include "reference/floor_map.hpp"
+#include "reference/photon_tracer.hpp"
+#include "scene.hpp"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+namespace srefl {
+namespace {
+
+struct Frustum {
+    glm::dvec3 C, axis;
+    double r0, r1, h;
+};
+
+// A lamp shade: wide at the bottom, the bulb inside.
+const Frustum kShade{{0.0, 1.2, 0.0}, {0.0, 1.0, 0.0}, 0.55, 0.25, 0.6};
+const glm::dvec3 kBulb{0.05, 1.15, 0.03};
+// A cup standing on the floor, opening upward, lit from outside over its rim.
+const Frustum kCup{{0.0, 0.3, 0.0}, {0.0, 1.0, 0.0}, 0.6, 0.9, 0.6};
+const glm::dvec3 kCupLight{1.7, 1.4, 0.4};
+// A tilted frustum, lit from outside.
+const Frustum kTilted{{0.2, 1.0, -0.1}, glm::normalize(glm::dvec3(0.4, 1.0, 0.25)), 0.3, 0.7, 0.8};
+const glm::dvec3 kTiltedLight{1.6, 2.1, 0.9};
+
+// The ray L + t d at its crossing of the side surface nearest to t_near, reflected, to the floor:
+// (x, z); the face it meets is that crossing's.
+std::optional<glm::dvec2> traced_floor_point(const Frustum& c, glm::dvec3 L, glm::dvec3 d, double t_near) {
+    double t[2];
+    const int n = ref::cone_line_roots(L, d, c.C, c.axis, c.r0, c.r1, c.h, t);
+    if (n == 0) return std::nullopt;
+    double best = t[0];
+    for (int k = 1; k < n; ++k)
+        if (std::abs(t[k] - t_near) < std::abs(best - t_near)) best = t[k];
+    const glm::dvec3 S = L + best * d;
+    const glm::dvec3 m = ref::cone_normal_at(S, c.C, c.axis, c.r0, c.r1, c.h);
+    const glm::dvec3 out = d - 2.0 * glm::dot(d, m) * m;
+    if (!(out.y < 0.0)) return std::nullopt;
+    const glm::dvec3 F = S - (S.y / out.y) * out;
+    return glm::dvec2(F.x, F.z);
+}
+
+// E on the floor of one path by the Jacobian of the map from the light's direction to the floor
+// point: E = R I / |det d(F_x, F_z)/d(theta_1, theta_2)|, central differences.
+std::optional<double> jacobian_irradiance(const Frustum& c, glm::dvec3 L, glm::dvec3 S, double I, double R) {
+    const glm::dvec3 d0 = glm::normalize(S - L);
+    const double t0 = glm::length(S - L);
+    const glm::dvec3 helper = std::abs(d0.x) < 0.5 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    const glm::dvec3 e1 = glm::normalize(glm::cross(d0, helper)), e2 = glm::cross(d0, e1);
+    const double eps = 1e-7;
+    std::optional<glm::dvec2> p[4] = {traced_floor_point(c, L, glm::normalize(d0 + eps * e1), t0),
+                                      traced_floor_point(c, L, glm::normalize(d0 - eps * e1), t0),
+                                      traced_floor_point(c, L, glm::normalize(d0 + eps * e2), t0),
+                                      traced_floor_point(c, L, glm::normalize(d0 - eps * e2), t0)};
+    for (const auto& q : p)
+        if (!q) return std::nullopt;
+    const glm::dvec2 da = (*p[0] - *p[1]) / (2 * eps), db = (*p[2] - *p[3]) / (2 * eps);
+    return R * I / std::abs(da.x * db.y - da.y * db.x);
+}
+
+struct Case {
+    const char* name;
+    Frustum c;
+    glm::dvec3 L;
+    double x0, z0, x1, z1;
+};
+
+const Case kCases[] = {
+    {"shade", kShade, kBulb, -2.0, -2.0, 2.0, 2.0},
+    {"cup", kCup, kCupLight, -0.9, -0.9, 0.9, 0.9},
+    {"tilted", kTilted, kTiltedLight, -1.5, -1.5, 2.0, 2.0},
+};
+
+TEST(ConeFaces, PathsObeyTheLawOfReflectionAndLandOnF) {
+    for (const Case& k : kCases) {
+        SCOPED_TRACE(k.name);
+        int inner_paths = 0, max_paths = 0;
+        for (int i = 0; i < 21; ++i)
+            for (int j = 0; j < 21; ++j) {
+                const glm::dvec3 F{k.x0 + (k.x1 - k.x0) * i / 20.0, 0.0, k.z0 + (k.z1 - k.z0) * j / 20.0};
+                ref::ConePath p[ref::kConeMaxPaths];
+                const int n = ref::cone_paths(F, k.L, k.c.C, k.c.axis, k.c.r0, k.c.r1, k.c.h, p);
+                max_paths = std::max(max_paths, n);
+                for (int q = 0; q < n; ++q) {
+                    inner_paths += p[q].inner;
+                    const auto back = traced_floor_point(k.c, k.L, glm::normalize(p[q].S - k.L), glm::length(p[q].S - k.L));
+                    ASSERT_TRUE(back.has_value());
+                    // The traced ray lands on F to the solver's rounding (bisection to the last bit of phi).
+                    EXPECT_NEAR(back->x, F.x, 1e-8);
+                    EXPECT_NEAR(back->y, F.z, 1e-8);
+                    // The face is the one the ray meets: from inside for the inner face.
+                    const glm::dvec3 d = glm::normalize(p[q].S - k.L);
+                    EXPECT_EQ(glm::dot(d, p[q].n) > 0.0, p[q].inner);
+                }
+            }
+        EXPECT_GT(inner_paths, 50);
+        EXPECT_GE(max_paths, 2);
+    }
+}
+
+TEST(ConeFaces, OuterRootIsTheConvexSolversPoint) {
+    int compared = 0;
+    for (const Case& k : kCases) {
+        for (int i = 0; i < 21; ++i)
+            for (int j = 0; j < 21; ++j) {
+                const glm::dvec3 F{k.x0 + (k.x1 - k.x0) * i / 20.0, 0.0, k.z0 + (k.z1 - k.z0) * j / 20.0};
+                const ref::ConeReflection c = ref::cone_reflection_point(F, k.L, k.c.C, k.c.axis, k.c.r0, k.c.r1, k.c.h);
+                ref::ConePath p[ref::kConeMaxPaths];
+                const int n = ref::cone_paths(F, k.L, k.c.C, k.c.axis, k.c.r0, k.c.r1, k.c.h, p);
+                int outer = 0;
+                for (int q = 0; q < n; ++q)
+                    if (!p[q].inner) {
+                        ++outer;
+                        if (c.found && outer == 1) {
+                            EXPECT_NEAR(glm::length(p[q].S - c.S), 0.0, 1e-9);
+                            ++compared;
+                        }
+                    }
+                EXPECT_EQ(outer > 0, c.found) << k.name << " " << F.x << " " << F.z;
+            }
+    }
+    EXPECT_GT(compared, 50);
+}
+
+TEST(ConeFaces, InnerIrradianceMatchesTheFiniteDifferenceJacobian) {
+    const double I = 3.0, R = 0.9;
+    double worst_all = 0.0;
+    for (const Case& k : kCases) {
+        int checked = 0;
+        double worst = 0.0;
+        for (int i = 0; i < 25; ++i)
+            for (int j = 0; j < 25; ++j) {
+                const glm::dvec3 F{k.x0 + (k.x1 - k.x0) * (i + 0.37) / 25.0, 0.0,
+                                   k.z0 + (k.z1 - k.z0) * (j + 0.61) / 25.0};
+                ref::ConePath p[ref::kConeMaxPaths];
+                const int n = ref::cone_paths(F, k.L, k.c.C, k.c.axis, k.c.r0, k.c.r1, k.c.h, p);
+                double sum = 0.0;
+                for (int q = 0; q < n; ++q) {
+                    const double e = ref::cone_path_irradiance(p[q], F, {0, 1, 0}, k.L, I, R);
+                    if (p[q].inner) sum += e;
+                    const auto fd = jacobian_irradiance(k.c, k.L, p[q].S, I, R);
+                    // A difference quotient that straddles a rim or a fold is not the limit.
+                    if (!fd || !(*fd < 1e3 * R * I)) continue;
+                    worst = std::max(worst, std::abs(e - *fd) / *fd);
+                    ++checked;
+                }
+                // The inner face's sum is cone_inner_irradiance's (no occlusion: every inner path).
+                EXPECT_DOUBLE_EQ(ref::cone_inner_irradiance(F, {0, 1, 0}, k.L, I, k.c.C, k.c.axis, k.c.r0, k.c.r1,
+                                                            k.c.h, R, false),
+                                 sum);
+            }
+        std::printf("[ FD       ] %s: %d paths, worst relative error %.2e\n", k.name, checked, worst);
+        EXPECT_GT(checked, 100) << k.name;
+        worst_all = std::max(worst_all, worst);
+    }
+    // Central differences at 1e-7: rounding ~1e-16/1e-7 = 1e-9 of F's size; the truncation goes as
+    // eps^2 and is largest on the cup near its folds (the worst point 4.9e-4 at eps 1e-6, 4.4e-5 at
+    // 3e-7, 4.8e-6 at 1e-7: the quotients converge to the formula). 2e-5 leaves room for both; a
+    // turned sign or a missing term is off by O(1).
+    EXPECT_LT(worst_all, 2e-5);
+}
+
+TEST(ConeFaces, EqualRadiiAreTheCylindersInnerFace) {
+    // r0 = r1: the frustum is the cylinder, its inner face's paths and E the cylinder's.
+    const glm::dvec3 C{0.0, 0.25, 0.0}, axis{0.0, 1.0, 0.0};
+    const double r = 1.0, h = 0.5;
+    double worst = 0.0;
+    int compared = 0;
+    for (const glm::dvec3 L : {glm::dvec3(2.5, 1.2, 0.7), glm::dvec3(0.2, 0.3, -0.1)})
+        for (bool occ : {false, true})
+            for (int i = 0; i < 23; ++i)
+                for (int j = 0; j < 23; ++j) {
+                    const glm::dvec3 F{-1.5 + 3.0 * (i + 0.3) / 23, 0.0, -1.5 + 3.0 * (j + 0.7) / 23};
+                    int pc = 0, pk = 0;
+                    const double ec = ref::cylinder_inner_irradiance(F, {0, 1, 0}, L, 1.0, C, axis, r, h, 0.9, occ, &pc);
+                    const double ek = ref::cone_inner_irradiance(F, {0, 1, 0}, L, 1.0, C, axis, r, r, h, 0.9, occ, &pk);
+                    EXPECT_EQ(pc, pk) << F.x << " " << F.z;
+                    if (ec > 0.0) worst = std::max(worst, std::abs(ek - ec) / ec), ++compared;
+                    else EXPECT_EQ(ek, 0.0);
+                }
+    std::printf("[ r0 = r1  ] %d points, worst relative difference %.2e\n", compared, worst);
+    EXPECT_GT(compared, 300);
+    // Both bisect to the last bit of phi: E agrees to ~1e-12 except where it is steep near a
+    // fold (E ~ 1/sqrt of the distance): 1e-6.
+    EXPECT_LT(worst, 1e-6);
+}
+
+Scene cone_scene(const Frustum& c, Side side, bool occlusion, glm::dvec3 L) {
+    Scene s;
+    Light l;
+    l.position = L;
+    l.intensity = 1.0;
+    s.lights = {l};
+    Object o;
+    o.type = ObjectType::cone;
+    o.center = c.C;
+    o.axis = c.axis;
+    o.normal = c.axis;
+    o.radius = c.r0;
+    o.radius1 = c.r1;
+    o.height = c.h;
+    o.side = side;
+    s.objects = {o};
+    s.occlusion = occlusion;
+    return s;
+}
+
+TEST(ConeFaces, BothIsOuterPlusInner) {
+    for (bool occ : {false, true})
+        for (int i = 0; i < 40; ++i) {
+            const glm::dvec3 F{-2.0 + 0.1 * i, 0.0, 0.9 - 0.05 * i};
+            const double both = ref::floor_irradiance(cone_scene(kCup, Side::both, occ, kCupLight), Method::exact, F);
+            const double outer = ref::floor_irradiance(cone_scene(kCup, Side::outer, occ, kCupLight), Method::exact, F);
+            const double inner = ref::floor_irradiance(cone_scene(kCup, Side::inner, occ, kCupLight), Method::exact, F);
+            EXPECT_DOUBLE_EQ(both, outer + inner) << F.x << " " << F.z;
+        }
+}
+
+TEST(ConeFaces, OwnWallBlocksALowRingsInside) {
+    // A ring-like cone on the floor lit from outside: below its rim every path into its inside
+    // crosses the wall, so with occlusion the inside is dark (without, it is lit); from above the
+    // rim the inside is lit over the rim, less than without occlusion.
+    const Frustum ring{{0.0, 0.2, 0.0}, {0.0, 1.0, 0.0}, 1.0, 0.85, 0.4};
+    for (const glm::dvec3 L : {glm::dvec3(3.0, 0.3, 0.0), glm::dvec3(1.6, 0.47, 0.3)}) {
+        double lit_without = 0.0, lit_with = 0.0;
+        for (int i = 0; i < 15; ++i)
+            for (int j = 0; j < 15; ++j) {
+                const glm::dvec3 F{-0.9 + 0.12 * i, 0.0, -0.6 + 0.085 * j};
+                if (glm::length(F) > 0.8) continue;
+                lit_without += ref::floor_irradiance(cone_scene(ring, Side::inner, false, L), Method::exact, F);
+                lit_with += ref::floor_irradiance(cone_scene(ring, Side::inner, true, L), Method::exact, F);
+            }
+        std::printf("[ own wall ] light at height %g: inside lit %.4g without occlusion, %.4g with\n", L.y, lit_without,
+                    lit_with);
+        EXPECT_GT(lit_without, 0.0);
+        if (L.y < 0.4) {
+            EXPECT_EQ(lit_with, 0.0);
+        } else {
+            EXPECT_GT(lit_with, 0.0);
+            EXPECT_LT(lit_with, lit_without);
+        }
+    }
+}
+
+TEST(ConeFaces, InsideOfAnInnerConeIsLit) {
+    // probe's "0 for a point inside" is the outer face's only: a receiver in the shade is lit.
+    const Scene inner = cone_scene(kShade, Side::inner, true, kBulb);
+    const glm::dvec3 F{0.0, 1.0, 0.0};
+    EXPECT_GT(ref::receiver_irradiance(inner, Method::exact, F, {0, 1, 0}), 0.0);
+    const Scene outer = cone_scene(kShade, Side::outer, true, {2.0, 1.0, 0.0});
+    EXPECT_EQ(ref::receiver_irradiance(outer, Method::exact, F, {0, 1, 0}), 0.0);
+}
+
+// The floor map's pixel means against photons: chi^2 per pixel near 1 where photons are plenty,
+// and the total power on the map.
+void expect_photons_agree(const Scene& scene, const FloorGrid& grid, long long photons, double max_chi2,
+                          const char* name) {
+    const Image ref_map = ref::floor_map(scene, Method::exact, grid);
+    const Image ph = ref::trace_photons(scene, grid, photons, 7);
+    const double area = grid.dx() * grid.dz();
+    // Every photon carries the same weight w (one pair, point light, constant R): I Omega R / N / area,
+    // Omega the bounding sphere's cone (the whole sphere from inside it).
+    const Object& o = scene.objects[0];
+    const double D = glm::length(scene.lights[0].position - o.center);
+    const double rb = std::hypot(std::max(o.radius, o.radius1), 0.5 * o.height);
+    const double k = rb * rb / (D * D);
+    const double omega = D > rb ? 2 * M_PI * k / (1 + std::sqrt(1 - k)) : 4 * M_PI;
+    const double w = scene.lights[0].intensity * omega * o.reflectance / double(photons) / area;
+    double chi2 = 0.0, sum_ref = 0.0, sum_ph = 0.0;
+    int n = 0;
+    for (int j = 0; j < grid.height; ++j)
+        for (int i = 0; i < grid.width; ++i) {
+            const double e = ref_map.at(i, j), p = ph.at(i, j);
+            sum_ref += e * area, sum_ph += p * area;
+            if (e / w < 50) continue;
+            chi2 += (p - e) * (p - e) / (e * w);
+            ++n;
+        }
+    const double photons_on_map = sum_ph / (w * area);
+    std::printf("[ photons  ] %s: chi2/pixel %.3f over %d pixels, power photons/map %.5f (+-%.5f)\n", name, chi2 / n, n,
+                sum_ph / sum_ref, 1.0 / std::sqrt(photons_on_map));
+    ASSERT_GT(n, 100);
+    EXPECT_LT(chi2 / n, max_chi2) << n << " pixels";
+    // Total power: ~photons_on_map Poisson counts, 1/sqrt of them relative; 4 standard deviations.
+    EXPECT_NEAR(sum_ph / sum_ref, 1.0, 4.0 / std::sqrt(photons_on_map));
+}
+
+TEST(ConeFaces, MapMatchesPhotons) {
+    // 24 x 24 pixels (their means near the folds integrated row by row, floor_map.hpp), 2e6
+    // photons: >= 50 expected a pixel where compared. The chi^2 bound: its mean over ~300 pixels
+    // has a standard deviation of ~0.08 at the photon noise alone; 1.5 leaves room for the fold
+    // pixels' quadrature.
+    expect_photons_agree(cone_scene(kShade, Side::inner, true, kBulb), FloorGrid{-2.4, -2.4, 2.4, 2.4, 24, 24},
+                         2'000'000, 1.5, "shade, bulb inside");
+    expect_photons_agree(cone_scene(kCup, Side::inner, false, kCupLight), FloorGrid{-1.0, -1.0, 1.0, 1.0, 24, 24},
+                         2'000'000, 1.5, "cup, lit from outside, no occlusion");
+    expect_photons_agree(cone_scene(kCup, Side::both, true, kCupLight), FloorGrid{-1.0, -1.0, 1.0, 1.0, 24, 24},
+                         2'000'000, 1.5, "cup, both faces, occlusion");
+}
+
+}  // namespace
+}  // namespace srefl
