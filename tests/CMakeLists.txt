@@ -13,10 +13,11 @@ target_compile_definitions(srefl_unit_tests PRIVATE
 # mirrors' closed-form table and their photon comparisons (seconds of the surface quadrature and
 # the tracer each: QuadratureConverges, TendsToThePerfectMirror and ReachAndCulling keep both
 # routes' code under the sanitizers). Nor Fresnel's and colour's reference checks (~15 s of
-# double quadrature; Fresnel.* and FresnelCompose.* run there).
+# double quadrature; Fresnel.* and FresnelCompose.* run there). Nor the concave faces' maps against
+# photons (seconds of fold pixels' row-by-row means; the other CylinderFaces.* and ConeFaces.* run there).
 if(SREFL_SANITIZE)
   set(SREFL_UNIT_TEST_FILTER TEST_FILTER
-      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges:FresnelReference.*:FresnelSized.*:ColourChannels.*:RoughMirror.ClosedFormAgainstTheIntegral:RoughMirror.QuadratureAgreesWithPhotons:RoughMirror.StiffCases:RoughMirror.SizedLightAgreesWithPhotons:CylinderFaces.MapMatchesPhotonsWithAndWithoutOcclusion")
+      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges:FresnelReference.*:FresnelSized.*:ColourChannels.*:RoughMirror.ClosedFormAgainstTheIntegral:RoughMirror.QuadratureAgreesWithPhotons:RoughMirror.StiffCases:RoughMirror.SizedLightAgreesWithPhotons:CylinderFaces.MapMatchesPhotonsWithAndWithoutOcclusion:ConeFaces.MapMatchesPhotons")
 endif()
 gtest_discover_tests(srefl_unit_tests DISCOVERY_TIMEOUT 60 ${SREFL_UNIT_TEST_FILTER})
 

@@ -28,13 +28,14 @@ constexpr int kConeMaxPaths = 8;
 // the outer where (L - P).n > 0 and (F - P).n > 0, the inner where both are < 0; a root is kept
 // where its point lies on the frustum (0 <= along <= 1, radius > 0). Each face's azimuth windows
 // (cone_outer_windows, cone_inner_windows) are scanned in kConeFaceSteps equal steps: a sign
-// change is bisected; a sample where g comes closest to 0 without changing sign (a discrete
-// extremum of g) is refined by a golden-section search of its two steps, and where that extremum
-// crosses 0 its two roots (a fold's pair that nearly meet) are bisected apart. What can be missed:
-// two roots closer than double's resolution of phi, and a pair whose bracket holds another
-// critical point of g within one step (near a cusp, where three roots meet). Returns how many
-// (<= kConeMaxPaths) were written to paths.
-constexpr int kConeFaceSteps = 64;
+// change's root is found by the Illinois method inside its step, to double's resolution of phi; a
+// sample where g comes closest to 0 without changing sign (a discrete extremum of g) is refined by
+// a golden-section search over its two steps (to 4e-9 of them), and where that extremum crosses 0
+// its two roots (a fold's pair that nearly meet) are found apart. What can be missed: a pair closer
+// than the golden search's resolution (a floor point within ~1e-17 of the path lengths of a fold:
+// nothing of a pixel's mean), and a pair whose two steps hold another critical point of g (near a
+// cusp, where three roots meet). Returns how many (<= kConeMaxPaths) were written to paths.
+constexpr int kConeFaceSteps = 32;
 int cone_paths(glm::dvec3 F, glm::dvec3 L, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h,
                ConePath paths[kConeMaxPaths]);
 

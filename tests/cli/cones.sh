@@ -124,5 +124,45 @@ assert g[0] == 0.0 and c[0] == 0.0, (g, c)
 assert c[1] > 0 and abs(g[1] - c[1]) <= 1e-5 * c[1], (g, c)
 PY
 
+# 3. The inner face ("side", as a cylinder's; docs/physics.md "Concave faces"). Bad sides name the field.
+s side_top "$(cone "$ok"', "side": "top"')"
+row 2 "srefl: $D/side_top.json: objects[0].side: must be \"outer\", \"inner\" or \"both\"" "$SREFL" points "$D/side_top.json"
+s side_num "$(cone "$ok"', "side": 1')"
+row 2 "srefl: $D/side_num.json: objects[0].side: must be \"outer\", \"inner\" or \"both\"" "$SREFL" points "$D/side_num.json"
+# A lamp shade with the bulb inside: valid with "inner" and "both", exit 2 with "outer" (above).
+shade='"type": "cone", "center": [0, 1.2, 0], "axis": [0, 1, 0], "height": 0.6, "radii": [0.55, 0.25]'
+for side in inner both; do
+    s "shade_$side" "{\"light\": {\"position\": [0.15, 1.15, 0.08]}, \"objects\": [{$shade, \"side\": \"$side\"}]}"
+    row 0 "" "$SREFL" points "$D/shade_$side.json"
+done
+s shade_outer "{\"light\": {\"position\": [0.15, 1.15, 0.08]}, \"objects\": [{$shade, \"side\": \"outer\"}]}"
+row 2 "srefl: $D/shade_outer.json: objects[0]: light.position is inside the cone (distance 0.17 from the axis <= radius 0.425 there, within its height)" "$SREFL" points "$D/shade_outer.json"
+# No GPU pass draws a cone's inner face yet: floor, probe and render take the double reference,
+# said once; the map is --cpu's bit for bit; view refuses.
+note="note: the GPU passes draw no cone's inner face yet: the double reference (--cpu) computes this scene"
+row 0 "srefl: floor: $note" "$SREFL" floor "$D/shade_inner.json" -o "$D/shade.pfm" --extent -1 -1 1 1 --size 8 8
+row 0 "" "$SREFL" floor "$D/shade_inner.json" -o "$D/shade_cpu.pfm" --extent -1 -1 1 1 --size 8 8 --cpu
+cmp -s "$D/shade.pfm" "$D/shade_cpu.pfm" || fail "a cone with an inner face: floor is not --cpu's map"
+python3 - "$D/shade.pfm" <<'PY' || fail "the shade's map: dark or not finite"
+import struct, sys, math
+data = open(sys.argv[1], "rb").read()
+head = data.split(b"\n", 3)
+w, h = map(int, head[1].split())
+v = struct.unpack("<%df" % (w * h), head[3][: 4 * w * h])
+assert all(math.isfinite(x) for x in v) and max(v) > 0, v
+PY
+# probe: a point inside the shade is lit (its "0 inside" is the outer face's only).
+printf '0 1.0 0 0 1 0\n0.3 0 0.1 0 1 0\n' >"$D/shade_pts.txt"
+row 0 "srefl: probe: $note" "$SREFL" probe "$D/shade_inner.json" --points "$D/shade_pts.txt"
+awk 'NR == 1 { exit !($1 > 0) }' "$D/out" || fail "probe inside an inner cone: $(cat "$D/out")"
+row 0 "srefl: render: $note" "$SREFL" render "$D/shade_inner.json" -o "$D/shade_r.pfm" --size 12 8 --rays 2
+pfm_ok "$D/shade_r.pfm" || fail "render on a lamp shade: the PFM"
+if "$SREFL" view 2>&1 | grep -q "no window support"; then
+    echo "cones: view not built (no GLFW): its refusal of an inner face not checked"
+else
+    row 2 "srefl: $D/shade_inner.json: objects[0]: the window's GPU passes draw no cone's inner face yet in this build (srefl render draws this scene with the double reference)" "$SREFL" view "$D/shade_inner.json" --frames 1
+fi
+"$SREFL" points "$D/shade_both.json" | grep -q '"side": "both"' || fail "points does not give the cone's side"
+
 [ "$failures" -eq 0 ] || { echo "$failures failure(s)"; exit 1; }
 echo "cones: all checks passed"
