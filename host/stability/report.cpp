@@ -33,6 +33,11 @@ Image reference_map(const Case& c, Method method) {
 }
 
 Image gpu_map(const Case& c, Method method, bool cull) {
+    // No GPU pass draws a cone's inner face yet: floor takes the double reference for such a
+    // scene (tools/srefl, cones_beyond_gpu), and so does this column.
+    if (std::any_of(c.scene.objects.begin(), c.scene.objects.end(),
+                    [](const Object& o) { return o.type == ObjectType::cone && has_inner_face(o); }))
+        return reference_map(c, method);
     MapPassOptions options;
     options.cull = cull;
     if (c.filter) options.subsamples = 1, options.filtered_edges = true;

@@ -3,6 +3,7 @@
 // traced ray map (a route that shares nothing with the closed form but the geometry), r0 = r1
 // against the cylinder's inner face, the map against photons (chi^2 and total power), and the
 // self-occlusion rule.
+#include "reference/circle.hpp"
 #include "reference/cone.hpp"
 #include "reference/cone_faces.hpp"
 #include "reference/cylinder_faces.hpp"
@@ -109,6 +110,49 @@ TEST(ConeFaces, PathsObeyTheLawOfReflectionAndLandOnF) {
     }
 }
 
+TEST(ConeFaces, FindsEveryRootOfADenseScan) {
+    // An independent count: g sampled at 4000 azimuths around the whole circle (off the solver's
+    // windows and steps), each sign change bisected and kept as cone_paths keeps a root. The
+    // solver must find every one (it may find more: a pair closer than the dense step).
+    int dense_total = 0, missing = 0;
+    for (const Case& k : kCases) {
+        const ref::ConeResidualFrame fr = ref::cone_residual_frame(k.c.axis, k.c.r0, k.c.r1, k.c.h);
+        for (int i = 0; i < 10; ++i)
+            for (int j = 0; j < 10; ++j) {
+                const glm::dvec3 F{k.x0 + (k.x1 - k.x0) * (i + 0.43) / 10, 0.0, k.z0 + (k.z1 - k.z0) * (j + 0.29) / 10};
+                auto at = [&](double phi) { return ref::cone_residual(phi, fr, F, k.L, k.c.C, k.c.axis, k.c.r0, k.c.r1, k.c.h); };
+                constexpr int M = 4000;
+                const double start = 1.234e-4;
+                int dense = 0;
+                double prev = at(start).g;
+                for (int m = 1; m <= M; ++m) {
+                    double hi = start + 2.0 * M_PI * m / M, lo = hi - 2.0 * M_PI / M;
+                    const double cur = at(hi).g;
+                    if ((cur > 0.0) != (prev > 0.0)) {
+                        double glo = prev;
+                        for (int it = 0; it < 60; ++it) {
+                            const double mid = 0.5 * (lo + hi), gm = at(mid).g;
+                            ((gm > 0.0) == (glo > 0.0) ? lo : hi) = mid;
+                            if ((gm > 0.0) == (glo > 0.0)) glo = gm;
+                        }
+                        const ref::ConeResidual r = at(0.5 * (lo + hi));
+                        const double radius = k.c.r0 + (k.c.r1 - k.c.r0) * r.along;
+                        if (((r.a > 0.0 && r.b > 0.0) || (r.a < 0.0 && r.b < 0.0)) && r.along >= 0.0 && r.along <= 1.0 &&
+                            radius > 0.0)
+                            ++dense;
+                    }
+                    prev = cur;
+                }
+                ref::ConePath p[ref::kConeMaxPaths];
+                const int n = ref::cone_paths(F, k.L, k.c.C, k.c.axis, k.c.r0, k.c.r1, k.c.h, p);
+                dense_total += dense;
+                missing += std::max(0, dense - n);
+            }
+    }
+    EXPECT_GT(dense_total, 200);
+    EXPECT_EQ(missing, 0);
+}
+
 TEST(ConeFaces, OuterRootIsTheConvexSolversPoint) {
     int compared = 0;
     for (const Case& k : kCases) {
@@ -194,6 +238,52 @@ TEST(ConeFaces, EqualRadiiAreTheCylindersInnerFace) {
     // Both bisect to the last bit of phi: E agrees to ~1e-12 except where it is steep near a
     // fold (E ~ 1/sqrt of the distance): 1e-6.
     EXPECT_LT(worst, 1e-6);
+}
+
+// The half-angle's limits, the inner face's map (rel-L1 over a 30 x 30 grid of floor points, the
+// catalog's concave_cone_* cases): beta = 1e-6 rad against the cylinder of the mean radius, and
+// beta = 90 degrees - 1e-6 rad (a flat ring facing down) against the flat mirror's ring, the disc
+// of the outer radius less the disc of the inner one (one plane: the same E where lit).
+TEST(ConeFaces, HalfAngleLimits) {
+    const glm::dvec3 axis{0.0, 1.0, 0.0};
+    for (bool occ : {false, true}) {
+        double diff = 0.0, sum = 0.0;
+        const glm::dvec3 C{0.0, 0.25, 0.0}, L{1.6, 1.1, 0.3};
+        const double h = 0.5, r0 = 1.0, r1 = 1.0 + 0.5e-6;  // tan(beta) = 1e-6
+        for (int i = 0; i < 30; ++i)
+            for (int j = 0; j < 30; ++j) {
+                const glm::dvec3 F{-1.2 + 2.4 * (i + 0.5) / 30, 0.0, -1.2 + 2.4 * (j + 0.5) / 30};
+                const double ec =
+                    ref::cylinder_inner_irradiance(F, {0, 1, 0}, L, 1.0, C, axis, 0.5 * (r0 + r1), h, 1.0, occ);
+                const double ek = ref::cone_inner_irradiance(F, {0, 1, 0}, L, 1.0, C, axis, r0, r1, h, 1.0, occ);
+                diff += std::abs(ek - ec), sum += ec;
+            }
+        std::printf("[ limits   ] half-angle 1e-6 rad against the cylinder%s: rel-L1 %.2e\n", occ ? " (occlusion)" : "",
+                    diff / sum);
+        ASSERT_GT(sum, 0.0);
+        // E moves by ~beta relative (the surface's tilt) away from the folds; a fold's 1/sqrt
+        // moves by ~beta r and a grid point within that of it changes by more: 1e-4.
+        EXPECT_LT(diff / sum, 1e-4);
+    }
+    for (bool occ : {false, true}) {
+        double diff = 0.0, sum = 0.0;
+        const glm::dvec3 C{0.0, 1.0, 0.0}, L{0.2, 0.5, 0.1};
+        const double r0 = 1.5, r1 = 0.3, h = 1.2e-6;  // narrowing upward: the inner face faces down
+        for (int i = 0; i < 30; ++i)
+            for (int j = 0; j < 30; ++j) {
+                const glm::dvec3 F{-4.0 + 8.0 * (i + 0.5) / 30, 0.0, -4.0 + 8.0 * (j + 0.5) / 30};
+                const double ed = ref::circle_irradiance_exact_at(F, {0, 1, 0}, L, 1.0, C, axis, r0, 1.0) -
+                                  ref::circle_irradiance_exact_at(F, {0, 1, 0}, L, 1.0, C, axis, r1, 1.0);
+                const double ek = ref::cone_inner_irradiance(F, {0, 1, 0}, L, 1.0, C, axis, r0, r1, h, 1.0, occ);
+                diff += std::abs(ek - ed), sum += ed;
+            }
+        std::printf("[ limits   ] half-angle 90 deg - 1e-6 rad against the flat ring%s: rel-L1 %.2e\n",
+                    occ ? " (occlusion)" : "", diff / sum);
+        ASSERT_GT(sum, 0.0);
+        // The ring's tilt of 1e-6 rad moves E by ~1e-6 relative and its rims by ~1e-6 of the path:
+        // 1e-4 leaves room for a grid point that falls between the two rims.
+        EXPECT_LT(diff / sum, 1e-4);
+    }
 }
 
 Scene cone_scene(const Frustum& c, Side side, bool occlusion, glm::dvec3 L) {
