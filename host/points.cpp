@@ -118,6 +118,9 @@ json cone_points(const Light& light, const Object& o) {
     j["paper_method"] = "exact (the paper has no construction for a cone)";
     j["radii"] = json::array({o.radius, o.radius1});
     j["half_angle_deg"] = std::atan2(o.radius1 - o.radius, o.height) * 180.0 / M_PI;
+    if (has_inner_face(o))
+        j["concave"] = "every reflection point per floor point (each face's roots of the generator's residual), their "
+                       "contributions summed; infinite on the caustic, finite pixel means";
     return j;
 }
 

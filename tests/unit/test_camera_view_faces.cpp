@@ -53,6 +53,27 @@ TEST(CameraViewFaces, OpenTubeInnerWall) {
     }
 }
 
+// A frustum narrowing upward (axis y, radius 0.6 at y = 1.5, 0.4 at y = 2.5) with each side: its
+// inner face mirrors where the side says so, as the tube's.
+TEST(CameraViewFaces, ConeInnerWall) {
+    const double R = 0.7;
+    for (Side side : {Side::outer, Side::inner, Side::both}) {
+        Scene s;
+        Object o;
+        o.type = ObjectType::cone;
+        o.center = dvec3(0.0, 2.0, 0.0), o.axis = dvec3(0.0, 1.0, 0.0), o.height = 1.0;
+        o.radius = 0.6, o.radius1 = 0.4, o.reflectance = R, o.side = side;
+        s.objects = {o};
+        s.environment = kEnvironment;
+        const double inner = side == Side::outer ? 0.0 : 1.0, outer = side == Side::inner ? 0.0 : 1.0;
+        // Up through the bottom opening (x = 0.39 at y = 1.5), the wall x = 0.516 at y = 1.92 (its
+        // radius there 0.9 - 0.2 y), reflected to (-0.66, 0.81), out of the top at x = 0.04.
+        expect_radiance(s, dvec3(0.0, 0.2, 0.0), dvec3(0.3, 1.0, 0.0), inner * R * kEnvironment, "one reflection");
+        // The outer face from outside at y = 2 (x = 0.5): reflected up to the environment.
+        expect_radiance(s, dvec3(2.0, 2.0, 0.0), dvec3(-1.0, 0.0, 0.0), outer * R * kEnvironment, "outer face");
+    }
+}
+
 // Random rays at a frustum from around it: the first object matches the cone's own roots, and
 // the radiance is the reflected ray's times R on the outer face, 0 on the inner (a cone's inside
 // is no mirror).
