@@ -8,6 +8,7 @@
 #include "reference/cone_faces.hpp"
 #include "reference/cylinder_faces.hpp"
 #include "reference/floor_map.hpp"
+#include "reference/occlusion.hpp"
 #include "reference/photon_tracer.hpp"
 #include "scene.hpp"
 
@@ -341,6 +342,51 @@ TEST(ConeFaces, OwnWallBlocksALowRingsInside) {
             EXPECT_LT(lit_with, lit_without);
         }
     }
+}
+
+TEST(ConeFaces, OtherObjectsBlockEachPath) {
+    // A disc under the bulb inside the shade: each inner path whose legs cross it is dropped (and
+    // only those), path by path; the shade, an inner-faced cone, blocks the disc's light by its
+    // side surface as any cone does.
+    Scene s = cone_scene(kShade, Side::inner, true, kBulb);
+    Object disc;
+    disc.type = ObjectType::circle;
+    disc.center = {0.1, 1.0, 0.05}, disc.normal = {0.0, 1.0, 0.0}, disc.radius = 0.12;
+    s.objects.push_back(disc);
+    int dropped = 0, kept = 0;
+    for (int i = 0; i < 25; ++i)
+        for (int j = 0; j < 25; ++j) {
+            const glm::dvec3 F{-2.0 + 4.0 * (i + 0.5) / 25, 0.0, -2.0 + 4.0 * (j + 0.5) / 25};
+            ref::ConePath p[ref::kConeMaxPaths];
+            const int n = ref::cone_paths(F, kBulb, kShade.C, kShade.axis, kShade.r0, kShade.r1, kShade.h, p);
+            double want = 0.0;
+            int lit = 0;
+            for (int q = 0; q < n; ++q) {
+                if (!p[q].inner || !(p[q].S.y > 0.0)) continue;
+                auto own_wall = [&](glm::dvec3 a, glm::dvec3 b) {  // its legs less 1e-4 at both ends
+                    return ref::segment_meets_cone(glm::mix(a, b, 1e-4), glm::mix(a, b, 1.0 - 1e-4), kShade.C, kShade.axis,
+                                                   kShade.r0, kShade.r1, kShade.h);
+                };
+                if (own_wall(kBulb, p[q].S) || own_wall(p[q].S, F)) continue;
+                const glm::dvec3 Sa = glm::mix(p[q].S, kBulb, ref::kOcclusionEndTrim), Sb = glm::mix(p[q].S, F, ref::kOcclusionEndTrim);
+                if (ref::segment_meets_disc(kBulb, Sa, disc.center, disc.normal, disc.radius) ||
+                    ref::segment_meets_disc(Sb, F, disc.center, disc.normal, disc.radius)) {
+                    ++dropped;
+                    continue;
+                }
+                const double e = ref::cone_path_irradiance(p[q], F, {0, 1, 0}, kBulb, 1.0, 1.0);
+                if (e > 0.0) want += e, ++lit, ++kept;
+            }
+            int got_paths = 0;
+            const double got = ref::cone_faces_term(s, 0, s.lights[0], Method::exact, F, {0, 1, 0}, &got_paths);
+            EXPECT_EQ(got_paths, lit) << F.x << " " << F.z;
+            EXPECT_NEAR(got, want, 1e-12 * want) << F.x << " " << F.z;
+        }
+    EXPECT_GT(dropped, 20);
+    EXPECT_GT(kept, 200);
+    // The shade as a blocker: a segment through its side is blocked, one through its open end not.
+    EXPECT_TRUE(ref::segment_meets_object({-1.0, 1.2, 0.0}, {1.0, 1.2, 0.0}, s.objects[0]));
+    EXPECT_FALSE(ref::segment_meets_object({0.0, 0.5, 0.0}, {0.0, 2.0, 0.0}, s.objects[0]));
 }
 
 TEST(ConeFaces, InsideOfAnInnerConeIsLit) {
