@@ -350,15 +350,16 @@ add("concave_bulb_inside", "a bulb inside a reflector (a light inside the cylind
 # A cone's inner face at its half-angle's limits (docs/physics.md "Concave faces"). No GPU pass
 # draws it yet: the GPU column is the double reference, as floor takes it, so these cases hold its
 # maps finite; the limits themselves are measured against the cylinder and the flat ring
-# (ConeFaces.HalfAngleLimits, tests/unit/test_cone_faces.cpp).
+# (ConeFaces.HalfAngleLimits, tests/unit/test_cone_faces.cpp); 4 x 4 pixels keep the four double maps
+# of each case (Stability_GL) near a second.
 cone_why = ("no GPU pass draws a cone's inner face: the GPU column is the double reference, as floor takes it "
             "(measured 0); the reference against the limit, rel-L1 over 900 floor points (ConeFaces.HalfAngleLimits): ")
 add("concave_cone_near_cylinder", "a ring-like cone of half-angle 1e-6 rad (a cylinder), inner face, lit over its rim",
     scene([1.6, 1.1, 0.3], [cone([0, 0.25, 0], [0, 1, 0], [1.0, 1.0 + 0.5e-6], 0.5, side="inner")]), box(0, 0, 1.1),
-    size=(8, 8), bound=1e-3, why=cone_why + "1.0e-5 against the cylinder of the mean radius")
+    size=(4, 4), bound=1e-3, why=cone_why + "1.0e-5 against the cylinder of the mean radius")
 add("concave_cone_near_annulus", "a cone of half-angle 90 degrees - 1e-6 rad (a flat ring facing down), inner face, lit from below",
     scene([0.2, 0.5, 0.1], [cone([0, 1.0, 0], [0, 1, 0], [1.5, 0.3], 1.2e-6, side="inner")]), box(0, 0, 4.0),
-    size=(8, 8), bound=1e-3, why=cone_why + "1.8e-6 against the flat ring (the disc of radius 1.5 less that of 0.3)")
+    size=(4, 4), bound=1e-3, why=cone_why + "1.8e-6 against the flat ring (the disc of radius 1.5 less that of 0.3)")
 with open(os.path.join(out, "catalog.json"), "w") as f:
     json.dump({"cases": cases}, f, indent=1); f.write("\n")
 print(len(cases), "cases")
