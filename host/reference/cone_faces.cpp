@@ -160,7 +160,8 @@ double cone_path_irradiance(const ConePath& q, glm::dvec3 F, glm::dvec3 N, glm::
 
 double cone_inner_irradiance_unblocked(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C,
                                        glm::dvec3 axis, double r0, double r1, double h, double R,
-                                       bool self_occlusion, const PathBlocked& blocked, int* paths) {
+                                       bool self_occlusion, const PathBlocked& blocked, int* paths,
+                                       const ConePathFactor& factor) {
     double E = 0.0;
     int lit = 0;
     if (L.y > 0.0) {
@@ -173,8 +174,9 @@ double cone_inner_irradiance_unblocked(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L,
                                    leg_meets_cone(q[i].S, F, C, axis, r0, r1, h)))
                 continue;
             if (blocked && blocked(q[i].S)) continue;
-            const double e = cone_path_irradiance(q[i], F, N, L, I, R);
+            double e = cone_path_irradiance(q[i], F, N, L, I, R);
             if (!(e > 0.0)) continue;
+            if (factor) e *= factor(q[i], std::abs(glm::dot(glm::normalize(q[i].S - L), q[i].n)));
             E += e;
             ++lit;
         }

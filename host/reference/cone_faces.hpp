@@ -8,6 +8,7 @@
 #include "reference/cylinder_faces.hpp"
 
 #include <glm/vec3.hpp>
+#include <functional>
 
 namespace srefl::ref {
 
@@ -56,10 +57,14 @@ double cone_path_irradiance(const ConePath& q, glm::dvec3 F, glm::dvec3 N, glm::
 double cone_inner_irradiance(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C, glm::dvec3 axis,
                              double r0, double r1, double h, double R, bool self_occlusion, int* paths = nullptr);
 
+// A path's factor on R (Fresnel's at its own angle of incidence); empty: 1.
+using ConePathFactor = std::function<double(const ConePath& path, double cos_incidence)>;
+
 // cone_inner_irradiance with each path also dropped where `blocked` says another object stands
-// in it (the scene's occlusion).
+// in it (the scene's occlusion), and weighted by `factor`.
 double cone_inner_irradiance_unblocked(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C,
                                        glm::dvec3 axis, double r0, double r1, double h, double R,
-                                       bool self_occlusion, const PathBlocked& blocked, int* paths);
+                                       bool self_occlusion, const PathBlocked& blocked, int* paths,
+                                       const ConePathFactor& factor = {});
 
 }  // namespace srefl::ref

@@ -170,8 +170,13 @@ double cone_faces_term(const Scene& scene, size_t k, const Light& light, Method 
     }
     const PathBlocked others = [&](glm::dvec3 S) { return occlusion && path_blocked(scene, k, L, S, F); };
     int paths = 0;
+    // Fresnel's factor at each path's own angle of incidence, as the outer face's at its own.
+    ConePathFactor fresnel;
+    if (o.fresnel.kind != FresnelKind::none)
+        fresnel = [&](const ConePath&, double cos_incidence) { return fresnel_factor(o.fresnel, cos_incidence); };
     e += cone_inner_irradiance_unblocked(F, N, L, light.intensity, o.center, o.axis, o.radius, o.radius1, o.height,
-                                         o.reflectance, scene.occlusion && method != Method::paper, others, &paths);
+                                         o.reflectance, scene.occlusion && method != Method::paper, others, &paths,
+                                         fresnel);
     if (lit_paths) *lit_paths = paths + outer_lit;
     return e;
 }

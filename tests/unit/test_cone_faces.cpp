@@ -8,6 +8,7 @@
 #include "reference/cone_faces.hpp"
 #include "reference/cylinder_faces.hpp"
 #include "reference/floor_map.hpp"
+#include "reference/fresnel.hpp"
 #include "reference/occlusion.hpp"
 #include "reference/photon_tracer.hpp"
 #include "scene.hpp"
@@ -387,6 +388,35 @@ TEST(ConeFaces, OtherObjectsBlockEachPath) {
     // The shade as a blocker: a segment through its side is blocked, one through its open end not.
     EXPECT_TRUE(ref::segment_meets_object({-1.0, 1.2, 0.0}, {1.0, 1.2, 0.0}, s.objects[0]));
     EXPECT_FALSE(ref::segment_meets_object({0.0, 0.5, 0.0}, {0.0, 2.0, 0.0}, s.objects[0]));
+}
+
+TEST(ConeFaces, FresnelAtEachPathsOwnAngle) {
+    // Glass on the shade's inner face: each path's E times Fresnel's factor at its own incidence
+    // (the photon tracer's rule, per photon), not one factor for the receiver.
+    Scene glass = cone_scene(kShade, Side::inner, true, kBulb);
+    glass.objects[0].fresnel.kind = FresnelKind::complex;
+    glass.objects[0].fresnel.n = 1.5;
+    int two_paths = 0;
+    for (int i = 0; i < 25; ++i)
+        for (int j = 0; j < 25; ++j) {
+            const glm::dvec3 F{-2.0 + 4.0 * (i + 0.5) / 25, 0.0, -2.0 + 4.0 * (j + 0.5) / 25};
+            ref::ConePath p[ref::kConeMaxPaths];
+            const int n = ref::cone_paths(F, kBulb, kShade.C, kShade.axis, kShade.r0, kShade.r1, kShade.h, p);
+            double want = 0.0;
+            int lit = 0;
+            for (int q = 0; q < n; ++q) {
+                if (!p[q].inner) continue;
+                const double e = ref::cone_path_irradiance(p[q], F, {0, 1, 0}, kBulb, 1.0, 1.0);
+                const double c = glm::dot(glm::normalize(p[q].S - kBulb), p[q].n);  // > 0 on the inner face
+                if (e > 0.0) want += e * ref::fresnel_factor(glass.objects[0].fresnel, c), ++lit;
+            }
+            two_paths += lit >= 2;
+            // The shade's own wall drops some paths: compare where it drops none.
+            int got_paths = 0;
+            const double got = ref::cone_faces_term(glass, 0, glass.lights[0], Method::exact, F, {0, 1, 0}, &got_paths);
+            if (got_paths == lit) EXPECT_NEAR(got, want, 1e-12 * want) << F.x << " " << F.z;
+        }
+    EXPECT_GT(two_paths, 10);
 }
 
 TEST(ConeFaces, InsideOfAnInnerConeIsLit) {
