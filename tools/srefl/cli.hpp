@@ -59,10 +59,9 @@ void check_gpu_limits(const std::string& path, const Scene& scene, Method method
 // occludes: false for a method that never occludes (the camera view's paper method), which leaves
 // the occlusion out of the question.
 bool cones_take_reference(const Scene& scene, const char* command, const FloorGrid* extent, bool occludes = true);
-// The same for a cone with Fresnel, whose factor the GPU passes do not take yet (any method), and
-// for a cone with an inner face, which they do not draw yet (any method).
-// cones_beyond_gpu: why the reference must compute the scene (the inner face, the occlusion or
-// the Fresnel factor), or nullptr, saying nothing.
+// The same for a cone with Fresnel, whose factor the GPU passes do not take yet (any method).
+// cones_beyond_gpu: why the reference must compute the scene (the occlusion or the Fresnel
+// factor), or nullptr, saying nothing.
 const char* cones_beyond_gpu(const Scene& scene, const FloorGrid* extent, bool occludes = true);
 // The window has no reference to fall back on: a scene where cones_take_reference would hold
 // (whatever the method: key 2 switches to the exact one) is a SceneFileError naming the first

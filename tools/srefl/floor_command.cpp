@@ -66,13 +66,14 @@ void check_floor_gpu_limits(const std::string& path, const Scene& scene, Method 
 const char* cones_beyond_gpu(const Scene& scene, const FloorGrid* extent, bool occludes) {
     auto is_cone = [](const Object& o) { return o.type == ObjectType::cone; };
     if (std::any_of(scene.objects.begin(), scene.objects.end(),
-                    [&](const Object& o) { return is_cone(o) && has_inner_face(o); }))
-        return "draw no cone's inner face";
-    if (std::any_of(scene.objects.begin(), scene.objects.end(),
                     [&](const Object& o) { return is_cone(o) && o.fresnel.kind != FresnelKind::none; }))
         return "take no cone's Fresnel factor";
     const bool may_occlude = extent ? scene_may_occlude(scene, extent->x0, extent->z0, extent->x1, extent->z1)
                                     : scene.occlusion && scene.objects.size() > 1;
+    // A cone's inner face (any method): the double reference's cone_faces.hpp alone draws it.
+    if (std::any_of(scene.objects.begin(), scene.objects.end(),
+                    [&](const Object& o) { return is_cone(o) && has_inner_face(o); }))
+        return "draw no cone's inner face";
     return occludes && may_occlude && std::any_of(scene.objects.begin(), scene.objects.end(), is_cone) ? "do not occlude with cones"
                                                                                          : nullptr;
 }
