@@ -11,6 +11,7 @@
 #include "reference/fresnel.hpp"
 #include "reference/occlusion.hpp"
 #include "reference/photon_tracer.hpp"
+#include "reference/reach.hpp"
 #include "scene.hpp"
 
 #include <glm/geometric.hpp>
@@ -417,6 +418,24 @@ TEST(ConeFaces, FresnelAtEachPathsOwnAngle) {
             if (got_paths == lit) EXPECT_NEAR(got, want, 1e-12 * want) << F.x << " " << F.z;
         }
     EXPECT_GT(two_paths, 10);
+}
+
+TEST(ConeFaces, NeverCulledWhereTheInnerFaceLights) {
+    // The host's reach and culling decisions: a bulb inside the shade reaches the floor, and every
+    // floor rectangle that the shade's inner face lights may be touched (a cone's patch is never
+    // bounded: patch_outline has none for it).
+    const Scene s = cone_scene(kShade, Side::inner, true, kBulb);
+    EXPECT_TRUE(ref::reflects(s.lights[0], s.objects[0]));
+    int lit = 0;
+    for (int i = 0; i < 8; ++i)
+        for (int j = 0; j < 8; ++j) {
+            const double x0 = -2.0 + 0.5 * i, z0 = -2.0 + 0.5 * j;
+            const glm::dvec3 F{x0 + 0.25, 0.0, z0 + 0.25};
+            if (!(ref::floor_irradiance(s, Method::exact, F) > 0.0)) continue;
+            ++lit;
+            EXPECT_TRUE(ref::patch_may_touch(s.lights[0], s.objects[0], false, x0, z0, x0 + 0.5, z0 + 0.5, 0.0));
+        }
+    EXPECT_GT(lit, 20);
 }
 
 TEST(ConeFaces, InsideOfAnInnerConeIsLit) {
