@@ -72,11 +72,6 @@ Arc outer_arc(glm::dvec3 X, const Frame& f, glm::dvec3 C, glm::dvec3 axis, doubl
 
 }  // namespace
 
-void cone_azimuth_frame(glm::dvec3 axis, glm::dvec3& e1, glm::dvec3& e2) {
-    const Frame f = cone_frame(axis, 0.0, 0.0, 1.0);
-    e1 = f.e1, e2 = f.e2;
-}
-
 int cone_outer_windows(glm::dvec3 F, glm::dvec3 L, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h,
                        double lo[3], double hi[3]) {
     const Frame f = cone_frame(axis, r0, r1, h);

@@ -34,8 +34,6 @@ struct ConeReflection {
 // intervals [lo, hi] (2 at most in fact; one when either arc is the whole circle).
 int cone_outer_windows(glm::dvec3 F, glm::dvec3 L, glm::dvec3 C, glm::dvec3 axis, double r0, double r1, double h,
                        double lo[3], double hi[3]);
-// The frame the azimuths above are measured in: u(phi) = cos phi e1 + sin phi e2.
-void cone_azimuth_frame(glm::dvec3 axis, glm::dvec3& e1, glm::dvec3& e2);
 
 // The exact reflection point for receiver point F: g(phi)'s sign changes over kConeScanSteps equal
 // steps of each window (g is smooth; a window as narrow as a receiver next to the surface sees is

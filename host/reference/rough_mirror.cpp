@@ -341,9 +341,9 @@ double cone_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 me, g
     double wlo[3], whi[3];
     const int windows = cone_outer_windows(x, L, C, ax, r0, r1, h, wlo, whi);
     if (windows == 0) return 0.0;
-    glm::dvec3 e1, e2;
-    cone_azimuth_frame(ax, e1, e2);
-    const double k = (r1 - r0) / h, cb = 1.0 / std::sqrt(1.0 + k * k), len = h / cb;
+    const ConeResidualFrame frame = cone_residual_frame(ax, r0, r1, h);  // the windows' azimuths
+    const glm::dvec3 e1 = frame.e1, e2 = frame.e2;
+    const double k = frame.k, cb = frame.norm, len = h / cb;
     // S at azimuth phi, l along the generator: C + (l cb - h/2) axis + r(l) u, normal (u - k axis) cb.
     auto point = [&](double phi, double l, glm::dvec3& m, double& rad) {
         const glm::dvec3 u = std::cos(phi) * e1 + std::sin(phi) * e2;

@@ -415,7 +415,9 @@ TEST(ConeFaces, FresnelAtEachPathsOwnAngle) {
             // The shade's own wall drops some paths: compare where it drops none.
             int got_paths = 0;
             const double got = ref::cone_faces_term(glass, 0, glass.lights[0], Method::exact, F, {0, 1, 0}, &got_paths);
-            if (got_paths == lit) EXPECT_NEAR(got, want, 1e-12 * want) << F.x << " " << F.z;
+            if (got_paths == lit) {
+                EXPECT_NEAR(got, want, 1e-12 * want) << F.x << " " << F.z;
+            }
         }
     EXPECT_GT(two_paths, 10);
 }
