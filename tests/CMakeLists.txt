@@ -15,9 +15,14 @@ target_compile_definitions(srefl_unit_tests PRIVATE
 # routes' code under the sanitizers). Nor Fresnel's and colour's reference checks (~15 s of
 # double quadrature; Fresnel.* and FresnelCompose.* run there). Nor the concave faces' maps against
 # photons (seconds of fold pixels' row-by-row means; the other CylinderFaces.* and ConeFaces.* run there).
+# Nor four long loops over code shorter tests run there: the segment tests' brute-force walk
+# (Occlusion's other tests and the floor's occlusion keep the tests), the bench table's ACO
+# compiles (Mesa's time, not srefl's; WithoutTheToolsSaysSoAndCountsNothing keeps the host side),
+# the sphere's point-at-centre error table and the disc's cone quadrature against the surface
+# integral (RoutesAgreeForATiltedReceiver and TinyRadiusIsThePointLight keep both routes).
 if(SREFL_SANITIZE)
   set(SREFL_UNIT_TEST_FILTER TEST_FILTER
-      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges:FresnelReference.*:FresnelSized.*:ColourChannels.*:RoughMirror.ClosedFormAgainstTheIntegral:RoughMirror.QuadratureAgreesWithPhotons:RoughMirror.StiffCases:RoughMirror.SizedLightAgreesWithPhotons:CylinderFaces.MapMatchesPhotonsWithAndWithoutOcclusion:ConeFaces.MapMatchesPhotons")
+      "-CylinderSized.RealTimeFormAgainstTheExactIntegral:CylinderSized.ExactRuleConverges:FresnelReference.*:FresnelSized.*:ColourChannels.*:RoughMirror.ClosedFormAgainstTheIntegral:RoughMirror.QuadratureAgreesWithPhotons:RoughMirror.StiffCases:RoughMirror.SizedLightAgreesWithPhotons:CylinderFaces.MapMatchesPhotonsWithAndWithoutOcclusion:ConeFaces.MapMatchesPhotons:Occlusion.SegmentTestsMatchABruteForceWalk:CostSuite.TermsOfTheBenchTable:SizedLightClosed.SpherePointAtCenterErrorTable:SizedLightExact.ConeQuadratureMatchesTheSurfaceIntegralOnDiscs")
 endif()
 gtest_discover_tests(srefl_unit_tests DISCOVERY_TIMEOUT 60 ${SREFL_UNIT_TEST_FILTER})
 
