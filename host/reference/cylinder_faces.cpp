@@ -146,12 +146,18 @@ double inner_path_irradiance(const CylinderPath& q, double facing, glm::dvec3 F,
 
 double cylinder_inner_irradiance_unblocked(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C,
                                            glm::dvec3 axis, double r, double h, double R, bool self_occlusion,
-                                           const PathBlocked& blocked, int* paths) {
+                                           const PathBlocked& blocked, int* paths, const CylinderPathFactor& factor) {
     double E = 0.0;
     int n = 0;
     for_lit_inner_paths(F, N, L, C, axis, r, h, self_occlusion, [&](const CylinderPath& q, double facing) {
         if (blocked && blocked(q.S)) return;
-        E += inner_path_irradiance(q, facing, F, L, I, axis, r, R);
+        double e = inner_path_irradiance(q, facing, F, L, I, axis, r, R);
+        if (factor) {
+            // The radial normal at S against the incident direction (its sign does not matter).
+            const glm::dvec3 w = q.S - C, m = glm::normalize(w - glm::dot(w, axis) * axis);
+            e *= factor(q, std::abs(glm::dot(glm::normalize(q.S - L), m)));
+        }
+        E += e;
         ++n;
     });
     if (paths) *paths = n;

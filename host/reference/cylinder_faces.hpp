@@ -51,11 +51,14 @@ double cylinder_inner_irradiance(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, doubl
 // Whether other objects block the path L -> S -> F (given S); empty: nothing else blocks.
 using PathBlocked = std::function<bool(glm::dvec3 S)>;
 
+// A path's factor on R (Fresnel's at its own angle of incidence); empty: 1.
+using CylinderPathFactor = std::function<double(const CylinderPath& path, double cos_incidence)>;
+
 // cylinder_inner_irradiance with each path also dropped where `blocked` says another object
-// stands in it (the scene's occlusion).
+// stands in it (the scene's occlusion), and weighted by `factor`.
 double cylinder_inner_irradiance_unblocked(glm::dvec3 F, glm::dvec3 N, glm::dvec3 L, double I, glm::dvec3 C,
                                            glm::dvec3 axis, double r, double h, double R, bool self_occlusion,
-                                           const PathBlocked& blocked, int* paths);
+                                           const PathBlocked& blocked, int* paths, const CylinderPathFactor& factor = {});
 
 // Whether the light sees the outer face at all: outside the circle of radius r about the axis.
 bool sees_outer_face(glm::dvec3 L, glm::dvec3 C, glm::dvec3 axis, double r);

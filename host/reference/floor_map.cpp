@@ -148,8 +148,13 @@ double cylinder_faces_term(const Scene& scene, size_t k, const Light& light, Met
     }
     const PathBlocked others = [&](glm::dvec3 S) { return occlusion && path_blocked(scene, k, L, S, F); };
     int paths = 0;
+    // Fresnel's factor at each path's own angle of incidence, as the outer face's at its own.
+    CylinderPathFactor fresnel;
+    if (o.fresnel.kind != FresnelKind::none)
+        fresnel = [&](const CylinderPath&, double cos_incidence) { return fresnel_factor(o.fresnel, cos_incidence); };
     e += cylinder_inner_irradiance_unblocked(F, N, L, light.intensity, o.center, o.axis, o.radius, o.height,
-                                             o.reflectance, scene.occlusion && method != Method::paper, others, &paths);
+                                             o.reflectance, scene.occlusion && method != Method::paper, others, &paths,
+                                             fresnel);
     if (lit_paths) *lit_paths = paths + outer_lit;
     return e;
 }

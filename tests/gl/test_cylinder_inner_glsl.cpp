@@ -5,6 +5,7 @@
 #include "../support/gl_fixture.hpp"
 #include "../support/glsl_eval.hpp"
 #include "gl/map_pass.hpp"
+#include "gl/probe_pass.hpp"
 #include "reference/cylinder_faces.hpp"
 #include "reference/floor_map.hpp"
 #include "reference/map_error.hpp"
@@ -120,6 +121,58 @@ TEST(CylinderInner_GL, MapMatchesTheReference) {
             ASSERT_TRUE(e.finite);
             EXPECT_LE(e.rel_l1, 5e-2) << side << " " << occ;
         }
+}
+
+// Fresnel on the inner face, each path at its own angle of incidence (floor/fresnel_cylinder.glsl's
+// path factor, the reference's per-path factor): the probe's point evaluations on the floor of a
+// glass ring lit from outside, GPU against the reference, off the band one lattice step wide around
+// a path-count change (the folds, where float32 may find another count), at the function test's
+// bound: 1e-3 of each receiver's own E (measured below). The factor shows: glass reflects a few
+// percent, so the same receivers without it are far apart.
+TEST(CylinderInner_GL, FresnelAtEachInnerPathMatchesTheReference) {
+    SREFL_REQUIRE_CONTEXT();
+    const srefl::Scene scene = srefl::parse_scene(R"({"light": {"position": [1.6, 1.1, 0.3]},
+        "objects": [{"type": "cylinder", "center": [0, 0.25, 0], "axis": [0, 1, 0], "radius": 1, "height": 0.5,
+                     "side": "inner", "fresnel": {"ior": 1.5}}]})");
+    constexpr int n = 41;
+    std::vector<srefl::Receiver> receivers;
+    std::vector<int> paths;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const glm::dvec3 F{-1.3 + 2.6 * i / (n - 1), 0.0, -1.3 + 2.6 * j / (n - 1)};
+            receivers.push_back({F, {0, 1, 0}});
+            int p = 0;
+            const srefl::Object& o = scene.objects[0];
+            srefl::ref::cylinder_inner_irradiance(F, {0, 1, 0}, scene.lights[0].position, 1.0, o.center, o.axis, o.radius,
+                                                  o.height, 1.0, true, &p);
+            paths.push_back(p);
+        }
+    const std::vector<float> gpu = srefl::ProbePass(scene, srefl::Method::exact, receivers).render();
+    double worst = 0.0, apart = 0.0;
+    int used = 0;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const size_t k = size_t(j) * n + i;
+            bool band = false;
+            for (int dj = -1; dj <= 1; ++dj)
+                for (int di = -1; di <= 1; ++di) {
+                    const int ii = i + di, jj = j + dj;
+                    if (ii >= 0 && jj >= 0 && ii < n && jj < n && paths[size_t(jj) * n + ii] != paths[k]) band = true;
+                }
+            const srefl::Receiver& r = receivers[k];
+            const double ref = srefl::ref::receiver_irradiance(scene, srefl::Method::exact, r.point, r.normal);
+            if (band || !(ref > 0.0)) continue;
+            ++used;
+            worst = std::max(worst, std::abs(double(gpu[k]) - ref) / ref);
+            srefl::Scene plain = scene;
+            plain.objects[0].fresnel = srefl::Fresnel{};
+            apart = std::max(apart, srefl::ref::receiver_irradiance(plain, srefl::Method::exact, r.point, r.normal) / ref);
+        }
+    std::printf("glass ring's inner face: %d receivers off the folds, worst |GPU - reference| / E %.2e; "
+                "without Fresnel up to %.1fx brighter\n", used, worst, apart);
+    EXPECT_GT(used, 200);
+    EXPECT_LT(worst, 1e-3);
+    EXPECT_GT(apart, 5.0);
 }
 
 }  // namespace

@@ -198,7 +198,9 @@ TEST(FresnelReference, MatchesThePhotonTracerOnEveryKind) {
         R"({"type": "polygon", "vertices": [[-0.5, 1.5, -0.5], [0.6, 1.9, -0.5], [0.6, 1.9, 0.5], [-0.5, 1.5, 0.5]], "fresnel": {"ior": 1.5}})",
         R"({"type": "sphere", "center": [0.6, 1.4, 0], "radius": 0.5, "fresnel": {"ior": 1.5}})",
         R"({"type": "cylinder", "center": [0.5, 1.2, 0], "axis": [0, 0, 1], "radius": 0.3, "height": 1.5, "fresnel": {"ior": 1.5}})",
-        R"({"type": "cone", "center": [0.8, 1.5, 0], "axis": [0, 1, 0.3], "radii": [0.2, 0.5], "height": 0.8, "fresnel": {"ior": 1.5}})"};
+        R"({"type": "cone", "center": [0.8, 1.5, 0], "axis": [0, 1, 0.3], "radii": [0.2, 0.5], "height": 0.8, "fresnel": {"ior": 1.5}})",
+        // A ring's inner face, each path at its own angle (its own wall blocking, the default occlusion).
+        R"({"type": "cylinder", "center": [1.0, 0.25, 0], "axis": [0, 1, 0], "radius": 1.0, "height": 0.5, "side": "inner", "fresnel": {"ior": 1.5}})"};
     srefl::FloorGrid grid;
     grid.x0 = -3, grid.z0 = -3, grid.x1 = 5, grid.z1 = 3, grid.width = 32, grid.height = 24;
     for (const char* o : objects) {
@@ -212,8 +214,9 @@ TEST(FresnelReference, MatchesThePhotonTracerOnEveryKind) {
         const double scale = map_sum(ref) / map_sum(flat);
         for (float& v : flat.pixels) v = float(v * scale);
         const double e = srefl::compare_maps(photons, ref).rel_l1, e_flat = srefl::compare_maps(flat, ref).rel_l1;
-        std::printf("%s: photons against the reference %.3e, the constant R (same total) %.3e\n",
-                    srefl::to_string(scene.objects[0].type), e, e_flat);
+        std::printf("%s%s: photons against the reference %.3e, the constant R (same total) %.3e\n",
+                    srefl::to_string(scene.objects[0].type), srefl::has_inner_face(scene.objects[0]) ? " (inner face)" : "",
+                    e, e_flat);
         EXPECT_LT(e, 3.5e-2) << o;
         EXPECT_GT(e_flat, 2.0 * e) << o;
     }

@@ -40,9 +40,12 @@ void terms(TermsContext& c, const char* sized_name, const char* normal) {
 void floor_terms(TermsContext& c) { terms(c, "CYLINDER_TERM", "vec3(0.0, 1.0, 0.0)"); }
 void probe_terms(TermsContext& c) { terms(c, "CYLINDER_RECEIVER_TERM", "N"); }
 
-// Each inner path's own S (floor/cylinders.glsl).
+// Each inner path's own S (floor/cylinders.glsl), for its occlusion and its Fresnel factor.
 void more_hooks(const FloorVariant& v, std::ostringstream& defines) {
-    if (v.concave_cylinders) defines << unblocked_hook(v, kCylinders, "CYLINDER_PATH", "vec4(S, 1.0)", "(F, L, light, k, e, S)");
+    if (v.concave_cylinders)
+        defines << unblocked_hook(v, kCylinders, "CYLINDER_PATH", "vec4(S, 1.0)", "(F, L, light, k, e, S)",
+                                  "srefl_floor_fresnel_cylinder_path(%, L, S, srefl_cylinder_center[k].xyz, "
+                                  "srefl_cylinder_axis[k].xyz");
 }
 
 bool always(const FloorVariant&) { return true; }
