@@ -527,7 +527,13 @@ Scene parse_scene(const std::string& json_text) {
     if (!objects.is_array()) fail("objects", "must be an array");
     for (size_t i = 0; i < objects.size(); ++i) {
         scene.objects.push_back(parse_object(objects[i], "objects[" + std::to_string(i) + "]", scene.colour));
-        scene.objects.back().roughness = parse_roughness(objects[i], "objects[" + std::to_string(i) + "]");
+        const std::string field = "objects[" + std::to_string(i) + "]";
+        Object& o = scene.objects.back();
+        o.roughness = parse_roughness(objects[i], field);
+        // The rough route integrates the outer face only (host/reference/rough_mirror.hpp): a rough
+        // concave face would be drawn as its outer one, so it is refused rather than drawn wrong.
+        if (o.roughness > 0.0 && has_inner_face(o))
+            fail(field + ".roughness", "a rough inner face is not in this build: roughness 0 or \"side\": \"outer\"");
     }
     // The floor shader's arrays (gl/scene_uniforms.hpp): refused here, before any work.
     for (ObjectType kind : {ObjectType::circle, ObjectType::sphere}) {

@@ -29,6 +29,12 @@ s poly '{"light": {"position": [0, 1, 0]}, "objects": [{"type": "polygon", "vert
 expect 2 '^srefl: .*/poly\.json: objects\[0\]\.roughness: must be in \[0, 0\.5\], is 0\.51$' "$SREFL" points "$DIR/poly.json"
 s cyl '{"light": {"position": [0, 3, 0]}, "objects": [{"type": "cylinder", "center": [0, 1, 0], "axis": [1, 0, 0], "radius": 0.3, "height": 1, "roughness": null}]}'
 expect 2 '^srefl: .*/cyl\.json: objects\[0\]\.roughness: must be a number$' "$SREFL" points "$DIR/cyl.json"
+# A rough concave face: the rough route integrates the outer face only (a rough ring at alpha 1e-6
+# came out rel-L1 1.87 from the perfect ring), so it is refused, for cylinders and cones alike.
+s ring '{"light": {"position": [2.2, 1.3, 0.4]}, "objects": [{"type": "cylinder", "center": [0, 0.3, 0], "axis": [0, 1, 0], "radius": 1, "height": 0.6, "side": "inner", "roughness": 1e-6}]}'
+expect 2 '^srefl: .*/ring\.json: objects\[0\]\.roughness: a rough inner face is not in this build: roughness 0 or "side": "outer"$' "$SREFL" floor "$DIR/ring.json" -o "$DIR/x.pfm" --cpu --size 4 4
+s shade '{"light": {"position": [0.08, 1.05, 0]}, "objects": [{"type": "cone", "center": [0, 1.15, 0], "axis": [0, 1, 0], "height": 0.5, "radii": [0.45, 0.2], "side": "both", "roughness": 0.1}]}'
+expect 2 '^srefl: .*/shade\.json: objects\[0\]\.roughness: a rough inner face is not in this build: roughness 0 or "side": "outer"$' "$SREFL" render "$DIR/shade.json" -o "$DIR/x.png" --size 4 4
 
 # 2. roughness 0 is the perfect mirror: the same bytes, CPU and GPU alike, probe and points too.
 scene plain ''
