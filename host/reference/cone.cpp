@@ -61,6 +61,19 @@ namespace {
 struct Arc {
     double center, half;
 };
+
+// The overlaps of two arcs (each shorter than the whole circle): b relative to a's center,
+// wrapped to [-pi, pi], and its copies 2 pi to either side. 0 to 3 intervals [lo, hi].
+int arc_overlaps(Arc a, Arc b, double lo[3], double hi[3]) {
+    const double delta = std::remainder(b.center - a.center, 2.0 * M_PI);
+    int n = 0;
+    for (int m = -1; m <= 1; ++m) {
+        const double l = std::max(-a.half, delta - b.half + 2.0 * M_PI * m);
+        const double u = std::min(a.half, delta + b.half + 2.0 * M_PI * m);
+        if (l < u) lo[n] = a.center + l, hi[n] = a.center + u, ++n;
+    }
+    return n;
+}
 Arc outer_arc(glm::dvec3 X, const Frame& f, glm::dvec3 C, glm::dvec3 axis, double r0, double h) {
     const glm::dvec3 w = X - C;
     const double z = glm::dot(w, axis);
@@ -77,15 +90,7 @@ int cone_outer_windows(glm::dvec3 F, glm::dvec3 L, glm::dvec3 C, glm::dvec3 axis
     const Frame f = cone_frame(axis, r0, r1, h);
     const Arc a = outer_arc(L, f, C, axis, r0, h), b = outer_arc(F, f, C, axis, r0, h);
     if (a.half < 0.0 || b.half < 0.0) return 0;
-    // b relative to a's center, wrapped to [-pi, pi]; its copies 2 pi to either side.
-    const double delta = std::remainder(b.center - a.center, 2.0 * M_PI);
-    int n = 0;
-    for (int m = -1; m <= 1; ++m) {
-        const double l = std::max(-a.half, delta - b.half + 2.0 * M_PI * m);
-        const double u = std::min(a.half, delta + b.half + 2.0 * M_PI * m);
-        if (l < u) lo[n] = a.center + l, hi[n] = a.center + u, ++n;
-    }
-    return n;
+    return arc_overlaps(a, b, lo, hi);
 }
 
 ConeReflection cone_reflection_point(glm::dvec3 F, glm::dvec3 L, glm::dvec3 C, glm::dvec3 axis, double r0, double r1,
@@ -243,14 +248,7 @@ int cone_inner_windows(glm::dvec3 F, glm::dvec3 L, glm::dvec3 C, glm::dvec3 axis
         lo[0] = a.center - a.half, hi[0] = a.center + a.half;
         return 1;
     }
-    const double delta = std::remainder(b.center - a.center, 2.0 * M_PI);
-    int n = 0;
-    for (int m = -1; m <= 1; ++m) {
-        const double l = std::max(-a.half, delta - b.half + 2.0 * M_PI * m);
-        const double u = std::min(a.half, delta + b.half + 2.0 * M_PI * m);
-        if (l < u) lo[n] = a.center + l, hi[n] = a.center + u, ++n;
-    }
-    return n;
+    return arc_overlaps(a, b, lo, hi);
 }
 
 }  // namespace srefl::ref
