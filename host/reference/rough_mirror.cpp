@@ -253,6 +253,31 @@ double sphere_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 me,
     return sum * 2.0 * M_PI / n_phi;
 }
 
+// A curved mirror's lobe on its surface about the reflection point, in (arc s across, t along the
+// axis or generator): its widths and the tilt dt = tilt s of each column's peak, from tan^2(theta_h)'s
+// quadratic form a s^2 + 2 b s t + c t^2 by differences (tan2(s, t)), where `differences` (the
+// perfect point is on the surface) and the form is definite; else alpha/(curvature + inv/2)
+// across and 2 alpha/inv along (inv = 1/|L - S| + 1/|S - x|). Where the plane of incidence is
+// oblique to the axis the lobe's ellipse is tilted, and each column's peak lies off t = 0.
+struct LobeWidths {
+    double across, along, tilt;
+};
+template <class Tan2>
+LobeWidths lobe_widths(double alpha, double curvature, double inv, bool differences, const Tan2& tan2) {
+    LobeWidths w{alpha / (curvature + 0.5 * inv), 2.0 * alpha / inv, 0.0};
+    if (differences) {
+        const double eps = 1e-4 / std::max(curvature, inv);
+        const double a = tan2(eps, 0.0) / (eps * eps), c = tan2(0.0, eps) / (eps * eps);
+        const double b = 0.5 * (tan2(eps, eps) / (eps * eps) - a - c);
+        if (a > 0.0 && c > 0.0 && a * c - b * b > 0.0) {
+            w.tilt = -b / c;
+            w.along = alpha / std::sqrt(c);
+            w.across = alpha / std::sqrt(a - b * b / c);
+        }
+    }
+    return w;
+}
+
 // The cylinder: arc length s about the reflection point's azimuth by the axial position z.
 double cylinder_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 me, glm::dvec3 x, glm::dvec3 N, int nodes,
                            const RoughBlockers& blockers) {
@@ -280,10 +305,7 @@ double cylinder_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 m
         m = std::cos(phi) * m0 + std::sin(phi) * e2;
         return C + r * m + z * ax;
     };
-    // The lobe's quadratic form tan^2(theta_h) = a s^2 + 2 b s dz + c dz^2 about the perfect
-    // reflection point (arc s, axial offset dz), by differences: where the plane of incidence is
-    // oblique to the axis the lobe's ellipse is tilted, and each column's peak lies at
-    // dz = -b s / c, not at dz = 0.
+    // tan^2(theta_h) at (arc s, axial offset dz) from the perfect reflection point: lobe_widths' form.
     auto tan2 = [&](double arc, double dz) {
         glm::dvec3 m;
         const glm::dvec3 S = point(arc, z0 + dz, m);
@@ -294,17 +316,8 @@ double cylinder_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 m
     };
     const glm::dvec3 S0 = C + r * m0 + z0 * ax;
     const double inv = 1.0 / glm::length(L - S0) + 1.0 / glm::length(x - S0);
-    double ws = o.roughness / (1.0 / r + 0.5 * inv), wz = 2.0 * o.roughness / inv, tilt = 0.0;
-    if (s.found) {
-        const double eps = 1e-4 / std::max(1.0 / r, inv);
-        const double a = tan2(eps, 0.0) / (eps * eps), c = tan2(0.0, eps) / (eps * eps);
-        const double b = 0.5 * (tan2(eps, eps) / (eps * eps) - a - c);
-        if (a > 0.0 && c > 0.0 && a * c - b * b > 0.0) {
-            tilt = -b / c;
-            wz = o.roughness / std::sqrt(c);
-            ws = o.roughness / std::sqrt(a - b * b / c);
-        }
-    }
+    const LobeWidths lobe = lobe_widths(o.roughness, 1.0 / r, inv, s.found, tan2);
+    const double ws = lobe.across, wz = lobe.along, tilt = lobe.tilt;
     // The arcs of the circle seen from L and from x (m.V_perp > r, m.W_perp > r): their overlap.
     double lo = -M_PI, hi = M_PI;
     for (const glm::dvec3& u : {Vp, Wp}) {
@@ -406,21 +419,11 @@ double cone_irradiance(const Object& o, glm::dvec3 L, double I, glm::dvec3 me, g
     double rad0;
     const glm::dvec3 S0 = point(phi0, l0, m0, rad0);
     if (!(rad0 > 0.0)) return 0.0;
-    // The lobe's quadratic form tan^2(theta_h) in (arc s = rad0 dphi, dl), by differences, as the
-    // cylinder's: its principal widths and the tilt of each column's peak.
+    // tan^2(theta_h) at (arc s = rad0 dphi, dl) from (phi0, l0): lobe_widths' form.
     auto tan2 = [&](double arc, double dl) { return tan2_at(phi0 + arc / rad0, l0 + dl); };
-    const double inv = 1.0 / glm::length(L - S0) + 1.0 / glm::length(x - S0), kappa = cb / rad0;
-    double ws = o.roughness / (kappa + 0.5 * inv), wl = 2.0 * o.roughness / inv, tilt = 0.0;
-    if (s.found) {
-        const double eps = 1e-4 / std::max(kappa, inv);
-        const double a = tan2(eps, 0.0) / (eps * eps), c = tan2(0.0, eps) / (eps * eps);
-        const double b = 0.5 * (tan2(eps, eps) / (eps * eps) - a - c);
-        if (a > 0.0 && c > 0.0 && a * c - b * b > 0.0) {
-            tilt = -b / c;
-            wl = o.roughness / std::sqrt(c);
-            ws = o.roughness / std::sqrt(a - b * b / c);
-        }
-    }
+    const double inv = 1.0 / glm::length(L - S0) + 1.0 / glm::length(x - S0);
+    const LobeWidths lobe = lobe_widths(o.roughness, cb / rad0, inv, s.found, tan2);
+    const double ws = lobe.across, wl = lobe.along, tilt = lobe.tilt;
     const GaussLegendre& g = rule(nodes);
     double sum = 0.0;
     for (int w = 0; w < windows; ++w) {
