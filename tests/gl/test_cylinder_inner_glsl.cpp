@@ -30,6 +30,17 @@ const RingCase kCases[] = {
     {{0.2, 1.6, -0.1}, {0.0, 1.5, 0.0}, {0.3, 0.95, 0.1}, 0.7, 1.2},
 };
 
+// The band around the folds on an n x n lattice of path counts: a neighbour (one lattice step)
+// whose count differs from (i, j)'s, a fold or a rim between.
+bool in_band(const std::vector<int>& paths, int n, int i, int j) {
+    for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+            const int ii = i + di, jj = j + dj;
+            if (ii >= 0 && jj >= 0 && ii < n && jj < n && paths[size_t(jj) * n + ii] != paths[size_t(j) * n + i]) return true;
+        }
+    return false;
+}
+
 TEST(CylinderInner_GL, FunctionMatchesItsTwinOutsideTheFolds) {
     SREFL_REQUIRE_CONTEXT();
     constexpr int n = 161;
@@ -66,13 +77,7 @@ TEST(CylinderInner_GL, FunctionMatchesItsTwinOutsideTheFolds) {
         for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i) {
                 const size_t k = size_t(j) * n + i;
-                // The band: a neighbour (one lattice step) whose count differs: a fold or a rim between.
-                bool band = false;
-                for (int dj = -1; dj <= 1; ++dj)
-                    for (int di = -1; di <= 1; ++di) {
-                        const int ii = i + di, jj = j + dj;
-                        if (ii >= 0 && jj >= 0 && ii < n && jj < n && twin_paths[size_t(jj) * n + ii] != twin_paths[k]) band = true;
-                    }
+                const bool band = in_band(twin_paths, n, i, j);
                 const bool same = int(gpu[k].y) == twin_paths[k];
                 if (!same) (band ? differ_in_band : differ) += 1;
                 ++counted;
@@ -153,12 +158,7 @@ TEST(CylinderInner_GL, FresnelAtEachInnerPathMatchesTheReference) {
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
             const size_t k = size_t(j) * n + i;
-            bool band = false;
-            for (int dj = -1; dj <= 1; ++dj)
-                for (int di = -1; di <= 1; ++di) {
-                    const int ii = i + di, jj = j + dj;
-                    if (ii >= 0 && jj >= 0 && ii < n && jj < n && paths[size_t(jj) * n + ii] != paths[k]) band = true;
-                }
+            const bool band = in_band(paths, n, i, j);
             const srefl::Receiver& r = receivers[k];
             const double ref = srefl::ref::receiver_irradiance(scene, srefl::Method::exact, r.point, r.normal);
             if (band || !(ref > 0.0)) continue;
